@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(flypath VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "YAML camera keyframes to POV-Ray flythroughs, with SQUAD orientation interpolation")
+
+option(FLYPATH_WERROR "Treat compiler warnings as errors" OFF)
+option(FLYPATH_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(glm CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO 2.4 config lists /usr/include/opencv4 as an include
+# directory although flypath needs no OpenCV headers; CMake refuses imported
+# targets with missing include paths, so drop the ones that do not exist.
+foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+    get_target_property(_dirs OpenImageIO::OpenImageIO ${_property})
+    if(_dirs)
+        set(_existing "")
+        foreach(_dir IN LISTS _dirs)
+            if(EXISTS "${_dir}")
+                list(APPEND _existing "${_dir}")
+            endif()
+        endforeach()
+        set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_property} "${_existing}")
+    endif()
+endforeach()
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings live on an INTERFACE target that every flypath target links PRIVATE,
+# so they never leak to consumers.
+add_library(flypath_warnings INTERFACE)
+target_compile_options(flypath_warnings INTERFACE
+    -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    $<$<BOOL:${FLYPATH_WERROR}>:-Werror>)
+
+add_subdirectory(src)
+
+if(FLYPATH_BUILD_TESTS)
+    enable_testing()
+    find_package(Catch2 REQUIRED)
+    add_subdirectory(tests)
+endif()
+
+if(FLYPATH_BUILD_BENCHMARKS)
+    find_package(benchmark CONFIG REQUIRED)
+    add_subdirectory(bench)
+endif()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every Debian package flypath needs to build, test, render and
+# assemble. This is the one place that lists them. Idempotent: packages that
+# are already installed are skipped, and apt is not touched when none is
+# missing. Run as root on Debian 12.
+set -euo pipefail
+
+packages=(
+  # build
+  cmake g++ make pkg-config
+  # libraries
+  libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev
+  # tests and benchmarks
+  catch2 libbenchmark-dev
+  # rendering and assembly
+  povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+
+echo "setup: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: must run as root to install packages (try: sudo $0)" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}"

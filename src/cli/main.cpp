@@ -1,0 +1,45 @@
+// flypath: YAML camera keyframes to POV-Ray flythroughs.
+// main() only parses arguments and turns errors into one message and one exit code.
+
+#include <iostream>
+
+#include "cli/cli.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+    using flypath::ExitCode;
+    CLI::App app{"flypath: turns a YAML file of camera keyframes into a rendered POV-Ray "
+                 "flythrough, interpolating orientations with SQUAD.\n"
+                 "Example: flypath render paths/flythrough.yaml -o out/flythrough",
+                 "flypath"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "flypath 0.1.0");
+
+    flypath::cli::CommandRunner run;
+    flypath::cli::addSampleCommand(app, run);
+    flypath::cli::addCheckCommand(app, run);
+    flypath::cli::addRenderCommand(app, run);
+    flypath::cli::addEmitCommand(app, run);
+    flypath::cli::addAssembleCommand(app, run);
+    flypath::cli::addCompareCommand(app, run);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int printed = app.exit(e);  // prints help, version or the parse error
+        return printed == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
+    }
+
+    try {
+        return run();
+    } catch (const flypath::InputError& e) {
+        for (const auto& d : e.diagnostics()) std::cerr << flypath::formatDiagnostic(d) << '\n';
+        return static_cast<int>(e.code());
+    } catch (const flypath::Error& e) {
+        std::cerr << "flypath: error: " << e.what() << '\n';
+        return static_cast<int>(e.code());
+    } catch (const std::exception& e) {
+        std::cerr << "flypath: internal error: " << e.what() << '\n';
+        return static_cast<int>(ExitCode::IoError);
+    }
+}

@@ -1,0 +1,64 @@
+#pragma once
+/// Errors and diagnostics shared by every stage. Library code throws or returns
+/// these; only the command layer turns them into a message and an exit code.
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace flypath {
+
+/// The process exit codes flypath documents (README, "Exit codes").
+enum class ExitCode : int {
+    Ok = 0,
+    Warnings = 1,       ///< `check`: the path is valid but has warnings.
+    BadInput = 2,       ///< Invalid path file, arguments or scene: nothing was written.
+    FramesFailed = 3,   ///< Some frames failed to render; the others were kept.
+    ToolMissing = 4,    ///< povray (or another required program) is not installed.
+    IoError = 5,        ///< A file or directory could not be read or written.
+    Interrupted = 130,  ///< SIGINT/SIGTERM: children stopped, finished frames kept.
+};
+
+/// A place in a source file, 1-based as editors show it. line == 0 means "no position".
+struct SourceLocation {
+    std::string file;
+    int line = 0;
+    int column = 0;
+};
+
+enum class Severity { Warning, Error };
+
+/// One problem found in an input file, printed as `FILE:LINE:COL: error: message`.
+struct Diagnostic {
+    Severity severity = Severity::Error;
+    SourceLocation where;
+    std::string message;
+};
+
+/// `FILE:LINE:COL: error: message` (or without LINE:COL when unknown).
+std::string formatDiagnostic(const Diagnostic& d);
+
+/// True when any diagnostic is an error.
+bool hasErrors(const std::vector<Diagnostic>& diagnostics);
+
+/// An error that carries the exit code it should end the process with.
+class Error : public std::runtime_error {
+public:
+    Error(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
+    ExitCode code() const { return code_; }
+
+private:
+    ExitCode code_;
+};
+
+/// Thrown by loaders when an input has errors; carries every diagnostic found.
+class InputError : public Error {
+public:
+    explicit InputError(std::vector<Diagnostic> diagnostics);
+    const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+
+private:
+    std::vector<Diagnostic> diagnostics_;
+};
+
+}  // namespace flypath

@@ -1,0 +1,1 @@
+# Sources of this stage: target_sources(flypath_core PRIVATE ...)

@@ -1,0 +1,87 @@
+#pragma once
+/// Orientation tracks: keyed quaternions interpolated over time.
+///
+/// A track is built once from its keys (hemisphere alignment and control
+/// points are precomputed); sampling is then a binary search for the segment
+/// plus a few slerps.
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rotation/euler.h"
+#include "rotation/quaternion.h"
+
+namespace flypath {
+
+/// The orientation interpolation modes a path can use. LookAt is not a
+/// quaternion track: the path stage aims the camera at interpolated targets.
+enum class OrientationMode { Squad, SquadTimed, Slerp, Nlerp, Euler, LookAt };
+
+/// "squad", "squad-timed", "slerp", "nlerp", "euler", "look-at".
+std::string_view toString(OrientationMode mode);
+bool parseOrientationMode(std::string_view name, OrientationMode& mode);
+/// Every mode, in the order above.
+const std::vector<OrientationMode>& allOrientationModes();
+
+/// Keys for a quaternion track. times strictly increasing, at least 2 keys.
+struct OrientationKeys {
+    std::vector<double> times;
+    std::vector<Quat> rotations;
+};
+
+/// Keys for `OrientationMode::Euler`: angle triples in one sequence, used
+/// exactly as given (350 -> 10 sweeps 340 degrees).
+struct EulerKeys {
+    EulerSequence sequence;
+    std::vector<double> times;
+    std::vector<EulerAngles> angles;
+};
+
+class OrientationTrack {
+public:
+    virtual ~OrientationTrack() = default;
+
+    /// Orientation at time t (clamped to the key range).
+    virtual Quat at(double t) const = 0;
+
+    /// World-frame angular velocity in rad/s: omega with dq/dt = 1/2 omega q.
+    /// Central finite difference of log(q(t+h) q(t-h)^-1) (one-sided at the
+    /// ends and at keys when `side` says so), h = 1e-5 of the segment length.
+    virtual Vec3 angularVelocity(double t) const;
+    /// World-frame angular acceleration in rad/s^2 (finite difference of
+    /// angularVelocity).
+    virtual Vec3 angularAcceleration(double t) const;
+
+    double startTime() const { return times_.front(); }
+    double endTime() const { return times_.back(); }
+    const std::vector<double>& keyTimes() const { return times_; }
+
+    /// Index i of the segment [t_i, t_{i+1}] that contains t (clamped).
+    std::size_t segmentAt(double t) const;
+
+protected:
+    explicit OrientationTrack(std::vector<double> times) : times_(std::move(times)) {}
+    std::vector<double> times_;
+};
+
+/// Builds a quaternion track for Squad, SquadTimed, Slerp or Nlerp.
+/// Throws std::invalid_argument for other modes or bad keys.
+std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
+                                                       const OrientationKeys& keys);
+/// Builds the per-channel Euler track.
+std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys);
+
+/// Keys negated where needed so that dot(q[i-1], q[i]) >= 0.
+std::vector<Quat> alignHemispheres(std::vector<Quat> rotations);
+
+/// SQUAD inner control points with uniform key spacing (Shoemake):
+/// s_i = exp(-(log(q[i+1] q[i]^-1) + log(q[i-1] q[i]^-1)) / 4) q[i],
+/// s_0 = q_0, s_{n-1} = q_{n-1}. Input must already be hemisphere-aligned.
+std::vector<Quat> squadControlPoints(const std::vector<Quat>& aligned);
+
+/// squad(q0, q1, s0, s1, h) = slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1-h)).
+Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, double h);
+
+}  // namespace flypath

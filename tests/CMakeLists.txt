@@ -1,0 +1,20 @@
+include(Catch)
+
+# Unit tests: one file per module, Catch2 tags per area ([rotation], [squad],
+# [euler], [yaml], [sampling], [pov], [render], [image], [report], [golden]).
+add_executable(flypath_tests
+    test_main.cpp
+    quaternion_test.cpp
+    euler_test.cpp
+    squad_test.cpp
+)
+target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
+# Tests read data copied into the repository (tests/data), never ../shared.
+target_compile_definitions(flypath_tests PRIVATE
+    FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLYPATH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+catch_discover_tests(flypath_tests)
+
+# Command-line smoke tests (ctest cases running the flypath executable).
+include(cli_tests.cmake OPTIONAL)
