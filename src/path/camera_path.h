@@ -19,23 +19,35 @@ namespace flypath {
 enum class PositionMode { CatmullRom, Centripetal, Linear };
 enum class SpeedMode { Keyed, Constant };
 
+/// "catmull-rom", "centripetal", "linear".
 std::string_view toString(PositionMode mode);
+/// "keyed", "constant".
 std::string_view toString(SpeedMode mode);
+bool parsePositionMode(std::string_view name, PositionMode& mode);
+bool parseSpeedMode(std::string_view name, SpeedMode& mode);
+/// Every value, in the order above (for messages listing the allowed ones).
+const std::vector<PositionMode>& allPositionModes();
+const std::vector<SpeedMode>& allSpeedModes();
 
 /// How a key's orientation was written in the file.
 enum class OrientationForm { LookAt, Quaternion, Euler, AxisAngle };
+/// The YAML field name of a form: "look_at", "quaternion", "euler", "axis_angle".
+std::string_view toString(OrientationForm form);
 
 struct Keyframe {
     double time = 0.0;  ///< seconds (a `frame: N` key is converted at load)
     Vec3 position{0.0};
-    Quat orientation = identityQuat();  ///< always set, whatever the form
+    /// Always set, whatever the form. Its sign is the one the form implies as
+    /// written (a quaternion as given, an Euler triple's product of half-angle
+    /// rotations), which is how the loader sees a turn written as 180+ degrees.
+    Quat orientation = identityQuat();
     OrientationForm form = OrientationForm::Quaternion;
     std::optional<Vec3> lookAt;               ///< set for look_at keys
     Vec3 up{0.0, 1.0, 0.0};                   ///< only meaningful with lookAt
     std::optional<EulerSequence> eulerOrder;  ///< set for euler keys
     EulerAngles eulerDegrees{0.0};            ///< as written, for euler keys
     double fov = 60.0;                        ///< horizontal degrees
-    SourceLocation where;                     ///< the key's `-` in the file
+    SourceLocation where;  ///< the key's first field (just after its `-`)
 };
 
 struct CameraPath {
@@ -43,7 +55,9 @@ struct CameraPath {
     double fps = 24.0;
     int width = 320;
     int height = 240;
-    std::filesystem::path scene;  ///< absolute or relative to cwd; empty if none
+    /// Absolute and lexically normalized (resolved against the path file's
+    /// folder at load); empty if the file names none.
+    std::filesystem::path scene;
     OrientationMode orientation = OrientationMode::Squad;
     PositionMode position = PositionMode::CatmullRom;
     SpeedMode speed = SpeedMode::Keyed;
@@ -52,6 +66,18 @@ struct CameraPath {
     EulerSequence eulerOrder{{1, 0, 2}, true};
     std::vector<Keyframe> keys;  ///< at least 2, strictly increasing times
 };
+
+/// True when every key has a look_at target (what `orientation: look-at` needs).
+bool allKeysHaveLookAt(const CameraPath& path);
+
+/// The Euler triples `orientation: euler` interpolates, one per key: keys
+/// written as Euler in `path.eulerOrder` exactly as written, other keys
+/// converted with eulerFromQuat, unwrapped to the triple nearest the previous
+/// key's.
+std::vector<EulerAngles> eulerKeyAngles(const CameraPath& path);
+
+/// "key 3 (line 14)": how messages name a key (0-based index as in `check`).
+std::string describeKey(const CameraPath& path, std::size_t index);
 
 /// One camera pose at one frame: what a scene file needs.
 struct Pose {

@@ -1,0 +1,749 @@
+#include "path/path_file.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "path/path_checks.h"
+#include "path/suggest.h"
+
+namespace flypath {
+namespace {
+
+const std::vector<std::string> kTopLevelFields{"fps", "size", "scene", "interpolation", "keys"};
+const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
+                                                    "euler_order"};
+const std::vector<std::string> kKeyFields{"time",       "frame", "position", "look_at", "up",
+                                          "quaternion", "euler", "axis_angle", "fov"};
+const std::vector<std::string> kOrientationFields{"look_at", "quaternion", "euler", "axis_angle"};
+const std::vector<std::string> kEulerFields{"order", "degrees"};
+const std::vector<std::string> kAxisAngleFields{"axis", "degrees"};
+
+/// Collects diagnostics with 1-based locations from yaml-cpp's 0-based marks.
+class Reporter {
+public:
+    explicit Reporter(std::string file) : file_(std::move(file)) {}
+
+    SourceLocation at(const YAML::Mark& mark) const {
+        SourceLocation where;
+        where.file = file_;
+        if (mark.line >= 0 && mark.column >= 0) {
+            where.line = mark.line + 1;
+            where.column = mark.column + 1;
+        }
+        return where;
+    }
+    void error(const YAML::Mark& mark, std::string message) {
+        diagnostics_.push_back({Severity::Error, at(mark), std::move(message)});
+    }
+    bool hasErrors() const { return flypath::hasErrors(diagnostics_); }
+    std::size_t errorCount() const {
+        return static_cast<std::size_t>(
+            std::count_if(diagnostics_.begin(), diagnostics_.end(),
+                          [](const Diagnostic& d) { return d.severity == Severity::Error; }));
+    }
+    std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
+
+private:
+    std::string file_;
+    std::vector<Diagnostic> diagnostics_;
+};
+
+std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+std::string formatNumber(double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+}
+
+std::string formatVec(const Vec3& v) {
+    return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
+}
+
+/// What a node is, for "expected X, got Y" messages.
+std::string kindOf(const YAML::Node& node) {
+    if (!node.IsDefined() || node.IsNull()) return "nothing";
+    if (node.IsSequence()) return "a list";
+    if (node.IsMap()) return "a map";
+    if (node.Tag() == "!") return "the quoted text \"" + node.Scalar() + "\"";
+    return quoted(node.Scalar());
+}
+
+/// A null node's mark points past it (at the next token), so messages about a
+/// missing value go to its field name instead.
+YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback) {
+    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0) return fallback;
+    return value.Mark();
+}
+
+/// One field of a YAML map.
+struct Field {
+    std::string name;
+    YAML::Node key;
+    YAML::Node value;
+    YAML::Mark keyMark() const { return key.Mark(); }
+    YAML::Mark valueMark() const { return markOf(value, key.Mark()); }
+};
+
+/// The fields of a map, with unknown names (and a did-you-mean) and
+/// duplicates reported.
+class Fields {
+public:
+    Fields(const YAML::Node& map, const std::string& context,
+           const std::vector<std::string>& allowed, Reporter& reporter) {
+        for (auto it = map.begin(); it != map.end(); ++it) {
+            const YAML::Node key = it->first;
+            if (!key.IsScalar()) {
+                reporter.error(key.Mark(), "a field name must be a plain word, got " +
+                                               kindOf(key) + " " + context);
+                continue;
+            }
+            const std::string name = key.Scalar();
+            if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+                std::string message = "unknown field " + quoted(name) + " " + context;
+                const std::string suggestion = closestMatch(name, allowed);
+                if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+                message += " (allowed: " + joinNames(allowed) + ")";
+                reporter.error(key.Mark(), message);
+                continue;
+            }
+            if (const Field* first = find(name)) {
+                reporter.error(key.Mark(), "duplicate field " + quoted(name) + " " + context +
+                                               " (first given at line " +
+                                               std::to_string(first->keyMark().line + 1) + ")");
+                continue;
+            }
+            fields_.push_back({name, key, it->second});
+        }
+    }
+
+    const Field* find(const std::string& name) const {
+        for (const Field& f : fields_) {
+            if (f.name == name) return &f;
+        }
+        return nullptr;
+    }
+    const std::vector<Field>& all() const { return fields_; }
+
+private:
+    std::vector<Field> fields_;
+};
+
+bool isNonFiniteSpelling(std::string text) {
+    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!text.empty() && (text[0] == '+' || text[0] == '-')) text.erase(0, 1);
+    return text == ".inf" || text == ".nan" || text == "inf" || text == "nan" ||
+           text == "infinity";
+}
+
+/// A finite number, or an error naming `what` at `mark`.
+std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
+                                 const std::string& what, Reporter& r) {
+    if (!node.IsDefined() || node.IsNull()) {
+        r.error(mark, what + " has no value; expected a number");
+        return std::nullopt;
+    }
+    if (!node.IsScalar() || node.Tag() == "!") {
+        r.error(mark, what + " must be a number, got " + kindOf(node));
+        return std::nullopt;
+    }
+    const std::string& text = node.Scalar();
+    if (isNonFiniteSpelling(text)) {
+        r.error(mark, what + " must be a finite number, got " + text);
+        return std::nullopt;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) {
+        r.error(mark, what + " must be a number, got " + quoted(text));
+        return std::nullopt;
+    }
+    if (!std::isfinite(value)) {
+        r.error(mark, what + " must be a finite number, got " + text + " (out of range)");
+        return std::nullopt;
+    }
+    return value;
+}
+
+/// A whole number (written as one: 2 or 2.0, not 2.5).
+std::optional<long> readInteger(const YAML::Node& node, const YAML::Mark& mark,
+                                const std::string& what, Reporter& r) {
+    const std::optional<double> value = readNumber(node, mark, what, r);
+    if (!value) return std::nullopt;
+    if (std::floor(*value) != *value || std::fabs(*value) > 1e9) {
+        r.error(mark, what + " must be a whole number, got " + node.Scalar());
+        return std::nullopt;
+    }
+    return static_cast<long>(*value);
+}
+
+/// A list of exactly `names.size()` finite numbers, `shape` describing it.
+std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAML::Mark& mark,
+                                               const std::string& what,
+                                               const std::vector<std::string>& names,
+                                               const std::string& shape, Reporter& r) {
+    if (!node.IsDefined() || node.IsNull()) {
+        r.error(mark, what + " has no value; expected " + shape);
+        return std::nullopt;
+    }
+    if (!node.IsSequence()) {
+        r.error(mark, what + " must be " + shape + ", got " + kindOf(node));
+        return std::nullopt;
+    }
+    if (node.size() != names.size()) {
+        r.error(mark, what + " must be " + shape + ", got " + std::to_string(node.size()) +
+                          (node.size() == 1 ? " value" : " values"));
+        return std::nullopt;
+    }
+    std::vector<double> values;
+    bool ok = true;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const YAML::Node element = node[i];
+        const std::optional<double> v =
+            readNumber(element, markOf(element, mark), names[i] + " of " + what, r);
+        ok = ok && v.has_value();
+        values.push_back(v.value_or(0.0));
+    }
+    if (!ok) return std::nullopt;
+    return values;
+}
+
+std::optional<Vec3> readVec3(const Field& f, const std::string& what, Reporter& r) {
+    const auto v = readNumbers(f.value, f.valueMark(), what, {"x", "y", "z"}, "[x, y, z]", r);
+    if (!v) return std::nullopt;
+    return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<std::string> readText(const Field& f, const std::string& what, Reporter& r) {
+    if (!f.value.IsDefined() || f.value.IsNull()) {
+        r.error(f.keyMark(), what + " has no value");
+        return std::nullopt;
+    }
+    if (!f.value.IsScalar()) {
+        r.error(f.valueMark(), what + " must be a single word or name, got " + kindOf(f.value));
+        return std::nullopt;
+    }
+    return f.value.Scalar();
+}
+
+/// A map, or an error ("must be a map of ...").
+bool expectMap(const Field& f, const std::string& what, const std::string& contents,
+               Reporter& r) {
+    if (f.value.IsMap()) return true;
+    r.error(f.valueMark(), what + " must be a map {" + contents + "}, got " + kindOf(f.value));
+    return false;
+}
+
+std::vector<std::string> eulerSequenceNames() {
+    std::vector<std::string> names;
+    for (const EulerSequence& s : allEulerSequences()) names.push_back(s.name());
+    return names;
+}
+
+std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string& what,
+                                               Reporter& r) {
+    const std::optional<std::string> text = readText(f, what, r);
+    if (!text) return std::nullopt;
+    if (auto seq = parseEulerSequence(*text)) return seq;
+    std::string upper = *text;
+    std::string lower = *text;
+    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    std::string message = "unknown Euler order " + quoted(*text);
+    if (parseEulerSequence(upper)) {
+        message += "; did you mean " + quoted(upper) + " (intrinsic, rotating axes) or " +
+                   quoted(lower) + " (extrinsic, fixed axes)?";
+    } else {
+        const std::string suggestion = closestMatch(*text, eulerSequenceNames());
+        if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+    }
+    message += " Allowed: the 24 scipy names " + joinNames(eulerSequenceNames()) +
+               " (upper-case intrinsic, lower-case extrinsic)";
+    r.error(f.valueMark(), message);
+    return std::nullopt;
+}
+
+template <class Mode>
+std::vector<std::string> modeNames(const std::vector<Mode>& modes) {
+    std::vector<std::string> names;
+    for (Mode m : modes) names.emplace_back(toString(m));
+    return names;
+}
+
+/// Reads an enum value by name, listing the allowed names on error.
+template <class Mode, class Parse>
+std::optional<Mode> readEnum(const Field& f, const std::string& what,
+                             const std::vector<Mode>& all, Parse parse, Reporter& r) {
+    const std::optional<std::string> text = readText(f, what, r);
+    if (!text) return std::nullopt;
+    Mode mode{};
+    if (parse(*text, mode)) return mode;
+    const std::vector<std::string> names = modeNames(all);
+    std::string message = "unknown " + what + " " + quoted(*text);
+    const std::string suggestion = closestMatch(*text, names);
+    if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+    message += " Allowed: " + joinNames(names);
+    r.error(f.valueMark(), message);
+    return std::nullopt;
+}
+
+/// Turns a YAML document into a CameraPath, collecting every problem.
+class PathParser {
+public:
+    PathParser(Reporter& reporter, const std::filesystem::path& fileName)
+        : r_(reporter), fileName_(fileName) {
+        path_.file = fileName;
+    }
+
+    void parse(const YAML::Node& root) {
+        if (!root.IsDefined() || root.IsNull()) {
+            r_.error(YAML::Mark(), "the path file is empty; it needs 'keys' (at least 2)");
+            return;
+        }
+        if (!root.IsMap()) {
+            r_.error(root.Mark(), "a path file must be a map of fields (" +
+                                      joinNames(kTopLevelFields) + "), got " + kindOf(root));
+            return;
+        }
+        const Fields fields(root, "at the top level", kTopLevelFields, r_);
+        if (const Field* f = fields.find("fps")) parseFps(*f);
+        if (const Field* f = fields.find("size")) parseSize(*f);
+        if (const Field* f = fields.find("scene")) parseScene(*f);
+        if (const Field* f = fields.find("interpolation")) parseInterpolation(*f);
+        if (const Field* f = fields.find("keys")) {
+            parseKeys(*f);
+        } else {
+            r_.error(root.Mark(), "the path has no 'keys' (a list of at least 2 keys)");
+        }
+        if (!eulerOrderGiven_) {
+            for (const Keyframe& k : path_.keys) {
+                if (k.eulerOrder) {
+                    path_.eulerOrder = *k.eulerOrder;
+                    break;
+                }
+            }
+        }
+    }
+
+    CameraPath& path() { return path_; }
+    const std::vector<bool>& keyHasForm() const { return keyHasForm_; }
+
+private:
+    void parseFps(const Field& f) {
+        const std::optional<double> fps = readNumber(f.value, f.valueMark(), "'fps'", r_);
+        if (!fps) return;
+        if (*fps <= 0.0) {
+            r_.error(f.valueMark(), "'fps' must be positive, got " + f.value.Scalar());
+            return;
+        }
+        path_.fps = *fps;
+    }
+
+    void parseSize(const Field& f) {
+        const auto wh = readNumbers(f.value, f.valueMark(), "'size'", {"width", "height"},
+                                    "[width, height] in pixels", r_);
+        if (!wh) return;
+        const char* names[] = {"width", "height"};
+        int values[2] = {path_.width, path_.height};
+        bool ok = true;
+        for (std::size_t i = 0; i < 2; ++i) {
+            const YAML::Node element = f.value[i];
+            const double v = (*wh)[i];
+            if (v <= 0.0 || std::floor(v) != v || v > 100000.0) {
+                r_.error(markOf(element, f.valueMark()),
+                         std::string("the ") + names[i] +
+                             " in 'size' must be a positive whole number of pixels, got " +
+                             element.Scalar());
+                ok = false;
+            } else {
+                values[i] = static_cast<int>(v);
+            }
+        }
+        if (ok) {
+            path_.width = values[0];
+            path_.height = values[1];
+        }
+    }
+
+    void parseScene(const Field& f) {
+        const std::optional<std::string> text = readText(f, "'scene'", r_);
+        if (!text) return;
+        if (text->empty()) {
+            r_.error(f.valueMark(), "'scene' is empty; name a .pov file or leave 'scene' out");
+            return;
+        }
+        std::filesystem::path base = fileName_.parent_path();
+        std::error_code ec;
+        if (base.empty() || base.is_relative()) {
+            base = std::filesystem::absolute(base.empty() ? "." : base, ec);
+        }
+        const std::filesystem::path scene = (base / *text).lexically_normal();
+        path_.scene = scene;
+        const auto status = std::filesystem::status(scene, ec);
+        if (!std::filesystem::exists(status)) {
+            r_.error(f.valueMark(), "scene file " + quoted(*text) +
+                                        " does not exist (looked for " + scene.string() +
+                                        "; a relative scene is relative to the path file)");
+        } else if (std::filesystem::is_directory(status)) {
+            r_.error(f.valueMark(), "scene " + quoted(*text) + " is a directory (" +
+                                        scene.string() + "), not a .pov file");
+        }
+    }
+
+    void parseInterpolation(const Field& f) {
+        if (!expectMap(f, "'interpolation'", "orientation, position, speed, euler_order", r_)) {
+            return;
+        }
+        const Fields fields(f.value, "in 'interpolation'", kInterpolationFields, r_);
+        if (const Field* g = fields.find("orientation")) {
+            if (auto mode = readEnum(*g, "orientation mode", allOrientationModes(),
+                                     parseOrientationMode, r_)) {
+                path_.orientation = *mode;
+            }
+        }
+        if (const Field* g = fields.find("position")) {
+            if (auto mode =
+                    readEnum(*g, "position mode", allPositionModes(), parsePositionMode, r_)) {
+                path_.position = *mode;
+            }
+        }
+        if (const Field* g = fields.find("speed")) {
+            if (auto mode = readEnum(*g, "speed mode", allSpeedModes(), parseSpeedMode, r_)) {
+                path_.speed = *mode;
+            }
+        }
+        if (const Field* g = fields.find("euler_order")) {
+            if (auto seq = readEulerSequence(*g, "'euler_order'", r_)) {
+                path_.eulerOrder = *seq;
+                eulerOrderGiven_ = true;
+            }
+        }
+    }
+
+    void parseKeys(const Field& f) {
+        if (!f.value.IsSequence()) {
+            r_.error(f.valueMark(), "'keys' must be a list of keys (each starting with '-'), got " +
+                                        kindOf(f.value));
+            return;
+        }
+        for (std::size_t i = 0; i < f.value.size(); ++i) {
+            parseKey(f.value[i], i, f.valueMark());
+        }
+        if (f.value.size() < 2) {
+            r_.error(f.keyMark(), "a path needs at least 2 keys, found " +
+                                      std::to_string(f.value.size()));
+        }
+    }
+
+    void parseKey(const YAML::Node& node, std::size_t index, const YAML::Mark& listMark) {
+        const std::string name = "key " + std::to_string(index);
+        const YAML::Mark mark = markOf(node, listMark);
+        Keyframe key;
+        key.where = r_.at(mark);
+        if (!node.IsMap()) {
+            r_.error(mark, name + " must be a map of fields (time, position, an orientation, ...), got " +
+                               kindOf(node));
+            path_.keys.push_back(key);
+            keyHasForm_.push_back(false);
+            return;
+        }
+        const Fields fields(node, "in " + name, kKeyFields, r_);
+        parseKeyTime(fields, name, mark, key);
+
+        if (const Field* f = fields.find("position")) {
+            if (auto p = readVec3(*f, "'position'", r_)) {
+                key.position = *p;
+                positionValid_ = true;
+            } else {
+                positionValid_ = false;
+            }
+        } else {
+            r_.error(mark, name + " has no 'position' [x, y, z]");
+            positionValid_ = false;
+        }
+
+        if (const Field* f = fields.find("fov")) {
+            if (auto fov = readNumber(f->value, f->valueMark(), "'fov'", r_)) {
+                if (*fov <= 0.0 || *fov >= 180.0) {
+                    r_.error(f->valueMark(),
+                             "'fov' must be between 0 and 180 degrees (both excluded), got " +
+                                 f->value.Scalar());
+                } else {
+                    key.fov = *fov;
+                }
+            }
+        }
+
+        std::vector<const Field*> forms;
+        for (const Field& g : fields.all()) {
+            if (std::find(kOrientationFields.begin(), kOrientationFields.end(), g.name) !=
+                kOrientationFields.end()) {
+                forms.push_back(&g);
+            }
+        }
+        if (forms.empty()) {
+            r_.error(mark, name + " has no orientation; give exactly one of " +
+                               joinNames(kOrientationFields));
+        }
+        for (std::size_t j = 1; j < forms.size(); ++j) {
+            r_.error(forms[j]->keyMark(),
+                     name + " has two orientations, " + quoted(forms[0]->name) + " (line " +
+                         std::to_string(forms[0]->keyMark().line + 1) + ") and " +
+                         quoted(forms[j]->name) + "; keep exactly one");
+        }
+        const Field* up = fields.find("up");
+        const bool hasLookAt = fields.find("look_at") != nullptr;
+        if (up && !hasLookAt) {
+            r_.error(up->keyMark(),
+                     "'up' is only used with 'look_at' (it sets the roll of an aimed camera); " +
+                         name + " has no 'look_at'");
+        }
+        // Parse every form given, so that each one's own problems are reported;
+        // the first one is the key's orientation.
+        for (std::size_t j = forms.size(); j-- > 0;) {
+            parseOrientation(*forms[j], up, name, key);
+        }
+        path_.keys.push_back(key);
+        keyHasForm_.push_back(!forms.empty());
+    }
+
+    void parseKeyTime(const Fields& fields, const std::string& name, const YAML::Mark& mark,
+                      Keyframe& key) {
+        const Field* time = fields.find("time");
+        const Field* frame = fields.find("frame");
+        if (time && frame) {
+            const Field* second =
+                time->keyMark().line > frame->keyMark().line ||
+                        (time->keyMark().line == frame->keyMark().line &&
+                         time->keyMark().column > frame->keyMark().column)
+                    ? time
+                    : frame;
+            r_.error(second->keyMark(), name +
+                                            " has both 'time' and 'frame'; give one (time in "
+                                            "seconds, or frame as a frame number at fps)");
+            return;
+        }
+        if (!time && !frame) {
+            r_.error(mark, name + " has no 'time' (seconds) or 'frame' (a frame number at fps)");
+            return;
+        }
+        std::optional<double> t;
+        std::string written;
+        const Field& f = time ? *time : *frame;
+        if (time) {
+            t = readNumber(f.value, f.valueMark(), "'time'", r_);
+            if (t) written = "time " + f.value.Scalar();
+        } else {
+            const std::optional<double> n = readNumber(f.value, f.valueMark(), "'frame'", r_);
+            if (n && (std::floor(*n) != *n || *n < 0.0)) {
+                r_.error(f.valueMark(), "'frame' must be a whole frame number (0 or more), got " +
+                                            f.value.Scalar() + "; use 'time' for seconds");
+            } else if (n) {
+                t = *n / path_.fps;
+                written = "frame " + f.value.Scalar() + " (" + formatNumber(*t) + " s)";
+            }
+        }
+        if (!t) return;
+        key.time = *t;
+        if (previousTime_ && *t <= *previousTime_) {
+            r_.error(f.valueMark(), name + ": " + written + " is not after " + previousName_ +
+                                        "'s " + previousWritten_ + " (line " +
+                                        std::to_string(previousLine_) +
+                                        "); key times must strictly increase");
+        }
+        previousTime_ = *t;
+        previousName_ = name;
+        previousWritten_ = written;
+        previousLine_ = f.valueMark().line + 1;
+    }
+
+    /// Sets key.orientation (and the form's extra data) from one form.
+    void parseOrientation(const Field& f, const Field* up, const std::string& name,
+                          Keyframe& key) {
+        if (f.name == "quaternion") {
+            const auto q = readNumbers(f.value, f.valueMark(), "'quaternion'",
+                                       {"w", "x", "y", "z"}, "[w, x, y, z]", r_);
+            if (!q) return;
+            const Quat raw((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
+            const double length = std::sqrt(raw.w * raw.w + raw.x * raw.x + raw.y * raw.y +
+                                            raw.z * raw.z);
+            if (!(length > 1e-12) || !std::isfinite(length)) {
+                r_.error(f.valueMark(), "'quaternion' has zero length; a rotation needs a "
+                                        "non-zero [w, x, y, z] (it is normalized on load)");
+                return;
+            }
+            key.orientation = Quat(raw.w / length, raw.x / length, raw.y / length, raw.z / length);
+            key.form = OrientationForm::Quaternion;
+        } else if (f.name == "euler") {
+            if (!expectMap(f, "'euler'", "order: YXZ, degrees: [a, b, c]", r_)) return;
+            const Fields fields(f.value, "in 'euler'", kEulerFields, r_);
+            const Field* order = fields.find("order");
+            const Field* degreesField = fields.find("degrees");
+            if (!order) r_.error(f.keyMark(), "'euler' has no 'order' (for instance YXZ)");
+            if (!degreesField) r_.error(f.keyMark(), "'euler' has no 'degrees' [a, b, c]");
+            if (!order || !degreesField) return;
+            const std::optional<EulerSequence> seq = readEulerSequence(*order, "'order'", r_);
+            const auto angles =
+                readNumbers(degreesField->value, degreesField->valueMark(), "'degrees'",
+                            {"the first angle", "the second angle", "the third angle"},
+                            "[a, b, c] in the order's axis order", r_);
+            if (!seq || !angles) return;
+            key.eulerOrder = *seq;
+            key.eulerDegrees = EulerAngles((*angles)[0], (*angles)[1], (*angles)[2]);
+            key.orientation = quatFromEuler(*seq, key.eulerDegrees);
+            key.form = OrientationForm::Euler;
+        } else if (f.name == "axis_angle") {
+            if (!expectMap(f, "'axis_angle'", "axis: [x, y, z], degrees: d", r_)) return;
+            const Fields fields(f.value, "in 'axis_angle'", kAxisAngleFields, r_);
+            const Field* axisField = fields.find("axis");
+            const Field* degreesField = fields.find("degrees");
+            if (!axisField) r_.error(f.keyMark(), "'axis_angle' has no 'axis' [x, y, z]");
+            if (!degreesField) r_.error(f.keyMark(), "'axis_angle' has no 'degrees'");
+            if (!axisField || !degreesField) return;
+            const std::optional<Vec3> axis = readVec3(*axisField, "'axis'", r_);
+            const std::optional<double> angle =
+                readNumber(degreesField->value, degreesField->valueMark(), "'degrees'", r_);
+            if (!axis || !angle) return;
+            if (!(glm::length(*axis) > 1e-12)) {
+                r_.error(axisField->valueMark(), "'axis' has zero length; give a direction");
+                return;
+            }
+            key.orientation = quatFromAxisAngle(*axis, radians(*angle));
+            key.form = OrientationForm::AxisAngle;
+        } else if (f.name == "look_at") {
+            const std::optional<Vec3> target = readVec3(f, "'look_at'", r_);
+            std::optional<Vec3> upVector = Vec3(0.0, 1.0, 0.0);
+            if (up) {
+                upVector = readVec3(*up, "'up'", r_);
+                if (upVector && !(glm::length(*upVector) > 1e-12)) {
+                    r_.error(up->valueMark(), "'up' has zero length; give a direction");
+                    upVector.reset();
+                }
+            }
+            if (!target || !upVector) return;
+            key.lookAt = *target;
+            key.up = *upVector;
+            key.form = OrientationForm::LookAt;
+            if (!positionValid_) return;
+            const Vec3 forward = *target - key.position;
+            const double scale = std::max({1.0, glm::length(*target), glm::length(key.position)});
+            if (glm::length(forward) <= 1e-9 * scale) {
+                r_.error(f.valueMark(), "'look_at' " + formatVec(*target) +
+                                            " is the camera position; the view direction is "
+                                            "undefined. Aim at a point away from the camera");
+                return;
+            }
+            const Vec3 sine = glm::cross(glm::normalize(forward), glm::normalize(*upVector));
+            if (glm::length(sine) < 1e-6) {
+                if (up) {
+                    r_.error(up->valueMark(), "'up' " + formatVec(*upVector) +
+                                                  " is parallel to the view direction " +
+                                                  formatVec(forward) +
+                                                  " (from 'position' to 'look_at'); the roll "
+                                                  "is undefined. Give another 'up'");
+                } else {
+                    r_.error(f.valueMark(), name + " looks straight along the default up +y " +
+                                                "(view direction " + formatVec(forward) +
+                                                "); the roll is undefined. Give an 'up'");
+                }
+                return;
+            }
+            key.orientation = lookRotation(forward, *upVector);
+        }
+    }
+
+    Reporter& r_;
+    std::filesystem::path fileName_;
+    CameraPath path_;
+    std::vector<bool> keyHasForm_;
+    bool eulerOrderGiven_ = false;
+    bool positionValid_ = false;
+    std::optional<double> previousTime_;
+    std::string previousName_;
+    std::string previousWritten_;
+    int previousLine_ = 0;
+};
+
+void sortByLocation(std::vector<Diagnostic>& diagnostics) {
+    std::stable_sort(diagnostics.begin(), diagnostics.end(),
+                     [](const Diagnostic& a, const Diagnostic& b) {
+                         if (a.where.line != b.where.line) return a.where.line < b.where.line;
+                         return a.where.column < b.where.column;
+                     });
+}
+
+}  // namespace
+
+PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName) {
+    PathLoadResult result;
+    Reporter reporter(fileName.empty() ? std::string("<path>") : fileName.string());
+    std::vector<YAML::Node> documents;
+    try {
+        documents = YAML::LoadAll(yamlText);
+    } catch (const YAML::Exception& e) {
+        reporter.error(e.mark, "YAML syntax error: " + e.msg);
+        result.diagnostics = std::move(reporter.diagnostics());
+        return result;
+    }
+    for (std::size_t i = 1; i < documents.size(); ++i) {
+        reporter.error(markOf(documents[i], YAML::Mark()),
+                       "a path file holds one YAML document; this is another one (after '---')");
+    }
+    PathParser parser(reporter, fileName);
+    parser.parse(documents.empty() ? YAML::Node() : documents.front());
+    CameraPath& path = parser.path();
+
+    std::vector<Diagnostic> modeChecks =
+        reporter.hasErrors()
+            ? lookAtRequirementErrors(path, path.orientation, parser.keyHasForm())
+            : checkPathForMode(path, path.orientation);
+    for (Diagnostic& d : modeChecks) reporter.diagnostics().push_back(std::move(d));
+
+    result.diagnostics = std::move(reporter.diagnostics());
+    sortByLocation(result.diagnostics);
+    result.path = std::move(path);
+    return result;
+}
+
+PathLoadResult loadPathFile(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::error_code ec;
+    if (!in || std::filesystem::is_directory(file, ec)) {
+        PathLoadResult result;
+        result.path.file = file;
+        SourceLocation where;
+        where.file = file.string();
+        result.diagnostics.push_back(
+            {Severity::Error, where,
+             std::filesystem::exists(file, ec) ? "cannot read the path file"
+                                               : "the path file does not exist"});
+        return result;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parsePathText(text.str(), file);
+}
+
+CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
+                               std::vector<Diagnostic>* warnings) {
+    PathLoadResult result = loadPathFile(file);
+    if (hasErrors(result.diagnostics)) throw InputError(std::move(result.diagnostics));
+    if (warnings) {
+        for (Diagnostic& d : result.diagnostics) warnings->push_back(std::move(d));
+    }
+    return std::move(result.path);
+}
+
+void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics) {
+    for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << '\n';
+}
+
+}  // namespace flypath

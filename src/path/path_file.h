@@ -3,6 +3,7 @@
 /// collected with its location; errors make the load fail as a whole.
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,10 @@ struct PathLoadResult {
     std::vector<Diagnostic> diagnostics;   ///< errors and warnings, in file order
 };
 
-/// Parses a path from YAML text. `fileName` is used in messages and to resolve
+/// Parses a path from YAML text. Collects every problem: YAML syntax, unknown
+/// keys (with a did-you-mean), wrong types, values out of range, key times,
+/// orientation forms, a named scene file that does not exist, then the checks
+/// of checkPathForMode for the file's own orientation mode. `fileName` is used in messages and to resolve
 /// `scene:` relative to the file's folder.
 PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName);
 /// Reads and parses a path file. An unreadable file is an error diagnostic.
@@ -24,5 +28,16 @@ PathLoadResult loadPathFile(const std::filesystem::path& file);
 /// loadPathFile, throwing InputError when there are errors.
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
                                std::vector<Diagnostic>* warnings = nullptr);
+
+/// The problems that depend on the orientation mode (the file's, or one chosen
+/// on the command line), for a path without structural errors: errors when
+/// `look-at` meets a key without look_at or a view direction that degenerates
+/// between keys; warnings for turns of 180 degrees or more between keys, Euler
+/// keys within 5 degrees of gimbal lock under `euler`, and `speed: constant`
+/// on segments without length. Each carries the location of the key concerned.
+std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode mode);
+
+/// Prints each diagnostic as `FILE:LINE:COL: error: message`, one per line.
+void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics);
 
 }  // namespace flypath

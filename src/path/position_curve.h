@@ -1,0 +1,85 @@
+#pragma once
+/// The curves a path moves along between keys: position, fov, and (for
+/// look-at) the target and up vectors, all interpolated the same way.
+///
+/// Every mode is a piecewise cubic Hermite curve through the keys, in a
+/// parameter u that each key reaches at its own time:
+/// - linear: u = time, tangents = the segment's secant (straight lines).
+/// - catmull-rom: u = time, and the tangent (a velocity) at key i is
+///   (v[i+1] - v[i-1]) / (t[i+1] - t[i-1]). With evenly spaced keys this is
+///   exactly uniform Catmull-Rom; with uneven spacing the tangents are scaled
+///   by the key times, so the curve stays C1 in time (no jump in velocity at a
+///   key) and each key is reached at its time.
+/// - centripetal: Barry-Goldman's non-uniform Catmull-Rom with alpha = 0.5
+///   (knot spacing sqrt(|p[i+1] - p[i]|), from the positions; no cusps or
+///   self-intersections within a segment). Its parameter u is mapped from
+///   time by a monotone C1 cubic (Fritsch-Carlson) through (t[i], u[i]), so
+///   the camera still reaches each key at its time with a continuous velocity.
+/// End tangents are the first and last secants (a reflected phantom key).
+
+#include <cstddef>
+#include <vector>
+
+#include "path/camera_path.h"
+
+namespace flypath {
+
+/// Cubic Hermite segments through values at increasing knots; the tangents
+/// leaving and arriving at each key may differ (they do for linear).
+template <class T>
+class HermiteCurve {
+public:
+    HermiteCurve() = default;
+    HermiteCurve(std::vector<double> knots, std::vector<T> values, std::vector<T> outTangents,
+                 std::vector<T> inTangents)
+        : knots_(std::move(knots)),
+          values_(std::move(values)),
+          out_(std::move(outTangents)),
+          in_(std::move(inTangents)) {}
+
+    /// Value at u (clamped to the knot range).
+    T value(double u) const;
+    /// Derivative d/du at u (one-sided at knots: that of the segment containing u).
+    T derivative(double u) const;
+    const std::vector<double>& knots() const { return knots_; }
+    std::size_t segmentAt(double u) const;
+
+private:
+    std::vector<double> knots_;
+    std::vector<T> values_;
+    std::vector<T> out_;  ///< out_[i]: tangent leaving key i (segment i's start)
+    std::vector<T> in_;   ///< in_[i]: tangent arriving at key i + 1 (segment i's end)
+};
+
+/// All the interpolated channels of one path, as functions of path time
+/// (the keyed time, before any `speed: constant` reparameterization).
+class PathCurves {
+public:
+    explicit PathCurves(const CameraPath& path);
+
+    Vec3 position(double t) const;
+    /// d position / dt.
+    Vec3 velocity(double t) const;
+    double fov(double t) const;
+    /// Only when every key has look_at.
+    bool hasTargets() const { return hasTargets_; }
+    Vec3 target(double t) const;
+    /// Interpolated up vector (not normalized).
+    Vec3 up(double t) const;
+
+    const std::vector<double>& times() const { return times_; }
+
+private:
+    double parameter(double t, double* rate) const;
+
+    PositionMode mode_;
+    std::vector<double> times_;
+    HermiteCurve<double> timeToParameter_;  ///< centripetal only
+    HermiteCurve<Vec3> position_;
+    HermiteCurve<double> fov_;
+    bool hasTargets_ = false;
+    HermiteCurve<Vec3> target_;
+    HermiteCurve<Vec3> up_;
+};
+
+}  // namespace flypath
