@@ -40,19 +40,26 @@ struct EulerKeys {
 };
 
 class OrientationTrack {
-public:
+  public:
     virtual ~OrientationTrack() = default;
 
     /// Orientation at time t (clamped to the key range).
     virtual Quat at(double t) const = 0;
 
+    /// Which samples a finite difference uses at time t.
+    enum class Side {
+        Central,  ///< t - h and t + h (one-sided at the ends of the track)
+        Before,   ///< t - 2h .. t: the limit from the segment ending at t
+        After,    ///< t .. t + 2h: the limit from the segment starting at t
+    };
+
     /// World-frame angular velocity in rad/s: omega with dq/dt = 1/2 omega q.
-    /// Central finite difference of log(q(t+h) q(t-h)^-1) (one-sided at the
-    /// ends and at keys when `side` says so), h = 1e-5 of the segment length.
-    virtual Vec3 angularVelocity(double t) const;
-    /// World-frame angular acceleration in rad/s^2 (finite difference of
-    /// angularVelocity).
-    virtual Vec3 angularAcceleration(double t) const;
+    /// Second-order finite difference of log(q(t + s) q(t)^-1), with h = 1e-5 of the
+    /// segment's duration (accurate to ~1e-9 relative for these smooth curves).
+    Vec3 angularVelocity(double t, Side side = Side::Central) const;
+    /// World-frame angular acceleration in rad/s^2: the finite difference of
+    /// angularVelocity with h = 1e-3 of the segment's duration.
+    Vec3 angularAcceleration(double t, Side side = Side::Central) const;
 
     double startTime() const { return times_.front(); }
     double endTime() const { return times_.back(); }
@@ -61,12 +68,16 @@ public:
     /// Index i of the segment [t_i, t_{i+1}] that contains t (clamped).
     std::size_t segmentAt(double t) const;
 
-protected:
+  protected:
     explicit OrientationTrack(std::vector<double> times) : times_(std::move(times)) {}
     std::vector<double> times_;
 };
 
-/// Builds a quaternion track for Squad, SquadTimed, Slerp or Nlerp.
+/// Builds a quaternion track for Squad, SquadTimed, Slerp or Nlerp. Keys are made
+/// hemisphere-consistent first, so the curve does not depend on the signs given.
+/// SquadTimed: SQUAD with separate incoming and outgoing control points per key,
+/// placed so that the angular velocity at each key is the same from both sides
+/// (see orientation_track.cpp and the README for the construction).
 /// Throws std::invalid_argument for other modes or bad keys.
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
                                                        const OrientationKeys& keys);

@@ -19,11 +19,17 @@ using Mat3 = glm::dmat3;
 using Quat = glm::dquat;  ///< Constructed as Quat(w, x, y, z).
 
 constexpr double kPi = 3.14159265358979323846;
-inline double degrees(double radians) { return radians * (180.0 / kPi); }
-inline double radians(double degrees) { return degrees * (kPi / 180.0); }
+inline double degrees(double radians) {
+    return radians * (180.0 / kPi);
+}
+inline double radians(double degrees) {
+    return degrees * (kPi / 180.0);
+}
 
 /// Identity rotation [1, 0, 0, 0].
-inline Quat identityQuat() { return Quat(1.0, 0.0, 0.0, 0.0); }
+inline Quat identityQuat() {
+    return Quat(1.0, 0.0, 0.0, 0.0);
+}
 
 double dot(const Quat& a, const Quat& b);
 Quat conjugate(const Quat& q);
