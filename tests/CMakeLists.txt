@@ -7,6 +7,8 @@ add_executable(flypath_tests
     quaternion_test.cpp
     euler_test.cpp
     squad_test.cpp
+    path_file_test.cpp
+    sampling_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

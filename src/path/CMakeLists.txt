@@ -1,1 +1,8 @@
-target_sources(flypath_core PRIVATE camera_path.cpp path_file.cpp sampling.cpp)
+target_sources(flypath_core PRIVATE
+    camera_path.cpp
+    path_file.cpp
+    path_checks.cpp
+    position_curve.cpp
+    arc_length.cpp
+    sampling.cpp
+    suggest.cpp)

@@ -55,7 +55,7 @@ private:
     std::vector<Diagnostic> diagnostics_;
 };
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 std::string formatNumber(double v) {
     std::ostringstream s;
@@ -74,7 +74,7 @@ std::string kindOf(const YAML::Node& node) {
     if (node.IsSequence()) return "a list";
     if (node.IsMap()) return "a map";
     if (node.Tag() == "!") return "the quoted text \"" + node.Scalar() + "\"";
-    return quoted(node.Scalar());
+    return quote(node.Scalar());
 }
 
 /// A null node's mark points past it (at the next token), so messages about a
@@ -108,15 +108,15 @@ public:
             }
             const std::string name = key.Scalar();
             if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-                std::string message = "unknown field " + quoted(name) + " " + context;
+                std::string message = "unknown field " + quote(name) + " " + context;
                 const std::string suggestion = closestMatch(name, allowed);
-                if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+                if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
                 message += " (allowed: " + joinNames(allowed) + ")";
                 reporter.error(key.Mark(), message);
                 continue;
             }
             if (const Field* first = find(name)) {
-                reporter.error(key.Mark(), "duplicate field " + quoted(name) + " " + context +
+                reporter.error(key.Mark(), "duplicate field " + quote(name) + " " + context +
                                                " (first given at line " +
                                                std::to_string(first->keyMark().line + 1) + ")");
                 continue;
@@ -163,7 +163,7 @@ std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
     char* end = nullptr;
     const double value = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size()) {
-        r.error(mark, what + " must be a number, got " + quoted(text));
+        r.error(mark, what + " must be a number, got " + quote(text));
         return std::nullopt;
     }
     if (!std::isfinite(value)) {
@@ -171,18 +171,6 @@ std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
         return std::nullopt;
     }
     return value;
-}
-
-/// A whole number (written as one: 2 or 2.0, not 2.5).
-std::optional<long> readInteger(const YAML::Node& node, const YAML::Mark& mark,
-                                const std::string& what, Reporter& r) {
-    const std::optional<double> value = readNumber(node, mark, what, r);
-    if (!value) return std::nullopt;
-    if (std::floor(*value) != *value || std::fabs(*value) > 1e9) {
-        r.error(mark, what + " must be a whole number, got " + node.Scalar());
-        return std::nullopt;
-    }
-    return static_cast<long>(*value);
 }
 
 /// A list of exactly `names.size()` finite numbers, `shape` describing it.
@@ -257,13 +245,13 @@ std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string
     std::string lower = *text;
     for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    std::string message = "unknown Euler order " + quoted(*text);
+    std::string message = "unknown Euler order " + quote(*text);
     if (parseEulerSequence(upper)) {
-        message += "; did you mean " + quoted(upper) + " (intrinsic, rotating axes) or " +
-                   quoted(lower) + " (extrinsic, fixed axes)?";
+        message += "; did you mean " + quote(upper) + " (intrinsic, rotating axes) or " +
+                   quote(lower) + " (extrinsic, fixed axes)?";
     } else {
         const std::string suggestion = closestMatch(*text, eulerSequenceNames());
-        if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+        if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
     }
     message += " Allowed: the 24 scipy names " + joinNames(eulerSequenceNames()) +
                " (upper-case intrinsic, lower-case extrinsic)";
@@ -287,9 +275,9 @@ std::optional<Mode> readEnum(const Field& f, const std::string& what,
     Mode mode{};
     if (parse(*text, mode)) return mode;
     const std::vector<std::string> names = modeNames(all);
-    std::string message = "unknown " + what + " " + quoted(*text);
+    std::string message = "unknown " + what + " " + quote(*text);
     const std::string suggestion = closestMatch(*text, names);
-    if (!suggestion.empty()) message += "; did you mean " + quoted(suggestion) + "?";
+    if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
     message += " Allowed: " + joinNames(names);
     r.error(f.valueMark(), message);
     return std::nullopt;
@@ -389,11 +377,11 @@ private:
         path_.scene = scene;
         const auto status = std::filesystem::status(scene, ec);
         if (!std::filesystem::exists(status)) {
-            r_.error(f.valueMark(), "scene file " + quoted(*text) +
+            r_.error(f.valueMark(), "scene file " + quote(*text) +
                                         " does not exist (looked for " + scene.string() +
                                         "; a relative scene is relative to the path file)");
         } else if (std::filesystem::is_directory(status)) {
-            r_.error(f.valueMark(), "scene " + quoted(*text) + " is a directory (" +
+            r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" +
                                         scene.string() + "), not a .pov file");
         }
     }
@@ -495,9 +483,9 @@ private:
         }
         for (std::size_t j = 1; j < forms.size(); ++j) {
             r_.error(forms[j]->keyMark(),
-                     name + " has two orientations, " + quoted(forms[0]->name) + " (line " +
+                     name + " has two orientations, " + quote(forms[0]->name) + " (line " +
                          std::to_string(forms[0]->keyMark().line + 1) + ") and " +
-                         quoted(forms[j]->name) + "; keep exactly one");
+                         quote(forms[j]->name) + "; keep exactly one");
         }
         const Field* up = fields.find("up");
         const bool hasLookAt = fields.find("look_at") != nullptr;

@@ -1,0 +1,226 @@
+#include "path/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "path/arc_length.h"
+#include "path/path_checks.h"
+#include "path/position_curve.h"
+
+namespace flypath {
+
+int frameCount(const CameraPath& path) {
+    if (path.keys.size() < 2 || !(path.fps > 0.0)) return path.keys.empty() ? 0 : 1;
+    const double span = path.keys.back().time - path.keys.front().time;
+    return static_cast<int>(std::floor(span * path.fps + 1e-9)) + 1;
+}
+
+double frameTime(const CameraPath& path, int frame) {
+    const double t0 = path.keys.empty() ? 0.0 : path.keys.front().time;
+    return t0 + frame / path.fps;
+}
+
+namespace {
+
+/// `orientation: look-at`: the camera aims at the interpolated target, with the
+/// interpolated up. Where that degenerates (target at the camera, up along the
+/// view; the loader reports it as an error) it falls back to slerp between the
+/// segment's key orientations, so sampling never produces NaN.
+class LookAtTrack final : public OrientationTrack {
+public:
+    LookAtTrack(const CameraPath& path, const PathCurves& curves)
+        : OrientationTrack(curves.times()), curves_(curves) {
+        for (const Keyframe& k : path.keys) keys_.push_back(k.orientation);
+    }
+
+    Quat at(double t) const override {
+        t = std::clamp(t, startTime(), endTime());
+        const Vec3 forward = curves_.target(t) - curves_.position(t);
+        const Vec3 up = curves_.up(t);
+        if (const std::optional<Quat> q = aim(forward, up)) return *q;
+        const std::size_t i = segmentAt(t);
+        return slerp(keys_[i], keys_[i + 1], (t - times_[i]) / (times_[i + 1] - times_[i]));
+    }
+
+private:
+    static std::optional<Quat> aim(const Vec3& forward, const Vec3& up) {
+        const double f = glm::length(forward);
+        const double u = glm::length(up);
+        if (!(f > 1e-12) || !(u > 1e-12)) return std::nullopt;
+        if (glm::length(glm::cross(forward / f, up / u)) < 1e-9) return std::nullopt;
+        return lookRotation(forward, up);
+    }
+
+    const PathCurves& curves_;
+    std::vector<Quat> keys_;
+};
+
+}  // namespace
+
+struct PathSampler::Impl {
+    Impl(const CameraPath& p, OrientationMode m) : path(p), mode(m), curves(path) {
+        std::vector<double> times;
+        std::vector<Quat> rotations;
+        for (const Keyframe& k : path.keys) {
+            times.push_back(k.time);
+            rotations.push_back(k.orientation);
+        }
+        switch (mode) {
+            case OrientationMode::Euler:
+                track = makeEulerTrack({path.eulerOrder, times, eulerKeyAngles(path)});
+                break;
+            case OrientationMode::LookAt:
+                track = std::make_unique<LookAtTrack>(path, curves);
+                break;
+            default:
+                track = makeOrientationTrack(mode, {times, rotations});
+                break;
+        }
+        arcLength.emplace(curves);
+        // A camera that never moves has no arc length to spread evenly: keyed.
+        constantSpeed = path.speed == SpeedMode::Constant && arcLength->totalLength() > 0.0;
+        t0 = times.front();
+        t1 = times.back();
+    }
+
+    double curveTime(double time) const {
+        time = std::clamp(time, t0, t1);
+        if (!constantSpeed) return time;
+        return arcLength->timeAtLength(arcLength->totalLength() * (time - t0) / (t1 - t0));
+    }
+
+    Quat orientationAt(double time) const { return track->at(curveTime(time)); }
+
+    CameraPath path;
+    OrientationMode mode;
+    PathCurves curves;
+    std::unique_ptr<OrientationTrack> track;
+    std::optional<ArcLengthTable> arcLength;  ///< always built (lengths for reports)
+    bool constantSpeed = false;
+    double t0 = 0.0;
+    double t1 = 0.0;
+};
+
+namespace {
+
+void requireSamplable(const CameraPath& path, OrientationMode mode) {
+    if (path.keys.size() < 2) {
+        throw Error(ExitCode::BadInput, "a path needs at least 2 keys to be sampled");
+    }
+    if (mode == OrientationMode::LookAt) {
+        std::vector<Diagnostic> errors =
+            lookAtRequirementErrors(path, mode, std::vector<bool>(path.keys.size(), true));
+        if (!errors.empty()) throw InputError(std::move(errors));
+    }
+}
+
+}  // namespace
+
+PathSampler::PathSampler(const CameraPath& path, OrientationMode mode) {
+    requireSamplable(path, mode);
+    impl_ = std::make_unique<Impl>(path, mode);
+}
+
+PathSampler::~PathSampler() = default;
+PathSampler::PathSampler(PathSampler&&) noexcept = default;
+PathSampler& PathSampler::operator=(PathSampler&&) noexcept = default;
+
+const CameraPath& PathSampler::path() const { return impl_->path; }
+OrientationMode PathSampler::mode() const { return impl_->mode; }
+int PathSampler::frameCount() const { return flypath::frameCount(impl_->path); }
+
+Pose PathSampler::pose(int frame) const {
+    Pose p = poseAt(frameTime(impl_->path, frame));
+    p.frame = frame;
+    p.time = frameTime(impl_->path, frame);
+    return p;
+}
+
+Pose PathSampler::poseAt(double time) const {
+    const double u = impl_->curveTime(time);
+    Pose p;
+    p.time = time;
+    p.position = impl_->curves.position(u);
+    p.orientation = impl_->track->at(u);
+    p.fov = impl_->curves.fov(u);
+    return p;
+}
+
+double PathSampler::curveTime(double time) const { return impl_->curveTime(time); }
+
+Vec3 PathSampler::angularVelocity(double time) const {
+    const Impl& m = *impl_;
+    time = std::clamp(time, m.t0, m.t1);
+    const double u = m.curveTime(time);
+    if (!m.constantSpeed) return m.track->angularVelocity(u);
+    // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
+    const double pace = m.arcLength->totalLength() / (m.t1 - m.t0);
+    const double speed = glm::length(m.curves.velocity(u));
+    if (speed > 1e-9 * pace) return m.track->angularVelocity(u) * (pace / speed);
+    // The curve stands still here (a key where it stops): difference the poses.
+    const double h = 1e-6 * (m.t1 - m.t0);
+    const double a = std::max(m.t0, time - h);
+    const double b = std::min(m.t1, time + h);
+    Quat r = m.orientationAt(b) * conjugate(m.orientationAt(a));
+    if (r.w < 0.0) r = -r;
+    return 2.0 * Vec3(log(r).x, log(r).y, log(r).z) / (b - a);
+}
+
+Vec3 PathSampler::angularAcceleration(double time) const {
+    const Impl& m = *impl_;
+    time = std::clamp(time, m.t0, m.t1);
+    if (!m.constantSpeed) return m.track->angularAcceleration(time);
+    const double h = 1e-4 * (m.t1 - m.t0);
+    const double a = std::max(m.t0, time - h);
+    const double b = std::min(m.t1, time + h);
+    return (angularVelocity(b) - angularVelocity(a)) / (b - a);
+}
+
+std::vector<double> PathSampler::keyTimes() const {
+    const Impl& m = *impl_;
+    std::vector<double> times;
+    for (const Keyframe& k : m.path.keys) {
+        times.push_back(m.constantSpeed ? m.t0 + (m.t1 - m.t0) * m.arcLength->lengthAt(k.time) /
+                                              m.arcLength->totalLength()
+                                    : k.time);
+    }
+    return times;
+}
+
+double PathSampler::pathLength() const { return impl_->arcLength->totalLength(); }
+
+double PathSampler::segmentLength(std::size_t segment) const {
+    return impl_->arcLength->segmentLength(segment);
+}
+
+void alignOutputSigns(std::vector<Pose>& poses) {
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        Quat& q = poses[i].orientation;
+        bool flip = false;
+        if (i == 0) {
+            const double components[4] = {q.w, q.x, q.y, q.z};
+            for (double c : components) {
+                if (c != 0.0) {
+                    flip = c < 0.0;
+                    break;
+                }
+            }
+        } else {
+            flip = dot(poses[i - 1].orientation, q) < 0.0;
+        }
+        if (flip) q = -q;
+    }
+}
+
+std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode) {
+    const PathSampler sampler(path, mode);
+    std::vector<Pose> poses;
+    const int n = sampler.frameCount();
+    poses.reserve(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) poses.push_back(sampler.pose(i));
+    alignOutputSigns(poses);
+    return poses;
+}
+
+}  // namespace flypath

@@ -1,6 +1,7 @@
 #pragma once
 /// Sampling a validated path into per-frame poses.
 
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -33,9 +34,22 @@ public:
     Pose poseAt(double time) const;
 
     /// World-frame angular velocity (rad/s) and acceleration (rad/s^2) of the
-    /// camera at `time`, including any speed reparameterization.
+    /// camera at `time`, including any speed reparameterization (chain rule on
+    /// the track's finite-difference velocity; the acceleration is a central
+    /// difference of that velocity, h = 1e-4 of the path's duration).
     Vec3 angularVelocity(double time) const;
     Vec3 angularAcceleration(double time) const;
+
+    /// The keyed time whose curve value is shown at `time`: the identity for
+    /// `speed: keyed`, the arc-length reparameterization for `constant`.
+    double curveTime(double time) const;
+    /// The times at which each key is reached (its own time unless
+    /// `speed: constant` moved it).
+    std::vector<double> keyTimes() const;
+    /// Length of the position curve, in scene units.
+    double pathLength() const;
+    /// Length of the position curve between key i and key i + 1.
+    double segmentLength(std::size_t segment) const;
 
 private:
     struct Impl;
@@ -43,6 +57,13 @@ private:
 };
 
 /// The pose of every frame 0 .. N-1, orientation interpolated with `mode`.
+/// Quaternion signs are made deterministic and continuous: frame 0 has w >= 0
+/// (when w == 0, its first non-zero component is positive) and every later
+/// frame is in the same hemisphere as the one before (dot >= 0). PathSampler's
+/// pose() leaves signs as the track gives them (the rotation is the same).
 std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode);
+
+/// Applies sampleTrack's sign convention to a sequence of poses.
+void alignOutputSigns(std::vector<Pose>& poses);
 
 }  // namespace flypath

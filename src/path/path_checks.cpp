@@ -1,0 +1,258 @@
+#include "path/path_checks.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "path/arc_length.h"
+#include "path/path_file.h"
+#include "path/position_curve.h"
+
+namespace flypath {
+namespace {
+
+constexpr double kGimbalWarningDegrees = 5.0;
+constexpr double kNearUpWarningDegrees = 2.0;
+
+std::string fixed(double v, int decimals = 1) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(decimals);
+    s << (std::fabs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v);
+    return s.str();
+}
+
+std::string axisText(const Vec3& v) {
+    return "[" + fixed(v.x, 3) + ", " + fixed(v.y, 3) + ", " + fixed(v.z, 3) + "]";
+}
+
+Diagnostic warningAt(const Keyframe& key, std::string message) {
+    return {Severity::Warning, key.where, std::move(message)};
+}
+
+Diagnostic errorAt(const Keyframe& key, std::string message) {
+    return {Severity::Error, key.where, std::move(message)};
+}
+
+char axisLetter(const EulerSequence& seq, int channel) {
+    const char letters[] = {'x', 'y', 'z'};
+    const char c = letters[seq.axes[static_cast<std::size_t>(channel)]];
+    return seq.intrinsic ? static_cast<char>(c - 'a' + 'A') : c;
+}
+
+const char* kOrdinals[] = {"first", "second", "third"};
+
+/// Turns of 180 degrees or more between consecutive keys, for quaternion modes.
+void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Diagnostic>& out) {
+    for (std::size_t i = 1; i < path.keys.size(); ++i) {
+        const Keyframe& a = path.keys[i - 1];
+        const Keyframe& b = path.keys[i];
+        // A look_at key's sign says nothing about the way round; other forms'
+        // signs do (a quaternion as written, an Euler triple, an axis-angle).
+        const bool signedForms =
+            a.form != OrientationForm::LookAt && b.form != OrientationForm::LookAt;
+        double d = dot(a.orientation, b.orientation);
+        if (!signedForms) d = std::fabs(d);
+        const double written = degrees(2.0 * std::acos(std::clamp(d, -1.0, 1.0)));
+        if (written < 180.0 - 1e-6) continue;
+        Quat turn = b.orientation * conjugate(a.orientation);
+        if (turn.w < 0.0) turn = -turn;
+        const double shortest = std::min(written, 360.0 - written);
+        Vec3 axis(turn.x, turn.y, turn.z);
+        if (glm::length(axis) > 0.0) axis = glm::normalize(axis);
+        const std::string direction = describeTurnDirection(rotate(conjugate(a.orientation), axis));
+        const std::string way = "about the world axis " + axisText(axis) +
+                                (direction.empty() ? std::string() : " (" + direction + ")");
+        const std::string modeName(toString(mode));
+        std::string message;
+        if (shortest >= 180.0 - 1e-6) {
+            message = describeKey(path, i) + " is a half turn (180 degrees) from " +
+                      describeKey(path, i - 1) + ": both ways round are equally short; " +
+                      modeName + " turns " + way + ". Add a key in between to choose the way";
+        } else {
+            message = describeKey(path, i) + " is written " + fixed(written) +
+                      " degrees round from " + describeKey(path, i - 1) + "; " + modeName +
+                      " takes the shorter way: " + fixed(shortest) + " degrees " + way +
+                      ". Add a key in between if you meant the long way";
+        }
+        out.push_back(warningAt(b, message));
+    }
+}
+
+/// Euler sweeps of 180 degrees or more per channel, and keys near gimbal lock.
+void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
+    const EulerSequence& seq = path.eulerOrder;
+    const std::vector<EulerAngles> angles = eulerKeyAngles(path);
+    for (std::size_t i = 0; i < path.keys.size(); ++i) {
+        if (i > 0) {
+            std::string sweeps;
+            for (int c = 0; c < 3; ++c) {
+                const double delta = angles[i][c] - angles[i - 1][c];
+                if (std::fabs(delta) < 180.0 - 1e-6) continue;
+                if (!sweeps.empty()) sweeps += ", ";
+                sweeps += std::string("the ") + kOrdinals[c] + " angle (about " +
+                          axisLetter(seq, c) + ") by " + fixed(std::fabs(delta)) + " degrees (" +
+                          fixed(angles[i - 1][c]) + " -> " + fixed(angles[i][c]) + ")";
+            }
+            if (!sweeps.empty()) {
+                const double shortest =
+                    degrees(angleBetween(path.keys[i - 1].orientation, path.keys[i].orientation));
+                out.push_back(warningAt(
+                    path.keys[i], "orientation: euler sweeps the " + seq.name() +
+                                      " angles from " + describeKey(path, i - 1) +
+                                      " as written: " + sweeps + "; the quaternion modes turn " +
+                                      fixed(shortest) +
+                                      " degrees the short way. Add a key in between to remove "
+                                      "the doubt"));
+            }
+        }
+        const double distance = gimbalLockDistanceDegrees(seq, angles[i]);
+        if (distance < kGimbalWarningDegrees) {
+            out.push_back(warningAt(
+                path.keys[i],
+                describeKey(path, i) + " is " + fixed(distance, 2) + " degrees from gimbal lock in " +
+                    seq.name() + " (middle angle " + fixed(angles[i][1], 2) +
+                    "): near it, per-channel Euler interpolation swings the first and third "
+                    "angles (about " +
+                    axisLetter(seq, 0) + " and " + axisLetter(seq, 2) +
+                    ") fast; squad or slerp do not"));
+        }
+    }
+}
+
+/// Under look-at: the view direction must stay defined between keys.
+void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
+    const PathCurves curves(path);
+    constexpr int kSamples = 256;
+    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
+        const double t0 = path.keys[i].time;
+        const double t1 = path.keys[i + 1].time;
+        double smallestAngle = 90.0;
+        double smallestAt = t0;
+        bool reachesTarget = false;
+        double reachesAt = t0;
+        for (int j = 1; j < kSamples; ++j) {
+            const double t = t0 + (t1 - t0) * j / kSamples;
+            const Vec3 position = curves.position(t);
+            const Vec3 target = curves.target(t);
+            const Vec3 forward = target - position;
+            const double scale = std::max({1.0, glm::length(position), glm::length(target)});
+            if (glm::length(forward) <= 1e-6 * scale) {
+                reachesTarget = true;
+                reachesAt = t;
+                break;
+            }
+            const Vec3 up = curves.up(t);
+            if (!(glm::length(up) > 1e-12)) continue;
+            const double sine =
+                glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
+            const double angle = degrees(std::asin(std::min(1.0, sine)));
+            if (angle < smallestAngle) {
+                smallestAngle = angle;
+                smallestAt = t;
+            }
+        }
+        const std::string between =
+            "between " + describeKey(path, i) + " and " + describeKey(path, i + 1);
+        if (reachesTarget) {
+            out.push_back(errorAt(path.keys[i],
+                                  "orientation: look-at: " + between +
+                                      " the camera reaches its interpolated look_at target "
+                                      "(near t = " +
+                                      fixed(reachesAt, 3) +
+                                      " s), where the view direction is undefined"));
+        } else if (smallestAngle < 1e-4) {
+            out.push_back(errorAt(path.keys[i], "orientation: look-at: " + between +
+                                                    " the view direction becomes parallel to the "
+                                                    "interpolated up (near t = " +
+                                                    fixed(smallestAt, 3) +
+                                                    " s), where the roll is undefined"));
+        } else if (smallestAngle < kNearUpWarningDegrees) {
+            out.push_back(warningAt(path.keys[i],
+                                    "orientation: look-at: " + between +
+                                        " the view comes within " + fixed(smallestAngle, 2) +
+                                        " degrees of the interpolated up (near t = " +
+                                        fixed(smallestAt, 3) + " s): the camera rolls fast there"));
+        }
+    }
+}
+
+/// `speed: constant` spends no time where the camera does not move.
+void checkConstantSpeed(const CameraPath& path, std::vector<Diagnostic>& out) {
+    const PathCurves curves(path);
+    const ArcLengthTable lengths(curves);
+    const double total = lengths.totalLength();
+    if (!(total > 0.0)) {
+        out.push_back(warningAt(path.keys.front(),
+                                "speed: constant, but the camera never moves; the key times are "
+                                "used as written"));
+        return;
+    }
+    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
+        if (lengths.segmentLength(i) > 1e-6 * total) continue;
+        const Keyframe& a = path.keys[i];
+        const Keyframe& b = path.keys[i + 1];
+        const double turn = degrees(angleBetween(a.orientation, b.orientation));
+        if (turn < 1e-6 && a.fov == b.fov) continue;
+        out.push_back(warningAt(
+            b, "speed: constant: the camera does not move between " + describeKey(path, i) +
+                   " and " + describeKey(path, i + 1) + ", so what happens there (a " +
+                   fixed(turn) +
+                   " degree turn" + (a.fov != b.fov ? ", a zoom" : "") +
+                   ") takes no time and jumps. Move the camera a little, or use speed: keyed"));
+    }
+}
+
+}  // namespace
+
+std::string describeTurnDirection(const Vec3& localAxis) {
+    const double length = glm::length(localAxis);
+    if (!(length > 0.0)) return "";
+    const Vec3 a = localAxis / length;
+    // q rotates camera-local axes into world axes, in POV-Ray's frame (+x right,
+    // +y up, +z forward): a positive turn about local +y takes forward to the
+    // right, about +x forward goes down, about +z the right side goes up.
+    if (a.y > 0.9) return "a turn to the right";
+    if (a.y < -0.9) return "a turn to the left";
+    if (a.x > 0.9) return "pitching down";
+    if (a.x < -0.9) return "pitching up";
+    if (a.z > 0.9) return "rolling anticlockwise";
+    if (a.z < -0.9) return "rolling clockwise";
+    return "";
+}
+
+std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, OrientationMode mode,
+                                                const std::vector<bool>& keyHasForm) {
+    std::vector<Diagnostic> errors;
+    if (mode != OrientationMode::LookAt) return errors;
+    for (std::size_t i = 0; i < path.keys.size(); ++i) {
+        const Keyframe& key = path.keys[i];
+        if (key.lookAt || (i < keyHasForm.size() && !keyHasForm[i])) continue;
+        errors.push_back(errorAt(key, "orientation: look-at needs a 'look_at' in every key; " +
+                                          describeKey(path, i) + " has " +
+                                          (key.form == OrientationForm::AxisAngle ? "an " : "a ") +
+                                          std::string(toString(key.form)) + " instead"));
+    }
+    return errors;
+}
+
+std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode mode) {
+    std::vector<Diagnostic> out =
+        lookAtRequirementErrors(path, mode, std::vector<bool>(path.keys.size(), true));
+    if (!out.empty() || path.keys.size() < 2) return out;
+    if (mode == OrientationMode::LookAt) {
+        checkLookAtBetweenKeys(path, out);
+    } else if (mode == OrientationMode::Euler) {
+        checkEulerKeys(path, out);
+    } else {
+        checkHalfTurns(path, mode, out);
+    }
+    if (path.speed == SpeedMode::Constant) checkConstantSpeed(path, out);
+    std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
+        return a.where.line != b.where.line ? a.where.line < b.where.line
+                                            : a.where.column < b.where.column;
+    });
+    return out;
+}
+
+}  // namespace flypath
