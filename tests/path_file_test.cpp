@@ -565,7 +565,7 @@ TEST_CASE("look-at mode needs look_at in every key", "[yaml]") {
         "    position: [1, 0, 0]",      // 8
         "    quaternion: [1, 0, 0, 0]", // 9
     }));
-    REQUIRE_ERROR_AT(r, 7, 5, "orientation: look-at needs a 'look_at' in every key; key 1 (line 7) has a quaternion instead");
+    REQUIRE_ERROR_AT(r, 7, 5, "orientation: look-at needs a 'look_at' in every key; key 1 (line 7) is oriented by 'quaternion' instead");
     // The same check runs for a mode chosen on the command line.
     const PathLoadResult squad = parse(yamlLines({
         "keys:",
@@ -580,7 +580,7 @@ TEST_CASE("look-at mode needs look_at in every key", "[yaml]") {
     const std::vector<Diagnostic> lookAt = checkPathForMode(squad.path, OrientationMode::LookAt);
     REQUIRE(lookAt.size() == 1);
     CHECK(lookAt[0].where.line == 5);
-    CHECK(lookAt[0].message.find("key 1 (line 5) has an axis_angle instead") != std::string::npos);
+    CHECK(lookAt[0].message.find("key 1 (line 5) is oriented by 'axis_angle' instead") != std::string::npos);
 }
 
 TEST_CASE("look-at: a target the camera flies through is an error between keys", "[yaml]") {

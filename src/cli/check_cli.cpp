@@ -1,14 +1,21 @@
+#include <iostream>
+#include <memory>
+
 #include "cli/cli.h"
-#include "core/error.h"
+#include "commands/check_command.h"
 
 namespace flypath::cli {
 
-// Placeholder until the check command lands: it is registered so that --help
-// lists it, and refuses to run.
 void addCheckCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("check", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'check' is not implemented yet"); };
+    auto options = std::make_shared<CheckOptions>();
+    CLI::App* cmd = app.add_subcommand(
+        "check",
+        "Validate a path file; print each segment's duration, turn and peak angular speed under "
+        "every orientation mode, and the warnings. Exit 0 clean, 1 warnings, 2 errors.");
+    cmd->footer("Example: flypath check paths/flythrough.yaml");
+    cmd->add_option("PATH", options->pathFile, "The path file (YAML)")->required();
+    cmd->callback([&run, options] {
+        run = [options] { return runCheck(*options, std::cout, std::cerr); };
     });
 }
 

@@ -1,14 +1,44 @@
+#include <iostream>
+#include <memory>
+#include <string>
+
 #include "cli/cli.h"
-#include "core/error.h"
+#include "commands/sample_command.h"
 
 namespace flypath::cli {
 
-// Placeholder until the sample command lands: it is registered so that --help
-// lists it, and refuses to run.
 void addSampleCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("sample", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'sample' is not implemented yet"); };
+    struct Flags {
+        SampleOptions options;
+        std::string orientation;
+        double fps = 0.0;
+        std::string format = "csv";
+    };
+    auto flags = std::make_shared<Flags>();
+    CLI::App* cmd = app.add_subcommand(
+        "sample", "Print the camera pose of every frame of a path file, as CSV or JSON.");
+    cmd->footer(
+        "CSV columns: frame,time,px,py,pz,qw,qx,qy,qz,fov (17 significant digits; quaternion\n"
+        "signs continuous from frame to frame, frame 0 with w >= 0).\n"
+        "Example: flypath sample paths/orbit.yaml --orientation slerp --fps 30 > orbit.csv");
+    cmd->add_option("PATH", flags->options.pathFile, "The path file (YAML)")->required();
+    cmd->add_option("--orientation", flags->orientation,
+                    "Orientation mode instead of the file's: squad, squad-timed, slerp, nlerp, "
+                    "euler, look-at")
+        ->check(CLI::IsMember({"squad", "squad-timed", "slerp", "nlerp", "euler", "look-at"}));
+    cmd->add_option("--fps", flags->fps, "Frames per second instead of the file's")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--format", flags->format, "Output format: csv (default) or json")
+        ->check(CLI::IsMember({"csv", "json"}));
+    cmd->callback([&run, flags, cmd] {
+        if (!flags->orientation.empty()) {
+            OrientationMode mode{};
+            parseOrientationMode(flags->orientation, mode);
+            flags->options.orientation = mode;
+        }
+        if (cmd->count("--fps") > 0) flags->options.fps = flags->fps;
+        flags->options.format = flags->format == "json" ? SampleFormat::Json : SampleFormat::Csv;
+        run = [flags] { return runSample(flags->options, std::cout, std::cerr); };
     });
 }
 

@@ -4,5 +4,6 @@ target_sources(flypath_core PRIVATE
     path_checks.cpp
     position_curve.cpp
     arc_length.cpp
+    path_report.cpp
     sampling.cpp
     suggest.cpp)

@@ -229,9 +229,8 @@ std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, Orientat
         const Keyframe& key = path.keys[i];
         if (key.lookAt || (i < keyHasForm.size() && !keyHasForm[i])) continue;
         errors.push_back(errorAt(key, "orientation: look-at needs a 'look_at' in every key; " +
-                                          describeKey(path, i) + " has " +
-                                          (key.form == OrientationForm::AxisAngle ? "an " : "a ") +
-                                          std::string(toString(key.form)) + " instead"));
+                                          describeKey(path, i) + " is oriented by '" +
+                                          std::string(toString(key.form)) + "' instead"));
     }
     return errors;
 }

@@ -730,6 +730,25 @@ CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
     return std::move(result.path);
 }
 
+CameraPath loadPathFileForMode(const std::filesystem::path& file,
+                               const std::optional<OrientationMode>& mode,
+                               std::vector<Diagnostic>* warnings) {
+    std::vector<Diagnostic> fileWarnings;
+    CameraPath path = loadPathFileOrThrow(file, &fileWarnings);
+    if (mode && *mode != path.orientation) {
+        // Every warning of a valid file comes from checkPathForMode (the
+        // structural checks only produce errors), so recomputing them for the
+        // chosen mode loses nothing.
+        fileWarnings = checkPathForMode(path, *mode);
+        if (hasErrors(fileWarnings)) throw InputError(std::move(fileWarnings));
+        path.orientation = *mode;
+    }
+    if (warnings) {
+        for (Diagnostic& d : fileWarnings) warnings->push_back(std::move(d));
+    }
+    return path;
+}
+
 void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics) {
     for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << '\n';
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,14 @@ PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem:
 PathLoadResult loadPathFile(const std::filesystem::path& file);
 /// loadPathFile, throwing InputError when there are errors.
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
+                               std::vector<Diagnostic>* warnings = nullptr);
+
+/// loadPathFileOrThrow for a command that may override the orientation mode:
+/// with `mode` set (and different from the file's), the file's mode-dependent
+/// warnings are replaced by those for `mode`, its errors (a look-at mode on
+/// keys without look_at) throw, and the returned path's `orientation` is `mode`.
+CameraPath loadPathFileForMode(const std::filesystem::path& file,
+                               const std::optional<OrientationMode>& mode,
                                std::vector<Diagnostic>* warnings = nullptr);
 
 /// The problems that depend on the orientation mode (the file's, or one chosen

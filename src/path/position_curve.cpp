@@ -22,8 +22,9 @@ T HermiteCurve<T>::value(double u) const {
     const double s = (u - knots_[i]) / h;
     const double s2 = s * s;
     const double s3 = s2 * s;
-    return (2 * s3 - 3 * s2 + 1) * values_[i] + (s3 - 2 * s2 + s) * h * out_[i] +
-           (-2 * s3 + 3 * s2) * values_[i + 1] + (s3 - s2) * h * in_[i];
+    // h00 = 1 - h01, written so that a constant channel stays exactly constant.
+    return values_[i] + (-2 * s3 + 3 * s2) * (values_[i + 1] - values_[i]) +
+           (s3 - 2 * s2 + s) * h * out_[i] + (s3 - s2) * h * in_[i];
 }
 
 template <class T>
@@ -34,8 +35,8 @@ T HermiteCurve<T>::derivative(double u) const {
     const double h = knots_[i + 1] - knots_[i];
     const double s = (u - knots_[i]) / h;
     const double s2 = s * s;
-    return ((6 * s2 - 6 * s) * values_[i] + (3 * s2 - 4 * s + 1) * h * out_[i] +
-            (-6 * s2 + 6 * s) * values_[i + 1] + (3 * s2 - 2 * s) * h * in_[i]) /
+    return ((-6 * s2 + 6 * s) * (values_[i + 1] - values_[i]) + (3 * s2 - 4 * s + 1) * h * out_[i] +
+            (3 * s2 - 2 * s) * h * in_[i]) /
            h;
 }
 

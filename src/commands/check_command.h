@@ -1,0 +1,18 @@
+#pragma once
+/// `flypath check`: validates a path file and prints what its segments do
+/// under every orientation mode.
+
+#include <filesystem>
+#include <iosfwd>
+
+namespace flypath {
+
+struct CheckOptions {
+    std::filesystem::path pathFile;
+};
+
+/// Errors go to `err` (exit 2, no table); otherwise the table and the
+/// warnings go to `out`. Returns 0 when clean, 1 with warnings, 2 with errors.
+int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace flypath

@@ -1,0 +1,100 @@
+#include "commands/sample_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+#include <sstream>
+#include <string>
+
+#include "path/path_file.h"
+#include "path/sampling.h"
+
+namespace flypath {
+namespace {
+
+std::string number(double v) {
+    if (v == 0.0) v = 0.0;  // no "-0"
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", v);
+    return text;
+}
+
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20) {
+                    char escaped[8];
+                    std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+                    out += escaped;
+                } else {
+                    out += c;
+                }
+        }
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
+    out << kSampleCsvHeader << '\n';
+    for (const Pose& p : poses) {
+        const Quat& q = p.orientation;
+        out << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
+            << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
+            << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
+            << '\n';
+    }
+}
+
+void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses) {
+    out << "{\n  \"path\": " << jsonString(path.file.string()) << ",\n  \"orientation\": "
+        << jsonString(std::string(toString(path.orientation))) << ",\n  \"fps\": "
+        << number(path.fps) << ",\n  \"frames\": [";
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const Pose& p = poses[i];
+        const Quat& q = p.orientation;
+        out << (i == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
+            << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x)
+            << ", " << number(p.position.y) << ", " << number(p.position.z)
+            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", "
+            << number(q.y) << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
+    }
+    out << "\n  ]\n}\n";
+}
+
+int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err) {
+    if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0.0)) {
+        err << "flypath: error: --fps must be a positive number\n";
+        return static_cast<int>(ExitCode::BadInput);
+    }
+    std::vector<Diagnostic> warnings;
+    CameraPath path;
+    try {
+        path = loadPathFileForMode(options.pathFile, options.orientation, &warnings);
+    } catch (const InputError& e) {
+        printDiagnostics(err, e.diagnostics());
+        return static_cast<int>(ExitCode::BadInput);
+    }
+    if (options.fps) path.fps = *options.fps;
+    const std::vector<Pose> poses = sampleTrack(path, path.orientation);
+    // Everything is computed before anything is written.
+    std::ostringstream text;
+    if (options.format == SampleFormat::Json) {
+        writeSamplesJson(text, path, poses);
+    } else {
+        writeSamplesCsv(text, poses);
+    }
+    printDiagnostics(err, warnings);
+    out << text.str();
+    out.flush();
+    return static_cast<int>(ExitCode::Ok);
+}
+
+}  // namespace flypath

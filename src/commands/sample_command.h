@@ -1,0 +1,35 @@
+#pragma once
+/// `flypath sample`: the pose of every frame, as CSV or JSON.
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <vector>
+
+#include "path/camera_path.h"
+
+namespace flypath {
+
+enum class SampleFormat { Csv, Json };
+
+struct SampleOptions {
+    std::filesystem::path pathFile;
+    std::optional<OrientationMode> orientation;  ///< overrides the file's mode
+    std::optional<double> fps;                   ///< overrides the file's fps
+    SampleFormat format = SampleFormat::Csv;
+};
+
+/// The CSV header, a contract read by scripts: keep it exactly as it is.
+inline constexpr const char* kSampleCsvHeader = "frame,time,px,py,pz,qw,qx,qy,qz,fov";
+
+/// One row per pose, numbers with 17 significant digits (%.17g, -0 written 0).
+void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses);
+/// {"path", "orientation", "fps", "frames": [{"frame", "time", "position",
+/// "quaternion" [w, x, y, z], "fov"}, ...]}, same numbers as the CSV.
+void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses);
+
+/// Loads, validates and samples; writes the table to `out` only when the path
+/// is valid (diagnostics go to `err`). Returns the exit code: 0, or 2 (BadInput).
+int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace flypath

@@ -1,0 +1,38 @@
+#pragma once
+/// Per-segment motion figures of a path under every orientation mode: what
+/// `flypath check` prints.
+
+#include <iosfwd>
+#include <vector>
+
+#include "path/camera_path.h"
+
+namespace flypath {
+
+struct SegmentReport {
+    std::size_t fromKey = 0;       ///< the segment runs from this key to the next
+    double start = 0.0;            ///< seconds, when the segment begins
+    double duration = 0.0;         ///< seconds (after any `speed: constant`)
+    double length = 0.0;           ///< scene units along the position curve
+    double rotationDegrees = 0.0;  ///< shortest-arc angle between the two keys
+    /// Peak angular speed in degrees per second, one per PathReport::modes.
+    std::vector<double> peakDegreesPerSecond;
+};
+
+struct PathReport {
+    /// squad, squad-timed, slerp, nlerp, euler, and look-at when every key has look_at.
+    std::vector<OrientationMode> modes;
+    std::vector<SegmentReport> segments;
+    double duration = 0.0;
+    double length = 0.0;
+    int frames = 0;
+};
+
+/// Samples each segment at `samplesPerSegment` evenly spaced interior times
+/// under every mode. The path must be valid.
+PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 256);
+
+/// A fixed-width table: one row per segment, the file's own mode marked `*`.
+void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report);
+
+}  // namespace flypath

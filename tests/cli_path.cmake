@@ -1,0 +1,59 @@
+# Command-line smoke tests of `flypath sample` and `flypath check` (issue 3):
+# exit codes, the exact CSV header, and a bad file's messages with locations.
+set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
+set(_run "${CMAKE_CURRENT_SOURCE_DIR}/cli_path_run.cmake")
+
+function(flypath_path_cli_test name)
+    set(_defines "")
+    foreach(_arg IN LISTS ARGN)
+        list(APPEND _defines "-D${_arg}")
+    endforeach()
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} "-DFLYPATH=$<TARGET_FILE:flypath>" ${_defines} -P "${_run}")
+    set_tests_properties(${name} PROPERTIES LABELS "cli;path")
+endfunction()
+
+flypath_path_cli_test(cli.sample.csv
+    "ARGS=sample|${_data}/example.yaml" EXPECT_RC=0
+    "STDOUT_STARTS=frame,time,px,py,pz,qw,qx,qy,qz,fov\n0,0,0,1.6000000000000001,-8,"
+    STDOUT_LINES=170 STDERR_EMPTY=ON)
+flypath_path_cli_test(cli.sample.json
+    "ARGS=sample|${_data}/example.yaml|--format|json|--fps|2" EXPECT_RC=0
+    "STDOUT_HAS=\"fps\": 2,|{\"frame\": 14, \"time\": 7, \"position\": [6, 3, 4]"
+    STDERR_EMPTY=ON)
+flypath_path_cli_test(cli.sample.orientation
+    "ARGS=sample|${_data}/example.yaml|--orientation|slerp|--fps|1" EXPECT_RC=0
+    "STDOUT_STARTS=frame,time,px,py,pz,qw,qx,qy,qz,fov\n" STDOUT_LINES=9)
+flypath_path_cli_test(cli.sample.warnings
+    "ARGS=sample|${_data}/wrap.yaml" EXPECT_RC=0
+    "STDOUT_STARTS=frame,time,px,py,pz,qw,qx,qy,qz,fov\n" STDOUT_LINES=12
+    "STDERR_HAS=wrap.yaml:9:5: warning: orientation: euler sweeps")
+flypath_path_cli_test(cli.sample.bad-file
+    "ARGS=sample|${_data}/bad.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    # (no ';' in expected texts: CMake would split them)
+    "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode 'sqaud'|did you mean 'squad'? Allowed: squad, squad-timed, slerp, nlerp, euler, look-at|bad.yaml:10:5: error: unknown field 'postion' in key 1|did you mean 'position'?|bad.yaml:12:11: error: key 2: time 0.5 is not after key 1's time 1 (line 9)")
+flypath_path_cli_test(cli.sample.look-at-needs-targets
+    "ARGS=sample|${_data}/example.yaml|--orientation|look-at" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=example.yaml:15:5: error: orientation: look-at needs a 'look_at' in every key")
+flypath_path_cli_test(cli.sample.missing-file
+    "ARGS=sample|${_data}/no-such-path.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=no-such-path.yaml: error: the path file does not exist")
+flypath_path_cli_test(cli.sample.bad-option
+    "ARGS=sample|${_data}/example.yaml|--orientation|spin" EXPECT_RC=2 STDOUT_EMPTY=ON)
+flypath_path_cli_test(cli.sample.help
+    "ARGS=sample|--help" EXPECT_RC=0
+    "STDOUT_HAS=Example: flypath sample|frame,time,px,py,pz,qw,qx,qy,qz,fov")
+flypath_path_cli_test(cli.check.clean
+    "ARGS=check|${_data}/example.yaml" EXPECT_RC=0 STDERR_EMPTY=ON
+    "STDOUT_HAS=4 keys, 7.000 s, 169 frames at 24 fps|squad*|squad-timed|slerp|nlerp|euler|valid, no warnings")
+flypath_path_cli_test(cli.check.look-at
+    "ARGS=check|${_data}/orbit-look-at.yaml" EXPECT_RC=0
+    "STDOUT_HAS=speed constant|look-at*|2 -> 3|valid, no warnings")
+flypath_path_cli_test(cli.check.warnings
+    "ARGS=check|${_data}/wrap.yaml" EXPECT_RC=1
+    "STDOUT_HAS=euler*|wrap.yaml:9:5: warning: orientation: euler sweeps|valid, 1 warning")
+flypath_path_cli_test(cli.check.errors
+    "ARGS=check|${_data}/bad.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode|bad.yaml: 4 errors, 0 warnings")
+flypath_path_cli_test(cli.check.help
+    "ARGS=check|--help" EXPECT_RC=0 "STDOUT_HAS=Example: flypath check")
