@@ -36,60 +36,87 @@ void validateKeys(const std::vector<double>& times, std::size_t count) {
 }
 
 /// Piecewise tracks share the segment lookup; each segment maps (i, h) to a rotation.
+/// Derived::evaluate is resolved statically (CRTP), so a sample costs one virtual call.
+template <class Derived>
 class SegmentTrack : public OrientationTrack {
   public:
     Quat at(double t) const final {
         const std::size_t i = segmentAt(t);
-        const double t0 = times_[i], t1 = times_[i + 1];
-        const double h = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
-        return evaluate(i, h);
+        const double h = std::clamp((t - times_[i]) * inverseDurations_[i], 0.0, 1.0);
+        return static_cast<const Derived*>(this)->evaluate(i, h);
     }
 
   protected:
-    using OrientationTrack::OrientationTrack;
-    virtual Quat evaluate(std::size_t segment, double h) const = 0;
+    explicit SegmentTrack(std::vector<double> times) : OrientationTrack(std::move(times)) {
+        for (std::size_t i = 0; i + 1 < times_.size(); ++i) {
+            inverseDurations_.push_back(1.0 / (times_[i + 1] - times_[i]));
+        }
+    }
+
+  private:
+    std::vector<double> inverseDurations_;
 };
 
-class SlerpTrack final : public SegmentTrack {
+class SlerpTrack final : public SegmentTrack<SlerpTrack> {
   public:
     SlerpTrack(std::vector<double> times, std::vector<Quat> keys, bool normalizedLinear)
         : SegmentTrack(std::move(times)), keys_(std::move(keys)), nlerp_(normalizedLinear) {}
 
-  private:
-    Quat evaluate(std::size_t i, double h) const override {
+    Quat evaluate(std::size_t i, double h) const {
         return nlerp_ ? nlerp(keys_[i], keys_[i + 1], h) : slerp(keys_[i], keys_[i + 1], h);
     }
+
+  private:
     std::vector<Quat> keys_;
     bool nlerp_;
 };
 
-/// A great-circle arc with its angle precomputed, so each evaluation costs two sines.
+Quat weighted(const Quat& a, double wa, const Quat& b, double wb) {
+    return Quat(wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z);
+}
+
+/// A great-circle arc with its angle precomputed, so each evaluation costs one sincos:
+/// sin((1-h) theta) = sin(theta) cos(h theta) - cos(theta) sin(h theta).
 struct Arc {
     Quat from, to;
     double theta = 0.0;
-    double inverseSin = 0.0;
+    double cosTheta = 1.0;
+    double inverseSin = 0.0;  ///< 0 marks an arc too short for the sin-ratio formula
 
     Arc() = default;
     Arc(const Quat& a, const Quat& b) : from(a), to(b) {
         theta = angleBetween(a, b) / 2.0;
+        cosTheta = std::cos(theta);
         inverseSin = theta > 1e-6 ? 1.0 / std::sin(theta) : 0.0;
     }
 
-    /// Same as slerpNoFlip(from, to, h).
+    /// Same as slerpNoFlip(from, to, h), to rounding.
     Quat at(double h) const {
         if (inverseSin == 0.0)
             return slerpNoFlip(from, to, h);
-        const double wa = std::sin((1.0 - h) * theta) * inverseSin;
-        const double wb = std::sin(h * theta) * inverseSin;
-        return normalize(Quat(wa * from.w + wb * to.w, wa * from.x + wb * to.x,
-                              wa * from.y + wb * to.y, wa * from.z + wb * to.z));
+        const double s = std::sin(h * theta), c = std::cos(h * theta);
+        return weighted(from, c - cosTheta * s * inverseSin, to, s * inverseSin);
     }
 };
+
+/// slerpNoFlip(a, b, u) for the outer SQUAD blend, where a and b change every sample.
+/// acos(dot) is accurate enough here: the weights depend on the angle only to second
+/// order when the angle is small. Unit inputs give a unit result to rounding, so there is
+/// no normalization.
+Quat blend(const Quat& a, const Quat& b, double u) {
+    const double c = std::clamp(dot(a, b), -1.0, 1.0);
+    if (c > 1.0 - 1e-12 || c < -1.0 + 1e-12)
+        return slerpNoFlip(a, b, u);
+    const double theta = std::acos(c);
+    const double inverseSin = 1.0 / std::sqrt(1.0 - c * c);
+    const double s = std::sin(u * theta), co = std::cos(u * theta);
+    return weighted(a, co - c * s * inverseSin, b, s * inverseSin);
+}
 
 /// SQUAD segments: key arc q_i -> q_{i+1} and control arc a_i -> b_i, blended with
 /// weight 2h(1-h). The inner slerps follow their arcs as given (Shoemake): the keys
 /// are hemisphere-aligned, and the flip decision must not change inside a segment.
-class SquadTrack final : public SegmentTrack {
+class SquadTrack final : public SegmentTrack<SquadTrack> {
   public:
     SquadTrack(std::vector<double> times, const std::vector<Quat>& keys,
                const std::vector<Quat>& outgoing, const std::vector<Quat>& incoming)
@@ -100,23 +127,25 @@ class SquadTrack final : public SegmentTrack {
         }
     }
 
-  private:
-    Quat evaluate(std::size_t i, double h) const override {
-        return slerpNoFlip(keyArcs_[i].at(h), controlArcs_[i].at(h), 2.0 * h * (1.0 - h));
+    Quat evaluate(std::size_t i, double h) const {
+        return blend(keyArcs_[i].at(h), controlArcs_[i].at(h), 2.0 * h * (1.0 - h));
     }
+
+  private:
     std::vector<Arc> keyArcs_;
     std::vector<Arc> controlArcs_;
 };
 
-class EulerTrack final : public SegmentTrack {
+class EulerTrack final : public SegmentTrack<EulerTrack> {
   public:
     explicit EulerTrack(const EulerKeys& keys)
         : SegmentTrack(keys.times), sequence_(keys.sequence), angles_(keys.angles) {}
 
-  private:
-    Quat evaluate(std::size_t i, double h) const override {
+    Quat evaluate(std::size_t i, double h) const {
         return quatFromEuler(sequence_, lerpEuler(angles_[i], angles_[i + 1], h));
     }
+
+  private:
     EulerSequence sequence_;
     std::vector<EulerAngles> angles_;
 };
