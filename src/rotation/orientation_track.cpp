@@ -85,7 +85,7 @@ struct Arc {
 
     Arc() = default;
     Arc(const Quat& a, const Quat& b) : from(a), to(b) {
-        theta = angleBetween(a, b) / 2.0;
+        theta = arcAngle(a, b);
         cosTheta = std::cos(theta);
         inverseSin = theta > 1e-6 ? 1.0 / std::sin(theta) : 0.0;
     }

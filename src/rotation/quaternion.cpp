@@ -28,16 +28,6 @@ double sinRatio(double k, double theta) {
     return std::sin(k * theta) / std::sin(theta);
 }
 
-/// The angle of the great-circle arc between unit quaternions a and b, in [0, pi].
-/// 2 atan2(|a - b|, |a + b|) stays accurate where acos(dot) loses half its digits.
-double arcAngle(const Quat& a, const Quat& b) {
-    const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
-    const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
-    const double diff = std::sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
-    const double sum = std::sqrt(sw * sw + sx * sx + sy * sy + sz * sz);
-    return 2.0 * std::atan2(diff, sum);
-}
-
 /// Slerp along the arc from a to b as given. For a == -b the arc is undefined;
 /// the answer is then a rotated towards a quaternion orthogonal to it, so the result
 /// stays deterministic and unit.
@@ -54,6 +44,15 @@ Quat slerpAlongArc(const Quat& a, Quat b, double t) {
 }
 
 }  // namespace
+
+// 2 atan2(|a - b|, |a + b|) stays accurate where acos(dot) loses half its digits.
+double arcAngle(const Quat& a, const Quat& b) {
+    const double dw = a.w - b.w, dx = a.x - b.x, dy = a.y - b.y, dz = a.z - b.z;
+    const double sw = a.w + b.w, sx = a.x + b.x, sy = a.y + b.y, sz = a.z + b.z;
+    const double diff = std::sqrt(dw * dw + dx * dx + dy * dy + dz * dz);
+    const double sum = std::sqrt(sw * sw + sx * sx + sy * sy + sz * sz);
+    return 2.0 * std::atan2(diff, sum);
+}
 
 double dot(const Quat& a, const Quat& b) {
     return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;

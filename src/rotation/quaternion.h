@@ -56,6 +56,10 @@ Quat slerpNoFlip(const Quat& a, const Quat& b, double t);
 /// Normalized linear interpolation along the shorter arc.
 Quat nlerp(const Quat& a, const Quat& b, double t);
 
+/// The angle in radians of the great-circle arc from a to b on the unit sphere, in
+/// [0, pi], without the shortest-arc flip (the arc slerpNoFlip follows).
+double arcAngle(const Quat& a, const Quat& b);
+
 /// The rotation angle in radians, in [0, pi], of the relative rotation a^-1 b.
 double angleBetween(const Quat& a, const Quat& b);
 
