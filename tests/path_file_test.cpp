@@ -30,7 +30,8 @@ const char* kTwoKeys[] = {"keys:",
 
 std::string withTwoKeys(std::initializer_list<const char*> head) {
     std::string text = yamlLines(head);
-    for (const char* line : kTwoKeys) text += std::string(line) + "\n";
+    for (const char* line : kTwoKeys)
+        text += std::string(line) + "\n";
     return text;
 }
 
@@ -38,28 +39,28 @@ std::string withTwoKeys(std::initializer_list<const char*> head) {
 
 TEST_CASE("the issue's example loads with every orientation form", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "fps: 24",                                           // 1
-        "size: [320, 240]",                                  // 2
-        "interpolation:",                                    // 3
-        "  orientation: squad",                              // 4
-        "  position: catmull-rom",                           // 5
-        "  speed: keyed",                                    // 6
-        "  euler_order: YXZ",                                // 7
-        "keys:",                                             // 8
-        "  - time: 0.0",                                     // 9
-        "    position: [0, 1.6, -8]",                        // 10
-        "    look_at: [0, 1, 0]",                            // 11
-        "    up: [0, 1, 0]",                                 // 12
-        "    fov: 60",                                       // 13
-        "  - time: 2.5",                                     // 14
-        "    position: [4, 2, -4]",                          // 15
-        "    quaternion: [0.92, 0, 0.38, 0]",                // 16
-        "  - time: 5",                                       // 17
-        "    position: [6, 2, 0]",                           // 18
-        "    euler: {order: YXZ, degrees: [90, -10, 0]}",    // 19
-        "  - time: 7",                                       // 20
-        "    position: [6, 3, 4]",                           // 21
-        "    axis_angle: {axis: [0, 1, 0], degrees: 120}",   // 22
+        "fps: 24",                                          // 1
+        "size: [320, 240]",                                 // 2
+        "interpolation:",                                   // 3
+        "  orientation: squad",                             // 4
+        "  position: catmull-rom",                          // 5
+        "  speed: keyed",                                   // 6
+        "  euler_order: YXZ",                               // 7
+        "keys:",                                            // 8
+        "  - time: 0.0",                                    // 9
+        "    position: [0, 1.6, -8]",                       // 10
+        "    look_at: [0, 1, 0]",                           // 11
+        "    up: [0, 1, 0]",                                // 12
+        "    fov: 60",                                      // 13
+        "  - time: 2.5",                                    // 14
+        "    position: [4, 2, -4]",                         // 15
+        "    quaternion: [0.92, 0, 0.38, 0]",               // 16
+        "  - time: 5",                                      // 17
+        "    position: [6, 2, 0]",                          // 18
+        "    euler: {order: YXZ, degrees: [90, -10, 0]}",   // 19
+        "  - time: 7",                                      // 20
+        "    position: [6, 3, 4]",                          // 21
+        "    axis_angle: {axis: [0, 1, 0], degrees: 120}",  // 22
     }));
     INFO(dump(r.diagnostics));
     REQUIRE(r.diagnostics.empty());
@@ -177,21 +178,22 @@ TEST_CASE("a bad indentation is a syntax error with its location", "[yaml]") {
 
 TEST_CASE("unknown fields get a did-you-mean at their own location", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "fsp: 24",                      // 1
-        "interpolation:",               // 2
-        "  orientaton: squad",          // 3
-        "keys:",                        // 4
-        "  - time: 0",                  // 5
-        "    postion: [0, 0, 0]",       // 6
-        "    quaternion: [1, 0, 0, 0]", // 7
-        "  - time: 1",                  // 8
-        "    position: [1, 0, 0]",      // 9
-        "    quaternion: [1, 0, 0, 0]", // 10
-        "    fob: 40",                  // 11
-        "    whatever: 1",              // 12
+        "fsp: 24",                       // 1
+        "interpolation:",                // 2
+        "  orientaton: squad",           // 3
+        "keys:",                         // 4
+        "  - time: 0",                   // 5
+        "    postion: [0, 0, 0]",        // 6
+        "    quaternion: [1, 0, 0, 0]",  // 7
+        "  - time: 1",                   // 8
+        "    position: [1, 0, 0]",       // 9
+        "    quaternion: [1, 0, 0, 0]",  // 10
+        "    fob: 40",                   // 11
+        "    whatever: 1",               // 12
     }));
     REQUIRE_ERROR_AT(r, 1, 1, "unknown field 'fsp' at the top level; did you mean 'fps'?");
-    REQUIRE_ERROR_AT(r, 3, 3, "unknown field 'orientaton' in 'interpolation'; did you mean 'orientation'?");
+    REQUIRE_ERROR_AT(r, 3, 3,
+                     "unknown field 'orientaton' in 'interpolation'; did you mean 'orientation'?");
     REQUIRE_ERROR_AT(r, 6, 5, "unknown field 'postion' in key 0; did you mean 'position'?");
     REQUIRE_ERROR_AT(r, 5, 5, "key 0 has no 'position'");
     REQUIRE_ERROR_AT(r, 11, 5, "did you mean 'fov'?");
@@ -212,14 +214,15 @@ TEST_CASE("a duplicate field is an error naming the first one's line", "[yaml]")
 
 TEST_CASE("enum values list the allowed ones", "[yaml]") {
     const PathLoadResult r = parse(withTwoKeys({
-        "interpolation:",         // 1
-        "  orientation: sqaud",   // 2
-        "  position: bezier",     // 3
-        "  speed: fast",          // 4
-        "  euler_order: Yxz",     // 5
+        "interpolation:",        // 1
+        "  orientation: sqaud",  // 2
+        "  position: bezier",    // 3
+        "  speed: fast",         // 4
+        "  euler_order: Yxz",    // 5
     }));
-    REQUIRE_ERROR_AT(r, 2, 16, "unknown orientation mode 'sqaud'; did you mean 'squad'? "
-                               "Allowed: squad, squad-timed, slerp, nlerp, euler, look-at");
+    REQUIRE_ERROR_AT(r, 2, 16,
+                     "unknown orientation mode 'sqaud'; did you mean 'squad'? "
+                     "Allowed: squad, squad-timed, slerp, nlerp, euler, look-at");
     REQUIRE_ERROR_AT(r, 3, 13, "unknown position mode 'bezier'");
     REQUIRE_ERROR_AT(r, 3, 13, "Allowed: catmull-rom, centripetal, linear");
     REQUIRE_ERROR_AT(r, 4, 10, "unknown speed mode 'fast'");
@@ -240,14 +243,16 @@ TEST_CASE("an Euler order that is none of the 24 lists them", "[yaml]") {
     // "    euler: {order: " is 19 characters.
     REQUIRE_ERROR_AT(r, 4, 20, "unknown Euler order 'XYY'");
     REQUIRE_ERROR_AT(r, 4, 20, "XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ, xyz");
-    REQUIRE_ERROR_AT(r, 7, 34, "'degrees' must be [a, b, c] in the order's axis order, got 2 values");
+    REQUIRE_ERROR_AT(r, 7, 34,
+                     "'degrees' must be [a, b, c] in the order's axis order, got 2 values");
 }
 
 TEST_CASE("wrong types say what was expected and what was found", "[yaml]") {
     SECTION("numbers") {
         const PathLoadResult r = parse(withTwoKeys({"fps: [24]", "size: '320x240'"}));
         REQUIRE_ERROR_AT(r, 1, 6, "'fps' must be a number, got a list");
-        REQUIRE_ERROR_AT(r, 2, 7, "'size' must be [width, height] in pixels, got the quoted text \"320x240\"");
+        REQUIRE_ERROR_AT(
+            r, 2, 7, "'size' must be [width, height] in pixels, got the quoted text \"320x240\"");
     }
     SECTION("quoted numbers are text") {
         const PathLoadResult r = parse(withTwoKeys({"fps: '24'"}));
@@ -283,14 +288,14 @@ TEST_CASE("wrong types say what was expected and what was found", "[yaml]") {
 
 TEST_CASE("non-finite numbers are errors wherever they are", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "fps: .inf",                           // 1
-        "keys:",                               // 2
-        "  - time: 1e999",                     // 3
-        "    position: [0, .inf, 0]",          // 4
-        "    quaternion: [1, 0, -.inf, 0]",    // 5
-        "    fov: .nan",                       // 6
-        "  - time: 1",                         // 7
-        "    position: [1, 0, 0]",             // 8
+        "fps: .inf",                                        // 1
+        "keys:",                                            // 2
+        "  - time: 1e999",                                  // 3
+        "    position: [0, .inf, 0]",                       // 4
+        "    quaternion: [1, 0, -.inf, 0]",                 // 5
+        "    fov: .nan",                                    // 6
+        "  - time: 1",                                      // 7
+        "    position: [1, 0, 0]",                          // 8
         "    axis_angle: {axis: [0, 1, 0], degrees: nan}",  // 9
     }));
     REQUIRE_ERROR_AT(r, 1, 6, "'fps' must be a finite number, got .inf");
@@ -304,47 +309,51 @@ TEST_CASE("non-finite numbers are errors wherever they are", "[yaml]") {
 
 TEST_CASE("key times must strictly increase; every offender is reported", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "keys:",                          // 1
-        "  - time: 1",                    // 2
-        "    position: [0, 0, 0]",        // 3
-        "    quaternion: [1, 0, 0, 0]",   // 4
-        "  - time: 1",                    // 5
-        "    position: [1, 0, 0]",        // 6
-        "    quaternion: [1, 0, 0, 0]",   // 7
-        "  - time: 0.5",                  // 8
-        "    position: [2, 0, 0]",        // 9
-        "    quaternion: [1, 0, 0, 0]",   // 10
+        "keys:",                         // 1
+        "  - time: 1",                   // 2
+        "    position: [0, 0, 0]",       // 3
+        "    quaternion: [1, 0, 0, 0]",  // 4
+        "  - time: 1",                   // 5
+        "    position: [1, 0, 0]",       // 6
+        "    quaternion: [1, 0, 0, 0]",  // 7
+        "  - time: 0.5",                 // 8
+        "    position: [2, 0, 0]",       // 9
+        "    quaternion: [1, 0, 0, 0]",  // 10
     }));
-    REQUIRE_ERROR_AT(r, 5, 11, "key 1: time 1 is not after key 0's time 1 (line 2); key times must strictly increase");
+    REQUIRE_ERROR_AT(
+        r, 5, 11,
+        "key 1: time 1 is not after key 0's time 1 (line 2); key times must strictly increase");
     REQUIRE_ERROR_AT(r, 8, 11, "key 2: time 0.5 is not after key 1's time 1 (line 5)");
     CHECK(countOf(r.diagnostics, Severity::Error) == 2);
 }
 
 TEST_CASE("time: or frame: N, exactly one, frame a whole number", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "fps: 10",                         // 1
-        "keys:",                           // 2
-        "  - time: 0",                     // 3
-        "    frame: 0",                    // 4
-        "    position: [0, 0, 0]",         // 5
-        "    quaternion: [1, 0, 0, 0]",    // 6
-        "  - frame: 2.5",                  // 7
-        "    position: [1, 0, 0]",         // 8
-        "    quaternion: [1, 0, 0, 0]",    // 9
-        "  - position: [2, 0, 0]",         // 10
-        "    quaternion: [1, 0, 0, 0]",    // 11
-        "  - frame: -3",                   // 12
-        "    position: [3, 0, 0]",         // 13
-        "    quaternion: [1, 0, 0, 0]",    // 14
-        "  - frame: 40",                   // 15
-        "    position: [4, 0, 0]",         // 16
-        "    quaternion: [1, 0, 0, 0]",    // 17
-        "  - time: 3.5",                   // 18
-        "    position: [5, 0, 0]",         // 19
-        "    quaternion: [1, 0, 0, 0]",    // 20
+        "fps: 10",                       // 1
+        "keys:",                         // 2
+        "  - time: 0",                   // 3
+        "    frame: 0",                  // 4
+        "    position: [0, 0, 0]",       // 5
+        "    quaternion: [1, 0, 0, 0]",  // 6
+        "  - frame: 2.5",                // 7
+        "    position: [1, 0, 0]",       // 8
+        "    quaternion: [1, 0, 0, 0]",  // 9
+        "  - position: [2, 0, 0]",       // 10
+        "    quaternion: [1, 0, 0, 0]",  // 11
+        "  - frame: -3",                 // 12
+        "    position: [3, 0, 0]",       // 13
+        "    quaternion: [1, 0, 0, 0]",  // 14
+        "  - frame: 40",                 // 15
+        "    position: [4, 0, 0]",       // 16
+        "    quaternion: [1, 0, 0, 0]",  // 17
+        "  - time: 3.5",                 // 18
+        "    position: [5, 0, 0]",       // 19
+        "    quaternion: [1, 0, 0, 0]",  // 20
     }));
     REQUIRE_ERROR_AT(r, 4, 5, "key 0 has both 'time' and 'frame'; give one");
-    REQUIRE_ERROR_AT(r, 7, 12, "'frame' must be a whole frame number (0 or more), got 2.5; use 'time' for seconds");
+    REQUIRE_ERROR_AT(
+        r, 7, 12,
+        "'frame' must be a whole frame number (0 or more), got 2.5; use 'time' for seconds");
     REQUIRE_ERROR_AT(r, 10, 5, "key 2 has no 'time' (seconds) or 'frame'");
     REQUIRE_ERROR_AT(r, 12, 12, "'frame' must be a whole frame number (0 or more), got -3");
     // frame 40 at 10 fps is 4 s: the key after it, at 3.5 s, goes back in time.
@@ -369,16 +378,19 @@ TEST_CASE("a path needs at least 2 keys", "[yaml]") {
 
 TEST_CASE("each key has exactly one orientation form", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "keys:",                                          // 1
-        "  - time: 0",                                    // 2
-        "    position: [0, 0, 0]",                        // 3
-        "  - time: 1",                                    // 4
-        "    position: [1, 0, 0]",                        // 5
-        "    quaternion: [1, 0, 0, 0]",                   // 6
-        "    euler: {order: YXZ, degrees: [0, 0, 0]}",    // 7
+        "keys:",                                        // 1
+        "  - time: 0",                                  // 2
+        "    position: [0, 0, 0]",                      // 3
+        "  - time: 1",                                  // 4
+        "    position: [1, 0, 0]",                      // 5
+        "    quaternion: [1, 0, 0, 0]",                 // 6
+        "    euler: {order: YXZ, degrees: [0, 0, 0]}",  // 7
     }));
-    REQUIRE_ERROR_AT(r, 2, 5, "key 0 has no orientation; give exactly one of look_at, quaternion, euler, axis_angle");
-    REQUIRE_ERROR_AT(r, 7, 5, "key 1 has two orientations, 'quaternion' (line 6) and 'euler'; keep exactly one");
+    REQUIRE_ERROR_AT(
+        r, 2, 5,
+        "key 0 has no orientation; give exactly one of look_at, quaternion, euler, axis_angle");
+    REQUIRE_ERROR_AT(
+        r, 7, 5, "key 1 has two orientations, 'quaternion' (line 6) and 'euler'; keep exactly one");
     CHECK(countOf(r.diagnostics, Severity::Error) == 2);
 }
 
@@ -413,23 +425,24 @@ TEST_CASE("axis_angle needs a non-zero axis", "[yaml]") {
 
 TEST_CASE("look_at must not sit on the camera, up must not be along the view", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "keys:",                        // 1
-        "  - time: 0",                  // 2
-        "    position: [1, 2, 3]",      // 3
-        "    look_at: [1, 2, 3]",       // 4
-        "  - time: 1",                  // 5
-        "    position: [0, 0, 0]",      // 6
-        "    look_at: [0, 5, 0]",       // 7
-        "    up: [0, 2, 0]",            // 8
-        "  - time: 2",                  // 9
-        "    position: [0, 0, 0]",      // 10
-        "    look_at: [0, -3, 0]",      // 11
-        "  - time: 3",                  // 12
-        "    position: [0, 0, 0]",      // 13
-        "    look_at: [0, 0, 1]",       // 14
-        "    up: [0, 0, 0]",            // 15
+        "keys:",                    // 1
+        "  - time: 0",              // 2
+        "    position: [1, 2, 3]",  // 3
+        "    look_at: [1, 2, 3]",   // 4
+        "  - time: 1",              // 5
+        "    position: [0, 0, 0]",  // 6
+        "    look_at: [0, 5, 0]",   // 7
+        "    up: [0, 2, 0]",        // 8
+        "  - time: 2",              // 9
+        "    position: [0, 0, 0]",  // 10
+        "    look_at: [0, -3, 0]",  // 11
+        "  - time: 3",              // 12
+        "    position: [0, 0, 0]",  // 13
+        "    look_at: [0, 0, 1]",   // 14
+        "    up: [0, 0, 0]",        // 15
     }));
-    REQUIRE_ERROR_AT(r, 4, 14, "'look_at' [1, 2, 3] is the camera position; the view direction is undefined");
+    REQUIRE_ERROR_AT(r, 4, 14,
+                     "'look_at' [1, 2, 3] is the camera position; the view direction is undefined");
     REQUIRE_ERROR_AT(r, 8, 9, "'up' [0, 2, 0] is parallel to the view direction [0, 5, 0]");
     REQUIRE_ERROR_AT(r, 11, 14, "key 2 looks straight along the default up +y");
     REQUIRE_ERROR_AT(r, 15, 9, "'up' has zero length");
@@ -457,9 +470,12 @@ TEST_CASE("fps and size must be positive, fov inside (0, 180)", "[yaml]") {
     }
     SECTION("size") {
         const PathLoadResult r = parse(withTwoKeys({"size: [0, 240.5]"}));
-        REQUIRE_ERROR_AT(r, 1, 8, "the width in 'size' must be a positive whole number of pixels, got 0");
-        REQUIRE_ERROR_AT(r, 1, 11, "the height in 'size' must be a positive whole number of pixels, got 240.5");
-        REQUIRE_ERROR_AT(parse(withTwoKeys({"size: [320]"})), 1, 7, "'size' must be [width, height] in pixels, got 1 value");
+        REQUIRE_ERROR_AT(r, 1, 8,
+                         "the width in 'size' must be a positive whole number of pixels, got 0");
+        REQUIRE_ERROR_AT(
+            r, 1, 11, "the height in 'size' must be a positive whole number of pixels, got 240.5");
+        REQUIRE_ERROR_AT(parse(withTwoKeys({"size: [320]"})), 1, 7,
+                         "'size' must be [width, height] in pixels, got 1 value");
     }
     SECTION("fov") {
         const PathLoadResult r = parse(yamlLines({
@@ -477,8 +493,10 @@ TEST_CASE("fps and size must be positive, fov inside (0, 180)", "[yaml]") {
             "    quaternion: [1, 0, 0, 0]",
             "    fov: 179.5",
         }));
-        REQUIRE_ERROR_AT(r, 5, 10, "'fov' must be between 0 and 180 degrees (both excluded), got 0");
-        REQUIRE_ERROR_AT(r, 9, 10, "'fov' must be between 0 and 180 degrees (both excluded), got 180");
+        REQUIRE_ERROR_AT(r, 5, 10,
+                         "'fov' must be between 0 and 180 degrees (both excluded), got 0");
+        REQUIRE_ERROR_AT(r, 9, 10,
+                         "'fov' must be between 0 and 180 degrees (both excluded), got 180");
         CHECK(countOf(r.diagnostics, Severity::Error) == 2);
     }
 }
@@ -500,9 +518,11 @@ TEST_CASE("scene: resolved against the path file's folder, and must exist", "[ya
         CHECK(r.path.file == pathFile);
     }
     SECTION("a missing one is an error naming where it was looked for") {
-        const PathLoadResult r = parsePathText(withTwoKeys({"scene: ../scenes/nowhere.pov"}), pathFile);
-        REQUIRE_ERROR_AT(r, 1, 8, "scene file '../scenes/nowhere.pov' does not exist (looked for " +
-                                      (root / "scenes" / "nowhere.pov").lexically_normal().string());
+        const PathLoadResult r =
+            parsePathText(withTwoKeys({"scene: ../scenes/nowhere.pov"}), pathFile);
+        REQUIRE_ERROR_AT(r, 1, 8,
+                         "scene file '../scenes/nowhere.pov' does not exist (looked for " +
+                             (root / "scenes" / "nowhere.pov").lexically_normal().string());
         CHECK(r.diagnostics.front().where.file == pathFile.string());
     }
     SECTION("a directory is not a scene") {
@@ -513,22 +533,22 @@ TEST_CASE("scene: resolved against the path file's folder, and must exist", "[ya
 
 TEST_CASE("all problems of a file come in one run, in file order", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "fps: 0",                        // 1
-        "size: [320, -1]",               // 2
+        "fps: 0",                               // 1
+        "size: [320, -1]",                      // 2
         "interpolation: {orientation: squid}",  // 3
-        "keys:",                         // 4
-        "  - time: 0",                   // 5
-        "    position: [0, 0]",          // 6
-        "    quaternion: [0, 0, 0, 0]",  // 7
-        "  - time: 0",                   // 8
-        "    position: [1, 0, 0]",       // 9
-        "    look_at: [1, 0, 0]",        // 10
-        "    fov: 200",                  // 11
+        "keys:",                                // 4
+        "  - time: 0",                          // 5
+        "    position: [0, 0]",                 // 6
+        "    quaternion: [0, 0, 0, 0]",         // 7
+        "  - time: 0",                          // 8
+        "    position: [1, 0, 0]",              // 9
+        "    look_at: [1, 0, 0]",               // 10
+        "    fov: 200",                         // 11
     }));
     INFO(dump(r.diagnostics));
     REQUIRE(countOf(r.diagnostics, Severity::Error) == 8);
     CHECK(hasErrors(r.diagnostics));
-    const std::vector<std::pair<int, int>> expected = {{1, 6},  {2, 13}, {3, 30}, {6, 15},
+    const std::vector<std::pair<int, int>> expected = {{1, 6},  {2, 13}, {3, 30},  {6, 15},
                                                        {7, 17}, {8, 11}, {10, 14}, {11, 10}};
     for (std::size_t i = 0; i < expected.size(); ++i) {
         CHECK(r.diagnostics[i].where.line == expected[i].first);
@@ -555,17 +575,19 @@ TEST_CASE("loadPathFile reports an unreadable file without a position", "[yaml]"
 
 TEST_CASE("look-at mode needs look_at in every key", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "interpolation:",               // 1
-        "  orientation: look-at",       // 2
-        "keys:",                        // 3
-        "  - time: 0",                  // 4
-        "    position: [0, 0, 0]",      // 5
-        "    look_at: [0, 0, 1]",       // 6
-        "  - time: 1",                  // 7
-        "    position: [1, 0, 0]",      // 8
-        "    quaternion: [1, 0, 0, 0]", // 9
+        "interpolation:",                // 1
+        "  orientation: look-at",        // 2
+        "keys:",                         // 3
+        "  - time: 0",                   // 4
+        "    position: [0, 0, 0]",       // 5
+        "    look_at: [0, 0, 1]",        // 6
+        "  - time: 1",                   // 7
+        "    position: [1, 0, 0]",       // 8
+        "    quaternion: [1, 0, 0, 0]",  // 9
     }));
-    REQUIRE_ERROR_AT(r, 7, 5, "orientation: look-at needs a 'look_at' in every key; key 1 (line 7) is oriented by 'quaternion' instead");
+    REQUIRE_ERROR_AT(r, 7, 5,
+                     "orientation: look-at needs a 'look_at' in every key; key 1 (line 7) is "
+                     "oriented by 'quaternion' instead");
     // The same check runs for a mode chosen on the command line.
     const PathLoadResult squad = parse(yamlLines({
         "keys:",
@@ -580,22 +602,25 @@ TEST_CASE("look-at mode needs look_at in every key", "[yaml]") {
     const std::vector<Diagnostic> lookAt = checkPathForMode(squad.path, OrientationMode::LookAt);
     REQUIRE(lookAt.size() == 1);
     CHECK(lookAt[0].where.line == 5);
-    CHECK(lookAt[0].message.find("key 1 (line 5) is oriented by 'axis_angle' instead") != std::string::npos);
+    CHECK(lookAt[0].message.find("key 1 (line 5) is oriented by 'axis_angle' instead") !=
+          std::string::npos);
 }
 
 TEST_CASE("look-at: a target the camera flies through is an error between keys", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
         "interpolation: {orientation: look-at, position: linear}",  // 1
-        "keys:",                          // 2
-        "  - time: 0",                    // 3
-        "    position: [0, 0, -1]",       // 4
-        "    look_at: [0, 0, 0]",         // 5
-        "  - time: 1",                    // 6
-        "    position: [0, 0, 1]",        // 7
-        "    look_at: [0, 0, 0]",         // 8
-        "    up: [0, 1, 0]",              // 9
+        "keys:",                                                    // 2
+        "  - time: 0",                                              // 3
+        "    position: [0, 0, -1]",                                 // 4
+        "    look_at: [0, 0, 0]",                                   // 5
+        "  - time: 1",                                              // 6
+        "    position: [0, 0, 1]",                                  // 7
+        "    look_at: [0, 0, 0]",                                   // 8
+        "    up: [0, 1, 0]",                                        // 9
     }));
-    REQUIRE_ERROR_AT(r, 3, 5, "between key 0 (line 3) and key 1 (line 6) the camera reaches its interpolated look_at target (near t = 0.500 s)");
+    REQUIRE_ERROR_AT(r, 3, 5,
+                     "between key 0 (line 3) and key 1 (line 6) the camera reaches its "
+                     "interpolated look_at target (near t = 0.500 s)");
 }
 
 TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
@@ -611,10 +636,11 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
         }));
         REQUIRE(!hasErrors(r.diagnostics));
         REQUIRE(r.diagnostics.size() == 1);
-        REQUIRE_WARNING_AT(r, 5, 5, "key 1 (line 5) is written 270.0 degrees round from key 0 (line 2); "
-                                    "squad takes the shorter way: 90.0 degrees about the world axis "
-                                    "[0.000, -1.000, 0.000] (a turn to the left). Add a key in between "
-                                    "if you meant the long way");
+        REQUIRE_WARNING_AT(r, 5, 5,
+                           "key 1 (line 5) is written 270.0 degrees round from key 0 (line 2); "
+                           "squad takes the shorter way: 90.0 degrees about the world axis "
+                           "[0.000, -1.000, 0.000] (a turn to the left). Add a key in between "
+                           "if you meant the long way");
     }
     SECTION("an exact half turn: both ways are equally short") {
         const PathLoadResult r = parse(yamlLines({
@@ -628,10 +654,11 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
             "    quaternion: [0, 0, 1, 0]",
         }));
         REQUIRE(r.diagnostics.size() == 1);
-        REQUIRE_WARNING_AT(r, 6, 5, "key 1 (line 6) is a half turn (180 degrees) from key 0 (line 3): both "
-                                    "ways round are equally short; slerp turns about the world axis "
-                                    "[0.000, 1.000, 0.000] (a turn to the right). Add a key in between to "
-                                    "choose the way");
+        REQUIRE_WARNING_AT(r, 6, 5,
+                           "key 1 (line 6) is a half turn (180 degrees) from key 0 (line 3): both "
+                           "ways round are equally short; slerp turns about the world axis "
+                           "[0.000, 1.000, 0.000] (a turn to the right). Add a key in between to "
+                           "choose the way");
     }
     SECTION("a quaternion written in the far hemisphere") {
         // 20 degrees of pitch written with a negated second key: 340 degrees as written.
@@ -645,7 +672,8 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
             "    quaternion: [-0.984807753012208, 0.17364817766693, 0, 0]",
         }));
         REQUIRE_WARNING_AT(r, 5, 5, "is written 340.0 degrees round");
-        REQUIRE_WARNING_AT(r, 5, 5, "20.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
+        REQUIRE_WARNING_AT(
+            r, 5, 5, "20.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
     }
     SECTION("turns under 180 degrees and look_at keys give no warning") {
         const PathLoadResult r = parse(yamlLines({
@@ -678,38 +706,42 @@ TEST_CASE("warning: orientation: euler sweeps as written", "[yaml]") {
         "    euler: {order: YXZ, degrees: [10, 0, 0]}",   // 9
     }));
     REQUIRE(r.diagnostics.size() == 1);
-    REQUIRE_WARNING_AT(r, 7, 5, "orientation: euler sweeps the YXZ angles from key 0 (line 4) as written: "
-                                "the first angle (about Y) by 340.0 degrees (350.0 -> 10.0); the "
-                                "quaternion modes turn 20.0 degrees the short way. Add a key in "
-                                "between to remove the doubt");
+    REQUIRE_WARNING_AT(r, 7, 5,
+                       "orientation: euler sweeps the YXZ angles from key 0 (line 4) as written: "
+                       "the first angle (about Y) by 340.0 degrees (350.0 -> 10.0); the "
+                       "quaternion modes turn 20.0 degrees the short way. Add a key in "
+                       "between to remove the doubt");
 }
 
-TEST_CASE("warning: Euler keys within 5 degrees of gimbal lock under orientation: euler", "[yaml]") {
+TEST_CASE("warning: Euler keys within 5 degrees of gimbal lock under orientation: euler",
+          "[yaml]") {
     const auto text = [](const char* mode) {
         return yamlLines({
-            "interpolation:",                                    // 1
-            mode,                                                // 2
-            "keys:",                                             // 3
-            "  - time: 0",                                       // 4
-            "    position: [0, 0, 0]",                           // 5
-            "    euler: {order: YXZ, degrees: [0, 0, 0]}",       // 6
-            "  - time: 1",                                       // 7
-            "    position: [1, 0, 0]",                           // 8
-            "    euler: {order: YXZ, degrees: [0, 87, 0]}",      // 9
-            "  - time: 2",                                       // 10
-            "    position: [2, 0, 0]",                           // 11
-            "    axis_angle: {axis: [1, 0, 0], degrees: -89}",   // 12
-            "  - time: 3",                                       // 13
-            "    position: [3, 0, 0]",                           // 14
-            "    euler: {order: YXZ, degrees: [0, 80, 0]}",      // 15
+            "interpolation:",                                   // 1
+            mode,                                               // 2
+            "keys:",                                            // 3
+            "  - time: 0",                                      // 4
+            "    position: [0, 0, 0]",                          // 5
+            "    euler: {order: YXZ, degrees: [0, 0, 0]}",      // 6
+            "  - time: 1",                                      // 7
+            "    position: [1, 0, 0]",                          // 8
+            "    euler: {order: YXZ, degrees: [0, 87, 0]}",     // 9
+            "  - time: 2",                                      // 10
+            "    position: [2, 0, 0]",                          // 11
+            "    axis_angle: {axis: [1, 0, 0], degrees: -89}",  // 12
+            "  - time: 3",                                      // 13
+            "    position: [3, 0, 0]",                          // 14
+            "    euler: {order: YXZ, degrees: [0, 80, 0]}",     // 15
         });
     };
     const PathLoadResult r = parse(text("  orientation: euler"));
     INFO(dump(r.diagnostics));
     REQUIRE(r.diagnostics.size() == 2);
-    REQUIRE_WARNING_AT(r, 7, 5, "key 1 (line 7) is 3.00 degrees from gimbal lock in YXZ (middle angle 87.00)");
+    REQUIRE_WARNING_AT(
+        r, 7, 5, "key 1 (line 7) is 3.00 degrees from gimbal lock in YXZ (middle angle 87.00)");
     // A key written otherwise is converted to YXZ first, then checked.
-    REQUIRE_WARNING_AT(r, 10, 5, "key 2 (line 10) is 1.00 degrees from gimbal lock in YXZ (middle angle -89.00)");
+    REQUIRE_WARNING_AT(
+        r, 10, 5, "key 2 (line 10) is 1.00 degrees from gimbal lock in YXZ (middle angle -89.00)");
     // Not a concern of the quaternion modes.
     CHECK(parse(text("  orientation: squad")).diagnostics.empty());
 }
@@ -740,7 +772,9 @@ TEST_CASE("warning: speed: constant where the camera does not move", "[yaml]") {
         "    axis_angle: {axis: [0, 1, 0], degrees: 90}",
     }));
     REQUIRE(hover.diagnostics.size() == 1);
-    REQUIRE_WARNING_AT(hover, 6, 5, "the camera does not move between key 0 (line 3) and key 1 (line 6), so what happens there (a 90.0 degree turn) takes no time");
+    REQUIRE_WARNING_AT(hover, 6, 5,
+                       "the camera does not move between key 0 (line 3) and key 1 (line 6), so "
+                       "what happens there (a 90.0 degree turn) takes no time");
 }
 
 TEST_CASE("every shipped path in paths/ loads without errors", "[yaml][paths]") {
@@ -748,10 +782,12 @@ TEST_CASE("every shipped path in paths/ loads without errors", "[yaml][paths]") 
     std::vector<std::filesystem::path> files;
     if (std::filesystem::is_directory(dir)) {
         for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-            if (entry.path().extension() == ".yaml") files.push_back(entry.path());
+            if (entry.path().extension() == ".yaml")
+                files.push_back(entry.path());
         }
     }
-    if (files.empty()) WARN("no paths/*.yaml in the source tree yet: nothing to check");
+    if (files.empty())
+        WARN("no paths/*.yaml in the source tree yet: nothing to check");
     for (const std::filesystem::path& file : files) {
         const PathLoadResult r = loadPathFile(file);
         INFO(file.string() << "\n" << dump(r.diagnostics));

@@ -21,17 +21,21 @@ inline std::string yamlLines(std::initializer_list<const char*> lines) {
     return text;
 }
 
-inline PathLoadResult parse(const std::string& text) { return parsePathText(text, "test.yaml"); }
+inline PathLoadResult parse(const std::string& text) {
+    return parsePathText(text, "test.yaml");
+}
 
 inline std::string dump(const std::vector<Diagnostic>& diagnostics) {
     std::string text;
-    for (const Diagnostic& d : diagnostics) text += formatDiagnostic(d) + "\n";
+    for (const Diagnostic& d : diagnostics)
+        text += formatDiagnostic(d) + "\n";
     return text.empty() ? "(no diagnostics)" : text;
 }
 
 inline std::size_t countOf(const std::vector<Diagnostic>& diagnostics, Severity severity) {
     std::size_t n = 0;
-    for (const Diagnostic& d : diagnostics) n += d.severity == severity ? 1 : 0;
+    for (const Diagnostic& d : diagnostics)
+        n += d.severity == severity ? 1 : 0;
     return n;
 }
 
@@ -51,17 +55,16 @@ inline bool hasDiagnostic(const std::vector<Diagnostic>& diagnostics, Severity s
 
 /// Asserts an error at LINE:COL whose message contains TEXT, printing all
 /// diagnostics when it fails.
-#define REQUIRE_ERROR_AT(result, line, column, text)                                          \
-    do {                                                                                      \
-        INFO(::flypath::test::dump((result).diagnostics));                                    \
+#define REQUIRE_ERROR_AT(result, line, column, text)                                             \
+    do {                                                                                         \
+        INFO(::flypath::test::dump((result).diagnostics));                                       \
         REQUIRE(::flypath::test::hasDiagnostic((result).diagnostics, ::flypath::Severity::Error, \
-                                               line, column, text));                          \
+                                               line, column, text));                             \
     } while (false)
 
-#define REQUIRE_WARNING_AT(result, line, column, text)                                     \
-    do {                                                                                   \
-        INFO(::flypath::test::dump((result).diagnostics));                                 \
-        REQUIRE(::flypath::test::hasDiagnostic((result).diagnostics,                       \
-                                               ::flypath::Severity::Warning, line, column, \
-                                               text));                                     \
+#define REQUIRE_WARNING_AT(result, line, column, text)                                             \
+    do {                                                                                           \
+        INFO(::flypath::test::dump((result).diagnostics));                                         \
+        REQUIRE(::flypath::test::hasDiagnostic((result).diagnostics, ::flypath::Severity::Warning, \
+                                               line, column, text));                               \
     } while (false)

@@ -33,14 +33,17 @@ CameraPath pathOf(std::vector<Keyframe> keys, PositionMode mode = PositionMode::
     return p;
 }
 
-Quat yaw(double deg) { return quatFromAxisAngle(Vec3(0, 1, 0), radians(deg)); }
+Quat yaw(double deg) {
+    return quatFromAxisAngle(Vec3(0, 1, 0), radians(deg));
+}
 
 /// Uneven times and distances: the case where uniform formulas go wrong.
 CameraPath unevenPath(PositionMode mode) {
-    return pathOf({keyAt(0.0, Vec3(0, 0, 0), yaw(0), 60), keyAt(0.5, Vec3(1, 0.5, 2), yaw(30), 50),
-                   keyAt(3.0, Vec3(6, 1, 3), yaw(80), 40), keyAt(3.5, Vec3(6.5, 1, 5), yaw(120), 45),
-                   keyAt(6.0, Vec3(2, 0, 9), yaw(150), 70)},
-                  mode);
+    return pathOf(
+        {keyAt(0.0, Vec3(0, 0, 0), yaw(0), 60), keyAt(0.5, Vec3(1, 0.5, 2), yaw(30), 50),
+         keyAt(3.0, Vec3(6, 1, 3), yaw(80), 40), keyAt(3.5, Vec3(6.5, 1, 5), yaw(120), 45),
+         keyAt(6.0, Vec3(2, 0, 9), yaw(150), 70)},
+        mode);
 }
 
 /// Classic Barry-Goldman pyramid for one segment (p1 -> p2) of a centripetal curve.
@@ -107,8 +110,9 @@ TEST_CASE("every position and orientation mode passes through every key", "[samp
 
 TEST_CASE("catmull-rom with even keys is the uniform Catmull-Rom spline", "[sampling]") {
     const Vec3 p0(0, 0, 0), p1(1, 2, 0), p2(3, 2, 1), p3(4, 0, 5);
-    const CameraPath p = pathOf({keyAt(0, p0, identityQuat(), 40), keyAt(1, p1, identityQuat(), 50),
-                                 keyAt(2, p2, identityQuat(), 80), keyAt(3, p3, identityQuat(), 60)});
+    const CameraPath p =
+        pathOf({keyAt(0, p0, identityQuat(), 40), keyAt(1, p1, identityQuat(), 50),
+                keyAt(2, p2, identityQuat(), 80), keyAt(3, p3, identityQuat(), 60)});
     const PathSampler sampler(p, OrientationMode::Slerp);
     // Uniform Catmull-Rom at the middle of segment 1: (-p0 + 9 p1 + 9 p2 - p3) / 16.
     CHECK(glm::length(sampler.poseAt(1.5).position - (-p0 + 9.0 * p1 + 9.0 * p2 - p3) / 16.0) <
@@ -156,7 +160,8 @@ TEST_CASE("centripetal positions lie on the Barry-Goldman curve (alpha 0.5)", "[
         double best = lo;
         for (int k = 0; k <= 400; ++k) {
             const double u = lo + (hi - lo) * k / 400.0;
-            if (distance(u) < distance(best)) best = u;
+            if (distance(u) < distance(best))
+                best = u;
         }
         lo = std::max(previousU, best - (hi - lo) / 400.0);
         hi = std::min(u2, best + (hi - lo) / 400.0);
@@ -210,7 +215,8 @@ TEST_CASE("speed: constant moves at constant speed along the curve (0.1% of the 
         CHECK(keyTimes.front() == t0);
         CHECK(keyTimes.back() == Approx(t1));
         for (std::size_t k = 0; k < p.keys.size(); ++k) {
-            if (k > 0) CHECK(keyTimes[k] > keyTimes[k - 1]);
+            if (k > 0)
+                CHECK(keyTimes[k] > keyTimes[k - 1]);
             // Orientation and fov follow the reparameterized time.
             const Pose atKey = sampler.poseAt(keyTimes[k]);
             CHECK(glm::length(atKey.position - p.keys[k].position) < 1e-9);
@@ -228,8 +234,8 @@ TEST_CASE("speed: constant moves at constant speed along the curve (0.1% of the 
 
 TEST_CASE("angular velocity: slerp turns at angle / duration, with and without constant speed",
           "[sampling]") {
-    CameraPath p = pathOf({keyAt(0, Vec3(0), yaw(0)), keyAt(2, Vec3(4, 0, 0), yaw(90))},
-                          PositionMode::Linear);
+    CameraPath p =
+        pathOf({keyAt(0, Vec3(0), yaw(0)), keyAt(2, Vec3(4, 0, 0), yaw(90))}, PositionMode::Linear);
     const PathSampler keyed(p, OrientationMode::Slerp);
     const Vec3 w = keyed.angularVelocity(1.0);
     CHECK(w.y == Approx(radians(90) / 2.0).epsilon(1e-7));
@@ -244,7 +250,8 @@ TEST_CASE("angular velocity: slerp turns at angle / duration, with and without c
         for (double t : {0.3, 1.7, 2.9, 4.4, 5.5}) {
             const double dt = 1e-5;
             Quat r = s.poseAt(t + dt).orientation * conjugate(s.poseAt(t - dt).orientation);
-            if (r.w < 0) r = -r;
+            if (r.w < 0)
+                r = -r;
             const Vec3 fd = rotationVector(r) / (2 * dt);
             INFO(toString(mode) << " t = " << t);
             CHECK(glm::length(s.angularVelocity(t) - fd) < 1e-5 * std::max(1.0, glm::length(fd)));

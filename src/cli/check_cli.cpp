@@ -14,9 +14,8 @@ void addCheckCommand(CLI::App& app, CommandRunner& run) {
         "every orientation mode, and the warnings. Exit 0 clean, 1 warnings, 2 errors.");
     cmd->footer("Example: flypath check paths/flythrough.yaml");
     cmd->add_option("PATH", options->pathFile, "The path file (YAML)")->required();
-    cmd->callback([&run, options] {
-        run = [options] { return runCheck(*options, std::cout, std::cerr); };
-    });
+    cmd->callback(
+        [&run, options] { run = [options] { return runCheck(*options, std::cout, std::cerr); }; });
 }
 
 }  // namespace flypath::cli

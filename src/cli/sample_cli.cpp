@@ -36,7 +36,8 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
             parseOrientationMode(flags->orientation, mode);
             flags->options.orientation = mode;
         }
-        if (cmd->count("--fps") > 0) flags->options.fps = flags->fps;
+        if (cmd->count("--fps") > 0)
+            flags->options.fps = flags->fps;
         flags->options.format = flags->format == "json" ? SampleFormat::Json : SampleFormat::Csv;
         run = [flags] { return runSample(flags->options, std::cout, std::cerr); };
     });

@@ -26,7 +26,8 @@ int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
     if (warnings > 0) {
         text << "\n";
         printDiagnostics(text, loaded.diagnostics);
-        text << "\n" << options.pathFile.string() << ": valid, " << warnings
+        text << "\n"
+             << options.pathFile.string() << ": valid, " << warnings
              << (warnings == 1 ? " warning" : " warnings") << "\n";
     } else {
         text << "\n" << options.pathFile.string() << ": valid, no warnings\n";

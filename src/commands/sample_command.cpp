@@ -13,7 +13,8 @@ namespace flypath {
 namespace {
 
 std::string number(double v) {
-    if (v == 0.0) v = 0.0;  // no "-0"
+    if (v == 0.0)
+        v = 0.0;  // no "-0"
     char text[40];
     std::snprintf(text, sizeof text, "%.17g", v);
     return text;
@@ -23,10 +24,18 @@ std::string jsonString(const std::string& s) {
     std::string out = "\"";
     for (char c : s) {
         switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\t': out += "\\t"; break;
+            case '"':
+                out += "\\\"";
+                break;
+            case '\\':
+                out += "\\\\";
+                break;
+            case '\n':
+                out += "\\n";
+                break;
+            case '\t':
+                out += "\\t";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20) {
                     char escaped[8];
@@ -54,17 +63,17 @@ void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
 }
 
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses) {
-    out << "{\n  \"path\": " << jsonString(path.file.string()) << ",\n  \"orientation\": "
-        << jsonString(std::string(toString(path.orientation))) << ",\n  \"fps\": "
-        << number(path.fps) << ",\n  \"frames\": [";
+    out << "{\n  \"path\": " << jsonString(path.file.string())
+        << ",\n  \"orientation\": " << jsonString(std::string(toString(path.orientation)))
+        << ",\n  \"fps\": " << number(path.fps) << ",\n  \"frames\": [";
     for (std::size_t i = 0; i < poses.size(); ++i) {
         const Pose& p = poses[i];
         const Quat& q = p.orientation;
         out << (i == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
             << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x)
             << ", " << number(p.position.y) << ", " << number(p.position.z)
-            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", "
-            << number(q.y) << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
+            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", " << number(q.y)
+            << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
     }
     out << "\n  ]\n}\n";
 }
@@ -82,7 +91,8 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
         printDiagnostics(err, e.diagnostics());
         return static_cast<int>(ExitCode::BadInput);
     }
-    if (options.fps) path.fps = *options.fps;
+    if (options.fps)
+        path.fps = *options.fps;
     const std::vector<Pose> poses = sampleTrack(path, path.orientation);
     // Everything is computed before anything is written.
     std::ostringstream text;

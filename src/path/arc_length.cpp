@@ -7,8 +7,8 @@ namespace flypath {
 
 namespace {
 // Gauss-Legendre, 5 points on [-1, 1].
-constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
-                              0.5384693101056831, 0.9061798459386640};
+constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                              0.9061798459386640};
 constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                 0.4786286704993665, 0.2369268850561891};
 }  // namespace
@@ -33,7 +33,8 @@ double ArcLengthTable::integrate(double a, double b) const {
     const double half = 0.5 * (b - a);
     const double mid = 0.5 * (a + b);
     double sum = 0.0;
-    for (int k = 0; k < 5; ++k) sum += kWeights[k] * glm::length(curves_->velocity(mid + half * kNodes[k]));
+    for (int k = 0; k < 5; ++k)
+        sum += kWeights[k] * glm::length(curves_->velocity(mid + half * kNodes[k]));
     return sum * half;
 }
 
@@ -46,21 +47,25 @@ double ArcLengthTable::lengthAt(double t) const {
 }
 
 double ArcLengthTable::timeAtLength(double s) const {
-    if (s <= 0.0) return times_.front();
-    if (s >= lengths_.back()) return times_.back();
+    if (s <= 0.0)
+        return times_.front();
+    if (s >= lengths_.back())
+        return times_.back();
     const auto it = std::upper_bound(lengths_.begin(), lengths_.end(), s);
     std::size_t k = static_cast<std::size_t>(it - lengths_.begin()) - 1;
     k = std::min(k, times_.size() - 2);
     double lo = times_[k];
     double hi = times_[k + 1];
     const double pieceLength = lengths_[k + 1] - lengths_[k];
-    if (pieceLength <= 0.0) return lo;
+    if (pieceLength <= 0.0)
+        return lo;
     // Start from linear interpolation in the piece, then Newton on
     // f(t) = s(t) - s with bisection whenever a step leaves the bracket.
     double t = lo + (hi - lo) * (s - lengths_[k]) / pieceLength;
     for (int iteration = 0; iteration < 50; ++iteration) {
         const double f = lengths_[k] + integrate(times_[k], t) - s;
-        if (std::fabs(f) <= 1e-13 * lengths_.back()) break;
+        if (std::fabs(f) <= 1e-13 * lengths_.back())
+            break;
         if (f > 0.0) {
             hi = t;
         } else {
@@ -68,8 +73,10 @@ double ArcLengthTable::timeAtLength(double s) const {
         }
         const double speed = glm::length(curves_->velocity(t));
         double next = speed > 0.0 ? t - f / speed : 0.5 * (lo + hi);
-        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        if (hi - lo <= 1e-15 * std::max(1.0, std::fabs(t))) break;
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        if (hi - lo <= 1e-15 * std::max(1.0, std::fabs(t)))
+            break;
         t = next;
     }
     return t;

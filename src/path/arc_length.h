@@ -14,7 +14,7 @@ namespace flypath {
 /// segment; inverted by safeguarded Newton steps. Far more accurate than the
 /// 0.1% of the path length `speed: constant` promises (tested).
 class ArcLengthTable {
-public:
+  public:
     ArcLengthTable(const PathCurves& curves, int subdivisions = 64);
 
     double totalLength() const { return lengths_.back(); }
@@ -25,7 +25,7 @@ public:
     /// Length of key segment i (between key i and key i + 1).
     double segmentLength(std::size_t i) const;
 
-private:
+  private:
     double integrate(double a, double b) const;
 
     const PathCurves* curves_;

@@ -6,9 +6,12 @@ namespace flypath {
 
 std::string_view toString(PositionMode mode) {
     switch (mode) {
-        case PositionMode::CatmullRom: return "catmull-rom";
-        case PositionMode::Centripetal: return "centripetal";
-        case PositionMode::Linear: return "linear";
+        case PositionMode::CatmullRom:
+            return "catmull-rom";
+        case PositionMode::Centripetal:
+            return "centripetal";
+        case PositionMode::Linear:
+            return "linear";
     }
     return "catmull-rom";
 }
@@ -19,10 +22,14 @@ std::string_view toString(SpeedMode mode) {
 
 std::string_view toString(OrientationForm form) {
     switch (form) {
-        case OrientationForm::LookAt: return "look_at";
-        case OrientationForm::Quaternion: return "quaternion";
-        case OrientationForm::Euler: return "euler";
-        case OrientationForm::AxisAngle: return "axis_angle";
+        case OrientationForm::LookAt:
+            return "look_at";
+        case OrientationForm::Quaternion:
+            return "quaternion";
+        case OrientationForm::Euler:
+            return "euler";
+        case OrientationForm::AxisAngle:
+            return "axis_angle";
     }
     return "quaternion";
 }

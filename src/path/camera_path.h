@@ -47,7 +47,7 @@ struct Keyframe {
     std::optional<EulerSequence> eulerOrder;  ///< set for euler keys
     EulerAngles eulerDegrees{0.0};            ///< as written, for euler keys
     double fov = 60.0;                        ///< horizontal degrees
-    SourceLocation where;  ///< the key's first field (just after its `-`)
+    SourceLocation where;                     ///< the key's first field (just after its `-`)
 };
 
 struct CameraPath {

@@ -52,14 +52,18 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
         const bool signedForms =
             a.form != OrientationForm::LookAt && b.form != OrientationForm::LookAt;
         double d = dot(a.orientation, b.orientation);
-        if (!signedForms) d = std::fabs(d);
+        if (!signedForms)
+            d = std::fabs(d);
         const double written = degrees(2.0 * std::acos(std::clamp(d, -1.0, 1.0)));
-        if (written < 180.0 - 1e-6) continue;
+        if (written < 180.0 - 1e-6)
+            continue;
         Quat turn = b.orientation * conjugate(a.orientation);
-        if (turn.w < 0.0) turn = -turn;
+        if (turn.w < 0.0)
+            turn = -turn;
         const double shortest = std::min(written, 360.0 - written);
         Vec3 axis(turn.x, turn.y, turn.z);
-        if (glm::length(axis) > 0.0) axis = glm::normalize(axis);
+        if (glm::length(axis) > 0.0)
+            axis = glm::normalize(axis);
         const std::string direction = describeTurnDirection(rotate(conjugate(a.orientation), axis));
         const std::string way = "about the world axis " + axisText(axis) +
                                 (direction.empty() ? std::string() : " (" + direction + ")");
@@ -88,8 +92,10 @@ void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
             std::string sweeps;
             for (int c = 0; c < 3; ++c) {
                 const double delta = angles[i][c] - angles[i - 1][c];
-                if (std::fabs(delta) < 180.0 - 1e-6) continue;
-                if (!sweeps.empty()) sweeps += ", ";
+                if (std::fabs(delta) < 180.0 - 1e-6)
+                    continue;
+                if (!sweeps.empty())
+                    sweeps += ", ";
                 sweeps += std::string("the ") + kOrdinals[c] + " angle (about " +
                           axisLetter(seq, c) + ") by " + fixed(std::fabs(delta)) + " degrees (" +
                           fixed(angles[i - 1][c]) + " -> " + fixed(angles[i][c]) + ")";
@@ -98,10 +104,9 @@ void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
                 const double shortest =
                     degrees(angleBetween(path.keys[i - 1].orientation, path.keys[i].orientation));
                 out.push_back(warningAt(
-                    path.keys[i], "orientation: euler sweeps the " + seq.name() +
-                                      " angles from " + describeKey(path, i - 1) +
-                                      " as written: " + sweeps + "; the quaternion modes turn " +
-                                      fixed(shortest) +
+                    path.keys[i], "orientation: euler sweeps the " + seq.name() + " angles from " +
+                                      describeKey(path, i - 1) + " as written: " + sweeps +
+                                      "; the quaternion modes turn " + fixed(shortest) +
                                       " degrees the short way. Add a key in between to remove "
                                       "the doubt"));
             }
@@ -110,8 +115,9 @@ void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
         if (distance < kGimbalWarningDegrees) {
             out.push_back(warningAt(
                 path.keys[i],
-                describeKey(path, i) + " is " + fixed(distance, 2) + " degrees from gimbal lock in " +
-                    seq.name() + " (middle angle " + fixed(angles[i][1], 2) +
+                describeKey(path, i) + " is " + fixed(distance, 2) +
+                    " degrees from gimbal lock in " + seq.name() + " (middle angle " +
+                    fixed(angles[i][1], 2) +
                     "): near it, per-channel Euler interpolation swings the first and third "
                     "angles (about " +
                     axisLetter(seq, 0) + " and " + axisLetter(seq, 2) +
@@ -143,7 +149,8 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
                 break;
             }
             const Vec3 up = curves.up(t);
-            if (!(glm::length(up) > 1e-12)) continue;
+            if (!(glm::length(up) > 1e-12))
+                continue;
             const double sine =
                 glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));
             const double angle = degrees(std::asin(std::min(1.0, sine)));
@@ -155,12 +162,12 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
         const std::string between =
             "between " + describeKey(path, i) + " and " + describeKey(path, i + 1);
         if (reachesTarget) {
-            out.push_back(errorAt(path.keys[i],
-                                  "orientation: look-at: " + between +
-                                      " the camera reaches its interpolated look_at target "
-                                      "(near t = " +
-                                      fixed(reachesAt, 3) +
-                                      " s), where the view direction is undefined"));
+            out.push_back(
+                errorAt(path.keys[i], "orientation: look-at: " + between +
+                                          " the camera reaches its interpolated look_at target "
+                                          "(near t = " +
+                                          fixed(reachesAt, 3) +
+                                          " s), where the view direction is undefined"));
         } else if (smallestAngle < 1e-4) {
             out.push_back(errorAt(path.keys[i], "orientation: look-at: " + between +
                                                     " the view direction becomes parallel to the "
@@ -169,8 +176,8 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
                                                     " s), where the roll is undefined"));
         } else if (smallestAngle < kNearUpWarningDegrees) {
             out.push_back(warningAt(path.keys[i],
-                                    "orientation: look-at: " + between +
-                                        " the view comes within " + fixed(smallestAngle, 2) +
+                                    "orientation: look-at: " + between + " the view comes within " +
+                                        fixed(smallestAngle, 2) +
                                         " degrees of the interpolated up (near t = " +
                                         fixed(smallestAt, 3) + " s): the camera rolls fast there"));
         }
@@ -189,16 +196,17 @@ void checkConstantSpeed(const CameraPath& path, std::vector<Diagnostic>& out) {
         return;
     }
     for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
-        if (lengths.segmentLength(i) > 1e-6 * total) continue;
+        if (lengths.segmentLength(i) > 1e-6 * total)
+            continue;
         const Keyframe& a = path.keys[i];
         const Keyframe& b = path.keys[i + 1];
         const double turn = degrees(angleBetween(a.orientation, b.orientation));
-        if (turn < 1e-6 && a.fov == b.fov) continue;
+        if (turn < 1e-6 && a.fov == b.fov)
+            continue;
         out.push_back(warningAt(
             b, "speed: constant: the camera does not move between " + describeKey(path, i) +
                    " and " + describeKey(path, i + 1) + ", so what happens there (a " +
-                   fixed(turn) +
-                   " degree turn" + (a.fov != b.fov ? ", a zoom" : "") +
+                   fixed(turn) + " degree turn" + (a.fov != b.fov ? ", a zoom" : "") +
                    ") takes no time and jumps. Move the camera a little, or use speed: keyed"));
     }
 }
@@ -207,27 +215,36 @@ void checkConstantSpeed(const CameraPath& path, std::vector<Diagnostic>& out) {
 
 std::string describeTurnDirection(const Vec3& localAxis) {
     const double length = glm::length(localAxis);
-    if (!(length > 0.0)) return "";
+    if (!(length > 0.0))
+        return "";
     const Vec3 a = localAxis / length;
     // q rotates camera-local axes into world axes, in POV-Ray's frame (+x right,
     // +y up, +z forward): a positive turn about local +y takes forward to the
     // right, about +x forward goes down, about +z the right side goes up.
-    if (a.y > 0.9) return "a turn to the right";
-    if (a.y < -0.9) return "a turn to the left";
-    if (a.x > 0.9) return "pitching down";
-    if (a.x < -0.9) return "pitching up";
-    if (a.z > 0.9) return "rolling anticlockwise";
-    if (a.z < -0.9) return "rolling clockwise";
+    if (a.y > 0.9)
+        return "a turn to the right";
+    if (a.y < -0.9)
+        return "a turn to the left";
+    if (a.x > 0.9)
+        return "pitching down";
+    if (a.x < -0.9)
+        return "pitching up";
+    if (a.z > 0.9)
+        return "rolling anticlockwise";
+    if (a.z < -0.9)
+        return "rolling clockwise";
     return "";
 }
 
 std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, OrientationMode mode,
                                                 const std::vector<bool>& keyHasForm) {
     std::vector<Diagnostic> errors;
-    if (mode != OrientationMode::LookAt) return errors;
+    if (mode != OrientationMode::LookAt)
+        return errors;
     for (std::size_t i = 0; i < path.keys.size(); ++i) {
         const Keyframe& key = path.keys[i];
-        if (key.lookAt || (i < keyHasForm.size() && !keyHasForm[i])) continue;
+        if (key.lookAt || (i < keyHasForm.size() && !keyHasForm[i]))
+            continue;
         errors.push_back(errorAt(key, "orientation: look-at needs a 'look_at' in every key; " +
                                           describeKey(path, i) + " is oriented by '" +
                                           std::string(toString(key.form)) + "' instead"));
@@ -238,7 +255,8 @@ std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, Orientat
 std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode mode) {
     std::vector<Diagnostic> out =
         lookAtRequirementErrors(path, mode, std::vector<bool>(path.keys.size(), true));
-    if (!out.empty() || path.keys.size() < 2) return out;
+    if (!out.empty() || path.keys.size() < 2)
+        return out;
     if (mode == OrientationMode::LookAt) {
         checkLookAtBetweenKeys(path, out);
     } else if (mode == OrientationMode::Euler) {
@@ -246,7 +264,8 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
     } else {
         checkHalfTurns(path, mode, out);
     }
-    if (path.speed == SpeedMode::Constant) checkConstantSpeed(path, out);
+    if (path.speed == SpeedMode::Constant)
+        checkConstantSpeed(path, out);
     std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
         return a.where.line != b.where.line ? a.where.line < b.where.line
                                             : a.where.column < b.where.column;

@@ -19,7 +19,7 @@ namespace {
 const std::vector<std::string> kTopLevelFields{"fps", "size", "scene", "interpolation", "keys"};
 const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
                                                     "euler_order"};
-const std::vector<std::string> kKeyFields{"time",       "frame", "position", "look_at", "up",
+const std::vector<std::string> kKeyFields{"time",       "frame", "position",   "look_at", "up",
                                           "quaternion", "euler", "axis_angle", "fov"};
 const std::vector<std::string> kOrientationFields{"look_at", "quaternion", "euler", "axis_angle"};
 const std::vector<std::string> kEulerFields{"order", "degrees"};
@@ -27,7 +27,7 @@ const std::vector<std::string> kAxisAngleFields{"axis", "degrees"};
 
 /// Collects diagnostics with 1-based locations from yaml-cpp's 0-based marks.
 class Reporter {
-public:
+  public:
     explicit Reporter(std::string file) : file_(std::move(file)) {}
 
     SourceLocation at(const YAML::Mark& mark) const {
@@ -50,12 +50,14 @@ public:
     }
     std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
 
-private:
+  private:
     std::string file_;
     std::vector<Diagnostic> diagnostics_;
 };
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) {
+    return "'" + s + "'";
+}
 
 std::string formatNumber(double v) {
     std::ostringstream s;
@@ -70,17 +72,22 @@ std::string formatVec(const Vec3& v) {
 
 /// What a node is, for "expected X, got Y" messages.
 std::string kindOf(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull()) return "nothing";
-    if (node.IsSequence()) return "a list";
-    if (node.IsMap()) return "a map";
-    if (node.Tag() == "!") return "the quoted text \"" + node.Scalar() + "\"";
+    if (!node.IsDefined() || node.IsNull())
+        return "nothing";
+    if (node.IsSequence())
+        return "a list";
+    if (node.IsMap())
+        return "a map";
+    if (node.Tag() == "!")
+        return "the quoted text \"" + node.Scalar() + "\"";
     return quote(node.Scalar());
 }
 
 /// A null node's mark points past it (at the next token), so messages about a
 /// missing value go to its field name instead.
 YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback) {
-    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0) return fallback;
+    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0)
+        return fallback;
     return value.Mark();
 }
 
@@ -96,21 +103,22 @@ struct Field {
 /// The fields of a map, with unknown names (and a did-you-mean) and
 /// duplicates reported.
 class Fields {
-public:
+  public:
     Fields(const YAML::Node& map, const std::string& context,
            const std::vector<std::string>& allowed, Reporter& reporter) {
         for (auto it = map.begin(); it != map.end(); ++it) {
             const YAML::Node key = it->first;
             if (!key.IsScalar()) {
-                reporter.error(key.Mark(), "a field name must be a plain word, got " +
-                                               kindOf(key) + " " + context);
+                reporter.error(key.Mark(), "a field name must be a plain word, got " + kindOf(key) +
+                                               " " + context);
                 continue;
             }
             const std::string name = key.Scalar();
             if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
                 std::string message = "unknown field " + quote(name) + " " + context;
                 const std::string suggestion = closestMatch(name, allowed);
-                if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
+                if (!suggestion.empty())
+                    message += "; did you mean " + quote(suggestion) + "?";
                 message += " (allowed: " + joinNames(allowed) + ")";
                 reporter.error(key.Mark(), message);
                 continue;
@@ -127,21 +135,23 @@ public:
 
     const Field* find(const std::string& name) const {
         for (const Field& f : fields_) {
-            if (f.name == name) return &f;
+            if (f.name == name)
+                return &f;
         }
         return nullptr;
     }
     const std::vector<Field>& all() const { return fields_; }
 
-private:
+  private:
     std::vector<Field> fields_;
 };
 
 bool isNonFiniteSpelling(std::string text) {
-    for (char& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (!text.empty() && (text[0] == '+' || text[0] == '-')) text.erase(0, 1);
-    return text == ".inf" || text == ".nan" || text == "inf" || text == "nan" ||
-           text == "infinity";
+    for (char& c : text)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!text.empty() && (text[0] == '+' || text[0] == '-'))
+        text.erase(0, 1);
+    return text == ".inf" || text == ".nan" || text == "inf" || text == "nan" || text == "infinity";
 }
 
 /// A finite number, or an error naming `what` at `mark`.
@@ -200,13 +210,15 @@ std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAM
         ok = ok && v.has_value();
         values.push_back(v.value_or(0.0));
     }
-    if (!ok) return std::nullopt;
+    if (!ok)
+        return std::nullopt;
     return values;
 }
 
 std::optional<Vec3> readVec3(const Field& f, const std::string& what, Reporter& r) {
     const auto v = readNumbers(f.value, f.valueMark(), what, {"x", "y", "z"}, "[x, y, z]", r);
-    if (!v) return std::nullopt;
+    if (!v)
+        return std::nullopt;
     return Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
@@ -223,35 +235,41 @@ std::optional<std::string> readText(const Field& f, const std::string& what, Rep
 }
 
 /// A map, or an error ("must be a map of ...").
-bool expectMap(const Field& f, const std::string& what, const std::string& contents,
-               Reporter& r) {
-    if (f.value.IsMap()) return true;
+bool expectMap(const Field& f, const std::string& what, const std::string& contents, Reporter& r) {
+    if (f.value.IsMap())
+        return true;
     r.error(f.valueMark(), what + " must be a map {" + contents + "}, got " + kindOf(f.value));
     return false;
 }
 
 std::vector<std::string> eulerSequenceNames() {
     std::vector<std::string> names;
-    for (const EulerSequence& s : allEulerSequences()) names.push_back(s.name());
+    for (const EulerSequence& s : allEulerSequences())
+        names.push_back(s.name());
     return names;
 }
 
 std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string& what,
                                                Reporter& r) {
     const std::optional<std::string> text = readText(f, what, r);
-    if (!text) return std::nullopt;
-    if (auto seq = parseEulerSequence(*text)) return seq;
+    if (!text)
+        return std::nullopt;
+    if (auto seq = parseEulerSequence(*text))
+        return seq;
     std::string upper = *text;
     std::string lower = *text;
-    for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : upper)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    for (char& c : lower)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     std::string message = "unknown Euler order " + quote(*text);
     if (parseEulerSequence(upper)) {
         message += "; did you mean " + quote(upper) + " (intrinsic, rotating axes) or " +
                    quote(lower) + " (extrinsic, fixed axes)?";
     } else {
         const std::string suggestion = closestMatch(*text, eulerSequenceNames());
-        if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
+        if (!suggestion.empty())
+            message += "; did you mean " + quote(suggestion) + "?";
     }
     message += " Allowed: the 24 scipy names " + joinNames(eulerSequenceNames()) +
                " (upper-case intrinsic, lower-case extrinsic)";
@@ -262,22 +280,26 @@ std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string
 template <class Mode>
 std::vector<std::string> modeNames(const std::vector<Mode>& modes) {
     std::vector<std::string> names;
-    for (Mode m : modes) names.emplace_back(toString(m));
+    for (Mode m : modes)
+        names.emplace_back(toString(m));
     return names;
 }
 
 /// Reads an enum value by name, listing the allowed names on error.
 template <class Mode, class Parse>
-std::optional<Mode> readEnum(const Field& f, const std::string& what,
-                             const std::vector<Mode>& all, Parse parse, Reporter& r) {
+std::optional<Mode> readEnum(const Field& f, const std::string& what, const std::vector<Mode>& all,
+                             Parse parse, Reporter& r) {
     const std::optional<std::string> text = readText(f, what, r);
-    if (!text) return std::nullopt;
+    if (!text)
+        return std::nullopt;
     Mode mode{};
-    if (parse(*text, mode)) return mode;
+    if (parse(*text, mode))
+        return mode;
     const std::vector<std::string> names = modeNames(all);
     std::string message = "unknown " + what + " " + quote(*text);
     const std::string suggestion = closestMatch(*text, names);
-    if (!suggestion.empty()) message += "; did you mean " + quote(suggestion) + "?";
+    if (!suggestion.empty())
+        message += "; did you mean " + quote(suggestion) + "?";
     message += " Allowed: " + joinNames(names);
     r.error(f.valueMark(), message);
     return std::nullopt;
@@ -285,7 +307,7 @@ std::optional<Mode> readEnum(const Field& f, const std::string& what,
 
 /// Turns a YAML document into a CameraPath, collecting every problem.
 class PathParser {
-public:
+  public:
     PathParser(Reporter& reporter, const std::filesystem::path& fileName)
         : r_(reporter), fileName_(fileName) {
         path_.file = fileName;
@@ -302,10 +324,14 @@ public:
             return;
         }
         const Fields fields(root, "at the top level", kTopLevelFields, r_);
-        if (const Field* f = fields.find("fps")) parseFps(*f);
-        if (const Field* f = fields.find("size")) parseSize(*f);
-        if (const Field* f = fields.find("scene")) parseScene(*f);
-        if (const Field* f = fields.find("interpolation")) parseInterpolation(*f);
+        if (const Field* f = fields.find("fps"))
+            parseFps(*f);
+        if (const Field* f = fields.find("size"))
+            parseSize(*f);
+        if (const Field* f = fields.find("scene"))
+            parseScene(*f);
+        if (const Field* f = fields.find("interpolation"))
+            parseInterpolation(*f);
         if (const Field* f = fields.find("keys")) {
             parseKeys(*f);
         } else {
@@ -324,10 +350,11 @@ public:
     CameraPath& path() { return path_; }
     const std::vector<bool>& keyHasForm() const { return keyHasForm_; }
 
-private:
+  private:
     void parseFps(const Field& f) {
         const std::optional<double> fps = readNumber(f.value, f.valueMark(), "'fps'", r_);
-        if (!fps) return;
+        if (!fps)
+            return;
         if (*fps <= 0.0) {
             r_.error(f.valueMark(), "'fps' must be positive, got " + f.value.Scalar());
             return;
@@ -338,7 +365,8 @@ private:
     void parseSize(const Field& f) {
         const auto wh = readNumbers(f.value, f.valueMark(), "'size'", {"width", "height"},
                                     "[width, height] in pixels", r_);
-        if (!wh) return;
+        if (!wh)
+            return;
         const char* names[] = {"width", "height"};
         int values[2] = {path_.width, path_.height};
         bool ok = true;
@@ -363,7 +391,8 @@ private:
 
     void parseScene(const Field& f) {
         const std::optional<std::string> text = readText(f, "'scene'", r_);
-        if (!text) return;
+        if (!text)
+            return;
         if (text->empty()) {
             r_.error(f.valueMark(), "'scene' is empty; name a .pov file or leave 'scene' out");
             return;
@@ -377,12 +406,12 @@ private:
         path_.scene = scene;
         const auto status = std::filesystem::status(scene, ec);
         if (!std::filesystem::exists(status)) {
-            r_.error(f.valueMark(), "scene file " + quote(*text) +
-                                        " does not exist (looked for " + scene.string() +
+            r_.error(f.valueMark(), "scene file " + quote(*text) + " does not exist (looked for " +
+                                        scene.string() +
                                         "; a relative scene is relative to the path file)");
         } else if (std::filesystem::is_directory(status)) {
-            r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" +
-                                        scene.string() + "), not a .pov file");
+            r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" + scene.string() +
+                                        "), not a .pov file");
         }
     }
 
@@ -426,8 +455,8 @@ private:
             parseKey(f.value[i], i, f.valueMark());
         }
         if (f.value.size() < 2) {
-            r_.error(f.keyMark(), "a path needs at least 2 keys, found " +
-                                      std::to_string(f.value.size()));
+            r_.error(f.keyMark(),
+                     "a path needs at least 2 keys, found " + std::to_string(f.value.size()));
         }
     }
 
@@ -437,8 +466,9 @@ private:
         Keyframe key;
         key.where = r_.at(mark);
         if (!node.IsMap()) {
-            r_.error(mark, name + " must be a map of fields (time, position, an orientation, ...), got " +
-                               kindOf(node));
+            r_.error(mark,
+                     name + " must be a map of fields (time, position, an orientation, ...), got " +
+                         kindOf(node));
             path_.keys.push_back(key);
             keyHasForm_.push_back(false);
             return;
@@ -508,12 +538,11 @@ private:
         const Field* time = fields.find("time");
         const Field* frame = fields.find("frame");
         if (time && frame) {
-            const Field* second =
-                time->keyMark().line > frame->keyMark().line ||
-                        (time->keyMark().line == frame->keyMark().line &&
-                         time->keyMark().column > frame->keyMark().column)
-                    ? time
-                    : frame;
+            const Field* second = time->keyMark().line > frame->keyMark().line ||
+                                          (time->keyMark().line == frame->keyMark().line &&
+                                           time->keyMark().column > frame->keyMark().column)
+                                      ? time
+                                      : frame;
             r_.error(second->keyMark(), name +
                                             " has both 'time' and 'frame'; give one (time in "
                                             "seconds, or frame as a frame number at fps)");
@@ -528,7 +557,8 @@ private:
         const Field& f = time ? *time : *frame;
         if (time) {
             t = readNumber(f.value, f.valueMark(), "'time'", r_);
-            if (t) written = "time " + f.value.Scalar();
+            if (t)
+                written = "time " + f.value.Scalar();
         } else {
             const std::optional<double> n = readNumber(f.value, f.valueMark(), "'frame'", r_);
             if (n && (std::floor(*n) != *n || *n < 0.0)) {
@@ -539,7 +569,8 @@ private:
                 written = "frame " + f.value.Scalar() + " (" + formatNumber(*t) + " s)";
             }
         }
-        if (!t) return;
+        if (!t)
+            return;
         key.time = *t;
         if (previousTime_ && *t <= *previousTime_) {
             r_.error(f.valueMark(), name + ": " + written + " is not after " + previousName_ +
@@ -554,52 +585,63 @@ private:
     }
 
     /// Sets key.orientation (and the form's extra data) from one form.
-    void parseOrientation(const Field& f, const Field* up, const std::string& name,
-                          Keyframe& key) {
+    void parseOrientation(const Field& f, const Field* up, const std::string& name, Keyframe& key) {
         if (f.name == "quaternion") {
-            const auto q = readNumbers(f.value, f.valueMark(), "'quaternion'",
-                                       {"w", "x", "y", "z"}, "[w, x, y, z]", r_);
-            if (!q) return;
+            const auto q = readNumbers(f.value, f.valueMark(), "'quaternion'", {"w", "x", "y", "z"},
+                                       "[w, x, y, z]", r_);
+            if (!q)
+                return;
             const Quat raw((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
-            const double length = std::sqrt(raw.w * raw.w + raw.x * raw.x + raw.y * raw.y +
-                                            raw.z * raw.z);
+            const double length =
+                std::sqrt(raw.w * raw.w + raw.x * raw.x + raw.y * raw.y + raw.z * raw.z);
             if (!(length > 1e-12) || !std::isfinite(length)) {
-                r_.error(f.valueMark(), "'quaternion' has zero length; a rotation needs a "
-                                        "non-zero [w, x, y, z] (it is normalized on load)");
+                r_.error(f.valueMark(),
+                         "'quaternion' has zero length; a rotation needs a "
+                         "non-zero [w, x, y, z] (it is normalized on load)");
                 return;
             }
             key.orientation = Quat(raw.w / length, raw.x / length, raw.y / length, raw.z / length);
             key.form = OrientationForm::Quaternion;
         } else if (f.name == "euler") {
-            if (!expectMap(f, "'euler'", "order: YXZ, degrees: [a, b, c]", r_)) return;
+            if (!expectMap(f, "'euler'", "order: YXZ, degrees: [a, b, c]", r_))
+                return;
             const Fields fields(f.value, "in 'euler'", kEulerFields, r_);
             const Field* order = fields.find("order");
             const Field* degreesField = fields.find("degrees");
-            if (!order) r_.error(f.keyMark(), "'euler' has no 'order' (for instance YXZ)");
-            if (!degreesField) r_.error(f.keyMark(), "'euler' has no 'degrees' [a, b, c]");
-            if (!order || !degreesField) return;
+            if (!order)
+                r_.error(f.keyMark(), "'euler' has no 'order' (for instance YXZ)");
+            if (!degreesField)
+                r_.error(f.keyMark(), "'euler' has no 'degrees' [a, b, c]");
+            if (!order || !degreesField)
+                return;
             const std::optional<EulerSequence> seq = readEulerSequence(*order, "'order'", r_);
             const auto angles =
                 readNumbers(degreesField->value, degreesField->valueMark(), "'degrees'",
                             {"the first angle", "the second angle", "the third angle"},
                             "[a, b, c] in the order's axis order", r_);
-            if (!seq || !angles) return;
+            if (!seq || !angles)
+                return;
             key.eulerOrder = *seq;
             key.eulerDegrees = EulerAngles((*angles)[0], (*angles)[1], (*angles)[2]);
             key.orientation = quatFromEuler(*seq, key.eulerDegrees);
             key.form = OrientationForm::Euler;
         } else if (f.name == "axis_angle") {
-            if (!expectMap(f, "'axis_angle'", "axis: [x, y, z], degrees: d", r_)) return;
+            if (!expectMap(f, "'axis_angle'", "axis: [x, y, z], degrees: d", r_))
+                return;
             const Fields fields(f.value, "in 'axis_angle'", kAxisAngleFields, r_);
             const Field* axisField = fields.find("axis");
             const Field* degreesField = fields.find("degrees");
-            if (!axisField) r_.error(f.keyMark(), "'axis_angle' has no 'axis' [x, y, z]");
-            if (!degreesField) r_.error(f.keyMark(), "'axis_angle' has no 'degrees'");
-            if (!axisField || !degreesField) return;
+            if (!axisField)
+                r_.error(f.keyMark(), "'axis_angle' has no 'axis' [x, y, z]");
+            if (!degreesField)
+                r_.error(f.keyMark(), "'axis_angle' has no 'degrees'");
+            if (!axisField || !degreesField)
+                return;
             const std::optional<Vec3> axis = readVec3(*axisField, "'axis'", r_);
             const std::optional<double> angle =
                 readNumber(degreesField->value, degreesField->valueMark(), "'degrees'", r_);
-            if (!axis || !angle) return;
+            if (!axis || !angle)
+                return;
             if (!(glm::length(*axis) > 1e-12)) {
                 r_.error(axisField->valueMark(), "'axis' has zero length; give a direction");
                 return;
@@ -616,11 +658,13 @@ private:
                     upVector.reset();
                 }
             }
-            if (!target || !upVector) return;
+            if (!target || !upVector)
+                return;
             key.lookAt = *target;
             key.up = *upVector;
             key.form = OrientationForm::LookAt;
-            if (!positionValid_) return;
+            if (!positionValid_)
+                return;
             const Vec3 forward = *target - key.position;
             const double scale = std::max({1.0, glm::length(*target), glm::length(key.position)});
             if (glm::length(forward) <= 1e-9 * scale) {
@@ -663,7 +707,8 @@ private:
 void sortByLocation(std::vector<Diagnostic>& diagnostics) {
     std::stable_sort(diagnostics.begin(), diagnostics.end(),
                      [](const Diagnostic& a, const Diagnostic& b) {
-                         if (a.where.line != b.where.line) return a.where.line < b.where.line;
+                         if (a.where.line != b.where.line)
+                             return a.where.line < b.where.line;
                          return a.where.column < b.where.column;
                      });
 }
@@ -690,10 +735,10 @@ PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem:
     CameraPath& path = parser.path();
 
     std::vector<Diagnostic> modeChecks =
-        reporter.hasErrors()
-            ? lookAtRequirementErrors(path, path.orientation, parser.keyHasForm())
-            : checkPathForMode(path, path.orientation);
-    for (Diagnostic& d : modeChecks) reporter.diagnostics().push_back(std::move(d));
+        reporter.hasErrors() ? lookAtRequirementErrors(path, path.orientation, parser.keyHasForm())
+                             : checkPathForMode(path, path.orientation);
+    for (Diagnostic& d : modeChecks)
+        reporter.diagnostics().push_back(std::move(d));
 
     result.diagnostics = std::move(reporter.diagnostics());
     sortByLocation(result.diagnostics);
@@ -709,10 +754,10 @@ PathLoadResult loadPathFile(const std::filesystem::path& file) {
         result.path.file = file;
         SourceLocation where;
         where.file = file.string();
-        result.diagnostics.push_back(
-            {Severity::Error, where,
-             std::filesystem::exists(file, ec) ? "cannot read the path file"
-                                               : "the path file does not exist"});
+        result.diagnostics.push_back({Severity::Error, where,
+                                      std::filesystem::exists(file, ec)
+                                          ? "cannot read the path file"
+                                          : "the path file does not exist"});
         return result;
     }
     std::ostringstream text;
@@ -723,9 +768,11 @@ PathLoadResult loadPathFile(const std::filesystem::path& file) {
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
                                std::vector<Diagnostic>* warnings) {
     PathLoadResult result = loadPathFile(file);
-    if (hasErrors(result.diagnostics)) throw InputError(std::move(result.diagnostics));
+    if (hasErrors(result.diagnostics))
+        throw InputError(std::move(result.diagnostics));
     if (warnings) {
-        for (Diagnostic& d : result.diagnostics) warnings->push_back(std::move(d));
+        for (Diagnostic& d : result.diagnostics)
+            warnings->push_back(std::move(d));
     }
     return std::move(result.path);
 }
@@ -740,17 +787,20 @@ CameraPath loadPathFileForMode(const std::filesystem::path& file,
         // structural checks only produce errors), so recomputing them for the
         // chosen mode loses nothing.
         fileWarnings = checkPathForMode(path, *mode);
-        if (hasErrors(fileWarnings)) throw InputError(std::move(fileWarnings));
+        if (hasErrors(fileWarnings))
+            throw InputError(std::move(fileWarnings));
         path.orientation = *mode;
     }
     if (warnings) {
-        for (Diagnostic& d : fileWarnings) warnings->push_back(std::move(d));
+        for (Diagnostic& d : fileWarnings)
+            warnings->push_back(std::move(d));
     }
     return path;
 }
 
 void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics) {
-    for (const Diagnostic& d : diagnostics) out << formatDiagnostic(d) << '\n';
+    for (const Diagnostic& d : diagnostics)
+        out << formatDiagnostic(d) << '\n';
 }
 
 }  // namespace flypath

@@ -14,15 +14,15 @@
 namespace flypath {
 
 struct PathLoadResult {
-    CameraPath path;                       ///< valid only when !hasErrors(diagnostics)
-    std::vector<Diagnostic> diagnostics;   ///< errors and warnings, in file order
+    CameraPath path;                      ///< valid only when !hasErrors(diagnostics)
+    std::vector<Diagnostic> diagnostics;  ///< errors and warnings, in file order
 };
 
 /// Parses a path from YAML text. Collects every problem: YAML syntax, unknown
 /// keys (with a did-you-mean), wrong types, values out of range, key times,
 /// orientation forms, a named scene file that does not exist, then the checks
-/// of checkPathForMode for the file's own orientation mode. `fileName` is used in messages and to resolve
-/// `scene:` relative to the file's folder.
+/// of checkPathForMode for the file's own orientation mode. `fileName` is used in messages and to
+/// resolve `scene:` relative to the file's folder.
 PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName);
 /// Reads and parses a path file. An unreadable file is an error diagnostic.
 PathLoadResult loadPathFile(const std::filesystem::path& file);

@@ -12,10 +12,12 @@ namespace flypath {
 PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
     PathReport report;
     for (OrientationMode mode : allOrientationModes()) {
-        if (mode != OrientationMode::LookAt || allKeysHaveLookAt(path)) report.modes.push_back(mode);
+        if (mode != OrientationMode::LookAt || allKeysHaveLookAt(path))
+            report.modes.push_back(mode);
     }
     std::vector<PathSampler> samplers;
-    for (OrientationMode mode : report.modes) samplers.emplace_back(path, mode);
+    for (OrientationMode mode : report.modes)
+        samplers.emplace_back(path, mode);
     const PathSampler& first = samplers.front();
     const std::vector<double> keyTimes = first.keyTimes();
     report.duration = keyTimes.back() - keyTimes.front();
@@ -48,17 +50,20 @@ std::string cell(const char* format, double value, int width) {
     char text[64];
     std::snprintf(text, sizeof text, format, value);
     std::string s(text);
-    if (static_cast<int>(s.size()) < width) s.insert(0, static_cast<std::size_t>(width) - s.size(), ' ');
+    if (static_cast<int>(s.size()) < width)
+        s.insert(0, static_cast<std::size_t>(width) - s.size(), ' ');
     return s;
 }
 
 std::string padRight(std::string s, std::size_t width) {
-    if (s.size() < width) s.append(width - s.size(), ' ');
+    if (s.size() < width)
+        s.append(width - s.size(), ' ');
     return s;
 }
 
 std::string padLeft(std::string s, std::size_t width) {
-    if (s.size() < width) s.insert(0, width - s.size(), ' ');
+    if (s.size() < width)
+        s.insert(0, width - s.size(), ' ');
     return s;
 }
 
@@ -78,24 +83,26 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     std::vector<std::string> modeNames;
     for (OrientationMode mode : report.modes) {
         std::string name(toString(mode));
-        if (mode == path.orientation) name += "*";
+        if (mode == path.orientation)
+            name += "*";
         modeNames.push_back(name);
     }
     std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
                          padLeft("duration s", 12) + padLeft("length", 10) +
                          padLeft("turn deg", 10);
     std::string speedHeader;
-    for (const std::string& name : modeNames) speedHeader += padLeft(name, 13);
+    for (const std::string& name : modeNames)
+        speedHeader += padLeft(name, 13);
     out << std::string(header.size(), ' ') << "  peak angular speed, deg/s (* = the file's mode)\n";
     out << header << speedHeader << "\n";
     for (const SegmentReport& s : report.segments) {
-        std::string row = padRight(std::to_string(s.fromKey), 9) +
-                          padRight(std::to_string(s.fromKey) + " -> " +
-                                       std::to_string(s.fromKey + 1),
-                                   10) +
-                          cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 12) +
-                          cell("%.3f", s.length, 10) + cell("%.1f", s.rotationDegrees, 10);
-        for (double peak : s.peakDegreesPerSecond) row += cell("%.1f", peak, 13);
+        std::string row =
+            padRight(std::to_string(s.fromKey), 9) +
+            padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 10) +
+            cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 12) + cell("%.3f", s.length, 10) +
+            cell("%.1f", s.rotationDegrees, 10);
+        for (double peak : s.peakDegreesPerSecond)
+            row += cell("%.1f", peak, 13);
         out << row << "\n";
     }
 }

@@ -7,15 +7,18 @@ namespace flypath {
 
 template <class T>
 std::size_t HermiteCurve<T>::segmentAt(double u) const {
-    if (knots_.size() < 2) return 0;
+    if (knots_.size() < 2)
+        return 0;
     const auto it = std::upper_bound(knots_.begin(), knots_.end(), u);
-    const std::size_t i = it == knots_.begin() ? 0 : static_cast<std::size_t>(it - knots_.begin()) - 1;
+    const std::size_t i =
+        it == knots_.begin() ? 0 : static_cast<std::size_t>(it - knots_.begin()) - 1;
     return std::min(i, knots_.size() - 2);
 }
 
 template <class T>
 T HermiteCurve<T>::value(double u) const {
-    if (knots_.size() == 1) return values_.front();
+    if (knots_.size() == 1)
+        return values_.front();
     u = std::clamp(u, knots_.front(), knots_.back());
     const std::size_t i = segmentAt(u);
     const double h = knots_[i + 1] - knots_[i];
@@ -29,7 +32,8 @@ T HermiteCurve<T>::value(double u) const {
 
 template <class T>
 T HermiteCurve<T>::derivative(double u) const {
-    if (knots_.size() == 1) return T(0.0);
+    if (knots_.size() == 1)
+        return T(0.0);
     u = std::clamp(u, knots_.front(), knots_.back());
     const std::size_t i = segmentAt(u);
     const double h = knots_[i + 1] - knots_[i];
@@ -133,11 +137,12 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
         // give it a small one instead (it then stays nearly still in space
         // while the time map spends the segment's duration on it).
         for (std::size_t i = 0; i < spacing.size(); ++i) {
-            spacing[i] = largest > 0.0 ? std::max(spacing[i], 1e-3 * largest)
-                                       : times_[i + 1] - times_[i];
+            spacing[i] =
+                largest > 0.0 ? std::max(spacing[i], 1e-3 * largest) : times_[i + 1] - times_[i];
         }
         knots.assign(1, 0.0);
-        for (double s : spacing) knots.push_back(knots.back() + s);
+        for (double s : spacing)
+            knots.push_back(knots.back() + s);
         timeToParameter_ = monotoneMap(times_, knots);
     }
     position_ = makeCurve(knots, positions, positionRule);
@@ -150,26 +155,37 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
 
 double PathCurves::parameter(double t, double* rate) const {
     if (mode_ != PositionMode::Centripetal) {
-        if (rate) *rate = 1.0;
+        if (rate)
+            *rate = 1.0;
         return t;
     }
-    if (rate) *rate = timeToParameter_.derivative(t);
+    if (rate)
+        *rate = timeToParameter_.derivative(t);
     return timeToParameter_.value(t);
 }
 
-Vec3 PathCurves::position(double t) const { return position_.value(parameter(t, nullptr)); }
+Vec3 PathCurves::position(double t) const {
+    return position_.value(parameter(t, nullptr));
+}
 
 Vec3 PathCurves::velocity(double t) const {
     double rate = 1.0;
     const double u = parameter(t, &rate);
-    if (t < times_.front() || t > times_.back()) return Vec3(0.0);
+    if (t < times_.front() || t > times_.back())
+        return Vec3(0.0);
     return position_.derivative(u) * rate;
 }
 
-double PathCurves::fov(double t) const { return fov_.value(parameter(t, nullptr)); }
+double PathCurves::fov(double t) const {
+    return fov_.value(parameter(t, nullptr));
+}
 
-Vec3 PathCurves::target(double t) const { return target_.value(parameter(t, nullptr)); }
+Vec3 PathCurves::target(double t) const {
+    return target_.value(parameter(t, nullptr));
+}
 
-Vec3 PathCurves::up(double t) const { return up_.value(parameter(t, nullptr)); }
+Vec3 PathCurves::up(double t) const {
+    return up_.value(parameter(t, nullptr));
+}
 
 }  // namespace flypath

@@ -28,7 +28,7 @@ namespace flypath {
 /// leaving and arriving at each key may differ (they do for linear).
 template <class T>
 class HermiteCurve {
-public:
+  public:
     HermiteCurve() = default;
     HermiteCurve(std::vector<double> knots, std::vector<T> values, std::vector<T> outTangents,
                  std::vector<T> inTangents)
@@ -44,7 +44,7 @@ public:
     const std::vector<double>& knots() const { return knots_; }
     std::size_t segmentAt(double u) const;
 
-private:
+  private:
     std::vector<double> knots_;
     std::vector<T> values_;
     std::vector<T> out_;  ///< out_[i]: tangent leaving key i (segment i's start)
@@ -54,7 +54,7 @@ private:
 /// All the interpolated channels of one path, as functions of path time
 /// (the keyed time, before any `speed: constant` reparameterization).
 class PathCurves {
-public:
+  public:
     explicit PathCurves(const CameraPath& path);
 
     Vec3 position(double t) const;
@@ -69,7 +69,7 @@ public:
 
     const std::vector<double>& times() const { return times_; }
 
-private:
+  private:
     double parameter(double t, double* rate) const;
 
     PositionMode mode_;

@@ -11,7 +11,8 @@
 namespace flypath {
 
 int frameCount(const CameraPath& path) {
-    if (path.keys.size() < 2 || !(path.fps > 0.0)) return path.keys.empty() ? 0 : 1;
+    if (path.keys.size() < 2 || !(path.fps > 0.0))
+        return path.keys.empty() ? 0 : 1;
     const double span = path.keys.back().time - path.keys.front().time;
     return static_cast<int>(std::floor(span * path.fps + 1e-9)) + 1;
 }
@@ -28,27 +29,31 @@ namespace {
 /// view; the loader reports it as an error) it falls back to slerp between the
 /// segment's key orientations, so sampling never produces NaN.
 class LookAtTrack final : public OrientationTrack {
-public:
+  public:
     LookAtTrack(const CameraPath& path, const PathCurves& curves)
         : OrientationTrack(curves.times()), curves_(curves) {
-        for (const Keyframe& k : path.keys) keys_.push_back(k.orientation);
+        for (const Keyframe& k : path.keys)
+            keys_.push_back(k.orientation);
     }
 
     Quat at(double t) const override {
         t = std::clamp(t, startTime(), endTime());
         const Vec3 forward = curves_.target(t) - curves_.position(t);
         const Vec3 up = curves_.up(t);
-        if (const std::optional<Quat> q = aim(forward, up)) return *q;
+        if (const std::optional<Quat> q = aim(forward, up))
+            return *q;
         const std::size_t i = segmentAt(t);
         return slerp(keys_[i], keys_[i + 1], (t - times_[i]) / (times_[i + 1] - times_[i]));
     }
 
-private:
+  private:
     static std::optional<Quat> aim(const Vec3& forward, const Vec3& up) {
         const double f = glm::length(forward);
         const double u = glm::length(up);
-        if (!(f > 1e-12) || !(u > 1e-12)) return std::nullopt;
-        if (glm::length(glm::cross(forward / f, up / u)) < 1e-9) return std::nullopt;
+        if (!(f > 1e-12) || !(u > 1e-12))
+            return std::nullopt;
+        if (glm::length(glm::cross(forward / f, up / u)) < 1e-9)
+            return std::nullopt;
         return lookRotation(forward, up);
     }
 
@@ -86,7 +91,8 @@ struct PathSampler::Impl {
 
     double curveTime(double time) const {
         time = std::clamp(time, t0, t1);
-        if (!constantSpeed) return time;
+        if (!constantSpeed)
+            return time;
         return arcLength->timeAtLength(arcLength->totalLength() * (time - t0) / (t1 - t0));
     }
 
@@ -111,7 +117,8 @@ void requireSamplable(const CameraPath& path, OrientationMode mode) {
     if (mode == OrientationMode::LookAt) {
         std::vector<Diagnostic> errors =
             lookAtRequirementErrors(path, mode, std::vector<bool>(path.keys.size(), true));
-        if (!errors.empty()) throw InputError(std::move(errors));
+        if (!errors.empty())
+            throw InputError(std::move(errors));
     }
 }
 
@@ -126,9 +133,15 @@ PathSampler::~PathSampler() = default;
 PathSampler::PathSampler(PathSampler&&) noexcept = default;
 PathSampler& PathSampler::operator=(PathSampler&&) noexcept = default;
 
-const CameraPath& PathSampler::path() const { return impl_->path; }
-OrientationMode PathSampler::mode() const { return impl_->mode; }
-int PathSampler::frameCount() const { return flypath::frameCount(impl_->path); }
+const CameraPath& PathSampler::path() const {
+    return impl_->path;
+}
+OrientationMode PathSampler::mode() const {
+    return impl_->mode;
+}
+int PathSampler::frameCount() const {
+    return flypath::frameCount(impl_->path);
+}
 
 Pose PathSampler::pose(int frame) const {
     Pose p = poseAt(frameTime(impl_->path, frame));
@@ -147,30 +160,36 @@ Pose PathSampler::poseAt(double time) const {
     return p;
 }
 
-double PathSampler::curveTime(double time) const { return impl_->curveTime(time); }
+double PathSampler::curveTime(double time) const {
+    return impl_->curveTime(time);
+}
 
 Vec3 PathSampler::angularVelocity(double time) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     const double u = m.curveTime(time);
-    if (!m.constantSpeed) return m.track->angularVelocity(u);
+    if (!m.constantSpeed)
+        return m.track->angularVelocity(u);
     // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
     const double pace = m.arcLength->totalLength() / (m.t1 - m.t0);
     const double speed = glm::length(m.curves.velocity(u));
-    if (speed > 1e-9 * pace) return m.track->angularVelocity(u) * (pace / speed);
+    if (speed > 1e-9 * pace)
+        return m.track->angularVelocity(u) * (pace / speed);
     // The curve stands still here (a key where it stops): difference the poses.
     const double h = 1e-6 * (m.t1 - m.t0);
     const double a = std::max(m.t0, time - h);
     const double b = std::min(m.t1, time + h);
     Quat r = m.orientationAt(b) * conjugate(m.orientationAt(a));
-    if (r.w < 0.0) r = -r;
+    if (r.w < 0.0)
+        r = -r;
     return 2.0 * Vec3(log(r).x, log(r).y, log(r).z) / (b - a);
 }
 
 Vec3 PathSampler::angularAcceleration(double time) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
-    if (!m.constantSpeed) return m.track->angularAcceleration(time);
+    if (!m.constantSpeed)
+        return m.track->angularAcceleration(time);
     const double h = 1e-4 * (m.t1 - m.t0);
     const double a = std::max(m.t0, time - h);
     const double b = std::min(m.t1, time + h);
@@ -182,13 +201,15 @@ std::vector<double> PathSampler::keyTimes() const {
     std::vector<double> times;
     for (const Keyframe& k : m.path.keys) {
         times.push_back(m.constantSpeed ? m.t0 + (m.t1 - m.t0) * m.arcLength->lengthAt(k.time) /
-                                              m.arcLength->totalLength()
-                                    : k.time);
+                                                     m.arcLength->totalLength()
+                                        : k.time);
     }
     return times;
 }
 
-double PathSampler::pathLength() const { return impl_->arcLength->totalLength(); }
+double PathSampler::pathLength() const {
+    return impl_->arcLength->totalLength();
+}
 
 double PathSampler::segmentLength(std::size_t segment) const {
     return impl_->arcLength->segmentLength(segment);
@@ -209,7 +230,8 @@ void alignOutputSigns(std::vector<Pose>& poses) {
         } else {
             flip = dot(poses[i - 1].orientation, q) < 0.0;
         }
-        if (flip) q = -q;
+        if (flip)
+            q = -q;
     }
 }
 
@@ -218,7 +240,8 @@ std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode) {
     std::vector<Pose> poses;
     const int n = sampler.frameCount();
     poses.reserve(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) poses.push_back(sampler.pose(i));
+    for (int i = 0; i < n; ++i)
+        poses.push_back(sampler.pose(i));
     alignOutputSigns(poses);
     return poses;
 }

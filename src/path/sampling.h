@@ -17,7 +17,7 @@ double frameTime(const CameraPath& path, int frame);
 /// Interpolates one path under one orientation mode. Built once (tracks,
 /// control points, arc-length tables); each query is then cheap.
 class PathSampler {
-public:
+  public:
     PathSampler(const CameraPath& path, OrientationMode mode);
     ~PathSampler();
     PathSampler(PathSampler&&) noexcept;
@@ -51,7 +51,7 @@ public:
     /// Length of the position curve between key i and key i + 1.
     double segmentLength(std::size_t segment) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };
