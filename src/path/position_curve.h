@@ -16,6 +16,10 @@
 ///   time by a monotone C1 cubic (Fritsch-Carlson) through (t[i], u[i]), so
 ///   the camera still reaches each key at its time with a continuous velocity.
 /// End tangents are the first and last secants (a reflected phantom key).
+/// Under centripetal, fov, targets and up share the positions' knots and time
+/// map but use the Catmull-Rom tangent rule in u: a scalar or a direction has
+/// no geometry of its own to space knots by, and a zoom at a key where the
+/// camera stands still would otherwise get an unbounded tangent.
 
 #include <cstddef>
 #include <vector>
