@@ -275,7 +275,7 @@ prism {
 #declare North = function(u, v) { 0.2 + 0.8 * min(max((v - 0.55) * 4, 0), 1) }
 height_field {
     function 192, 192 { HillNoise(x, y, 0) * Ring(x, y) * North(x, 1 - y) }
-    smooth
+    // no `smooth`: its interpolated normals leave black specks on the ridges
     translate <-0.5, 0, -0.5>
     scale <4000, 520, 4000>
     translate y * -2

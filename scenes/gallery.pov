@@ -32,8 +32,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 5 }
 #ifndef (flypath_frame)
 camera {
     perspective
-    location <0, 1.7, -9>
-    look_at <0, 1.4, 0>
+    location <-2.5, 1.8, -8.5>
+    look_at <0, 0.9, 0>
     right x * image_width / image_height
     up y
     angle 60
