@@ -16,7 +16,8 @@
 //     +z blue), 6 m long, standing on the rose.
 //
 // Buildings are boxes on a seeded grid (the same city every render). `clock`
-// only drifts the clouds slowly (2 m per second); everything else is static.
+// (seconds; flypath passes the path's time as +K) only drifts the clouds,
+// by about 7 degrees of sky per minute; everything else is static.
 // Only standard include files are used, no file I/O. Units: metres.
 
 #version 3.7;

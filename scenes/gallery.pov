@@ -3,8 +3,8 @@
 //
 //   * Origin: axis markers on the floor, +x red, +y green, +z blue (a white
 //     ball at the origin, grey stubs on the negative sides).
-//   * Floor: 1 m checker tiles (light/dark grey), a darker 2 m grid every
-//     second line would be noise, so the tile lines are the grid.
+//   * Floor: 1 m checker tiles (light and dark grey), aligned with the axes,
+//     so the tile lines are a metre grid.
 //   * Walls: each wall has its own colour family and its letter (compass
 //     convention of flypath: N = +z, E = +x):
 //       E (+x)  warm red/orange panels, letter "E"
@@ -46,7 +46,6 @@ light_source { <0, 3.2, 4> color rgb 0.55 fade_distance 6 fade_power 1 }
 // The sun, high in the north-west, shining in through the opening.
 light_source { <-2000, 4000, 5000> color rgb <1.0, 0.96, 0.88> * 0.9 }
 
-#declare Plain = finish { ambient 0 emission 0.0 diffuse 0.85 }
 #default { finish { ambient 0.12 diffuse 0.8 } }
 
 // ---------------------------------------------------------------- outdoors
