@@ -4,6 +4,8 @@
 # open north end, flies out between the columns and climbs over the road,
 # ending on the red-and-white lighthouse. 9 keys, unevenly timed, written in
 # all four orientation forms; 10 s at 24 fps (241 frames) at 320x240.
+# The Euler keys' yaw keeps counting down (-92, -245, -345) as the camera
+# turns left, so even `--orientation euler` flies the same way round.
 fps: 24
 size: [320, 240]
 scene: ../scenes/gallery.pov
@@ -31,11 +33,11 @@ keys:
     axis_angle: {axis: [0, -1, 0], degrees: 175}
   - time: 5.8                  # west and higher, looking down east-south-east at the markers
     position: [-3.0, 2.0, 1.6]
-    euler: {order: YXZ, degrees: [115, 25, 0]}
+    euler: {order: YXZ, degrees: [-245, 25, 0]}
     fov: 60
-  - time: 7.0                  # turned north towards the opening (yaw 15, pitch 4 up)
+  - time: 7.0                  # turned north towards the opening, 4 degrees up
     position: [-1.2, 2.3, 6.0]
-    quaternion: [0.9908, -0.0346, 0.1304, 0.0046]
+    euler: {order: YXZ, degrees: [-345, -4, 0]}
   - time: 8.2                  # through the opening, between the columns
     position: [0, 2.2, 10.15]
     look_at: [0, 2.0, 40]

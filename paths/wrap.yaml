@@ -7,6 +7,7 @@
 # angles as written and sweeps 340 degrees the long way round, turning left:
 # west wall (blue panels, "W") at frame 12, south wall (yellow, "S") at
 # frame 24, east wall (red, "E") at frame 36, and back to north at frame 48.
+# `flypath check` warns about the 340-degree gap on purpose: it is the trap.
 fps: 24
 size: [320, 240]
 scene: ../scenes/gallery.pov
