@@ -1,0 +1,42 @@
+# Smoke tests of the shipped scenes and example paths (issues 3 and 4): every
+# path in paths/ passes `flypath check` (wrap.yaml with its intended warning),
+# samples the frame count its comment promises, and every scene in scenes/
+# renders stand-alone and under a flypath-style camera without a POV-Ray
+# warning. The render tests need povray and report as skipped without it.
+set(_paths "${PROJECT_SOURCE_DIR}/paths")
+set(_run "${CMAKE_CURRENT_SOURCE_DIR}/cli_path_run.cmake")
+
+function(flypath_scenes_cli_test name)
+    set(_defines "")
+    foreach(_arg IN LISTS ARGN)
+        list(APPEND _defines "-D${_arg}")
+    endforeach()
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_COMMAND} "-DFLYPATH=$<TARGET_FILE:flypath>" ${_defines} -P "${_run}")
+    set_tests_properties(${name} PROPERTIES LABELS "cli;scenes")
+endfunction()
+
+foreach(_clean IN ITEMS flythrough orbit gimbal)
+    flypath_scenes_cli_test(scenes.check.${_clean}
+        "ARGS=check|${_paths}/${_clean}.yaml" EXPECT_RC=0 STDERR_EMPTY=ON
+        "STDOUT_HAS=valid, no warnings")
+endforeach()
+flypath_scenes_cli_test(scenes.check.wrap
+    "ARGS=check|${_paths}/wrap.yaml" EXPECT_RC=1
+    "STDOUT_HAS=wrap.yaml:21:5: warning: key 1 (line 21) is written 340.0 degrees round|valid, 1 warning")
+# Frame counts: header + N rows.
+flypath_scenes_cli_test(scenes.sample.flythrough
+    "ARGS=sample|${_paths}/flythrough.yaml" EXPECT_RC=0 STDOUT_LINES=242 STDERR_EMPTY=ON)
+flypath_scenes_cli_test(scenes.sample.orbit
+    "ARGS=sample|${_paths}/orbit.yaml" EXPECT_RC=0 STDOUT_LINES=194 STDERR_EMPTY=ON)
+flypath_scenes_cli_test(scenes.sample.gimbal-euler
+    "ARGS=sample|${_paths}/gimbal.yaml|--orientation|euler" EXPECT_RC=0 STDOUT_LINES=50
+    "STDERR_HAS=gimbal.yaml:26:5: warning: orientation: euler sweeps the YXZ angles")
+
+foreach(_scene IN ITEMS gallery city)
+    add_test(NAME scenes.render.${_scene}
+             COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/scenes_render.sh"
+                     "${PROJECT_SOURCE_DIR}/scenes/${_scene}.pov"
+                     "${CMAKE_CURRENT_BINARY_DIR}/output/scenes")
+    set_tests_properties(scenes.render.${_scene} PROPERTIES LABELS "scenes" SKIP_RETURN_CODE 77)
+endforeach()
