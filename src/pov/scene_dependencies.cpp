@@ -1,0 +1,104 @@
+#include "pov/scene_dependencies.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <system_error>
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct QuotedName {
+    std::string name;
+    bool included = false;  ///< preceded by `#include`
+};
+
+// The quoted strings of a POV-Ray SDL text, outside comments (`//`, and
+// nested `/* */` as POV-Ray allows), each marked when it follows `#include`.
+std::vector<QuotedName> quotedNames(const std::string& text) {
+    std::vector<QuotedName> names;
+    int commentDepth = 0;
+    bool afterInclude = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        const char next = i + 1 < text.size() ? text[i + 1] : '\0';
+        if (commentDepth > 0) {
+            if (c == '*' && next == '/') --commentDepth, ++i;
+            else if (c == '/' && next == '*') ++commentDepth, ++i;
+            continue;
+        }
+        if (c == '/' && next == '*') {
+            ++commentDepth;
+            ++i;
+        } else if (c == '/' && next == '/') {
+            while (i < text.size() && text[i] != '\n') ++i;
+        } else if (c == '#') {
+            size_t j = i + 1;
+            while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+            afterInclude = text.compare(j, 7, "include") == 0;
+            if (afterInclude) i = j + 6;
+        } else if (c == '"') {
+            std::string name;
+            size_t j = i + 1;
+            for (; j < text.size() && text[j] != '"' && text[j] != '\n'; ++j) {
+                if (text[j] == '\\' && j + 1 < text.size()) ++j;
+                name += text[j];
+            }
+            names.push_back({name, afterInclude});
+            afterInclude = false;
+            i = j;
+        } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r') {
+            afterInclude = false;
+        }
+    }
+    return names;
+}
+
+bool isRegularFile(const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+}
+
+fs::path resolve(const std::string& name, const fs::path& sceneDir,
+                 const std::vector<fs::path>& libraryPaths) {
+    if (name.empty() || name.size() > 4096) return {};
+    const fs::path given(name);
+    if (given.is_absolute()) return isRegularFile(given) ? given.lexically_normal() : fs::path();
+    if (isRegularFile(sceneDir / given)) return (sceneDir / given).lexically_normal();
+    for (const fs::path& dir : libraryPaths) {
+        if (isRegularFile(dir / given)) return (dir / given).lexically_normal();
+    }
+    return {};
+}
+
+void collect(const fs::path& file, const fs::path& sceneDir,
+             const std::vector<fs::path>& libraryPaths, std::set<fs::path>& seen,
+             std::vector<fs::path>& out, bool parse) {
+    if (!seen.insert(file).second) return;
+    out.push_back(file);
+    if (!parse) return;
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    for (const QuotedName& q : quotedNames(text.str())) {
+        const fs::path found = resolve(q.name, sceneDir, libraryPaths);
+        if (!found.empty()) collect(found, sceneDir, libraryPaths, seen, out, q.included);
+    }
+}
+
+}  // namespace
+
+std::vector<fs::path> sceneDependencies(const fs::path& scene,
+                                        const std::vector<fs::path>& libraryPaths) {
+    std::vector<fs::path> out;
+    std::set<fs::path> seen;
+    const fs::path absolute = fs::absolute(scene).lexically_normal();
+    collect(absolute, absolute.parent_path(), libraryPaths, seen, out, true);
+    return out;
+}
+
+}  // namespace flypath

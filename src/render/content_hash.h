@@ -1,0 +1,26 @@
+#pragma once
+/// The content hash the render manifest records per frame.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+namespace flypath {
+
+/// FNV-1a, 64 bits (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
+/// Not cryptographic: it detects edits, it does not resist forgery, which is
+/// all a render cache needs. `addField` length-prefixes its input so that
+/// ("ab", "c") and ("a", "bc") hash differently.
+class ContentHash {
+public:
+    void addBytes(std::string_view bytes);
+    void addField(std::string_view field);
+    std::uint64_t value() const { return state_; }
+    /// 16 lower-case hex digits.
+    std::string hex() const;
+
+private:
+    std::uint64_t state_ = 0xcbf29ce484222325ull;
+};
+
+}  // namespace flypath

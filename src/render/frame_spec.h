@@ -1,0 +1,20 @@
+#pragma once
+/// Frame selections as render farms and compositors write them (`--frames`).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flypath {
+
+/// Parses `0-99`, `0-99x2` (every second frame), `5,9,20-30`: comma-separated
+/// items, each a frame `N`, a range `A-B` (inclusive, A <= B) or a stepped
+/// range `A-BxS` (S >= 1). Frames are 0-based and must be below `frameCount`.
+/// Returns the selected frames sorted and without duplicates. Throws
+/// Error(BadInput) with a message naming the offending item.
+std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
+
+/// Every frame 0 .. frameCount-1.
+std::vector<int> allFrames(int frameCount);
+
+}  // namespace flypath

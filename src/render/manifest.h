@@ -1,0 +1,64 @@
+#pragma once
+/// `OUTDIR/manifest.json`: per frame, the content hash of everything that
+/// determined its image (see render_runner.h), so a rerun renders only what
+/// changed.
+///
+/// Several runs may share one OUTDIR (disjoint `--frames`, even at the same
+/// time): every change is committed under an exclusive flock on
+/// `OUTDIR/.lock` by re-reading the file, merging, and replacing it through a
+/// temporary name and a rename. Readers never see a half-written file.
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace flypath {
+
+/// What the manifest remembers about one finished frame.
+struct ManifestEntry {
+    std::string hash;          ///< ContentHash hex of the frame's inputs
+    double cpuSeconds = 0.0;   ///< povray's CPU time for the frame (informational)
+};
+
+class RenderManifest {
+public:
+    /// Parses manifest JSON (read with yaml-cpp, which accepts JSON). Throws
+    /// Error(IoError) naming `origin` when it is not a flypath manifest.
+    static RenderManifest parse(const std::string& text, const std::string& origin);
+    /// Loads `file`; a missing file is an empty manifest.
+    static RenderManifest load(const std::filesystem::path& file);
+
+    /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", "frames":
+    /// {"0": {"hash": "...", "cpu_seconds": 0.12}, ...}}`, frames in order.
+    std::string toJson() const;
+
+    const ManifestEntry* find(int frame) const;
+    void set(int frame, ManifestEntry entry) { frames_[frame] = std::move(entry); }
+    const std::map<int, ManifestEntry>& frames() const { return frames_; }
+
+private:
+    std::map<int, ManifestEntry> frames_;
+};
+
+/// An exclusive flock on `OUTDIR/.lock`, held for the object's lifetime.
+class OutputDirLock {
+public:
+    explicit OutputDirLock(const std::filesystem::path& outDir);
+    ~OutputDirLock();
+    OutputDirLock(const OutputDirLock&) = delete;
+    OutputDirLock& operator=(const OutputDirLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+/// `OUTDIR/manifest.json`.
+std::filesystem::path manifestFile(const std::filesystem::path& outDir);
+
+/// Under the lock: reads the manifest on disk, sets `frame` to `entry`, and
+/// writes it back atomically. Other frames' entries, including those another
+/// run wrote meanwhile, are kept. Returns the merged manifest.
+RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int frame,
+                                   const ManifestEntry& entry);
+
+}  // namespace flypath

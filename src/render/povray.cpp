@@ -1,0 +1,203 @@
+#include "render/povray.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+std::string toString(RenderQuality quality) {
+    return quality == RenderQuality::Final ? "final" : "preview";
+}
+
+bool parseRenderQuality(const std::string& text, RenderQuality& quality) {
+    if (text == "preview") {
+        quality = RenderQuality::Preview;
+    } else if (text == "final") {
+        quality = RenderQuality::Final;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+namespace {
+
+bool isExecutableFile(const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
+}
+
+fs::path lookUpOnPath(const std::string& program) {
+    if (program.find('/') != std::string::npos) {
+        return isExecutableFile(program) ? fs::path(program) : fs::path();
+    }
+    const char* pathVariable = std::getenv("PATH");
+    const std::string searchPath = pathVariable ? pathVariable : "/usr/local/bin:/usr/bin:/bin";
+    size_t start = 0;
+    while (start <= searchPath.size()) {
+        size_t colon = searchPath.find(':', start);
+        if (colon == std::string::npos) colon = searchPath.size();
+        const std::string dir = searchPath.substr(start, colon - start);
+        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
+        if (isExecutableFile(candidate)) return candidate;
+        start = colon + 1;
+    }
+    return {};
+}
+
+std::string trim(const std::string& s) {
+    const size_t first = s.find_first_not_of(" \t\r");
+    if (first == std::string::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
+std::string number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    return buffer;
+}
+
+}  // namespace
+
+PovrayTool findPovray(const std::string& program) {
+    const fs::path found = lookUpOnPath(program);
+    if (found.empty()) {
+        throw Error(ExitCode::ToolMissing, "'" + program +
+                                               "' (POV-Ray 3.7) is not installed or not on "
+                                               "PATH; install it with: " +
+                                               kPovrayInstallHint);
+    }
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(found, ec);
+    PovrayTool tool;
+    tool.executable = found;
+    tool.identity = (ec ? found : canonical).string();
+    const auto size = fs::file_size(ec ? found : canonical, ec);
+    if (!ec) tool.identity += " size=" + std::to_string(size);
+    const auto mtime = fs::last_write_time(canonical, ec);
+    if (!ec) {
+        tool.identity += " mtime=" + std::to_string(mtime.time_since_epoch().count());
+    }
+    return tool;
+}
+
+std::vector<fs::path> povrayLibraryPaths() {
+    std::vector<fs::path> paths;
+    std::ifstream ini("/etc/povray/3.7/povray.ini");
+    std::string line;
+    while (std::getline(ini, line)) {
+        line = trim(line.substr(0, line.find(';')));
+        const size_t equals = line.find('=');
+        if (equals == std::string::npos || trim(line.substr(0, equals)) != "Library_Path") continue;
+        std::string value = trim(line.substr(equals + 1));
+        if (value.size() >= 2 && value.front() == '"' && value.back() == '"') {
+            value = value.substr(1, value.size() - 2);
+        }
+        if (!value.empty()) paths.emplace_back(value);
+    }
+    if (paths.empty()) {
+        paths = {"/usr/share/povray-3.7", "/usr/share/povray-3.7/ini",
+                 "/usr/share/povray-3.7/include"};
+    }
+    return paths;
+}
+
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+    std::vector<std::string> options = {"+FN", "+W" + std::to_string(c.width),
+                                        "+H" + std::to_string(c.height)};
+    if (c.quality == RenderQuality::Final) {
+        // No jitter: the same frame must give the same pixels on every run.
+        options.insert(options.end(), {"+A0.3", "+AM2", "+R3", "-J"});
+    } else {
+        options.emplace_back("-A");
+    }
+    options.push_back("+K" + number(c.time));
+    options.push_back("+L" + c.includeDir.string());
+    return options;
+}
+
+std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
+    std::vector<std::string> args = {"-D", "+I" + c.sceneFile.string(),
+                                     "+O" + c.outputFile.string()};
+    for (std::string& option : povrayImageOptions(c)) args.push_back(std::move(option));
+    args.push_back("+WT" + std::to_string(c.threads));
+    return args;
+}
+
+bool isHiddenPovrayWarning(const std::string& line) {
+    return line.find("More than one camera in scene") != std::string::npos;
+}
+
+namespace {
+
+bool startsMessage(const std::string& line) {
+    if (line.empty() || line[0] == ' ') return false;
+    for (const char* marker : {"Error", "error", "not permitted", "prohibit", "Permission denied",
+                               "Render failed", "Cannot", "Warning:", "warning:"}) {
+        if (line.find(marker) != std::string::npos) return true;
+    }
+    return false;
+}
+
+bool isHarmless(const std::string& message) {
+    return isHiddenPovrayWarning(message) ||
+           message.find("assumed_gamma") != std::string::npos ||
+           message.find("cannot open the user configuration file") != std::string::npos ||
+           message.find("Warning Stream") != std::string::npos ||
+           message.find("Error Stream") != std::string::npos;
+}
+
+}  // namespace
+
+std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLines) {
+    std::vector<std::string> messages;
+    std::string current;
+    auto flush = [&] {
+        if (!current.empty() && !isHarmless(current) && messages.size() < maxLines) {
+            messages.push_back(current);
+        }
+        current.clear();
+    };
+    size_t start = 0;
+    while (start < log.size()) {
+        size_t end = log.find('\n', start);
+        if (end == std::string::npos) end = log.size();
+        std::string line = log.substr(start, end - start);
+        start = end + 1;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        // POV-Ray wraps long messages at 80 columns; a wrapped part starts with a space.
+        if (!current.empty() && !line.empty() && line[0] == ' ') {
+            current += " " + trim(line);
+            continue;
+        }
+        flush();
+        if (startsMessage(line)) current = trim(line);
+    }
+    flush();
+    return messages;
+}
+
+std::string povrayIoRefusal(const std::string& log) {
+    for (const std::string& message : povrayErrorLines(log, 64)) {
+        if (message.find("not permitted") != std::string::npos ||
+            message.find("prohibit") != std::string::npos ||
+            message.find("Permission denied") != std::string::npos) {
+            return message +
+                   " (POV-Ray's file I/O restrictions in /etc/povray/3.7/povray.conf or "
+                   "~/.povray/3.7/povray.conf refused it; keep the scene and its files in a "
+                   "folder POV-Ray may read, e.g. under your home directory, and OUTDIR where it "
+                   "may write)";
+        }
+    }
+    return {};
+}
+
+}  // namespace flypath

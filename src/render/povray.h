@@ -1,0 +1,75 @@
+#pragma once
+/// Everything flypath knows about the `povray` program: where it is, what
+/// identifies its version, the command line for one frame, and how to read
+/// its log.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace flypath {
+
+/// Antialiasing level: preview has none, final uses adaptive supersampling.
+enum class RenderQuality { Preview, Final };
+
+/// "preview" or "final".
+std::string toString(RenderQuality quality);
+/// Parses "preview" or "final"; false for anything else.
+bool parseRenderQuality(const std::string& text, RenderQuality& quality);
+
+/// The povray executable and a string that changes when it does.
+struct PovrayTool {
+    std::filesystem::path executable;
+    /// Canonical path, size and modification time of the binary: cheaper than
+    /// `povray --version` (a quarter second here) and changes with any update.
+    std::string identity;
+};
+
+/// The install command printed when povray is missing.
+inline constexpr const char* kPovrayInstallHint = "apt-get install povray povray-includes";
+
+/// Finds `program` (a name looked up on PATH, or a path containing '/').
+/// Throws Error(ToolMissing) with the install command when it is not there.
+PovrayTool findPovray(const std::string& program = "povray");
+
+/// POV-Ray's include search path: the `Library_Path` entries of the system
+/// povray.ini (/etc/povray/3.7/povray.ini), or the Debian default folders when
+/// it cannot be read.
+std::vector<std::filesystem::path> povrayLibraryPaths();
+
+/// What determines the command line of one frame.
+struct PovrayFrameCommand {
+    std::filesystem::path sceneFile;   ///< +I: the frame's scene, relative to the working dir
+    std::filesystem::path outputFile;  ///< +O: a PNG, relative to the working dir
+    std::filesystem::path includeDir;  ///< +L: the folder of the path's scene
+    int width = 320;
+    int height = 240;
+    double time = 0.0;  ///< +K: the scene's `clock`
+    RenderQuality quality = RenderQuality::Preview;
+    int threads = 1;  ///< +WT
+};
+
+/// The options that determine the image (everything but file names and the
+/// thread count), in the order they are passed: hashed by the manifest.
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
+
+/// The full argument list after the program name: `-D` (no display), `+I`,
+/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`, `-P` (no
+/// pause). Shell-outs stay forbidden by povray.conf; nothing here loosens it.
+std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
+
+/// The first error messages of a POV-Ray log (continuation lines joined),
+/// e.g. "File 'gallery.pov' line 12: Parse Error: Expected ...". Skips the
+/// warnings flypath makes harmless ("More than one camera in scene", missing
+/// assumed_gamma) and the banner.
+std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLines = 6);
+
+/// When the log shows that POV-Ray's I/O restrictions (povray.conf) refused a
+/// file, a message naming that file and the configuration; else empty.
+std::string povrayIoRefusal(const std::string& log);
+
+/// True when a warning line is one flypath hides from the user: the "More
+/// than one camera" warning its own camera causes in third-party scenes.
+bool isHiddenPovrayWarning(const std::string& line);
+
+}  // namespace flypath

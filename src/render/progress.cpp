@@ -1,0 +1,104 @@
+#include "render/progress.h"
+
+#include <cstdio>
+#include <ostream>
+
+#include "pov/scene_writer.h"
+
+namespace flypath {
+
+RenderProgress::RenderProgress(ProgressStyle style, std::ostream& out, std::ostream& err)
+    : style_(style), out_(out), err_(err) {}
+
+std::string describeFailure(const FrameResult& r) {
+    std::string text = "flypath: frame " + std::to_string(r.frame) + " failed: " + r.failure;
+    if (!r.log.empty()) text += " (log: " + r.log.string() + ")";
+    text += "\n";
+    for (const std::string& line : r.errorLines) text += "  " + line + "\n";
+    return text;
+}
+
+void RenderProgress::begin(int toRun, int unchanged) {
+    total_ = toRun;
+    done_ = 0;
+    start_ = std::chrono::steady_clock::now();
+    if (style_ == ProgressStyle::Quiet) return;
+    if (unchanged > 0) {
+        out_ << unchanged << (unchanged == 1 ? " frame" : " frames")
+             << " unchanged since the last render, skipped\n";
+    }
+    if (style_ == ProgressStyle::Bar) drawBar(true);
+    out_.flush();
+}
+
+void RenderProgress::frameDone(const FrameResult& r) {
+    ++done_;
+    if (r.outcome == FrameOutcome::Failed) {
+        clearBar();
+        out_.flush();
+        err_ << describeFailure(r);
+        err_.flush();
+    }
+    if (style_ == ProgressStyle::Lines) {
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.2f", r.wallSeconds);
+        out_ << frameStem(r.frame) << ' ';
+        switch (r.outcome) {
+            case FrameOutcome::Rendered:
+                out_ << "rendered in " << seconds << " s";
+                break;
+            case FrameOutcome::Reused:
+                out_ << "reused (identical frame in another output)";
+                break;
+            default:
+                out_ << "failed";
+                break;
+        }
+        out_ << " [" << done_ << '/' << total_ << "]\n";
+        out_.flush();
+    } else if (style_ == ProgressStyle::Bar) {
+        drawBar(true);
+    }
+}
+
+void RenderProgress::tick() {
+    if (style_ == ProgressStyle::Bar) drawBar(false);
+}
+
+void RenderProgress::end() {
+    if (style_ == ProgressStyle::Bar && barShown_) {
+        out_ << '\n';
+        out_.flush();
+        barShown_ = false;
+    }
+}
+
+void RenderProgress::clearBar() {
+    if (barShown_) out_ << "\r\033[K";
+    barShown_ = false;
+}
+
+void RenderProgress::drawBar(bool force) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!force && now - lastDraw_ < std::chrono::milliseconds(250)) return;
+    lastDraw_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const double fps = elapsed > 0.0 ? done_ / elapsed : 0.0;
+    constexpr int kWidth = 30;
+    const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
+    std::string bar(static_cast<size_t>(filled), '#');
+    bar.resize(kWidth, '-');
+    char text[160];
+    if (fps > 0.0 && done_ < total_) {
+        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps  ETA %.0f s\033[K",
+                      bar.c_str(), done_, total_, fps, (total_ - done_) / fps);
+    } else {
+        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps\033[K", bar.c_str(),
+                      done_, total_, fps);
+    }
+    out_ << text;
+    out_.flush();
+    barShown_ = true;
+}
+
+}  // namespace flypath

@@ -1,0 +1,502 @@
+#include "render/render_runner.h"
+
+#include <poll.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <deque>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <system_error>
+#include <thread>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/atomic_file.h"
+#include "pov/scene_dependencies.h"
+#include "pov/scene_writer.h"
+#include "render/content_hash.h"
+#include "render/interrupt_signals.h"
+#include "render/manifest.h"
+#include "render/progress.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string RenderReport::summaryLine() const {
+    return "rendered " + std::to_string(rendered) + ", skipped " + std::to_string(skipped) +
+           ", failed " + std::to_string(failed);
+}
+
+ExitCode RenderReport::exitCode() const {
+    if (interrupted) return ExitCode::Interrupted;
+    if (failed > 0) return ExitCode::FramesFailed;
+    return ExitCode::Ok;
+}
+
+namespace {
+
+/// True when `file` is a complete image of the expected size: opened, its
+/// header matches, and every pixel decodes.
+bool imageReadsBack(const fs::path& file, int width, int height) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return false;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        (void)OIIO::geterror();  // consume the message: a missing frame is no error here
+        return false;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    bool ok = spec.width == width && spec.height == height && spec.nchannels > 0;
+    if (ok) {
+        std::vector<unsigned char> pixels(static_cast<size_t>(spec.width) * spec.height *
+                                          spec.nchannels);
+        ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+        if (!ok) (void)in->geterror();
+    }
+    in->close();
+    return ok;
+}
+
+void createDirectory(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) {
+        throw Error(ExitCode::IoError,
+                    "cannot create output directory '" + dir.string() + "': " + ec.message());
+    }
+    if (::access(dir.c_str(), W_OK) != 0) {
+        throw Error(ExitCode::IoError, "output directory '" + dir.string() + "' is not writable");
+    }
+}
+
+/// Removes `*.tmp-PID*` files in `dir` left by runs that no longer exist
+/// (killed with SIGKILL, or a crash); a live run's temporaries are kept.
+void removeStaleTemporaries(const fs::path& dir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        const size_t mark = name.find(".tmp-");
+        if (mark == std::string::npos) continue;
+        const long pid = std::strtol(name.c_str() + mark + 5, nullptr, 10);
+        if (pid <= 0 || pid == ::getpid()) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+            fs::remove(entry.path(), ec);
+        }
+    }
+}
+
+std::string readLog(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+/// POV-Ray names files relative to its working directory (OUTDIR): make
+/// them usable from where the user is.
+std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::path& outDir) {
+    std::vector<std::string> lines = povrayErrorLines(log);
+    for (std::string& line : lines) {
+        const std::string relative = "File 'pov/";
+        const size_t at = line.find(relative);
+        if (at != std::string::npos) {
+            line.replace(at, relative.size(), "File '" + (outDir / "pov").string() + "/");
+        }
+    }
+    return lines;
+}
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Frame number -> hash of one manifest, for `reuseFrom`.
+struct ReuseSource {
+    fs::path outDir;
+    RenderManifest manifest;
+};
+
+}  // namespace
+
+PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
+                                const FrameJob& job) {
+    PovrayFrameCommand command;
+    const std::string stem = frameStem(job.frame);
+    command.sceneFile = fs::path("pov") / (stem + ".pov");
+    command.outputFile = fs::path("frames") / (stem + ".png");
+    command.includeDir = fs::absolute(setup.sceneFile).lexically_normal().parent_path();
+    command.width = setup.width;
+    command.height = setup.height;
+    command.time = job.time;
+    command.quality = options.quality;
+    command.threads = std::max(1, options.threadsPerProcess);
+    return command;
+}
+
+RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
+    if (path.scene.empty()) {
+        const std::string file = path.file.empty() ? "the path" : path.file.string();
+        throw Error(ExitCode::BadInput,
+                    file + " names no scene: add `scene: FILE.pov` to render it");
+    }
+    RenderSetup setup;
+    setup.sceneFile = path.scene;
+    setup.width = options.width.value_or(path.width);
+    setup.height = options.height.value_or(path.height);
+    return setup;
+}
+
+std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
+                                const RenderOptions& options) {
+    const RenderSetup setup = renderSetup(path, options);
+    const std::string include = setup.sceneFile.filename().string();
+    std::map<int, const Pose*> byFrame;
+    for (const Pose& pose : poses) byFrame[pose.frame] = &pose;
+
+    std::vector<const Pose*> selected;
+    if (options.frames.empty()) {
+        for (const Pose& pose : poses) selected.push_back(&pose);
+    } else {
+        for (const int frame : options.frames) {
+            const auto it = byFrame.find(frame);
+            if (it == byFrame.end()) {
+                throw Error(ExitCode::BadInput,
+                            "frame " + std::to_string(frame) + " is not a frame of the path");
+            }
+            selected.push_back(it->second);
+        }
+    }
+    std::vector<FrameJob> jobs;
+    for (const Pose* pose : selected) {
+        jobs.push_back(
+            {pose->frame, pose->time, frameSceneText(*pose, include, setup.width, setup.height)});
+    }
+    return jobs;
+}
+
+RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
+    : setup_(std::move(setup)), options_(std::move(options)) {
+    std::error_code ec;
+    if (!fs::is_regular_file(setup_.sceneFile, ec)) {
+        throw Error(ExitCode::BadInput,
+                    "scene file '" + setup_.sceneFile.string() + "' does not exist");
+    }
+    if (setup_.width <= 0 || setup_.height <= 0) {
+        throw Error(ExitCode::BadInput, "image size must be positive");
+    }
+    povray_ = findPovray(options_.povray);
+
+    ContentHash hash;
+    hash.addField("flypath-render-1");
+    hash.addField(povray_.identity);
+    for (const fs::path& file : sceneDependencies(setup_.sceneFile, povrayLibraryPaths())) {
+        hash.addField(file.string());
+        hash.addField(readWholeFile(file));
+    }
+    invariantHash_ = hash.hex();
+}
+
+std::string RenderRunner::contentHash(const FrameJob& job) const {
+    ContentHash hash;
+    hash.addField(invariantHash_);
+    hash.addField(job.sceneText);
+    for (const std::string& option : povrayImageOptions(frameCommand(setup_, options_, job))) {
+        hash.addField(option);
+    }
+    return hash.hex();
+}
+
+namespace {
+
+/// One povray process at work on one frame.
+struct RunningFrame {
+    size_t job = 0;
+    int attempt = 1;
+    ChildProcess child;
+    fs::path temporary;  ///< absolute
+    Clock::time_point started;
+};
+
+}  // namespace
+
+RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path& outDirGiven,
+                               std::ostream& out, std::ostream& err) const {
+    const Clock::time_point runStart = Clock::now();
+    const fs::path outDir = outDirGiven.empty() ? fs::path(".") : outDirGiven;
+    const fs::path framesDir = outDir / "frames";
+    for (const fs::path& dir : {outDir, outDir / "pov", framesDir, outDir / "logs"}) {
+        createDirectory(dir);
+    }
+    for (const fs::path& dir : {outDir, outDir / "pov", framesDir}) removeStaleTemporaries(dir);
+
+    InterruptSignals signals;
+    RenderReport report;
+    RenderProgress progress(options_.progress, out, err);
+
+    RenderManifest manifest;
+    try {
+        manifest = RenderManifest::load(manifestFile(outDir));
+    } catch (const Error& e) {
+        err << "flypath: warning: " << e.what() << "; rendering every frame again\n";
+    }
+    std::vector<ReuseSource> reuse;
+    for (const fs::path& dir : options_.reuseFrom) {
+        try {
+            reuse.push_back({dir, RenderManifest::load(manifestFile(dir))});
+        } catch (const Error&) {
+            // An unreadable manifest there only means nothing to reuse from it.
+        }
+    }
+
+    // Plan: write every scene, skip unchanged frames, reuse identical ones.
+    std::deque<std::pair<size_t, int>> queue;  // job index, attempt
+    report.frames.resize(jobs.size());
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        report.frames[i].frame = jobs[i].frame;
+        report.frames[i].image = framesDir / (frameStem(jobs[i].frame) + ".png");
+    }
+    int unchanged = 0;
+    for (size_t i = 0; i < jobs.size(); ++i) {
+        if (signals.take() != 0) report.interrupted = true;
+        if (report.interrupted) break;
+        const FrameJob& job = jobs[i];
+        FrameResult& result = report.frames[i];
+        result.hash = contentHash(job);
+        writeFileAtomically(outDir / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
+
+        const ManifestEntry* entry = manifest.find(job.frame);
+        if (!options_.force && entry && entry->hash == result.hash &&
+            imageReadsBack(result.image, setup_.width, setup_.height)) {
+            result.outcome = FrameOutcome::Skipped;
+            ++unchanged;
+            continue;
+        }
+        bool reused = false;
+        for (const ReuseSource& source : reuse) {
+            const ManifestEntry* there = source.manifest.find(job.frame);
+            const fs::path image = source.outDir / "frames" / (frameStem(job.frame) + ".png");
+            if (!there || there->hash != result.hash ||
+                !imageReadsBack(image, setup_.width, setup_.height)) {
+                continue;
+            }
+            fs::path temporary = result.image;
+            temporary += ".tmp-" + std::to_string(::getpid());
+            std::error_code ec;
+            fs::remove(temporary, ec);
+            fs::create_hard_link(image, temporary, ec);
+            if (ec) fs::copy_file(image, temporary, ec);
+            if (!ec) fs::rename(temporary, result.image, ec);
+            if (ec) {
+                fs::remove(temporary, ec);
+                continue;
+            }
+            commitManifestEntry(outDir, job.frame, {result.hash, 0.0});
+            result.outcome = FrameOutcome::Reused;
+            reused = true;
+            break;
+        }
+        if (!reused) queue.emplace_back(i, 1);
+    }
+    const int reusedCount = static_cast<int>(std::count_if(
+        report.frames.begin(), report.frames.end(),
+        [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
+    progress.begin(static_cast<int>(queue.size()) + reusedCount, unchanged);
+    for (const FrameResult& r : report.frames) {
+        if (r.outcome == FrameOutcome::Reused) progress.frameDone(r);
+    }
+
+    const int maxJobs = options_.jobs > 0
+                            ? options_.jobs
+                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const bool hasTimeout = options_.frameTimeoutSeconds > 0.0;
+    const auto timeout = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(hasTimeout ? options_.frameTimeoutSeconds : 0.0));
+    std::vector<RunningFrame> running;
+    bool stopStarting = report.interrupted;
+
+    auto fail = [&](FrameResult& result, std::string why) {
+        result.outcome = FrameOutcome::Failed;
+        result.failure = std::move(why);
+        progress.frameDone(result);
+        if (options_.failFast) stopStarting = true;
+    };
+
+    auto start = [&](size_t index, int attempt) {
+        const FrameJob& job = jobs[index];
+        FrameResult& result = report.frames[index];
+        PovrayFrameCommand command = frameCommand(setup_, options_, job);
+        const std::string stem = frameStem(job.frame);
+        command.outputFile = fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) +
+                                                    ".png");
+        ChildProcess::Spec spec;
+        spec.argv.push_back(povray_.executable.string());
+        for (std::string& arg : povrayArguments(command)) spec.argv.push_back(std::move(arg));
+        spec.workingDir = outDir;
+        spec.outputFile = outDir / "logs" / (stem + ".log");
+        result.log = spec.outputFile;
+        result.attempts = attempt;
+        try {
+            running.push_back({index, attempt, ChildProcess(spec), outDir / command.outputFile,
+                               Clock::now()});
+        } catch (const Error& e) {
+            fail(result, e.what());
+        }
+    };
+
+    auto finish = [&](RunningFrame& frame) {
+        FrameResult& result = report.frames[frame.job];
+        const ExitStatus& status = frame.child.status();
+        result.exit = status;
+        result.wallSeconds = secondsSince(frame.started);
+        report.cpuSeconds += status.cpuSeconds;
+        std::error_code ec;
+        if (status.ok() && imageReadsBack(frame.temporary, setup_.width, setup_.height)) {
+            fs::rename(frame.temporary, result.image, ec);
+            if (ec) {
+                fs::remove(frame.temporary, ec);
+                fail(result, "cannot move the frame into '" + result.image.string() + "'");
+                return;
+            }
+            commitManifestEntry(outDir, result.frame, {result.hash, status.cpuSeconds});
+            result.outcome = FrameOutcome::Rendered;
+            progress.frameDone(result);
+            return;
+        }
+        fs::remove(frame.temporary, ec);
+        if (status.signaled && frame.attempt == 1) {
+            queue.emplace_front(frame.job, 2);  // a crash: one more try
+            return;
+        }
+        const std::string log = readLog(result.log);
+        result.errorLines = errorLinesFromLog(log, outDir);
+        const std::string refusal = povrayIoRefusal(log);
+        if (!refusal.empty()) {
+            fail(result, refusal);
+        } else if (status.ok()) {
+            fail(result, "povray exited 0 but '" + frame.temporary.string() +
+                             "' did not read back as a whole " + std::to_string(setup_.width) +
+                             "x" + std::to_string(setup_.height) + " image");
+        } else {
+            fail(result, "povray " + status.describe() +
+                             (status.signaled && frame.attempt > 1 ? " (twice)" : ""));
+        }
+    };
+
+    while (!report.interrupted) {
+        while (!stopStarting && static_cast<int>(running.size()) < maxJobs && !queue.empty()) {
+            const auto [index, attempt] = queue.front();
+            queue.pop_front();
+            start(index, attempt);
+        }
+        if (running.empty()) break;
+
+        std::vector<pollfd> fds;
+        fds.push_back({signals.fd(), POLLIN, 0});
+        bool pollable = true;
+        Clock::time_point wakeUp = Clock::now() + std::chrono::milliseconds(
+                                                      options_.progress == ProgressStyle::Bar
+                                                          ? 250
+                                                          : 1000);
+        for (const RunningFrame& frame : running) {
+            if (frame.child.exitFd() >= 0) {
+                fds.push_back({frame.child.exitFd(), POLLIN, 0});
+            } else {
+                pollable = false;
+            }
+            if (hasTimeout) wakeUp = std::min(wakeUp, frame.started + timeout);
+        }
+        if (!pollable) wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
+        const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
+            wakeUp - Clock::now());
+        const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
+        if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
+            throw Error(ExitCode::IoError, "poll failed while waiting for povray");
+        }
+        if (signals.take() != 0) {
+            report.interrupted = true;
+            break;
+        }
+        for (size_t i = 0; i < running.size();) {
+            RunningFrame& frame = running[i];
+            bool done = frame.child.tryWait();
+            if (!done && hasTimeout && Clock::now() - frame.started >= timeout) {
+                frame.child.stop(std::chrono::milliseconds(2000));
+                FrameResult& result = report.frames[frame.job];
+                result.exit = frame.child.status();
+                result.wallSeconds = secondsSince(frame.started);
+                std::error_code ec;
+                fs::remove(frame.temporary, ec);
+                char limit[32];
+                std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
+                fail(result, std::string("timed out after ") + limit + " s (--timeout)");
+                running.erase(running.begin() + static_cast<long>(i));
+                continue;
+            }
+            if (done) {
+                RunningFrame finished = std::move(frame);
+                running.erase(running.begin() + static_cast<long>(i));
+                finish(finished);
+                continue;
+            }
+            ++i;
+        }
+        if (stopStarting && options_.failFast) {
+            // --fail-fast: frames still rendering are stopped, not awaited.
+            for (RunningFrame& frame : running) {
+                frame.child.stop(std::chrono::milliseconds(2000));
+                std::error_code ec;
+                fs::remove(frame.temporary, ec);
+            }
+            running.clear();
+        }
+        progress.tick();
+    }
+
+    // Interrupted: stop the children and leave no partial frame behind.
+    for (RunningFrame& frame : running) {
+        frame.child.stop(std::chrono::milliseconds(2000));
+        std::error_code ec;
+        fs::remove(frame.temporary, ec);
+    }
+    running.clear();
+    progress.end();
+
+    for (const FrameResult& r : report.frames) {
+        switch (r.outcome) {
+            case FrameOutcome::Rendered:
+                ++report.rendered;
+                break;
+            case FrameOutcome::Reused:
+                ++report.reused;
+                ++report.skipped;
+                break;
+            case FrameOutcome::Skipped:
+                ++report.skipped;
+                break;
+            case FrameOutcome::Failed:
+                ++report.failed;
+                break;
+            case FrameOutcome::NotRun:
+                break;
+        }
+    }
+    report.wallSeconds = secondsSince(runStart);
+    return report;
+}
+
+RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
+                        const fs::path& outDir, const RenderOptions& options, std::ostream& out,
+                        std::ostream& err) {
+    const RenderRunner runner(renderSetup(path, options), options);
+    return runner.run(frameJobs(path, poses, options), outDir, out, err);
+}
+
+}  // namespace flypath

@@ -1,0 +1,177 @@
+#pragma once
+/// The parallel, resumable render runner: per-frame POV-Ray scenes in, checked
+/// PNG frames out.
+///
+/// Layout of an output directory (OUTDIR):
+///   pov/frame_NNNN.pov     the frame's scene (see pov/scene_writer.h)
+///   frames/frame_NNNN.png  the finished frame, renamed into place only when
+///                          povray exited 0 and the image read back whole
+///   logs/frame_NNNN.log    povray's output for the frame
+///   manifest.json          per-frame content hashes (render/manifest.h)
+///   .lock                  flock for manifest updates
+/// povray runs with OUTDIR as its working directory and the scene's folder
+/// as its include path (+L), which keeps reads and writes inside what
+/// Debian's povray.conf permits for a scene kept where the user may read.
+///
+/// A frame's content hash (FNV-1a 64, render/content_hash.h) covers the
+/// emitted scene text, every file the path's scene reaches that can be
+/// resolved (pov/scene_dependencies.h: the scene, its `#include`s relative to
+/// its folder and POV-Ray's library path, image maps, fonts), the image
+/// options passed to povray (size, antialiasing, clock, include path) and the
+/// povray binary's identity. A rerun renders only frames whose hash changed or
+/// whose PNG is missing or unreadable. The thread count and -j do not change
+/// pixels and are not hashed.
+///
+/// Reuse by other commands: `flypath compare` renders one path under several
+/// orientation modes into one OUTDIR per mode; passing the earlier modes'
+/// OUTDIRs as `RenderOptions::reuseFrom` hard-links (or copies) any frame
+/// whose hash matches one there instead of rendering it again. Golden tests
+/// render a few frames at a tiny size with `frames` and `size`, or run
+/// arbitrary scene text through `RenderRunner::run` with their own FrameJobs.
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "path/camera_path.h"
+#include "render/child_process.h"
+#include "render/povray.h"
+
+namespace flypath {
+
+/// How progress is shown. The command picks Bar on a terminal, else Lines.
+enum class ProgressStyle {
+    Bar,    ///< one redrawn line: frames done/total, frames per second, ETA
+    Lines,  ///< one line per frame rendered, reused or failed
+    Quiet,  ///< nothing but failures (on the error stream)
+};
+
+/// A measured default (README, "Rendering"): on 2 cores one thread per
+/// process and one process per core gave the best throughput, because
+/// POV-Ray's front end sleeps while polling its back end.
+inline constexpr int kDefaultThreadsPerProcess = 1;
+
+struct RenderOptions {
+    int jobs = 0;  ///< povray processes at once; 0: one per core
+    int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
+    RenderQuality quality = RenderQuality::Preview;
+    /// Overrides the path's width and height (`--size WxH`).
+    std::optional<int> width;
+    std::optional<int> height;
+    bool force = false;     ///< render every selected frame, hashes or not
+    bool failFast = false;  ///< start no new frame after the first failure
+    double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
+    /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
+    std::vector<int> frames;
+    /// Other OUTDIRs to take identical frames from (same content hash).
+    std::vector<std::filesystem::path> reuseFrom;
+    ProgressStyle progress = ProgressStyle::Lines;
+    std::string povray = "povray";  ///< program name or path
+};
+
+/// One frame to render: what the scene file holds and the clock it runs at.
+struct FrameJob {
+    int frame = 0;          ///< names the files; normally also `flypath_frame`
+    double time = 0.0;      ///< passed as +K, POV-Ray's `clock`
+    std::string sceneText;  ///< the complete frame scene (frameSceneText, or any SDL)
+};
+
+/// What every frame of one run shares.
+struct RenderSetup {
+    std::filesystem::path sceneFile;  ///< the path's scene; its folder is +L
+    int width = 320;
+    int height = 240;
+};
+
+enum class FrameOutcome {
+    Rendered,  ///< povray ran and the frame is in place
+    Skipped,   ///< unchanged since the last run: nothing to do
+    Reused,    ///< linked from a `reuseFrom` OUTDIR
+    Failed,    ///< see `failure`, `exit` and `errorLines`
+    NotRun,    ///< interrupted, or --fail-fast stopped before it
+};
+
+struct FrameResult {
+    int frame = 0;
+    std::string hash;  ///< content hash (16 hex digits)
+    FrameOutcome outcome = FrameOutcome::NotRun;
+    std::filesystem::path image;  ///< OUTDIR/frames/frame_NNNN.png
+    std::filesystem::path log;    ///< OUTDIR/logs/frame_NNNN.log (when povray ran)
+    ExitStatus exit;              ///< povray's last exit status (when it ran)
+    int attempts = 0;             ///< povray runs: 2 after a retried crash
+    double wallSeconds = 0.0;     ///< of the last attempt
+    std::string failure;          ///< why it failed, in words (Failed only)
+    std::vector<std::string> errorLines;  ///< POV-Ray's first error messages
+};
+
+struct RenderReport {
+    int rendered = 0;
+    int skipped = 0;  ///< unchanged frames, including `reused`
+    int reused = 0;
+    int failed = 0;
+    bool interrupted = false;  ///< SIGINT/SIGTERM stopped the run
+    double wallSeconds = 0.0;
+    double cpuSeconds = 0.0;  ///< povray's CPU time over all attempts
+    std::vector<FrameResult> frames;  ///< one per job, in job order
+
+    /// Exactly `rendered N, skipped M, failed K`: the last line of
+    /// `flypath render`, read by scripts.
+    std::string summaryLine() const;
+    /// Interrupted (130), else FramesFailed (3) when any frame failed, else Ok.
+    ExitCode exitCode() const;
+};
+
+/// Runs povray for a list of jobs. Construction finds povray (throws
+/// Error(ToolMissing) with the install command) and hashes the scene's files
+/// (throws Error(BadInput) when the scene does not exist).
+class RenderRunner {
+public:
+    RenderRunner(RenderSetup setup, RenderOptions options);
+
+    /// The frame's content hash as the manifest records it.
+    std::string contentHash(const FrameJob& job) const;
+
+    /// Writes the scene files, skips unchanged frames, renders the rest with up
+    /// to `jobs` povray processes, records each finished frame in the manifest
+    /// at once (so an interruption keeps it), and returns what happened.
+    /// Progress goes to `out`, failures to `err`. On SIGINT/SIGTERM the
+    /// children are stopped, their temporaries removed, and the report says
+    /// `interrupted`. Throws Error only for problems that concern the whole
+    /// run (OUTDIR not writable).
+    RenderReport run(const std::vector<FrameJob>& jobs, const std::filesystem::path& outDir,
+                     std::ostream& out, std::ostream& err) const;
+
+    const RenderSetup& setup() const { return setup_; }
+    const RenderOptions& options() const { return options_; }
+
+private:
+    RenderSetup setup_;
+    RenderOptions options_;
+    PovrayTool povray_;
+    std::string invariantHash_;  ///< scene files, options, povray identity
+};
+
+/// The jobs for sampled poses over `path`'s scene: frameSceneText per pose,
+/// filtered by `options.frames` (each must be one of the poses' frames, else
+/// Error(BadInput)), at the path's size unless `options` overrides it.
+std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
+                                const RenderOptions& options);
+
+/// The setup for `path`: its scene (Error(BadInput) when it names none) and
+/// size, overridden by `options`.
+RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options);
+
+/// frameJobs + RenderRunner::run: renders `poses` of `path` into `outDir`.
+RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
+                        const std::filesystem::path& outDir, const RenderOptions& options,
+                        std::ostream& out, std::ostream& err);
+
+/// The povray command for one frame of `outDir` as the runner runs it, with
+/// OUTDIR as the working directory (used by `flypath emit` for render.sh).
+PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
+                                const FrameJob& job);
+
+}  // namespace flypath
