@@ -7,6 +7,10 @@ add_executable(flypath_tests
     quaternion_test.cpp
     euler_test.cpp
     squad_test.cpp
+    scene_writer_test.cpp
+    frame_spec_test.cpp
+    manifest_test.cpp
+    render_runner_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.
@@ -14,7 +18,9 @@ target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYPATH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-catch_discover_tests(flypath_tests)
+# A test that needs a missing tool (povray) exits with 77: ctest shows it as
+# skipped, never as passed (tests/render_test_support.h).
+catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)

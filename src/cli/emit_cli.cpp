@@ -1,14 +1,53 @@
+#include <iostream>
+#include <memory>
+
 #include "cli/cli.h"
+#include "commands/emit_command.h"
 #include "core/error.h"
+#include "render/povray.h"
 
 namespace flypath::cli {
 
-// Placeholder until the emit command lands: it is registered so that --help
-// lists it, and refuses to run.
 void addEmitCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("emit", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'emit' is not implemented yet"); };
+    CLI::App* cmd = app.add_subcommand(
+        "emit",
+        "Write the per-frame POV-Ray scenes and a render.sh, to render elsewhere.\n"
+        "Example: flypath emit paths/flythrough.yaml -o out/flythrough && "
+        "out/flythrough/render.sh");
+    auto options = std::make_shared<EmitCommandOptions>();
+    auto orientation = std::make_shared<std::string>();
+    auto quality = std::make_shared<std::string>("preview");
+
+    cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
+    cmd->add_option("-o,--output", options->outDir,
+                    "Output directory (default: out/<path file's name>)");
+    cmd->add_option("--orientation", *orientation, "Orientation mode, overriding the path's");
+    cmd->add_option("--frames", options->frames,
+                    "Frames to emit, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
+    cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
+    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
+        ->capture_default_str();
+    cmd->add_option("--threads", options->render.threadsPerProcess,
+                    "Render threads per povray process (+WT)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+
+    cmd->callback([&run, options, orientation, quality] {
+        run = [options, orientation, quality]() -> int {
+            if (!orientation->empty()) {
+                OrientationMode mode{};
+                if (!parseOrientationMode(*orientation, mode)) {
+                    throw Error(ExitCode::BadInput,
+                                "--orientation '" + *orientation + "' is not a mode");
+                }
+                options->orientation = mode;
+            }
+            if (!parseRenderQuality(*quality, options->render.quality)) {
+                throw Error(ExitCode::BadInput,
+                            "--quality '" + *quality + "': expected preview or final");
+            }
+            return runEmit(*options, std::cout, std::cerr);
+        };
     });
 }
 

@@ -1,14 +1,91 @@
+#include <iostream>
+#include <memory>
+
 #include "cli/cli.h"
+#include "commands/render_command.h"
 #include "core/error.h"
+#include "render/povray.h"
 
 namespace flypath::cli {
 
-// Placeholder until the render command lands: it is registered so that --help
-// lists it, and refuses to run.
+namespace {
+
+OrientationMode orientationOrThrow(const std::string& name) {
+    OrientationMode mode{};
+    if (!parseOrientationMode(name, mode)) {
+        std::string allowed;
+        for (const OrientationMode m : allOrientationModes()) {
+            allowed += (allowed.empty() ? "" : ", ") + std::string(toString(m));
+        }
+        throw Error(ExitCode::BadInput, "--orientation '" + name + "': expected one of " + allowed);
+    }
+    return mode;
+}
+
+}  // namespace
+
 void addRenderCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("render", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'render' is not implemented yet"); };
+    CLI::App* cmd = app.add_subcommand(
+        "render",
+        "Render every frame of a path with POV-Ray, in parallel, resuming where it stopped.\n"
+        "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
+    auto options = std::make_shared<RenderCommandOptions>();
+    auto orientation = std::make_shared<std::string>();
+    auto quality = std::make_shared<std::string>("preview");
+    auto progress = std::make_shared<std::string>("auto");
+    auto noAssemble = std::make_shared<bool>(false);
+
+    cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
+    cmd->add_option("-o,--output", options->outDir,
+                    "Output directory (default: out/<path file's name>)");
+    cmd->add_option("--orientation", *orientation,
+                    "Orientation mode, overriding the path's (squad, squad-timed, slerp, nlerp, "
+                    "euler, look-at)");
+    cmd->add_option("-j,--jobs", options->render.jobs,
+                    "povray processes at once (default: one per core)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--threads", options->render.threadsPerProcess,
+                    "Render threads per povray process (+WT)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--frames", options->frames,
+                    "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
+    cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
+    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
+        ->capture_default_str();
+    cmd->add_flag("--force", options->render.force, "Render every frame, changed or not");
+    cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
+    cmd->add_option("--timeout", options->render.frameTimeoutSeconds,
+                    "Seconds one frame may take before it is stopped (0: no limit)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    cmd->add_option("--progress", *progress,
+                    "auto (a bar on a terminal, else one line per frame), bar, lines or none")
+        ->capture_default_str();
+    cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+
+    cmd->callback([&run, options, orientation, quality, progress, noAssemble] {
+        run = [&out = std::cout, &err = std::cerr, options, orientation, quality, progress,
+               noAssemble]() -> int {
+            if (!orientation->empty())
+                options->orientation = orientationOrThrow(*orientation);
+            if (!parseRenderQuality(*quality, options->render.quality)) {
+                throw Error(ExitCode::BadInput,
+                            "--quality '" + *quality + "': expected preview or final");
+            }
+            if (*progress == "bar") {
+                options->progress = ProgressStyle::Bar;
+            } else if (*progress == "lines") {
+                options->progress = ProgressStyle::Lines;
+            } else if (*progress == "none") {
+                options->progress = ProgressStyle::Quiet;
+            } else if (*progress != "auto") {
+                throw Error(ExitCode::BadInput,
+                            "--progress '" + *progress + "': expected auto, bar, lines or none");
+            }
+            options->assemble = !*noAssemble;
+            return runRender(*options, out, err);
+        };
     });
 }
 

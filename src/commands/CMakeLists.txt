@@ -1,1 +1,1 @@
-# Sources of this stage: target_sources(flypath_core PRIVATE ...)
+target_sources(flypath_core PRIVATE render_command.cpp emit_command.cpp)

@@ -31,14 +31,14 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
         std::ifstream in(file, std::ios::binary);
         std::ostringstream old;
         old << in.rdbuf();
-        if (in && old.str() == text) return;
+        if (in && old.str() == text)
+            return;
     }
     if (file.has_parent_path()) {
         fs::create_directories(file.parent_path(), ec);
         if (ec) {
             throw Error(ExitCode::IoError, "cannot create directory '" +
-                                               file.parent_path().string() +
-                                               "': " + ec.message());
+                                               file.parent_path().string() + "': " + ec.message());
         }
     }
     // The pid keeps concurrent writers (two runs into one OUTDIR) apart.
@@ -58,9 +58,8 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
     if (ec) {
         std::error_code ignored;
         fs::remove(temporary, ignored);
-        throw Error(ExitCode::IoError,
-                    "cannot rename '" + temporary.string() + "' to '" + file.string() +
-                        "': " + ec.message());
+        throw Error(ExitCode::IoError, "cannot rename '" + temporary.string() + "' to '" +
+                                           file.string() + "': " + ec.message());
     }
 }
 

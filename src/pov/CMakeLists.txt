@@ -1,1 +1,1 @@
-# Sources of this stage: target_sources(flypath_core PRIVATE ...)
+target_sources(flypath_core PRIVATE scene_writer.cpp scene_dependencies.cpp)

@@ -27,25 +27,31 @@ std::vector<QuotedName> quotedNames(const std::string& text) {
         const char c = text[i];
         const char next = i + 1 < text.size() ? text[i + 1] : '\0';
         if (commentDepth > 0) {
-            if (c == '*' && next == '/') --commentDepth, ++i;
-            else if (c == '/' && next == '*') ++commentDepth, ++i;
+            if (c == '*' && next == '/')
+                --commentDepth, ++i;
+            else if (c == '/' && next == '*')
+                ++commentDepth, ++i;
             continue;
         }
         if (c == '/' && next == '*') {
             ++commentDepth;
             ++i;
         } else if (c == '/' && next == '/') {
-            while (i < text.size() && text[i] != '\n') ++i;
+            while (i < text.size() && text[i] != '\n')
+                ++i;
         } else if (c == '#') {
             size_t j = i + 1;
-            while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+            while (j < text.size() && (text[j] == ' ' || text[j] == '\t'))
+                ++j;
             afterInclude = text.compare(j, 7, "include") == 0;
-            if (afterInclude) i = j + 6;
+            if (afterInclude)
+                i = j + 6;
         } else if (c == '"') {
             std::string name;
             size_t j = i + 1;
             for (; j < text.size() && text[j] != '"' && text[j] != '\n'; ++j) {
-                if (text[j] == '\\' && j + 1 < text.size()) ++j;
+                if (text[j] == '\\' && j + 1 < text.size())
+                    ++j;
                 name += text[j];
             }
             names.push_back({name, afterInclude});
@@ -65,12 +71,16 @@ bool isRegularFile(const fs::path& p) {
 
 fs::path resolve(const std::string& name, const fs::path& sceneDir,
                  const std::vector<fs::path>& libraryPaths) {
-    if (name.empty() || name.size() > 4096) return {};
+    if (name.empty() || name.size() > 4096)
+        return {};
     const fs::path given(name);
-    if (given.is_absolute()) return isRegularFile(given) ? given.lexically_normal() : fs::path();
-    if (isRegularFile(sceneDir / given)) return (sceneDir / given).lexically_normal();
+    if (given.is_absolute())
+        return isRegularFile(given) ? given.lexically_normal() : fs::path();
+    if (isRegularFile(sceneDir / given))
+        return (sceneDir / given).lexically_normal();
     for (const fs::path& dir : libraryPaths) {
-        if (isRegularFile(dir / given)) return (dir / given).lexically_normal();
+        if (isRegularFile(dir / given))
+            return (dir / given).lexically_normal();
     }
     return {};
 }
@@ -78,15 +88,18 @@ fs::path resolve(const std::string& name, const fs::path& sceneDir,
 void collect(const fs::path& file, const fs::path& sceneDir,
              const std::vector<fs::path>& libraryPaths, std::set<fs::path>& seen,
              std::vector<fs::path>& out, bool parse) {
-    if (!seen.insert(file).second) return;
+    if (!seen.insert(file).second)
+        return;
     out.push_back(file);
-    if (!parse) return;
+    if (!parse)
+        return;
     std::ifstream in(file, std::ios::binary);
     std::ostringstream text;
     text << in.rdbuf();
     for (const QuotedName& q : quotedNames(text.str())) {
         const fs::path found = resolve(q.name, sceneDir, libraryPaths);
-        if (!found.empty()) collect(found, sceneDir, libraryPaths, seen, out, q.included);
+        if (!found.empty())
+            collect(found, sceneDir, libraryPaths, seen, out, q.included);
     }
 }
 

@@ -31,7 +31,8 @@ namespace {
                             int errorPipe, pid_t parent) {
     ::setpgid(0, 0);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
+    if (::getppid() != parent)
+        ::_exit(127);  // the parent died before prctl took effect
     // Children start with default signal dispositions and an empty mask.
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
@@ -42,8 +43,8 @@ namespace {
 
     int stage = 0;  // which step failed, sent with errno
     const int input = ::open("/dev/null", O_RDONLY);
-    const int output = ::open(outputFile[0] ? outputFile : "/dev/null",
-                              O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int output =
+        ::open(outputFile[0] ? outputFile : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (input < 0 || output < 0) {
         stage = 1;
     } else if (::dup2(input, 0) < 0 || ::dup2(output, 1) < 0 || ::dup2(output, 2) < 0) {
@@ -73,9 +74,11 @@ int openPidfd(pid_t pid) {
 }  // namespace
 
 ChildProcess::ChildProcess(const Spec& spec) {
-    if (spec.argv.empty()) throw Error(ExitCode::IoError, "no program to run");
+    if (spec.argv.empty())
+        throw Error(ExitCode::IoError, "no program to run");
     std::vector<char*> argv;
-    for (const std::string& arg : spec.argv) argv.push_back(const_cast<char*>(arg.c_str()));
+    for (const std::string& arg : spec.argv)
+        argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
     const std::string workingDir = spec.workingDir.string();
     const std::string outputFile = spec.outputFile.string();
@@ -118,7 +121,8 @@ ChildProcess::ChildProcess(const Spec& spec) {
 }
 
 ChildProcess::~ChildProcess() {
-    if (pid_ > 0 && !finished_) stop(std::chrono::milliseconds(0));
+    if (pid_ > 0 && !finished_)
+        stop(std::chrono::milliseconds(0));
     release();
 }
 
@@ -130,7 +134,8 @@ ChildProcess::ChildProcess(ChildProcess&& other) noexcept
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     if (this != &other) {
-        if (pid_ > 0 && !finished_) stop(std::chrono::milliseconds(0));
+        if (pid_ > 0 && !finished_)
+            stop(std::chrono::milliseconds(0));
         release();
         pid_ = other.pid_;
         pidfd_ = other.pidfd_;
@@ -143,7 +148,8 @@ ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
 }
 
 void ChildProcess::release() {
-    if (pidfd_ >= 0) ::close(pidfd_);
+    if (pidfd_ >= 0)
+        ::close(pidfd_);
     pidfd_ = -1;
 }
 
@@ -156,7 +162,8 @@ bool reap(pid_t pid, int options, ExitStatus& status) {
     do {
         got = ::wait4(pid, &raw, options, &usage);
     } while (got < 0 && errno == EINTR);
-    if (got == 0) return false;
+    if (got == 0)
+        return false;
     if (got < 0) {  // already reaped elsewhere (ECHILD): treat as gone
         status.signaled = false;
         status.code = -1;
@@ -173,24 +180,29 @@ bool reap(pid_t pid, int options, ExitStatus& status) {
 }  // namespace
 
 bool ChildProcess::tryWait() {
-    if (finished_ || pid_ <= 0) return true;
+    if (finished_ || pid_ <= 0)
+        return true;
     finished_ = reap(pid_, WNOHANG, status_);
     return finished_;
 }
 
 void ChildProcess::wait() {
-    if (finished_ || pid_ <= 0) return;
+    if (finished_ || pid_ <= 0)
+        return;
     finished_ = reap(pid_, 0, status_);
 }
 
 void ChildProcess::signal(int sig) {
-    if (finished_ || pid_ <= 0) return;
+    if (finished_ || pid_ <= 0)
+        return;
     // The group reaches povray's own helper threads and anything it started.
-    if (::kill(-pid_, sig) != 0) ::kill(pid_, sig);
+    if (::kill(-pid_, sig) != 0)
+        ::kill(pid_, sig);
 }
 
 void ChildProcess::stop(std::chrono::milliseconds grace) {
-    if (finished_ || pid_ <= 0) return;
+    if (finished_ || pid_ <= 0)
+        return;
     signal(SIGTERM);
     const auto deadline = std::chrono::steady_clock::now() + grace;
     while (!tryWait() && std::chrono::steady_clock::now() < deadline) {

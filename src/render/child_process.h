@@ -24,11 +24,11 @@ struct ExitStatus {
 };
 
 class ChildProcess {
-public:
+  public:
     struct Spec {
-        std::vector<std::string> argv;      ///< argv[0] is the program (path or PATH name)
-        std::filesystem::path workingDir;   ///< empty: the parent's
-        std::filesystem::path outputFile;   ///< stdout and stderr (truncated); empty: /dev/null
+        std::vector<std::string> argv;     ///< argv[0] is the program (path or PATH name)
+        std::filesystem::path workingDir;  ///< empty: the parent's
+        std::filesystem::path outputFile;  ///< stdout and stderr (truncated); empty: /dev/null
     };
 
     /// Starts the child in its own process group (so a terminal's Ctrl-C
@@ -61,7 +61,7 @@ public:
     /// SIGTERM, up to `grace` to exit, then SIGKILL; reaps the child.
     void stop(std::chrono::milliseconds grace);
 
-private:
+  private:
     void release();
     pid_t pid_ = -1;
     int pidfd_ = -1;

@@ -12,14 +12,14 @@ namespace flypath {
 /// all a render cache needs. `addField` length-prefixes its input so that
 /// ("ab", "c") and ("a", "bc") hash differently.
 class ContentHash {
-public:
+  public:
     void addBytes(std::string_view bytes);
     void addField(std::string_view field);
     std::uint64_t value() const { return state_; }
     /// 16 lower-case hex digits.
     std::string hex() const;
 
-private:
+  private:
     std::uint64_t state_ = 0xcbf29ce484222325ull;
 };
 

@@ -10,16 +10,17 @@ namespace flypath {
 namespace {
 
 [[noreturn]] void badSpec(std::string_view spec, std::string_view item, const std::string& why) {
-    throw Error(ExitCode::BadInput, "--frames '" + std::string(spec) + "': '" +
-                                        std::string(item) + "' " + why +
-                                        " (expected e.g. 0-99, 0-99x2 or 5,9,20-30)");
+    throw Error(ExitCode::BadInput, "--frames '" + std::string(spec) + "': '" + std::string(item) +
+                                        "' " + why + " (expected e.g. 0-99, 0-99x2 or 5,9,20-30)");
 }
 
 // A whole non-negative decimal number: no sign, no spaces, no trailing text.
 bool parseCount(std::string_view text, int& value) {
-    if (text.empty()) return false;
+    if (text.empty())
+        return false;
     for (const char c : text) {
-        if (c < '0' || c > '9') return false;
+        if (c < '0' || c > '9')
+            return false;
     }
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     return ec == std::errc() && end == text.data() + text.size();
@@ -27,28 +28,45 @@ bool parseCount(std::string_view text, int& value) {
 
 }  // namespace
 
+void parseImageSize(std::string_view text, int& width, int& height) {
+    const size_t x = text.find('x');
+    int w = 0;
+    int h = 0;
+    if (x == std::string_view::npos || !parseCount(text.substr(0, x), w) ||
+        !parseCount(text.substr(x + 1), h) || w < 1 || h < 1) {
+        throw Error(ExitCode::BadInput,
+                    "--size '" + std::string(text) + "': expected WIDTHxHEIGHT, e.g. 320x240");
+    }
+    width = w;
+    height = h;
+}
+
 std::vector<int> allFrames(int frameCount) {
     std::vector<int> frames(static_cast<size_t>(std::max(frameCount, 0)));
-    for (size_t i = 0; i < frames.size(); ++i) frames[i] = static_cast<int>(i);
+    for (size_t i = 0; i < frames.size(); ++i)
+        frames[i] = static_cast<int>(i);
     return frames;
 }
 
 std::vector<int> parseFrameSpec(std::string_view spec, int frameCount) {
-    if (spec.empty()) badSpec(spec, spec, "is empty");
+    if (spec.empty())
+        badSpec(spec, spec, "is empty");
     std::vector<int> frames;
     size_t start = 0;
     while (start <= spec.size()) {
         const size_t comma = std::min(spec.find(',', start), spec.size());
         const std::string_view item = spec.substr(start, comma - start);
         start = comma + 1;
-        if (item.empty()) badSpec(spec, item, "is an empty item");
+        if (item.empty())
+            badSpec(spec, item, "is an empty item");
 
         int first = 0;
         int last = 0;
         int step = 1;
         const size_t dash = item.find('-');
         if (dash == std::string_view::npos) {
-            if (!parseCount(item, first)) badSpec(spec, item, "is not a frame number");
+            if (!parseCount(item, first))
+                badSpec(spec, item, "is not a frame number");
             last = first;
         } else {
             const std::string_view rangeEnd = item.substr(dash + 1);
@@ -61,12 +79,13 @@ std::vector<int> parseFrameSpec(std::string_view spec, int frameCount) {
                 (!parseCount(rangeEnd.substr(x + 1), step) || step < 1)) {
                 badSpec(spec, item, "has a step that is not a whole number >= 1");
             }
-            if (last < first) badSpec(spec, item, "ends before it starts");
+            if (last < first)
+                badSpec(spec, item, "ends before it starts");
         }
         if (last >= frameCount) {
             badSpec(spec, item,
-                    "is out of range: the path has " + std::to_string(frameCount) +
-                        " frames (0-" + std::to_string(frameCount - 1) + ")");
+                    "is out of range: the path has " + std::to_string(frameCount) + " frames (0-" +
+                        std::to_string(frameCount - 1) + ")");
         }
         for (long frame = first; frame <= last; frame += step) {
             frames.push_back(static_cast<int>(frame));

@@ -1,5 +1,6 @@
 #pragma once
-/// Frame selections as render farms and compositors write them (`--frames`).
+/// Frame selections as render farms and compositors write them (`--frames`),
+/// and image sizes (`--size`).
 
 #include <string>
 #include <string_view>
@@ -13,6 +14,10 @@ namespace flypath {
 /// Returns the selected frames sorted and without duplicates. Throws
 /// Error(BadInput) with a message naming the offending item.
 std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
+
+/// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1. Throws
+/// Error(BadInput) naming the text.
+void parseImageSize(std::string_view text, int& width, int& height);
 
 /// Every frame 0 .. frameCount-1.
 std::vector<int> allFrames(int frameCount);

@@ -26,7 +26,8 @@ extern "C" void onInterrupt(int signal) {
 }  // namespace
 
 InterruptSignals::InterruptSignals() {
-    if (gSignalPipe >= 0) throw std::logic_error("InterruptSignals is already active");
+    if (gSignalPipe >= 0)
+        throw std::logic_error("InterruptSignals is already active");
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) {
         throw std::runtime_error("cannot create the signal pipe");
@@ -53,7 +54,8 @@ InterruptSignals::~InterruptSignals() {
 int InterruptSignals::take() {
     int last = 0;
     unsigned char byte;
-    while (::read(readFd_, &byte, 1) == 1) last = byte;
+    while (::read(readFd_, &byte, 1) == 1)
+        last = byte;
     return last;
 }
 

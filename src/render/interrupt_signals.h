@@ -14,7 +14,7 @@ namespace flypath {
 /// restored on destruction). At most one instance at a time; a second one
 /// throws std::logic_error.
 class InterruptSignals {
-public:
+  public:
     InterruptSignals();
     ~InterruptSignals();
     InterruptSignals(const InterruptSignals&) = delete;
@@ -25,7 +25,7 @@ public:
     /// Drains the pipe; returns the last signal received, or 0 if none.
     int take();
 
-private:
+  private:
     int readFd_ = -1;
     struct sigaction previousInt_ {};
     struct sigaction previousTerm_ {};

@@ -18,7 +18,9 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
-fs::path manifestFile(const fs::path& outDir) { return outDir / "manifest.json"; }
+fs::path manifestFile(const fs::path& outDir) {
+    return outDir / "manifest.json";
+}
 
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
     RenderManifest manifest;
@@ -35,7 +37,8 @@ RenderManifest RenderManifest::parse(const std::string& text, const std::string&
             if (item.second["cpu_seconds"]) {
                 entry.cpuSeconds = item.second["cpu_seconds"].as<double>();
             }
-            if (frame < 0) throw Error(ExitCode::IoError, "negative frame");
+            if (frame < 0)
+                throw Error(ExitCode::IoError, "negative frame");
             manifest.frames_[frame] = entry;
         }
     } catch (const YAML::Exception& e) {
@@ -47,7 +50,8 @@ RenderManifest RenderManifest::parse(const std::string& text, const std::string&
 
 RenderManifest RenderManifest::load(const fs::path& file) {
     std::error_code ec;
-    if (!fs::exists(file, ec)) return {};
+    if (!fs::exists(file, ec))
+        return {};
     return parse(readWholeFile(file), file.string());
 }
 
@@ -82,7 +86,8 @@ OutputDirLock::OutputDirLock(const fs::path& outDir) {
                     "cannot open lock file '" + file.string() + "': " + std::strerror(errno));
     }
     while (::flock(fd_, LOCK_EX) != 0) {
-        if (errno == EINTR) continue;
+        if (errno == EINTR)
+            continue;
         const int saved = errno;
         ::close(fd_);
         throw Error(ExitCode::IoError,
@@ -91,7 +96,8 @@ OutputDirLock::OutputDirLock(const fs::path& outDir) {
 }
 
 OutputDirLock::~OutputDirLock() {
-    if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+    if (fd_ >= 0)
+        ::close(fd_);  // closing releases the flock
 }
 
 RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {

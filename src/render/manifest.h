@@ -16,12 +16,12 @@ namespace flypath {
 
 /// What the manifest remembers about one finished frame.
 struct ManifestEntry {
-    std::string hash;          ///< ContentHash hex of the frame's inputs
-    double cpuSeconds = 0.0;   ///< povray's CPU time for the frame (informational)
+    std::string hash;         ///< ContentHash hex of the frame's inputs
+    double cpuSeconds = 0.0;  ///< povray's CPU time for the frame (informational)
 };
 
 class RenderManifest {
-public:
+  public:
     /// Parses manifest JSON (read with yaml-cpp, which accepts JSON). Throws
     /// Error(IoError) naming `origin` when it is not a flypath manifest.
     static RenderManifest parse(const std::string& text, const std::string& origin);
@@ -36,19 +36,19 @@ public:
     void set(int frame, ManifestEntry entry) { frames_[frame] = std::move(entry); }
     const std::map<int, ManifestEntry>& frames() const { return frames_; }
 
-private:
+  private:
     std::map<int, ManifestEntry> frames_;
 };
 
 /// An exclusive flock on `OUTDIR/.lock`, held for the object's lifetime.
 class OutputDirLock {
-public:
+  public:
     explicit OutputDirLock(const std::filesystem::path& outDir);
     ~OutputDirLock();
     OutputDirLock(const OutputDirLock&) = delete;
     OutputDirLock& operator=(const OutputDirLock&) = delete;
 
-private:
+  private:
     int fd_ = -1;
 };
 

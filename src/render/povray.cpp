@@ -44,10 +44,12 @@ fs::path lookUpOnPath(const std::string& program) {
     size_t start = 0;
     while (start <= searchPath.size()) {
         size_t colon = searchPath.find(':', start);
-        if (colon == std::string::npos) colon = searchPath.size();
+        if (colon == std::string::npos)
+            colon = searchPath.size();
         const std::string dir = searchPath.substr(start, colon - start);
         const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-        if (isExecutableFile(candidate)) return candidate;
+        if (isExecutableFile(candidate))
+            return candidate;
         start = colon + 1;
     }
     return {};
@@ -55,7 +57,8 @@ fs::path lookUpOnPath(const std::string& program) {
 
 std::string trim(const std::string& s) {
     const size_t first = s.find_first_not_of(" \t\r");
-    if (first == std::string::npos) return {};
+    if (first == std::string::npos)
+        return {};
     return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
 }
 
@@ -81,7 +84,8 @@ PovrayTool findPovray(const std::string& program) {
     tool.executable = found;
     tool.identity = (ec ? found : canonical).string();
     const auto size = fs::file_size(ec ? found : canonical, ec);
-    if (!ec) tool.identity += " size=" + std::to_string(size);
+    if (!ec)
+        tool.identity += " size=" + std::to_string(size);
     const auto mtime = fs::last_write_time(canonical, ec);
     if (!ec) {
         tool.identity += " mtime=" + std::to_string(mtime.time_since_epoch().count());
@@ -96,12 +100,14 @@ std::vector<fs::path> povrayLibraryPaths() {
     while (std::getline(ini, line)) {
         line = trim(line.substr(0, line.find(';')));
         const size_t equals = line.find('=');
-        if (equals == std::string::npos || trim(line.substr(0, equals)) != "Library_Path") continue;
+        if (equals == std::string::npos || trim(line.substr(0, equals)) != "Library_Path")
+            continue;
         std::string value = trim(line.substr(equals + 1));
         if (value.size() >= 2 && value.front() == '"' && value.back() == '"') {
             value = value.substr(1, value.size() - 2);
         }
-        if (!value.empty()) paths.emplace_back(value);
+        if (!value.empty())
+            paths.emplace_back(value);
     }
     if (paths.empty()) {
         paths = {"/usr/share/povray-3.7", "/usr/share/povray-3.7/ini",
@@ -127,7 +133,8 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
     std::vector<std::string> args = {"-D", "+I" + c.sceneFile.string(),
                                      "+O" + c.outputFile.string()};
-    for (std::string& option : povrayImageOptions(c)) args.push_back(std::move(option));
+    for (std::string& option : povrayImageOptions(c))
+        args.push_back(std::move(option));
     args.push_back("+WT" + std::to_string(c.threads));
     return args;
 }
@@ -139,17 +146,18 @@ bool isHiddenPovrayWarning(const std::string& line) {
 namespace {
 
 bool startsMessage(const std::string& line) {
-    if (line.empty() || line[0] == ' ') return false;
+    if (line.empty() || line[0] == ' ')
+        return false;
     for (const char* marker : {"Error", "error", "not permitted", "prohibit", "Permission denied",
                                "Render failed", "Cannot", "Warning:", "warning:"}) {
-        if (line.find(marker) != std::string::npos) return true;
+        if (line.find(marker) != std::string::npos)
+            return true;
     }
     return false;
 }
 
 bool isHarmless(const std::string& message) {
-    return isHiddenPovrayWarning(message) ||
-           message.find("assumed_gamma") != std::string::npos ||
+    return isHiddenPovrayWarning(message) || message.find("assumed_gamma") != std::string::npos ||
            message.find("cannot open the user configuration file") != std::string::npos ||
            message.find("Warning Stream") != std::string::npos ||
            message.find("Error Stream") != std::string::npos;
@@ -169,17 +177,20 @@ std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLine
     size_t start = 0;
     while (start < log.size()) {
         size_t end = log.find('\n', start);
-        if (end == std::string::npos) end = log.size();
+        if (end == std::string::npos)
+            end = log.size();
         std::string line = log.substr(start, end - start);
         start = end + 1;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (!line.empty() && line.back() == '\r')
+            line.pop_back();
         // POV-Ray wraps long messages at 80 columns; a wrapped part starts with a space.
         if (!current.empty() && !line.empty() && line[0] == ' ') {
             current += " " + trim(line);
             continue;
         }
         flush();
-        if (startsMessage(line)) current = trim(line);
+        if (startsMessage(line))
+            current = trim(line);
     }
     flush();
     return messages;

@@ -12,9 +12,11 @@ RenderProgress::RenderProgress(ProgressStyle style, std::ostream& out, std::ostr
 
 std::string describeFailure(const FrameResult& r) {
     std::string text = "flypath: frame " + std::to_string(r.frame) + " failed: " + r.failure;
-    if (!r.log.empty()) text += " (log: " + r.log.string() + ")";
+    if (!r.log.empty())
+        text += " (log: " + r.log.string() + ")";
     text += "\n";
-    for (const std::string& line : r.errorLines) text += "  " + line + "\n";
+    for (const std::string& line : r.errorLines)
+        text += "  " + line + "\n";
     return text;
 }
 
@@ -22,12 +24,14 @@ void RenderProgress::begin(int toRun, int unchanged) {
     total_ = toRun;
     done_ = 0;
     start_ = std::chrono::steady_clock::now();
-    if (style_ == ProgressStyle::Quiet) return;
+    if (style_ == ProgressStyle::Quiet)
+        return;
     if (unchanged > 0) {
         out_ << unchanged << (unchanged == 1 ? " frame" : " frames")
              << " unchanged since the last render, skipped\n";
     }
-    if (style_ == ProgressStyle::Bar) drawBar(true);
+    if (style_ == ProgressStyle::Bar)
+        drawBar(true);
     out_.flush();
 }
 
@@ -62,7 +66,8 @@ void RenderProgress::frameDone(const FrameResult& r) {
 }
 
 void RenderProgress::tick() {
-    if (style_ == ProgressStyle::Bar) drawBar(false);
+    if (style_ == ProgressStyle::Bar)
+        drawBar(false);
 }
 
 void RenderProgress::end() {
@@ -74,13 +79,15 @@ void RenderProgress::end() {
 }
 
 void RenderProgress::clearBar() {
-    if (barShown_) out_ << "\r\033[K";
+    if (barShown_)
+        out_ << "\r\033[K";
     barShown_ = false;
 }
 
 void RenderProgress::drawBar(bool force) {
     const auto now = std::chrono::steady_clock::now();
-    if (!force && now - lastDraw_ < std::chrono::milliseconds(250)) return;
+    if (!force && now - lastDraw_ < std::chrono::milliseconds(250))
+        return;
     lastDraw_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
     const double fps = elapsed > 0.0 ? done_ / elapsed : 0.0;
@@ -93,8 +100,8 @@ void RenderProgress::drawBar(bool force) {
         std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps  ETA %.0f s\033[K",
                       bar.c_str(), done_, total_, fps, (total_ - done_) / fps);
     } else {
-        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps\033[K", bar.c_str(),
-                      done_, total_, fps);
+        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps\033[K", bar.c_str(), done_,
+                      total_, fps);
     }
     out_ << text;
     out_.flush();

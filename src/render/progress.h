@@ -11,7 +11,7 @@
 namespace flypath {
 
 class RenderProgress {
-public:
+  public:
     RenderProgress(ProgressStyle style, std::ostream& out, std::ostream& err);
 
     /// `toRun` frames will be rendered (or reused); `unchanged` are skipped.
@@ -23,7 +23,7 @@ public:
     /// Ends the bar's line.
     void end();
 
-private:
+  private:
     void drawBar(bool force);
     void clearBar();
     ProgressStyle style_;

@@ -36,8 +36,10 @@ std::string RenderReport::summaryLine() const {
 }
 
 ExitCode RenderReport::exitCode() const {
-    if (interrupted) return ExitCode::Interrupted;
-    if (failed > 0) return ExitCode::FramesFailed;
+    if (interrupted)
+        return ExitCode::Interrupted;
+    if (failed > 0)
+        return ExitCode::FramesFailed;
     return ExitCode::Ok;
 }
 
@@ -47,7 +49,8 @@ namespace {
 /// header matches, and every pixel decodes.
 bool imageReadsBack(const fs::path& file, int width, int height) {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) return false;
+    if (!fs::is_regular_file(file, ec))
+        return false;
     auto in = OIIO::ImageInput::open(file.string());
     if (!in) {
         (void)OIIO::geterror();  // consume the message: a missing frame is no error here
@@ -59,7 +62,8 @@ bool imageReadsBack(const fs::path& file, int width, int height) {
         std::vector<unsigned char> pixels(static_cast<size_t>(spec.width) * spec.height *
                                           spec.nchannels);
         ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-        if (!ok) (void)in->geterror();
+        if (!ok)
+            (void)in->geterror();
     }
     in->close();
     return ok;
@@ -84,9 +88,11 @@ void removeStaleTemporaries(const fs::path& dir) {
     for (const auto& entry : fs::directory_iterator(dir, ec)) {
         const std::string name = entry.path().filename().string();
         const size_t mark = name.find(".tmp-");
-        if (mark == std::string::npos) continue;
+        if (mark == std::string::npos)
+            continue;
         const long pid = std::strtol(name.c_str() + mark + 5, nullptr, 10);
-        if (pid <= 0 || pid == ::getpid()) continue;
+        if (pid <= 0 || pid == ::getpid())
+            continue;
         if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
             fs::remove(entry.path(), ec);
         }
@@ -159,11 +165,13 @@ std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>&
     const RenderSetup setup = renderSetup(path, options);
     const std::string include = setup.sceneFile.filename().string();
     std::map<int, const Pose*> byFrame;
-    for (const Pose& pose : poses) byFrame[pose.frame] = &pose;
+    for (const Pose& pose : poses)
+        byFrame[pose.frame] = &pose;
 
     std::vector<const Pose*> selected;
     if (options.frames.empty()) {
-        for (const Pose& pose : poses) selected.push_back(&pose);
+        for (const Pose& pose : poses)
+            selected.push_back(&pose);
     } else {
         for (const int frame : options.frames) {
             const auto it = byFrame.find(frame);
@@ -235,7 +243,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
     for (const fs::path& dir : {outDir, outDir / "pov", framesDir, outDir / "logs"}) {
         createDirectory(dir);
     }
-    for (const fs::path& dir : {outDir, outDir / "pov", framesDir}) removeStaleTemporaries(dir);
+    for (const fs::path& dir : {outDir, outDir / "pov", framesDir})
+        removeStaleTemporaries(dir);
 
     InterruptSignals signals;
     RenderReport report;
@@ -265,8 +274,10 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
     }
     int unchanged = 0;
     for (size_t i = 0; i < jobs.size(); ++i) {
-        if (signals.take() != 0) report.interrupted = true;
-        if (report.interrupted) break;
+        if (signals.take() != 0)
+            report.interrupted = true;
+        if (report.interrupted)
+            break;
         const FrameJob& job = jobs[i];
         FrameResult& result = report.frames[i];
         result.hash = contentHash(job);
@@ -292,8 +303,10 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             std::error_code ec;
             fs::remove(temporary, ec);
             fs::create_hard_link(image, temporary, ec);
-            if (ec) fs::copy_file(image, temporary, ec);
-            if (!ec) fs::rename(temporary, result.image, ec);
+            if (ec)
+                fs::copy_file(image, temporary, ec);
+            if (!ec)
+                fs::rename(temporary, result.image, ec);
             if (ec) {
                 fs::remove(temporary, ec);
                 continue;
@@ -303,14 +316,16 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             reused = true;
             break;
         }
-        if (!reused) queue.emplace_back(i, 1);
+        if (!reused)
+            queue.emplace_back(i, 1);
     }
-    const int reusedCount = static_cast<int>(std::count_if(
-        report.frames.begin(), report.frames.end(),
-        [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
+    const int reusedCount = static_cast<int>(
+        std::count_if(report.frames.begin(), report.frames.end(),
+                      [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
     progress.begin(static_cast<int>(queue.size()) + reusedCount, unchanged);
     for (const FrameResult& r : report.frames) {
-        if (r.outcome == FrameOutcome::Reused) progress.frameDone(r);
+        if (r.outcome == FrameOutcome::Reused)
+            progress.frameDone(r);
     }
 
     const int maxJobs = options_.jobs > 0
@@ -326,7 +341,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         result.outcome = FrameOutcome::Failed;
         result.failure = std::move(why);
         progress.frameDone(result);
-        if (options_.failFast) stopStarting = true;
+        if (options_.failFast)
+            stopStarting = true;
     };
 
     auto start = [&](size_t index, int attempt) {
@@ -334,18 +350,19 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         FrameResult& result = report.frames[index];
         PovrayFrameCommand command = frameCommand(setup_, options_, job);
         const std::string stem = frameStem(job.frame);
-        command.outputFile = fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) +
-                                                    ".png");
+        command.outputFile =
+            fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
         ChildProcess::Spec spec;
         spec.argv.push_back(povray_.executable.string());
-        for (std::string& arg : povrayArguments(command)) spec.argv.push_back(std::move(arg));
+        for (std::string& arg : povrayArguments(command))
+            spec.argv.push_back(std::move(arg));
         spec.workingDir = outDir;
         spec.outputFile = outDir / "logs" / (stem + ".log");
         result.log = spec.outputFile;
         result.attempts = attempt;
         try {
-            running.push_back({index, attempt, ChildProcess(spec), outDir / command.outputFile,
-                               Clock::now()});
+            running.push_back(
+                {index, attempt, ChildProcess(spec), outDir / command.outputFile, Clock::now()});
         } catch (const Error& e) {
             fail(result, e.what());
         }
@@ -396,26 +413,28 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             queue.pop_front();
             start(index, attempt);
         }
-        if (running.empty()) break;
+        if (running.empty())
+            break;
 
         std::vector<pollfd> fds;
         fds.push_back({signals.fd(), POLLIN, 0});
         bool pollable = true;
-        Clock::time_point wakeUp = Clock::now() + std::chrono::milliseconds(
-                                                      options_.progress == ProgressStyle::Bar
-                                                          ? 250
-                                                          : 1000);
+        Clock::time_point wakeUp =
+            Clock::now() +
+            std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
         for (const RunningFrame& frame : running) {
             if (frame.child.exitFd() >= 0) {
                 fds.push_back({frame.child.exitFd(), POLLIN, 0});
             } else {
                 pollable = false;
             }
-            if (hasTimeout) wakeUp = std::min(wakeUp, frame.started + timeout);
+            if (hasTimeout)
+                wakeUp = std::min(wakeUp, frame.started + timeout);
         }
-        if (!pollable) wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
-        const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(
-            wakeUp - Clock::now());
+        if (!pollable)
+            wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
+        const auto wait =
+            std::chrono::duration_cast<std::chrono::milliseconds>(wakeUp - Clock::now());
         const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
         if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
             throw Error(ExitCode::IoError, "poll failed while waiting for povray");

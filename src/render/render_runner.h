@@ -61,8 +61,8 @@ struct RenderOptions {
     /// Overrides the path's width and height (`--size WxH`).
     std::optional<int> width;
     std::optional<int> height;
-    bool force = false;     ///< render every selected frame, hashes or not
-    bool failFast = false;  ///< start no new frame after the first failure
+    bool force = false;                  ///< render every selected frame, hashes or not
+    bool failFast = false;               ///< start no new frame after the first failure
     double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;
@@ -98,12 +98,12 @@ struct FrameResult {
     int frame = 0;
     std::string hash;  ///< content hash (16 hex digits)
     FrameOutcome outcome = FrameOutcome::NotRun;
-    std::filesystem::path image;  ///< OUTDIR/frames/frame_NNNN.png
-    std::filesystem::path log;    ///< OUTDIR/logs/frame_NNNN.log (when povray ran)
-    ExitStatus exit;              ///< povray's last exit status (when it ran)
-    int attempts = 0;             ///< povray runs: 2 after a retried crash
-    double wallSeconds = 0.0;     ///< of the last attempt
-    std::string failure;          ///< why it failed, in words (Failed only)
+    std::filesystem::path image;          ///< OUTDIR/frames/frame_NNNN.png
+    std::filesystem::path log;            ///< OUTDIR/logs/frame_NNNN.log (when povray ran)
+    ExitStatus exit;                      ///< povray's last exit status (when it ran)
+    int attempts = 0;                     ///< povray runs: 2 after a retried crash
+    double wallSeconds = 0.0;             ///< of the last attempt
+    std::string failure;                  ///< why it failed, in words (Failed only)
     std::vector<std::string> errorLines;  ///< POV-Ray's first error messages
 };
 
@@ -114,7 +114,7 @@ struct RenderReport {
     int failed = 0;
     bool interrupted = false;  ///< SIGINT/SIGTERM stopped the run
     double wallSeconds = 0.0;
-    double cpuSeconds = 0.0;  ///< povray's CPU time over all attempts
+    double cpuSeconds = 0.0;          ///< povray's CPU time over all attempts
     std::vector<FrameResult> frames;  ///< one per job, in job order
 
     /// Exactly `rendered N, skipped M, failed K`: the last line of
@@ -128,7 +128,7 @@ struct RenderReport {
 /// Error(ToolMissing) with the install command) and hashes the scene's files
 /// (throws Error(BadInput) when the scene does not exist).
 class RenderRunner {
-public:
+  public:
     RenderRunner(RenderSetup setup, RenderOptions options);
 
     /// The frame's content hash as the manifest records it.
@@ -147,7 +147,7 @@ public:
     const RenderSetup& setup() const { return setup_; }
     const RenderOptions& options() const { return options_; }
 
-private:
+  private:
     RenderSetup setup_;
     RenderOptions options_;
     PovrayTool povray_;

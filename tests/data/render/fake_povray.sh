@@ -1,0 +1,23 @@
+#!/bin/sh
+# A stand-in for povray in the runner tests that need no real renderer.
+# FAKE_POVRAY_MODE (from the environment) says what to do:
+#   crash-once  die by SIGSEGV the first time (marker file), then succeed
+#   crash       always die by SIGSEGV
+#   hang        write half a frame to +O, then sleep (for timeouts and SIGTERM)
+#   hang-after-first  frame_0000 succeeds, the other frames hang
+# Success copies $FAKE_POVRAY_IMAGE to the +O file.
+out=""
+scene=""
+for arg in "$@"; do
+  case "$arg" in +O*) out="${arg#+O}" ;; +I*) scene="${arg#+I}" ;; esac
+done
+echo "fake povray $*"
+case "$FAKE_POVRAY_MODE" in
+  crash-once)
+    if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; kill -SEGV $$; fi ;;
+  crash) kill -SEGV $$ ;;
+  hang) printf 'partial' > "$out"; exec sleep 30 ;;
+  hang-after-first)
+    case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
+esac
+cp "$FAKE_POVRAY_IMAGE" "$out"

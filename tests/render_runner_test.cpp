@@ -1,0 +1,306 @@
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+#include <catch2/catch.hpp>
+
+#include "pov/scene_writer.h"
+#include "render/manifest.h"
+#include "render/render_runner.h"
+#include "render_test_support.h"
+
+using namespace flypath;
+namespace fs = std::filesystem;
+
+namespace {
+
+RenderOptions quietOptions() {
+    RenderOptions options;
+    options.progress = ProgressStyle::Quiet;
+    options.jobs = 2;
+    return options;
+}
+
+RenderReport render(const CameraPath& path, const std::vector<Pose>& poses, const fs::path& dir,
+                    const RenderOptions& options, std::string* errors = nullptr) {
+    std::ostringstream out;
+    std::ostringstream err;
+    RenderReport report = renderPath(path, poses, dir, options, out, err);
+    if (errors)
+        *errors = err.str();
+    return report;
+}
+
+bool readsAs(const fs::path& png, int width, int height) {
+    auto in = OIIO::ImageInput::open(png.string());
+    if (!in) {
+        (void)OIIO::geterror();
+        return false;
+    }
+    const bool sizeOk = in->spec().width == width && in->spec().height == height;
+    in->close();
+    return sizeOk;
+}
+
+// Files in OUTDIR/frames that are not finished frames.
+std::vector<std::string> temporaries(const fs::path& dir) {
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(dir / "frames")) {
+        const std::string name = entry.path().filename().string();
+        if (name.find(".tmp-") != std::string::npos)
+            found.push_back(name);
+    }
+    return found;
+}
+
+fs::path fakePovray() {
+    return fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "fake_povray.sh";
+}
+
+// A valid 64x48 PNG for the fake povray to hand out.
+fs::path fakeImage(const fs::path& dir) {
+    const fs::path file = dir / "fake.png";
+    OIIO::ImageBuf image(OIIO::ImageSpec(64, 48, 3, OIIO::TypeDesc::UINT8));
+    const float grey[3] = {0.5f, 0.5f, 0.5f};
+    OIIO::ImageBufAlgo::fill(image, grey);
+    REQUIRE(image.write(file.string()));
+    return file;
+}
+
+RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
+    ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
+    ::setenv("FAKE_POVRAY_IMAGE", fakeImage(dir).c_str(), 1);
+    ::setenv("FAKE_POVRAY_MARKER", (dir / "crashed-once").c_str(), 1);
+    RenderOptions options = quietOptions();
+    options.povray = fakePovray().string();
+    return options;
+}
+
+}  // namespace
+
+TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what changed",
+          "[render][povray]") {
+    test::requirePovrayOrSkip();
+    const fs::path dir = test::freshOutputDir("runner_resume");
+    const fs::path scene = test::copyRenderData("tiny.pov", dir);
+    test::copyRenderData("tiny_parts.inc", dir);
+    const fs::path out = dir / "out";
+    const CameraPath path = test::tinyPath(scene);
+    std::vector<Pose> poses = test::tinyPoses(3);
+
+    RenderReport first = render(path, poses, out, quietOptions());
+    CHECK(first.summaryLine() == "rendered 3, skipped 0, failed 0");
+    CHECK(first.exitCode() == ExitCode::Ok);
+    for (int frame = 0; frame < 3; ++frame) {
+        CHECK(readsAs(out / "frames" / (frameStem(frame) + ".png"), 64, 48));
+        CHECK(fs::exists(out / "logs" / (frameStem(frame) + ".log")));
+        CHECK(fs::exists(out / "pov" / (frameStem(frame) + ".pov")));
+    }
+    CHECK(RenderManifest::load(manifestFile(out)).frames().size() == 3);
+    CHECK(temporaries(out).empty());
+
+    // Steps in sequence (each povray start costs about half a second).
+    INFO("a second run renders nothing");
+    CHECK(render(path, poses, out, quietOptions()).summaryLine() ==
+          "rendered 0, skipped 3, failed 0");
+
+    INFO("a changed pose re-renders only its frame");
+    poses[1].fov = 50.0;
+    RenderReport again = render(path, poses, out, quietOptions());
+    CHECK(again.summaryLine() == "rendered 1, skipped 2, failed 0");
+    CHECK(again.frames[1].outcome == FrameOutcome::Rendered);
+
+    INFO("a missing or damaged frame is rendered again");
+    fs::remove(out / "frames" / "frame_0002.png");
+    fs::resize_file(out / "frames" / "frame_0000.png", 40);
+    again = render(path, poses, out, quietOptions());
+    CHECK(again.summaryLine() == "rendered 2, skipped 1, failed 0");
+    CHECK(again.frames[1].outcome == FrameOutcome::Skipped);
+
+    INFO("another OUTDIR reuses identical frames instead of rendering them");
+    RenderOptions reuse = quietOptions();
+    reuse.reuseFrom = {out};
+    const RenderReport reused = render(path, poses, dir / "other", reuse);
+    CHECK(reused.reused == 3);
+    CHECK(reused.summaryLine() == "rendered 0, skipped 3, failed 0");
+    CHECK(readsAs(dir / "other" / "frames" / "frame_0000.png", 64, 48));
+    CHECK(RenderManifest::load(manifestFile(dir / "other")).frames().size() == 3);
+
+    INFO("editing an included file changes every frame's hash");
+    RenderOptions frame0 = quietOptions();
+    frame0.frames = {0};
+    const std::string before = render(path, poses, out, frame0).frames[0].hash;
+    std::ofstream(dir / "tiny_parts.inc", std::ios::app) << "// edited\n";
+    again = render(path, poses, out, frame0);
+    CHECK(again.summaryLine() == "rendered 1, skipped 0, failed 0");
+    CHECK(again.frames[0].hash != before);
+
+    INFO("--force renders the selected frames again");
+    RenderOptions forced = quietOptions();
+    forced.force = true;
+    forced.frames = {0};
+    again = render(path, poses, out, forced);
+    CHECK(again.summaryLine() == "rendered 1, skipped 0, failed 0");
+    REQUIRE(again.frames.size() == 1);
+    CHECK(again.frames[0].frame == 0);
+}
+
+TEST_CASE("flypath's matrix camera renders like POV-Ray's own look_at camera", "[render][povray]") {
+    test::requirePovrayOrSkip();
+    const fs::path dir = test::freshOutputDir("runner_look_at");
+    const fs::path scene = fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov";
+    Pose pose = test::tinyPoses(3)[2];
+    pose.frame = 0;
+    FrameJob ours{0, 0.0, frameSceneText(pose, "tiny.pov", 64, 48)};
+    std::ostringstream lookAt;
+    lookAt.precision(17);
+    lookAt << "#version 3.7;\n#declare flypath_frame = 1;\n#include \"tiny.pov\"\n"
+           << "camera { perspective location <" << pose.position.x << ", " << pose.position.y
+           << ", " << pose.position.z << "> right x*64/48 up y angle 60 look_at <0, 0, 0> }\n";
+    FrameJob theirs{1, 0.0, lookAt.str()};
+
+    const RenderRunner runner({scene, 64, 48}, quietOptions());
+    std::ostringstream out;
+    std::ostringstream err;
+    const RenderReport report = runner.run({ours, theirs}, dir, out, err);
+    REQUIRE(report.rendered == 2);
+    OIIO::ImageBuf a((dir / "frames" / "frame_0000.png").string());
+    OIIO::ImageBuf b((dir / "frames" / "frame_0001.png").string());
+    const auto comparison = OIIO::ImageBufAlgo::compare(a, b, 1.5f / 255.0f, 0.0f);
+    CHECK(comparison.nfail == 0);
+    // And the frame shows something: not one flat colour.
+    const auto stats = OIIO::ImageBufAlgo::computePixelStats(a);
+    CHECK(stats.max[0] - stats.min[0] > 0.2f);
+}
+
+TEST_CASE("a scene with a syntax error reports POV-Ray's message, the log and exit code",
+          "[render][povray]") {
+    test::requirePovrayOrSkip();
+    const fs::path dir = test::freshOutputDir("runner_syntax_error");
+    const CameraPath path =
+        test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "broken.pov");
+    RenderOptions options = quietOptions();
+    std::ostringstream out;
+    std::ostringstream err;
+    const RenderReport report = renderPath(path, test::tinyPoses(1), dir, options, out, err);
+    CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
+    CHECK(report.exitCode() == ExitCode::FramesFailed);
+    REQUIRE(report.frames.size() == 1);
+    const FrameResult& frame = report.frames[0];
+    CHECK(frame.outcome == FrameOutcome::Failed);
+    CHECK(frame.exit.code != 0);
+    CHECK_THAT(frame.failure, Catch::Contains("povray exit code"));
+    REQUIRE_FALSE(frame.errorLines.empty());
+    CHECK_THAT(frame.errorLines[0], Catch::Contains("broken.pov' line 5"));
+    CHECK_THAT(frame.errorLines[0], Catch::Contains("this_is_not_sdl"));
+    CHECK(frame.log == dir / "logs" / "frame_0000.log");
+    CHECK(fs::exists(frame.log));
+    CHECK_THAT(err.str(), Catch::Contains("frame 0 failed: povray exit code"));
+    CHECK_THAT(err.str(), Catch::Contains("frame_0000.log"));
+    CHECK_THAT(err.str(), Catch::Contains("line 5"));
+    CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
+    CHECK(temporaries(dir).empty());
+}
+
+TEST_CASE("a crash by signal is retried once", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_crash");
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+
+    SECTION("a crash once: the retry renders the frame") {
+        const RenderReport report =
+            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "crash-once"));
+        CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
+        CHECK(report.frames[0].attempts == 2);
+    }
+    SECTION("a crash every time: the frame fails after two attempts") {
+        std::string errors;
+        const RenderReport report =
+            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "crash"), &errors);
+        CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
+        CHECK(report.frames[0].attempts == 2);
+        CHECK(report.frames[0].exit.signaled);
+        CHECK_THAT(errors, Catch::Contains("killed by signal 11"));
+        CHECK(temporaries(dir / "out").empty());
+    }
+}
+
+TEST_CASE("a frame over its timeout is stopped and fails", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_timeout");
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    RenderOptions options = fakeOptions(dir, "hang");
+    options.frameTimeoutSeconds = 0.3;
+    std::string errors;
+    const RenderReport report = render(path, test::tinyPoses(2), dir / "out", options, &errors);
+    CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 2");
+    CHECK_THAT(errors, Catch::Contains("timed out after 0.3 s"));
+    CHECK_FALSE(fs::exists(dir / "out" / "frames" / "frame_0000.png"));
+    CHECK(temporaries(dir / "out").empty());
+}
+
+TEST_CASE("--fail-fast stops at the first failure", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_fail_fast");
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    RenderOptions options = fakeOptions(dir, "crash");
+    options.failFast = true;
+    options.jobs = 1;
+    const RenderReport report = render(path, test::tinyPoses(4), dir / "out", options);
+    CHECK(report.failed == 1);
+    CHECK(report.rendered == 0);
+    CHECK(report.frames[3].outcome == FrameOutcome::NotRun);
+    CHECK(report.exitCode() == ExitCode::FramesFailed);
+}
+
+TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resumes", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_interrupt");
+    const fs::path out = dir / "out";
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    const std::vector<Pose> poses = test::tinyPoses(3);
+    // Frame 0 finishes at once; frames 1 and 2 hang with half a frame written.
+    RenderOptions options = fakeOptions(dir, "hang-after-first");
+    options.jobs = 3;
+
+    const pid_t child = ::fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {
+        int code = 99;
+        try {
+            code = static_cast<int>(render(path, poses, out, options).exitCode());
+        } catch (...) {
+        }
+        ::_exit(code);
+    }
+    // Wait until both hanging frames have written their partial temporaries.
+    for (int i = 0; i < 500; ++i) {
+        std::error_code ec;
+        if (fs::exists(out / "frames", ec) && temporaries(out).size() == 2 &&
+            fs::exists(out / "frames" / "frame_0000.png", ec)) {
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    REQUIRE(temporaries(out).size() == 2);
+    ::kill(child, SIGTERM);
+    int status = 0;
+    REQUIRE(::waitpid(child, &status, 0) == child);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 130);
+    CHECK(temporaries(out).empty());
+    CHECK(fs::exists(out / "frames" / "frame_0000.png"));
+    CHECK_FALSE(fs::exists(out / "frames" / "frame_0001.png"));
+    CHECK_FALSE(fs::exists(out / "frames" / "frame_0002.png"));
+    CHECK(RenderManifest::load(manifestFile(out)).frames().size() == 1);
+
+    const RenderReport resumed = render(path, poses, out, fakeOptions(dir, "ok"));
+    CHECK(resumed.summaryLine() == "rendered 2, skipped 1, failed 0");
+}

@@ -1,0 +1,90 @@
+#pragma once
+// Shared by the tests that run POV-Ray: a visible skip when it is absent, a
+// fresh output folder in the build tree, and a hand-built tiny path.
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "path/camera_path.h"
+#include "rotation/quaternion.h"
+
+namespace flypath::test {
+
+/// ctest marks a test that exits with this code as skipped
+/// (SKIP_RETURN_CODE in tests/CMakeLists.txt), never as passed.
+inline constexpr int kSkipExitCode = 77;
+
+inline bool povrayAvailable() {
+    const char* path = std::getenv("PATH");
+    std::string dirs = path ? path : "";
+    size_t start = 0;
+    while (start <= dirs.size()) {
+        size_t colon = dirs.find(':', start);
+        if (colon == std::string::npos)
+            colon = dirs.size();
+        const std::filesystem::path candidate =
+            std::filesystem::path(dirs.substr(start, colon - start)) / "povray";
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(candidate, ec))
+            return true;
+        start = colon + 1;
+    }
+    return false;
+}
+
+/// Ends the test process as "skipped" when povray is not installed.
+inline void requirePovrayOrSkip() {
+    if (povrayAvailable())
+        return;
+    std::cerr << "SKIPPED: povray is not installed (apt-get install povray povray-includes)\n";
+    std::exit(kSkipExitCode);
+}
+
+/// An empty folder under the build tree's test output.
+inline std::filesystem::path freshOutputDir(const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(FLYPATH_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// Copies tests/data/render/<file> into `dir` (so a test may edit it).
+inline std::filesystem::path copyRenderData(const std::string& file,
+                                            const std::filesystem::path& dir) {
+    const std::filesystem::path target = dir / file;
+    std::filesystem::copy_file(std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "render" / file,
+                               target, std::filesystem::copy_options::overwrite_existing);
+    return target;
+}
+
+/// A path over `scene` at 64x48 with `count` frames at 24 fps, the camera
+/// circling the origin and looking at it.
+inline CameraPath tinyPath(const std::filesystem::path& scene) {
+    CameraPath path;
+    path.scene = scene;
+    path.width = 64;
+    path.height = 48;
+    path.fps = 24.0;
+    return path;
+}
+
+inline std::vector<Pose> tinyPoses(int count) {
+    std::vector<Pose> poses;
+    for (int i = 0; i < count; ++i) {
+        Pose pose;
+        pose.frame = i;
+        pose.time = i / 24.0;
+        const double angle = 0.3 * i;
+        pose.position = Vec3(6.0 * std::sin(angle), 1.0, -6.0 * std::cos(angle));
+        pose.orientation = lookRotation(-pose.position, Vec3(0.0, 1.0, 0.0));
+        pose.fov = 60.0;
+        poses.push_back(pose);
+    }
+    return poses;
+}
+
+}  // namespace flypath::test
