@@ -24,3 +24,4 @@ catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)
+include(cli_render.cmake)

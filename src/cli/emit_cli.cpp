@@ -32,6 +32,9 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
 
+    cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
+        ->capture_default_str();
+
     cmd->callback([&run, options, orientation, quality] {
         run = [options, orientation, quality]() -> int {
             if (!orientation->empty()) {

@@ -42,7 +42,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "Orientation mode, overriding the path's (squad, squad-timed, slerp, nlerp, "
                     "euler, look-at)");
     cmd->add_option("-j,--jobs", options->render.jobs,
-                    "povray processes at once (default: one per core)")
+                    "povray processes at once (default: 4 per core, measured: POV-Ray idles while it polls)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
@@ -63,6 +63,9 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none")
         ->capture_default_str();
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    cmd->add_option("--povray", options->render.povray,
+                    "The povray program: a name on PATH or a path")
+        ->capture_default_str();
 
     cmd->callback([&run, options, orientation, quality, progress, noAssemble] {
         run = [&out = std::cout, &err = std::cerr, options, orientation, quality, progress,

@@ -330,7 +330,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
 
     const int maxJobs = options_.jobs > 0
                             ? options_.jobs
-                            : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+                            : kDefaultProcessesPerCore *
+                                  std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const bool hasTimeout = options_.frameTimeoutSeconds > 0.0;
     const auto timeout = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(hasTimeout ? options_.frameTimeoutSeconds : 0.0));

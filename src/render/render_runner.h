@@ -49,13 +49,17 @@ enum class ProgressStyle {
     Quiet,  ///< nothing but failures (on the error stream)
 };
 
-/// A measured default (README, "Rendering"): on 2 cores one thread per
-/// process and one process per core gave the best throughput, because
-/// POV-Ray's front end sleeps while polling its back end.
+/// Measured defaults (README, "Rendering"; bench/render_throughput.sh
+/// --splits): POV-Ray's front end sleeps while it polls its back end, so one
+/// povray process keeps a core idle much of the time. On 2 cores, 25 frames at
+/// 320x240: 2 processes x 1 thread took 11.2 s, 1 x 2 took 20.7 s, 4 x 1
+/// 6.2 s, 8 x 1 3.8 s, 12 x 1 3.8 s. Hence one thread per process and four
+/// processes per core.
 inline constexpr int kDefaultThreadsPerProcess = 1;
+inline constexpr int kDefaultProcessesPerCore = 4;
 
 struct RenderOptions {
-    int jobs = 0;  ///< povray processes at once; 0: one per core
+    int jobs = 0;  ///< povray processes at once; 0: kDefaultProcessesPerCore per core
     int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
     RenderQuality quality = RenderQuality::Preview;
     /// Overrides the path's width and height (`--size WxH`).

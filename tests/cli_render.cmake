@@ -1,0 +1,20 @@
+# Command-line tests of `flypath render` and `flypath emit`. The cases that run
+# povray exit 77 when it is missing: ctest reports them as skipped.
+foreach(case resume interrupt syntax-error emit bad-frames povray-missing)
+    add_test(NAME cli_render_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh ${case}
+                     $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render)
+    set_tests_properties(cli_render_${case} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render")
+endforeach()
+
+add_test(NAME cli_render_help COMMAND $<TARGET_FILE:flypath> render --help)
+set_tests_properties(cli_render_help PROPERTIES
+    PASS_REGULAR_EXPRESSION "Example: flypath render paths/flythrough.yaml")
+add_test(NAME cli_emit_help COMMAND $<TARGET_FILE:flypath> emit --help)
+set_tests_properties(cli_emit_help PROPERTIES PASS_REGULAR_EXPRESSION "Example: flypath emit")
+add_test(NAME cli_render_bad_frames_message
+         COMMAND $<TARGET_FILE:flypath> render ${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml
+                 -o ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render/bad_frames --frames 5-2)
+set_tests_properties(cli_render_bad_frames_message PROPERTIES
+    PASS_REGULAR_EXPRESSION "--frames '5-2': '5-2' ends before it starts")
