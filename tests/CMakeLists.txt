@@ -7,6 +7,8 @@ add_executable(flypath_tests
     quaternion_test.cpp
     euler_test.cpp
     squad_test.cpp
+    path_file_test.cpp
+    sampling_test.cpp
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
@@ -24,4 +26,5 @@ catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)
+include(cli_path.cmake)
 include(cli_render.cmake)
