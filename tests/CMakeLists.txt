@@ -13,6 +13,7 @@ add_executable(flypath_tests
     frame_spec_test.cpp
     manifest_test.cpp
     render_runner_test.cpp
+    povray_log_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

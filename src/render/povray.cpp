@@ -168,6 +168,7 @@ bool isHarmless(const std::string& message) {
 std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLines) {
     std::vector<std::string> messages;
     std::string current;
+    size_t previousLength = 0;
     auto flush = [&] {
         if (!current.empty() && !isHarmless(current) && messages.size() < maxLines) {
             messages.push_back(current);
@@ -183,7 +184,15 @@ std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLine
         start = end + 1;
         if (!line.empty() && line.back() == '\r')
             line.pop_back();
-        // POV-Ray wraps long messages at 80 columns; a wrapped part starts with a space.
+        // POV-Ray wraps messages at 80 columns: at a space, which then starts
+        // the next line, or, inside a long word (a file name), after exactly
+        // 80 characters with nothing added.
+        const bool hardWrapped = previousLength >= 80;
+        previousLength = line.size();
+        if (!current.empty() && hardWrapped) {
+            current += line;
+            continue;
+        }
         if (!current.empty() && !line.empty() && line[0] == ' ') {
             current += " " + trim(line);
             continue;
