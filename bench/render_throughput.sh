@@ -119,6 +119,7 @@ for size in $sizes; do
   timed "$dir/b.log" env -C "$dir/b" povray -D +Inative.pov +Oframes/native.png +FN \
     "+W$width" "+H$height" -A "+L$(dirname "$scene")" +KFI0 "+KFF$((frames - 1))" +KI0 +KF1
   b_wall=$wall
+  b_cpu=$cpu
   b_frames=$(ls "$dir/b/frames" | grep -c '^native.*\.png$' || true)
   [ "$b_frames" -eq "$frames" ] || { echo "render_throughput: (b) wrote $b_frames frames (see $dir/b.log)" >&2; exit 1; }
 
@@ -128,7 +129,7 @@ for size in $sizes; do
     --no-assemble --progress lines
   incremental=$(tail -n 1 "$dir/incremental.log")
 
-  echo "| $size | $a_wall s | $b_wall s | $(ratio "$a_wall" "$b_wall") | $limit s ($frames_cpu CPU-s / $cores) | $(ratio "$a_wall" "$limit") | ${incremental%%,*} of $frames in $wall s |" >>"$results"
+  echo "| $size | $a_wall s | $b_wall s ($b_cpu CPU-s) | $(ratio "$a_wall" "$b_wall") | $limit s ($frames_cpu CPU-s / $cores) | $(ratio "$a_wall" "$limit") | ${incremental%%,*} of $frames in $wall s |" >>"$results"
   echo "$size: a $a_wall s, b $b_wall s, limit $limit s, incremental: $incremental in $wall s" >&2
 done
 
