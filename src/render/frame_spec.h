@@ -1,0 +1,25 @@
+#pragma once
+/// Frame selections as render farms and compositors write them (`--frames`),
+/// and image sizes (`--size`).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace flypath {
+
+/// Parses `0-99`, `0-99x2` (every second frame), `5,9,20-30`: comma-separated
+/// items, each a frame `N`, a range `A-B` (inclusive, A <= B) or a stepped
+/// range `A-BxS` (S >= 1). Frames are 0-based and must be below `frameCount`.
+/// Returns the selected frames sorted and without duplicates. Throws
+/// Error(BadInput) with a message naming the offending item.
+std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
+
+/// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1. Throws
+/// Error(BadInput) naming the text.
+void parseImageSize(std::string_view text, int& width, int& height);
+
+/// Every frame 0 .. frameCount-1.
+std::vector<int> allFrames(int frameCount);
+
+}  // namespace flypath
