@@ -675,6 +675,35 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
         REQUIRE_WARNING_AT(
             r, 5, 5, "20.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
     }
+    SECTION("keys of different forms: only the rotation between them counts") {
+        // yaw -175 as an axis-angle, then yaw 115 as Euler: 290 degrees apart as
+        // numbers, but each form's sign is its own; the turn is 70 degrees.
+        const PathLoadResult r = parse(yamlLines({
+            "keys:",
+            "  - time: 0",
+            "    position: [0, 0, 0]",
+            "    axis_angle: {axis: [0, -1, 0], degrees: 175}",
+            "  - time: 1",
+            "    position: [1, 0, 0]",
+            "    euler: {order: YXZ, degrees: [115, 0, 0]}",
+        }));
+        INFO(dump(r.diagnostics));
+        CHECK(r.diagnostics.empty());
+    }
+    SECTION("axis-angle keys 0 -> 270 degrees about one axis") {
+        const PathLoadResult r = parse(yamlLines({
+            "keys:",
+            "  - time: 0",
+            "    position: [0, 0, 0]",
+            "    axis_angle: {axis: [1, 0, 0], degrees: 0}",
+            "  - time: 1",
+            "    position: [1, 0, 0]",
+            "    axis_angle: {axis: [1, 0, 0], degrees: 270}",
+        }));
+        REQUIRE_WARNING_AT(r, 5, 5, "is written 270.0 degrees round");
+        REQUIRE_WARNING_AT(
+            r, 5, 5, "90.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
+    }
     SECTION("turns under 180 degrees and look_at keys give no warning") {
         const PathLoadResult r = parse(yamlLines({
             "keys:",

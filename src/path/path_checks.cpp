@@ -47,10 +47,12 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
     for (std::size_t i = 1; i < path.keys.size(); ++i) {
         const Keyframe& a = path.keys[i - 1];
         const Keyframe& b = path.keys[i];
-        // A look_at key's sign says nothing about the way round; other forms'
-        // signs do (a quaternion as written, an Euler triple, an axis-angle).
-        const bool signedForms =
-            a.form != OrientationForm::LookAt && b.form != OrientationForm::LookAt;
+        // Two keys of the same signed form (quaternion, Euler, axis-angle) say
+        // by their numbers which way round they mean: 0 -> 270 degrees of yaw, a
+        // quaternion in the far hemisphere. Across forms (or with look_at) each
+        // key's sign is its own convention, and only an exact half turn is
+        // ambiguous.
+        const bool signedForms = a.form == b.form && a.form != OrientationForm::LookAt;
         double d = dot(a.orientation, b.orientation);
         if (!signedForms)
             d = std::fabs(d);
