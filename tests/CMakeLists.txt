@@ -30,3 +30,25 @@ include(cli_tests.cmake OPTIONAL)
 include(cli_path.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
+
+# Golden-image tests (ctest label `golden`): their own executable, because
+# they render with povray. The hidden case "[.golden-render]" renders every golden
+# frame afresh as a fixture; the discovered cases then compare. Without
+# povray every case exits 77 (skipped). FLYPATH_UPDATE_GOLDEN=1 rewrites
+# golden/*.png (README, "Golden-image tests").
+add_executable(flypath_golden_tests
+    test_main.cpp
+    golden_test.cpp
+    golden_support.cpp
+)
+target_link_libraries(flypath_golden_tests PRIVATE
+    flypath::core Catch2::Catch2 OpenImageIO::OpenImageIO flypath_warnings)
+target_compile_definitions(flypath_golden_tests PRIVATE
+    FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    FLYPATH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
+add_test(NAME golden.render COMMAND flypath_golden_tests "[golden-render]")
+set_tests_properties(golden.render PROPERTIES
+    LABELS golden SKIP_RETURN_CODE 77 FIXTURES_SETUP golden_renders)
+catch_discover_tests(flypath_golden_tests TEST_PREFIX "golden."
+    PROPERTIES LABELS golden SKIP_RETURN_CODE 77 FIXTURES_REQUIRED golden_renders)
