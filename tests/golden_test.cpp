@@ -23,8 +23,10 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -422,12 +424,21 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
         REQUIRE(fs::is_regular_file(reference));
         checkSameImage(batch.image(f), reference, name);
     }
-    // Every reference is one that a test reads: a stale one is an error.
+    // Every reference is one that a test reads: a stale one is an error (update
+    // mode removes it).
+    std::vector<fs::path> stale;
     for (const auto& entry : fs::directory_iterator(kGoldenDir)) {
-        const std::string file = entry.path().filename().string();
-        if (entry.path().extension() == ".png") {
-            INFO("golden/" << file << " is not pinned by any test: remove it");
-            CHECK(pinned.count(file) == 1);
+        if (entry.path().extension() == ".png" &&
+            pinned.count(entry.path().filename().string()) == 0)
+            stale.push_back(entry.path());
+    }
+    for (const fs::path& file : stale) {
+        if (update) {
+            fs::remove(file);
+            std::cout << "golden: removed " << file.string() << " (not pinned)\n";
+        } else {
+            FAIL_CHECK("golden/" << file.filename().string()
+                                 << " is not pinned by any test: remove it");
         }
     }
 }
