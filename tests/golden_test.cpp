@@ -208,6 +208,18 @@ std::string keyName(const std::string& path, int key) {
     return path + "_key" + std::to_string(key);
 }
 
+double keyTime(const std::string& pathName, int key) {
+    return loadedPath(pathName).keys.at(static_cast<std::size_t>(key)).time;
+}
+
+/// The name of flypath's render of a key under squad: the frame at the key's
+/// time when one falls there, else the pose at that time.
+std::string keyShotName(const std::string& pathName, int key) {
+    if (const std::optional<int> frame = frameAt(loadedPath(pathName), keyTime(pathName, key)))
+        return frameName(pathName, OrientationMode::Squad, *frame);
+    return keyName(pathName, key) + "_squad";
+}
+
 /// The list of frames to render, each with a name; names are unique.
 class ShotList {
   public:
@@ -223,21 +235,19 @@ class ShotList {
         const std::vector<Pose> poses = sampleTrack(path, f.mode);
         add(frameName(f), flypathJob(path, poses.at(static_cast<std::size_t>(f.frame))));
     }
-    /// flypath's render of a key of `pathName` under squad: the frame at the
-    /// key's time if there is one, else the pose at that time.
-    std::string addKey(const std::string& pathName, int key) {
+    /// flypath's render of a key under squad, named keyShotName().
+    void addKey(const std::string& pathName, int key) {
         const CameraPath& path = loadedPath(pathName);
-        const double time = path.keys.at(static_cast<std::size_t>(key)).time;
+        const double time = keyTime(pathName, key);
         if (const std::optional<int> frame = frameAt(path, time)) {
-            const PathFrame f{pathName.c_str(), OrientationMode::Squad, *frame};
-            add(f);
-            return frameName(f);
+            add(PathFrame{pathName.c_str(), OrientationMode::Squad, *frame});
+            return;
         }
         Pose pose = PathSampler(path, OrientationMode::Squad).poseAt(time);
+        // Between frames: declared as the frame before (the scene only checks
+        // that flypath_frame exists).
         pose.frame = static_cast<int>(std::floor((time - path.keys.front().time) * path.fps));
-        const std::string name = keyName(pathName, key) + "_squad";
-        add(name, flypathJob(path, pose));
-        return name;
+        add(keyShotName(pathName, key), flypathJob(path, pose));
     }
     const std::vector<FrameJob>& jobs() const { return jobs_; }
     const std::map<std::string, int>& index() const { return index_; }
@@ -311,7 +321,6 @@ class GoldenBatch {
 
     const RenderReport& mainReport() const { return main_; }
     const RenderReport& twoThreadReport() const { return twoThreads_; }
-    std::size_t size() const { return images_.size(); }
 
     fs::path image(const std::string& name) const {
         const auto found = images_.find(name);
@@ -482,9 +491,7 @@ TEST_CASE("a look_at key renders like POV-Ray's own look_at camera", "[golden]")
     const CameraPath& path = loadedPath("flythrough");
     for (int key : kLookAtKeys) {
         REQUIRE(path.keys.at(key).form == OrientationForm::LookAt);
-        ShotList names;
-        const std::string ours = names.addKey("flythrough", key);
-        checkSameImage(batch.image(ours),
+        checkSameImage(batch.image(keyShotName("flythrough", key)),
                        batch.image(keyName("flythrough", key) + "_povray_look_at"),
                        keyName("flythrough", key) + "_look_at");
     }
@@ -499,9 +506,8 @@ TEST_CASE("an extrinsic xyz Euler key renders like POV-Ray's own rotate camera",
         REQUIRE(k.eulerOrder.has_value());
         // Lower-case: extrinsic, x then y then z, as POV-Ray's rotate.
         REQUIRE(k.eulerOrder->name() == "xyz");
-        ShotList names;
-        const std::string ours = names.addKey("euler_xyz", key);
-        checkSameImage(batch.image(ours), batch.image(keyName("euler_xyz", key) + "_povray_rotate"),
+        checkSameImage(batch.image(keyShotName("euler_xyz", key)),
+                       batch.image(keyName("euler_xyz", key) + "_povray_rotate"),
                        keyName("euler_xyz", key) + "_rotate");
     }
 }
