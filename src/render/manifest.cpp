@@ -100,17 +100,23 @@ OutputDirLock::~OutputDirLock() {
         ::close(fd_);  // closing releases the flock
 }
 
-RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {
+RenderManifest commitManifestEntries(const fs::path& outDir,
+                                     const std::map<int, ManifestEntry>& entries) {
     const OutputDirLock lock(outDir);
     RenderManifest manifest;
     try {
         manifest = RenderManifest::load(manifestFile(outDir));
     } catch (const Error&) {
-        // A damaged manifest only costs re-renders: start again from this entry.
+        // A damaged manifest only costs re-renders: start again from these entries.
     }
-    manifest.set(frame, entry);
+    for (const auto& [frame, entry] : entries)
+        manifest.set(frame, entry);
     writeFileAtomically(manifestFile(outDir), manifest.toJson());
     return manifest;
+}
+
+RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {
+    return commitManifestEntries(outDir, {{frame, entry}});
 }
 
 }  // namespace flypath

@@ -61,4 +61,8 @@ std::filesystem::path manifestFile(const std::filesystem::path& outDir);
 RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int frame,
                                    const ManifestEntry& entry);
 
+/// commitManifestEntry for several frames in one locked read-merge-write.
+RenderManifest commitManifestEntries(const std::filesystem::path& outDir,
+                                     const std::map<int, ManifestEntry>& entries);
+
 }  // namespace flypath

@@ -273,6 +273,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         report.frames[i].image = framesDir / (frameStem(jobs[i].frame) + ".png");
     }
     int unchanged = 0;
+    std::map<int, ManifestEntry> reusedEntries;
     for (size_t i = 0; i < jobs.size(); ++i) {
         if (signals.take() != 0)
             report.interrupted = true;
@@ -311,7 +312,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 fs::remove(temporary, ec);
                 continue;
             }
-            commitManifestEntry(outDir, job.frame, {result.hash, 0.0});
+            reusedEntries[job.frame] = {result.hash, 0.0};
             result.outcome = FrameOutcome::Reused;
             reused = true;
             break;
@@ -319,6 +320,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         if (!reused)
             queue.emplace_back(i, 1);
     }
+    if (!reusedEntries.empty())
+        commitManifestEntries(outDir, reusedEntries);
     const int reusedCount = static_cast<int>(
         std::count_if(report.frames.begin(), report.frames.end(),
                       [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
@@ -328,15 +331,30 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             progress.frameDone(r);
     }
 
-    const int maxJobs = options_.jobs > 0
-                            ? options_.jobs
-                            : kDefaultProcessesPerCore *
-                                  std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int maxJobs =
+        options_.jobs > 0 ? options_.jobs
+                          : kDefaultProcessesPerCore *
+                                std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     const bool hasTimeout = options_.frameTimeoutSeconds > 0.0;
     const auto timeout = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(hasTimeout ? options_.frameTimeoutSeconds : 0.0));
     std::vector<RunningFrame> running;
     bool stopStarting = report.interrupted;
+
+    // Finished frames reach the manifest at most a second late: rewriting it
+    // after every frame would cost O(frames^2) on long paths. A frame whose
+    // entry is lost (SIGKILL within that second) is only rendered again.
+    std::map<int, ManifestEntry> pending;
+    Clock::time_point lastCommit = Clock::now();
+    auto commitPending = [&](bool now) {
+        if (pending.empty())
+            return;
+        if (!now && Clock::now() - lastCommit < std::chrono::seconds(1))
+            return;
+        commitManifestEntries(outDir, pending);
+        pending.clear();
+        lastCommit = Clock::now();
+    };
 
     auto fail = [&](FrameResult& result, std::string why) {
         result.outcome = FrameOutcome::Failed;
@@ -383,7 +401,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 fail(result, "cannot move the frame into '" + result.image.string() + "'");
                 return;
             }
-            commitManifestEntry(outDir, result.frame, {result.hash, status.cpuSeconds});
+            pending[result.frame] = {result.hash, status.cpuSeconds};
             result.outcome = FrameOutcome::Rendered;
             progress.frameDone(result);
             return;
@@ -477,6 +495,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             }
             running.clear();
         }
+        commitPending(false);
         progress.tick();
     }
 
@@ -487,6 +506,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         fs::remove(frame.temporary, ec);
     }
     running.clear();
+    commitPending(true);
     progress.end();
 
     for (const FrameResult& r : report.frames) {
