@@ -248,7 +248,7 @@ TEST_CASE("a frame over its timeout is stopped and fails", "[render]") {
     CHECK(temporaries(dir / "out").empty());
 }
 
-TEST_CASE("--fail-fast stops at the first failure", "[render]") {
+TEST_CASE("fail-fast stops at the first failure", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_fail_fast");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
     RenderOptions options = fakeOptions(dir, "crash");
