@@ -45,11 +45,24 @@ ExitCode RenderReport::exitCode() const {
 
 namespace {
 
+/// A complete PNG ends with its IEND chunk. Checking that first keeps a
+/// truncated frame away from libpng, whose error path prints to stderr and
+/// (through OpenImageIO's reader) leaks.
+bool hasPngTrailer(const fs::path& file) {
+    static const unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(-12, std::ios::end);
+    unsigned char tail[12] = {};
+    if (!in.read(reinterpret_cast<char*>(tail), sizeof tail))
+        return false;
+    return std::equal(std::begin(tail), std::end(tail), std::begin(kIend));
+}
+
 /// True when `file` is a complete image of the expected size: opened, its
 /// header matches, and every pixel decodes.
 bool imageReadsBack(const fs::path& file, int width, int height) {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec))
+    if (!fs::is_regular_file(file, ec) || !hasPngTrailer(file))
         return false;
     auto in = OIIO::ImageInput::open(file.string());
     if (!in) {
