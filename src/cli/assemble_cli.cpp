@@ -8,7 +8,7 @@ namespace flypath::cli {
 void addAssembleCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand("assemble", "(not yet available)");
     cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'assemble' is not implemented yet"); };
+        run = []() -> int { throw Error(ExitCode::BadInput, "'assemble' is not implemented yet"); };
     });
 }
 

@@ -8,7 +8,7 @@ namespace flypath::cli {
 void addCompareCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand("compare", "(not yet available)");
     cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'compare' is not implemented yet"); };
+        run = []() -> int { throw Error(ExitCode::BadInput, "'compare' is not implemented yet"); };
     });
 }
 

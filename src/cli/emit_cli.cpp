@@ -15,17 +15,17 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
         "Example: flypath emit paths/flythrough.yaml -o out/flythrough && "
         "out/flythrough/render.sh");
     auto options = std::make_shared<EmitCommandOptions>();
-    auto orientation = std::make_shared<std::string>();
     auto quality = std::make_shared<std::string>("preview");
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
                     "Output directory (default: out/<path file's name>)");
-    cmd->add_option("--orientation", *orientation, "Orientation mode, overriding the path's");
+    addOrientationOption(*cmd, options->orientation, "Orientation mode, overriding the path's");
     cmd->add_option("--frames", options->frames,
                     "Frames to emit, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
+        ->check(CLI::IsMember({"preview", "final"}))
         ->capture_default_str();
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
@@ -35,16 +35,8 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 
-    cmd->callback([&run, options, orientation, quality] {
-        run = [options, orientation, quality]() -> int {
-            if (!orientation->empty()) {
-                OrientationMode mode{};
-                if (!parseOrientationMode(*orientation, mode)) {
-                    throw Error(ExitCode::BadInput,
-                                "--orientation '" + *orientation + "' is not a mode");
-                }
-                options->orientation = mode;
-            }
+    cmd->callback([&run, options, quality] {
+        run = [options, quality]() -> int {
             if (!parseRenderQuality(*quality, options->render.quality)) {
                 throw Error(ExitCode::BadInput,
                             "--quality '" + *quality + "': expected preview or final");

@@ -8,10 +8,11 @@
 
 int main(int argc, char** argv) {
     using flypath::ExitCode;
-    CLI::App app{"flypath: turns a YAML file of camera keyframes into a rendered POV-Ray "
-                 "flythrough, interpolating orientations with SQUAD.\n"
-                 "Example: flypath render paths/flythrough.yaml -o out/flythrough",
-                 "flypath"};
+    CLI::App app{
+        "flypath: turns a YAML file of camera keyframes into a rendered POV-Ray "
+        "flythrough, interpolating orientations with SQUAD.\n"
+        "Example: flypath render paths/flythrough.yaml -o out/flythrough",
+        "flypath"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "flypath 0.1.0");
 
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
     try {
         return run();
     } catch (const flypath::InputError& e) {
-        for (const auto& d : e.diagnostics()) std::cerr << flypath::formatDiagnostic(d) << '\n';
+        for (const auto& d : e.diagnostics())
+            std::cerr << flypath::formatDiagnostic(d) << '\n';
         return static_cast<int>(e.code());
     } catch (const flypath::Error& e) {
         std::cerr << "flypath: error: " << e.what() << '\n';

@@ -8,29 +8,12 @@
 
 namespace flypath::cli {
 
-namespace {
-
-OrientationMode orientationOrThrow(const std::string& name) {
-    OrientationMode mode{};
-    if (!parseOrientationMode(name, mode)) {
-        std::string allowed;
-        for (const OrientationMode m : allOrientationModes()) {
-            allowed += (allowed.empty() ? "" : ", ") + std::string(toString(m));
-        }
-        throw Error(ExitCode::BadInput, "--orientation '" + name + "': expected one of " + allowed);
-    }
-    return mode;
-}
-
-}  // namespace
-
 void addRenderCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Render every frame of a path with POV-Ray, in parallel, resuming where it stopped.\n"
         "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
     auto options = std::make_shared<RenderCommandOptions>();
-    auto orientation = std::make_shared<std::string>();
     auto quality = std::make_shared<std::string>("preview");
     auto progress = std::make_shared<std::string>("auto");
     auto noAssemble = std::make_shared<bool>(false);
@@ -38,11 +21,10 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
                     "Output directory (default: out/<path file's name>)");
-    cmd->add_option("--orientation", *orientation,
-                    "Orientation mode, overriding the path's (squad, squad-timed, slerp, nlerp, "
-                    "euler, look-at)");
-    cmd->add_option("-j,--jobs", options->render.jobs,
-                    "povray processes at once (default: 4 per core, measured: POV-Ray idles while it polls)")
+    addOrientationOption(*cmd, options->orientation, "Orientation mode, overriding the path's");
+    cmd->add_option(
+           "-j,--jobs", options->render.jobs,
+           "povray processes at once (default: 4 per core, measured: POV-Ray idles while it polls)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
@@ -52,6 +34,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
+        ->check(CLI::IsMember({"preview", "final"}))
         ->capture_default_str();
     cmd->add_flag("--force", options->render.force, "Render every frame, changed or not");
     cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
@@ -61,17 +44,16 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
         ->capture_default_str();
     cmd->add_option("--progress", *progress,
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none")
+        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
         ->capture_default_str();
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
     cmd->add_option("--povray", options->render.povray,
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();
 
-    cmd->callback([&run, options, orientation, quality, progress, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, options, orientation, quality, progress,
+    cmd->callback([&run, options, quality, progress, noAssemble] {
+        run = [&out = std::cout, &err = std::cerr, options, quality, progress,
                noAssemble]() -> int {
-            if (!orientation->empty())
-                options->orientation = orientationOrThrow(*orientation);
             if (!parseRenderQuality(*quality, options->render.quality)) {
                 throw Error(ExitCode::BadInput,
                             "--quality '" + *quality + "': expected preview or final");

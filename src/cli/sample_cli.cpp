@@ -10,7 +10,6 @@ namespace flypath::cli {
 void addSampleCommand(CLI::App& app, CommandRunner& run) {
     struct Flags {
         SampleOptions options;
-        std::string orientation;
         double fps = 0.0;
         std::string format = "csv";
     };
@@ -22,20 +21,13 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
         "signs continuous from frame to frame, frame 0 with w >= 0).\n"
         "Example: flypath sample paths/orbit.yaml --orientation slerp --fps 30 > orbit.csv");
     cmd->add_option("PATH", flags->options.pathFile, "The path file (YAML)")->required();
-    cmd->add_option("--orientation", flags->orientation,
-                    "Orientation mode instead of the file's: squad, squad-timed, slerp, nlerp, "
-                    "euler, look-at")
-        ->check(CLI::IsMember({"squad", "squad-timed", "slerp", "nlerp", "euler", "look-at"}));
+    addOrientationOption(*cmd, flags->options.orientation,
+                         "Orientation mode instead of the file's");
     cmd->add_option("--fps", flags->fps, "Frames per second instead of the file's")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--format", flags->format, "Output format: csv (default) or json")
         ->check(CLI::IsMember({"csv", "json"}));
     cmd->callback([&run, flags, cmd] {
-        if (!flags->orientation.empty()) {
-            OrientationMode mode{};
-            parseOrientationMode(flags->orientation, mode);
-            flags->options.orientation = mode;
-        }
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;
         flags->options.format = flags->format == "json" ? SampleFormat::Json : SampleFormat::Csv;

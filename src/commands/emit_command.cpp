@@ -61,28 +61,13 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
 }
 
 int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& err) {
-    std::vector<Diagnostic> warnings;
-    const CameraPath path = loadPathFileOrThrow(options.pathFile, &warnings);
-    for (const Diagnostic& d : warnings)
-        err << formatDiagnostic(d) << '\n';
-
-    RenderOptions render = options.render;
-    if (!options.size.empty()) {
-        int width = 0;
-        int height = 0;
-        parseImageSize(options.size, width, height);
-        render.width = width;
-        render.height = height;
-    }
-    const std::vector<Pose> poses =
-        sampleTrack(path, options.orientation.value_or(path.orientation));
-    if (!options.frames.empty()) {
-        render.frames = parseFrameSpec(options.frames, static_cast<int>(poses.size()));
-    }
-    const RenderSetup setup = renderSetup(path, render);
-    const std::vector<FrameJob> jobs = frameJobs(path, poses, render);
-    const fs::path outDir =
-        options.outDir.empty() ? defaultOutDir(options.pathFile) : options.outDir;
+    const PreparedFrames prepared =
+        prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
+                      options.size, options.render, err);
+    const RenderOptions& render = prepared.render;
+    const RenderSetup setup = renderSetup(prepared.path, render);
+    const std::vector<FrameJob> jobs = frameJobs(prepared.path, prepared.poses, render);
+    const fs::path& outDir = prepared.outDir;
     for (const FrameJob& job : jobs) {
         writeFileAtomically(outDir / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
     }

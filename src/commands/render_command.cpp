@@ -44,31 +44,40 @@ std::string frameList(const RenderReport& report) {
 
 }  // namespace
 
-int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
+PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
+                             const std::optional<OrientationMode>& orientation,
+                             const std::string& frames, const std::string& size,
+                             RenderOptions render, std::ostream& err) {
     std::vector<Diagnostic> warnings;
-    const CameraPath path = loadPathFileOrThrow(options.pathFile, &warnings);
+    CameraPath path = loadPathFileForMode(pathFile, orientation, &warnings);
     for (const Diagnostic& d : warnings)
         err << formatDiagnostic(d) << '\n';
 
-    RenderOptions render = options.render;
-    if (!options.size.empty()) {
+    if (!size.empty()) {
         int width = 0;
         int height = 0;
-        parseImageSize(options.size, width, height);
+        parseImageSize(size, width, height);
         render.width = width;
         render.height = height;
     }
-    const OrientationMode mode = options.orientation.value_or(path.orientation);
-    const std::vector<Pose> poses = sampleTrack(path, mode);
-    if (!options.frames.empty()) {
-        render.frames = parseFrameSpec(options.frames, static_cast<int>(poses.size()));
-    }
+    std::vector<Pose> poses = sampleTrack(path, orientation.value_or(path.orientation));
+    if (!frames.empty())
+        render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()));
+    return {std::move(path), std::move(poses), std::move(render),
+            outDir.empty() ? defaultOutDir(pathFile) : outDir};
+}
+
+int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
+    RenderOptions render = options.render;
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
-    const fs::path outDir =
-        options.outDir.empty() ? defaultOutDir(options.pathFile) : options.outDir;
+    const PreparedFrames prepared =
+        prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
+                      options.size, render, err);
+    const fs::path& outDir = prepared.outDir;
 
-    const RenderReport report = renderPath(path, poses, outDir, render, out, err);
+    const RenderReport report =
+        renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
         err << "flypath: interrupted: finished frames are kept in " << (outDir / "frames").string()
             << "; run the same command again to resume\n";

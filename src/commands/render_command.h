@@ -5,6 +5,9 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
+
+#include "path/camera_path.h"
 
 #include "render/render_runner.h"
 #include "rotation/orientation_track.h"
@@ -25,6 +28,23 @@ struct RenderCommandOptions {
 
 /// OUTDIR for a path file when none is given: `out/<stem>`.
 std::filesystem::path defaultOutDir(const std::filesystem::path& pathFile);
+
+/// What `render` and `emit` both start from: the path loaded (its warnings, for the
+/// chosen mode, printed on `err`), every frame's pose, the render options with `--size`
+/// and `--frames` applied, and the output directory.
+struct PreparedFrames {
+    CameraPath path;
+    std::vector<Pose> poses;
+    RenderOptions render;
+    std::filesystem::path outDir;
+};
+
+/// Throws InputError for a bad path file and Error (bad input) for a bad size or frame spec.
+PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
+                             const std::filesystem::path& outDir,
+                             const std::optional<OrientationMode>& orientation,
+                             const std::string& frames, const std::string& size,
+                             RenderOptions render, std::ostream& err);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`
