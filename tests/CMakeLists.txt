@@ -7,6 +7,13 @@ add_executable(flypath_tests
     quaternion_test.cpp
     euler_test.cpp
     squad_test.cpp
+    frame_sequence_test.cpp
+    contact_sheet_test.cpp
+    gif_writer_test.cpp
+    video_writer_test.cpp
+    sequence_assembler_test.cpp
+    image_compare_test.cpp
+    plot_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

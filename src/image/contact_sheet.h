@@ -1,0 +1,70 @@
+#pragma once
+/// A contact sheet: a grid of labelled thumbnails of a frame sequence, built
+/// one frame at a time so that memory holds the sheet and one frame, never the
+/// whole sequence.
+
+#include <filesystem>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+namespace flypath {
+
+struct ContactSheetOptions {
+    /// Longer sequences are sampled evenly (first and last frame included).
+    int maxThumbnails = 48;
+    /// Thumbnail width in pixels (never wider than the frames); the height
+    /// keeps the frames' aspect ratio.
+    int thumbnailWidth = 160;
+    /// Columns of the grid; 0 chooses about as many as rows (at most 8).
+    int columns = 0;
+    /// Draws "frame N  T s" in the strip under each thumbnail (the strip is
+    /// there either way).
+    bool labels = true;
+};
+
+/// The placement of one thumbnail on the sheet.
+struct SheetCell {
+    int x = 0, y = 0;            ///< top-left of the thumbnail
+    int labelX = 0, labelY = 0;  ///< top-left of its label strip
+};
+
+class ContactSheet {
+  public:
+    /// A sheet for a sequence of `frameCount` frames of frameWidth x frameHeight.
+    ContactSheet(int frameCount, int frameWidth, int frameHeight,
+                 const ContactSheetOptions& options = {});
+
+    /// The thumbnail slot of sequence position `index`, or -1 when that frame
+    /// is not on the sheet.
+    int slotOf(int index) const;
+    /// Downscales `frame` into the slot of sequence position `index` and labels
+    /// it with `frameNumber` and `time` (seconds). Frames not on the sheet are
+    /// ignored.
+    void add(int index, const OIIO::ImageBuf& frame, int frameNumber, double time);
+
+    const OIIO::ImageBuf& image() const { return sheet_; }
+    /// Writes the sheet atomically (format from the extension).
+    void write(const std::filesystem::path& file) const;
+
+    int thumbnailCount() const { return static_cast<int>(indices_.size()); }
+    int columns() const { return columns_; }
+    int rows() const { return rows_; }
+    int thumbnailWidth() const { return thumbWidth_; }
+    int thumbnailHeight() const { return thumbHeight_; }
+    int labelHeight() const { return labelHeight_; }
+    SheetCell cell(int slot) const;
+
+    /// The label text of a thumbnail: "frame 12  0.500 s".
+    static std::string label(int frameNumber, double time);
+
+  private:
+    ContactSheetOptions options_;
+    int frameWidth_, frameHeight_;
+    std::vector<int> indices_;  ///< sequence positions on the sheet, increasing
+    int columns_ = 1, rows_ = 1;
+    int thumbWidth_ = 1, thumbHeight_ = 1, labelHeight_ = 0;
+    OIIO::ImageBuf sheet_;
+};
+
+}  // namespace flypath

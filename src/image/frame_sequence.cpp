@@ -1,0 +1,145 @@
+#include "image/frame_sequence.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <regex>
+#include <system_error>
+
+#include <OpenImageIO/imageio.h>
+
+#include "core/error.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+std::string frameFileName(int frame) {
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+    return name;
+}
+
+std::vector<FrameFile> scanFrames(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        throw Error(ExitCode::BadInput, "no frames directory: " + dir.string());
+    }
+    static const std::regex pattern(R"(frame_([0-9]+)\.png)");
+    std::vector<FrameFile> frames;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::smatch match;
+        if (!entry.is_regular_file() || !std::regex_match(name, match, pattern))
+            continue;
+        const std::string digits = match[1].str();
+        if (digits.size() > 9)
+            continue;  // not a frame number flypath writes
+        frames.push_back({std::stoi(digits), entry.path()});
+    }
+    if (ec)
+        throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
+    std::sort(frames.begin(), frames.end(),
+              [](const FrameFile& a, const FrameFile& b) { return a.number < b.number; });
+    // frame_7.png and frame_0007.png name the same frame: keep one, say which.
+    for (std::size_t i = 1; i < frames.size(); ++i) {
+        if (frames[i].number == frames[i - 1].number) {
+            throw Error(ExitCode::BadInput,
+                        "two files for frame " + std::to_string(frames[i].number) + ": " +
+                            frames[i - 1].file.string() + " and " + frames[i].file.string());
+        }
+    }
+    return frames;
+}
+
+std::vector<int> missingFrames(const std::vector<FrameFile>& frames) {
+    std::vector<int> missing;
+    for (std::size_t i = 1; i < frames.size(); ++i) {
+        for (int f = frames[i - 1].number + 1; f < frames[i].number; ++f)
+            missing.push_back(f);
+    }
+    return missing;
+}
+
+std::vector<int> evenlySpacedIndices(int total, int count) {
+    std::vector<int> indices;
+    if (total <= 0 || count <= 0)
+        return indices;
+    if (total <= count) {
+        for (int i = 0; i < total; ++i)
+            indices.push_back(i);
+        return indices;
+    }
+    if (count == 1)
+        return {0};
+    for (int i = 0; i < count; ++i) {
+        // Integer arithmetic so that the choice is exact and reproducible.
+        const long long index =
+            (static_cast<long long>(i) * (total - 1) + (count - 1) / 2) / (count - 1);
+        indices.push_back(static_cast<int>(index));
+    }
+    return indices;
+}
+
+OIIO::ImageBuf readRgbImage(const fs::path& file) {
+    // The colours as stored: an alpha channel is dropped, not multiplied in.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto input = OIIO::ImageInput::open(file.string(), &config);
+    if (!input) {
+        throw Error(ExitCode::IoError,
+                    "cannot read image " + file.string() + ": " + OIIO::geterror());
+    }
+    const OIIO::ImageSpec& spec = input->spec();
+    if (spec.width < 1 || spec.height < 1 || spec.nchannels < 1) {
+        throw Error(ExitCode::IoError, "empty image: " + file.string());
+    }
+    OIIO::ImageBuf rgb(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::UINT8));
+    auto* pixels = static_cast<unsigned char*>(rgb.localpixels());
+    bool ok = false;
+    if (spec.nchannels >= 3) {
+        ok = input->read_image(0, 0, 0, 3, OIIO::TypeDesc::UINT8, pixels);
+    } else {
+        // Grey (or grey + alpha): read the grey channel into the red slot of
+        // each pixel, then copy it to green and blue.
+        const OIIO::stride_t pixelStride = 3;
+        ok = input->read_image(0, 0, 0, 1, OIIO::TypeDesc::UINT8, pixels, pixelStride);
+        if (ok) {
+            const std::size_t n = static_cast<std::size_t>(spec.width) * spec.height;
+            for (std::size_t i = 0; i < n; ++i)
+                pixels[3 * i + 1] = pixels[3 * i + 2] = pixels[3 * i];
+        }
+    }
+    if (!ok) {
+        throw Error(ExitCode::IoError,
+                    "cannot read image " + file.string() + ": " + input->geterror());
+    }
+    return rgb;
+}
+
+fs::path temporarySibling(const fs::path& file) {
+    const std::string name = "." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) +
+                             file.extension().string();
+    return file.parent_path() / name;
+}
+
+void writeImageAtomically(const OIIO::ImageBuf& image, const fs::path& file) {
+    const fs::path temporary = temporarySibling(file);
+    const std::string format =
+        file.extension().string().empty() ? std::string() : file.extension().string().substr(1);
+    if (!image.write(temporary.string(), OIIO::TypeUnknown, format)) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + image.geterror());
+    }
+    std::error_code ec;
+    fs::rename(temporary, file, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + ec.message());
+    }
+}
+
+}  // namespace flypath

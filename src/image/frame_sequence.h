@@ -1,0 +1,49 @@
+#pragma once
+/// Numbered frame images on disk (`frame_NNNN.png`) and reading them one at a
+/// time. Sequences are always an explicit, numerically sorted list of files:
+/// nothing here expands wildcards.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+namespace flypath {
+
+/// One frame image of a sequence.
+struct FrameFile {
+    int number = 0;              ///< 0-based frame number, from the file name
+    std::filesystem::path file;  ///< e.g. OUTDIR/frames/frame_0007.png
+};
+
+/// `frame_0007.png` for frame 7 (at least 4 digits, more when needed).
+std::string frameFileName(int frame);
+
+/// Every `frame_<digits>.png` in `dir`, sorted by frame number. Other files
+/// (temporaries, logs) are ignored. Throws Error(BadInput) when `dir` is not a
+/// directory.
+std::vector<FrameFile> scanFrames(const std::filesystem::path& dir);
+
+/// Frame numbers missing between the first and the last frame of `frames`.
+std::vector<int> missingFrames(const std::vector<FrameFile>& frames);
+
+/// `count` indices spread evenly over 0 .. total-1, first and last included
+/// (all of them when total <= count).
+std::vector<int> evenlySpacedIndices(int total, int count);
+
+/// Reads one image as 8-bit RGB (alpha dropped, grey replicated) into memory
+/// owned by the ImageBuf, bypassing OpenImageIO's shared image cache so that
+/// nothing stays resident after the buffer is gone. Throws Error(IoError).
+OIIO::ImageBuf readRgbImage(const std::filesystem::path& file);
+
+/// Writes `image` to `file` through a temporary name in the same folder and a
+/// rename, so that `file` is either the old one or complete. The format comes
+/// from `file`'s extension. Throws Error(IoError).
+void writeImageAtomically(const OIIO::ImageBuf& image, const std::filesystem::path& file);
+
+/// A temporary name next to `file` for writing it atomically
+/// (`.name.tmp-<pid>` in the same folder, the extension kept last).
+std::filesystem::path temporarySibling(const std::filesystem::path& file);
+
+}  // namespace flypath

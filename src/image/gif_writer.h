@@ -1,0 +1,66 @@
+#pragma once
+/// Animated GIFs through OpenImageIO's GIF writer, one frame at a time.
+///
+/// GIF stores a frame's delay in whole hundredths of a second, and
+/// OpenImageIO 2.4 writes one delay for the whole file, from the first
+/// frame's `FramesPerSecond` (truncated: 100/fps). flypath chooses the delay
+/// itself, d = round(100 / fps) but at least 2 (browsers play 0 and 1 as 10),
+/// and writes `FramesPerSecond` as the rational 100/d, which OpenImageIO turns
+/// back into exactly d. So fps that divide 100 (1, 2, 4, 5, 10, 20, 25, 50)
+/// play exactly; others play at 100/d fps: 24 -> 4 cs = 25 fps, 30 -> 3 cs =
+/// 33.3 fps, 60 -> 2 cs = 50 fps.
+
+#include <filesystem>
+#include <memory>
+
+#include <OpenImageIO/imagebuf.h>
+
+namespace flypath {
+
+/// The delay a GIF gets for `fps`, and the rate it really plays at.
+struct GifTiming {
+    int delayCentiseconds = 4;
+    double playbackFps = 25.0;
+};
+GifTiming gifTiming(double fps);
+
+/// What a GIF file holds, read back from disk.
+struct GifInfo {
+    int frameCount = 0;
+    int width = 0, height = 0;
+    int delayCentiseconds = -1;  ///< -1 when frames disagree or it is missing
+    int loopCount = -1;          ///< 0 loops forever; -1 when missing
+};
+/// Reads every frame of `file` (one at a time) and reports what it holds.
+/// Throws Error(IoError) when it cannot be read.
+GifInfo inspectGif(const std::filesystem::path& file);
+
+/// Writes an animated, looping GIF frame by frame. The file appears under its
+/// name only after finish() has read it back and checked it; until then it is
+/// a temporary, removed if the writer is destroyed unfinished.
+class GifWriter {
+  public:
+    GifWriter(std::filesystem::path file, int width, int height, double fps);
+    ~GifWriter();
+    GifWriter(const GifWriter&) = delete;
+    GifWriter& operator=(const GifWriter&) = delete;
+
+    /// Appends one RGB frame of the size given to the constructor.
+    void append(const OIIO::ImageBuf& frame);
+    /// Closes the file, reads it back and checks the frame count, the size,
+    /// the delay and the looping; throws Error(IoError) naming what is wrong.
+    GifInfo finish();
+
+    int framesWritten() const { return frames_; }
+    const GifTiming& timing() const { return timing_; }
+
+  private:
+    std::filesystem::path file_;
+    std::filesystem::path temporary_;
+    int width_, height_;
+    GifTiming timing_;
+    int frames_ = 0;
+    std::unique_ptr<OIIO::ImageOutput> output_;
+};
+
+}  // namespace flypath

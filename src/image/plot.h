@@ -1,0 +1,55 @@
+#pragma once
+/// A small line-plot renderer drawing into an OpenImageIO ImageBuf: axes with
+/// ticks and tick labels, axis labels, a title, one solid colour per curve, a
+/// legend beside the plot, and dashed vertical markers (e.g. key times).
+/// Curves are drawn without antialiasing, two pixels wide, in exactly their
+/// colour, so that tests can find every curve by its colour.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "image/text.h"
+
+namespace flypath {
+
+struct PlotCurve {
+    std::string name;
+    std::vector<double> x, y;  ///< same length; non-finite points break the line
+    Rgb colour{0.0f, 0.0f, 0.0f};
+};
+
+struct PlotSpec {
+    std::string title;
+    std::string xLabel;
+    std::string yLabel;
+    std::vector<PlotCurve> curves;
+    std::vector<double> markers;           ///< x positions of dashed vertical lines
+    std::string markerName = "key times";  ///< the markers' legend entry
+    bool yIncludesZero = true;
+    int width = 800;
+    int height = 420;
+};
+
+/// Where the parts of a rendered plot are, in pixels.
+struct PlotLayout {
+    OIIO::ROI plotArea;    ///< inside the axes
+    OIIO::ROI legendArea;  ///< the legend box, right of the plot area
+};
+
+/// Colour i of the curve palette (Tableau 10 without its grey): distinct,
+/// saturated and exact in 8 bits. Wraps after 9.
+Rgb curveColour(int index);
+
+/// Tick positions for [lo, hi]: multiples of 1, 2 or 5 times a power of ten,
+/// about `target` of them.
+std::vector<double> niceTicks(double lo, double hi, int target = 6);
+
+/// Renders the plot as 8-bit RGB.
+OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout = nullptr);
+/// Renders and writes the plot atomically (PNG by extension).
+void writePlot(const PlotSpec& spec, const std::filesystem::path& file);
+
+}  // namespace flypath

@@ -1,0 +1,95 @@
+#include "image/sequence_assembler.h"
+
+#include "core/error.h"
+#include "image/video_writer.h"
+
+namespace flypath {
+
+SequenceAssembler::SequenceAssembler(SequenceOutputs outputs, int frameCount,
+                                     std::ostream& warnings)
+    : outputs_(std::move(outputs)), frameCount_(frameCount), warnings_(warnings) {
+    if (frameCount < 1)
+        throw Error(ExitCode::BadInput, "no frames to assemble");
+    if (!(outputs_.fps > 0.0))
+        throw Error(ExitCode::BadInput, "fps must be positive");
+}
+
+SequenceAssembler::~SequenceAssembler() = default;
+
+void SequenceAssembler::open(int width, int height) {
+    if (outputs_.gif)
+        gif_ = std::make_unique<GifWriter>(*outputs_.gif, width, height, outputs_.fps);
+    if (outputs_.sheet) {
+        sheet_ = std::make_unique<ContactSheet>(frameCount_, width, height, outputs_.sheetOptions);
+    }
+    if (outputs_.mp4) {
+        try {
+            video_ = std::make_unique<VideoWriter>(*outputs_.mp4, width, height, outputs_.fps);
+        } catch (const Error& e) {
+            if (e.code() != ExitCode::ToolMissing)
+                throw;
+            result_.ffmpegMissing = true;
+            warnings_ << "flypath: warning: " << e.what() << '\n';
+        }
+    }
+}
+
+void SequenceAssembler::add(const OIIO::ImageBuf& frame, int frameNumber) {
+    if (added_ >= frameCount_) {
+        throw Error(ExitCode::BadInput,
+                    "more frames than the " + std::to_string(frameCount_) + " announced");
+    }
+    if (added_ == 0)
+        open(frame.spec().width, frame.spec().height);
+    if (gif_)
+        gif_->append(frame);
+    if (sheet_) {
+        sheet_->add(added_, frame, frameNumber, outputs_.startTime + frameNumber / outputs_.fps);
+    }
+    if (video_) {
+        try {
+            video_->append(frame);
+        } catch (const Error& e) {
+            result_.mp4Error = e.what();
+            video_.reset();
+        }
+    }
+    ++added_;
+}
+
+SequenceResult SequenceAssembler::finish() {
+    if (added_ != frameCount_) {
+        throw Error(ExitCode::BadInput, std::to_string(added_) + " frames added, " +
+                                            std::to_string(frameCount_) + " announced");
+    }
+    result_.frames = added_;
+    if (video_) {
+        try {
+            video_->finish();
+            result_.mp4Written = true;
+        } catch (const Error& e) {
+            result_.mp4Error = e.what();
+        }
+        video_.reset();
+    }
+    if (sheet_) {
+        sheet_->write(*outputs_.sheet);
+        result_.sheetWritten = true;
+        sheet_.reset();
+    }
+    if (gif_) {
+        result_.gif = gif_->finish();
+        gif_.reset();
+    }
+    return result_;
+}
+
+SequenceResult assembleFrames(const std::vector<FrameFile>& frames, const SequenceOutputs& outputs,
+                              std::ostream& warnings) {
+    SequenceAssembler assembler(outputs, static_cast<int>(frames.size()), warnings);
+    for (const FrameFile& f : frames)
+        assembler.add(readRgbImage(f.file), f.number);
+    return assembler.finish();
+}
+
+}  // namespace flypath

@@ -1,0 +1,68 @@
+#pragma once
+/// MP4 (H.264, yuv420p) by piping raw RGB frames into an `ffmpeg` child
+/// process. ffmpeg is looked up on PATH when a writer is made, so a machine
+/// without it gets a clear error (with the install command) instead of a
+/// broken file.
+
+#include <sys/types.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebuf.h>
+
+namespace flypath {
+
+/// The first executable `name` in the colon-separated `searchPath` (PATH's
+/// syntax; an empty entry means the current directory).
+std::optional<std::filesystem::path> findExecutable(const std::string& name,
+                                                    const std::string& searchPath);
+/// findExecutable("ffmpeg", $PATH).
+std::optional<std::filesystem::path> findFfmpeg();
+
+/// The message for a machine without ffmpeg, with the install command.
+std::string ffmpegMissingMessage();
+
+/// Writes an MP4 with ffmpeg:
+///   ffmpeg -f rawvideo -pix_fmt rgb24 -s WxH -r FPS -i - -c:v libx264 -pix_fmt yuv420p
+/// yuv420p needs even sizes: an odd width or height is padded by repeating the
+/// last column or row. The frames go through a socket with MSG_NOSIGNAL, so an
+/// ffmpeg that dies early is an error with its exit status and last messages,
+/// never a SIGPIPE. The file appears under its name only when ffmpeg exited 0;
+/// destroying an unfinished writer stops ffmpeg and removes the temporary.
+class VideoWriter {
+  public:
+    /// Throws Error(ToolMissing) when ffmpeg is not on PATH.
+    VideoWriter(std::filesystem::path file, int width, int height, double fps);
+    ~VideoWriter();
+    VideoWriter(const VideoWriter&) = delete;
+    VideoWriter& operator=(const VideoWriter&) = delete;
+
+    /// Sends one RGB frame of the constructor's size.
+    void append(const OIIO::ImageBuf& frame);
+    /// Ends the stream, waits for ffmpeg, checks its exit status and renames
+    /// the file into place. Throws Error(IoError) with ffmpeg's messages.
+    void finish();
+
+    int framesWritten() const { return frames_; }
+    int encodedWidth() const { return encodedWidth_; }
+    int encodedHeight() const { return encodedHeight_; }
+
+  private:
+    void stopChild();
+    std::string childMessages() const;
+
+    std::filesystem::path file_;
+    std::filesystem::path temporary_;
+    int width_, height_, encodedWidth_, encodedHeight_;
+    int frames_ = 0;
+    int socket_ = -1;  ///< our end of the frame stream
+    pid_t child_ = -1;
+    std::FILE* log_ = nullptr;  ///< ffmpeg's stderr (an anonymous temporary file)
+    std::vector<unsigned char> row_;
+};
+
+}  // namespace flypath

@@ -1,0 +1,71 @@
+#pragma once
+// Synthetic frames for the image tests, written into the build tree.
+
+#include <filesystem>
+#include <string>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+namespace flypath::test {
+
+/// A fresh, empty directory under the test output directory.
+inline std::filesystem::path freshOutputDir(const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(FLYPATH_TEST_OUTPUT_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
+/// A frame that differs from its neighbours: a background that darkens with i
+/// and a bright square that moves right.
+inline OIIO::ImageBuf syntheticFrame(int i, int width, int height) {
+    OIIO::ImageBuf frame(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::UINT8));
+    const float shade = 0.2f + 0.6f * static_cast<float>(i % 10) / 10.0f;
+    const float background[3] = {shade, 0.3f, 1.0f - shade};
+    OIIO::ImageBufAlgo::fill(frame, background);
+    const int size = std::max(2, height / 4);
+    const int x = (i * 3) % std::max(1, width - size);
+    const float square[3] = {1.0f, 1.0f, 0.0f};
+    OIIO::ImageBufAlgo::fill(frame, square, OIIO::ROI(x, x + size, size, 2 * size, 0, 1, 0, 3));
+    return frame;
+}
+
+/// Writes frames 0 .. count-1 as DIR/frame_NNNN.png.
+inline void writeSyntheticFrames(const std::filesystem::path& dir, int count, int width,
+                                 int height) {
+    std::filesystem::create_directories(dir);
+    for (int i = 0; i < count; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", i);
+        syntheticFrame(i, width, height).write((dir / name).string());
+    }
+}
+
+/// Sets an environment variable for the life of the object.
+class ScopedEnv {
+  public:
+    ScopedEnv(const char* name, const std::string& value) : name_(name) {
+        if (const char* old = std::getenv(name)) {
+            had_ = true;
+            old_ = old;
+        }
+        ::setenv(name, value.c_str(), 1);
+    }
+    ~ScopedEnv() {
+        if (had_) {
+            ::setenv(name_, old_.c_str(), 1);
+        } else {
+            ::unsetenv(name_);
+        }
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+  private:
+    const char* name_;
+    bool had_ = false;
+    std::string old_;
+};
+
+}  // namespace flypath::test

@@ -1,0 +1,109 @@
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.h"
+#include "image/video_writer.h"
+#include "image_test_support.h"
+
+using namespace flypath;
+
+namespace {
+
+/// Runs a shell command and returns its standard output.
+std::string capture(const std::string& command) {
+    std::string text;
+    if (std::FILE* p = ::popen(command.c_str(), "r")) {
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, p))
+            text += buffer;
+        ::pclose(p);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
+    return text;
+}
+
+void writeScript(const std::filesystem::path& file, const std::string& body) {
+    std::ofstream(file) << "#!/bin/sh\n" << body << "\n";
+    ::chmod(file.c_str(), 0755);
+}
+
+}  // namespace
+
+TEST_CASE("findExecutable searches PATH entries in order", "[image]") {
+    const auto dir = test::freshOutputDir("find_executable");
+    std::filesystem::create_directories(dir / "a");
+    std::filesystem::create_directories(dir / "b");
+    writeScript(dir / "b" / "tool", "exit 0");
+    std::ofstream(dir / "a" / "tool") << "not executable";
+    const auto found = findExecutable("tool", (dir / "a").string() + ":" + (dir / "b").string());
+    REQUIRE(found);
+    CHECK(*found == dir / "b" / "tool");
+    CHECK_FALSE(findExecutable("tool", (dir / "a").string()));
+    CHECK_FALSE(findExecutable("tool", ""));
+}
+
+TEST_CASE("without ffmpeg on PATH the error says how to install it", "[image]") {
+    const auto dir = test::freshOutputDir("video_no_ffmpeg");
+    test::ScopedEnv path("PATH", dir.string());
+    try {
+        VideoWriter writer(dir / "out.mp4", 64, 48, 24);
+        FAIL("expected an error");
+    } catch (const Error& e) {
+        CHECK(e.code() == ExitCode::ToolMissing);
+        CHECK_THAT(e.what(), Catch::Contains("apt-get install ffmpeg"));
+    }
+    CHECK(std::filesystem::is_empty(dir));
+}
+
+TEST_CASE("an MP4 of odd-sized frames is padded to even and has every frame", "[image]") {
+    if (!findFfmpeg()) {
+        WARN("SKIPPED: ffmpeg is not installed");
+        return;
+    }
+    const auto dir = test::freshOutputDir("video_writer");
+    const auto file = dir / "out.mp4";
+    VideoWriter writer(file, 65, 49, 12);
+    CHECK(writer.encodedWidth() == 66);
+    CHECK(writer.encodedHeight() == 50);
+    for (int i = 0; i < 9; ++i)
+        writer.append(test::syntheticFrame(i, 65, 49));
+    CHECK_FALSE(std::filesystem::exists(file));
+    writer.finish();
+    REQUIRE(std::filesystem::exists(file));
+    CHECK(std::filesystem::file_size(file) > 0);
+    if (findExecutable("ffprobe", std::getenv("PATH"))) {
+        const std::string probe = capture(
+            "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+            "stream=codec_name,width,height,pix_fmt,nb_read_frames,r_frame_rate "
+            "-of csv=p=0 '" +
+            file.string() + "'");
+        CHECK(probe == "h264,66,50,yuv420p,12/1,9");
+    }
+}
+
+TEST_CASE("an ffmpeg that fails is reported with its exit code, not a SIGPIPE", "[image]") {
+    const auto dir = test::freshOutputDir("video_ffmpeg_fails");
+    std::filesystem::create_directories(dir / "bin");
+    writeScript(dir / "bin" / "ffmpeg", "echo 'fake ffmpeg: no encoder' >&2\nexit 3");
+    test::ScopedEnv path("PATH", (dir / "bin").string());
+    bool threw = false;
+    try {
+        VideoWriter writer(dir / "out.mp4", 320, 240, 24);
+        // More than a socket buffer: the writes must notice that nobody reads.
+        for (int i = 0; i < 50; ++i)
+            writer.append(test::syntheticFrame(i, 320, 240));
+        writer.finish();
+    } catch (const Error& e) {
+        threw = true;
+        CHECK(e.code() == ExitCode::IoError);
+        CHECK_THAT(e.what(), Catch::Contains("exited with code 3"));
+        CHECK_THAT(e.what(), Catch::Contains("fake ffmpeg: no encoder"));
+    }
+    CHECK(threw);
+    CHECK_FALSE(std::filesystem::exists(dir / "out.mp4"));
+}
