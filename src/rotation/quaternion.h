@@ -19,11 +19,17 @@ using Mat3 = glm::dmat3;
 using Quat = glm::dquat;  ///< Constructed as Quat(w, x, y, z).
 
 constexpr double kPi = 3.14159265358979323846;
-inline double degrees(double radians) { return radians * (180.0 / kPi); }
-inline double radians(double degrees) { return degrees * (kPi / 180.0); }
+inline double degrees(double radians) {
+    return radians * (180.0 / kPi);
+}
+inline double radians(double degrees) {
+    return degrees * (kPi / 180.0);
+}
 
 /// Identity rotation [1, 0, 0, 0].
-inline Quat identityQuat() { return Quat(1.0, 0.0, 0.0, 0.0); }
+inline Quat identityQuat() {
+    return Quat(1.0, 0.0, 0.0, 0.0);
+}
 
 double dot(const Quat& a, const Quat& b);
 Quat conjugate(const Quat& q);
@@ -49,6 +55,10 @@ Quat slerp(const Quat& a, const Quat& b, double t);
 Quat slerpNoFlip(const Quat& a, const Quat& b, double t);
 /// Normalized linear interpolation along the shorter arc.
 Quat nlerp(const Quat& a, const Quat& b, double t);
+
+/// The angle in radians of the great-circle arc from a to b on the unit sphere, in
+/// [0, pi], without the shortest-arc flip (the arc slerpNoFlip follows).
+double arcAngle(const Quat& a, const Quat& b);
 
 /// The rotation angle in radians, in [0, pi], of the relative rotation a^-1 b.
 double angleBetween(const Quat& a, const Quat& b);
