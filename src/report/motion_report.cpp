@@ -1,0 +1,185 @@
+#include "report/motion_report.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.h"
+#include "report/motion_plots.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+MotionReport measureMotion(const std::vector<MotionSource>& sources, const std::vector<int>& frames,
+                           const std::vector<double>& times, std::vector<double> keyTimes) {
+    if (sources.empty())
+        throw Error(ExitCode::BadInput, "a motion report needs a mode");
+    if (frames.empty() || frames.size() != times.size()) {
+        throw Error(ExitCode::BadInput, "a motion report needs one time per frame");
+    }
+    MotionReport report;
+    report.frames = frames;
+    report.times = times;
+    report.keyTimes = std::move(keyTimes);
+    const std::size_t n = times.size();
+
+    std::vector<Quat> reference(n);
+    for (std::size_t i = 0; i < n; ++i)
+        reference[i] = sources.front().orientation(times[i]);
+
+    for (const MotionSource& source : sources) {
+        ModeMotion mode;
+        mode.name = source.name;
+        mode.angularSpeed.resize(n);
+        mode.angularAcceleration.resize(n);
+        mode.deviation.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const double t = times[i];
+            mode.angularSpeed[i] = degrees(glm::length(source.angularVelocity(t)));
+            mode.angularAcceleration[i] = degrees(glm::length(source.angularAcceleration(t)));
+            mode.deviation[i] = degrees(angleBetween(reference[i], source.orientation(t)));
+        }
+        double total = 0.0;
+        Quat previous = source.orientation(times.front());
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            for (int k = 1; k <= kRotationSubsteps; ++k) {
+                const double t = times[i] + (times[i + 1] - times[i]) * k / kRotationSubsteps;
+                const Quat q = source.orientation(t);
+                total += angleBetween(previous, q);
+                previous = q;
+            }
+        }
+        mode.totalRotation = degrees(total);
+        report.modes.push_back(std::move(mode));
+    }
+    return report;
+}
+
+namespace {
+
+/// The largest value and the first index where it occurs.
+std::pair<double, std::size_t> peak(const std::vector<double>& values) {
+    const auto it = std::max_element(values.begin(), values.end());
+    return {*it, static_cast<std::size_t>(it - values.begin())};
+}
+
+void writeTextAtomically(const fs::path& file, const std::string& text) {
+    const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp-" +
+                                                     std::to_string(::getpid()));
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        out.close();
+        if (!out) {
+            std::error_code ignored;
+            fs::remove(temporary, ignored);
+            throw Error(ExitCode::IoError, "cannot write " + file.string());
+        }
+    }
+    std::error_code ec;
+    fs::rename(temporary, file, ec);
+    if (ec) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + ec.message());
+    }
+}
+
+std::string number(double value) {
+    std::ostringstream text;
+    text << std::setprecision(17) << value;
+    return text.str();
+}
+
+}  // namespace
+
+std::vector<ModeSummary> summarize(const MotionReport& report) {
+    std::vector<ModeSummary> summary;
+    for (const ModeMotion& mode : report.modes) {
+        ModeSummary s;
+        s.name = mode.name;
+        const auto [speed, speedAt] = peak(mode.angularSpeed);
+        const auto [acceleration, accelerationAt] = peak(mode.angularAcceleration);
+        const auto [deviation, deviationAt] = peak(mode.deviation);
+        s.peakSpeed = speed;
+        s.peakSpeedFrame = report.frames[speedAt];
+        s.peakAcceleration = acceleration;
+        s.peakAccelerationFrame = report.frames[accelerationAt];
+        s.totalRotation = mode.totalRotation;
+        s.maxDeviation = deviation;
+        s.maxDeviationFrame = report.frames[deviationAt];
+        summary.push_back(s);
+    }
+    return summary;
+}
+
+void writeMotionCsv(const MotionReport& report, const fs::path& file) {
+    std::ostringstream csv;
+    csv << "frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg\n";
+    for (std::size_t i = 0; i < report.frames.size(); ++i) {
+        for (const ModeMotion& mode : report.modes) {
+            csv << report.frames[i] << ',' << number(report.times[i]) << ',' << mode.name << ','
+                << number(mode.angularSpeed[i]) << ',' << number(mode.angularAcceleration[i]) << ','
+                << number(mode.deviation[i]) << '\n';
+        }
+    }
+    writeTextAtomically(file, csv.str());
+}
+
+void writeSummaryCsv(const std::vector<ModeSummary>& summary, const fs::path& file) {
+    std::ostringstream csv;
+    csv << "mode,peak_angular_speed_deg_s,peak_speed_frame,peak_angular_acceleration_deg_s2,"
+           "peak_acceleration_frame,total_rotation_deg,max_deviation_deg,max_deviation_frame\n";
+    for (const ModeSummary& s : summary) {
+        csv << s.name << ',' << number(s.peakSpeed) << ',' << s.peakSpeedFrame << ','
+            << number(s.peakAcceleration) << ',' << s.peakAccelerationFrame << ','
+            << number(s.totalRotation) << ',' << number(s.maxDeviation) << ','
+            << s.maxDeviationFrame << '\n';
+    }
+    writeTextAtomically(file, csv.str());
+}
+
+std::string formatSummaryTable(const std::vector<ModeSummary>& summary) {
+    std::size_t nameWidth = 4;
+    for (const ModeSummary& s : summary)
+        nameWidth = std::max(nameWidth, s.name.size());
+    const std::string reference =
+        summary.empty() ? std::string("first mode") : summary.front().name;
+    std::ostringstream table;
+    char line[256];
+    std::snprintf(line, sizeof line, "%-*s  %14s  %17s  %14s  %s\n", static_cast<int>(nameWidth),
+                  "mode", "peak speed", "peak accel", "total rotation",
+                  ("max deviation from " + reference).c_str());
+    table << line;
+    std::snprintf(line, sizeof line, "%-*s  %14s  %17s  %14s  %s\n", static_cast<int>(nameWidth),
+                  "", "(deg/s)", "(deg/s^2)", "(deg)", "(deg, at frame)");
+    table << line;
+    for (const ModeSummary& s : summary) {
+        std::snprintf(line, sizeof line, "%-*s  %14.2f  %17.2f  %14.2f  %8.2f at frame %d\n",
+                      static_cast<int>(nameWidth), s.name.c_str(), s.peakSpeed, s.peakAcceleration,
+                      s.totalRotation, s.maxDeviation, s.maxDeviationFrame);
+        table << line;
+    }
+    return table.str();
+}
+
+std::vector<ModeSummary> writeMotionReport(const MotionReport& report, const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec)
+        throw Error(ExitCode::IoError, "cannot create " + dir.string() + ": " + ec.message());
+    const std::vector<ModeSummary> summary = summarize(report);
+    writeMotionCsv(report, dir / ReportFiles::motionCsv);
+    writeSummaryCsv(summary, dir / ReportFiles::summaryCsv);
+    writeTextAtomically(dir / ReportFiles::summaryText, formatSummaryTable(summary));
+    writeMotionPlots(report, dir);
+    return summary;
+}
+
+}  // namespace flypath

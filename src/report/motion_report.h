@@ -1,0 +1,93 @@
+#pragma once
+/// Motion reports: how each orientation mode moves the camera over time, in
+/// numbers. Per frame: angular speed (deg/s), angular acceleration (deg/s^2)
+/// and the angle to the first mode's orientation (deg); per mode: the peaks,
+/// the total rotation travelled and the largest deviation. Built from
+/// orientation sources (a PathSampler per mode, or bare tracks), never from
+/// YAML.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rotation/quaternion.h"
+
+namespace flypath {
+
+/// One mode's orientation over time, as the report sees it.
+struct MotionSource {
+    std::string name;                                 ///< e.g. "squad"
+    std::function<Quat(double)> orientation;          ///< at time t
+    std::function<Vec3(double)> angularVelocity;      ///< rad/s, world frame
+    std::function<Vec3(double)> angularAcceleration;  ///< rad/s^2, world frame
+};
+
+/// The per-frame series of one mode.
+struct ModeMotion {
+    std::string name;
+    std::vector<double> angularSpeed;         ///< deg/s, |omega|
+    std::vector<double> angularAcceleration;  ///< deg/s^2, |d omega / dt|
+    std::vector<double> deviation;            ///< deg, angle to the first mode's orientation
+    double totalRotation = 0.0;               ///< deg travelled over the whole path
+};
+
+struct MotionReport {
+    std::vector<int> frames;
+    std::vector<double> times;      ///< seconds, one per frame
+    std::vector<double> keyTimes;   ///< marked on the plots
+    std::vector<ModeMotion> modes;  ///< modes[0] is the reference for deviations
+};
+
+/// One line of the summary table.
+struct ModeSummary {
+    std::string name;
+    double peakSpeed = 0.0;  ///< deg/s
+    int peakSpeedFrame = 0;
+    double peakAcceleration = 0.0;  ///< deg/s^2
+    int peakAccelerationFrame = 0;
+    double totalRotation = 0.0;  ///< deg
+    double maxDeviation = 0.0;   ///< deg from the first mode
+    int maxDeviationFrame = 0;
+};
+
+/// Sub-steps per frame interval when adding up the rotation travelled.
+constexpr int kRotationSubsteps = 8;
+
+/// Measures every source at the given frames and times (same length, at
+/// least 1). Total rotation is the sum of the angles between orientations
+/// kRotationSubsteps times per frame interval (the geodesic length, which
+/// does not depend on the finite differences of the velocity).
+MotionReport measureMotion(const std::vector<MotionSource>& sources, const std::vector<int>& frames,
+                           const std::vector<double>& times, std::vector<double> keyTimes);
+
+/// Peaks, totals and largest deviations, one per mode, in report order.
+/// A peak's frame is the first frame where it occurs.
+std::vector<ModeSummary> summarize(const MotionReport& report);
+
+/// The fixed file names of a report inside its folder (same with and without
+/// rendering).
+struct ReportFiles {
+    static constexpr const char* motionCsv = "motion.csv";
+    static constexpr const char* summaryCsv = "summary.csv";
+    static constexpr const char* summaryText = "summary.txt";
+    static constexpr const char* speedPlot = "angular_speed.png";
+    static constexpr const char* accelerationPlot = "angular_acceleration.png";
+    static constexpr const char* deviationPlot = "deviation.png";
+};
+
+/// `frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg`,
+/// one row per frame and mode, 17 significant digits.
+void writeMotionCsv(const MotionReport& report, const std::filesystem::path& file);
+/// `mode,peak_angular_speed_deg_s,peak_speed_frame,peak_angular_acceleration_deg_s2,
+/// peak_acceleration_frame,total_rotation_deg,max_deviation_deg,max_deviation_frame`.
+void writeSummaryCsv(const std::vector<ModeSummary>& summary, const std::filesystem::path& file);
+/// The table `compare` prints: one row per mode, aligned columns.
+std::string formatSummaryTable(const std::vector<ModeSummary>& summary);
+
+/// Writes motion.csv, summary.csv, summary.txt and the three plots into
+/// `dir` (created if needed). Returns the summary.
+std::vector<ModeSummary> writeMotionReport(const MotionReport& report,
+                                           const std::filesystem::path& dir);
+
+}  // namespace flypath
