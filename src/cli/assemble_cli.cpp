@@ -1,14 +1,56 @@
+#include <iostream>
+#include <memory>
+
 #include "cli/cli.h"
-#include "core/error.h"
+#include "commands/assemble_command.h"
 
 namespace flypath::cli {
 
-// Placeholder until the assemble command lands: it is registered so that --help
-// lists it, and refuses to run.
 void addAssembleCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("assemble", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'assemble' is not implemented yet"); };
+    CLI::App* cmd = app.add_subcommand(
+        "assemble",
+        "Assemble a render's frames (OUTDIR/frames/frame_NNNN.png) into an animated GIF, an MP4\n"
+        "(with ffmpeg) and a contact sheet.\n"
+        "Example: flypath assemble out/flythrough --fps 24");
+    auto options = std::make_shared<AssembleOptions>();
+    auto gif = std::make_shared<std::string>();
+    auto mp4 = std::make_shared<std::string>();
+    auto sheet = std::make_shared<std::string>();
+    cmd->add_option("OUTDIR", options->outDir, "The render's output directory")->required();
+    cmd->add_option("--gif", *gif, "Animated GIF to write (default: OUTDIR/animation.gif)");
+    cmd->add_option("--mp4", *mp4,
+                    "MP4 to write (default: OUTDIR/animation.mp4); needs ffmpeg, and naming it "
+                    "makes a missing ffmpeg an error (exit 4)");
+    cmd->add_option("--sheet", *sheet,
+                    "Contact sheet to write (default: OUTDIR/contact_sheet.png)");
+    cmd->add_option("--fps", options->fps, "Frames per second of the sequence")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--start-time", options->startTime,
+                    "Time of frame 0 in seconds, for the contact sheet's labels")
+        ->capture_default_str();
+    cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
+                    "Most thumbnails on the contact sheet (frames are sampled evenly)")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--thumbnail-width", options->sheetOptions.thumbnailWidth,
+                    "Thumbnail width in pixels")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_flag("--no-gif", options->noGif, "Do not write the GIF");
+    cmd->add_flag("--no-mp4", options->noMp4, "Do not write the MP4");
+    cmd->add_flag("--no-sheet", options->noSheet, "Do not write the contact sheet");
+
+    cmd->callback([&run, options, gif, mp4, sheet] {
+        run = [options, gif, mp4, sheet]() -> int {
+            if (!gif->empty())
+                options->gif = *gif;
+            if (!mp4->empty())
+                options->mp4 = *mp4;
+            if (!sheet->empty())
+                options->sheet = *sheet;
+            return runAssemble(*options, std::cout, std::cerr);
+        };
     });
 }
 

@@ -1,1 +1,2 @@
 # Sources of this stage: target_sources(flypath_core PRIVATE ...)
+target_sources(flypath_core PRIVATE assemble_command.cpp)
