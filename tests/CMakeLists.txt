@@ -26,3 +26,4 @@ catch_discover_tests(flypath_tests)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)
+include(cli_image.cmake)

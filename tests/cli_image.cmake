@@ -1,0 +1,41 @@
+# CLI smoke tests for `flypath assemble` and `flypath compare` (ctest).
+find_program(FLYPATH_OIIOTOOL oiiotool)
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_image_check.cmake)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_image)
+
+add_test(NAME cli.assemble.help COMMAND flypath assemble --help)
+set_tests_properties(cli.assemble.help PROPERTIES
+    PASS_REGULAR_EXPRESSION "Example: flypath assemble")
+
+add_test(NAME cli.assemble.no_frames
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/nothing-here"
+            -DEXIT=2 "-DOUTPUT=no frames directory: .*nothing-here/frames" -P ${_check})
+
+if(FLYPATH_OIIOTOOL)
+    add_test(NAME cli.assemble.writes_outputs
+        COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/assemble
+                "-DFRAMES=${_out}/assemble/frames;5"
+                "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/assemble;--fps;10;--no-mp4"
+                -DEXIT=0 "-DOUTPUT=animation.gif \\(5 frames, 10/100 s each = 10 fps\\)"
+                "-DFILES=${_out}/assemble/animation.gif;${_out}/assemble/contact_sheet.png"
+                "-DABSENT=${_out}/assemble/animation.mp4"
+                -P ${_check})
+    add_test(NAME cli.assemble.mp4
+        COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/assemble_mp4
+                "-DFRAMES=${_out}/assemble_mp4/frames;4" -DSKIP_WITHOUT=ffmpeg
+                "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/assemble_mp4;--fps;24"
+                -DEXIT=0 "-DOUTPUT=wrote .*animation.mp4 \\(4 frames\\)"
+                "-DFILES=${_out}/assemble_mp4/animation.mp4;${_out}/assemble_mp4/animation.gif"
+                -P ${_check})
+    set_tests_properties(cli.assemble.mp4 PROPERTIES SKIP_RETURN_CODE 77)
+    # PATH without ffmpeg: asking for the MP4 by name is exit 4 with the
+    # install command, and the GIF and sheet are still written.
+    add_test(NAME cli.assemble.no_ffmpeg
+        COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/no_ffmpeg
+                "-DFRAMES=${_out}/no_ffmpeg/frames;3" -DPATH_ENV=${_out}/no_ffmpeg/frames
+                "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/no_ffmpeg;--mp4;${_out}/no_ffmpeg/x.mp4"
+                -DEXIT=4 "-DOUTPUT=apt-get install ffmpeg"
+                "-DFILES=${_out}/no_ffmpeg/animation.gif;${_out}/no_ffmpeg/contact_sheet.png"
+                "-DABSENT=${_out}/no_ffmpeg/x.mp4"
+                -P ${_check})
+endif()
