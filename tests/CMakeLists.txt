@@ -15,6 +15,7 @@ add_executable(flypath_tests
     image_compare_test.cpp
     plot_test.cpp
     motion_report_test.cpp
+    comparison_sequence_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

@@ -9,4 +9,5 @@ target_sources(flypath_core PRIVATE
     image_compare.cpp
     heatmap.cpp
     side_by_side.cpp
-    plot.cpp)
+    plot.cpp
+    comparison_sequence.cpp)

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
 #include <regex>
 #include <system_error>
 
@@ -139,6 +140,25 @@ void writeImageAtomically(const OIIO::ImageBuf& image, const fs::path& file) {
         std::error_code ignored;
         fs::remove(temporary, ignored);
         throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + ec.message());
+    }
+}
+
+void writeTextAtomically(const fs::path& file, const std::string& text) {
+    const fs::path temporary = temporarySibling(file);
+    bool written = false;
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        out << text;
+        written = static_cast<bool>(out.flush());
+    }
+    std::error_code ec;
+    if (written)
+        fs::rename(temporary, file, ec);
+    if (!written || ec) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError,
+                    "cannot write " + file.string() + (ec ? ": " + ec.message() : std::string()));
     }
 }
 

@@ -42,6 +42,9 @@ OIIO::ImageBuf readRgbImage(const std::filesystem::path& file);
 /// from `file`'s extension. Throws Error(IoError).
 void writeImageAtomically(const OIIO::ImageBuf& image, const std::filesystem::path& file);
 
+/// Writes `text` to `file` the same way (temporary, then rename).
+void writeTextAtomically(const std::filesystem::path& file, const std::string& text);
+
 /// A temporary name next to `file` for writing it atomically
 /// (`.name.tmp-<pid>` in the same folder, the extension kept last).
 std::filesystem::path temporarySibling(const std::filesystem::path& file);

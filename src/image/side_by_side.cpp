@@ -42,7 +42,9 @@ OIIO::ImageBuf composeSideBySide(const std::vector<Panel>& panels, const std::st
         const OIIO::ROI strip(x, x + w, 0, kPanelLabelHeight, 0, 1, 0, 3);
         drawText(frame, x + 4, baseline, p.label, kFontSize, kText, IBA::TextAlignX::Left,
                  IBA::TextAlignY::Baseline, strip);
-        if (i + 1 == panels.size()) {
+        // The caption only where it fits beside the label.
+        if (i + 1 == panels.size() && !caption.empty() &&
+            textExtent(p.label, kFontSize)[0] + textExtent(caption, kFontSize)[0] + 16 <= w) {
             drawText(frame, x + w - 4, baseline, caption, kFontSize, kCaption,
                      IBA::TextAlignX::Right, IBA::TextAlignY::Baseline, strip);
         }

@@ -20,7 +20,8 @@ constexpr int kPanelLabelHeight = 18;
 constexpr int kPanelGap = 2;
 
 /// Panels left to right with labels above them; `caption` (e.g. the frame
-/// and time) is drawn right-aligned in the last panel's strip.
+/// and time) is drawn right-aligned in the last panel's strip when it fits
+/// beside that panel's label.
 OIIO::ImageBuf composeSideBySide(const std::vector<Panel>& panels, const std::string& caption = {});
 
 }  // namespace flypath

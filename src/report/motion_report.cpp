@@ -1,15 +1,13 @@
 #include "report/motion_report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <system_error>
 
 #include "core/error.h"
+#include "image/frame_sequence.h"
 #include "report/motion_plots.h"
 
 namespace flypath {
@@ -67,28 +65,6 @@ namespace {
 std::pair<double, std::size_t> peak(const std::vector<double>& values) {
     const auto it = std::max_element(values.begin(), values.end());
     return {*it, static_cast<std::size_t>(it - values.begin())};
-}
-
-void writeTextAtomically(const fs::path& file, const std::string& text) {
-    const fs::path temporary = file.parent_path() / ("." + file.filename().string() + ".tmp-" +
-                                                     std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw Error(ExitCode::IoError, "cannot write " + file.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, file, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + ec.message());
-    }
 }
 
 std::string number(double value) {

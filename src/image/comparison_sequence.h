@@ -1,0 +1,53 @@
+#pragma once
+/// The side-by-side sequence of `flypath compare`: for every frame, one
+/// labelled panel per mode and a difference heat map of each further mode
+/// against the first, written as numbered frames and assembled (GIF, MP4,
+/// contact sheet) in the same pass.
+
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "image/image_compare.h"
+#include "image/sequence_assembler.h"
+
+namespace flypath {
+
+/// One rendered mode: its name and the folder of its frame_NNNN.png files.
+struct ComparedMode {
+    std::string name;
+    std::filesystem::path framesDir;
+};
+
+/// The image difference of one mode against the first, at one frame.
+struct FrameComparison {
+    int frame = 0;
+    std::string mode;
+    ImageDifference difference;
+};
+
+struct ComparisonResult {
+    SequenceResult sequence;
+    std::vector<FrameComparison> differences;  ///< frame-major, modes 1.. in order
+};
+
+/// The label of the heat map of `mode` against `reference`: "|euler - squad|".
+std::string heatmapLabel(const std::string& mode, const std::string& reference);
+
+/// Composes frames `frames` (each must exist for every mode, all the same
+/// size) into `sideBySideDir/frame_NNNN.png` (stale frames with other numbers
+/// are removed) and feeds them to the outputs. `times[i]` is frames[i]'s time,
+/// shown in the caption. At least two modes.
+ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
+                                         const std::vector<int>& frames,
+                                         const std::vector<double>& times,
+                                         const std::filesystem::path& sideBySideDir,
+                                         const SequenceOutputs& outputs, std::ostream& warnings);
+
+/// `frame,mode,reference,mean_abs_difference,max_abs_difference,fraction_pixels_differing`
+/// (channel values 0..1; a pixel differs when a channel is off by more than 1/255).
+void writeDifferenceCsv(const ComparisonResult& result, const std::string& reference,
+                        const std::filesystem::path& file);
+
+}  // namespace flypath

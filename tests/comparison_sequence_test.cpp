@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "image/comparison_sequence.h"
+#include "image/gif_writer.h"
+#include "image/side_by_side.h"
+#include "image_test_support.h"
+
+using namespace flypath;
+
+TEST_CASE("the comparison sequence has a panel per mode and a heat map per further mode",
+          "[compare]") {
+    const auto dir = test::freshOutputDir("comparison_sequence");
+    // Mode a and b share frames 0 and 1 and differ from frame 2 on.
+    test::writeSyntheticFrames(dir / "a" / "frames", 6, 40, 30);
+    std::filesystem::create_directories(dir / "b" / "frames");
+    for (int i = 0; i < 6; ++i) {
+        test::syntheticFrame(i < 2 ? i : i + 3, 40, 30)
+            .write((dir / "b" / "frames" / frameFileName(i)).string());
+    }
+    // A stale side-by-side frame from a longer run is removed.
+    test::writeSyntheticFrames(dir / "side_by_side", 1, 8, 8);
+    std::filesystem::rename(dir / "side_by_side" / "frame_0000.png",
+                            dir / "side_by_side" / "frame_0009.png");
+
+    SequenceOutputs outputs;
+    outputs.fps = 5;
+    outputs.gif = dir / "compare.gif";
+    outputs.sheet = dir / "compare_sheet.png";
+    std::ostringstream warnings;
+    const std::vector<int> frames{0, 1, 2, 3, 4, 5};
+    const std::vector<double> times{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
+    const ComparisonResult result =
+        writeComparisonSequence({{"squad", dir / "a" / "frames"}, {"euler", dir / "b" / "frames"}},
+                                frames, times, dir / "side_by_side", outputs, warnings);
+
+    const auto sideBySide = scanFrames(dir / "side_by_side");
+    REQUIRE(sideBySide.size() == 6);
+    CHECK(sideBySide.back().number == 5);
+    const OIIO::ImageBuf first = readRgbImage(sideBySide.front().file);
+    CHECK(first.spec().width == 3 * 40 + 2 * kPanelGap);
+    CHECK(first.spec().height == 30 + kPanelLabelHeight);
+
+    REQUIRE(result.differences.size() == 6);
+    CHECK(result.differences[0].mode == "euler");
+    CHECK(result.differences[0].difference.maxError == 0.0);
+    CHECK(result.differences[1].difference.maxError == 0.0);
+    CHECK(result.differences[2].difference.maxError > 0.1);
+
+    // The heat map panel is dark where frames agree (frame 0) and not at frame 2.
+    auto heatSum = [&](const OIIO::ImageBuf& image) {
+        float sum = 0, p[3];
+        for (int y = kPanelLabelHeight; y < image.spec().height; ++y) {
+            for (int x = 2 * (40 + kPanelGap); x < image.spec().width; ++x) {
+                image.getpixel(x, y, p);
+                sum += p[0] + p[1] + p[2];
+            }
+        }
+        return sum;
+    };
+    CHECK(heatSum(first) < 0.1f * 40 * 30);
+    CHECK(heatSum(readRgbImage(sideBySide[2].file)) > 0.5f * 40 * 30);
+
+    REQUIRE(result.sequence.gif);
+    CHECK(inspectGif(dir / "compare.gif").frameCount == 6);
+    CHECK(inspectGif(dir / "compare.gif").delayCentiseconds == 20);
+    CHECK(std::filesystem::exists(dir / "compare_sheet.png"));
+
+    writeDifferenceCsv(result, "squad", dir / "image_difference.csv");
+    std::ifstream csv(dir / "image_difference.csv");
+    std::string header, row;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    CHECK(header ==
+          "frame,mode,reference,mean_abs_difference,max_abs_difference,fraction_pixels_differing");
+    CHECK(row == "0,euler,squad,0,0,0");
+    CHECK(heatmapLabel("euler", "squad") == "|euler - squad|");
+}
+
+TEST_CASE("a missing frame of one mode is an error naming it", "[compare]") {
+    const auto dir = test::freshOutputDir("comparison_missing");
+    test::writeSyntheticFrames(dir / "a", 3, 16, 12);
+    test::writeSyntheticFrames(dir / "b", 2, 16, 12);
+    SequenceOutputs outputs;
+    outputs.gif = dir / "compare.gif";
+    std::ostringstream warnings;
+    CHECK_THROWS_WITH(
+        writeComparisonSequence({{"squad", dir / "a"}, {"euler", dir / "b"}}, {0, 1, 2},
+                                {0.0, 0.1, 0.2}, dir / "sbs", outputs, warnings),
+        Catch::Contains("frame 2 of euler is missing"));
+    CHECK_FALSE(std::filesystem::exists(dir / "compare.gif"));
+}
