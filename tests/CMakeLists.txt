@@ -7,6 +7,8 @@ add_executable(flypath_tests
     quaternion_test.cpp
     euler_test.cpp
     squad_test.cpp
+    path_file_test.cpp
+    sampling_test.cpp
     frame_sequence_test.cpp
     contact_sheet_test.cpp
     gif_writer_test.cpp
@@ -27,4 +29,5 @@ catch_discover_tests(flypath_tests)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)
+include(cli_path.cmake)
 include(cli_image.cmake)
