@@ -18,6 +18,8 @@ add_executable(flypath_tests
     plot_test.cpp
     motion_report_test.cpp
     comparison_sequence_test.cpp
+    path_motion_test.cpp
+    compare_command_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

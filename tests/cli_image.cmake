@@ -39,3 +39,24 @@ if(FLYPATH_OIIOTOOL)
                 "-DABSENT=${_out}/no_ffmpeg/x.mp4"
                 -P ${_check})
 endif()
+
+add_test(NAME cli.compare.help COMMAND flypath compare --help)
+set_tests_properties(cli.compare.help PROPERTIES
+    PASS_REGULAR_EXPRESSION "Example: flypath compare")
+
+add_test(NAME cli.compare.bad_mode
+    COMMAND ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml;--modes;squad,eular;-o;${_out}/compare_bad"
+            -DEXIT=2 "-DOUTPUT=unknown mode 'eular' \\(expected squad, squad-timed"
+            "-DABSENT=${_out}/compare_bad" -P ${_check})
+
+# The report from sampled poses alone: same file names as with rendering, the
+# summary table printed, euler's peak speed above squad's.
+add_test(NAME cli.compare.no_render
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/compare_no_render
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml;--modes;squad,euler;--no-render;-o;${_out}/compare_no_render"
+            -DEXIT=0
+            "-DOUTPUT=squad +30\\.00 +0\\.00 +60\\.00 +0\\.00 at frame 0.*euler +46\\.59"
+            "-DFILES=${_out}/compare_no_render/report/motion.csv;${_out}/compare_no_render/report/summary.csv;${_out}/compare_no_render/report/summary.txt;${_out}/compare_no_render/report/angular_speed.png;${_out}/compare_no_render/report/angular_acceleration.png;${_out}/compare_no_render/report/deviation.png"
+            "-DABSENT=${_out}/compare_no_render/side_by_side;${_out}/compare_no_render/compare.gif"
+            -P ${_check})

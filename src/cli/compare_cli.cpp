@@ -1,14 +1,69 @@
+#include <iostream>
+#include <memory>
+#include <regex>
+
 #include "cli/cli.h"
+#include "commands/compare_command.h"
+#include "commands/compare_render.h"
 #include "core/error.h"
 
 namespace flypath::cli {
 
-// Placeholder until the compare command lands: it is registered so that --help
-// lists it, and refuses to run.
 void addCompareCommand(CLI::App& app, CommandRunner& run) {
-    CLI::App* cmd = app.add_subcommand("compare", "(not yet available)");
-    cmd->callback([&run] {
-        run = [] () -> int { throw Error(ExitCode::BadInput, "'compare' is not implemented yet"); };
+    CLI::App* cmd = app.add_subcommand(
+        "compare",
+        "Render one path under several orientation modes and compare them: side-by-side frames\n"
+        "with difference heat maps, a GIF/MP4/contact sheet, and a motion report (CSV, plots,\n"
+        "summary table).\n"
+        "Example: flypath compare paths/gimbal.yaml --modes squad,euler,slerp -o "
+        "out/gimbal-compare");
+    auto options = std::make_shared<CompareOptions>();
+    auto render = std::make_shared<CompareRenderSettings>();
+    auto size = std::make_shared<std::string>();
+    auto quality = std::make_shared<std::string>("preview");
+    options->modes = {"squad", "euler"};
+
+    cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
+    cmd->add_option("--modes", options->modes,
+                    "Orientation modes, comma-separated; the first is the reference for "
+                    "deviations and heat maps")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("-o,--output", options->outDir,
+                    "Output directory (default: out/<path file's name>-compare)");
+    cmd->add_flag("--no-render", options->noRender,
+                  "Only the motion report, from the sampled poses (no POV-Ray)");
+    cmd->add_flag("--no-mp4", options->noMp4, "Do not write compare.mp4");
+    cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
+                    "Most thumbnails on the contact sheet")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("-j,--jobs", render->jobs, "povray processes at once (default: one per core)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--size", *size, "Image size WxH, overriding the path's");
+    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
+        ->capture_default_str();
+    cmd->add_flag("--force", render->force, "Render every frame, changed or not");
+
+    cmd->callback([&run, options, render, size, quality] {
+        run = [options, render, size, quality]() -> int {
+            if (!size->empty()) {
+                std::smatch m;
+                static const std::regex pattern(R"(([1-9][0-9]{0,4})x([1-9][0-9]{0,4}))");
+                if (!std::regex_match(*size, m, pattern)) {
+                    throw Error(ExitCode::BadInput,
+                                "--size '" + *size + "': expected WxH, e.g. 64x48");
+                }
+                render->width = std::stoi(m[1].str());
+                render->height = std::stoi(m[2].str());
+            }
+            if (*quality != "preview" && *quality != "final") {
+                throw Error(ExitCode::BadInput,
+                            "--quality '" + *quality + "': expected preview or final");
+            }
+            render->finalQuality = *quality == "final";
+            return runCompare(*options, runnerRenderer(*render), std::cout, std::cerr);
+        };
     });
 }
 

@@ -41,7 +41,9 @@ MotionReport measureMotion(const std::vector<MotionSource>& sources, const std::
             const double t = times[i];
             mode.angularSpeed[i] = degrees(glm::length(source.angularVelocity(t)));
             mode.angularAcceleration[i] = degrees(glm::length(source.angularAcceleration(t)));
-            mode.deviation[i] = degrees(angleBetween(reference[i], source.orientation(t)));
+            const double deviation = degrees(angleBetween(reference[i], source.orientation(t)));
+            // Two modes that agree differ by rounding only: report 0, not 1e-15.
+            mode.deviation[i] = deviation < kDeviationNoiseDegrees ? 0.0 : deviation;
         }
         double total = 0.0;
         Quat previous = source.orientation(times.front());

@@ -51,6 +51,9 @@ struct ModeSummary {
     int maxDeviationFrame = 0;
 };
 
+/// Deviations below this (degrees) are rounding noise and reported as 0.
+constexpr double kDeviationNoiseDegrees = 1e-9;
+
 /// Sub-steps per frame interval when adding up the rotation travelled.
 constexpr int kRotationSubsteps = 8;
 

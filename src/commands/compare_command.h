@@ -1,0 +1,87 @@
+#pragma once
+/// `flypath compare PATH.yaml --modes squad,euler[,...]`: one path under
+/// several orientation modes, side by side and in numbers.
+///
+/// Layout of OUTDIR (default out/<path file's name>-compare):
+///   report/motion.csv              per frame and mode: speed, acceleration, deviation
+///   report/summary.csv, summary.txt  the summary table
+///   report/angular_speed.png, angular_acceleration.png, deviation.png
+///   report/image_difference.csv    per frame, each mode's frame against the first's (rendered
+///   only) <mode>/                        the render runner's OUTDIR for that mode (frames/, pov/,
+///   logs/,
+///                                  manifest.json), so reruns resume and re-render only changes
+///   side_by_side/frame_NNNN.png    a panel per mode, then a heat map per further mode
+///   compare.gif, compare.mp4, compare_sheet.png
+/// `--no-render` writes report/ only (the same file names, from sampled poses).
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "image/contact_sheet.h"
+#include "path/camera_path.h"
+
+namespace flypath {
+
+/// The fixed names inside OUTDIR.
+struct CompareFiles {
+    static constexpr const char* reportDir = "report";
+    static constexpr const char* sideBySideDir = "side_by_side";
+    static constexpr const char* gif = "compare.gif";
+    static constexpr const char* mp4 = "compare.mp4";
+    static constexpr const char* sheet = "compare_sheet.png";
+    static constexpr const char* imageDifferenceCsv = "image_difference.csv";
+};
+
+/// One mode's render: every pose of `path` into `outDir` (the runner's layout,
+/// frames in outDir/frames), taking identical frames from `reuseFrom` (the
+/// earlier modes' folders) instead of rendering them again.
+struct ModeRenderRequest {
+    const CameraPath* path = nullptr;
+    OrientationMode mode = OrientationMode::Squad;
+    const std::vector<Pose>* poses = nullptr;
+    std::filesystem::path outDir;
+    std::vector<std::filesystem::path> reuseFrom;
+};
+
+struct ModeRenderOutcome {
+    int rendered = 0;
+    int skipped = 0;  ///< unchanged since the last run (reused ones included)
+    int reused = 0;   ///< taken from an earlier mode
+    int failed = 0;
+    bool interrupted = false;
+};
+
+/// What renders a mode; `flypath compare` passes the render runner
+/// (renderModeWithRunner), tests pass a stand-in.
+using ModeRenderer = std::function<ModeRenderOutcome(const ModeRenderRequest&, std::ostream& out,
+                                                     std::ostream& err)>;
+
+struct CompareOptions {
+    std::filesystem::path pathFile;
+    std::vector<std::string> modes;  ///< at least two, distinct; the first is the reference
+    std::filesystem::path outDir;    ///< empty: out/<path file's stem>-compare
+    bool noRender = false;           ///< the report only, from sampled poses
+    bool noMp4 = false;
+    ContactSheetOptions sheetOptions;
+};
+
+/// Parses mode names ("squad", "euler", ...); Error(BadInput) listing the
+/// allowed names for an unknown one, and for duplicates or fewer than two.
+std::vector<OrientationMode> parseCompareModes(const std::vector<std::string>& names);
+
+/// OUTDIR for `options` (the default when options.outDir is empty).
+std::filesystem::path compareOutDir(const CompareOptions& options);
+
+/// Runs the comparison: the report (always), then, unless noRender, one
+/// render per mode through `render`, the side-by-side sequence and its GIF,
+/// MP4 and contact sheet. Prints the summary table last. Returns the exit
+/// code: Ok; FramesFailed (3) when a mode's frames failed (the report is
+/// written, the sequence is not); Interrupted (130); IoError (5) when ffmpeg
+/// failed. A missing ffmpeg is a warning.
+int runCompare(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
+               std::ostream& err);
+
+}  // namespace flypath

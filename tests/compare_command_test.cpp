@@ -1,0 +1,183 @@
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "commands/compare_command.h"
+#include "core/error.h"
+#include "image/frame_sequence.h"
+#include "image/gif_writer.h"
+#include "image/video_writer.h"
+#include "image_test_support.h"
+#include "report/motion_report.h"
+#include "rotation/quaternion.h"
+
+using namespace flypath;
+
+namespace {
+
+// The gimbal keys at 6 fps and 32x24: 13 frames.
+const char* const kTinyPath = R"(fps: 6
+size: [32, 24]
+interpolation:
+  orientation: squad
+keys:
+  - time: 0
+    position: [0, 3.2, 0]
+    euler: {order: YXZ, degrees: [0, 60, 0]}
+  - time: 2
+    position: [0, 3.2, 0]
+    euler: {order: YXZ, degrees: [180, 60, 180]}
+)";
+
+std::filesystem::path writeTinyPath(const std::filesystem::path& dir) {
+    const auto file = dir / "tiny.yaml";
+    std::ofstream(file) << kTinyPath;
+    return file;
+}
+
+/// Stands in for the render runner: a frame coloured by the camera's forward
+/// direction, so different orientations give different frames.
+struct FakeRenderer {
+    int calls = 0;
+    int failFrame = -1;
+    std::vector<std::vector<std::filesystem::path>> reuseSeen;
+
+    ModeRenderOutcome operator()(const ModeRenderRequest& request, std::ostream&, std::ostream&) {
+        ++calls;
+        reuseSeen.push_back(request.reuseFrom);
+        ModeRenderOutcome outcome;
+        std::filesystem::create_directories(request.outDir / "frames");
+        for (const Pose& pose : *request.poses) {
+            if (pose.frame == failFrame) {
+                ++outcome.failed;
+                continue;
+            }
+            const Vec3 f = rotate(pose.orientation, Vec3(0, 0, 1));
+            OIIO::ImageBuf frame(OIIO::ImageSpec(request.path->width, request.path->height, 3,
+                                                 OIIO::TypeDesc::UINT8));
+            const float colour[3] = {static_cast<float>(0.5 + 0.5 * f.x),
+                                     static_cast<float>(0.5 + 0.5 * f.y),
+                                     static_cast<float>(0.5 + 0.5 * f.z)};
+            OIIO::ImageBufAlgo::fill(frame, colour);
+            writeImageAtomically(frame, request.outDir / "frames" / frameFileName(pose.frame));
+            ++outcome.rendered;
+        }
+        return outcome;
+    }
+};
+
+const char* const kReportFiles[] = {ReportFiles::motionCsv,        ReportFiles::summaryCsv,
+                                    ReportFiles::summaryText,      ReportFiles::speedPlot,
+                                    ReportFiles::accelerationPlot, ReportFiles::deviationPlot};
+
+}  // namespace
+
+TEST_CASE("compare modes are parsed, checked and listed", "[compare]") {
+    CHECK(parseCompareModes({"squad", "euler", "slerp"}).size() == 3);
+    CHECK_THROWS_WITH(parseCompareModes({"squad", "eular"}),
+                      Catch::Contains("unknown mode 'eular'") && Catch::Contains("squad-timed"));
+    CHECK_THROWS_WITH(parseCompareModes({"squad", "squad"}), Catch::Contains("twice"));
+    CHECK_THROWS_WITH(parseCompareModes({"squad"}), Catch::Contains("at least two"));
+    CompareOptions options;
+    options.pathFile = "paths/gimbal.yaml";
+    CHECK(compareOutDir(options) == std::filesystem::path("out/gimbal-compare"));
+}
+
+TEST_CASE("compare on a tiny path writes every output", "[compare]") {
+    const auto dir = test::freshOutputDir("compare_command");
+    CompareOptions options;
+    options.pathFile = writeTinyPath(dir);
+    options.modes = {"squad", "euler", "slerp"};
+    options.outDir = dir / "out";
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    const int code = runCompare(options, std::ref(fake), out, err);
+    INFO(out.str() << err.str());
+    REQUIRE(code == 0);
+    CHECK(fake.calls == 3);
+    // Each mode may reuse the frames of the modes before it.
+    REQUIRE(fake.reuseSeen.size() == 3);
+    CHECK(fake.reuseSeen[0].empty());
+    CHECK(fake.reuseSeen[2] ==
+          std::vector<std::filesystem::path>{options.outDir / "squad", options.outDir / "euler"});
+
+    for (const char* f : kReportFiles)
+        CHECK(std::filesystem::exists(options.outDir / "report" / f));
+    CHECK(std::filesystem::exists(options.outDir / "report" / CompareFiles::imageDifferenceCsv));
+    const auto sideBySide = scanFrames(options.outDir / CompareFiles::sideBySideDir);
+    CHECK(sideBySide.size() == 13);
+    // Three mode panels and two heat maps.
+    CHECK(readRgbImage(sideBySide[0].file).spec().width == 5 * 32 + 4 * 2);
+    const GifInfo gif = inspectGif(options.outDir / CompareFiles::gif);
+    CHECK(gif.frameCount == 13);
+    CHECK(gif.delayCentiseconds == 17);  // 100/6 rounds to 17
+    CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
+    if (findFfmpeg()) {
+        CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4));
+    } else {
+        WARN("SKIPPED the MP4 check: ffmpeg is not installed");
+    }
+    // The summary table is printed last: its last row is the last mode.
+    const std::string text = out.str();
+    CHECK_THAT(text, Catch::Contains("max deviation from squad"));
+    REQUIRE(text.size() > 2);
+    const std::string lastLine = text.substr(text.rfind('\n', text.size() - 2) + 1);
+    CHECK(lastLine.rfind("slerp ", 0) == 0);
+}
+
+TEST_CASE("compare --no-render writes the same report and nothing else", "[compare]") {
+    const auto dir = test::freshOutputDir("compare_no_render");
+    CompareOptions options;
+    options.pathFile = writeTinyPath(dir);
+    options.modes = {"squad", "euler"};
+    options.outDir = dir / "out";
+    options.noRender = true;
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+    CHECK(fake.calls == 0);
+    for (const char* f : kReportFiles)
+        CHECK(std::filesystem::exists(options.outDir / "report" / f));
+    CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::sideBySideDir));
+    CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::gif));
+    // euler's peak speed is above squad's in the printed table.
+    std::ifstream summary(options.outDir / "report" / ReportFiles::summaryCsv);
+    std::string header, squad, euler;
+    std::getline(summary, header);
+    std::getline(summary, squad);
+    std::getline(summary, euler);
+    const double squadPeak = std::stod(squad.substr(squad.find(',') + 1));
+    const double eulerPeak = std::stod(euler.substr(euler.find(',') + 1));
+    CHECK(eulerPeak > squadPeak);
+    CHECK_THAT(out.str(), Catch::Contains("euler"));
+}
+
+TEST_CASE("compare stops before the sequence when frames fail, keeping the report", "[compare]") {
+    const auto dir = test::freshOutputDir("compare_failed");
+    CompareOptions options;
+    options.pathFile = writeTinyPath(dir);
+    options.modes = {"squad", "euler"};
+    options.outDir = dir / "out";
+    FakeRenderer fake;
+    fake.failFrame = 4;
+    std::ostringstream out, err;
+    CHECK(runCompare(options, std::ref(fake), out, err) ==
+          static_cast<int>(ExitCode::FramesFailed));
+    CHECK_THAT(err.str(), Catch::Contains("failed"));
+    CHECK(std::filesystem::exists(options.outDir / "report" / ReportFiles::motionCsv));
+    CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::gif));
+}
+
+TEST_CASE("compare reports a bad path file and writes nothing", "[compare]") {
+    const auto dir = test::freshOutputDir("compare_bad_path");
+    std::ofstream(dir / "bad.yaml") << "fps: -1\nkeys: []\n";
+    CompareOptions options;
+    options.pathFile = dir / "bad.yaml";
+    options.modes = {"squad", "euler"};
+    options.outDir = dir / "out";
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    CHECK_THROWS_AS(runCompare(options, std::ref(fake), out, err), InputError);
+    CHECK_FALSE(std::filesystem::exists(options.outDir));
+}
