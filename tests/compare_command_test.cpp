@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands/compare_command.h"
+#include "commands/compare_render.h"
 #include "core/error.h"
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
@@ -180,4 +181,54 @@ TEST_CASE("compare reports a bad path file and writes nothing", "[compare]") {
     std::ostringstream out, err;
     CHECK_THROWS_AS(runCompare(options, std::ref(fake), out, err), InputError);
     CHECK_FALSE(std::filesystem::exists(options.outDir));
+}
+
+TEST_CASE("compare renders each mode once through the runner, reusing identical frames",
+          "[compare][render]") {
+    test::requirePovrayOrSkip();
+    const auto dir = test::freshOutputDir("compare_rendered");
+    CompareOptions options;
+    options.pathFile = std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "compare_tiny.yaml";
+    options.modes = {"squad", "euler"};
+    options.outDir = dir / "out";
+    RenderOptions render;
+    render.jobs = 2;
+    render.progress = ProgressStyle::Quiet;
+    std::vector<ModeRenderOutcome> outcomes;
+    const ModeRenderer runner = runnerRenderer(render);
+    const ModeRenderer recording = [&](const ModeRenderRequest& r, std::ostream& o,
+                                       std::ostream& e) {
+        outcomes.push_back(runner(r, o, e));
+        return outcomes.back();
+    };
+    std::ostringstream out, err;
+    const int code = runCompare(options, recording, out, err);
+    INFO(out.str() << err.str());
+    REQUIRE(code == 0);
+    REQUIRE(outcomes.size() == 2);
+    CHECK(outcomes[0].rendered == 9);
+    // Both modes start and end at the keys' orientations: frames 0 and 8 are
+    // the same camera, rendered once, and the other seven are rendered for euler.
+    CHECK(outcomes[1].reused >= 2);
+    CHECK(outcomes[1].rendered + outcomes[1].reused == 9);
+    CHECK(outcomes[1].rendered >= 5);
+    for (const char* f : kReportFiles)
+        CHECK(std::filesystem::exists(options.outDir / "report" / f));
+    CHECK(std::filesystem::exists(options.outDir / "report" / CompareFiles::imageDifferenceCsv));
+    CHECK(scanFrames(options.outDir / "squad" / "frames").size() == 9);
+    CHECK(scanFrames(options.outDir / "euler" / "frames").size() == 9);
+    CHECK(scanFrames(options.outDir / CompareFiles::sideBySideDir).size() == 9);
+    CHECK(inspectGif(options.outDir / CompareFiles::gif).frameCount == 9);
+    CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
+    if (findFfmpeg())
+        CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4));
+
+    // A second run renders nothing.
+    outcomes.clear();
+    std::ostringstream out2, err2;
+    REQUIRE(runCompare(options, recording, out2, err2) == 0);
+    REQUIRE(outcomes.size() == 2);
+    CHECK(outcomes[0].rendered == 0);
+    CHECK(outcomes[1].rendered == 0);
+    CHECK(outcomes[1].skipped == 9);
 }

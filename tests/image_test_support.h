@@ -7,15 +7,9 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-namespace flypath::test {
+#include "render_test_support.h"  // freshOutputDir
 
-/// A fresh, empty directory under the test output directory.
-inline std::filesystem::path freshOutputDir(const std::string& name) {
-    const std::filesystem::path dir = std::filesystem::path(FLYPATH_TEST_OUTPUT_DIR) / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+namespace flypath::test {
 
 /// A frame that differs from its neighbours: a background that darkens with i
 /// and a bright square that moves right.

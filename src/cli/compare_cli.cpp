@@ -1,11 +1,14 @@
 #include <iostream>
 #include <memory>
-#include <regex>
+
+#include <unistd.h>
 
 #include "cli/cli.h"
 #include "commands/compare_command.h"
 #include "commands/compare_render.h"
 #include "core/error.h"
+#include "render/frame_spec.h"
+#include "render/povray.h"
 
 namespace flypath::cli {
 
@@ -18,7 +21,7 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
         "Example: flypath compare paths/gimbal.yaml --modes squad,euler,slerp -o "
         "out/gimbal-compare");
     auto options = std::make_shared<CompareOptions>();
-    auto render = std::make_shared<CompareRenderSettings>();
+    auto render = std::make_shared<RenderOptions>();
     auto size = std::make_shared<std::string>();
     auto quality = std::make_shared<std::string>("preview");
     options->modes = {"squad", "euler"};
@@ -48,20 +51,16 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     cmd->callback([&run, options, render, size, quality] {
         run = [options, render, size, quality]() -> int {
             if (!size->empty()) {
-                std::smatch m;
-                static const std::regex pattern(R"(([1-9][0-9]{0,4})x([1-9][0-9]{0,4}))");
-                if (!std::regex_match(*size, m, pattern)) {
-                    throw Error(ExitCode::BadInput,
-                                "--size '" + *size + "': expected WxH, e.g. 64x48");
-                }
-                render->width = std::stoi(m[1].str());
-                render->height = std::stoi(m[2].str());
+                int width = 0, height = 0;
+                parseImageSize(*size, width, height);
+                render->width = width;
+                render->height = height;
             }
-            if (*quality != "preview" && *quality != "final") {
+            if (!parseRenderQuality(*quality, render->quality)) {
                 throw Error(ExitCode::BadInput,
                             "--quality '" + *quality + "': expected preview or final");
             }
-            render->finalQuality = *quality == "final";
+            render->progress = ::isatty(STDOUT_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
             return runCompare(*options, runnerRenderer(*render), std::cout, std::cerr);
         };
     });

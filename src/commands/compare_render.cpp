@@ -1,16 +1,22 @@
 #include "commands/compare_render.h"
 
-#include "core/error.h"
-
 namespace flypath {
 
-// The render runner (src/render/render_runner.h) is not on this branch yet:
-// until it is, rendering refuses with a clear message and --no-render works.
-ModeRenderer runnerRenderer(const CompareRenderSettings&) {
-    return [](const ModeRenderRequest&, std::ostream&, std::ostream&) -> ModeRenderOutcome {
-        throw Error(ExitCode::ToolMissing,
-                    "rendering for `flypath compare` needs the render runner, which this build "
-                    "does not have yet; use --no-render for the report alone");
+ModeRenderer runnerRenderer(const RenderOptions& options) {
+    return [options](const ModeRenderRequest& request, std::ostream& out,
+                     std::ostream& err) -> ModeRenderOutcome {
+        RenderOptions render = options;
+        render.frames.clear();
+        render.reuseFrom = request.reuseFrom;
+        const RenderReport report =
+            renderPath(*request.path, *request.poses, request.outDir, render, out, err);
+        ModeRenderOutcome outcome;
+        outcome.rendered = report.rendered;
+        outcome.skipped = report.skipped;
+        outcome.reused = report.reused;
+        outcome.failed = report.failed;
+        outcome.interrupted = report.interrupted;
+        return outcome;
     };
 }
 
