@@ -17,24 +17,14 @@ using namespace flypath;
 
 namespace {
 
-// The gimbal keys at 6 fps and 32x24: 13 frames.
-const char* const kTinyPath = R"(fps: 6
-size: [32, 24]
-interpolation:
-  orientation: squad
-keys:
-  - time: 0
-    position: [0, 3.2, 0]
-    euler: {order: YXZ, degrees: [0, 60, 0]}
-  - time: 2
-    position: [0, 3.2, 0]
-    euler: {order: YXZ, degrees: [180, 60, 180]}
-)";
-
-std::filesystem::path writeTinyPath(const std::filesystem::path& dir) {
-    const auto file = dir / "tiny.yaml";
-    std::ofstream(file) << kTinyPath;
-    return file;
+/// Options for tests/data/compare_tiny.yaml (the gimbal keys at 4 fps and
+/// 32x24: 9 frames) into `dir`/out.
+CompareOptions tinyOptions(const std::filesystem::path& dir, std::vector<std::string> modes) {
+    CompareOptions options;
+    options.pathFile = std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "compare_tiny.yaml";
+    options.modes = std::move(modes);
+    options.outDir = dir / "out";
+    return options;
 }
 
 /// Stands in for the render runner: a frame coloured by the camera's forward
@@ -87,10 +77,7 @@ TEST_CASE("compare modes are parsed, checked and listed", "[compare]") {
 
 TEST_CASE("compare on a tiny path writes every output", "[compare]") {
     const auto dir = test::freshOutputDir("compare_command");
-    CompareOptions options;
-    options.pathFile = writeTinyPath(dir);
-    options.modes = {"squad", "euler", "slerp"};
-    options.outDir = dir / "out";
+    CompareOptions options = tinyOptions(dir, {"squad", "euler", "slerp"});
     FakeRenderer fake;
     std::ostringstream out, err;
     const int code = runCompare(options, std::ref(fake), out, err);
@@ -107,12 +94,12 @@ TEST_CASE("compare on a tiny path writes every output", "[compare]") {
         CHECK(std::filesystem::exists(options.outDir / "report" / f));
     CHECK(std::filesystem::exists(options.outDir / "report" / CompareFiles::imageDifferenceCsv));
     const auto sideBySide = scanFrames(options.outDir / CompareFiles::sideBySideDir);
-    CHECK(sideBySide.size() == 13);
+    CHECK(sideBySide.size() == 9);
     // Three mode panels and two heat maps.
     CHECK(readRgbImage(sideBySide[0].file).spec().width == 5 * 32 + 4 * 2);
     const GifInfo gif = inspectGif(options.outDir / CompareFiles::gif);
-    CHECK(gif.frameCount == 13);
-    CHECK(gif.delayCentiseconds == 17);  // 100/6 rounds to 17
+    CHECK(gif.frameCount == 9);
+    CHECK(gif.delayCentiseconds == 25);  // 4 fps
     CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
     if (findFfmpeg()) {
         CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4));
@@ -129,10 +116,7 @@ TEST_CASE("compare on a tiny path writes every output", "[compare]") {
 
 TEST_CASE("compare --no-render writes the same report and nothing else", "[compare]") {
     const auto dir = test::freshOutputDir("compare_no_render");
-    CompareOptions options;
-    options.pathFile = writeTinyPath(dir);
-    options.modes = {"squad", "euler"};
-    options.outDir = dir / "out";
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
     options.noRender = true;
     FakeRenderer fake;
     std::ostringstream out, err;
@@ -156,10 +140,7 @@ TEST_CASE("compare --no-render writes the same report and nothing else", "[compa
 
 TEST_CASE("compare stops before the sequence when frames fail, keeping the report", "[compare]") {
     const auto dir = test::freshOutputDir("compare_failed");
-    CompareOptions options;
-    options.pathFile = writeTinyPath(dir);
-    options.modes = {"squad", "euler"};
-    options.outDir = dir / "out";
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
     FakeRenderer fake;
     fake.failFrame = 4;
     std::ostringstream out, err;
@@ -187,10 +168,7 @@ TEST_CASE("compare renders each mode once through the runner, reusing identical 
           "[compare][render]") {
     test::requirePovrayOrSkip();
     const auto dir = test::freshOutputDir("compare_rendered");
-    CompareOptions options;
-    options.pathFile = std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "compare_tiny.yaml";
-    options.modes = {"squad", "euler"};
-    options.outDir = dir / "out";
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
     RenderOptions render;
     render.jobs = 2;
     render.progress = ProgressStyle::Quiet;

@@ -40,6 +40,17 @@ struct GimbalTracks {
         squad = makeOrientationTrack(OrientationMode::Squad, keys);
         euler = makeEulerTrack(EulerKeys{yxz, {0.0, 2.0}, {a, b}});
     }
+
+    /// The report of squad then euler over the two seconds at `fps`.
+    MotionReport report(double fps, bool withEuler = true) const {
+        std::vector<int> frames;
+        std::vector<double> times;
+        frameTimes(static_cast<int>(2.0 * fps) + 1, fps, frames, times);
+        std::vector<MotionSource> sources{trackSource("squad", *squad)};
+        if (withEuler)
+            sources.push_back(trackSource("euler", *euler));
+        return measureMotion(sources, frames, times, {0.0, 2.0});
+    }
 };
 
 }  // namespace
@@ -87,13 +98,7 @@ TEST_CASE("deviation is the angle to the first mode, and its peak has a frame", 
 }
 
 TEST_CASE("on the gimbal keys euler's peak angular speed is above squad's", "[report]") {
-    const GimbalTracks g;
-    std::vector<int> frames;
-    std::vector<double> times;
-    frameTimes(49, 24.0, frames, times);
-    const MotionReport report =
-        measureMotion({trackSource("squad", *g.squad), trackSource("euler", *g.euler)}, frames,
-                      times, {0.0, 2.0});
+    const MotionReport report = GimbalTracks().report(24.0);
     const auto summary = summarize(report);
     // squad turns 60 degrees about x at constant speed: 30 deg/s, 60 in total;
     // euler spins yaw and roll through 180 degrees each (about 46.6 deg/s).
@@ -107,13 +112,7 @@ TEST_CASE("on the gimbal keys euler's peak angular speed is above squad's", "[re
 }
 
 TEST_CASE("the report files: CSV layout, summary table, one plot per quantity", "[report]") {
-    const GimbalTracks g;
-    std::vector<int> frames;
-    std::vector<double> times;
-    frameTimes(13, 6.0, frames, times);
-    const MotionReport report =
-        measureMotion({trackSource("squad", *g.squad), trackSource("euler", *g.euler)}, frames,
-                      times, {0.0, 2.0});
+    const MotionReport report = GimbalTracks().report(6.0);
     const auto dir = test::freshOutputDir("motion_report");
     const auto summary = writeMotionReport(report, dir);
     REQUIRE(summary.size() == 2);
@@ -169,12 +168,7 @@ TEST_CASE("the report files: CSV layout, summary table, one plot per quantity", 
 }
 
 TEST_CASE("motion plots label their axes and mark the key times", "[report]") {
-    const GimbalTracks g;
-    std::vector<int> frames;
-    std::vector<double> times;
-    frameTimes(5, 2.0, frames, times);
-    const MotionReport report =
-        measureMotion({trackSource("squad", *g.squad)}, frames, times, {0.0, 2.0});
+    const MotionReport report = GimbalTracks().report(2.0, false);
     const PlotSpec speed = motionPlot(report, MotionQuantity::AngularSpeed);
     CHECK(speed.yLabel == "angular speed (deg/s)");
     CHECK(speed.xLabel == "time (s)");

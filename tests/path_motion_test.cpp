@@ -10,29 +10,11 @@ using namespace flypath;
 
 namespace {
 
-// The gimbal path's keys (paths/gimbal.yaml): pitch 60 to pitch 120 over the
-// top, the second key written canonically as (180, 60, 180).
-const char* const kInlineGimbal = R"(fps: 24
-size: [64, 48]
-interpolation:
-  orientation: squad
-  euler_order: YXZ
-keys:
-  - time: 0
-    position: [0, 3.2, 0]
-    euler: {order: YXZ, degrees: [0, 60, 0]}
-  - time: 2
-    position: [0, 3.2, 0]
-    euler: {order: YXZ, degrees: [180, 60, 180]}
-)";
-
+/// paths/gimbal.yaml: pitch 60 to pitch 120 over the nadir, written
+/// canonically as YXZ (0, 60, 0) and (180, 60, 180).
 CameraPath gimbalPath() {
-    const std::filesystem::path shipped = std::filesystem::path(FLYPATH_SOURCE_DIR) / "paths" /
-                                          "gimbal.yaml";
-    PathLoadResult loaded = std::filesystem::exists(shipped)
-                                ? loadPathFile(shipped)
-                                : parsePathText(kInlineGimbal, "gimbal-inline.yaml");
-    INFO((std::filesystem::exists(shipped) ? "paths/gimbal.yaml" : "inline gimbal path"));
+    const PathLoadResult loaded =
+        loadPathFile(std::filesystem::path(FLYPATH_SOURCE_DIR) / "paths" / "gimbal.yaml");
     REQUIRE_FALSE(hasErrors(loaded.diagnostics));
     return loaded.path;
 }
@@ -61,7 +43,9 @@ TEST_CASE("the path report follows the sampler's poses", "[report]") {
         measurePathMotion(path, {OrientationMode::Squad, OrientationMode::Slerp});
     const auto poses = sampleTrack(path, OrientationMode::Slerp);
     REQUIRE(poses.size() == report.times.size());
-    for (std::size_t i = 0; i < poses.size(); ++i) CHECK(report.times[i] == poses[i].time);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+        CHECK(report.times[i] == poses[i].time);
     // Two keys: squad and slerp coincide, so the deviation is (nearly) zero.
-    for (double d : report.modes[1].deviation) CHECK(d == Approx(0.0).margin(1e-6));
+    for (double d : report.modes[1].deviation)
+        CHECK(d == Approx(0.0).margin(1e-6));
 }
