@@ -65,7 +65,16 @@ struct CompareOptions {
     std::filesystem::path outDir;    ///< empty: out/<path file's stem>-compare
     bool noRender = false;           ///< the report only, from sampled poses
     bool noMp4 = false;
-    ContactSheetOptions sheetOptions;
+    /// Side-by-side frames are wide: fewer, larger thumbnails than `assemble`'s.
+    ContactSheetOptions sheetOptions = compareSheetOptions();
+
+    static ContactSheetOptions compareSheetOptions() {
+        ContactSheetOptions sheet;
+        sheet.maxThumbnails = 24;
+        sheet.thumbnailWidth = 360;
+        sheet.columns = 4;
+        return sheet;
+    }
 };
 
 /// Parses mode names ("squad", "euler", ...); Error(BadInput) listing the
