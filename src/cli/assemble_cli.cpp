@@ -7,7 +7,6 @@
 namespace flypath::cli {
 
 void addAssembleCommand(CLI::App& app, CommandRunner& run) {
-<<<<<<< HEAD
     CLI::App* cmd = app.add_subcommand(
         "assemble",
         "Assemble a render's frames (OUTDIR/frames/frame_NNNN.png) into an animated GIF, an MP4\n"
@@ -52,11 +51,6 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
                 options->sheet = *sheet;
             return runAssemble(*options, std::cout, std::cerr);
         };
-=======
-    CLI::App* cmd = app.add_subcommand("assemble", "(not yet available)");
-    cmd->callback([&run] {
-        run = []() -> int { throw Error(ExitCode::BadInput, "'assemble' is not implemented yet"); };
->>>>>>> main
     });
 }
 
