@@ -14,6 +14,17 @@ add_executable(flypath_tests
     manifest_test.cpp
     render_runner_test.cpp
     povray_log_test.cpp
+    frame_sequence_test.cpp
+    contact_sheet_test.cpp
+    gif_writer_test.cpp
+    video_writer_test.cpp
+    sequence_assembler_test.cpp
+    image_compare_test.cpp
+    plot_test.cpp
+    motion_report_test.cpp
+    comparison_sequence_test.cpp
+    path_motion_test.cpp
+    compare_command_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.
@@ -30,6 +41,7 @@ include(cli_tests.cmake OPTIONAL)
 include(cli_path.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
+include(cli_image.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

@@ -1,0 +1,23 @@
+#include "commands/compare_render.h"
+
+namespace flypath {
+
+ModeRenderer runnerRenderer(const RenderOptions& options) {
+    return [options](const ModeRenderRequest& request, std::ostream& out,
+                     std::ostream& err) -> ModeRenderOutcome {
+        RenderOptions render = options;
+        render.frames.clear();
+        render.reuseFrom = request.reuseFrom;
+        const RenderReport report =
+            renderPath(*request.path, *request.poses, request.outDir, render, out, err);
+        ModeRenderOutcome outcome;
+        outcome.rendered = report.rendered;
+        outcome.skipped = report.skipped;
+        outcome.reused = report.reused;
+        outcome.failed = report.failed;
+        outcome.interrupted = report.interrupted;
+        return outcome;
+    };
+}
+
+}  // namespace flypath

@@ -1,0 +1,16 @@
+#pragma once
+/// The renderer `flypath compare` uses for each mode: the render runner.
+
+#include "commands/compare_command.h"
+#include "render/render_runner.h"
+
+namespace flypath {
+
+/// A ModeRenderer that renders each mode with renderPath into its folder,
+/// passing the earlier modes' folders as RenderOptions::reuseFrom so that a
+/// frame with the same content hash (same pose, same scene text) is linked,
+/// not rendered again. `options` supplies jobs, size, quality, force and
+/// progress; its frames and reuseFrom are set per mode.
+ModeRenderer runnerRenderer(const RenderOptions& options);
+
+}  // namespace flypath
