@@ -105,6 +105,20 @@ povray-missing)
   [ "$status" -eq 4 ] || fail "exit $status, expected 4 (tool missing)"
   grep -q "apt-get install povray povray-includes" "$out/1.txt" || fail "message: $(cat "$out/1.txt")"
   ;;
+assemble)
+  need_povray
+  # render assembles the finished frames at the end; --no-assemble leaves them alone.
+  "$flypath" render "$out/tiny.yaml" -o "$out/a" --progress lines >"$out/1.txt" 2>&1 \
+    || fail "render exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 10, skipped 0, failed 0"
+  for f in animation.gif contact_sheet.png; do
+    [ -s "$out/a/$f" ] || fail "render did not assemble $f"
+  done
+  grep -q "animation.gif (10 frames" "$out/1.txt" || fail "no GIF line: $(cat "$out/1.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/b" --no-assemble --progress lines >"$out/2.txt" 2>&1 \
+    || fail "render --no-assemble exited $?"
+  [ -e "$out/b/animation.gif" ] && fail "--no-assemble still wrote animation.gif"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

@@ -4,6 +4,7 @@
 
 #include <ostream>
 
+#include "commands/assemble_command.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
@@ -18,16 +19,21 @@ fs::path defaultOutDir(const fs::path& pathFile) {
 
 namespace {
 
-// The one place where `flypath render` hands its frames to `flypath assemble`
-// (issue 5): the image stage provides the function; until it lands this is a
-// no-op. Runs only when every selected frame is in place, and before the
-// summary line so that the summary stays last.
-void assembleAfterRender(const RenderCommandOptions& options, const fs::path& outDir,
-                         std::ostream& out, std::ostream& err) {
-    (void)options;
-    (void)outDir;
-    (void)out;
-    (void)err;
+// The one place where `flypath render` hands its frames to `flypath assemble`. Runs only
+// when every selected frame is in place, and before the summary line so that the summary
+// stays last. A failed assembly keeps the frames and turns into the exit code.
+ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std::ostream& out,
+                             std::ostream& err) {
+    AssembleOptions assemble;
+    assemble.outDir = outDir;
+    assemble.fps = path.fps;
+    assemble.startTime = path.keys.front().time;
+    try {
+        return assembleOutputs(assemble, out, err).code;
+    } catch (const Error& e) {
+        err << "flypath: assemble: " << e.what() << " (the frames are kept)\n";
+        return e.code();
+    }
 }
 
 std::string frameList(const RenderReport& report) {
@@ -87,13 +93,14 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << " failed: " << frameList(report) << " (rerun with --frames " << frameList(report)
             << " after fixing)\n";
     }
-    if (options.assemble && report.exitCode() == ExitCode::Ok) {
-        assembleAfterRender(options, outDir, out, err);
+    ExitCode code = report.exitCode();
+    if (options.assemble && code == ExitCode::Ok) {
+        code = assembleAfterRender(prepared.path, outDir, out, err);
     }
     err.flush();
     out << report.summaryLine() << '\n';
     out.flush();
-    return static_cast<int>(report.exitCode());
+    return static_cast<int>(code);
 }
 
 }  // namespace flypath
