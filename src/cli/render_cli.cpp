@@ -24,7 +24,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     addOrientationOption(*cmd, options->orientation, "Orientation mode, overriding the path's");
     cmd->add_option(
            "-j,--jobs", options->render.jobs,
-           "povray processes at once (default: 4 per core, measured: POV-Ray idles while it polls)")
+           "povray processes at once (default: 8 per core, measured: POV-Ray idles while it polls)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")

@@ -53,10 +53,12 @@ enum class ProgressStyle {
 /// --splits): POV-Ray's front end sleeps while it polls its back end, so one
 /// povray process keeps a core idle much of the time. On 2 cores, 25 frames at
 /// 320x240: 2 processes x 1 thread took 11.2 s, 1 x 2 took 20.7 s, 4 x 1
-/// 6.2 s, 8 x 1 3.8 s, 12 x 1 3.8 s. Hence one thread per process and four
-/// processes per core.
+/// 6.2 s, 8 x 1 3.8 s, 12 x 1 3.8 s (under load). On the quiet machine,
+/// `flypath render -j N --force`: 320x240 8 x 1 4.5-4.8 s, 12 x 1 4.0-4.2 s,
+/// 16 x 1 3.9-4.0 s, 24 x 1 4.0 s; 640x480 8 x 1 10.8 s, 16 x 1 9.9 s. Hence
+/// one thread per process and eight processes per core.
 inline constexpr int kDefaultThreadsPerProcess = 1;
-inline constexpr int kDefaultProcessesPerCore = 4;
+inline constexpr int kDefaultProcessesPerCore = 8;
 
 struct RenderOptions {
     int jobs = 0;  ///< povray processes at once; 0: kDefaultProcessesPerCore per core
