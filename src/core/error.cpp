@@ -22,7 +22,8 @@ bool hasErrors(const std::vector<Diagnostic>& diagnostics) {
 static std::string summarize(const std::vector<Diagnostic>& diagnostics) {
     std::string text;
     for (const Diagnostic& d : diagnostics) {
-        if (!text.empty()) text += '\n';
+        if (!text.empty())
+            text += '\n';
         text += formatDiagnostic(d);
     }
     return text;

@@ -43,21 +43,21 @@ bool hasErrors(const std::vector<Diagnostic>& diagnostics);
 
 /// An error that carries the exit code it should end the process with.
 class Error : public std::runtime_error {
-public:
+  public:
     Error(ExitCode code, const std::string& message) : std::runtime_error(message), code_(code) {}
     ExitCode code() const { return code_; }
 
-private:
+  private:
     ExitCode code_;
 };
 
 /// Thrown by loaders when an input has errors; carries every diagnostic found.
 class InputError : public Error {
-public:
+  public:
     explicit InputError(std::vector<Diagnostic> diagnostics);
     const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
 
-private:
+  private:
     std::vector<Diagnostic> diagnostics_;
 };
 
