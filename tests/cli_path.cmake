@@ -1,16 +1,23 @@
 # Command-line smoke tests of `flypath sample` and `flypath check` (issue 3):
 # exit codes, the exact CSV header, and a bad file's messages with locations.
 set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
-set(_run "${CMAKE_CURRENT_SOURCE_DIR}/cli_path_run.cmake")
 
-function(flypath_path_cli_test name)
+# flypath_cli_run_test(NAME LABELS VAR=VALUE...): runs flypath through cli_path_run.cmake,
+# which checks its exit code and output against the VAR=VALUE settings. cli_scenes.cmake
+# uses it too.
+function(flypath_cli_run_test name labels)
     set(_defines "")
     foreach(_arg IN LISTS ARGN)
         list(APPEND _defines "-D${_arg}")
     endforeach()
     add_test(NAME ${name}
-             COMMAND ${CMAKE_COMMAND} "-DFLYPATH=$<TARGET_FILE:flypath>" ${_defines} -P "${_run}")
-    set_tests_properties(${name} PROPERTIES LABELS "cli;path")
+             COMMAND ${CMAKE_COMMAND} "-DFLYPATH=$<TARGET_FILE:flypath>" ${_defines}
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/cli_path_run.cmake")
+    set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
+function(flypath_path_cli_test name)
+    flypath_cli_run_test(${name} "cli;path" ${ARGN})
 endfunction()
 
 flypath_path_cli_test(cli.sample.csv

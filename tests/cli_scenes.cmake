@@ -4,16 +4,9 @@
 # renders stand-alone and under a flypath-style camera without a POV-Ray
 # warning. The render tests need povray and report as skipped without it.
 set(_paths "${PROJECT_SOURCE_DIR}/paths")
-set(_run "${CMAKE_CURRENT_SOURCE_DIR}/cli_path_run.cmake")
 
 function(flypath_scenes_cli_test name)
-    set(_defines "")
-    foreach(_arg IN LISTS ARGN)
-        list(APPEND _defines "-D${_arg}")
-    endforeach()
-    add_test(NAME ${name}
-             COMMAND ${CMAKE_COMMAND} "-DFLYPATH=$<TARGET_FILE:flypath>" ${_defines} -P "${_run}")
-    set_tests_properties(${name} PROPERTIES LABELS "cli;scenes")
+    flypath_cli_run_test(${name} "cli;scenes" ${ARGN})
 endfunction()
 
 foreach(_clean IN ITEMS flythrough orbit gimbal)
