@@ -269,19 +269,16 @@ TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resu
     // Frame 0 finishes at once; frames 1 and 2 hang with half a frame written.
     RenderOptions options = fakeOptions(dir, "hang-after-first");
     options.jobs = 3;
+    options.frameTimeoutSeconds = 30;  // ends the run even if the signal is never sent
 
-    const pid_t child = ::fork();
-    REQUIRE(child >= 0);
-    if (child == 0) {
-        int code = 99;
-        try {
-            code = static_cast<int>(render(path, poses, out, options).exitCode());
-        } catch (...) {
-        }
-        ::_exit(code);
-    }
+    // The render runs on a thread of this process and the signal goes to the
+    // process, as a user's kill would. (Not a forked child: after fork() in a
+    // threaded process only async-signal-safe calls are allowed, and the
+    // sanitizers' allocator does deadlock there.)
+    ExitCode code = ExitCode::Ok;
+    std::thread renderer([&] { code = render(path, poses, out, options).exitCode(); });
     // Wait until both hanging frames have written their partial temporaries.
-    for (int i = 0; i < 500; ++i) {
+    for (int i = 0; i < 1000; ++i) {
         std::error_code ec;
         if (fs::exists(out / "frames", ec) && temporaries(out).size() == 2 &&
             fs::exists(out / "frames" / "frame_0000.png", ec)) {
@@ -289,12 +286,13 @@ TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resu
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
-    REQUIRE(temporaries(out).size() == 2);
-    ::kill(child, SIGTERM);
-    int status = 0;
-    REQUIRE(::waitpid(child, &status, 0) == child);
-    REQUIRE(WIFEXITED(status));
-    CHECK(WEXITSTATUS(status) == 130);
+    std::error_code ec;
+    const std::size_t partial = fs::exists(out / "frames", ec) ? temporaries(out).size() : 0;
+    if (partial == 2)
+        ::kill(::getpid(), SIGTERM);
+    renderer.join();
+    REQUIRE(partial == 2);
+    CHECK(code == ExitCode::Interrupted);
     CHECK(temporaries(out).empty());
     CHECK(fs::exists(out / "frames" / "frame_0000.png"));
     CHECK_FALSE(fs::exists(out / "frames" / "frame_0001.png"));
