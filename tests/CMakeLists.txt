@@ -12,6 +12,7 @@ add_executable(flypath_tests
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    child_process_test.cpp
     render_runner_test.cpp
     povray_log_test.cpp
     frame_sequence_test.cpp

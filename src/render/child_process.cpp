@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <sys/prctl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
@@ -26,41 +26,6 @@ std::string ExitStatus::describe() const {
 
 namespace {
 
-// Only async-signal-safe calls between fork and exec: the parent may have threads.
-[[noreturn]] void execChild(char* const* argv, const char* workingDir, const char* outputFile,
-                            int errorPipe, pid_t parent) {
-    ::setpgid(0, 0);
-    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != parent)
-        ::_exit(127);  // the parent died before prctl took effect
-    // Children start with default signal dispositions and an empty mask.
-    ::signal(SIGINT, SIG_DFL);
-    ::signal(SIGTERM, SIG_DFL);
-    ::signal(SIGPIPE, SIG_DFL);
-    sigset_t none;
-    ::sigemptyset(&none);
-    ::sigprocmask(SIG_SETMASK, &none, nullptr);
-
-    int stage = 0;  // which step failed, sent with errno
-    const int input = ::open("/dev/null", O_RDONLY);
-    const int output =
-        ::open(outputFile[0] ? outputFile : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (input < 0 || output < 0) {
-        stage = 1;
-    } else if (::dup2(input, 0) < 0 || ::dup2(output, 1) < 0 || ::dup2(output, 2) < 0) {
-        stage = 1;
-    } else if (workingDir[0] && ::chdir(workingDir) != 0) {
-        stage = 2;
-    } else {
-        ::execvp(argv[0], argv);
-        stage = 3;
-    }
-    const int report[2] = {stage, errno};
-    ssize_t ignored = ::write(errorPipe, report, sizeof report);
-    (void)ignored;
-    ::_exit(127);
-}
-
 int openPidfd(pid_t pid) {
 #ifdef SYS_pidfd_open
     const long fd = ::syscall(SYS_pidfd_open, pid, 0);
@@ -71,8 +36,29 @@ int openPidfd(pid_t pid) {
 #endif
 }
 
+// posix_spawn's attribute and file-action objects, destroyed on every path.
+struct SpawnSetup {
+    posix_spawnattr_t attributes;
+    posix_spawn_file_actions_t actions;
+    SpawnSetup() {
+        posix_spawnattr_init(&attributes);
+        posix_spawn_file_actions_init(&actions);
+    }
+    ~SpawnSetup() {
+        posix_spawn_file_actions_destroy(&actions);
+        posix_spawnattr_destroy(&attributes);
+    }
+    SpawnSetup(const SpawnSetup&) = delete;
+    SpawnSetup& operator=(const SpawnSetup&) = delete;
+};
+
 }  // namespace
 
+// posix_spawn rather than fork + exec: glibc starts the child with
+// clone(CLONE_VM | CLONE_VFORK), so starting povray does not copy flypath's
+// page tables (a fork of a process with OpenImageIO's ~260 libraries mapped
+// took 2-30 ms on a busy machine), and no code of ours runs in a child that
+// shares locks with the parent's threads.
 ChildProcess::ChildProcess(const Spec& spec) {
     if (spec.argv.empty())
         throw Error(ExitCode::IoError, "no program to run");
@@ -80,44 +66,54 @@ ChildProcess::ChildProcess(const Spec& spec) {
     for (const std::string& arg : spec.argv)
         argv.push_back(const_cast<char*>(arg.c_str()));
     argv.push_back(nullptr);
-    const std::string workingDir = spec.workingDir.string();
-    const std::string outputFile = spec.outputFile.string();
 
-    int errorPipe[2];
-    if (::pipe2(errorPipe, O_CLOEXEC) != 0) {
-        throw Error(ExitCode::IoError, std::string("pipe: ") + std::strerror(errno));
+    if (!spec.workingDir.empty()) {
+        std::error_code ec;
+        if (!std::filesystem::is_directory(spec.workingDir, ec)) {
+            throw Error(ExitCode::IoError, "cannot enter '" + spec.workingDir.string() +
+                                               "': " + (ec ? ec.message() : "not a folder"));
+        }
     }
-    const pid_t parent = ::getpid();
-    pid_ = ::fork();
-    if (pid_ < 0) {
-        const int saved = errno;
-        ::close(errorPipe[0]);
-        ::close(errorPipe[1]);
-        throw Error(ExitCode::IoError, std::string("fork: ") + std::strerror(saved));
+    // The output file is opened here, so that failing to open it is an error
+    // of its own; the child gets it as stdout and stderr.
+    const std::string outputFile =
+        spec.outputFile.empty() ? std::string("/dev/null") : spec.outputFile.string();
+    const int output = ::open(outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (output < 0) {
+        throw Error(ExitCode::IoError, "cannot open '" + outputFile + "': " + std::strerror(errno));
     }
-    if (pid_ == 0) {
-        ::close(errorPipe[0]);
-        execChild(argv.data(), workingDir.c_str(), outputFile.c_str(), errorPipe[1], parent);
+
+    SpawnSetup setup;
+    posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_adddup2(&setup.actions, output, STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&setup.actions, output, STDERR_FILENO);
+    if (!spec.workingDir.empty())
+        posix_spawn_file_actions_addchdir_np(&setup.actions, spec.workingDir.c_str());
+
+    // Its own process group; default dispositions for the signals flypath
+    // handles or ignores, and an empty mask, whatever flypath inherited.
+    sigset_t none;
+    sigemptyset(&none);
+    sigset_t defaults;
+    sigemptyset(&defaults);
+    for (const int sig : {SIGINT, SIGTERM, SIGPIPE, SIGHUP, SIGQUIT})
+        sigaddset(&defaults, sig);
+    posix_spawnattr_setpgroup(&setup.attributes, 0);
+    posix_spawnattr_setsigmask(&setup.attributes, &none);
+    posix_spawnattr_setsigdefault(&setup.attributes, &defaults);
+    posix_spawnattr_setflags(
+        &setup.attributes, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+
+    pid_t pid = -1;
+    const int failed =
+        ::posix_spawnp(&pid, argv[0], &setup.actions, &setup.attributes, argv.data(), environ);
+    ::close(output);
+    if (failed != 0) {
+        throw Error(ExitCode::IoError,
+                    "cannot run '" + spec.argv[0] + "': " + std::strerror(failed));
     }
-    ::close(errorPipe[1]);
-    // Also set the group from the parent: whichever runs first, it is set
-    // before anyone signals it.
-    ::setpgid(pid_, pid_);
+    pid_ = pid;
     pidfd_ = openPidfd(pid_);
-
-    int report[2] = {0, 0};
-    ssize_t got;
-    do {
-        got = ::read(errorPipe[0], report, sizeof report);
-    } while (got < 0 && errno == EINTR);
-    ::close(errorPipe[0]);
-    if (got > 0) {
-        wait();
-        const std::string what = report[0] == 1   ? "cannot open '" + outputFile + "'"
-                                 : report[0] == 2 ? "cannot enter '" + workingDir + "'"
-                                                  : "cannot run '" + spec.argv[0] + "'";
-        throw Error(ExitCode::IoError, what + ": " + std::strerror(report[1]));
-    }
 }
 
 ChildProcess::~ChildProcess() {

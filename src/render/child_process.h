@@ -1,5 +1,5 @@
 #pragma once
-/// A child process started with fork/exec, owned by one object (RAII): a
+/// A child process started with posix_spawn, owned by one object (RAII): a
 /// child still running when its ChildProcess is destroyed is killed and
 /// reaped, so no error path leaves povray processes behind.
 
@@ -33,9 +33,8 @@ class ChildProcess {
 
     /// Starts the child in its own process group (so a terminal's Ctrl-C
     /// reaches only flypath, which stops the children itself) with stdin from
-    /// /dev/null; it gets SIGTERM if flypath dies. Throws Error(IoError) when
-    /// the program cannot be run (the reason comes back through a
-    /// close-on-exec pipe) or the output file cannot be opened.
+    /// /dev/null. Throws Error(IoError) when the working folder or the output
+    /// file cannot be used, or the program cannot be run.
     explicit ChildProcess(const Spec& spec);
     ~ChildProcess();
     ChildProcess(const ChildProcess&) = delete;

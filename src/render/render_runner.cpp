@@ -377,10 +377,17 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             stopStarting = true;
     };
 
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     auto start = [&](size_t index, int attempt) {
         const FrameJob& job = jobs[index];
         FrameResult& result = report.frames[index];
         PovrayFrameCommand command = frameCommand(setup_, options_, job);
+        // The last wave: once every frame left has a process, the frames
+        // started get a thread per core, so that the last few to finish still
+        // keep every core busy. (Threads do not change the pixels, nor the
+        // frame's hash.)
+        if (static_cast<int>(queue.size()) < maxJobs)
+            command.threads = std::max(command.threads, cores);
         const std::string stem = frameStem(job.frame);
         command.outputFile =
             fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
@@ -439,12 +446,17 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         }
     };
 
-    while (!report.interrupted) {
+    auto startWhileRoom = [&] {
         while (!stopStarting && static_cast<int>(running.size()) < maxJobs && !queue.empty()) {
             const auto [index, attempt] = queue.front();
             queue.pop_front();
             start(index, attempt);
         }
+    };
+
+    std::vector<RunningFrame> exited;
+    while (!report.interrupted) {
+        startWhileRoom();
         if (running.empty())
             break;
 
@@ -492,12 +504,19 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 continue;
             }
             if (done) {
-                RunningFrame finished = std::move(frame);
+                exited.push_back(std::move(frame));
                 running.erase(running.begin() + static_cast<long>(i));
-                finish(finished);
                 continue;
             }
             ++i;
+        }
+        // New frames start before the exited ones are checked and moved, so
+        // the cores do not wait for that bookkeeping.
+        if (!exited.empty()) {
+            startWhileRoom();
+            for (RunningFrame& frame : exited)
+                finish(frame);
+            exited.clear();
         }
         if (stopStarting && options_.failFast) {
             // --fail-fast: frames still rendering are stopped, not awaited.

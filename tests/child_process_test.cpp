@@ -1,0 +1,96 @@
+#include <signal.h>
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "render/child_process.h"
+#include "render_test_support.h"
+
+using namespace flypath;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string contents(const fs::path& file) {
+    std::ifstream in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+ExitStatus runToEnd(const ChildProcess::Spec& spec) {
+    ChildProcess child(spec);
+    child.wait();
+    REQUIRE(child.finished());
+    return child.status();
+}
+
+}  // namespace
+
+TEST_CASE("a child runs in its folder with stdout and stderr in one file", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_output");
+    fs::create_directories(dir / "work");
+    const ExitStatus status =
+        runToEnd({{"sh", "-c", "pwd; echo to-stderr >&2; read line || echo stdin-empty; exit 3"},
+                  dir / "work",
+                  dir / "child.log"});
+    CHECK_FALSE(status.signaled);
+    CHECK(status.code == 3);
+    CHECK_FALSE(status.ok());
+    CHECK(status.describe() == "exit code 3");
+    const std::string log = contents(dir / "child.log");
+    CHECK_THAT(log, Catch::Contains(fs::canonical(dir / "work").string() + "\n"));
+    CHECK_THAT(log, Catch::Contains("to-stderr"));
+    CHECK_THAT(log, Catch::Contains("stdin-empty"));  // stdin is /dev/null
+}
+
+TEST_CASE("a child starts with SIGTERM at its default even when flypath blocks it", "[render]") {
+    sigset_t term;
+    sigemptyset(&term);
+    sigaddset(&term, SIGTERM);
+    sigset_t previous;
+    REQUIRE(::pthread_sigmask(SIG_BLOCK, &term, &previous) == 0);
+    ExitStatus status;
+    try {
+        status = runToEnd({{"sh", "-c", "kill -TERM $$; sleep 5"}, {}, {}});
+    } catch (...) {
+        ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+        throw;
+    }
+    ::pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+    CHECK(status.signaled);
+    CHECK(status.signal == SIGTERM);
+    CHECK_THAT(status.describe(), Catch::StartsWith("killed by signal 15"));
+}
+
+TEST_CASE("a child that cannot start is an error that says why", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_errors");
+    CHECK_THROWS_WITH(
+        ChildProcess({{"flypath-no-such-program"}, {}, {}}),
+        Catch::Contains("cannot run 'flypath-no-such-program'") && Catch::Contains("No such file"));
+    CHECK_THROWS_WITH(ChildProcess({{"true"}, dir / "missing", {}}),
+                      Catch::Contains("cannot enter '" + (dir / "missing").string() + "'"));
+    CHECK_THROWS_WITH(ChildProcess({{"true"}, {}, dir / "missing" / "out.log"}),
+                      Catch::Contains("cannot open '" + (dir / "missing" / "out.log").string()));
+    CHECK_THROWS_AS(ChildProcess({{}, {}, {}}), Error);
+}
+
+TEST_CASE("stop ends a child that ignores SIGTERM and reaps it", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_stop");
+    const fs::path log = dir / "child.log";
+    ChildProcess child(
+        {{"sh", "-c", "trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {}, log});
+    // Signal only once the trap is set, or SIGTERM alone would end it.
+    for (int i = 0; i < 500 && contents(log).find("ready") == std::string::npos; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    REQUIRE_THAT(contents(log), Catch::Contains("ready"));
+    child.stop(std::chrono::milliseconds(100));
+    REQUIRE(child.finished());
+    CHECK(child.status().signaled);
+    CHECK(child.status().signal == SIGKILL);
+}
