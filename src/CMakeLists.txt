@@ -1,5 +1,5 @@
-# flypath_core holds all logic; each folder is one stage of the data flow and
-# adds its own sources:
+# flypath's logic lives in two shared libraries; each folder is one stage of
+# the data flow and adds its own sources to one of them:
 #   core/      errors and diagnostics
 #   rotation/  quaternions, Euler conventions, SQUAD and other orientation tracks
 #   path/      path files (YAML), validation, sampling into per-frame poses
@@ -8,19 +8,35 @@
 #   image/     OpenImageIO: sequences, contact sheets, GIF/MP4, comparison, plots
 #   report/    motion metrics and reports
 #   commands/  one function per subcommand, called by the CLI
-add_library(flypath_core STATIC)
+#
+# flypath_core: everything that does not touch images. flypath_images: image/,
+# report/ and the `assemble` and `compare` commands, the only code linked with
+# OpenImageIO. The executable links flypath_core alone and loads
+# flypath_images with dlopen when it first needs an image, because loading
+# OpenImageIO's ~260 libraries costs ~0.35 s (image/image_module.h).
+add_library(flypath_core SHARED)
 add_library(flypath::core ALIAS flypath_core)
 target_include_directories(flypath_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(flypath_core PUBLIC cxx_std_17)
 target_link_libraries(flypath_core
-    PUBLIC glm::glm yaml-cpp OpenImageIO::OpenImageIO Threads::Threads
+    PUBLIC glm::glm yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
+    PRIVATE flypath_warnings)
+
+add_library(flypath_images SHARED)
+add_library(flypath::images ALIAS flypath_images)
+target_link_libraries(flypath_images
+    PUBLIC flypath_core OpenImageIO::OpenImageIO
     PRIVATE flypath_warnings)
 
 foreach(stage core rotation path pov render image report commands)
     add_subdirectory(${stage})
 endforeach()
 
-# The executable only parses arguments (cli/) and calls the library.
+# The executable only parses arguments (cli/) and calls the libraries.
 add_executable(flypath)
 add_subdirectory(cli)
 target_link_libraries(flypath PRIVATE flypath::core CLI11::CLI11 flypath_warnings)
+
+install(TARGETS flypath flypath_core flypath_images
+        RUNTIME DESTINATION bin
+        LIBRARY DESTINATION lib)

@@ -27,7 +27,7 @@ add_executable(flypath_tests
     path_motion_test.cpp
     compare_command_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core Catch2::Catch2 flypath_warnings)
+target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -55,7 +55,7 @@ add_executable(flypath_golden_tests
     golden_support.cpp
 )
 target_link_libraries(flypath_golden_tests PRIVATE
-    flypath::core Catch2::Catch2 OpenImageIO::OpenImageIO flypath_warnings)
+    flypath::core flypath::images Catch2::Catch2 flypath_warnings)
 target_compile_definitions(flypath_golden_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

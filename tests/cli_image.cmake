@@ -11,6 +11,19 @@ add_test(NAME cli.assemble.no_frames
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/nothing-here"
             -DEXIT=2 "-DOUTPUT=no frames directory: .*nothing-here/frames" -P ${_check})
 
+# The image library (image/image_module.h) is loaded on demand: a missing one
+# is exit 4 naming the file, and commands without images never need it.
+add_test(NAME cli.assemble.no_image_module
+    COMMAND ${CMAKE_COMMAND} -E env FLYPATH_IMAGE_MODULE=${_out}/missing/libflypath_images.so
+            ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/nothing-here"
+            -DEXIT=4 "-DOUTPUT=cannot load '.*missing/libflypath_images.so'"
+            -P ${_check})
+add_test(NAME cli.check.no_image_module
+    COMMAND ${CMAKE_COMMAND} -E env FLYPATH_IMAGE_MODULE=${_out}/missing/libflypath_images.so
+            ${CMAKE_COMMAND}
+            "-DCOMMAND=$<TARGET_FILE:flypath>;check;${PROJECT_SOURCE_DIR}/paths/flythrough.yaml"
+            -DEXIT=0 "-DOUTPUT=valid, no warnings" -P ${_check})
+
 if(FLYPATH_OIIOTOOL)
     add_test(NAME cli.assemble.writes_outputs
         COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/assemble

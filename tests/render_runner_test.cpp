@@ -235,6 +235,20 @@ TEST_CASE("a crash by signal is retried once", "[render]") {
     }
 }
 
+TEST_CASE("a povray that has written its image and only shuts down frees its slot",
+          "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_linger");
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    RenderOptions options = fakeOptions(dir, "linger");
+    options.jobs = 1;
+    const RenderReport report = render(path, test::tinyPoses(2), dir / "out", options);
+    CHECK(report.summaryLine() == "rendered 2, skipped 0, failed 0");
+    std::ifstream log(dir / "out" / "logs" / "frame_0000.log");
+    std::ostringstream text;
+    text << log.rdbuf();
+    CHECK_THAT(text.str(), Catch::Contains("saw frame_0001 start while shutting down"));
+}
+
 TEST_CASE("a frame over its timeout is stopped and fails", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_timeout");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");

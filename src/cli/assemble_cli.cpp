@@ -3,6 +3,7 @@
 
 #include "cli/cli.h"
 #include "commands/assemble_command.h"
+#include "image/image_module.h"
 
 namespace flypath::cli {
 
@@ -49,7 +50,7 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
                 options->mp4 = *mp4;
             if (!sheet->empty())
                 options->sheet = *sheet;
-            return runAssemble(*options, std::cout, std::cerr);
+            return imageModule().runAssemble(*options, std::cout, std::cerr);
         };
     });
 }

@@ -7,6 +7,7 @@
 #include "commands/compare_command.h"
 #include "commands/compare_render.h"
 #include "core/error.h"
+#include "image/image_module.h"
 #include "render/frame_spec.h"
 #include "render/povray.h"
 
@@ -41,7 +42,8 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
                     "Most thumbnails on the contact sheet")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    cmd->add_option("-j,--jobs", render->jobs, "povray processes at once (default: one per core)")
+    cmd->add_option("-j,--jobs", render->jobs,
+                    "povray processes rendering at once (default: 8 per core, as `render`)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--size", *size, "Image size WxH, overriding the path's");
     cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
@@ -61,7 +63,8 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
                             "--quality '" + *quality + "': expected preview or final");
             }
             render->progress = ::isatty(STDOUT_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
-            return runCompare(*options, runnerRenderer(*render), std::cout, std::cerr);
+            return imageModule().runCompare(*options, runnerRenderer(*render), std::cout,
+                                            std::cerr);
         };
     });
 }

@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "commands/assemble_command.h"
+#include "image/image_module.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
@@ -29,7 +30,7 @@ ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std
     assemble.fps = path.fps;
     assemble.startTime = path.keys.front().time;
     try {
-        return assembleOutputs(assemble, out, err).code;
+        return imageModule().assembleOutputs(assemble, out, err).code;
     } catch (const Error& e) {
         err << "flypath: assemble: " << e.what() << " (the frames are kept)\n";
         return e.code();

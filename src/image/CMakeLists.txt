@@ -1,5 +1,6 @@
-# Sources of this stage: target_sources(flypath_core PRIVATE ...)
-target_sources(flypath_core PRIVATE
+# Sources of this stage: the OpenImageIO code (flypath_images), and the
+# loader that the rest of flypath reaches it through (flypath_core).
+target_sources(flypath_images PRIVATE
     frame_sequence.cpp
     text.cpp
     contact_sheet.cpp
@@ -10,4 +11,6 @@ target_sources(flypath_core PRIVATE
     heatmap.cpp
     side_by_side.cpp
     plot.cpp
-    comparison_sequence.cpp)
+    comparison_sequence.cpp
+    image_module_entry.cpp)
+target_sources(flypath_core PRIVATE image_module_loader.cpp)

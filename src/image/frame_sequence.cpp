@@ -162,4 +162,43 @@ void writeTextAtomically(const fs::path& file, const std::string& text) {
     }
 }
 
+namespace {
+
+/// A complete PNG ends with its IEND chunk. Checking that first keeps a
+/// truncated frame away from libpng, whose error path prints to stderr and
+/// (through OpenImageIO's reader) leaks.
+bool hasPngTrailer(const fs::path& file) {
+    static const unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    std::ifstream in(file, std::ios::binary);
+    in.seekg(-12, std::ios::end);
+    unsigned char tail[12] = {};
+    if (!in.read(reinterpret_cast<char*>(tail), sizeof tail))
+        return false;
+    return std::equal(std::begin(tail), std::end(tail), std::begin(kIend));
+}
+
+}  // namespace
+
+bool imageReadsBack(const fs::path& file, int width, int height) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec) || !hasPngTrailer(file))
+        return false;
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        (void)OIIO::geterror();  // consume the message: a missing frame is no error here
+        return false;
+    }
+    const OIIO::ImageSpec spec = in->spec();
+    bool ok = spec.width == width && spec.height == height && spec.nchannels > 0;
+    if (ok) {
+        std::vector<unsigned char> pixels(static_cast<size_t>(spec.width) * spec.height *
+                                          spec.nchannels);
+        ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
+        if (!ok)
+            (void)in->geterror();
+    }
+    in->close();
+    return ok;
+}
+
 }  // namespace flypath

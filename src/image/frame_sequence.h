@@ -32,6 +32,11 @@ std::vector<int> missingFrames(const std::vector<FrameFile>& frames);
 /// (all of them when total <= count).
 std::vector<int> evenlySpacedIndices(int total, int count);
 
+/// True when `file` is a complete image of `width` x `height`: a PNG that
+/// ends with its IEND chunk, opens, has that size, and whose every pixel
+/// decodes. A missing or broken file is `false`, never an error.
+bool imageReadsBack(const std::filesystem::path& file, int width, int height);
+
 /// Reads one image as 8-bit RGB (alpha dropped, grey replicated) into memory
 /// owned by the ImageBuf, bypassing OpenImageIO's shared image cache so that
 /// nothing stays resident after the buffer is gone. Throws Error(IoError).

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,9 +16,8 @@
 #include <system_error>
 #include <thread>
 
-#include <OpenImageIO/imageio.h>
-
 #include "core/atomic_file.h"
+#include "image/image_module.h"
 #include "pov/scene_dependencies.h"
 #include "pov/scene_writer.h"
 #include "render/content_hash.h"
@@ -44,43 +44,6 @@ ExitCode RenderReport::exitCode() const {
 }
 
 namespace {
-
-/// A complete PNG ends with its IEND chunk. Checking that first keeps a
-/// truncated frame away from libpng, whose error path prints to stderr and
-/// (through OpenImageIO's reader) leaks.
-bool hasPngTrailer(const fs::path& file) {
-    static const unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(-12, std::ios::end);
-    unsigned char tail[12] = {};
-    if (!in.read(reinterpret_cast<char*>(tail), sizeof tail))
-        return false;
-    return std::equal(std::begin(tail), std::end(tail), std::begin(kIend));
-}
-
-/// True when `file` is a complete image of the expected size: opened, its
-/// header matches, and every pixel decodes.
-bool imageReadsBack(const fs::path& file, int width, int height) {
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec) || !hasPngTrailer(file))
-        return false;
-    auto in = OIIO::ImageInput::open(file.string());
-    if (!in) {
-        (void)OIIO::geterror();  // consume the message: a missing frame is no error here
-        return false;
-    }
-    const OIIO::ImageSpec spec = in->spec();
-    bool ok = spec.width == width && spec.height == height && spec.nchannels > 0;
-    if (ok) {
-        std::vector<unsigned char> pixels(static_cast<size_t>(spec.width) * spec.height *
-                                          spec.nchannels);
-        ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, pixels.data());
-        if (!ok)
-            (void)in->geterror();
-    }
-    in->close();
-    return ok;
-}
 
 void createDirectory(const fs::path& dir) {
     std::error_code ec;
@@ -244,6 +207,54 @@ struct RunningFrame {
     ChildProcess child;
     fs::path temporary;  ///< absolute
     Clock::time_point started;
+    /// povray closed its output file: it only shuts down from here on.
+    bool imageWritten = false;
+};
+
+/// Reports files closed after writing in one folder (inotify), so that the
+/// runner learns when povray has written its image. POV-Ray 3.7 takes about
+/// 0.3 s to shut down after that, polling with sleeps; a process in that
+/// state no longer counts against -j, so the next frame starts at once
+/// instead of leaving the core idle. Without inotify, nothing is reported
+/// and slots free only when povray exits.
+class ClosedFileWatch {
+  public:
+    explicit ClosedFileWatch(const fs::path& dir) {
+        fd_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+        if (fd_ >= 0 && ::inotify_add_watch(fd_, dir.c_str(), IN_CLOSE_WRITE) < 0) {
+            ::close(fd_);
+            fd_ = -1;
+        }
+    }
+    ~ClosedFileWatch() {
+        if (fd_ >= 0)
+            ::close(fd_);
+    }
+    ClosedFileWatch(const ClosedFileWatch&) = delete;
+    ClosedFileWatch& operator=(const ClosedFileWatch&) = delete;
+
+    int fd() const { return fd_; }
+
+    /// The names of the files closed since the last call.
+    std::vector<std::string> take() {
+        std::vector<std::string> names;
+        if (fd_ < 0)
+            return names;
+        alignas(inotify_event) char buffer[4096];
+        ssize_t got;
+        while ((got = ::read(fd_, buffer, sizeof buffer)) > 0) {
+            for (ssize_t at = 0; at < got;) {
+                const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
+                if (event->len > 0)
+                    names.emplace_back(event->name);
+                at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
+            }
+        }
+        return names;
+    }
+
+  private:
+    int fd_ = -1;
 };
 
 }  // namespace
@@ -299,7 +310,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
 
         const ManifestEntry* entry = manifest.find(job.frame);
         if (!options_.force && entry && entry->hash == result.hash &&
-            imageReadsBack(result.image, setup_.width, setup_.height)) {
+            imageModule().imageReadsBack(result.image, setup_.width, setup_.height)) {
             result.outcome = FrameOutcome::Skipped;
             ++unchanged;
             continue;
@@ -309,7 +320,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             const ManifestEntry* there = source.manifest.find(job.frame);
             const fs::path image = source.outDir / "frames" / (frameStem(job.frame) + ".png");
             if (!there || there->hash != result.hash ||
-                !imageReadsBack(image, setup_.width, setup_.height)) {
+                !imageModule().imageReadsBack(image, setup_.width, setup_.height)) {
                 continue;
             }
             fs::path temporary = result.image;
@@ -414,7 +425,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         result.wallSeconds = secondsSince(frame.started);
         report.cpuSeconds += status.cpuSeconds;
         std::error_code ec;
-        if (status.ok() && imageReadsBack(frame.temporary, setup_.width, setup_.height)) {
+        if (status.ok() &&
+            imageModule().imageReadsBack(frame.temporary, setup_.width, setup_.height)) {
             fs::rename(frame.temporary, result.image, ec);
             if (ec) {
                 fs::remove(frame.temporary, ec);
@@ -446,22 +458,54 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         }
     };
 
+    // -j counts povray processes that are rendering; those that have written
+    // their image and only shut down do not, up to twice -j alive in all.
+    ClosedFileWatch closedFiles(framesDir);
+    auto rendering = [&] {
+        return static_cast<int>(std::count_if(
+            running.begin(), running.end(), [](const RunningFrame& f) { return !f.imageWritten; }));
+    };
     auto startWhileRoom = [&] {
-        while (!stopStarting && static_cast<int>(running.size()) < maxJobs && !queue.empty()) {
+        while (!stopStarting && rendering() < maxJobs &&
+               static_cast<int>(running.size()) < 2 * maxJobs && !queue.empty()) {
             const auto [index, attempt] = queue.front();
             queue.pop_front();
             start(index, attempt);
         }
     };
 
+    auto stopAll = [&] {
+        for (RunningFrame& frame : running) {
+            frame.child.stop(std::chrono::milliseconds(2000));
+            std::error_code ec;
+            fs::remove(frame.temporary, ec);
+        }
+        running.clear();
+    };
+
     std::vector<RunningFrame> exited;
+    bool imagesLoaded = false;
     while (!report.interrupted) {
         startWhileRoom();
         if (running.empty())
             break;
+        if (!imagesLoaded) {
+            // Finished frames are checked with OpenImageIO, which takes
+            // ~0.35 s to load (image/image_module.h): load it now, while the
+            // first povray processes start up, before any has a frame.
+            try {
+                imageModule();
+            } catch (...) {
+                stopAll();
+                throw;
+            }
+            imagesLoaded = true;
+        }
 
         std::vector<pollfd> fds;
         fds.push_back({signals.fd(), POLLIN, 0});
+        if (closedFiles.fd() >= 0)
+            fds.push_back({closedFiles.fd(), POLLIN, 0});
         bool pollable = true;
         Clock::time_point wakeUp =
             Clock::now() +
@@ -486,6 +530,12 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         if (signals.take() != 0) {
             report.interrupted = true;
             break;
+        }
+        for (const std::string& name : closedFiles.take()) {
+            for (RunningFrame& frame : running) {
+                if (frame.temporary.filename() == name)
+                    frame.imageWritten = true;
+            }
         }
         for (size_t i = 0; i < running.size();) {
             RunningFrame& frame = running[i];
@@ -520,24 +570,29 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         }
         if (stopStarting && options_.failFast) {
             // --fail-fast: frames still rendering are stopped, not awaited.
-            for (RunningFrame& frame : running) {
-                frame.child.stop(std::chrono::milliseconds(2000));
-                std::error_code ec;
-                fs::remove(frame.temporary, ec);
-            }
-            running.clear();
+            stopAll();
         }
         commitPending(false);
         progress.tick();
     }
 
-    // Interrupted: stop the children and leave no partial frame behind.
-    for (RunningFrame& frame : running) {
-        frame.child.stop(std::chrono::milliseconds(2000));
-        std::error_code ec;
-        fs::remove(frame.temporary, ec);
+    // Interrupted: keep every frame povray has finished (those that have
+    // written their image get the grace period to exit), stop the others,
+    // and leave no partial frame behind.
+    const auto grace = Clock::now() + std::chrono::seconds(2);
+    for (size_t i = 0; i < running.size();) {
+        RunningFrame& frame = running[i];
+        while (frame.imageWritten && !frame.child.tryWait() && Clock::now() < grace)
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        if (frame.child.tryWait()) {
+            RunningFrame finished = std::move(frame);
+            running.erase(running.begin() + static_cast<long>(i));
+            finish(finished);
+            continue;
+        }
+        ++i;
     }
-    running.clear();
+    stopAll();
     commitPending(true);
     progress.end();
 

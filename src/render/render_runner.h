@@ -61,7 +61,10 @@ inline constexpr int kDefaultThreadsPerProcess = 1;
 inline constexpr int kDefaultProcessesPerCore = 8;
 
 struct RenderOptions {
-    int jobs = 0;  ///< povray processes at once; 0: kDefaultProcessesPerCore per core
+    /// povray processes rendering at once; 0: kDefaultProcessesPerCore per
+    /// core. One that has written its image and only shuts down (POV-Ray 3.7
+    /// takes ~0.3 s) does not count, up to 2 * jobs processes alive.
+    int jobs = 0;
     int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
     RenderQuality quality = RenderQuality::Preview;
     /// Overrides the path's width and height (`--size WxH`).

@@ -1,2 +1,2 @@
-#Sources of this stage : target_sources(flypath_core PRIVATE...)
-target_sources(flypath_core PRIVATE motion_report.cpp motion_plots.cpp path_motion.cpp)
+# Sources of this stage (all draw or read images: flypath_images).
+target_sources(flypath_images PRIVATE motion_report.cpp motion_plots.cpp path_motion.cpp)

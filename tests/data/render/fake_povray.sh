@@ -5,6 +5,9 @@
 #   crash       always die by SIGSEGV
 #   hang        write half a frame to +O, then sleep (for timeouts and SIGTERM)
 #   hang-after-first  frame_0000 succeeds, the other frames hang
+#   linger      like povray, stay alive after writing the image: frame_0000
+#               waits (up to 10 s) until frame_0001 has started, and says
+#               in its log whether it saw that
 # Success copies $FAKE_POVRAY_IMAGE to the +O file.
 out=""
 scene=""
@@ -12,6 +15,7 @@ for arg in "$@"; do
   case "$arg" in +O*) out="${arg#+O}" ;; +I*) scene="${arg#+I}" ;; esac
 done
 echo "fake povray $*"
+: > "$FAKE_POVRAY_MARKER.started-$(basename "$scene" .pov)"
 case "$FAKE_POVRAY_MODE" in
   crash-once)
     if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; kill -SEGV $$; fi ;;
@@ -21,3 +25,16 @@ case "$FAKE_POVRAY_MODE" in
     case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
 esac
 cp "$FAKE_POVRAY_IMAGE" "$out"
+if [ "$FAKE_POVRAY_MODE" = linger ]; then
+  case "$scene" in *frame_0000.pov)
+    i=0
+    while [ ! -e "$FAKE_POVRAY_MARKER.started-frame_0001" ] && [ $i -lt 200 ]; do
+      sleep 0.05; i=$((i + 1))
+    done
+    if [ -e "$FAKE_POVRAY_MARKER.started-frame_0001" ]; then
+      echo "saw frame_0001 start while shutting down"
+    else
+      echo "frame_0001 did not start while this one was shutting down"
+    fi ;;
+  esac
+fi

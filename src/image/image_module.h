@@ -1,0 +1,61 @@
+#pragma once
+/// The OpenImageIO half of flypath, as the rest of flypath sees it.
+///
+/// Everything that reads or writes images (src/image, src/report and the
+/// `assemble` and `compare` commands) is built into libflypath_images.so,
+/// the only part of flypath linked with OpenImageIO. The `flypath`
+/// executable does not link it: it loads it with dlopen the first time an
+/// image is needed. OpenImageIO brings about 260 shared libraries, bound at
+/// load time (BIND_NOW), and loading them takes about 0.35 s of CPU on the
+/// machines in the README. So `sample`, `check` and `emit` start in
+/// milliseconds, and `render` loads the library once its first povray
+/// processes are at work, before any of them has a frame to check.
+///
+/// Tests link libflypath_images.so directly; imageModule() then finds it
+/// already loaded.
+
+#include <filesystem>
+#include <ostream>
+
+#include "commands/assemble_command.h"
+#include "commands/compare_command.h"
+
+namespace flypath {
+
+/// The entry points of libflypath_images.so. Only flypath's own build of
+/// the library is ever loaded (next to the executable, see
+/// imageModuleFile()), so C++ types cross the boundary as they are.
+struct ImageModule {
+    /// Version of this struct; a library of another layout is refused.
+    int version = 0;
+    /// frame_sequence.h: a complete `width` x `height` image on disk.
+    bool (*imageReadsBack)(const std::filesystem::path& file, int width, int height) = nullptr;
+    /// assemble_command.h
+    AssembleResult (*assembleOutputs)(const AssembleOptions& options, std::ostream& out,
+                                      std::ostream& err) = nullptr;
+    int (*runAssemble)(const AssembleOptions& options, std::ostream& out,
+                       std::ostream& err) = nullptr;
+    /// compare_command.h
+    int (*runCompare)(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
+                      std::ostream& err) = nullptr;
+};
+
+inline constexpr int kImageModuleVersion = 1;
+
+/// The name of the library's one exported C function, which returns its
+/// ImageModule.
+inline constexpr const char* kImageModuleSymbol = "flypath_image_module";
+
+/// Where the library is looked for: $FLYPATH_IMAGE_MODULE when set, else
+/// libflypath_images.so in ../lib next to the running executable (the
+/// build tree and an installed tree have the same layout).
+std::filesystem::path imageModuleFile();
+
+/// The loaded library, loading it on first use (once, from any thread).
+/// Throws Error(ToolMissing) naming the file when it cannot be loaded.
+const ImageModule& imageModule();
+
+}  // namespace flypath
+
+/// Defined by libflypath_images.so (image_module_entry.cpp).
+extern "C" const flypath::ImageModule* flypath_image_module();
