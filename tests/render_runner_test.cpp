@@ -235,8 +235,7 @@ TEST_CASE("a crash by signal is retried once", "[render]") {
     }
 }
 
-TEST_CASE("a povray that has written its image and only shuts down frees its slot",
-          "[render]") {
+TEST_CASE("a povray that has written its image and only shuts down frees its slot", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_linger");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
     RenderOptions options = fakeOptions(dir, "linger");
