@@ -28,6 +28,12 @@ target_link_libraries(flypath_images
     PUBLIC flypath_core OpenImageIO::OpenImageIO
     PRIVATE flypath_warnings)
 
+# Calls inside each library bind to its own definitions, so the compiler
+# inlines them as it would in a static library; no flypath symbol is meant to
+# be interposed.
+target_compile_options(flypath_core PRIVATE -fno-semantic-interposition)
+target_compile_options(flypath_images PRIVATE -fno-semantic-interposition)
+
 foreach(stage core rotation path pov render image report commands)
     add_subdirectory(${stage})
 endforeach()
