@@ -1,7 +1,7 @@
-#include <sys/wait.h>
-#include <unistd.h>
-
+#include <exception>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -53,29 +53,26 @@ TEST_CASE("a damaged manifest is an error naming the file", "[render]") {
 
 TEST_CASE("two concurrent runs with disjoint frames keep each other's entries", "[render]") {
     const auto dir = test::freshOutputDir("manifest_merge");
-    // Two processes commit interleaved: even and odd frames.
-    pid_t children[2];
+    // Two writers commit interleaved: even and odd frames. Threads, not
+    // processes: each commit opens the lock file itself, and flock excludes
+    // separate open files in one process as it does across processes (a
+    // fork() of this test process could deadlock under the sanitizers).
+    std::vector<std::string> errors(2);
+    std::vector<std::thread> writers;
     for (int parity = 0; parity < 2; ++parity) {
-        children[parity] = ::fork();
-        REQUIRE(children[parity] >= 0);
-        if (children[parity] == 0) {
-            int status = 0;
+        writers.emplace_back([&dir, &errors, parity] {
             try {
-                for (int frame = parity; frame < 60; frame += 2) {
+                for (int frame = parity; frame < 60; frame += 2)
                     commitManifestEntry(dir, frame, {ContentHash().hex(), 0.0});
-                }
-            } catch (...) {
-                status = 1;
+            } catch (const std::exception& e) {
+                errors[static_cast<size_t>(parity)] = e.what();
             }
-            ::_exit(status);
-        }
+        });
     }
-    for (const pid_t child : children) {
-        int status = 0;
-        REQUIRE(::waitpid(child, &status, 0) == child);
-        CHECK(WIFEXITED(status));
-        CHECK(WEXITSTATUS(status) == 0);
-    }
+    for (std::thread& writer : writers)
+        writer.join();
+    CHECK(errors[0].empty());
+    CHECK(errors[1].empty());
     const RenderManifest merged = RenderManifest::load(manifestFile(dir));
     CHECK(merged.frames().size() == 60);
     for (int frame = 0; frame < 60; ++frame)
