@@ -24,8 +24,8 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     addOrientationOption(*cmd, options->orientation, "Orientation mode, overriding the path's");
     cmd->add_option("-j,--jobs", options->render.jobs,
                     "povray processes rendering at once (default: 8 per core, measured: POV-Ray "
-                    "idles while it\n"
-                    "polls); one that has written its frame and only shuts down does not count")
+                    "idles while it polls);\none that has written its frame and only shuts down "
+                    "does not count")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")

@@ -56,9 +56,9 @@ struct SpawnSetup {
 
 // posix_spawn rather than fork + exec: glibc starts the child with
 // clone(CLONE_VM | CLONE_VFORK), so starting povray does not copy flypath's
-// page tables (a fork of a process with OpenImageIO's ~260 libraries mapped
-// took 2-30 ms on a busy machine), and no code of ours runs in a child that
-// shares locks with the parent's threads.
+// page tables (fork() of flypath with OpenImageIO's ~260 libraries mapped
+// took 2-30 ms per child under strace on a busy machine), and no code of ours
+// runs in a child that shares locks with the parent's threads.
 ChildProcess::ChildProcess(const Spec& spec) {
     if (spec.argv.empty())
         throw Error(ExitCode::IoError, "no program to run");

@@ -355,10 +355,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             progress.frameDone(r);
     }
 
-    const int maxJobs =
-        options_.jobs > 0 ? options_.jobs
-                          : kDefaultProcessesPerCore *
-                                std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    const int maxJobs = options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores;
     const bool hasTimeout = options_.frameTimeoutSeconds > 0.0;
     const auto timeout = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(hasTimeout ? options_.frameTimeoutSeconds : 0.0));
@@ -388,7 +386,6 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             stopStarting = true;
     };
 
-    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
     auto start = [&](size_t index, int attempt) {
         const FrameJob& job = jobs[index];
         FrameResult& result = report.frames[index];
@@ -483,7 +480,19 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         running.clear();
     };
 
+    // Moves the frames whose povray has exited from `running` to `exited`.
     std::vector<RunningFrame> exited;
+    auto takeExited = [&] {
+        for (size_t i = 0; i < running.size();) {
+            if (running[i].child.tryWait()) {
+                exited.push_back(std::move(running[i]));
+                running.erase(running.begin() + static_cast<long>(i));
+                continue;
+            }
+            ++i;
+        }
+    };
+
     bool imagesLoaded = false;
     while (!report.interrupted) {
         startWhileRoom();
@@ -537,10 +546,10 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                     frame.imageWritten = true;
             }
         }
+        takeExited();
         for (size_t i = 0; i < running.size();) {
             RunningFrame& frame = running[i];
-            bool done = frame.child.tryWait();
-            if (!done && hasTimeout && Clock::now() - frame.started >= timeout) {
+            if (hasTimeout && Clock::now() - frame.started >= timeout) {
                 frame.child.stop(std::chrono::milliseconds(2000));
                 FrameResult& result = report.frames[frame.job];
                 result.exit = frame.child.status();
@@ -550,11 +559,6 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 char limit[32];
                 std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
                 fail(result, std::string("timed out after ") + limit + " s (--timeout)");
-                running.erase(running.begin() + static_cast<long>(i));
-                continue;
-            }
-            if (done) {
-                exited.push_back(std::move(frame));
                 running.erase(running.begin() + static_cast<long>(i));
                 continue;
             }
@@ -580,18 +584,14 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
     // written their image get the grace period to exit), stop the others,
     // and leave no partial frame behind.
     const auto grace = Clock::now() + std::chrono::seconds(2);
-    for (size_t i = 0; i < running.size();) {
-        RunningFrame& frame = running[i];
+    for (RunningFrame& frame : running) {
         while (frame.imageWritten && !frame.child.tryWait() && Clock::now() < grace)
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        if (frame.child.tryWait()) {
-            RunningFrame finished = std::move(frame);
-            running.erase(running.begin() + static_cast<long>(i));
-            finish(finished);
-            continue;
-        }
-        ++i;
     }
+    takeExited();
+    for (RunningFrame& frame : exited)
+        finish(frame);
+    exited.clear();
     stopAll();
     commitPending(true);
     progress.end();
