@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -148,7 +149,7 @@ RenderOptions batchOptions() {
     options.height = kHeight;
     options.quality = RenderQuality::Preview;
     options.progress = ProgressStyle::Quiet;
-    return options;  // jobs 0: four povray processes per core, one thread each
+    return options;  // jobs 0: flypath render's default, kDefaultProcessesPerCore
 }
 
 /// The job `flypath render` would run for `pose` of `path` at the golden size.
@@ -407,6 +408,17 @@ TEST_CASE("golden frames render afresh in one parallel batch", "[.golden-render]
     std::cout << "golden: " << report.frames.size() << " + 1 frames at " << kWidth << "x" << kHeight
               << ", main batch " << report.wallSeconds << " s wall, " << report.cpuSeconds
               << " s povray CPU\n";
+    // A frame povray failed once without blaming the scene was rendered
+    // again; what the first attempt said is worth seeing in the output.
+    for (const FrameResult& frame : report.frames) {
+        if (frame.attempts > 1) {
+            std::cout << "golden: frame " << frame.frame << " needed a second attempt: "
+                      << frame.firstAttemptFailure << "; first log: "
+                      << frame.firstAttemptLog.string() << "\n";
+            std::ifstream log(frame.firstAttemptLog);
+            std::cout << log.rdbuf() << "\n";
+        }
+    }
     CHECK(report.rendered == static_cast<int>(report.frames.size()));
     CHECK(batch.twoThreadReport().rendered == 1);
     for (const auto& [name, image] : batch.images()) {

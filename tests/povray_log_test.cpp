@@ -39,6 +39,31 @@ TEST_CASE("an I/O restriction refusal becomes a message naming the file", "[rend
     const std::string refusal = povrayIoRefusal(log);
     CHECK_THAT(refusal, Catch::Contains("/srv/scenes/city.pov"));
     CHECK_THAT(refusal, Catch::Contains("povray.conf"));
+    CHECK(povrayBlamesScene(log));
+}
+
+TEST_CASE("a failure without a parse error does not blame the scene, and the log's end is "
+          "quoted",
+          "[render]") {
+    CHECK(povrayBlamesScene("File 'pov/frame_0000.pov' line 5: Parse Error: Expected 'object'\n"));
+    // vfeSession::Initialize's message when its worker thread is slow to start.
+    const std::string log =
+        "povray: cannot open the user configuration file /root/.povray/3.7/povray.conf\n"
+        "\n"
+        "Timed out waiting for worker thread startup\n"
+        "  \n";
+    CHECK_FALSE(povrayBlamesScene(log));
+    CHECK(povrayErrorLines(log) ==
+          std::vector<std::string>{"Timed out waiting for worker thread startup"});
+    CHECK(lastLogLines(log, 1) == std::vector<std::string>{"Timed out waiting for worker thread "
+                                                           "startup"});
+    CHECK(lastLogLines(log) ==
+          std::vector<std::string>{
+              "povray: cannot open the user configuration file /root/.povray/3.7/povray.conf",
+              "Timed out waiting for worker thread startup"});
+    CHECK(lastLogLines("").empty());
+    CHECK(lastLogLines("one line without a newline") ==
+          std::vector<std::string>{"one line without a newline"});
 }
 
 TEST_CASE("povray's command line for one frame", "[render]") {

@@ -235,6 +235,51 @@ TEST_CASE("a crash by signal is retried once", "[render]") {
     }
 }
 
+TEST_CASE("a povray failure that does not blame the scene is tried once more", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_fail");
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    const fs::path logs = dir / "out" / "logs";
+
+    SECTION("exit code 1 once: the second attempt renders the frame, both logs kept") {
+        RenderOptions options = fakeOptions(dir, "fail-once");
+        options.progress = ProgressStyle::Lines;
+        std::string errors;
+        const RenderReport report = render(path, test::tinyPoses(1), dir / "out", options, &errors);
+        CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
+        const FrameResult& frame = report.frames[0];
+        CHECK(frame.attempts == 2);
+        CHECK(frame.firstAttemptFailure == "povray exit code 1");
+        CHECK(frame.firstAttemptLog == logs / "frame_0000.attempt1.log");
+        CHECK_THAT(errors, Catch::Contains("frame 0: povray exit code 1 with no error in the "
+                                           "scene; rendering it once more"));
+        CHECK_THAT(errors, Catch::Contains("frame_0000.attempt1.log"));
+        CHECK(fs::exists(logs / "frame_0000.log"));
+        std::ifstream first(logs / "frame_0000.attempt1.log");
+        std::ostringstream text;
+        text << first.rdbuf();
+        CHECK_THAT(text.str(), Catch::Contains("fake povray gives up"));
+
+        // A later run that needs one attempt drops the stale attempt's log.
+        RenderOptions again = fakeOptions(dir, "fail-once");
+        again.force = true;
+        CHECK(render(path, test::tinyPoses(1), dir / "out", again).frames[0].attempts == 1);
+        CHECK_FALSE(fs::exists(logs / "frame_0000.attempt1.log"));
+    }
+    SECTION("exit code 1 every time: fails after two attempts, quoting the log's end") {
+        std::string errors;
+        const RenderReport report =
+            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "fail"), &errors);
+        CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
+        const FrameResult& frame = report.frames[0];
+        CHECK(frame.attempts == 2);
+        CHECK(frame.failure == "povray exit code 1 (second attempt)");
+        REQUIRE_FALSE(frame.errorLines.empty());
+        CHECK(frame.errorLines.back() == "log ends: fake povray gives up");
+        CHECK_THAT(errors, Catch::Contains("log ends: fake povray gives up"));
+        CHECK(temporaries(dir / "out").empty());
+    }
+}
+
 TEST_CASE("a povray that has written its image and only shuts down frees its slot", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_linger");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");

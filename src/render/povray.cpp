@@ -149,7 +149,10 @@ bool startsMessage(const std::string& line) {
     if (line.empty() || line[0] == ' ')
         return false;
     for (const char* marker : {"Error", "error", "not permitted", "prohibit", "Permission denied",
-                               "Render failed", "Cannot", "Warning:", "warning:"}) {
+                               "Render failed", "Cannot", "Warning:", "warning:",
+                               // vfeSession's own errors, e.g. "Failed to parse INI file",
+                               // "Timed out waiting for worker thread startup"
+                               "Failed to", "Timed out"}) {
         if (line.find(marker) != std::string::npos)
             return true;
     }
@@ -193,7 +196,7 @@ std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLine
             current += line;
             continue;
         }
-        if (!current.empty() && !line.empty() && line[0] == ' ') {
+        if (!current.empty() && !line.empty() && line[0] == ' ' && !trim(line).empty()) {
             current += " " + trim(line);
             continue;
         }
@@ -218,6 +221,26 @@ std::string povrayIoRefusal(const std::string& log) {
         }
     }
     return {};
+}
+
+bool povrayBlamesScene(const std::string& log) {
+    return log.find("Parse Error") != std::string::npos || !povrayIoRefusal(log).empty();
+}
+
+std::vector<std::string> lastLogLines(const std::string& log, size_t count) {
+    std::vector<std::string> lines;
+    size_t end = log.size();
+    while (end > 0 && lines.size() < count) {
+        const size_t newline = log.rfind('\n', end - 1);
+        const size_t begin = newline == std::string::npos ? 0 : newline + 1;
+        std::string line = trim(log.substr(begin, end - begin));
+        if (!line.empty())
+            lines.insert(lines.begin(), std::move(line));
+        if (newline == std::string::npos)
+            break;
+        end = newline;
+    }
+    return lines;
 }
 
 }  // namespace flypath

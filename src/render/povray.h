@@ -54,8 +54,7 @@ struct PovrayFrameCommand {
 std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
 
 /// The full argument list after the program name: `-D` (no display), `+I`,
-/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`, `-P` (no
-/// pause). Shell-outs stay forbidden by povray.conf; nothing here loosens it.
+/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`. Shell-outs stay forbidden by povray.conf; nothing here loosens it.
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
 
 /// The first error messages of a POV-Ray log (continuation lines joined),
@@ -67,6 +66,15 @@ std::vector<std::string> povrayErrorLines(const std::string& log, size_t maxLine
 /// When the log shows that POV-Ray's I/O restrictions (povray.conf) refused a
 /// file, a message naming that file and the configuration; else empty.
 std::string povrayIoRefusal(const std::string& log);
+
+/// True when the log shows the scene itself at fault: a parse error, or an
+/// I/O restriction refusing one of its files. Another run of povray would
+/// fail the same way, so such a frame is not tried again.
+bool povrayBlamesScene(const std::string& log);
+
+/// The last `count` non-empty lines of a log, trimmed: what a failure report
+/// quotes when POV-Ray printed no error message that povrayErrorLines finds.
+std::vector<std::string> lastLogLines(const std::string& log, size_t count = 3);
 
 /// True when a warning line is one flypath hides from the user: the "More
 /// than one camera" warning its own camera causes in third-party scenes.

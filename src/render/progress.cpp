@@ -65,6 +65,19 @@ void RenderProgress::frameDone(const FrameResult& r) {
     }
 }
 
+void RenderProgress::frameRetried(const FrameResult& r) {
+    if (style_ == ProgressStyle::Quiet)
+        return;
+    clearBar();
+    out_.flush();
+    err_ << "flypath: frame " << r.frame << ": " << r.firstAttemptFailure
+         << " with no error in the scene; rendering it once more";
+    if (!r.firstAttemptLog.empty())
+        err_ << " (log of that attempt: " << r.firstAttemptLog.string() << ")";
+    err_ << "\n";
+    err_.flush();
+}
+
 void RenderProgress::tick() {
     if (style_ == ProgressStyle::Bar)
         drawBar(false);

@@ -18,6 +18,8 @@ class RenderProgress {
     void begin(int toRun, int unchanged);
     /// A frame finished: rendered, reused or failed (failures also go to err).
     void frameDone(const FrameResult& result);
+    /// A frame failed once and runs again (always reported, except Quiet).
+    void frameRetried(const FrameResult& result);
     /// Redraws the bar (frames per second and ETA move on); at most 4 times a second.
     void tick();
     /// Ends the bar's line.

@@ -397,6 +397,10 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         if (static_cast<int>(queue.size()) < maxJobs)
             command.threads = std::max(command.threads, cores);
         const std::string stem = frameStem(job.frame);
+        if (attempt == 1) {
+            std::error_code ec;  // an earlier run's failed attempt: not this one's
+            fs::remove(outDir / "logs" / (stem + ".attempt1.log"), ec);
+        }
         command.outputFile =
             fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
         ChildProcess::Spec spec;
@@ -436,23 +440,36 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             return;
         }
         fs::remove(frame.temporary, ec);
-        if (status.signaled && frame.attempt == 1) {
-            queue.emplace_front(frame.job, 2);  // a crash: one more try
+        const std::string log = readLog(result.log);
+        const std::string why =
+            status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
+                              "' did not read back as a whole " + std::to_string(setup_.width) +
+                              "x" + std::to_string(setup_.height) + " image"
+                        : "povray " + status.describe();
+        if (frame.attempt == 1 && !povrayBlamesScene(log)) {
+            // Not the scene's fault: a crash by signal, or a failure with no
+            // parse error (seen once in CI: exit code 1, nothing in the log).
+            // One more try; the failed attempt's log stays beside the new one.
+            result.firstAttemptFailure = why;
+            result.firstAttemptLog = outDir / "logs" / (frameStem(result.frame) + ".attempt1.log");
+            fs::rename(result.log, result.firstAttemptLog, ec);
+            if (ec)
+                result.firstAttemptLog.clear();
+            progress.frameRetried(result);
+            queue.emplace_front(frame.job, 2);
             return;
         }
-        const std::string log = readLog(result.log);
         result.errorLines = errorLinesFromLog(log, outDir);
         const std::string refusal = povrayIoRefusal(log);
         if (!refusal.empty()) {
             fail(result, refusal);
-        } else if (status.ok()) {
-            fail(result, "povray exited 0 but '" + frame.temporary.string() +
-                             "' did not read back as a whole " + std::to_string(setup_.width) +
-                             "x" + std::to_string(setup_.height) + " image");
-        } else {
-            fail(result, "povray " + status.describe() +
-                             (status.signaled && frame.attempt > 1 ? " (twice)" : ""));
+            return;
         }
+        if (result.errorLines.empty()) {
+            for (const std::string& line : lastLogLines(log))
+                result.errorLines.push_back("log ends: " + line);
+        }
+        fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
     };
 
     // -j counts povray processes that are rendering; those that have written

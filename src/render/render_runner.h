@@ -110,10 +110,15 @@ struct FrameResult {
     std::filesystem::path image;          ///< OUTDIR/frames/frame_NNNN.png
     std::filesystem::path log;            ///< OUTDIR/logs/frame_NNNN.log (when povray ran)
     ExitStatus exit;                      ///< povray's last exit status (when it ran)
-    int attempts = 0;                     ///< povray runs: 2 after a retried crash
+    int attempts = 0;                     ///< povray runs: 2 after a retried failure
     double wallSeconds = 0.0;             ///< of the last attempt
     std::string failure;                  ///< why it failed, in words (Failed only)
     std::vector<std::string> errorLines;  ///< POV-Ray's first error messages
+    /// A first attempt that failed without blaming the scene (a crash, or
+    /// povray's exit code 1 with no parse error) is tried once more: why it
+    /// failed, and its log, kept as logs/frame_NNNN.attempt1.log.
+    std::string firstAttemptFailure;
+    std::filesystem::path firstAttemptLog;
 };
 
 struct RenderReport {

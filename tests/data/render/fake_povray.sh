@@ -3,6 +3,8 @@
 # FAKE_POVRAY_MODE (from the environment) says what to do:
 #   crash-once  die by SIGSEGV the first time (marker file), then succeed
 #   crash       always die by SIGSEGV
+#   fail-once   exit 1 with no error message the first time, then succeed
+#   fail        always exit 1, with no error message
 #   hang        write half a frame to +O, then sleep (for timeouts and SIGTERM)
 #   hang-after-first  frame_0000 succeeds, the other frames hang
 #   linger      like povray, stay alive after writing the image: frame_0000
@@ -20,6 +22,9 @@ case "$FAKE_POVRAY_MODE" in
   crash-once)
     if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; kill -SEGV $$; fi ;;
   crash) kill -SEGV $$ ;;
+  fail-once)
+    if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; echo "fake povray gives up"; exit 1; fi ;;
+  fail) echo "fake povray gives up"; exit 1 ;;
   hang) printf 'partial' > "$out"; exec sleep 30 ;;
   hang-after-first)
     case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
