@@ -441,11 +441,11 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         }
         fs::remove(frame.temporary, ec);
         const std::string log = readLog(result.log);
-        const std::string why =
-            status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
-                              "' did not read back as a whole " + std::to_string(setup_.width) +
-                              "x" + std::to_string(setup_.height) + " image"
-                        : "povray " + status.describe();
+        const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
+                                                  "' did not read back as a whole " +
+                                                  std::to_string(setup_.width) + "x" +
+                                                  std::to_string(setup_.height) + " image"
+                                            : "povray " + status.describe();
         if (frame.attempt == 1 && !povrayBlamesScene(log)) {
             // Not the scene's fault: a crash by signal, or a failure with no
             // parse error (seen once in CI: exit code 1, nothing in the log).
