@@ -412,9 +412,9 @@ TEST_CASE("golden frames render afresh in one parallel batch", "[.golden-render]
     // again; what the first attempt said is worth seeing in the output.
     for (const FrameResult& frame : report.frames) {
         if (frame.attempts > 1) {
-            std::cout << "golden: frame " << frame.frame << " needed a second attempt: "
-                      << frame.firstAttemptFailure << "; first log: "
-                      << frame.firstAttemptLog.string() << "\n";
+            std::cout << "golden: frame " << frame.frame
+                      << " needed a second attempt: " << frame.firstAttemptFailure
+                      << "; first log: " << frame.firstAttemptLog.string() << "\n";
             std::ifstream log(frame.firstAttemptLog);
             std::cout << log.rdbuf() << "\n";
         }

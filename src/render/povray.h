@@ -54,7 +54,8 @@ struct PovrayFrameCommand {
 std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
 
 /// The full argument list after the program name: `-D` (no display), `+I`,
-/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`. Shell-outs stay forbidden by povray.conf; nothing here loosens it.
+/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`. Shell-outs stay forbidden by
+/// povray.conf; nothing here loosens it.
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
 
 /// The first error messages of a POV-Ray log (continuation lines joined),
