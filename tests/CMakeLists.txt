@@ -5,6 +5,7 @@ include(Catch)
 add_executable(flypath_tests
     test_main.cpp
     quaternion_test.cpp
+    trig_test.cpp
     euler_test.cpp
     squad_test.cpp
     path_file_test.cpp

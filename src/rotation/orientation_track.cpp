@@ -4,6 +4,8 @@
 #include <array>
 #include <stdexcept>
 
+#include "rotation/trig.h"
+
 namespace flypath {
 
 namespace {
@@ -107,7 +109,7 @@ Quat blend(const Quat& a, const Quat& b, double u) {
     const double c = std::clamp(dot(a, b), -1.0, 1.0);
     if (c > 1.0 - 1e-12 || c < -1.0 + 1e-12)
         return slerpNoFlip(a, b, u);
-    const double theta = std::acos(c);
+    const double theta = arcCos(c);  // rotation/trig.h
     const double inverseSin = 1.0 / std::sqrt(1.0 - c * c);
     const double s = std::sin(u * theta), co = std::cos(u * theta);
     return weighted(a, co - c * s * inverseSin, b, s * inverseSin);

@@ -54,10 +54,6 @@ double arcAngle(const Quat& a, const Quat& b) {
     return 2.0 * std::atan2(diff, sum);
 }
 
-double dot(const Quat& a, const Quat& b) {
-    return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
-}
-
 Quat conjugate(const Quat& q) {
     return Quat(q.w, -q.x, -q.y, -q.z);
 }

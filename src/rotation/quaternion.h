@@ -31,7 +31,10 @@ inline Quat identityQuat() {
     return Quat(1.0, 0.0, 0.0, 0.0);
 }
 
-double dot(const Quat& a, const Quat& b);
+/// Inline: SQUAD's outer blend takes one per sample.
+inline double dot(const Quat& a, const Quat& b) {
+    return a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z;
+}
 Quat conjugate(const Quat& q);
 /// Multiplicative inverse; for unit quaternions equal to the conjugate.
 Quat inverse(const Quat& q);
