@@ -20,7 +20,8 @@ namespace flypath {
 ///   c < -1/2:    acos c = pi - 2 asin y,  y = sqrt((1 + c) / 2)
 /// with asin y = y + y t P(t), t = y^2, and P a degree-11 Chebyshev fit of
 /// (asin sqrt(t) - sqrt(t)) / t^(3/2) on [0, 1/4] (mpmath.chebyfit, error
-/// 2.3e-16 in P, below 3e-17 in acos). Outside [-1, 1] (and NaN) it is libm's.
+/// 2.3e-16 in P, below 3e-17 in acos; fit_asin_kernel.py beside this file
+/// derives the coefficients). Outside [-1, 1] (and NaN) it is libm's.
 inline double arcCos(double c) {
     if (!(std::abs(c) <= 1.0))
         return std::acos(c);
