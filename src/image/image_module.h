@@ -8,8 +8,8 @@
 /// image is needed. OpenImageIO brings about 260 shared libraries, bound at
 /// load time (BIND_NOW), and loading them takes about 0.35 s of CPU on the
 /// machines in the README. So `sample`, `check` and `emit` start in
-/// milliseconds, and `render` loads the library once its first povray
-/// processes are at work, before any of them has a frame to check.
+/// milliseconds, and `render` loads the library when a core falls idle
+/// (render_runner.cpp: finished frames wait for it, at most 2 s).
 ///
 /// Tests link libflypath_images.so directly; imageModule() then finds it
 /// already loaded.

@@ -207,6 +207,7 @@ struct RunningFrame {
     ChildProcess child;
     fs::path temporary;  ///< absolute
     Clock::time_point started;
+    Clock::time_point exited;  ///< when flypath saw povray's exit
     /// povray closed its output file: it only shuts down from here on.
     bool imageWritten = false;
 };
@@ -412,8 +413,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         result.log = spec.outputFile;
         result.attempts = attempt;
         try {
-            running.push_back(
-                {index, attempt, ChildProcess(spec), outDir / command.outputFile, Clock::now()});
+            running.push_back({index, attempt, ChildProcess(spec), outDir / command.outputFile,
+                               Clock::now(), Clock::time_point{}, false});
         } catch (const Error& e) {
             fail(result, e.what());
         }
@@ -423,7 +424,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         FrameResult& result = report.frames[frame.job];
         const ExitStatus& status = frame.child.status();
         result.exit = status;
-        result.wallSeconds = secondsSince(frame.started);
+        result.wallSeconds = std::chrono::duration<double>(frame.exited - frame.started).count();
         report.cpuSeconds += status.cpuSeconds;
         std::error_code ec;
         if (status.ok() &&
@@ -502,6 +503,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
     auto takeExited = [&] {
         for (size_t i = 0; i < running.size();) {
             if (running[i].child.tryWait()) {
+                running[i].exited = Clock::now();
                 exited.push_back(std::move(running[i]));
                 running.erase(running.begin() + static_cast<long>(i));
                 continue;
@@ -510,23 +512,54 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         }
     };
 
+    // A frame povray finished is checked (read back) with OpenImageIO,
+    // whose loading costs ~0.35 s of CPU (image/image_module.h): enough to
+    // hold back the povray processes of a short run. So the frames povray
+    // finished wait, unchecked and under their temporary names, until a core
+    // falls idle: every frame has started and fewer povray processes than
+    // cores are still rendering (the last ones finish, or shut down). A long
+    // run loads it kCheckDelay after its first finished frame instead. Failed
+    // attempts need no image check and are handled at once.
+    constexpr auto kCheckDelay = std::chrono::seconds(2);
     bool imagesLoaded = false;
-    while (!report.interrupted) {
-        startWhileRoom();
-        if (running.empty())
-            break;
+    std::vector<RunningFrame> unchecked;
+    auto coreIdle = [&] { return queue.empty() && rendering() < cores; };
+    auto loadImagesAndCheck = [&] {
         if (!imagesLoaded) {
-            // Finished frames are checked with OpenImageIO, which takes
-            // ~0.35 s to load (image/image_module.h): load it now, while the
-            // first povray processes start up, before any has a frame.
             try {
                 imageModule();
             } catch (...) {
+                for (RunningFrame& frame : unchecked) {
+                    std::error_code ec;
+                    fs::remove(frame.temporary, ec);
+                }
                 stopAll();
                 throw;
             }
             imagesLoaded = true;
         }
+        for (RunningFrame& frame : unchecked)
+            finish(frame);
+        unchecked.clear();
+    };
+    auto checkLater = [&](RunningFrame& frame) {
+        if (imagesLoaded || !frame.child.status().ok()) {
+            finish(frame);
+        } else {
+            unchecked.push_back(std::move(frame));
+        }
+    };
+
+    while (!report.interrupted) {
+        startWhileRoom();
+        if (!imagesLoaded &&
+            ((coreIdle() && !(running.empty() && unchecked.empty())) ||
+             (!unchecked.empty() && Clock::now() - unchecked.front().exited >= kCheckDelay))) {
+            loadImagesAndCheck();
+            startWhileRoom();  // a check may have queued a second attempt
+        }
+        if (running.empty())
+            break;
 
         std::vector<pollfd> fds;
         fds.push_back({signals.fd(), POLLIN, 0});
@@ -545,6 +578,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             if (hasTimeout)
                 wakeUp = std::min(wakeUp, frame.started + timeout);
         }
+        if (!unchecked.empty())
+            wakeUp = std::min(wakeUp, unchecked.front().exited + kCheckDelay);
         if (!pollable)
             wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
         const auto wait =
@@ -586,7 +621,7 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
         if (!exited.empty()) {
             startWhileRoom();
             for (RunningFrame& frame : exited)
-                finish(frame);
+                checkLater(frame);
             exited.clear();
         }
         if (stopStarting && options_.failFast) {
@@ -607,8 +642,10 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
     }
     takeExited();
     for (RunningFrame& frame : exited)
-        finish(frame);
+        checkLater(frame);
     exited.clear();
+    if (!unchecked.empty())
+        loadImagesAndCheck();
     stopAll();
     commitPending(true);
     progress.end();
