@@ -78,24 +78,27 @@ std::string frameName(const PathFrame& f) {
     return frameName(f.path, f.mode, f.frame);
 }
 
-// Pinned in golden/: what squad and euler make of the two Euler traps, and
-// three frames of the showcase flight (its first key, mid-flight over the
-// markers, its last key).
+// Pinned in golden/: what squad and euler make of the two Euler traps, squad
+// rounding the corner of a three-key turn, and three frames of the showcase
+// flight (its first key, mid-flight over the markers, its last key).
 const std::vector<PathFrame> kPinned = {
     {"gimbal", OrientationMode::Squad, 0},       {"gimbal", OrientationMode::Squad, 24},
     {"gimbal", OrientationMode::Squad, 48},      {"gimbal", OrientationMode::Euler, 24},
     {"wrap", OrientationMode::Squad, 0},         {"wrap", OrientationMode::Squad, 12},
     {"wrap", OrientationMode::Squad, 24},        {"wrap", OrientationMode::Euler, 12},
-    {"wrap", OrientationMode::Euler, 24},        {"flythrough", OrientationMode::Squad, 0},
-    {"flythrough", OrientationMode::Squad, 110}, {"flythrough", OrientationMode::Squad, 240},
+    {"wrap", OrientationMode::Euler, 24},        {"corner", OrientationMode::Squad, 12},
+    {"flythrough", OrientationMode::Squad, 0},   {"flythrough", OrientationMode::Squad, 110},
+    {"flythrough", OrientationMode::Squad, 240},
 };
 
 // Rendered, not pinned: each is shown equal to a pinned frame or compared with
 // one (euler at the keys; slerp mid-segment).
 const std::vector<PathFrame> kUnpinned = {
-    {"gimbal", OrientationMode::Euler, 0}, {"gimbal", OrientationMode::Euler, 48},
-    {"wrap", OrientationMode::Euler, 0},   {"gimbal", OrientationMode::Slerp, 24},
-    {"wrap", OrientationMode::Slerp, 12},  {"wrap", OrientationMode::Slerp, 24},
+    {"gimbal", OrientationMode::Euler, 0},  {"gimbal", OrientationMode::Euler, 48},
+    {"wrap", OrientationMode::Euler, 0},    {"gimbal", OrientationMode::Slerp, 24},
+    {"wrap", OrientationMode::Slerp, 12},   {"wrap", OrientationMode::Slerp, 24},
+    {"corner", OrientationMode::Squad, 24}, {"corner", OrientationMode::Slerp, 12},
+    {"corner", OrientationMode::Slerp, 24},
 };
 
 // Key frames (frame 0 and the last frame of the two-key paths) and
@@ -126,8 +129,8 @@ fs::path galleryScene() {
 }
 
 fs::path pathFile(const std::string& name) {
-    if (name == "euler_xyz")
-        return fs::path(FLYPATH_TEST_DATA_DIR) / "golden" / "euler_xyz.yaml";
+    if (name == "euler_xyz" || name == "corner")
+        return fs::path(FLYPATH_TEST_DATA_DIR) / "golden" / (name + ".yaml");
     return kSource / "paths" / (name + ".yaml");
 }
 
@@ -496,6 +499,28 @@ TEST_CASE("mid-segment squad and euler frames differ, and squad stays closer to 
         CHECK(squadToSlerp.rmsError < eulerToSlerp.rmsError);
         CHECK(squadToSlerp.failPercent < eulerToSlerp.failPercent);
     }
+}
+
+TEST_CASE("on a three-key turn squad rounds the corner that slerp takes", "[golden]") {
+    // tests/data/golden/corner.yaml: a pan, then a tilt. On the two-key paths
+    // above squad and slerp are the same curve; here squad's control points
+    // bend it, and the pinned frame corner_squad_f0012 holds that bend.
+    const GoldenBatch& batch = goldenBatch();
+    const PathFrame squadMid{"corner", OrientationMode::Squad, 12};
+    const PathFrame slerpMid{"corner", OrientationMode::Slerp, 12};
+    const double apart = angleDegrees(squadMid, OrientationMode::Slerp);
+    const test::ImageComparison mid =
+        test::compareImages(batch.image(squadMid), batch.image(slerpMid));
+    INFO("mid-pan the cameras are " << apart << " degrees apart; squad against slerp "
+                                    << mid.describe());
+    CHECK(apart == Approx(5.0).margin(0.1));
+    CHECK(mid.verdict == test::Verdict::Fail);
+    CHECK(mid.failPercent > 10.0);
+    // At the corner itself both pass through the key.
+    const PathFrame squadKey{"corner", OrientationMode::Squad, 24};
+    CHECK(angleDegrees(squadKey, OrientationMode::Slerp) < 1e-6);
+    checkSameImage(batch.image(squadKey), batch.image({"corner", OrientationMode::Slerp, 24}),
+                   "corner_key1_squad_against_slerp");
 }
 
 TEST_CASE("a look_at key renders like POV-Ray's own look_at camera", "[golden]") {
