@@ -92,7 +92,7 @@ const std::vector<PathFrame> kPinned = {
 };
 
 // Rendered, not pinned: each is shown equal to a pinned frame or compared with
-// one (euler at the keys; slerp mid-segment).
+// one (euler at the keys; slerp mid-segment, and at the corner of corner.yaml).
 const std::vector<PathFrame> kUnpinned = {
     {"gimbal", OrientationMode::Euler, 0},  {"gimbal", OrientationMode::Euler, 48},
     {"wrap", OrientationMode::Euler, 0},    {"gimbal", OrientationMode::Slerp, 24},
