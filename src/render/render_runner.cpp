@@ -11,6 +11,7 @@
 #include <deque>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <system_error>
@@ -260,66 +261,102 @@ class ClosedFileWatch {
 
 }  // namespace
 
-RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path& outDirGiven,
-                               std::ostream& out, std::ostream& err) const {
-    const Clock::time_point runStart = Clock::now();
-    const fs::path outDir = outDirGiven.empty() ? fs::path(".") : outDirGiven;
-    const fs::path framesDir = outDir / "frames";
-    for (const fs::path& dir : {outDir, outDir / "pov", framesDir, outDir / "logs"}) {
-        createDirectory(dir);
-    }
-    for (const fs::path& dir : {outDir, outDir / "pov", framesDir})
-        removeStaleTemporaries(dir);
+/// One call of RenderRunner::run. plan() writes every frame's scene and
+/// decides what to render (unchanged frames are skipped, identical ones
+/// reused); render() keeps povray processes at work until the queue is done
+/// or a signal comes; report() counts the outcomes.
+class RenderRunner::Session {
+  public:
+    Session(const RenderRunner& runner, const std::vector<FrameJob>& jobs, fs::path outDir,
+            std::ostream& out, std::ostream& err)
+        : runner_(runner),
+          options_(runner.options_),
+          setup_(runner.setup_),
+          jobs_(jobs),
+          outDir_(std::move(outDir)),
+          framesDir_(outDir_ / "frames"),
+          err_(err),
+          progress_(options_.progress, out, err),
+          cores_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+          maxJobs_(options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores_) {}
 
-    InterruptSignals signals;
-    RenderReport report;
-    RenderProgress progress(options_.progress, out, err);
-
-    RenderManifest manifest;
-    try {
-        manifest = RenderManifest::load(manifestFile(outDir));
-    } catch (const Error& e) {
-        err << "flypath: warning: " << e.what() << "; rendering every frame again\n";
+    RenderReport run() {
+        for (const fs::path& dir : {outDir_, outDir_ / "pov", framesDir_, outDir_ / "logs"})
+            createDirectory(dir);
+        for (const fs::path& dir : {outDir_, outDir_ / "pov", framesDir_})
+            removeStaleTemporaries(dir);
+        plan();
+        render();
+        return report();
     }
-    std::vector<ReuseSource> reuse;
-    for (const fs::path& dir : options_.reuseFrom) {
+
+  private:
+    // --- Planning -------------------------------------------------------
+
+    void plan() {
+        RenderManifest manifest;
         try {
-            reuse.push_back({dir, RenderManifest::load(manifestFile(dir))});
-        } catch (const Error&) {
-            // An unreadable manifest there only means nothing to reuse from it.
+            manifest = RenderManifest::load(manifestFile(outDir_));
+        } catch (const Error& e) {
+            err_ << "flypath: warning: " << e.what() << "; rendering every frame again\n";
         }
+        std::vector<ReuseSource> reuse;
+        for (const fs::path& dir : options_.reuseFrom) {
+            try {
+                reuse.push_back({dir, RenderManifest::load(manifestFile(dir))});
+            } catch (const Error&) {
+                // An unreadable manifest there only means nothing to reuse from it.
+            }
+        }
+
+        report_.frames.resize(jobs_.size());
+        for (size_t i = 0; i < jobs_.size(); ++i) {
+            report_.frames[i].frame = jobs_[i].frame;
+            report_.frames[i].image = framesDir_ / (frameStem(jobs_[i].frame) + ".png");
+        }
+        int unchanged = 0;
+        std::map<int, ManifestEntry> reusedEntries;
+        for (size_t i = 0; i < jobs_.size(); ++i) {
+            if (signals_.take() != 0)
+                report_.interrupted = true;
+            if (report_.interrupted)
+                break;
+            const FrameJob& job = jobs_[i];
+            FrameResult& result = report_.frames[i];
+            result.hash = runner_.contentHash(job);
+            writeFileAtomically(outDir_ / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
+
+            const ManifestEntry* entry = manifest.find(job.frame);
+            if (!options_.force && entry && entry->hash == result.hash &&
+                imageModule().imageReadsBack(result.image, setup_.width, setup_.height)) {
+                result.outcome = FrameOutcome::Skipped;
+                ++unchanged;
+            } else if (reuseFrame(reuse, result)) {
+                reusedEntries[job.frame] = {result.hash, 0.0};
+                result.outcome = FrameOutcome::Reused;
+            } else {
+                queue_.emplace_back(i, 1);
+            }
+        }
+        if (!reusedEntries.empty())
+            commitManifestEntries(outDir_, reusedEntries);
+        const int reusedCount = static_cast<int>(
+            std::count_if(report_.frames.begin(), report_.frames.end(),
+                          [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
+        progress_.begin(static_cast<int>(queue_.size()) + reusedCount, unchanged);
+        for (const FrameResult& r : report_.frames) {
+            if (r.outcome == FrameOutcome::Reused)
+                progress_.frameDone(r);
+        }
+        stopStarting_ = report_.interrupted;
     }
 
-    // Plan: write every scene, skip unchanged frames, reuse identical ones.
-    std::deque<std::pair<size_t, int>> queue;  // job index, attempt
-    report.frames.resize(jobs.size());
-    for (size_t i = 0; i < jobs.size(); ++i) {
-        report.frames[i].frame = jobs[i].frame;
-        report.frames[i].image = framesDir / (frameStem(jobs[i].frame) + ".png");
-    }
-    int unchanged = 0;
-    std::map<int, ManifestEntry> reusedEntries;
-    for (size_t i = 0; i < jobs.size(); ++i) {
-        if (signals.take() != 0)
-            report.interrupted = true;
-        if (report.interrupted)
-            break;
-        const FrameJob& job = jobs[i];
-        FrameResult& result = report.frames[i];
-        result.hash = contentHash(job);
-        writeFileAtomically(outDir / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
-
-        const ManifestEntry* entry = manifest.find(job.frame);
-        if (!options_.force && entry && entry->hash == result.hash &&
-            imageModule().imageReadsBack(result.image, setup_.width, setup_.height)) {
-            result.outcome = FrameOutcome::Skipped;
-            ++unchanged;
-            continue;
-        }
-        bool reused = false;
-        for (const ReuseSource& source : reuse) {
-            const ManifestEntry* there = source.manifest.find(job.frame);
-            const fs::path image = source.outDir / "frames" / (frameStem(job.frame) + ".png");
+    /// Links (or copies) the frame from a `reuseFrom` OUTDIR whose manifest
+    /// has the same hash and whose image reads back.
+    bool reuseFrame(const std::vector<ReuseSource>& sources, const FrameResult& result) const {
+        for (const ReuseSource& source : sources) {
+            const ManifestEntry* there = source.manifest.find(result.frame);
+            const fs::path image = source.outDir / "frames" / (frameStem(result.frame) + ".png");
             if (!there || there->hash != result.hash ||
                 !imageModule().imageReadsBack(image, setup_.width, setup_.height)) {
                 continue;
@@ -333,99 +370,230 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 fs::copy_file(image, temporary, ec);
             if (!ec)
                 fs::rename(temporary, result.image, ec);
-            if (ec) {
-                fs::remove(temporary, ec);
-                continue;
-            }
-            reusedEntries[job.frame] = {result.hash, 0.0};
-            result.outcome = FrameOutcome::Reused;
-            reused = true;
-            break;
+            if (!ec)
+                return true;
+            fs::remove(temporary, ec);
         }
-        if (!reused)
-            queue.emplace_back(i, 1);
-    }
-    if (!reusedEntries.empty())
-        commitManifestEntries(outDir, reusedEntries);
-    const int reusedCount = static_cast<int>(
-        std::count_if(report.frames.begin(), report.frames.end(),
-                      [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
-    progress.begin(static_cast<int>(queue.size()) + reusedCount, unchanged);
-    for (const FrameResult& r : report.frames) {
-        if (r.outcome == FrameOutcome::Reused)
-            progress.frameDone(r);
+        return false;
     }
 
-    const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-    const int maxJobs = options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores;
-    const bool hasTimeout = options_.frameTimeoutSeconds > 0.0;
-    const auto timeout = std::chrono::duration_cast<Clock::duration>(
-        std::chrono::duration<double>(hasTimeout ? options_.frameTimeoutSeconds : 0.0));
-    std::vector<RunningFrame> running;
-    bool stopStarting = report.interrupted;
+    // --- Rendering ------------------------------------------------------
 
-    // Finished frames reach the manifest at most a second late: rewriting it
-    // after every frame would cost O(frames^2) on long paths. A frame whose
-    // entry is lost (SIGKILL within that second) is only rendered again.
-    std::map<int, ManifestEntry> pending;
-    Clock::time_point lastCommit = Clock::now();
-    auto commitPending = [&](bool now) {
-        if (pending.empty())
-            return;
-        if (!now && Clock::now() - lastCommit < std::chrono::seconds(1))
-            return;
-        commitManifestEntries(outDir, pending);
-        pending.clear();
-        lastCommit = Clock::now();
-    };
+    void render() {
+        closedFiles_.emplace(framesDir_);
+        while (!report_.interrupted) {
+            startWhileRoom();
+            if (!imagesLoaded_ && imagesWanted()) {
+                loadImagesAndCheck();
+                startWhileRoom();  // a check may have queued a second attempt
+            }
+            if (running_.empty())
+                break;
+            waitForEvents();
+            if (report_.interrupted)
+                break;
+            takeExited();
+            stopTimedOut();
+            // New frames start before the exited ones are checked and moved,
+            // so the cores do not wait for that bookkeeping.
+            if (!exited_.empty()) {
+                startWhileRoom();
+                for (RunningFrame& frame : exited_)
+                    checkLater(frame);
+                exited_.clear();
+            }
+            if (stopStarting_ && options_.failFast)
+                stopAll();  // --fail-fast: frames still rendering are stopped, not awaited
+            commitPending(false);
+            progress_.tick();
+        }
+        keepFinishedAndStop();
+    }
 
-    auto fail = [&](FrameResult& result, std::string why) {
-        result.outcome = FrameOutcome::Failed;
-        result.failure = std::move(why);
-        progress.frameDone(result);
-        if (options_.failFast)
-            stopStarting = true;
-    };
+    /// povray processes still rendering: those that have written their image
+    /// and only shut down do not count against -j (up to twice -j alive).
+    int rendering() const {
+        return static_cast<int>(
+            std::count_if(running_.begin(), running_.end(),
+                          [](const RunningFrame& f) { return !f.imageWritten; }));
+    }
 
-    auto start = [&](size_t index, int attempt) {
-        const FrameJob& job = jobs[index];
-        FrameResult& result = report.frames[index];
+    void startWhileRoom() {
+        while (!stopStarting_ && rendering() < maxJobs_ &&
+               static_cast<int>(running_.size()) < 2 * maxJobs_ && !queue_.empty()) {
+            const auto [index, attempt] = queue_.front();
+            queue_.pop_front();
+            start(index, attempt);
+        }
+    }
+
+    void start(size_t index, int attempt) {
+        const FrameJob& job = jobs_[index];
+        FrameResult& result = report_.frames[index];
         PovrayFrameCommand command = frameCommand(setup_, options_, job);
         // The last wave: once every frame left has a process, the frames
         // started get a thread per core, so that the last few to finish still
         // keep every core busy. (Threads do not change the pixels, nor the
         // frame's hash.)
-        if (static_cast<int>(queue.size()) < maxJobs)
-            command.threads = std::max(command.threads, cores);
+        if (static_cast<int>(queue_.size()) < maxJobs_)
+            command.threads = std::max(command.threads, cores_);
         const std::string stem = frameStem(job.frame);
         if (attempt == 1) {
             std::error_code ec;  // an earlier run's failed attempt: not this one's
-            fs::remove(outDir / "logs" / (stem + ".attempt1.log"), ec);
+            fs::remove(outDir_ / "logs" / (stem + ".attempt1.log"), ec);
         }
         command.outputFile =
             fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
         ChildProcess::Spec spec;
-        spec.argv.push_back(povray_.executable.string());
+        spec.argv.push_back(runner_.povray_.executable.string());
         for (std::string& arg : povrayArguments(command))
             spec.argv.push_back(std::move(arg));
-        spec.workingDir = outDir;
-        spec.outputFile = outDir / "logs" / (stem + ".log");
+        spec.workingDir = outDir_;
+        spec.outputFile = outDir_ / "logs" / (stem + ".log");
         result.log = spec.outputFile;
         result.attempts = attempt;
         try {
-            running.push_back({index, attempt, ChildProcess(spec), outDir / command.outputFile,
-                               Clock::now(), Clock::time_point{}, false});
+            running_.push_back({index, attempt, ChildProcess(spec), outDir_ / command.outputFile,
+                                Clock::now(), Clock::time_point{}, false});
         } catch (const Error& e) {
             fail(result, e.what());
         }
-    };
+    }
 
-    auto finish = [&](RunningFrame& frame) {
-        FrameResult& result = report.frames[frame.job];
+    /// Sleeps until a povray exits or closes its image, a signal comes, a
+    /// timeout or check falls due, or the progress bar wants redrawing.
+    void waitForEvents() {
+        std::vector<pollfd> fds;
+        fds.push_back({signals_.fd(), POLLIN, 0});
+        if (closedFiles_->fd() >= 0)
+            fds.push_back({closedFiles_->fd(), POLLIN, 0});
+        bool pollable = true;
+        Clock::time_point wakeUp =
+            Clock::now() +
+            std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
+        for (const RunningFrame& frame : running_) {
+            if (frame.child.exitFd() >= 0) {
+                fds.push_back({frame.child.exitFd(), POLLIN, 0});
+            } else {
+                pollable = false;
+            }
+            if (hasTimeout())
+                wakeUp = std::min(wakeUp, frame.started + timeout());
+        }
+        if (!unchecked_.empty())
+            wakeUp = std::min(wakeUp, unchecked_.front().exited + kCheckDelay);
+        if (!pollable)
+            wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
+        const auto wait =
+            std::chrono::duration_cast<std::chrono::milliseconds>(wakeUp - Clock::now());
+        const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
+        if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
+            throw Error(ExitCode::IoError, "poll failed while waiting for povray");
+        }
+        if (signals_.take() != 0) {
+            report_.interrupted = true;
+            return;
+        }
+        for (const std::string& name : closedFiles_->take()) {
+            for (RunningFrame& frame : running_) {
+                if (frame.temporary.filename() == name)
+                    frame.imageWritten = true;
+            }
+        }
+    }
+
+    /// Moves the frames whose povray has exited from running_ to exited_.
+    void takeExited() {
+        for (size_t i = 0; i < running_.size();) {
+            if (running_[i].child.tryWait()) {
+                running_[i].exited = Clock::now();
+                exited_.push_back(std::move(running_[i]));
+                running_.erase(running_.begin() + static_cast<long>(i));
+                continue;
+            }
+            ++i;
+        }
+    }
+
+    bool hasTimeout() const { return options_.frameTimeoutSeconds > 0.0; }
+    Clock::duration timeout() const {
+        return std::chrono::duration_cast<Clock::duration>(
+            std::chrono::duration<double>(options_.frameTimeoutSeconds));
+    }
+
+    void stopTimedOut() {
+        if (!hasTimeout())
+            return;
+        for (size_t i = 0; i < running_.size();) {
+            RunningFrame& frame = running_[i];
+            if (Clock::now() - frame.started < timeout()) {
+                ++i;
+                continue;
+            }
+            frame.child.stop(std::chrono::milliseconds(2000));
+            FrameResult& result = report_.frames[frame.job];
+            result.exit = frame.child.status();
+            result.wallSeconds = secondsSince(frame.started);
+            std::error_code ec;
+            fs::remove(frame.temporary, ec);
+            char limit[32];
+            std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
+            fail(result, std::string("timed out after ") + limit + " s (--timeout)");
+            running_.erase(running_.begin() + static_cast<long>(i));
+        }
+    }
+
+    // A frame povray finished is checked (read back) with OpenImageIO,
+    // whose loading costs ~0.35 s of CPU (image/image_module.h): enough to
+    // hold back the povray processes of a short run. So the frames povray
+    // finished wait, unchecked and under their temporary names, until a core
+    // falls idle: every frame has started and fewer povray processes than
+    // cores are still rendering (the last ones finish, or shut down). A long
+    // run loads it kCheckDelay after its first finished frame instead. Failed
+    // attempts need no image check and are handled at once.
+    static constexpr auto kCheckDelay = std::chrono::seconds(2);
+
+    bool imagesWanted() const {
+        const bool coreIdle = queue_.empty() && rendering() < cores_;
+        return (coreIdle && !(running_.empty() && unchecked_.empty())) ||
+               (!unchecked_.empty() && Clock::now() - unchecked_.front().exited >= kCheckDelay);
+    }
+
+    void checkLater(RunningFrame& frame) {
+        if (imagesLoaded_ || !frame.child.status().ok()) {
+            finish(frame);
+        } else {
+            unchecked_.push_back(std::move(frame));
+        }
+    }
+
+    void loadImagesAndCheck() {
+        if (!imagesLoaded_) {
+            try {
+                imageModule();
+            } catch (...) {
+                for (RunningFrame& frame : unchecked_) {
+                    std::error_code ec;
+                    fs::remove(frame.temporary, ec);
+                }
+                stopAll();
+                throw;
+            }
+            imagesLoaded_ = true;
+        }
+        for (RunningFrame& frame : unchecked_)
+            finish(frame);
+        unchecked_.clear();
+    }
+
+    /// The frame's povray has exited: move a whole image into place, or
+    /// decide between a second attempt and a failure.
+    void finish(RunningFrame& frame) {
+        FrameResult& result = report_.frames[frame.job];
         const ExitStatus& status = frame.child.status();
         result.exit = status;
         result.wallSeconds = std::chrono::duration<double>(frame.exited - frame.started).count();
-        report.cpuSeconds += status.cpuSeconds;
+        report_.cpuSeconds += status.cpuSeconds;
         std::error_code ec;
         if (status.ok() &&
             imageModule().imageReadsBack(frame.temporary, setup_.width, setup_.height)) {
@@ -435,9 +603,9 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 fail(result, "cannot move the frame into '" + result.image.string() + "'");
                 return;
             }
-            pending[result.frame] = {result.hash, status.cpuSeconds};
+            pending_[result.frame] = {result.hash, status.cpuSeconds};
             result.outcome = FrameOutcome::Rendered;
-            progress.frameDone(result);
+            progress_.frameDone(result);
             return;
         }
         fs::remove(frame.temporary, ec);
@@ -452,15 +620,15 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
             // parse error (seen once in CI: exit code 1, nothing in the log).
             // One more try; the failed attempt's log stays beside the new one.
             result.firstAttemptFailure = why;
-            result.firstAttemptLog = outDir / "logs" / (frameStem(result.frame) + ".attempt1.log");
+            result.firstAttemptLog = outDir_ / "logs" / (frameStem(result.frame) + ".attempt1.log");
             fs::rename(result.log, result.firstAttemptLog, ec);
             if (ec)
                 result.firstAttemptLog.clear();
-            progress.frameRetried(result);
-            queue.emplace_front(frame.job, 2);
+            progress_.frameRetried(result);
+            queue_.emplace_front(frame.job, 2);
             return;
         }
-        result.errorLines = errorLinesFromLog(log, outDir);
+        result.errorLines = errorLinesFromLog(log, outDir_);
         const std::string refusal = povrayIoRefusal(log);
         if (!refusal.empty()) {
             fail(result, refusal);
@@ -471,206 +639,110 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
                 result.errorLines.push_back("log ends: " + line);
         }
         fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
-    };
+    }
 
-    // -j counts povray processes that are rendering; those that have written
-    // their image and only shut down do not, up to twice -j alive in all.
-    ClosedFileWatch closedFiles(framesDir);
-    auto rendering = [&] {
-        return static_cast<int>(std::count_if(
-            running.begin(), running.end(), [](const RunningFrame& f) { return !f.imageWritten; }));
-    };
-    auto startWhileRoom = [&] {
-        while (!stopStarting && rendering() < maxJobs &&
-               static_cast<int>(running.size()) < 2 * maxJobs && !queue.empty()) {
-            const auto [index, attempt] = queue.front();
-            queue.pop_front();
-            start(index, attempt);
-        }
-    };
+    void fail(FrameResult& result, std::string why) {
+        result.outcome = FrameOutcome::Failed;
+        result.failure = std::move(why);
+        progress_.frameDone(result);
+        if (options_.failFast)
+            stopStarting_ = true;
+    }
 
-    auto stopAll = [&] {
-        for (RunningFrame& frame : running) {
+    void stopAll() {
+        for (RunningFrame& frame : running_) {
             frame.child.stop(std::chrono::milliseconds(2000));
             std::error_code ec;
             fs::remove(frame.temporary, ec);
         }
-        running.clear();
-    };
+        running_.clear();
+    }
 
-    // Moves the frames whose povray has exited from `running` to `exited`.
-    std::vector<RunningFrame> exited;
-    auto takeExited = [&] {
-        for (size_t i = 0; i < running.size();) {
-            if (running[i].child.tryWait()) {
-                running[i].exited = Clock::now();
-                exited.push_back(std::move(running[i]));
-                running.erase(running.begin() + static_cast<long>(i));
-                continue;
-            }
-            ++i;
-        }
-    };
+    // Finished frames reach the manifest at most a second late: rewriting it
+    // after every frame would cost O(frames^2) on long paths. A frame whose
+    // entry is lost (SIGKILL within that second) is only rendered again.
+    void commitPending(bool now) {
+        if (pending_.empty())
+            return;
+        if (!now && Clock::now() - lastCommit_ < std::chrono::seconds(1))
+            return;
+        commitManifestEntries(outDir_, pending_);
+        pending_.clear();
+        lastCommit_ = Clock::now();
+    }
 
-    // A frame povray finished is checked (read back) with OpenImageIO,
-    // whose loading costs ~0.35 s of CPU (image/image_module.h): enough to
-    // hold back the povray processes of a short run. So the frames povray
-    // finished wait, unchecked and under their temporary names, until a core
-    // falls idle: every frame has started and fewer povray processes than
-    // cores are still rendering (the last ones finish, or shut down). A long
-    // run loads it kCheckDelay after its first finished frame instead. Failed
-    // attempts need no image check and are handled at once.
-    constexpr auto kCheckDelay = std::chrono::seconds(2);
-    bool imagesLoaded = false;
-    std::vector<RunningFrame> unchecked;
-    auto coreIdle = [&] { return queue.empty() && rendering() < cores; };
-    auto loadImagesAndCheck = [&] {
-        if (!imagesLoaded) {
-            try {
-                imageModule();
-            } catch (...) {
-                for (RunningFrame& frame : unchecked) {
-                    std::error_code ec;
-                    fs::remove(frame.temporary, ec);
-                }
-                stopAll();
-                throw;
-            }
-            imagesLoaded = true;
-        }
-        for (RunningFrame& frame : unchecked)
-            finish(frame);
-        unchecked.clear();
-    };
-    auto checkLater = [&](RunningFrame& frame) {
-        if (imagesLoaded || !frame.child.status().ok()) {
-            finish(frame);
-        } else {
-            unchecked.push_back(std::move(frame));
-        }
-    };
-
-    while (!report.interrupted) {
-        startWhileRoom();
-        if (!imagesLoaded &&
-            ((coreIdle() && !(running.empty() && unchecked.empty())) ||
-             (!unchecked.empty() && Clock::now() - unchecked.front().exited >= kCheckDelay))) {
-            loadImagesAndCheck();
-            startWhileRoom();  // a check may have queued a second attempt
-        }
-        if (running.empty())
-            break;
-
-        std::vector<pollfd> fds;
-        fds.push_back({signals.fd(), POLLIN, 0});
-        if (closedFiles.fd() >= 0)
-            fds.push_back({closedFiles.fd(), POLLIN, 0});
-        bool pollable = true;
-        Clock::time_point wakeUp =
-            Clock::now() +
-            std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
-        for (const RunningFrame& frame : running) {
-            if (frame.child.exitFd() >= 0) {
-                fds.push_back({frame.child.exitFd(), POLLIN, 0});
-            } else {
-                pollable = false;
-            }
-            if (hasTimeout)
-                wakeUp = std::min(wakeUp, frame.started + timeout);
-        }
-        if (!unchecked.empty())
-            wakeUp = std::min(wakeUp, unchecked.front().exited + kCheckDelay);
-        if (!pollable)
-            wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
-        const auto wait =
-            std::chrono::duration_cast<std::chrono::milliseconds>(wakeUp - Clock::now());
-        const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
-        if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
-            throw Error(ExitCode::IoError, "poll failed while waiting for povray");
-        }
-        if (signals.take() != 0) {
-            report.interrupted = true;
-            break;
-        }
-        for (const std::string& name : closedFiles.take()) {
-            for (RunningFrame& frame : running) {
-                if (frame.temporary.filename() == name)
-                    frame.imageWritten = true;
-            }
+    /// The end, or an interruption: keep every frame povray has finished
+    /// (those that have written their image get a grace period to exit),
+    /// stop the others, and leave no partial frame behind.
+    void keepFinishedAndStop() {
+        const auto grace = Clock::now() + std::chrono::seconds(2);
+        for (RunningFrame& frame : running_) {
+            while (frame.imageWritten && !frame.child.tryWait() && Clock::now() < grace)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
         }
         takeExited();
-        for (size_t i = 0; i < running.size();) {
-            RunningFrame& frame = running[i];
-            if (hasTimeout && Clock::now() - frame.started >= timeout) {
-                frame.child.stop(std::chrono::milliseconds(2000));
-                FrameResult& result = report.frames[frame.job];
-                result.exit = frame.child.status();
-                result.wallSeconds = secondsSince(frame.started);
-                std::error_code ec;
-                fs::remove(frame.temporary, ec);
-                char limit[32];
-                std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
-                fail(result, std::string("timed out after ") + limit + " s (--timeout)");
-                running.erase(running.begin() + static_cast<long>(i));
-                continue;
+        for (RunningFrame& frame : exited_)
+            checkLater(frame);
+        exited_.clear();
+        if (!unchecked_.empty())
+            loadImagesAndCheck();
+        stopAll();
+        commitPending(true);
+        progress_.end();
+    }
+
+    RenderReport report() {
+        for (const FrameResult& r : report_.frames) {
+            switch (r.outcome) {
+                case FrameOutcome::Rendered:
+                    ++report_.rendered;
+                    break;
+                case FrameOutcome::Reused:
+                    ++report_.reused;
+                    ++report_.skipped;
+                    break;
+                case FrameOutcome::Skipped:
+                    ++report_.skipped;
+                    break;
+                case FrameOutcome::Failed:
+                    ++report_.failed;
+                    break;
+                case FrameOutcome::NotRun:
+                    break;
             }
-            ++i;
         }
-        // New frames start before the exited ones are checked and moved, so
-        // the cores do not wait for that bookkeeping.
-        if (!exited.empty()) {
-            startWhileRoom();
-            for (RunningFrame& frame : exited)
-                checkLater(frame);
-            exited.clear();
-        }
-        if (stopStarting && options_.failFast) {
-            // --fail-fast: frames still rendering are stopped, not awaited.
-            stopAll();
-        }
-        commitPending(false);
-        progress.tick();
+        report_.wallSeconds = secondsSince(start_);
+        return std::move(report_);
     }
 
-    // Interrupted: keep every frame povray has finished (those that have
-    // written their image get the grace period to exit), stop the others,
-    // and leave no partial frame behind.
-    const auto grace = Clock::now() + std::chrono::seconds(2);
-    for (RunningFrame& frame : running) {
-        while (frame.imageWritten && !frame.child.tryWait() && Clock::now() < grace)
-            std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    takeExited();
-    for (RunningFrame& frame : exited)
-        checkLater(frame);
-    exited.clear();
-    if (!unchecked.empty())
-        loadImagesAndCheck();
-    stopAll();
-    commitPending(true);
-    progress.end();
+    const RenderRunner& runner_;
+    const RenderOptions& options_;
+    const RenderSetup& setup_;
+    const std::vector<FrameJob>& jobs_;
+    const fs::path outDir_;
+    const fs::path framesDir_;
+    std::ostream& err_;
+    const Clock::time_point start_ = Clock::now();
+    InterruptSignals signals_;
+    RenderProgress progress_;
+    const int cores_;
+    const int maxJobs_;
+    RenderReport report_;
 
-    for (const FrameResult& r : report.frames) {
-        switch (r.outcome) {
-            case FrameOutcome::Rendered:
-                ++report.rendered;
-                break;
-            case FrameOutcome::Reused:
-                ++report.reused;
-                ++report.skipped;
-                break;
-            case FrameOutcome::Skipped:
-                ++report.skipped;
-                break;
-            case FrameOutcome::Failed:
-                ++report.failed;
-                break;
-            case FrameOutcome::NotRun:
-                break;
-        }
-    }
-    report.wallSeconds = secondsSince(runStart);
-    return report;
+    std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
+    bool stopStarting_ = false;
+    std::vector<RunningFrame> running_;
+    std::vector<RunningFrame> exited_;     ///< povray has exited, not yet handled
+    std::vector<RunningFrame> unchecked_;  ///< exited 0, waiting for OpenImageIO
+    bool imagesLoaded_ = false;
+    std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
+    std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
+    Clock::time_point lastCommit_ = Clock::now();
+};
+
+RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path& outDir,
+                               std::ostream& out, std::ostream& err) const {
+    return Session(*this, jobs, outDir.empty() ? fs::path(".") : outDir, out, err).run();
 }
 
 RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,

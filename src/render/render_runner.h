@@ -162,6 +162,7 @@ class RenderRunner {
     const RenderOptions& options() const { return options_; }
 
   private:
+    class Session;  ///< one call of run(), in render_runner.cpp
     RenderSetup setup_;
     RenderOptions options_;
     PovrayTool povray_;
