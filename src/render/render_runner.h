@@ -149,8 +149,9 @@ class RenderRunner {
     std::string contentHash(const FrameJob& job) const;
 
     /// Writes the scene files, skips unchanged frames, renders the rest with up
-    /// to `jobs` povray processes, records each finished frame in the manifest
-    /// at once (so an interruption keeps it), and returns what happened.
+    /// to `jobs` povray processes, checks each finished frame and records it in
+    /// the manifest (within about 3 s: a SIGKILL may lose that much, an
+    /// interruption by SIGINT/SIGTERM keeps it), and returns what happened.
     /// Progress goes to `out`, failures to `err`. On SIGINT/SIGTERM the
     /// children are stopped, their temporaries removed, and the report says
     /// `interrupted`. Throws Error only for problems that concern the whole
