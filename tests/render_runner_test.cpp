@@ -15,6 +15,7 @@
 #include <OpenImageIO/imageio.h>
 #include <catch2/catch.hpp>
 
+#include "core/atomic_file.h"
 #include "pov/scene_writer.h"
 #include "render/manifest.h"
 #include "render/render_runner.h"
@@ -254,10 +255,8 @@ TEST_CASE("a povray failure that does not blame the scene is tried once more", "
                                            "scene; rendering it once more"));
         CHECK_THAT(errors, Catch::Contains("frame_0000.attempt1.log"));
         CHECK(fs::exists(logs / "frame_0000.log"));
-        std::ifstream first(logs / "frame_0000.attempt1.log");
-        std::ostringstream text;
-        text << first.rdbuf();
-        CHECK_THAT(text.str(), Catch::Contains("fake povray gives up"));
+        CHECK_THAT(readWholeFile(logs / "frame_0000.attempt1.log"),
+                   Catch::Contains("fake povray gives up"));
 
         // A later run that needs one attempt drops the stale attempt's log.
         RenderOptions again = fakeOptions(dir, "fail-once");
@@ -287,10 +286,8 @@ TEST_CASE("a povray that has written its image and only shuts down frees its slo
     options.jobs = 1;
     const RenderReport report = render(path, test::tinyPoses(2), dir / "out", options);
     CHECK(report.summaryLine() == "rendered 2, skipped 0, failed 0");
-    std::ifstream log(dir / "out" / "logs" / "frame_0000.log");
-    std::ostringstream text;
-    text << log.rdbuf();
-    CHECK_THAT(text.str(), Catch::Contains("saw frame_0001 start while shutting down"));
+    CHECK_THAT(readWholeFile(dir / "out" / "logs" / "frame_0000.log"),
+               Catch::Contains("saw frame_0001 start while shutting down"));
 }
 
 TEST_CASE("a frame over its timeout is stopped and fails", "[render]") {

@@ -440,7 +440,7 @@ class RenderRunner::Session {
         const std::string stem = frameStem(job.frame);
         if (attempt == 1) {
             std::error_code ec;  // an earlier run's failed attempt: not this one's
-            fs::remove(outDir_ / "logs" / (stem + ".attempt1.log"), ec);
+            fs::remove(firstAttemptLog(job.frame), ec);
         }
         command.outputFile =
             fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
@@ -620,7 +620,7 @@ class RenderRunner::Session {
             // parse error (seen once in CI: exit code 1, nothing in the log).
             // One more try; the failed attempt's log stays beside the new one.
             result.firstAttemptFailure = why;
-            result.firstAttemptLog = outDir_ / "logs" / (frameStem(result.frame) + ".attempt1.log");
+            result.firstAttemptLog = firstAttemptLog(result.frame);
             fs::rename(result.log, result.firstAttemptLog, ec);
             if (ec)
                 result.firstAttemptLog.clear();
@@ -639,6 +639,11 @@ class RenderRunner::Session {
                 result.errorLines.push_back("log ends: " + line);
         }
         fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
+    }
+
+    /// Where the log of a failed first attempt is kept when povray runs again.
+    fs::path firstAttemptLog(int frame) const {
+        return outDir_ / "logs" / (frameStem(frame) + ".attempt1.log");
     }
 
     void fail(FrameResult& result, std::string why) {
