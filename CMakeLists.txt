@@ -5,6 +5,7 @@ project(flypath VERSION 0.1.0 LANGUAGES CXX
 option(FLYPATH_WERROR "Treat compiler warnings as errors" OFF)
 option(FLYPATH_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLYPATH_BUILD_FUZZERS "Build the libFuzzer targets (clang; the `fuzz` preset, fuzz/README.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,6 +55,9 @@ if(FLYPATH_BUILD_TESTS)
     find_package(Catch2 REQUIRED)
     add_subdirectory(tests)
 endif()
+
+# The fuzz targets, and (with tests) their replay over the kept inputs.
+add_subdirectory(fuzz)
 
 if(FLYPATH_BUILD_BENCHMARKS)
     find_package(benchmark CONFIG REQUIRED)

@@ -12,6 +12,8 @@ packages=(
   libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev
   # tests and benchmarks
   catch2 libbenchmark-dev
+  # fuzzing (fuzz/run.sh: clang with libFuzzer and the sanitizer runtimes)
+  clang libclang-rt-14-dev
   # rendering and assembly
   povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
 )

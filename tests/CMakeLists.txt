@@ -9,6 +9,8 @@ add_executable(flypath_tests
     euler_test.cpp
     squad_test.cpp
     path_file_test.cpp
+    yaml_documents_test.cpp
+    input_file_test.cpp
     sampling_test.cpp
     scene_writer_test.cpp
     frame_spec_test.cpp
