@@ -30,7 +30,47 @@ TEST_CASE("scanFrames lists frames in numeric order and ignores other files", "[
     CHECK(frames[3].number == 10000);
     CHECK(frames[2].file.filename() == "frame_0010.png");
     const auto missing = missingFrames({frames[0], frames[1], frames[2]});
-    CHECK(missing == std::vector<int>{4, 5, 6, 7, 8, 9});
+    CHECK(missing == std::vector<FrameRange>{{4, 9}});
+}
+
+TEST_CASE("frame numbers may be written with any number of digits", "[image]") {
+    // Ten digits and more were silently dropped before.
+    const auto dir = test::freshOutputDir("scan_frames_wide");
+    for (const char* name : {"frame_0000000000000000003.png", "frame_0000000012.png",
+                             "frame_2147483647.png", "frame_0005.png"}) {
+        std::ofstream(dir / name) << "x";
+    }
+    const auto frames = scanFrames(dir);
+    REQUIRE(frames.size() == 4);
+    CHECK(frames[0].number == 3);
+    CHECK(frames[1].number == 5);
+    CHECK(frames[2].number == 12);
+    CHECK(frames[3].number == 2147483647);
+    CHECK(frames[0].file.filename() == "frame_0000000000000000003.png");
+
+    // A number no frame can have is an error naming the file, not a silent skip.
+    for (const char* name : {"frame_2147483648.png", "frame_99999999999999999999999.png"}) {
+        const auto bad = test::freshOutputDir("scan_frames_too_wide");
+        std::ofstream(bad / "frame_0001.png") << "x";
+        std::ofstream(bad / name) << "x";
+        CHECK_THROWS_WITH(scanFrames(bad), Catch::Contains(name) &&
+                                               Catch::Contains("is beyond the largest flypath"));
+    }
+}
+
+TEST_CASE("gaps are ranges, however far apart the frames are", "[image]") {
+    // Frames 0 and 999999999 once built a list of a billion missing numbers
+    // (4 GB, 42 s); now one range.
+    const std::vector<FrameFile> frames{{0, "frame_0000.png"},
+                                        {1, "frame_0001.png"},
+                                        {5, "frame_0005.png"},
+                                        {7, "frame_0007.png"},
+                                        {999999999, "frame_999999999.png"}};
+    const std::vector<FrameRange> missing = missingFrames(frames);
+    CHECK(missing == std::vector<FrameRange>{{2, 4}, {6, 6}, {8, 999999998}});
+    CHECK(countFrames(missing) == 3 + 1 + 999999991);
+    CHECK(missingFrames({frames[0], frames[1]}).empty());
+    CHECK(missingFrames({}).empty());
 }
 
 TEST_CASE("scanFrames rejects two files for one frame and a missing folder", "[image]") {

@@ -65,3 +65,11 @@ TEST_CASE("image sizes parse as WIDTHxHEIGHT", "[render]") {
         CHECK_THROWS_AS(parseImageSize(bad, w, h), Error);
     }
 }
+
+TEST_CASE("frame ranges are described compactly", "[render]") {
+    const std::vector<FrameRange> ranges{{2, 4}, {6, 6}, {8, 2147483646}};
+    CHECK(describeFrameRanges(ranges, 10) == "2-4, 6, 8-2147483646");
+    CHECK(describeFrameRanges(ranges, 2) == "2-4, 6, ...");
+    CHECK(describeFrameRanges({}, 10).empty());
+    CHECK(countFrames(ranges) == 3 + 1 + 2147483639LL);
+}

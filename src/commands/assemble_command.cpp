@@ -11,20 +11,6 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string listFrames(const std::vector<int>& frames) {
-    std::string text;
-    const std::size_t shown = std::min<std::size_t>(frames.size(), 10);
-    for (std::size_t i = 0; i < shown; ++i)
-        text += (i ? ", " : "") + std::to_string(frames[i]);
-    if (frames.size() > shown)
-        text += ", ... (" + std::to_string(frames.size()) + " in all)";
-    return text;
-}
-
-}  // namespace
-
 AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out,
                                std::ostream& err) {
     const fs::path framesDir = options.outDir / "frames";
@@ -36,9 +22,12 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
     AssembleResult result;
     result.missingFrames = missingFrames(frames);
     if (!result.missingFrames.empty()) {
+        const long long missing = countFrames(result.missingFrames);
         err << "flypath: warning: frames missing from " << framesDir.string() << ": "
-            << listFrames(result.missingFrames) << "; assembling the " << frames.size()
-            << " that are there\n";
+            << describeFrameRanges(result.missingFrames, 10) << " (" << missing
+            << (missing == 1 ? " frame" : " frames") << " in " << result.missingFrames.size()
+            << (result.missingFrames.size() == 1 ? " gap" : " gaps") << "); assembling the "
+            << frames.size() << " that are there\n";
     }
     result.gif = options.gif.value_or(options.outDir / AssembleFiles::gif);
     result.mp4 = options.mp4.value_or(options.outDir / AssembleFiles::mp4);

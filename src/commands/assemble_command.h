@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "image/contact_sheet.h"
 #include "image/sequence_assembler.h"
+#include "render/frame_spec.h"
 
 namespace flypath {
 
@@ -35,7 +36,7 @@ struct AssembleOptions {
 struct AssembleResult {
     SequenceResult sequence;
     std::filesystem::path gif, mp4, sheet;  ///< what was (or would have been) written
-    std::vector<int> missingFrames;         ///< gaps in the frame numbers
+    std::vector<FrameRange> missingFrames;  ///< gaps in the frame numbers
     /// Ok; ToolMissing when an MP4 was asked for explicitly (--mp4 FILE) and
     /// ffmpeg is not installed; IoError when ffmpeg failed.
     ExitCode code = ExitCode::Ok;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <system_error>
 
@@ -22,6 +23,25 @@ std::string frameFileName(int frame) {
     return name;
 }
 
+namespace {
+
+/// The frame number a file name's digits spell, leading zeros ignored.
+int frameNumberOf(const std::string& digits, const fs::path& file) {
+    const std::size_t firstSignificant = std::min(digits.find_first_not_of('0'), digits.size());
+    const std::string significant = digits.substr(firstSignificant);
+    long long number = 0;
+    if (significant.size() <= 10)  // 10 digits always fit in a long long
+        number = significant.empty() ? 0 : std::stoll(significant);
+    if (significant.size() > 10 || number > std::numeric_limits<int>::max()) {
+        throw Error(ExitCode::BadInput, file.string() + ": frame number " + significant +
+                                            " is beyond the largest flypath writes (" +
+                                            std::to_string(std::numeric_limits<int>::max()) + ")");
+    }
+    return static_cast<int>(number);
+}
+
+}  // namespace
+
 std::vector<FrameFile> scanFrames(const fs::path& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
@@ -34,10 +54,7 @@ std::vector<FrameFile> scanFrames(const fs::path& dir) {
         std::smatch match;
         if (!entry.is_regular_file() || !std::regex_match(name, match, pattern))
             continue;
-        const std::string digits = match[1].str();
-        if (digits.size() > 9)
-            continue;  // not a frame number flypath writes
-        frames.push_back({std::stoi(digits), entry.path()});
+        frames.push_back({frameNumberOf(match[1].str(), entry.path()), entry.path()});
     }
     if (ec)
         throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
@@ -54,11 +71,11 @@ std::vector<FrameFile> scanFrames(const fs::path& dir) {
     return frames;
 }
 
-std::vector<int> missingFrames(const std::vector<FrameFile>& frames) {
-    std::vector<int> missing;
+std::vector<FrameRange> missingFrames(const std::vector<FrameFile>& frames) {
+    std::vector<FrameRange> missing;
     for (std::size_t i = 1; i < frames.size(); ++i) {
-        for (int f = frames[i - 1].number + 1; f < frames[i].number; ++f)
-            missing.push_back(f);
+        if (frames[i].number - frames[i - 1].number > 1)
+            missing.push_back({frames[i - 1].number + 1, frames[i].number - 1});
     }
     return missing;
 }

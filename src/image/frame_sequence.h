@@ -9,6 +9,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "render/frame_spec.h"
+
 namespace flypath {
 
 /// One frame image of a sequence.
@@ -20,13 +22,17 @@ struct FrameFile {
 /// `frame_0007.png` for frame 7 (at least 4 digits, more when needed).
 std::string frameFileName(int frame);
 
-/// Every `frame_<digits>.png` in `dir`, sorted by frame number. Other files
+/// Every `frame_<digits>.png` in `dir`, sorted by frame number; the digits
+/// may have any width (`frame_0000000007.png` is frame 7). Other files
 /// (temporaries, logs) are ignored. Throws Error(BadInput) when `dir` is not a
-/// directory.
+/// directory, when two files name one frame, and when a frame number is beyond
+/// the largest frame flypath writes (2147483647), naming the file.
 std::vector<FrameFile> scanFrames(const std::filesystem::path& dir);
 
-/// Frame numbers missing between the first and the last frame of `frames`.
-std::vector<int> missingFrames(const std::vector<FrameFile>& frames);
+/// The gaps between the first and the last frame of `frames` (sorted by
+/// number), one range per gap however long: memory grows with the number of
+/// files, never with the frame numbers.
+std::vector<FrameRange> missingFrames(const std::vector<FrameFile>& frames);
 
 /// `count` indices spread evenly over 0 .. total-1, first and last included
 /// (all of them when total <= count).

@@ -41,6 +41,26 @@ void parseImageSize(std::string_view text, int& width, int& height) {
     height = h;
 }
 
+long long countFrames(const std::vector<FrameRange>& ranges) {
+    long long count = 0;
+    for (const FrameRange& r : ranges)
+        count += static_cast<long long>(r.last) - r.first + 1;
+    return count;
+}
+
+std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size_t maxShown) {
+    std::string text;
+    for (std::size_t i = 0; i < ranges.size() && i < maxShown; ++i) {
+        text += i ? ", " : "";
+        text += std::to_string(ranges[i].first);
+        if (ranges[i].last != ranges[i].first)
+            text += "-" + std::to_string(ranges[i].last);
+    }
+    if (ranges.size() > maxShown)
+        text += ", ...";
+    return text;
+}
+
 std::vector<int> allFrames(int frameCount) {
     std::vector<int> frames(static_cast<size_t>(std::max(frameCount, 0)));
     for (size_t i = 0; i < frames.size(); ++i)

@@ -1,7 +1,8 @@
 #pragma once
 /// Frame selections as render farms and compositors write them (`--frames`),
-/// and image sizes (`--size`).
+/// ranges of frames, and image sizes (`--size`).
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,19 @@ std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
 /// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1. Throws
 /// Error(BadInput) naming the text.
 void parseImageSize(std::string_view text, int& width, int& height);
+
+/// Consecutive frame numbers `first` .. `last`, both included.
+struct FrameRange {
+    int first = 0;
+    int last = 0;
+    bool operator==(const FrameRange& o) const { return first == o.first && last == o.last; }
+};
+
+/// How many frames `ranges` hold in all.
+long long countFrames(const std::vector<FrameRange>& ranges);
+
+/// `3-7, 12, 20-99`: at most `maxShown` ranges, then `, ...`.
+std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size_t maxShown);
 
 /// Every frame 0 .. frameCount-1.
 std::vector<int> allFrames(int frameCount);
