@@ -1,4 +1,6 @@
 #include <exception>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -77,4 +79,55 @@ TEST_CASE("two concurrent runs with disjoint frames keep each other's entries", 
     CHECK(merged.frames().size() == 60);
     for (int frame = 0; frame < 60; ++frame)
         CHECK(merged.find(frame) != nullptr);
+}
+
+TEST_CASE("a damaged entry is left out and named, the others are kept", "[render]") {
+    // One bad entry used to discard the whole manifest (every frame re-rendered).
+    const std::string text = R"({"flypath_manifest": 1, "hash": "fnv1a-64", "frames": {
+        "0": {"hash": "0123456789abcdef", "cpu_seconds": 0.25},
+        "1": {"cpu_seconds": 0.5},
+        "x": {"hash": "0123456789abcdef"},
+        "-3": {"hash": "0123456789abcdef"},
+        "99999999999": {"hash": "0123456789abcdef"},
+        "4": {"hash": "0123\"456789abcde"},
+        "5": {"hash": "0123456789abcdef", "cpu_seconds": ".nan"},
+        "6": [1, 2],
+        "7": {"hash": "fedcba9876543210"}}})";
+    const RenderManifest manifest = RenderManifest::parse(text, "m.json");
+    REQUIRE(manifest.frames().size() == 2);
+    CHECK(manifest.find(0)->hash == "0123456789abcdef");
+    CHECK(manifest.find(7)->hash == "fedcba9876543210");
+    CHECK(manifest.dropped() == std::vector<std::string>{
+                                    "frame 1: no hash",
+                                    "'x' is not a frame number",
+                                    "'-3' is not a frame number",
+                                    "'99999999999' is not a frame number",
+                                    "frame 4: hash '0123\"456789abcde' is not 16 hex digits",
+                                    "frame 5: cpu_seconds is not a number >= 0",
+                                    "frame 6: not an object",
+                                });
+    CHECK(describeDroppedEntries(manifest, "out/manifest.json") ==
+          "out/manifest.json: left out 7 damaged entries (frame 1: no hash, 'x' is not a frame "
+          "number, '-3' is not a frame number, '99999999999' is not a frame number, frame 4: "
+          "hash '0123\"456789abcde' is not 16 hex digits, ...); their frames render again");
+    CHECK(describeDroppedEntries(RenderManifest::parse(manifest.toJson(), "m.json"), "m.json")
+              .empty());
+}
+
+TEST_CASE("a manifest of another version is refused and never overwritten", "[render]") {
+    const std::string future = R"({"flypath_manifest": 99, "frames": {}})";
+    CHECK_THROWS_AS(RenderManifest::parse(future, "m.json"), UnknownManifestVersion);
+    CHECK_THROWS_WITH(RenderManifest::parse(future, "m.json"),
+                      Catch::Contains("'m.json' is a render manifest of version 99") &&
+                          Catch::Contains("reads and writes version 1 only"));
+    CHECK_THROWS_AS(RenderManifest::parse(R"({"flypath_manifest": "one", "frames": {}})", "m"),
+                    UnknownManifestVersion);
+
+    const auto dir = test::freshOutputDir("manifest_future");
+    { std::ofstream(manifestFile(dir)) << future; }
+    CHECK_THROWS_AS(commitManifestEntry(dir, 3, {ContentHash().hex(), 0.0}),
+                    UnknownManifestVersion);
+    std::ifstream in(manifestFile(dir));
+    const std::string kept{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    CHECK(kept == future);
 }

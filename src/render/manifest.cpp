@@ -5,8 +5,12 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 #include <yaml-cpp/yaml.h>
@@ -22,6 +26,62 @@ fs::path manifestFile(const fs::path& outDir) {
     return outDir / "manifest.json";
 }
 
+namespace {
+
+/// A whole non-negative decimal number that fits an int: digits only.
+std::optional<int> frameNumber(const std::string& text) {
+    int value = 0;
+    if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+        return std::nullopt;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size())
+        return std::nullopt;
+    return value;
+}
+
+/// ContentHash::hex(): 16 lowercase hex digits (also what keeps toJson's
+/// unescaped strings valid JSON).
+bool isContentHash(const std::string& text) {
+    return text.size() == 16 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+/// The entry for one frame, or why it is not one.
+std::optional<ManifestEntry> readEntry(const YAML::Node& value, std::string& problem) {
+    if (!value.IsMap()) {
+        problem = "not an object";
+        return std::nullopt;
+    }
+    const YAML::Node hash = value["hash"];
+    if (!hash || !hash.IsScalar()) {
+        problem = "no hash";
+        return std::nullopt;
+    }
+    if (!isContentHash(hash.Scalar())) {
+        problem = "hash '" + hash.Scalar().substr(0, 40) + "' is not 16 hex digits";
+        return std::nullopt;
+    }
+    ManifestEntry entry;
+    entry.hash = hash.Scalar();
+    if (const YAML::Node cpu = value["cpu_seconds"]) {
+        double seconds = -1.0;
+        if (cpu.IsScalar()) {
+            const std::string& text = cpu.Scalar();
+            char* end = nullptr;
+            seconds = std::strtod(text.c_str(), &end);
+            if (text.empty() || end != text.c_str() + text.size())
+                seconds = -1.0;
+        }
+        if (!std::isfinite(seconds) || seconds < 0.0) {
+            problem = "cpu_seconds is not a number >= 0";
+            return std::nullopt;
+        }
+        entry.cpuSeconds = seconds;
+    }
+    return entry;
+}
+
+}  // namespace
+
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
     RenderManifest manifest;
     try {
@@ -30,22 +90,50 @@ RenderManifest RenderManifest::parse(const std::string& text, const std::string&
             !root["frames"].IsMap()) {
             throw Error(ExitCode::IoError, "'" + origin + "' is not a flypath render manifest");
         }
+        const YAML::Node version = root["flypath_manifest"];
+        const std::string versionText = version.IsScalar() ? version.Scalar() : "?";
+        if (versionText != std::to_string(kManifestVersion)) {
+            throw UnknownManifestVersion(
+                "'" + origin + "' is a render manifest of version " + versionText.substr(0, 40) +
+                "; this flypath reads and writes version " + std::to_string(kManifestVersion) +
+                " only: render into another folder, or delete the file to render every frame "
+                "again");
+        }
         for (const auto& item : root["frames"]) {
-            const int frame = item.first.as<int>();
-            ManifestEntry entry;
-            entry.hash = item.second["hash"].as<std::string>();
-            if (item.second["cpu_seconds"]) {
-                entry.cpuSeconds = item.second["cpu_seconds"].as<double>();
+            const std::string key = item.first.IsScalar() ? item.first.Scalar() : "?";
+            const std::optional<int> frame = frameNumber(key);
+            if (!frame) {
+                manifest.dropped_.push_back("'" + key.substr(0, 40) + "' is not a frame number");
+                continue;
             }
-            if (frame < 0)
-                throw Error(ExitCode::IoError, "negative frame");
-            manifest.frames_[frame] = entry;
+            const std::string name = "frame " + std::to_string(*frame);
+            std::string problem;
+            const std::optional<ManifestEntry> entry = readEntry(item.second, problem);
+            if (!entry) {
+                manifest.dropped_.push_back(name + ": " + problem);
+            } else if (!manifest.frames_.emplace(*frame, *entry).second) {
+                manifest.dropped_.push_back(name + ": given twice (the first kept)");
+            }
         }
     } catch (const YAML::Exception& e) {
         throw Error(ExitCode::IoError,
                     "'" + origin + "' is not a valid render manifest: " + e.what());
     }
     return manifest;
+}
+
+std::string describeDroppedEntries(const RenderManifest& manifest, const fs::path& file) {
+    const std::vector<std::string>& dropped = manifest.dropped();
+    if (dropped.empty())
+        return "";
+    constexpr std::size_t kShown = 5;
+    std::string text = file.string() + ": left out " + std::to_string(dropped.size()) +
+                       (dropped.size() == 1 ? " damaged entry (" : " damaged entries (");
+    for (std::size_t i = 0; i < dropped.size() && i < kShown; ++i)
+        text += (i ? ", " : "") + dropped[i];
+    text += dropped.size() > kShown ? ", ...)" : ")";
+    return text +
+           (dropped.size() == 1 ? "; its frame renders again" : "; their frames render again");
 }
 
 RenderManifest RenderManifest::load(const fs::path& file) {
@@ -106,6 +194,8 @@ RenderManifest commitManifestEntries(const fs::path& outDir,
     RenderManifest manifest;
     try {
         manifest = RenderManifest::load(manifestFile(outDir));
+    } catch (const UnknownManifestVersion&) {
+        throw;  // never overwrite another version's manifest
     } catch (const Error&) {
         // A damaged manifest only costs re-renders: start again from these entries.
     }

@@ -11,8 +11,22 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
+
+#include "core/error.h"
 
 namespace flypath {
+
+/// The `flypath_manifest` version this flypath reads and writes.
+constexpr int kManifestVersion = 1;
+
+/// A manifest of another version (a newer flypath's): refused, so that it is
+/// never overwritten with a version this flypath knows. Exit code BadInput.
+class UnknownManifestVersion : public Error {
+  public:
+    explicit UnknownManifestVersion(const std::string& message)
+        : Error(ExitCode::BadInput, message) {}
+};
 
 /// What the manifest remembers about one finished frame.
 struct ManifestEntry {
@@ -23,7 +37,12 @@ struct ManifestEntry {
 class RenderManifest {
   public:
     /// Parses manifest JSON (read with yaml-cpp, which accepts JSON). Throws
-    /// Error(IoError) naming `origin` when it is not a flypath manifest.
+    /// Error(IoError) naming `origin` when it is not a flypath manifest (not
+    /// JSON, no `flypath_manifest`, no `frames` map), UnknownManifestVersion
+    /// when `flypath_manifest` is not kManifestVersion. A damaged entry (a key
+    /// that is not a frame number, a hash that is not 16 hex digits, a
+    /// cpu_seconds that is not a finite number >= 0, a frame given twice) is
+    /// left out and described in dropped(); the other entries are kept.
     static RenderManifest parse(const std::string& text, const std::string& origin);
     /// Loads `file`; a missing file is an empty manifest.
     static RenderManifest load(const std::filesystem::path& file);
@@ -35,10 +54,18 @@ class RenderManifest {
     const ManifestEntry* find(int frame) const;
     void set(int frame, ManifestEntry entry) { frames_[frame] = std::move(entry); }
     const std::map<int, ManifestEntry>& frames() const { return frames_; }
+    /// What parse() left out, one text per entry (e.g. "frame 7: no hash").
+    const std::vector<std::string>& dropped() const { return dropped_; }
 
   private:
     std::map<int, ManifestEntry> frames_;
+    std::vector<std::string> dropped_;
 };
+
+/// "FILE: left out 2 damaged entries (frame 7: no hash, ...); their frames
+/// render again", naming at most five; empty when nothing was dropped.
+std::string describeDroppedEntries(const RenderManifest& manifest,
+                                   const std::filesystem::path& file);
 
 /// An exclusive flock on `OUTDIR/.lock`, held for the object's lifetime.
 class OutputDirLock {
@@ -57,7 +84,9 @@ std::filesystem::path manifestFile(const std::filesystem::path& outDir);
 
 /// Under the lock: reads the manifest on disk, sets `frame` to `entry`, and
 /// writes it back atomically. Other frames' entries, including those another
-/// run wrote meanwhile, are kept. Returns the merged manifest.
+/// run wrote meanwhile, are kept; a damaged file is replaced. Throws
+/// UnknownManifestVersion (writing nothing) for another version's manifest.
+/// Returns the merged manifest.
 RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int frame,
                                    const ManifestEntry& entry);
 

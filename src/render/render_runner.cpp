@@ -297,9 +297,14 @@ class RenderRunner::Session {
         RenderManifest manifest;
         try {
             manifest = RenderManifest::load(manifestFile(outDir_));
+        } catch (const UnknownManifestVersion&) {
+            throw;  // refused before anything is rendered or overwritten
         } catch (const Error& e) {
             err_ << "flypath: warning: " << e.what() << "; rendering every frame again\n";
         }
+        const std::string dropped = describeDroppedEntries(manifest, manifestFile(outDir_));
+        if (!dropped.empty())
+            err_ << "flypath: warning: " << dropped << "\n";
         std::vector<ReuseSource> reuse;
         for (const fs::path& dir : options_.reuseFrom) {
             try {
