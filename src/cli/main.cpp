@@ -34,8 +34,7 @@ int main(int argc, char** argv) {
     try {
         return run();
     } catch (const flypath::InputError& e) {
-        for (const auto& d : e.diagnostics())
-            std::cerr << flypath::formatDiagnostic(d) << '\n';
+        flypath::printDiagnostics(std::cerr, e.diagnostics());
         return static_cast<int>(e.code());
     } catch (const flypath::Error& e) {
         std::cerr << "flypath: error: " << e.what() << '\n';

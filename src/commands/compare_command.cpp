@@ -50,8 +50,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     const std::vector<OrientationMode> modes = parseCompareModes(options.modes);
     std::vector<Diagnostic> warnings;
     const CameraPath path = loadPathFileOrThrow(options.pathFile, &warnings);
-    for (const Diagnostic& d : warnings)
-        err << formatDiagnostic(d) << '\n';
+    printDiagnostics(err, warnings);
     const fs::path outDir = compareOutDir(options);
     const fs::path reportDir = outDir / CompareFiles::reportDir;
 

@@ -57,8 +57,7 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
                              RenderOptions render, std::ostream& err) {
     std::vector<Diagnostic> warnings;
     CameraPath path = loadPathFileForMode(pathFile, orientation, &warnings);
-    for (const Diagnostic& d : warnings)
-        err << formatDiagnostic(d) << '\n';
+    printDiagnostics(err, warnings);
 
     if (!size.empty()) {
         int width = 0;

@@ -1,6 +1,7 @@
 #include "core/error.h"
 
 #include <algorithm>
+#include <ostream>
 
 namespace flypath {
 
@@ -12,6 +13,11 @@ std::string formatDiagnostic(const Diagnostic& d) {
     out += d.severity == Severity::Error ? ": error: " : ": warning: ";
     out += d.message;
     return out;
+}
+
+void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics) {
+    for (const Diagnostic& d : diagnostics)
+        out << formatDiagnostic(d) << '\n';
 }
 
 bool hasErrors(const std::vector<Diagnostic>& diagnostics) {

@@ -2,6 +2,7 @@
 /// Errors and diagnostics shared by every stage. Library code throws or returns
 /// these; only the command layer turns them into a message and an exit code.
 
+#include <iosfwd>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct Diagnostic {
 
 /// `FILE:LINE:COL: error: message` (or without LINE:COL when unknown).
 std::string formatDiagnostic(const Diagnostic& d);
+
+/// Prints each diagnostic as formatDiagnostic does, one per line.
+void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics);
 
 /// True when any diagnostic is an error.
 bool hasErrors(const std::vector<Diagnostic>& diagnostics);

@@ -6,4 +6,5 @@ target_sources(flypath_core PRIVATE
     arc_length.cpp
     path_report.cpp
     sampling.cpp
-    suggest.cpp)
+    suggest.cpp
+    yaml_reader.cpp)

@@ -3,15 +3,15 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
-#include <cstdlib>
-#include <fstream>
 #include <optional>
-#include <ostream>
 #include <sstream>
 
+#include "core/atomic_file.h"
 #include "path/path_checks.h"
 #include "path/suggest.h"
+#include "path/yaml_reader.h"
 
 namespace flypath {
 namespace {
@@ -25,40 +25,6 @@ const std::vector<std::string> kOrientationFields{"look_at", "quaternion", "eule
 const std::vector<std::string> kEulerFields{"order", "degrees"};
 const std::vector<std::string> kAxisAngleFields{"axis", "degrees"};
 
-/// Collects diagnostics with 1-based locations from yaml-cpp's 0-based marks.
-class Reporter {
-  public:
-    explicit Reporter(std::string file) : file_(std::move(file)) {}
-
-    SourceLocation at(const YAML::Mark& mark) const {
-        SourceLocation where;
-        where.file = file_;
-        if (mark.line >= 0 && mark.column >= 0) {
-            where.line = mark.line + 1;
-            where.column = mark.column + 1;
-        }
-        return where;
-    }
-    void error(const YAML::Mark& mark, std::string message) {
-        diagnostics_.push_back({Severity::Error, at(mark), std::move(message)});
-    }
-    bool hasErrors() const { return flypath::hasErrors(diagnostics_); }
-    std::size_t errorCount() const {
-        return static_cast<std::size_t>(
-            std::count_if(diagnostics_.begin(), diagnostics_.end(),
-                          [](const Diagnostic& d) { return d.severity == Severity::Error; }));
-    }
-    std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
-
-  private:
-    std::string file_;
-    std::vector<Diagnostic> diagnostics_;
-};
-
-std::string quote(const std::string& s) {
-    return "'" + s + "'";
-}
-
 std::string formatNumber(double v) {
     std::ostringstream s;
     s.precision(10);
@@ -68,178 +34,6 @@ std::string formatNumber(double v) {
 
 std::string formatVec(const Vec3& v) {
     return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
-}
-
-/// What a node is, for "expected X, got Y" messages.
-std::string kindOf(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull())
-        return "nothing";
-    if (node.IsSequence())
-        return "a list";
-    if (node.IsMap())
-        return "a map";
-    if (node.Tag() == "!")
-        return "the quoted text \"" + node.Scalar() + "\"";
-    return quote(node.Scalar());
-}
-
-/// A null node's mark points past it (at the next token), so messages about a
-/// missing value go to its field name instead.
-YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback) {
-    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0)
-        return fallback;
-    return value.Mark();
-}
-
-/// One field of a YAML map.
-struct Field {
-    std::string name;
-    YAML::Node key;
-    YAML::Node value;
-    YAML::Mark keyMark() const { return key.Mark(); }
-    YAML::Mark valueMark() const { return markOf(value, key.Mark()); }
-};
-
-/// The fields of a map, with unknown names (and a did-you-mean) and
-/// duplicates reported.
-class Fields {
-  public:
-    Fields(const YAML::Node& map, const std::string& context,
-           const std::vector<std::string>& allowed, Reporter& reporter) {
-        for (auto it = map.begin(); it != map.end(); ++it) {
-            const YAML::Node key = it->first;
-            if (!key.IsScalar()) {
-                reporter.error(key.Mark(), "a field name must be a plain word, got " + kindOf(key) +
-                                               " " + context);
-                continue;
-            }
-            const std::string name = key.Scalar();
-            if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
-                std::string message = "unknown field " + quote(name) + " " + context;
-                const std::string suggestion = closestMatch(name, allowed);
-                if (!suggestion.empty())
-                    message += "; did you mean " + quote(suggestion) + "?";
-                message += " (allowed: " + joinNames(allowed) + ")";
-                reporter.error(key.Mark(), message);
-                continue;
-            }
-            if (const Field* first = find(name)) {
-                reporter.error(key.Mark(), "duplicate field " + quote(name) + " " + context +
-                                               " (first given at line " +
-                                               std::to_string(first->keyMark().line + 1) + ")");
-                continue;
-            }
-            fields_.push_back({name, key, it->second});
-        }
-    }
-
-    const Field* find(const std::string& name) const {
-        for (const Field& f : fields_) {
-            if (f.name == name)
-                return &f;
-        }
-        return nullptr;
-    }
-    const std::vector<Field>& all() const { return fields_; }
-
-  private:
-    std::vector<Field> fields_;
-};
-
-bool isNonFiniteSpelling(std::string text) {
-    for (char& c : text)
-        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (!text.empty() && (text[0] == '+' || text[0] == '-'))
-        text.erase(0, 1);
-    return text == ".inf" || text == ".nan" || text == "inf" || text == "nan" || text == "infinity";
-}
-
-/// A finite number, or an error naming `what` at `mark`.
-std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
-                                 const std::string& what, Reporter& r) {
-    if (!node.IsDefined() || node.IsNull()) {
-        r.error(mark, what + " has no value; expected a number");
-        return std::nullopt;
-    }
-    if (!node.IsScalar() || node.Tag() == "!") {
-        r.error(mark, what + " must be a number, got " + kindOf(node));
-        return std::nullopt;
-    }
-    const std::string& text = node.Scalar();
-    if (isNonFiniteSpelling(text)) {
-        r.error(mark, what + " must be a finite number, got " + text);
-        return std::nullopt;
-    }
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size()) {
-        r.error(mark, what + " must be a number, got " + quote(text));
-        return std::nullopt;
-    }
-    if (!std::isfinite(value)) {
-        r.error(mark, what + " must be a finite number, got " + text + " (out of range)");
-        return std::nullopt;
-    }
-    return value;
-}
-
-/// A list of exactly `names.size()` finite numbers, `shape` describing it.
-std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAML::Mark& mark,
-                                               const std::string& what,
-                                               const std::vector<std::string>& names,
-                                               const std::string& shape, Reporter& r) {
-    if (!node.IsDefined() || node.IsNull()) {
-        r.error(mark, what + " has no value; expected " + shape);
-        return std::nullopt;
-    }
-    if (!node.IsSequence()) {
-        r.error(mark, what + " must be " + shape + ", got " + kindOf(node));
-        return std::nullopt;
-    }
-    if (node.size() != names.size()) {
-        r.error(mark, what + " must be " + shape + ", got " + std::to_string(node.size()) +
-                          (node.size() == 1 ? " value" : " values"));
-        return std::nullopt;
-    }
-    std::vector<double> values;
-    bool ok = true;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        const YAML::Node element = node[i];
-        const std::optional<double> v =
-            readNumber(element, markOf(element, mark), names[i] + " of " + what, r);
-        ok = ok && v.has_value();
-        values.push_back(v.value_or(0.0));
-    }
-    if (!ok)
-        return std::nullopt;
-    return values;
-}
-
-std::optional<Vec3> readVec3(const Field& f, const std::string& what, Reporter& r) {
-    const auto v = readNumbers(f.value, f.valueMark(), what, {"x", "y", "z"}, "[x, y, z]", r);
-    if (!v)
-        return std::nullopt;
-    return Vec3((*v)[0], (*v)[1], (*v)[2]);
-}
-
-std::optional<std::string> readText(const Field& f, const std::string& what, Reporter& r) {
-    if (!f.value.IsDefined() || f.value.IsNull()) {
-        r.error(f.keyMark(), what + " has no value");
-        return std::nullopt;
-    }
-    if (!f.value.IsScalar()) {
-        r.error(f.valueMark(), what + " must be a single word or name, got " + kindOf(f.value));
-        return std::nullopt;
-    }
-    return f.value.Scalar();
-}
-
-/// A map, or an error ("must be a map of ...").
-bool expectMap(const Field& f, const std::string& what, const std::string& contents, Reporter& r) {
-    if (f.value.IsMap())
-        return true;
-    r.error(f.valueMark(), what + " must be a map {" + contents + "}, got " + kindOf(f.value));
-    return false;
 }
 
 std::vector<std::string> eulerSequenceNames() {
@@ -277,33 +71,18 @@ std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string
     return std::nullopt;
 }
 
-template <class Mode>
-std::vector<std::string> modeNames(const std::vector<Mode>& modes) {
-    std::vector<std::string> names;
-    for (Mode m : modes)
-        names.emplace_back(toString(m));
-    return names;
-}
-
-/// Reads an enum value by name, listing the allowed names on error.
-template <class Mode, class Parse>
-std::optional<Mode> readEnum(const Field& f, const std::string& what, const std::vector<Mode>& all,
-                             Parse parse, Reporter& r) {
-    const std::optional<std::string> text = readText(f, what, r);
-    if (!text)
-        return std::nullopt;
-    Mode mode{};
-    if (parse(*text, mode))
-        return mode;
-    const std::vector<std::string> names = modeNames(all);
-    std::string message = "unknown " + what + " " + quote(*text);
-    const std::string suggestion = closestMatch(*text, names);
-    if (!suggestion.empty())
-        message += "; did you mean " + quote(suggestion) + "?";
-    message += " Allowed: " + joinNames(names);
-    r.error(f.valueMark(), message);
-    return std::nullopt;
-}
+/// What parsing one key of 'keys' shares with its parts and with the next key.
+struct KeyState {
+    /// The last key whose time was read, named in "not after" messages.
+    struct TimedKey {
+        double time = 0.0;
+        std::string name;     ///< "key 2"
+        std::string written;  ///< as the file gave it: "time 1.5" or "frame 36 (1.5 s)"
+        int line = 0;
+    };
+    std::optional<TimedKey> previous;
+    bool positionValid = false;  ///< this key's position was read
+};
 
 /// Turns a YAML document into a CameraPath, collecting every problem.
 class PathParser {
@@ -451,8 +230,9 @@ class PathParser {
                                         kindOf(f.value));
             return;
         }
+        KeyState state;
         for (std::size_t i = 0; i < f.value.size(); ++i) {
-            parseKey(f.value[i], i, f.valueMark());
+            parseKey(f.value[i], i, f.valueMark(), state);
         }
         if (f.value.size() < 2) {
             r_.error(f.keyMark(),
@@ -460,7 +240,8 @@ class PathParser {
         }
     }
 
-    void parseKey(const YAML::Node& node, std::size_t index, const YAML::Mark& listMark) {
+    void parseKey(const YAML::Node& node, std::size_t index, const YAML::Mark& listMark,
+                  KeyState& state) {
         const std::string name = "key " + std::to_string(index);
         const YAML::Mark mark = markOf(node, listMark);
         Keyframe key;
@@ -474,18 +255,18 @@ class PathParser {
             return;
         }
         const Fields fields(node, "in " + name, kKeyFields, r_);
-        parseKeyTime(fields, name, mark, key);
+        parseKeyTime(fields, name, mark, key, state);
 
         if (const Field* f = fields.find("position")) {
             if (auto p = readVec3(*f, "'position'", r_)) {
                 key.position = *p;
-                positionValid_ = true;
+                state.positionValid = true;
             } else {
-                positionValid_ = false;
+                state.positionValid = false;
             }
         } else {
             r_.error(mark, name + " has no 'position' [x, y, z]");
-            positionValid_ = false;
+            state.positionValid = false;
         }
 
         if (const Field* f = fields.find("fov")) {
@@ -527,14 +308,14 @@ class PathParser {
         // Parse every form given, so that each one's own problems are reported;
         // the first one is the key's orientation.
         for (std::size_t j = forms.size(); j-- > 0;) {
-            parseOrientation(*forms[j], up, name, key);
+            parseOrientation(*forms[j], up, name, state.positionValid, key);
         }
         path_.keys.push_back(key);
         keyHasForm_.push_back(!forms.empty());
     }
 
     void parseKeyTime(const Fields& fields, const std::string& name, const YAML::Mark& mark,
-                      Keyframe& key) {
+                      Keyframe& key, KeyState& state) {
         const Field* time = fields.find("time");
         const Field* frame = fields.find("frame");
         if (time && frame) {
@@ -572,20 +353,19 @@ class PathParser {
         if (!t)
             return;
         key.time = *t;
-        if (previousTime_ && *t <= *previousTime_) {
-            r_.error(f.valueMark(), name + ": " + written + " is not after " + previousName_ +
-                                        "'s " + previousWritten_ + " (line " +
-                                        std::to_string(previousLine_) +
+        if (state.previous && *t <= state.previous->time) {
+            r_.error(f.valueMark(), name + ": " + written + " is not after " +
+                                        state.previous->name + "'s " + state.previous->written +
+                                        " (line " + std::to_string(state.previous->line) +
                                         "); key times must strictly increase");
         }
-        previousTime_ = *t;
-        previousName_ = name;
-        previousWritten_ = written;
-        previousLine_ = f.valueMark().line + 1;
+        state.previous = KeyState::TimedKey{*t, name, written, f.valueMark().line + 1};
     }
 
     /// Sets key.orientation (and the form's extra data) from one form.
-    void parseOrientation(const Field& f, const Field* up, const std::string& name, Keyframe& key) {
+    /// `positionValid`: the key's position was read, so a look_at target can be checked against it.
+    void parseOrientation(const Field& f, const Field* up, const std::string& name,
+                          bool positionValid, Keyframe& key) {
         if (f.name == "quaternion") {
             const auto q = readNumbers(f.value, f.valueMark(), "'quaternion'", {"w", "x", "y", "z"},
                                        "[w, x, y, z]", r_);
@@ -663,7 +443,7 @@ class PathParser {
             key.lookAt = *target;
             key.up = *upVector;
             key.form = OrientationForm::LookAt;
-            if (!positionValid_)
+            if (!positionValid)
                 return;
             const Vec3 forward = *target - key.position;
             const double scale = std::max({1.0, glm::length(*target), glm::length(key.position)});
@@ -697,11 +477,6 @@ class PathParser {
     CameraPath path_;
     std::vector<bool> keyHasForm_;
     bool eulerOrderGiven_ = false;
-    bool positionValid_ = false;
-    std::optional<double> previousTime_;
-    std::string previousName_;
-    std::string previousWritten_;
-    int previousLine_ = 0;
 };
 
 void sortByLocation(std::vector<Diagnostic>& diagnostics) {
@@ -747,22 +522,26 @@ PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem:
 }
 
 PathLoadResult loadPathFile(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
     std::error_code ec;
-    if (!in || std::filesystem::is_directory(file, ec)) {
-        PathLoadResult result;
-        result.path.file = file;
-        SourceLocation where;
-        where.file = file.string();
-        result.diagnostics.push_back({Severity::Error, where,
-                                      std::filesystem::exists(file, ec)
-                                          ? "cannot read the path file"
-                                          : "the path file does not exist"});
-        return result;
+    std::optional<std::string> text;
+    if (!std::filesystem::is_directory(file, ec)) {
+        try {
+            text = readWholeFile(file);
+        } catch (const Error&) {
+            // Reported below as a diagnostic of the file, like its other problems.
+        }
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parsePathText(text.str(), file);
+    if (text)
+        return parsePathText(*text, file);
+    PathLoadResult result;
+    result.path.file = file;
+    SourceLocation where;
+    where.file = file.string();
+    result.diagnostics.push_back({Severity::Error, where,
+                                  std::filesystem::exists(file, ec)
+                                      ? "cannot read the path file"
+                                      : "the path file does not exist"});
+    return result;
 }
 
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,
@@ -796,11 +575,6 @@ CameraPath loadPathFileForMode(const std::filesystem::path& file,
             warnings->push_back(std::move(d));
     }
     return path;
-}
-
-void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics) {
-    for (const Diagnostic& d : diagnostics)
-        out << formatDiagnostic(d) << '\n';
 }
 
 }  // namespace flypath

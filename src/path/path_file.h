@@ -3,7 +3,6 @@
 /// collected with its location; errors make the load fail as a whole.
 
 #include <filesystem>
-#include <iosfwd>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,8 +44,5 @@ CameraPath loadPathFileForMode(const std::filesystem::path& file,
 /// keys within 5 degrees of gimbal lock under `euler`, and `speed: constant`
 /// on segments without length. Each carries the location of the key concerned.
 std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode mode);
-
-/// Prints each diagnostic as `FILE:LINE:COL: error: message`, one per line.
-void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnostics);
 
 }  // namespace flypath

@@ -1,0 +1,180 @@
+#include "path/yaml_reader.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+
+namespace flypath {
+
+SourceLocation Reporter::at(const YAML::Mark& mark) const {
+    SourceLocation where;
+    where.file = file_;
+    if (mark.line >= 0 && mark.column >= 0) {
+        where.line = mark.line + 1;
+        where.column = mark.column + 1;
+    }
+    return where;
+}
+
+void Reporter::error(const YAML::Mark& mark, std::string message) {
+    diagnostics_.push_back({Severity::Error, at(mark), std::move(message)});
+}
+
+std::string quote(const std::string& s) {
+    return "'" + s + "'";
+}
+
+std::string kindOf(const YAML::Node& node) {
+    if (!node.IsDefined() || node.IsNull())
+        return "nothing";
+    if (node.IsSequence())
+        return "a list";
+    if (node.IsMap())
+        return "a map";
+    if (node.Tag() == "!")
+        return "the quoted text \"" + node.Scalar() + "\"";
+    return quote(node.Scalar());
+}
+
+YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback) {
+    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0)
+        return fallback;
+    return value.Mark();
+}
+
+Fields::Fields(const YAML::Node& map, const std::string& context,
+               const std::vector<std::string>& allowed, Reporter& reporter) {
+    for (auto it = map.begin(); it != map.end(); ++it) {
+        const YAML::Node key = it->first;
+        if (!key.IsScalar()) {
+            reporter.error(key.Mark(),
+                           "a field name must be a plain word, got " + kindOf(key) + " " + context);
+            continue;
+        }
+        const std::string name = key.Scalar();
+        if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+            std::string message = "unknown field " + quote(name) + " " + context;
+            const std::string suggestion = closestMatch(name, allowed);
+            if (!suggestion.empty())
+                message += "; did you mean " + quote(suggestion) + "?";
+            message += " (allowed: " + joinNames(allowed) + ")";
+            reporter.error(key.Mark(), message);
+            continue;
+        }
+        if (const Field* first = find(name)) {
+            reporter.error(key.Mark(), "duplicate field " + quote(name) + " " + context +
+                                           " (first given at line " +
+                                           std::to_string(first->keyMark().line + 1) + ")");
+            continue;
+        }
+        fields_.push_back({name, key, it->second});
+    }
+}
+
+const Field* Fields::find(const std::string& name) const {
+    for (const Field& f : fields_) {
+        if (f.name == name)
+            return &f;
+    }
+    return nullptr;
+}
+
+namespace {
+
+bool isNonFiniteSpelling(std::string text) {
+    for (char& c : text)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!text.empty() && (text[0] == '+' || text[0] == '-'))
+        text.erase(0, 1);
+    return text == ".inf" || text == ".nan" || text == "inf" || text == "nan" || text == "infinity";
+}
+
+}  // namespace
+
+std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
+                                 const std::string& what, Reporter& r) {
+    if (!node.IsDefined() || node.IsNull()) {
+        r.error(mark, what + " has no value; expected a number");
+        return std::nullopt;
+    }
+    if (!node.IsScalar() || node.Tag() == "!") {
+        r.error(mark, what + " must be a number, got " + kindOf(node));
+        return std::nullopt;
+    }
+    const std::string& text = node.Scalar();
+    if (isNonFiniteSpelling(text)) {
+        r.error(mark, what + " must be a finite number, got " + text);
+        return std::nullopt;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (text.empty() || end != text.c_str() + text.size()) {
+        r.error(mark, what + " must be a number, got " + quote(text));
+        return std::nullopt;
+    }
+    if (!std::isfinite(value)) {
+        r.error(mark, what + " must be a finite number, got " + text + " (out of range)");
+        return std::nullopt;
+    }
+    return value;
+}
+
+std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAML::Mark& mark,
+                                               const std::string& what,
+                                               const std::vector<std::string>& names,
+                                               const std::string& shape, Reporter& r) {
+    if (!node.IsDefined() || node.IsNull()) {
+        r.error(mark, what + " has no value; expected " + shape);
+        return std::nullopt;
+    }
+    if (!node.IsSequence()) {
+        r.error(mark, what + " must be " + shape + ", got " + kindOf(node));
+        return std::nullopt;
+    }
+    if (node.size() != names.size()) {
+        r.error(mark, what + " must be " + shape + ", got " + std::to_string(node.size()) +
+                          (node.size() == 1 ? " value" : " values"));
+        return std::nullopt;
+    }
+    std::vector<double> values;
+    bool ok = true;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        const YAML::Node element = node[i];
+        const std::optional<double> v =
+            readNumber(element, markOf(element, mark), names[i] + " of " + what, r);
+        ok = ok && v.has_value();
+        values.push_back(v.value_or(0.0));
+    }
+    if (!ok)
+        return std::nullopt;
+    return values;
+}
+
+std::optional<Vec3> readVec3(const Field& f, const std::string& what, Reporter& r) {
+    const auto v = readNumbers(f.value, f.valueMark(), what, {"x", "y", "z"}, "[x, y, z]", r);
+    if (!v)
+        return std::nullopt;
+    return Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+std::optional<std::string> readText(const Field& f, const std::string& what, Reporter& r) {
+    if (!f.value.IsDefined() || f.value.IsNull()) {
+        r.error(f.keyMark(), what + " has no value");
+        return std::nullopt;
+    }
+    if (!f.value.IsScalar()) {
+        r.error(f.valueMark(), what + " must be a single word or name, got " + kindOf(f.value));
+        return std::nullopt;
+    }
+    return f.value.Scalar();
+}
+
+bool expectMap(const Field& f, const std::string& what, const std::string& contents, Reporter& r) {
+    if (f.value.IsMap())
+        return true;
+    r.error(f.valueMark(), what + " must be a map {" + contents + "}, got " + kindOf(f.value));
+    return false;
+}
+
+}  // namespace flypath
