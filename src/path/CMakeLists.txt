@@ -7,4 +7,5 @@ target_sources(flypath_core PRIVATE
     path_report.cpp
     sampling.cpp
     suggest.cpp
-    yaml_documents.cpp)
+    yaml_documents.cpp
+    yaml_reader.cpp)
