@@ -8,9 +8,10 @@
 #include <optional>
 #include <sstream>
 
-#include "core/atomic_file.h"
+#include "core/input_file.h"
 #include "path/path_checks.h"
 #include "path/suggest.h"
+#include "path/yaml_documents.h"
 #include "path/yaml_reader.h"
 
 namespace flypath {
@@ -493,20 +494,20 @@ void sortByLocation(std::vector<Diagnostic>& diagnostics) {
 PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName) {
     PathLoadResult result;
     Reporter reporter(fileName.empty() ? std::string("<path>") : fileName.string());
-    std::vector<YAML::Node> documents;
+    YamlDocuments documents;
     try {
-        documents = YAML::LoadAll(yamlText);
+        documents = loadYamlDocuments(yamlText);  // YAML::LoadAll can loop forever
     } catch (const YAML::Exception& e) {
         reporter.error(e.mark, "YAML syntax error: " + e.msg);
         result.diagnostics = std::move(reporter.diagnostics());
         return result;
     }
-    for (std::size_t i = 1; i < documents.size(); ++i) {
-        reporter.error(markOf(documents[i], YAML::Mark()),
+    for (const YAML::Mark& other : documents.others) {
+        reporter.error(other,
                        "a path file holds one YAML document; this is another one (after '---')");
     }
     PathParser parser(reporter, fileName);
-    parser.parse(documents.empty() ? YAML::Node() : documents.front());
+    parser.parse(documents.first);
     CameraPath& path = parser.path();
 
     std::vector<Diagnostic> modeChecks =
@@ -522,26 +523,19 @@ PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem:
 }
 
 PathLoadResult loadPathFile(const std::filesystem::path& file) {
-    std::error_code ec;
-    std::optional<std::string> text;
-    if (!std::filesystem::is_directory(file, ec)) {
-        try {
-            text = readWholeFile(file);
-        } catch (const Error&) {
-            // Reported below as a diagnostic of the file, like its other problems.
-        }
+    std::string text;
+    try {
+        text = readInputFile(file, "the path file", kMaxPathFileBytes);
+    } catch (const Error& e) {
+        // A diagnostic of the file, like its other problems.
+        PathLoadResult result;
+        result.path.file = file;
+        SourceLocation where;
+        where.file = file.string();
+        result.diagnostics.push_back({Severity::Error, where, e.what()});
+        return result;
     }
-    if (text)
-        return parsePathText(*text, file);
-    PathLoadResult result;
-    result.path.file = file;
-    SourceLocation where;
-    where.file = file.string();
-    result.diagnostics.push_back({Severity::Error, where,
-                                  std::filesystem::exists(file, ec)
-                                      ? "cannot read the path file"
-                                      : "the path file does not exist"});
-    return result;
+    return parsePathText(text, file);
 }
 
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,

@@ -2,6 +2,7 @@
 /// Loading and validating path files (YAML). Every problem in a file is
 /// collected with its location; errors make the load fail as a whole.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -23,7 +24,12 @@ struct PathLoadResult {
 /// of checkPathForMode for the file's own orientation mode. `fileName` is used in messages and to
 /// resolve `scene:` relative to the file's folder.
 PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName);
-/// Reads and parses a path file. An unreadable file is an error diagnostic.
+/// The largest path file flypath reads: 64 MiB (README, "Path files").
+constexpr std::uintmax_t kMaxPathFileBytes = 64u * 1024 * 1024;
+
+/// Reads and parses a path file. A file that is missing, unreadable, not a
+/// regular file (a directory, /dev/zero, a pipe) or larger than
+/// kMaxPathFileBytes is an error diagnostic, and nothing of it is read.
 PathLoadResult loadPathFile(const std::filesystem::path& file);
 /// loadPathFile, throwing InputError when there are errors.
 CameraPath loadPathFileOrThrow(const std::filesystem::path& file,

@@ -1,0 +1,26 @@
+# Input that never ended (issue 11): each case must exit 2 with a located
+# message at once. TIMEOUT only turns a regression (a hang that grows memory
+# by ~250 MB/s) into a failure instead of a stuck suite; it times nothing.
+set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
+
+foreach(_command check sample)
+    # yaml-cpp 0.7's LoadAll looped forever on ',' (path/yaml_documents.h).
+    flypath_path_cli_test(cli.${_command}.stray-comma
+        "ARGS=${_command}|${_data}/stray-comma.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+        "STDERR_HAS=stray-comma.yaml:1:1: error: YAML syntax error: unexpected ',' that starts no value")
+    # A device was read until memory ran out.
+    flypath_path_cli_test(cli.${_command}.dev-zero
+        "ARGS=${_command}|/dev/zero" EXPECT_RC=2 STDOUT_EMPTY=ON
+        "STDERR_HAS=/dev/zero: error: the path file is not a regular file (a character device)")
+    set_tests_properties(cli.${_command}.stray-comma cli.${_command}.dev-zero
+                         PROPERTIES TIMEOUT 20)
+endforeach()
+flypath_path_cli_test(cli.check.dev-urandom
+    "ARGS=check|/dev/urandom" EXPECT_RC=2
+    "STDERR_HAS=/dev/urandom: error: the path file is not a regular file (a character device)")
+flypath_path_cli_test(cli.check.directory
+    "ARGS=check|${_data}" EXPECT_RC=2 "STDERR_HAS=error: the path file is a directory")
+flypath_path_cli_test(cli.render.stray-comma
+    "ARGS=render|${_data}/stray-comma.yaml|-o|${CMAKE_CURRENT_BINARY_DIR}/output/stray-comma"
+    EXPECT_RC=2 "STDERR_HAS=stray-comma.yaml:1:1: error: YAML syntax error")
+set_tests_properties(cli.check.dev-urandom cli.render.stray-comma PROPERTIES TIMEOUT 20)
