@@ -43,7 +43,7 @@ catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_tests.cmake OPTIONAL)
 include(cli_path.cmake)
-include(cli_input_bounds.cmake)
+include(cli_bad_inputs.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)

@@ -1,5 +1,7 @@
-# Input that never ended (issue 11): each case must exit 2 with a located
-# message at once. TIMEOUT only turns a regression (a hang that grows memory
+# Inputs that hung, exploded or were misread (issue 11).
+#
+# Path files that never ended: each case must exit 2 with a located message
+# at once. TIMEOUT only turns a regression (a hang that grows memory
 # by ~250 MB/s) into a failure instead of a stuck suite; it times nothing.
 set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
 
@@ -24,3 +26,12 @@ flypath_path_cli_test(cli.render.stray-comma
     "ARGS=render|${_data}/stray-comma.yaml|-o|${CMAKE_CURRENT_BINARY_DIR}/output/stray-comma"
     EXPECT_RC=2 "STDERR_HAS=stray-comma.yaml:1:1: error: YAML syntax error")
 set_tests_properties(cli.check.dev-urandom cli.render.stray-comma PROPERTIES TIMEOUT 20)
+
+# A damaged or foreign manifest.json under `flypath render` (needs povray: 77 skips).
+foreach(_case damaged-entry future-version)
+    add_test(NAME cli_manifest_${_case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_manifest_test.sh ${_case}
+                     $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/cli_manifest)
+    set_tests_properties(cli_manifest_${_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render")
+endforeach()
