@@ -35,3 +35,12 @@ foreach(_case damaged-entry future-version)
                      ${CMAKE_CURRENT_BINARY_DIR}/output/cli_manifest)
     set_tests_properties(cli_manifest_${_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS "render")
 endforeach()
+
+# Numbers too large to sample: an error naming the value, never bad_alloc.
+flypath_path_cli_test(cli.sample.fps-too-high
+    "ARGS=sample|${CMAKE_SOURCE_DIR}/paths/orbit.yaml|--fps|1e9" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=--fps 1e+09 makes the path 8000000001 frames long|at most 10000000 frames")
+flypath_path_cli_test(cli.render.size-too-large
+    "ARGS=render|${CMAKE_SOURCE_DIR}/paths/orbit.yaml|--size|100000x100000|-o|${CMAKE_CURRENT_BINARY_DIR}/output/size-too-large"
+    EXPECT_RC=2 "STDERR_HAS=--size '100000x100000': 10000000000 pixels")
+set_tests_properties(cli.sample.fps-too-high cli.render.size-too-large PROPERTIES TIMEOUT 20)

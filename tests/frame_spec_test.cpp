@@ -73,3 +73,15 @@ TEST_CASE("frame ranges are described compactly", "[render]") {
     CHECK(describeFrameRanges({}, 10).empty());
     CHECK(countFrames(ranges) == 3 + 1 + 2147483639LL);
 }
+
+TEST_CASE("--size is at most 2^31-1 pixels, POV-Ray's int", "[render]") {
+    int width = 0;
+    int height = 0;
+    CHECK_THROWS_WITH(parseImageSize("100000x100000", width, height),
+                      Catch::Contains("10000000000 pixels") && Catch::Contains("2147483647"));
+    CHECK_THROWS_WITH(parseImageSize("2147483647x2", width, height),
+                      Catch::Contains("4294967294 pixels"));
+    parseImageSize("46340x46340", width, height);  // 2147395600 pixels
+    CHECK(width == 46340);
+    CHECK(height == 46340);
+}

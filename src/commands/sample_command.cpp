@@ -1,5 +1,6 @@
 #include "commands/sample_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -91,8 +92,17 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
         printDiagnostics(err, e.diagnostics());
         return static_cast<int>(ExitCode::BadInput);
     }
-    if (options.fps)
+    if (options.fps) {
         path.fps = *options.fps;
+        const double frames =
+            frameCountFor(path.keys.back().time - path.keys.front().time, path.fps);
+        if (frames > PathLimits::maxFrames) {
+            err << "flypath: error: --fps " << *options.fps << " makes the path "
+                << static_cast<long long>(std::min(frames, 1e18))
+                << " frames long; a path has at most " << PathLimits::maxFrames << " frames\n";
+            return static_cast<int>(ExitCode::BadInput);
+        }
+    }
     const std::vector<Pose> poses = sampleTrack(path, path.orientation);
     // Everything is computed before anything is written.
     std::ostringstream text;

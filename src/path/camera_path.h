@@ -50,6 +50,22 @@ struct Keyframe {
     SourceLocation where;                     ///< the key's first field (just after its `-`)
 };
 
+/// The limits a path file is held to, so that every frame count fits memory
+/// and every sampled number is finite (README, "Path files"). An input beyond
+/// one is an error at its field.
+struct PathLimits {
+    /// Frames of a whole path, floor(duration * fps) + 1.
+    static constexpr int maxFrames = 10'000'000;
+    /// width * height: POV-Ray counts a frame's pixels in a 32-bit int.
+    static constexpr long long maxPixels = 2'147'483'647;
+    /// |time| of a key, in seconds (about 32 years).
+    static constexpr double maxTime = 1e9;
+    /// Seconds between consecutive keys, at the least.
+    static constexpr double minKeySpacing = 1e-6;
+    /// |x|, |y|, |z| of positions, look_at targets, up vectors and axes.
+    static constexpr double maxCoordinate = 1e9;
+};
+
 struct CameraPath {
     std::filesystem::path file;  ///< the path file it came from (may be empty)
     double fps = 24.0;

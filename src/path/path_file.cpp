@@ -10,6 +10,7 @@
 
 #include "core/input_file.h"
 #include "path/path_checks.h"
+#include "path/sampling.h"
 #include "path/suggest.h"
 #include "path/yaml_documents.h"
 #include "path/yaml_reader.h"
@@ -31,6 +32,11 @@ std::string formatNumber(double v) {
     s.precision(10);
     s << v;
     return s.str();
+}
+
+/// A whole number of any size: digits while they are exact, else 2.4e+10.
+std::string formatCount(double n) {
+    return n < 1e15 ? std::to_string(static_cast<long long>(n)) : formatNumber(n);
 }
 
 std::string formatVec(const Vec3& v) {
@@ -80,9 +86,12 @@ struct KeyState {
         std::string name;     ///< "key 2"
         std::string written;  ///< as the file gave it: "time 1.5" or "frame 36 (1.5 s)"
         int line = 0;
+        YAML::Mark mark;  ///< of the time (or frame) value
     };
     std::optional<TimedKey> previous;
-    bool positionValid = false;  ///< this key's position was read
+    std::optional<double> firstTime;  ///< key 0's time, when it was read
+    bool timesValid = true;           ///< every key's time was read and in order
+    bool positionValid = false;       ///< this key's position was read
 };
 
 /// Turns a YAML document into a CameraPath, collecting every problem.
@@ -163,6 +172,15 @@ class PathParser {
                 values[i] = static_cast<int>(v);
             }
         }
+        if (ok && static_cast<long long>(values[0]) * values[1] > PathLimits::maxPixels) {
+            r_.error(f.valueMark(),
+                     "'size' " + std::to_string(values[0]) + "x" + std::to_string(values[1]) +
+                         " is " + std::to_string(static_cast<long long>(values[0]) * values[1]) +
+                         " pixels; POV-Ray counts pixels in a 32-bit int, so a "
+                         "frame has at most " +
+                         std::to_string(PathLimits::maxPixels));
+            ok = false;
+        }
         if (ok) {
             path_.width = values[0];
             path_.height = values[1];
@@ -238,7 +256,40 @@ class PathParser {
         if (f.value.size() < 2) {
             r_.error(f.keyMark(),
                      "a path needs at least 2 keys, found " + std::to_string(f.value.size()));
+        } else if (state.timesValid && state.firstTime && state.previous) {
+            checkFrameCount(*state.firstTime, *state.previous);
         }
+    }
+
+    /// The frame count, computed as sampling does (in double, so that no
+    /// int overflows first), against PathLimits::maxFrames.
+    void checkFrameCount(double firstTime, const KeyState::TimedKey& last) {
+        const double frames = frameCountFor(last.time - firstTime, path_.fps);
+        if (frames <= PathLimits::maxFrames)
+            return;
+        r_.error(last.mark, last.name + ": " + last.written + " makes the path " +
+                                formatCount(frames) + " frames long at " + formatNumber(path_.fps) +
+                                " fps; a path has at most " +
+                                std::to_string(PathLimits::maxFrames) +
+                                " frames (lower 'fps' or shorten the path)");
+    }
+
+    /// readVec3, and every component within PathLimits::maxCoordinate (so
+    /// that lengths, differences and interpolation stay finite).
+    std::optional<Vec3> readCoordinates(const Field& f, const std::string& what) {
+        const std::optional<Vec3> v = readVec3(f, what, r_);
+        if (!v)
+            return std::nullopt;
+        for (int i = 0; i < 3; ++i) {
+            if (std::abs((*v)[i]) > PathLimits::maxCoordinate) {
+                r_.error(markOf(f.value[static_cast<std::size_t>(i)], f.valueMark()),
+                         what + ": " + f.value[static_cast<std::size_t>(i)].Scalar() +
+                             " is beyond the largest coordinate a path may use (+-" +
+                             formatNumber(PathLimits::maxCoordinate) + ")");
+                return std::nullopt;
+            }
+        }
+        return v;
     }
 
     void parseKey(const YAML::Node& node, std::size_t index, const YAML::Mark& listMark,
@@ -259,7 +310,7 @@ class PathParser {
         parseKeyTime(fields, name, mark, key, state);
 
         if (const Field* f = fields.find("position")) {
-            if (auto p = readVec3(*f, "'position'", r_)) {
+            if (auto p = readCoordinates(*f, "'position'")) {
                 key.position = *p;
                 state.positionValid = true;
             } else {
@@ -328,10 +379,12 @@ class PathParser {
             r_.error(second->keyMark(), name +
                                             " has both 'time' and 'frame'; give one (time in "
                                             "seconds, or frame as a frame number at fps)");
+            state.timesValid = false;
             return;
         }
         if (!time && !frame) {
             r_.error(mark, name + " has no 'time' (seconds) or 'frame' (a frame number at fps)");
+            state.timesValid = false;
             return;
         }
         std::optional<double> t;
@@ -351,16 +404,35 @@ class PathParser {
                 written = "frame " + f.value.Scalar() + " (" + formatNumber(*t) + " s)";
             }
         }
-        if (!t)
+        if (t && std::abs(*t) > PathLimits::maxTime) {
+            r_.error(f.valueMark(), name + ": " + written + " is beyond the largest key time (+-" +
+                                        formatNumber(PathLimits::maxTime) + " s)");
+            t.reset();
+        }
+        if (!t) {
+            state.timesValid = false;
             return;
+        }
         key.time = *t;
+        if (!state.previous)
+            state.firstTime = *t;
         if (state.previous && *t <= state.previous->time) {
             r_.error(f.valueMark(), name + ": " + written + " is not after " +
                                         state.previous->name + "'s " + state.previous->written +
                                         " (line " + std::to_string(state.previous->line) +
                                         "); key times must strictly increase");
+            state.timesValid = false;
+        } else if (state.previous && *t - state.previous->time < PathLimits::minKeySpacing) {
+            r_.error(f.valueMark(), name + ": " + written + " is only " +
+                                        formatNumber(*t - state.previous->time) + " s after " +
+                                        state.previous->name + "'s " + state.previous->written +
+                                        " (line " + std::to_string(state.previous->line) +
+                                        "); keys must be at least " +
+                                        formatNumber(PathLimits::minKeySpacing) + " s apart");
+            state.timesValid = false;
         }
-        state.previous = KeyState::TimedKey{*t, name, written, f.valueMark().line + 1};
+        state.previous =
+            KeyState::TimedKey{*t, name, written, f.valueMark().line + 1, f.valueMark()};
     }
 
     /// Sets key.orientation (and the form's extra data) from one form.
@@ -418,7 +490,7 @@ class PathParser {
                 r_.error(f.keyMark(), "'axis_angle' has no 'degrees'");
             if (!axisField || !degreesField)
                 return;
-            const std::optional<Vec3> axis = readVec3(*axisField, "'axis'", r_);
+            const std::optional<Vec3> axis = readCoordinates(*axisField, "'axis'");
             const std::optional<double> angle =
                 readNumber(degreesField->value, degreesField->valueMark(), "'degrees'", r_);
             if (!axis || !angle)
@@ -430,10 +502,10 @@ class PathParser {
             key.orientation = quatFromAxisAngle(*axis, radians(*angle));
             key.form = OrientationForm::AxisAngle;
         } else if (f.name == "look_at") {
-            const std::optional<Vec3> target = readVec3(f, "'look_at'", r_);
+            const std::optional<Vec3> target = readCoordinates(f, "'look_at'");
             std::optional<Vec3> upVector = Vec3(0.0, 1.0, 0.0);
             if (up) {
-                upVector = readVec3(*up, "'up'", r_);
+                upVector = readCoordinates(*up, "'up'");
                 if (upVector && !(glm::length(*upVector) > 1e-12)) {
                     r_.error(up->valueMark(), "'up' has zero length; give a direction");
                     upVector.reset();

@@ -14,7 +14,11 @@ int frameCount(const CameraPath& path) {
     if (path.keys.size() < 2 || !(path.fps > 0.0))
         return path.keys.empty() ? 0 : 1;
     const double span = path.keys.back().time - path.keys.front().time;
-    return static_cast<int>(std::floor(span * path.fps + 1e-9)) + 1;
+    return static_cast<int>(frameCountFor(span, path.fps));
+}
+
+double frameCountFor(double duration, double fps) {
+    return std::floor(duration * fps + 1e-9) + 1.0;
 }
 
 double frameTime(const CameraPath& path, int frame) {

@@ -11,6 +11,10 @@ namespace flypath {
 
 /// N = floor((t_last - t0) * fps + 1e-9) + 1.
 int frameCount(const CameraPath& path);
+/// The same N for a duration and a frame rate, in double so that nothing
+/// overflows: what loaders compare against PathLimits::maxFrames before any
+/// int holds it.
+double frameCountFor(double duration, double fps);
 /// t0 + i / fps.
 double frameTime(const CameraPath& path, int frame);
 

@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "core/error.h"
+#include "path/camera_path.h"
 
 namespace flypath {
 
@@ -36,6 +37,13 @@ void parseImageSize(std::string_view text, int& width, int& height) {
         !parseCount(text.substr(x + 1), h) || w < 1 || h < 1) {
         throw Error(ExitCode::BadInput,
                     "--size '" + std::string(text) + "': expected WIDTHxHEIGHT, e.g. 320x240");
+    }
+    if (static_cast<long long>(w) * h > PathLimits::maxPixels) {
+        throw Error(ExitCode::BadInput, "--size '" + std::string(text) +
+                                            "': " + std::to_string(static_cast<long long>(w) * h) +
+                                            " pixels; POV-Ray counts pixels in a 32-bit int, so "
+                                            "a frame has at most " +
+                                            std::to_string(PathLimits::maxPixels));
     }
     width = w;
     height = h;

@@ -16,8 +16,8 @@ namespace flypath {
 /// Error(BadInput) with a message naming the offending item.
 std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
 
-/// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1. Throws
-/// Error(BadInput) naming the text.
+/// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1 whose product
+/// is at most PathLimits::maxPixels. Throws Error(BadInput) naming the text.
 void parseImageSize(std::string_view text, int& width, int& height);
 
 /// Consecutive frame numbers `first` .. `last`, both included.
