@@ -40,7 +40,8 @@ if(FLYPATH_OIIOTOOL)
                 -DEXIT=0 "-DOUTPUT=wrote .*animation.mp4 \\(4 frames\\)"
                 "-DFILES=${_out}/assemble_mp4/animation.mp4;${_out}/assemble_mp4/animation.gif"
                 -P ${_check})
-    set_tests_properties(cli.assemble.mp4 PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties(cli.assemble.mp4 PROPERTIES
+        SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
     # PATH without ffmpeg: asking for the MP4 by name is exit 4 with the
     # install command, and the GIF and sheet are still written.
     add_test(NAME cli.assemble.no_ffmpeg

@@ -8,14 +8,18 @@
 #   -DFRAMES="dir;count"           writes count synthetic frames there first, with oiiotool
 #   -DOIIOTOOL=path                oiiotool, for FRAMES
 #   -DPATH_ENV=value               PATH for the command (optional)
-#   -DSKIP_WITHOUT=program         exit 77 (skipped) when the program is not on PATH
+#   -DSKIP_WITHOUT=program         skipped when the program is not on PATH: prints
+#                                  "SKIPPED: program is not installed" and fails, and
+#                                  the test's SKIP_REGULAR_EXPRESSION makes that a skip
+#                                  (CMake 3.25 has no cmake_language(EXIT 77))
 cmake_minimum_required(VERSION 3.25)
 
 if(SKIP_WITHOUT)
-    find_program(_needed ${SKIP_WITHOUT})
+    # PATH only, as flypath searches: not CMake's own system folders.
+    find_program(_needed ${SKIP_WITHOUT} NO_CACHE NO_DEFAULT_PATH PATHS ENV PATH)
     if(NOT _needed)
         message("SKIPPED: ${SKIP_WITHOUT} is not installed")
-        cmake_language(EXIT 77)
+        message(FATAL_ERROR "not run: ${SKIP_WITHOUT} is missing")
     endif()
 endif()
 if(CLEAN)

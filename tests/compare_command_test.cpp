@@ -101,17 +101,28 @@ TEST_CASE("compare on a tiny path writes every output", "[compare]") {
     CHECK(gif.frameCount == 9);
     CHECK(gif.delayCentiseconds == 25);  // 4 fps
     CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
-    if (findFfmpeg()) {
-        CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4));
-    } else {
-        WARN("SKIPPED the MP4 check: ffmpeg is not installed");
-    }
+    // The MP4 needs ffmpeg: the next case.
     // The summary table is printed last: its last row is the last mode.
     const std::string text = out.str();
     CHECK_THAT(text, Catch::Contains("max deviation from squad"));
     REQUIRE(text.size() > 2);
     const std::string lastLine = text.substr(text.rfind('\n', text.size() - 2) + 1);
     CHECK(lastLine.rfind("slerp ", 0) == 0);
+}
+
+TEST_CASE("compare on a tiny path writes the MP4 of the side-by-side frames", "[compare]") {
+    FLYPATH_SKIP_WITHOUT_FFMPEG();
+    const auto dir = test::freshOutputDir("compare_tiny_mp4");
+    const CompareOptions options = tinyOptions(dir, {"squad", "euler"});
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    const int code = runCompare(options, std::ref(fake), out, err);
+    INFO(out.str() << err.str());
+    REQUIRE(code == 0);
+    const std::filesystem::path mp4 = options.outDir / CompareFiles::mp4;
+    REQUIRE(std::filesystem::exists(mp4));
+    CHECK(std::filesystem::file_size(mp4) > 0);
+    CHECK_THAT(out.str(), Catch::Contains("wrote " + mp4.string()));
 }
 
 TEST_CASE("compare --no-render writes the same report and nothing else", "[compare]") {
@@ -166,7 +177,7 @@ TEST_CASE("compare reports a bad path file and writes nothing", "[compare]") {
 
 TEST_CASE("compare renders each mode once through the runner, reusing identical frames",
           "[compare][render]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const auto dir = test::freshOutputDir("compare_rendered");
     CompareOptions options = tinyOptions(dir, {"squad", "euler"});
     RenderOptions render;
@@ -198,8 +209,9 @@ TEST_CASE("compare renders each mode once through the runner, reusing identical 
     CHECK(scanFrames(options.outDir / CompareFiles::sideBySideDir).size() == 9);
     CHECK(inspectGif(options.outDir / CompareFiles::gif).frameCount == 9);
     CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
-    if (findFfmpeg())
-        CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4));
+    // An MP4 exactly when ffmpeg is installed (without it compare warns and
+    // still succeeds).
+    CHECK(std::filesystem::exists(options.outDir / CompareFiles::mp4) == findFfmpeg().has_value());
 
     // A second run renders nothing.
     outcomes.clear();

@@ -8,7 +8,8 @@
 // sampleTrack, frameJobs (frameSceneText), RenderRunner. ctest runs the hidden
 // case "[.golden-render]" first as a fixture (tests/CMakeLists.txt): it renders every
 // frame afresh; the cases after it find the frames unchanged in the runner's
-// manifest and only compare. Without povray every case exits 77 (skipped).
+// manifest and only compare. Without povray every case is skipped (exit 77,
+// tests/test_skip.h).
 //
 // FLYPATH_UPDATE_GOLDEN=1 writes the pinned frames into golden/ instead of
 // comparing them (README, "Golden-image tests").
@@ -354,9 +355,14 @@ class GoldenBatch {
 };
 
 /// The batch for the comparing cases: rendered once per process, normally
-/// found unchanged after the "[.golden-render]" fixture.
+/// found unchanged after the "[.golden-render]" fixture. A case skips first
+/// when povray is missing (FLYPATH_SKIP_WITHOUT_POVRAY), so that it is
+/// reported as skipped, not failed.
 const GoldenBatch& goldenBatch() {
-    test::requirePovrayOrSkip();
+    if (!test::povrayAvailable())
+        throw std::logic_error(
+            "goldenBatch() without povray: start the case with "
+            "FLYPATH_SKIP_WITHOUT_POVRAY()");
     static const GoldenBatch batch(false);
     return batch;
 }
@@ -404,7 +410,7 @@ double angleDegrees(const PathFrame& a, OrientationMode mode) {
 }  // namespace
 
 TEST_CASE("golden frames render afresh in one parallel batch", "[.golden-render]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     fs::remove_all(kFailures);
     const GoldenBatch batch(true);
     const RenderReport& report = batch.mainReport();
@@ -431,6 +437,7 @@ TEST_CASE("golden frames render afresh in one parallel batch", "[.golden-render]
 }
 
 TEST_CASE("pinned frames match the references in golden/", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const bool update = test::updateGoldenRequested();
     std::set<std::string> pinned;
@@ -468,6 +475,7 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
 }
 
 TEST_CASE("at key times squad and euler frames are the same image", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     for (const PathFrame& squad : kKeyFrames) {
         const PathFrame euler{squad.path, OrientationMode::Euler, squad.frame};
@@ -479,6 +487,7 @@ TEST_CASE("at key times squad and euler frames are the same image", "[golden]") 
 
 TEST_CASE("mid-segment squad and euler frames differ, and squad stays closer to slerp",
           "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     for (const PathFrame& squad : kMidFrames) {
         const PathFrame euler{squad.path, OrientationMode::Euler, squad.frame};
@@ -505,6 +514,7 @@ TEST_CASE("on a three-key turn squad rounds the corner that slerp takes", "[gold
     // tests/data/golden/corner.yaml: a pan, then a tilt. On the two-key paths
     // above squad and slerp are the same curve; here squad's control points
     // bend it, and the pinned frame corner_squad_f0012 holds that bend.
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const PathFrame squadMid{"corner", OrientationMode::Squad, 12};
     const PathFrame slerpMid{"corner", OrientationMode::Slerp, 12};
@@ -524,6 +534,7 @@ TEST_CASE("on a three-key turn squad rounds the corner that slerp takes", "[gold
 }
 
 TEST_CASE("a look_at key renders like POV-Ray's own look_at camera", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const CameraPath& path = loadedPath("flythrough");
     for (int key : kLookAtKeys) {
@@ -551,6 +562,7 @@ TEST_CASE("an extrinsic xyz Euler key renders like POV-Ray's own rotate camera",
 
 TEST_CASE("the same frame rendered twice gives identical pixels, whatever the thread count",
           "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const fs::path first = batch.image(kRepeated);
     CHECK(test::identicalPixels(first, batch.image(frameName(kRepeated) + "_again")));
@@ -558,6 +570,7 @@ TEST_CASE("the same frame rendered twice gives identical pixels, whatever the th
 }
 
 TEST_CASE("the thresholds bite: a camera a few degrees off fails", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const fs::path right = batch.image(kTurned);
     const test::ImageComparison wrong =
@@ -591,7 +604,7 @@ TEST_CASE("the thresholds bite: a camera a few degrees off fails", "[golden]") {
 // turned by kCalibrationPassDegrees and fails when turned by
 // kCalibrationFailDegrees. About 100 renders: hidden from ctest.
 TEST_CASE("calibration of the golden thresholds", "[.golden-calibration]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     constexpr double kCalibrationPassDegrees = 0.01;
     constexpr double kCalibrationFailDegrees = 1.0;
     const std::vector<PathFrame> frames = {

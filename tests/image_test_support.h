@@ -7,7 +7,12 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "render_test_support.h"  // freshOutputDir
+#include "image/video_writer.h"
+#include "render_test_support.h"  // freshOutputDir, test_skip.h
+
+/// Ends the running case as skipped when ffmpeg is not on PATH (test_skip.h).
+#define FLYPATH_SKIP_WITHOUT_FFMPEG() \
+    FLYPATH_SKIP_UNLESS(::flypath::findFfmpeg().has_value(), "ffmpeg", "apt-get install ffmpeg")
 
 namespace flypath::test {
 

@@ -92,7 +92,7 @@ RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
 
 TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what changed",
           "[render][povray]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const fs::path dir = test::freshOutputDir("runner_resume");
     const fs::path scene = test::copyRenderData("tiny.pov", dir);
     test::copyRenderData("tiny_parts.inc", dir);
@@ -158,7 +158,7 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
 }
 
 TEST_CASE("flypath's matrix camera renders like POV-Ray's own look_at camera", "[render][povray]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const fs::path dir = test::freshOutputDir("runner_look_at");
     const fs::path scene = fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov";
     Pose pose = test::tinyPoses(3)[2];
@@ -187,7 +187,7 @@ TEST_CASE("flypath's matrix camera renders like POV-Ray's own look_at camera", "
 
 TEST_CASE("a scene with a syntax error reports POV-Ray's message, the log and exit code",
           "[render][povray]") {
-    test::requirePovrayOrSkip();
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const fs::path dir = test::freshOutputDir("runner_syntax_error");
     const CameraPath path =
         test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "broken.pov");

@@ -5,18 +5,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
 #include "path/camera_path.h"
 #include "rotation/quaternion.h"
+#include "test_skip.h"
 
 namespace flypath::test {
-
-/// ctest marks a test that exits with this code as skipped
-/// (SKIP_RETURN_CODE in tests/CMakeLists.txt), never as passed.
-inline constexpr int kSkipExitCode = 77;
 
 inline bool povrayAvailable() {
     const char* path = std::getenv("PATH");
@@ -36,13 +32,10 @@ inline bool povrayAvailable() {
     return false;
 }
 
-/// Ends the test process as "skipped" when povray is not installed.
-inline void requirePovrayOrSkip() {
-    if (povrayAvailable())
-        return;
-    std::cerr << "SKIPPED: povray is not installed (apt-get install povray povray-includes)\n";
-    std::exit(kSkipExitCode);
-}
+/// Ends the running case as skipped when povray is not installed (test_skip.h).
+#define FLYPATH_SKIP_WITHOUT_POVRAY()                                 \
+    FLYPATH_SKIP_UNLESS(::flypath::test::povrayAvailable(), "povray", \
+                        "apt-get install povray povray-includes")
 
 /// An empty folder under the build tree's test output.
 inline std::filesystem::path freshOutputDir(const std::string& name) {

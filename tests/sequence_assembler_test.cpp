@@ -10,6 +10,8 @@
 using namespace flypath;
 
 TEST_CASE("assembleFrames writes GIF, contact sheet and MP4 from an explicit list", "[image]") {
+    // Without ffmpeg: the next case checks the GIF and the sheet.
+    FLYPATH_SKIP_WITHOUT_FFMPEG();
     const auto dir = test::freshOutputDir("assemble_frames");
     test::writeSyntheticFrames(dir / "frames", 12, 64, 48);
     const auto frames = scanFrames(dir / "frames");
@@ -28,13 +30,9 @@ TEST_CASE("assembleFrames writes GIF, contact sheet and MP4 from an explicit lis
     CHECK(result.gif->delayCentiseconds == 10);
     CHECK(result.sheetWritten);
     CHECK(std::filesystem::exists(dir / "sheet.png"));
-    if (findFfmpeg()) {
-        CHECK(result.mp4Written);
-        CHECK(result.mp4Error.empty());
-        CHECK(std::filesystem::exists(dir / "anim.mp4"));
-    } else {
-        WARN("SKIPPED the MP4 part: ffmpeg is not installed");
-    }
+    CHECK(result.mp4Written);
+    CHECK(result.mp4Error.empty());
+    CHECK(std::filesystem::exists(dir / "anim.mp4"));
 }
 
 TEST_CASE("without ffmpeg the other outputs are still written", "[image]") {

@@ -61,10 +61,7 @@ TEST_CASE("without ffmpeg on PATH the error says how to install it", "[image]") 
 }
 
 TEST_CASE("an MP4 of odd-sized frames is padded to even and has every frame", "[image]") {
-    if (!findFfmpeg()) {
-        WARN("SKIPPED: ffmpeg is not installed");
-        return;
-    }
+    FLYPATH_SKIP_WITHOUT_FFMPEG();
     const auto dir = test::freshOutputDir("video_writer");
     const auto file = dir / "out.mp4";
     VideoWriter writer(file, 65, 49, 12);
