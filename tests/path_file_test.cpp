@@ -815,8 +815,10 @@ TEST_CASE("every shipped path in paths/ loads without errors", "[yaml][paths]") 
                 files.push_back(entry.path());
         }
     }
-    if (files.empty())
-        WARN("no paths/*.yaml in the source tree yet: nothing to check");
+    // The paths ship with the project: none found is a broken checkout or a
+    // wrong FLYPATH_SOURCE_DIR, not a pass.
+    INFO("looked in " << dir.string());
+    REQUIRE_FALSE(files.empty());
     for (const std::filesystem::path& file : files) {
         const PathLoadResult r = loadPathFile(file);
         INFO(file.string() << "\n" << dump(r.diagnostics));
