@@ -275,6 +275,21 @@ std::string wrongName(double yawDegrees) {
     return frameName(kTurned) + text;
 }
 
+/// `job` (a flypath frame scene) with the camera's right axis negated: the
+/// picture mirrored left to right, a camera that no rotation gives.
+FrameJob mirrored(FrameJob job) {
+    const std::string right = "\n  right x*";
+    const std::size_t at = job.sceneText.find(right);
+    if (at == std::string::npos || job.sceneText.find(right, at + 1) != std::string::npos)
+        throw std::logic_error("expected one `right x*W/H` line in the frame scene");
+    job.sceneText.replace(at, right.size(), "\n  right -x*");
+    return job;
+}
+
+std::string mirroredName(int key) {
+    return keyName("flythrough", key) + "_mirrored";
+}
+
 ShotList goldenShots() {
     ShotList shots;
     for (const PathFrame& f : kPinned)
@@ -286,6 +301,8 @@ ShotList goldenShots() {
         shots.add(keyName("flythrough", key) + "_povray_look_at",
                   {0, loadedPath("flythrough").keys.at(key).time,
                    povrayLookAtScene(loadedPath("flythrough").keys.at(key))});
+        shots.add(mirroredName(key),
+                  mirrored(shots.jobs().at(shots.index().at(keyShotName("flythrough", key)))));
     }
     for (int key : kEulerXyzKeys) {
         shots.addKey("euler_xyz", key);
@@ -545,7 +562,35 @@ TEST_CASE("a look_at key renders like POV-Ray's own look_at camera", "[golden]")
     }
 }
 
+TEST_CASE("a mirrored camera fails against POV-Ray's own look_at camera", "[golden]") {
+    // The negative control of the case above: flypath's camera for the same
+    // keys with its right axis negated. A comparison that passed this would
+    // not see a handedness error in the camera matrix. The views must not be
+    // mirror-symmetric themselves, or a mirrored camera could not be told apart.
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const GoldenBatch& batch = goldenBatch();
+    const fs::path dir = kOutput / "mirror-check";
+    fs::create_directories(dir);
+    for (int key : kLookAtKeys) {
+        const std::string name = keyName("flythrough", key);
+        const fs::path frame = batch.image(keyShotName("flythrough", key));
+        const fs::path flipped = dir / (name + "_flipped.png");
+        OIIO::ImageBuf flop = OIIO::ImageBufAlgo::flop(OIIO::ImageBuf(frame.string()));
+        REQUIRE(flop.write(flipped.string()));
+        const test::ImageComparison symmetry = test::compareImages(flipped, frame);
+        const test::ImageComparison mirror = test::compareImages(
+            batch.image(mirroredName(key)), batch.image(name + "_povray_look_at"));
+        INFO(name << ": flypath's frame against its left-right flip " << symmetry.describe());
+        INFO("mirrored camera against POV-Ray's look_at " << mirror.describe());
+        CHECK(symmetry.verdict == test::Verdict::Fail);
+        CHECK(mirror.verdict == test::Verdict::Fail);
+        // And the mirrored camera does what its name says: it renders the flip.
+        checkSameImage(batch.image(mirroredName(key)), flipped, name + "_mirrored_against_flip");
+    }
+}
+
 TEST_CASE("an extrinsic xyz Euler key renders like POV-Ray's own rotate camera", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
     const GoldenBatch& batch = goldenBatch();
     const CameraPath& path = loadedPath("euler_xyz");
     for (int key : kEulerXyzKeys) {
