@@ -158,10 +158,15 @@ TEST_CASE("eulerFromQuat unwraps to the triple nearest a previous one", "[euler]
 
 TEST_CASE("Euler interpolation is per-channel linear", "[euler]") {
     const EulerAngles a(350.0, -10.0, 5.0), b(10.0, 30.0, -5.0);
+    // A quarter of the way, worked by hand: 350 - 340/4, -10 + 40/4, 5 - 10/4.
     const EulerAngles m = lerpEuler(a, b, 0.25);
-    CHECK(m[0] == 350.0 + (10.0 - 350.0) * 0.25);  // sweeps 340 degrees, not 20
-    CHECK(m[1] == -10.0 + 40.0 * 0.25);
-    CHECK(m[2] == 5.0 - 10.0 * 0.25);
+    CHECK_THAT(m[0], WithinAbs(265.0, 1e-12));  // sweeps 340 degrees, not 20
+    CHECK_THAT(m[1], WithinAbs(0.0, 1e-12));
+    CHECK_THAT(m[2], WithinAbs(2.5, 1e-12));
+    const EulerAngles half = lerpEuler(a, b, 0.5);
+    CHECK_THAT(half[0], WithinAbs(180.0, 1e-12));
+    CHECK_THAT(half[1], WithinAbs(10.0, 1e-12));
+    CHECK_THAT(half[2], WithinAbs(0.0, 1e-12));
 }
 
 TEST_CASE("gimbal lock distance", "[euler]") {

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <string>
@@ -72,7 +73,31 @@ TEST_CASE("matrix rows are the world images of the camera axes", "[pov]") {
     CHECK(glm::length(forward - Vec3(1.0, 0.0, 0.0)) < 1e-15);
 }
 
-TEST_CASE("the emitted matrix reads back exactly", "[pov]") {
+TEST_CASE("a composed turn's matrix rows match axes rotated by hand", "[pov]") {
+    // Pitch 50 degrees about x, then yaw 30 degrees about y (world axes). By
+    // hand, Rx(a) maps y to (0, cos a, sin a) and z to (0, -sin a, cos a);
+    // Ry(b) maps (x, y, z) to (x cos b + z sin b, y, -x sin b + z cos b).
+    const double a = radians(50.0), b = radians(30.0);
+    Pose pose;
+    pose.orientation =
+        quatFromAxisAngle(Vec3(0.0, 1.0, 0.0), b) * quatFromAxisAngle(Vec3(1.0, 0.0, 0.0), a);
+    pose.position = Vec3(2.0, -1.0, 0.5);
+    const std::vector<double> m = matrixNumbers(cameraText(pose, 64, 48));
+    const Vec3 right(std::cos(b), 0.0, -std::sin(b));
+    const Vec3 up(std::sin(b) * std::sin(a), std::cos(a), std::cos(b) * std::sin(a));
+    const Vec3 forward(std::sin(b) * std::cos(a), -std::sin(a), std::cos(b) * std::cos(a));
+    const Vec3 rows[4] = {right, up, forward, pose.position};
+    for (std::size_t row = 0; row < 4; ++row) {
+        for (std::size_t c = 0; c < 3; ++c) {
+            INFO("matrix row " << row << ", column " << c);
+            CHECK(m[row * 3 + c] == Approx(rows[row][static_cast<int>(c)]).margin(1e-15));
+        }
+    }
+}
+
+// A round trip, not a derivation (the two cases above derive the layout): the
+// numbers written with %.17g parse back to exactly toMatrix's doubles.
+TEST_CASE("the emitted matrix round-trips toMatrix's numbers exactly", "[pov]") {
     Pose pose;
     pose.orientation = normalize(Quat(0.9, 0.1, -0.37, 0.2));
     pose.position = Vec3(0.1, -1.0 / 3.0, 1e-7);

@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #define GLM_ENABLE_EXPERIMENTAL
 #include <glm/gtx/quaternion.hpp>
 
@@ -26,6 +29,18 @@ OrientationKeys randomWalkKeys(std::mt19937_64& rng, std::vector<double> times) 
         q = quatFromAxisAngle(Vec3(step(rng), step(rng), step(rng)) + Vec3(1e-3), 0.9) * q;
     }
     return keys;
+}
+
+/// Slerp as the textbook writes it, independent of the library's: the sine
+/// weights sin((1-t)w)/sin(w) and sin(tw)/sin(w), w the angle between a and b
+/// as 4-vectors, and no flip to the shorter arc.
+Quat sineSlerp(const Quat& a, const Quat& b, double t) {
+    const double cosine = std::clamp(a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z, -1.0, 1.0);
+    const double w = std::acos(cosine);
+    if (w < 1e-9)
+        return a;
+    const double wa = std::sin((1.0 - t) * w) / std::sin(w), wb = std::sin(t * w) / std::sin(w);
+    return Quat(wa * a.w + wb * b.w, wa * a.x + wb * b.x, wa * a.y + wb * b.y, wa * a.z + wb * b.z);
 }
 
 const OrientationMode kQuaternionModes[] = {OrientationMode::Squad, OrientationMode::SquadTimed,
@@ -56,16 +71,50 @@ TEST_CASE("SQUAD control points follow Shoemake's formula", "[squad]") {
     REQUIRE(s.size() == q.size());
     CHECK(rotationDistanceDegrees(s.front(), q.front()) == 0.0);
     CHECK(rotationDistanceDegrees(s.back(), q.back()) == 0.0);
+    std::vector<Quat> expected = q;
     for (std::size_t i = 1; i + 1 < q.size(); ++i) {
         const Quat inv = conjugate(q[i]);
-        const Quat expected = exp((log(q[i + 1] * inv) + log(q[i - 1] * inv)) * -0.25) * q[i];
-        CHECK_THAT(rotationDistanceDegrees(s[i], expected), WithinAbs(0.0, 1e-12));
+        expected[i] = exp((log(q[i + 1] * inv) + log(q[i - 1] * inv)) * -0.25) * q[i];
+        CHECK_THAT(rotationDistanceDegrees(s[i], expected[i]), WithinAbs(0.0, 1e-12));
     }
-    // And the track is exactly squad() over those points.
+    // And the track is the textbook SQUAD over those points, with the slerps
+    // written out here (sine weights, no shortest-arc flip).
     const auto track = makeOrientationTrack(OrientationMode::Squad, keys);
     for (double h : {0.1, 0.5, 0.93}) {
-        CHECK_THAT(rotationDistanceDegrees(track->at(2.0 + h), squad(q[2], q[3], s[2], s[3], h)),
-                   WithinAbs(0.0, 1e-9));
+        const Quat textbook = sineSlerp(sineSlerp(q[2], q[3], h),
+                                        sineSlerp(expected[2], expected[3], h), 2 * h * (1 - h));
+        CHECK_THAT(rotationDistanceDegrees(track->at(2.0 + h), textbook), WithinAbs(0.0, 1e-9));
+    }
+}
+
+TEST_CASE("SQUAD about one fixed axis is the closed-form angle curve", "[squad]") {
+    // Rotations about one axis commute, so SQUAD reduces to arithmetic on the
+    // angles: log(q(b) q(a)^-1) is the axis times (b - a)/2, so the control
+    // point of key i turns by s_i = t_i - (t_(i+1) + t_(i-1) - 2 t_i)/4 (the
+    // end keys are their own control points), each slerp is a linear blend of
+    // angles, and squad(h) = A + 2h(1-h)(B - A) with A the blend of the keys,
+    // B that of the control points.
+    const Vec3 axis = glm::normalize(Vec3(1.0, 2.0, -0.5));
+    const std::vector<double> angles = {0.0, 20.0, 70.0, 80.0, 140.0};  // degrees, uneven steps
+    OrientationKeys keys;
+    for (std::size_t i = 0; i < angles.size(); ++i) {
+        keys.times.push_back(static_cast<double>(i));
+        keys.rotations.push_back(quatFromAxisAngle(axis, radians(angles[i])));
+    }
+    std::vector<double> control = angles;
+    for (std::size_t i = 1; i + 1 < angles.size(); ++i)
+        control[i] = angles[i] - (angles[i + 1] + angles[i - 1] - 2.0 * angles[i]) / 4.0;
+    const auto track = makeOrientationTrack(OrientationMode::Squad, keys);
+    for (std::size_t i = 0; i + 1 < angles.size(); ++i) {
+        for (double h : {0.0, 0.25, 0.5, 0.8}) {
+            const double keyBlend = angles[i] + h * (angles[i + 1] - angles[i]);
+            const double controlBlend = control[i] + h * (control[i + 1] - control[i]);
+            const double angle = keyBlend + 2.0 * h * (1.0 - h) * (controlBlend - keyBlend);
+            INFO("segment " << i << ", h " << h << ": " << angle << " degrees");
+            CHECK_THAT(rotationDistanceDegrees(track->at(static_cast<double>(i) + h),
+                                               quatFromAxisAngle(axis, radians(angle))),
+                       WithinAbs(0.0, 1e-9));
+        }
     }
 }
 
