@@ -4,17 +4,23 @@ project(flypath VERSION 0.1.0 LANGUAGES CXX
 
 option(FLYPATH_WERROR "Treat compiler warnings as errors" OFF)
 option(FLYPATH_BUILD_TESTS "Build the Catch2 test suite" ON)
-option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLYPATH_BUILD_BENCHMARKS "Build the Google Benchmark programs when Google Benchmark is installed" ON)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# bin/ and lib/ side by side, in the build tree as in an installed tree:
-# flypath finds libflypath_images.so in ../lib (src/image/image_module.h).
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../lib")
+# flypath's two shared libraries are private to it: installed in
+# lib/flypath/, not in lib/ where other programs would find unversioned .so
+# files. The build tree has the installed tree's layout (bin/ and
+# lib/flypath/), because flypath finds libflypath_images.so by a path
+# relative to itself (src/image/image_module.h).
+include(GNUInstallDirs)
+set(FLYPATH_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/flypath)
+file(RELATIVE_PATH FLYPATH_BIN_TO_PRIVATE_LIBDIR
+     ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR}/flypath)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_BINDIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${FLYPATH_PRIVATE_LIBDIR})
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -55,7 +61,14 @@ if(FLYPATH_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# Optional, so that a plain `cmake -S . -B build` works without it;
+# scripts/setup.sh installs it (libbenchmark-dev).
 if(FLYPATH_BUILD_BENCHMARKS)
-    find_package(benchmark CONFIG REQUIRED)
-    add_subdirectory(bench)
+    find_package(benchmark CONFIG QUIET)
+    if(benchmark_FOUND)
+        add_subdirectory(bench)
+    else()
+        message(STATUS "Google Benchmark not found (apt-get install libbenchmark-dev): "
+                       "benchmarks are not built")
+    endif()
 endif()

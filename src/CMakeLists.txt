@@ -43,6 +43,10 @@ add_executable(flypath)
 add_subdirectory(cli)
 target_link_libraries(flypath PRIVATE flypath::core CLI11::CLI11 flypath_warnings)
 
-install(TARGETS flypath flypath_core flypath_images
-        RUNTIME DESTINATION bin
-        LIBRARY DESTINATION lib)
+# Installed: bin/flypath finds its libraries in lib/flypath/ through an
+# $ORIGIN-relative RUNPATH (and libflypath_images.so finds libflypath_core.so
+# next to itself), so the installed tree can move.
+set_target_properties(flypath PROPERTIES INSTALL_RPATH "$ORIGIN/${FLYPATH_BIN_TO_PRIVATE_LIBDIR}")
+set_target_properties(flypath_core flypath_images PROPERTIES INSTALL_RPATH "$ORIGIN")
+install(TARGETS flypath RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS flypath_core flypath_images LIBRARY DESTINATION ${FLYPATH_PRIVATE_LIBDIR})

@@ -34,12 +34,11 @@ target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     FLYPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FLYPATH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
-# A test that needs a missing tool (povray) exits with 77: ctest shows it as
-# skipped, never as passed (tests/render_test_support.h).
+# A case that needs a missing tool (povray, ffmpeg) exits with 77: ctest shows
+# it as skipped, never as passed (tests/test_skip.h).
 catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
-include(cli_tests.cmake OPTIONAL)
 include(cli_path.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
@@ -66,3 +65,10 @@ set_tests_properties(golden.render PROPERTIES
     LABELS golden SKIP_RETURN_CODE 77 FIXTURES_SETUP golden_renders)
 catch_discover_tests(flypath_golden_tests TEST_PREFIX "golden."
     PROPERTIES LABELS golden SKIP_RETURN_CODE 77 FIXTURES_REQUIRED golden_renders)
+
+# The installed tree runs without the build tree (README, "Installing").
+add_test(NAME install.smoke
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+            -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/output/install
+            -DBINDIR=${CMAKE_INSTALL_BINDIR} -DLIBDIR=${FLYPATH_PRIVATE_LIBDIR}
+            -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/install_smoke.cmake)

@@ -47,7 +47,7 @@ fs::path imageModuleFile() {
     std::error_code ec;
     const fs::path executable = fs::read_symlink("/proc/self/exe", ec);
     const fs::path bin = ec ? fs::current_path() : executable.parent_path();
-    return bin.parent_path() / "lib" / "libflypath_images.so";
+    return (bin / FLYPATH_IMAGE_MODULE_DIR / "libflypath_images.so").lexically_normal();
 }
 
 const ImageModule& imageModule() {

@@ -1,0 +1,44 @@
+# Installs the build tree into a folder of its own and runs flypath from there
+# (README, "Installing"): the installed tree must work without the build tree.
+#   -DBUILD_DIR=dir     the configured, built tree
+#   -DPREFIX=dir        where to install (removed first)
+#   -DBINDIR=bin        CMAKE_INSTALL_BINDIR
+#   -DLIBDIR=lib/flypath  where flypath's private libraries go
+#   -DSOURCE_DIR=dir    the source tree (for paths/)
+cmake_minimum_required(VERSION 3.25)
+
+function(run)
+    execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "exit ${rc}: ${ARGN}\n${out}")
+    endif()
+endfunction()
+
+file(REMOVE_RECURSE "${PREFIX}")
+run(${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${PREFIX}")
+
+foreach(lib flypath_core flypath_images)
+    if(NOT EXISTS "${PREFIX}/${LIBDIR}/lib${lib}.so")
+        message(FATAL_ERROR "not installed: ${PREFIX}/${LIBDIR}/lib${lib}.so")
+    endif()
+endforeach()
+file(GLOB _public "${PREFIX}/lib/*.so")
+if(_public)
+    message(FATAL_ERROR "unversioned libraries in lib/: ${_public}")
+endif()
+
+# Found relative to the executable, never through the build tree.
+set(_flypath "${PREFIX}/${BINDIR}/flypath")
+file(READ_ELF "${_flypath}" RUNPATH _runpath)
+file(RELATIVE_PATH _relative "${PREFIX}/${BINDIR}" "${PREFIX}/${LIBDIR}")
+if(NOT _runpath STREQUAL "$ORIGIN/${_relative}")
+    message(FATAL_ERROR "RUNPATH of ${_flypath} is '${_runpath}', expected '$ORIGIN/${_relative}'")
+endif()
+
+run("${_flypath}" check "${SOURCE_DIR}/paths/flythrough.yaml")
+# compare --no-render loads libflypath_images.so for its plots.
+run("${_flypath}" compare "${SOURCE_DIR}/paths/gimbal.yaml" --no-render -o "${PREFIX}/compare")
+if(NOT EXISTS "${PREFIX}/compare/report/angular_speed.png")
+    message(FATAL_ERROR "compare --no-render wrote no plots into ${PREFIX}/compare/report")
+endif()
+message("installed flypath in ${PREFIX} runs on its own (RUNPATH ${_runpath})")
