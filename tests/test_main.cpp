@@ -1,6 +1,6 @@
 // The one translation unit that defines the test programs' main(): Catch2's
-// session, then exit code 77 when a case was skipped and none failed
-// (tests/test_skip.h).
+// session, then the list of skipped cases, and exit code 77 when a case was
+// skipped and none failed (tests/test_skip.h).
 #define CATCH_CONFIG_RUNNER
 #include <catch2/catch.hpp>
 
@@ -32,11 +32,13 @@ const std::vector<std::string>& skippedCases() {
 int main(int argc, char* argv[]) {
     const int failures = Catch::Session().run(argc, argv);
     const std::vector<std::string>& skipped = flypath::test::skippedCases();
-    if (failures != 0 || skipped.empty())
+    if (skipped.empty())
         return failures;
+    // Catch2 2.13 has no skipped state: its summary above counts these cases
+    // as passed, so say plainly that they did not run.
     std::cout << "SKIPPED " << skipped.size() << " test case" << (skipped.size() == 1 ? "" : "s")
-              << " (exit code " << flypath::test::kSkipExitCode << ", not a pass):\n";
+              << " (counted as passed above, but not run):\n";
     for (const std::string& entry : skipped)
         std::cout << "  " << entry << "\n";
-    return flypath::test::kSkipExitCode;
+    return failures != 0 ? failures : flypath::test::kSkipExitCode;
 }
