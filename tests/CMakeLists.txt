@@ -10,6 +10,7 @@ add_executable(flypath_tests
     squad_test.cpp
     path_file_test.cpp
     yaml_documents_test.cpp
+    exact_number_test.cpp
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/exact_number.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 
@@ -16,9 +17,7 @@ namespace {
 std::string number(double v) {
     if (v == 0.0)
         v = 0.0;  // no "-0"
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", v);
-    return text;
+    return exactNumber(v, "sample's output");
 }
 
 std::string jsonString(const std::string& s) {

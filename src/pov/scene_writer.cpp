@@ -3,17 +3,17 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
+#include "core/exact_number.h"
 #include "rotation/quaternion.h"
 
 namespace flypath {
 
 namespace {
 
-// %.17g reads back as the same double: the emitted camera is the pose exactly.
+// Reads back as the same double: the emitted camera is the pose exactly.
+// Never nan: a scene is not written rather than written wrong.
 std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    return buffer;
+    return exactNumber(value, "a POV-Ray scene");
 }
 
 }  // namespace

@@ -1,0 +1,23 @@
+#pragma once
+/// Numbers as flypath writes them into files other programs read: scenes,
+/// `sample`'s CSV and JSON.
+
+#include <stdexcept>
+#include <string>
+
+namespace flypath {
+
+/// A nan or an infinity about to be written. The path limits (PathLimits)
+/// keep every sampled number finite, so this is a bug in flypath, never an
+/// input error: a std::logic_error, which main reports as an internal error.
+class NonFiniteOutput : public std::logic_error {
+  public:
+    using std::logic_error::logic_error;
+};
+
+/// `value` as "%.17g", which reads back as the same double. The last line of
+/// defence against a nan in a scene or a CSV: throws NonFiniteOutput naming
+/// `destination` ("a POV-Ray scene") when `value` is not finite.
+std::string exactNumber(double value, const char* destination);
+
+}  // namespace flypath

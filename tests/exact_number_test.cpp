@@ -1,0 +1,62 @@
+// The last line of defence: no nan or infinity reaches a scene or `sample`'s
+// output (core/exact_number.h). The path limits keep sampled numbers finite,
+// so these poses are built by hand: no valid path file produces them.
+
+#include <catch2/catch.hpp>
+
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "commands/sample_command.h"
+#include "core/exact_number.h"
+#include "pov/scene_writer.h"
+
+using namespace flypath;
+
+namespace {
+
+/// Poses with one non-finite number each, in every field that is written.
+std::vector<Pose> nonFinitePoses() {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<Pose> poses(6);
+    poses[0].time = nan;
+    poses[1].position.y = inf;
+    poses[2].position.z = -inf;
+    poses[3].orientation = Quat(nan, 0.0, 0.0, 0.0);
+    poses[4].orientation = Quat(1.0, 0.0, inf, 0.0);
+    poses[5].fov = nan;
+    return poses;
+}
+
+}  // namespace
+
+TEST_CASE("exactNumber reads back exactly and refuses nan and infinity", "[core]") {
+    CHECK(exactNumber(0.1, "x") == "0.10000000000000001");
+    CHECK(exactNumber(-2.5, "x") == "-2.5");
+    CHECK(std::stod(exactNumber(1.0 / 3.0, "x")) == 1.0 / 3.0);
+    CHECK_THROWS_AS(exactNumber(std::numeric_limits<double>::quiet_NaN(), "x"), NonFiniteOutput);
+    CHECK_THROWS_WITH(exactNumber(-std::numeric_limits<double>::infinity(), "a POV-Ray scene"),
+                      Catch::Contains("(-inf) was about to be written into a POV-Ray scene"));
+}
+
+TEST_CASE("a scene is never written with a non-finite number", "[pov]") {
+    // emit once wrote `angle -nan` and `matrix <-nan, ...>`.
+    for (const Pose& pose : nonFinitePoses())
+        CHECK_THROWS_AS(frameSceneText(pose, "scene.pov", 320, 240), NonFiniteOutput);
+    CHECK_NOTHROW(frameSceneText(Pose(), "scene.pov", 320, 240));
+}
+
+TEST_CASE("sample's CSV and JSON never hold a non-finite number", "[sampling]") {
+    CameraPath path;
+    for (const Pose& pose : nonFinitePoses()) {
+        std::ostringstream csv;
+        CHECK_THROWS_AS(writeSamplesCsv(csv, {Pose(), pose}), NonFiniteOutput);
+        std::ostringstream json;
+        CHECK_THROWS_AS(writeSamplesJson(json, path, {pose}), NonFiniteOutput);
+    }
+    std::ostringstream csv;
+    writeSamplesCsv(csv, {Pose()});
+    CHECK(csv.str().find("nan") == std::string::npos);
+}
