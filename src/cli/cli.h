@@ -6,9 +6,13 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "core/enum_names.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath::cli {
@@ -16,9 +20,31 @@ namespace flypath::cli {
 /// What main() calls after a successful parse; returns the exit code.
 using CommandRunner = std::function<int()>;
 
-/// Adds `--orientation MODE` to a command: one of the orientation modes (listed in the
-/// help text and checked by CLI11, so a bad value is a usage error, exit 2). Sets `mode`
-/// only when the flag is given.
+/// Adds an option whose value is one of the names in `choices`: --help lists them
+/// (`TEXT:{a,b,c}`), any other value is a usage error (exit 2), and `target` is set to the
+/// chosen value only when the option is given. When `target` holds a value of the table
+/// (not an optional), --help shows its name as the default.
+template <class Value, class Target>
+CLI::Option* addChoiceOption(CLI::App& cmd, const std::string& flags, Target& target,
+                             const EnumNames<Value>& choices, const std::string& help) {
+    std::vector<std::pair<std::string, std::size_t>> indexOfName;
+    for (std::size_t i = 0; i < choices.entries().size(); ++i)
+        indexOfName.emplace_back(std::string(choices.entries()[i].name), i);
+    CLI::Option* option = cmd.add_option_function<std::size_t>(
+        flags, [&target, &choices](std::size_t i) { target = choices.entries()[i].value; }, help);
+    // CheckedTransformer turns a name into its index in the table. It would also take the
+    // index itself ("1"), so IsMember, which CLI11 runs first (a transform added later runs
+    // earlier), accepts the names alone and is the one --help and the error message show.
+    option->transform(CLI::CheckedTransformer(indexOfName).description(""));
+    option->transform(CLI::IsMember(choices.names()));
+    option->type_name("TEXT");
+    if constexpr (std::is_same_v<Target, Value>)
+        option->default_str(std::string(choices.nameOf(target)));
+    return option;
+}
+
+/// Adds `--orientation MODE` to a command: one of the orientation modes, through
+/// addChoiceOption. Sets `mode` only when the flag is given.
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,
                                   const std::string& help);
 

@@ -6,8 +6,8 @@
 #include "cli/cli.h"
 #include "commands/compare_command.h"
 #include "commands/compare_render.h"
-#include "core/error.h"
 #include "image/image_module.h"
+#include "path/suggest.h"
 #include "render/frame_spec.h"
 #include "render/povray.h"
 
@@ -24,13 +24,13 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     auto options = std::make_shared<CompareOptions>();
     auto render = std::make_shared<RenderOptions>();
     auto size = std::make_shared<std::string>();
-    auto quality = std::make_shared<std::string>("preview");
     options->modes = {"squad", "euler"};
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("--modes", options->modes,
-                    "Orientation modes, comma-separated; the first is the reference for "
-                    "deviations and heat maps")
+                    "Orientation modes, comma-separated, of " +
+                        joinNames(orientationModeNames().names()) +
+                        "; the first is the reference for deviations and heat maps")
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("-o,--output", options->outDir,
@@ -46,21 +46,17 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
                     "povray processes rendering at once (default: 8 per core, as `render`)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--size", *size, "Image size WxH, overriding the path's");
-    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
-        ->capture_default_str();
+    addChoiceOption(*cmd, "--quality", render->quality, renderQualityNames(),
+                    "preview (no antialiasing) or final");
     cmd->add_flag("--force", render->force, "Render every frame, changed or not");
 
-    cmd->callback([&run, options, render, size, quality] {
-        run = [options, render, size, quality]() -> int {
+    cmd->callback([&run, options, render, size] {
+        run = [options, render, size]() -> int {
             if (!size->empty()) {
                 int width = 0, height = 0;
                 parseImageSize(*size, width, height);
                 render->width = width;
                 render->height = height;
-            }
-            if (!parseRenderQuality(*quality, render->quality)) {
-                throw Error(ExitCode::BadInput,
-                            "--quality '" + *quality + "': expected preview or final");
             }
             render->progress = ::isatty(STDOUT_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
             return imageModule().runCompare(*options, runnerRenderer(*render), std::cout,

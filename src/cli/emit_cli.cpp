@@ -3,7 +3,6 @@
 
 #include "cli/cli.h"
 #include "commands/emit_command.h"
-#include "core/error.h"
 #include "render/povray.h"
 
 namespace flypath::cli {
@@ -15,7 +14,6 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
         "Example: flypath emit paths/flythrough.yaml -o out/flythrough && "
         "out/flythrough/render.sh");
     auto options = std::make_shared<EmitCommandOptions>();
-    auto quality = std::make_shared<std::string>("preview");
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
@@ -24,9 +22,8 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--frames", options->frames,
                     "Frames to emit, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
-    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
-        ->check(CLI::IsMember({"preview", "final"}))
-        ->capture_default_str();
+    addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
+                    "preview (no antialiasing) or final");
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
         ->check(CLI::PositiveNumber)
@@ -35,14 +32,8 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 
-    cmd->callback([&run, options, quality] {
-        run = [options, quality]() -> int {
-            if (!parseRenderQuality(*quality, options->render.quality)) {
-                throw Error(ExitCode::BadInput,
-                            "--quality '" + *quality + "': expected preview or final");
-            }
-            return runEmit(*options, std::cout, std::cerr);
-        };
+    cmd->callback([&run, options] {
+        run = [options]() -> int { return runEmit(*options, std::cout, std::cerr); };
     });
 }
 

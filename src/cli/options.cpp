@@ -4,19 +4,7 @@ namespace flypath::cli {
 
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,
                                   const std::string& help) {
-    std::vector<std::string> names;
-    for (const OrientationMode m : allOrientationModes())
-        names.emplace_back(toString(m));
-    return cmd
-        .add_option_function<std::string>(
-            "--orientation",
-            [&mode](const std::string& name) {
-                OrientationMode parsed{};
-                if (parseOrientationMode(name, parsed))
-                    mode = parsed;
-            },
-            help)
-        ->check(CLI::IsMember(names));
+    return addChoiceOption(cmd, "--orientation", mode, orientationModeNames(), help);
 }
 
 }  // namespace flypath::cli

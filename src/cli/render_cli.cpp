@@ -3,10 +3,21 @@
 
 #include "cli/cli.h"
 #include "commands/render_command.h"
-#include "core/error.h"
 #include "render/povray.h"
 
 namespace flypath::cli {
+namespace {
+
+/// `--progress`: no value (auto) lets runRender pick a bar on a terminal, else lines.
+const EnumNames<std::optional<ProgressStyle>>& progressNames() {
+    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
+                                                               {ProgressStyle::Bar, "bar"},
+                                                               {ProgressStyle::Lines, "lines"},
+                                                               {ProgressStyle::Quiet, "none"}};
+    return names;
+}
+
+}  // namespace
 
 void addRenderCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand(
@@ -14,8 +25,6 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
         "Render every frame of a path with POV-Ray, in parallel, resuming where it stopped.\n"
         "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
     auto options = std::make_shared<RenderCommandOptions>();
-    auto quality = std::make_shared<std::string>("preview");
-    auto progress = std::make_shared<std::string>("auto");
     auto noAssemble = std::make_shared<bool>(false);
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
@@ -34,41 +43,23 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--frames", options->frames,
                     "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
-    cmd->add_option("--quality", *quality, "preview (no antialiasing) or final")
-        ->check(CLI::IsMember({"preview", "final"}))
-        ->capture_default_str();
+    addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
+                    "preview (no antialiasing) or final");
     cmd->add_flag("--force", options->render.force, "Render every frame, changed or not");
     cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
     cmd->add_option("--timeout", options->render.frameTimeoutSeconds,
                     "Seconds one frame may take before it is stopped (0: no limit)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
-    cmd->add_option("--progress", *progress,
-                    "auto (a bar on a terminal, else one line per frame), bar, lines or none")
-        ->check(CLI::IsMember({"auto", "bar", "lines", "none"}))
-        ->capture_default_str();
+    addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
+                    "auto (a bar on a terminal, else one line per frame), bar, lines or none");
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
     cmd->add_option("--povray", options->render.povray,
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();
 
-    cmd->callback([&run, options, quality, progress, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, options, quality, progress,
-               noAssemble]() -> int {
-            if (!parseRenderQuality(*quality, options->render.quality)) {
-                throw Error(ExitCode::BadInput,
-                            "--quality '" + *quality + "': expected preview or final");
-            }
-            if (*progress == "bar") {
-                options->progress = ProgressStyle::Bar;
-            } else if (*progress == "lines") {
-                options->progress = ProgressStyle::Lines;
-            } else if (*progress == "none") {
-                options->progress = ProgressStyle::Quiet;
-            } else if (*progress != "auto") {
-                throw Error(ExitCode::BadInput,
-                            "--progress '" + *progress + "': expected auto, bar, lines or none");
-            }
+    cmd->callback([&run, options, noAssemble] {
+        run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {
             options->assemble = !*noAssemble;
             return runRender(*options, out, err);
         };

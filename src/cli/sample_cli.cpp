@@ -11,7 +11,6 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
     struct Flags {
         SampleOptions options;
         double fps = 0.0;
-        std::string format = "csv";
     };
     auto flags = std::make_shared<Flags>();
     CLI::App* cmd = app.add_subcommand(
@@ -25,12 +24,11 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
                          "Orientation mode instead of the file's");
     cmd->add_option("--fps", flags->fps, "Frames per second instead of the file's")
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--format", flags->format, "Output format: csv (default) or json")
-        ->check(CLI::IsMember({"csv", "json"}));
+    addChoiceOption(*cmd, "--format", flags->options.format, sampleFormatNames(),
+                    "Output format: csv (default) or json");
     cmd->callback([&run, flags, cmd] {
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;
-        flags->options.format = flags->format == "json" ? SampleFormat::Json : SampleFormat::Csv;
         run = [flags] { return runSample(flags->options, std::cout, std::cerr); };
     });
 }

@@ -8,6 +8,7 @@
 #include "image/frame_sequence.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
+#include "path/suggest.h"
 #include "report/motion_report.h"
 #include "report/path_motion.h"
 
@@ -19,19 +20,15 @@ std::vector<OrientationMode> parseCompareModes(const std::vector<std::string>& n
     std::vector<OrientationMode> modes;
     std::set<std::string> seen;
     for (const std::string& name : names) {
-        OrientationMode mode{};
-        if (!parseOrientationMode(name, mode)) {
-            std::string allowed;
-            for (OrientationMode m : allOrientationModes()) {
-                allowed += (allowed.empty() ? "" : ", ") + std::string(toString(m));
-            }
-            throw Error(ExitCode::BadInput,
-                        "--modes: unknown mode '" + name + "' (expected " + allowed + ")");
+        const std::optional<OrientationMode> mode = orientationModeNames().parse(name);
+        if (!mode) {
+            throw Error(ExitCode::BadInput, "--modes: unknown mode '" + name + "' (expected " +
+                                                joinNames(orientationModeNames().names()) + ")");
         }
-        if (!seen.insert(std::string(toString(mode))).second) {
+        if (!seen.insert(name).second) {
             throw Error(ExitCode::BadInput, "--modes: '" + name + "' is given twice");
         }
-        modes.push_back(mode);
+        modes.push_back(*mode);
     }
     if (modes.size() < 2) {
         throw Error(ExitCode::BadInput, "--modes needs at least two modes, e.g. squad,euler");

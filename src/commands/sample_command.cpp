@@ -51,6 +51,12 @@ std::string jsonString(const std::string& s) {
 
 }  // namespace
 
+const EnumNames<SampleFormat>& sampleFormatNames() {
+    static const EnumNames<SampleFormat> names{{SampleFormat::Csv, "csv"},
+                                               {SampleFormat::Json, "json"}};
+    return names;
+}
+
 void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
     out << kSampleCsvHeader << '\n';
     for (const Pose& p : poses) {

@@ -6,11 +6,14 @@
 #include <optional>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "path/camera_path.h"
 
 namespace flypath {
 
 enum class SampleFormat { Csv, Json };
+/// "csv", "json".
+const EnumNames<SampleFormat>& sampleFormatNames();
 
 struct SampleOptions {
     std::filesystem::path pathFile;

@@ -4,65 +4,42 @@
 
 namespace flypath {
 
+const EnumNames<PositionMode>& positionModeNames() {
+    static const EnumNames<PositionMode> names{{PositionMode::CatmullRom, "catmull-rom"},
+                                               {PositionMode::Centripetal, "centripetal"},
+                                               {PositionMode::Linear, "linear"}};
+    return names;
+}
+
+const EnumNames<SpeedMode>& speedModeNames() {
+    static const EnumNames<SpeedMode> names{{SpeedMode::Keyed, "keyed"},
+                                            {SpeedMode::Constant, "constant"}};
+    return names;
+}
+
+const EnumNames<OrientationForm>& orientationFormNames() {
+    static const EnumNames<OrientationForm> names{{OrientationForm::LookAt, "look_at"},
+                                                  {OrientationForm::Quaternion, "quaternion"},
+                                                  {OrientationForm::Euler, "euler"},
+                                                  {OrientationForm::AxisAngle, "axis_angle"}};
+    return names;
+}
+
 std::string_view toString(PositionMode mode) {
-    switch (mode) {
-        case PositionMode::CatmullRom:
-            return "catmull-rom";
-        case PositionMode::Centripetal:
-            return "centripetal";
-        case PositionMode::Linear:
-            return "linear";
-    }
-    return "catmull-rom";
+    return positionModeNames().nameOf(mode);
 }
 
 std::string_view toString(SpeedMode mode) {
-    return mode == SpeedMode::Constant ? "constant" : "keyed";
+    return speedModeNames().nameOf(mode);
 }
 
 std::string_view toString(OrientationForm form) {
-    switch (form) {
-        case OrientationForm::LookAt:
-            return "look_at";
-        case OrientationForm::Quaternion:
-            return "quaternion";
-        case OrientationForm::Euler:
-            return "euler";
-        case OrientationForm::AxisAngle:
-            return "axis_angle";
-    }
-    return "quaternion";
+    return orientationFormNames().nameOf(form);
 }
 
 const std::vector<PositionMode>& allPositionModes() {
-    static const std::vector<PositionMode> modes{PositionMode::CatmullRom,
-                                                 PositionMode::Centripetal, PositionMode::Linear};
+    static const std::vector<PositionMode> modes = positionModeNames().values();
     return modes;
-}
-
-const std::vector<SpeedMode>& allSpeedModes() {
-    static const std::vector<SpeedMode> modes{SpeedMode::Keyed, SpeedMode::Constant};
-    return modes;
-}
-
-bool parsePositionMode(std::string_view name, PositionMode& mode) {
-    for (PositionMode m : allPositionModes()) {
-        if (toString(m) == name) {
-            mode = m;
-            return true;
-        }
-    }
-    return false;
-}
-
-bool parseSpeedMode(std::string_view name, SpeedMode& mode) {
-    for (SpeedMode m : allSpeedModes()) {
-        if (toString(m) == name) {
-            mode = m;
-            return true;
-        }
-    }
-    return false;
 }
 
 bool allKeysHaveLookAt(const CameraPath& path) {

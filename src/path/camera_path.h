@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "rotation/euler.h"
 #include "rotation/orientation_track.h"
@@ -19,19 +20,19 @@ namespace flypath {
 enum class PositionMode { CatmullRom, Centripetal, Linear };
 enum class SpeedMode { Keyed, Constant };
 
-/// "catmull-rom", "centripetal", "linear".
-std::string_view toString(PositionMode mode);
+/// "catmull-rom", "centripetal", "linear", in this order (messages list them so).
+const EnumNames<PositionMode>& positionModeNames();
 /// "keyed", "constant".
+const EnumNames<SpeedMode>& speedModeNames();
+std::string_view toString(PositionMode mode);
 std::string_view toString(SpeedMode mode);
-bool parsePositionMode(std::string_view name, PositionMode& mode);
-bool parseSpeedMode(std::string_view name, SpeedMode& mode);
-/// Every value, in the order above (for messages listing the allowed ones).
+/// Every position mode, in the order of positionModeNames().
 const std::vector<PositionMode>& allPositionModes();
-const std::vector<SpeedMode>& allSpeedModes();
 
 /// How a key's orientation was written in the file.
 enum class OrientationForm { LookAt, Quaternion, Euler, AxisAngle };
-/// The YAML field name of a form: "look_at", "quaternion", "euler", "axis_angle".
+/// The YAML field names of the forms: "look_at", "quaternion", "euler", "axis_angle".
+const EnumNames<OrientationForm>& orientationFormNames();
 std::string_view toString(OrientationForm form);
 
 struct Keyframe {

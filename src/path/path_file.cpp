@@ -21,7 +21,7 @@ const std::vector<std::string> kInterpolationFields{"orientation", "position", "
                                                     "euler_order"};
 const std::vector<std::string> kKeyFields{"time",       "frame", "position",   "look_at", "up",
                                           "quaternion", "euler", "axis_angle", "fov"};
-const std::vector<std::string> kOrientationFields{"look_at", "quaternion", "euler", "axis_angle"};
+const std::vector<std::string> kOrientationFields = orientationFormNames().names();
 const std::vector<std::string> kEulerFields{"order", "degrees"};
 const std::vector<std::string> kAxisAngleFields{"axis", "degrees"};
 
@@ -200,19 +200,17 @@ class PathParser {
         }
         const Fields fields(f.value, "in 'interpolation'", kInterpolationFields, r_);
         if (const Field* g = fields.find("orientation")) {
-            if (auto mode = readEnum(*g, "orientation mode", allOrientationModes(),
-                                     parseOrientationMode, r_)) {
+            if (auto mode = readEnum(*g, "orientation mode", orientationModeNames(), r_)) {
                 path_.orientation = *mode;
             }
         }
         if (const Field* g = fields.find("position")) {
-            if (auto mode =
-                    readEnum(*g, "position mode", allPositionModes(), parsePositionMode, r_)) {
+            if (auto mode = readEnum(*g, "position mode", positionModeNames(), r_)) {
                 path_.position = *mode;
             }
         }
         if (const Field* g = fields.find("speed")) {
-            if (auto mode = readEnum(*g, "speed mode", allSpeedModes(), parseSpeedMode, r_)) {
+            if (auto mode = readEnum(*g, "speed mode", speedModeNames(), r_)) {
                 path_.speed = *mode;
             }
         }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "path/suggest.h"
 #include "rotation/quaternion.h"
@@ -84,26 +85,16 @@ std::optional<std::string> readText(const Field& f, const std::string& what, Rep
 /// True when the field is a map; otherwise an error ("must be a map {contents}").
 bool expectMap(const Field& f, const std::string& what, const std::string& contents, Reporter& r);
 
-/// The names of `modes`, through their toString.
-template <class Mode>
-std::vector<std::string> modeNames(const std::vector<Mode>& modes) {
-    std::vector<std::string> names;
-    for (Mode m : modes)
-        names.emplace_back(toString(m));
-    return names;
-}
-
 /// Reads an enum value by name, listing the allowed names (and a did-you-mean) on error.
-template <class Mode, class Parse>
-std::optional<Mode> readEnum(const Field& f, const std::string& what, const std::vector<Mode>& all,
-                             Parse parse, Reporter& r) {
+template <class Value>
+std::optional<Value> readEnum(const Field& f, const std::string& what,
+                              const EnumNames<Value>& table, Reporter& r) {
     const std::optional<std::string> text = readText(f, what, r);
     if (!text)
         return std::nullopt;
-    Mode mode{};
-    if (parse(*text, mode))
-        return mode;
-    const std::vector<std::string> names = modeNames(all);
+    if (std::optional<Value> value = table.parse(*text))
+        return value;
+    const std::vector<std::string> names = table.names();
     std::string message = "unknown " + what + " " + quote(*text);
     const std::string suggestion = closestMatch(*text, names);
     if (!suggestion.empty())

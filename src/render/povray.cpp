@@ -13,19 +13,10 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
-std::string toString(RenderQuality quality) {
-    return quality == RenderQuality::Final ? "final" : "preview";
-}
-
-bool parseRenderQuality(const std::string& text, RenderQuality& quality) {
-    if (text == "preview") {
-        quality = RenderQuality::Preview;
-    } else if (text == "final") {
-        quality = RenderQuality::Final;
-    } else {
-        return false;
-    }
-    return true;
+const EnumNames<RenderQuality>& renderQualityNames() {
+    static const EnumNames<RenderQuality> names{{RenderQuality::Preview, "preview"},
+                                                {RenderQuality::Final, "final"}};
+    return names;
 }
 
 namespace {

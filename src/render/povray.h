@@ -7,15 +7,15 @@
 #include <string>
 #include <vector>
 
+#include "core/enum_names.h"
+
 namespace flypath {
 
 /// Antialiasing level: preview has none, final uses adaptive supersampling.
 enum class RenderQuality { Preview, Final };
 
-/// "preview" or "final".
-std::string toString(RenderQuality quality);
-/// Parses "preview" or "final"; false for anything else.
-bool parseRenderQuality(const std::string& text, RenderQuality& quality);
+/// "preview", "final".
+const EnumNames<RenderQuality>& renderQualityNames();
 
 /// The povray executable and a string that changes when it does.
 struct PovrayTool {

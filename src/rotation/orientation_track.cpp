@@ -183,39 +183,28 @@ void timedControlPoints(const std::vector<double>& t, const std::vector<Quat>& q
 
 }  // namespace
 
+const EnumNames<OrientationMode>& orientationModeNames() {
+    static const EnumNames<OrientationMode> names{
+        {OrientationMode::Squad, "squad"}, {OrientationMode::SquadTimed, "squad-timed"},
+        {OrientationMode::Slerp, "slerp"}, {OrientationMode::Nlerp, "nlerp"},
+        {OrientationMode::Euler, "euler"}, {OrientationMode::LookAt, "look-at"}};
+    return names;
+}
+
 std::string_view toString(OrientationMode mode) {
-    switch (mode) {
-        case OrientationMode::Squad:
-            return "squad";
-        case OrientationMode::SquadTimed:
-            return "squad-timed";
-        case OrientationMode::Slerp:
-            return "slerp";
-        case OrientationMode::Nlerp:
-            return "nlerp";
-        case OrientationMode::Euler:
-            return "euler";
-        case OrientationMode::LookAt:
-            return "look-at";
-    }
-    return "unknown";
+    return orientationModeNames().nameOf(mode);
 }
 
 const std::vector<OrientationMode>& allOrientationModes() {
-    static const std::vector<OrientationMode> modes = {
-        OrientationMode::Squad, OrientationMode::SquadTimed, OrientationMode::Slerp,
-        OrientationMode::Nlerp, OrientationMode::Euler,      OrientationMode::LookAt};
+    static const std::vector<OrientationMode> modes = orientationModeNames().values();
     return modes;
 }
 
 bool parseOrientationMode(std::string_view name, OrientationMode& mode) {
-    for (OrientationMode m : allOrientationModes()) {
-        if (toString(m) == name) {
-            mode = m;
-            return true;
-        }
-    }
-    return false;
+    const std::optional<OrientationMode> parsed = orientationModeNames().parse(name);
+    if (parsed)
+        mode = *parsed;
+    return parsed.has_value();
 }
 
 std::size_t OrientationTrack::segmentAt(double t) const {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "rotation/euler.h"
 #include "rotation/quaternion.h"
 
@@ -19,10 +20,11 @@ namespace flypath {
 /// quaternion track: the path stage aims the camera at interpolated targets.
 enum class OrientationMode { Squad, SquadTimed, Slerp, Nlerp, Euler, LookAt };
 
-/// "squad", "squad-timed", "slerp", "nlerp", "euler", "look-at".
+/// "squad", "squad-timed", "slerp", "nlerp", "euler", "look-at", in this order.
+const EnumNames<OrientationMode>& orientationModeNames();
 std::string_view toString(OrientationMode mode);
 bool parseOrientationMode(std::string_view name, OrientationMode& mode);
-/// Every mode, in the order above.
+/// Every mode, in the order of orientationModeNames().
 const std::vector<OrientationMode>& allOrientationModes();
 
 /// Keys for a quaternion track. times strictly increasing, at least 2 keys.

@@ -1,0 +1,40 @@
+# Enum-valued options (issue 9): --help lists each option's choices, a value
+# outside them is a usage error (exit 2, CLI11's message and the --help hint,
+# nothing on stdout), and so is the number CLI11's CheckedTransformer would
+# otherwise take for a choice (its index in the table).
+set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
+set(_orientations "{squad,squad-timed,slerp,nlerp,euler,look-at}")
+
+# flypath_choice_test(COMMAND OPTION CHOICES BAD [ARGS...]): three tests,
+# cli.choice.COMMAND.OPTION.{help,bad,index}. ARGS come before the option (a
+# path file, so that only the option can be wrong).
+function(flypath_choice_test command option choices bad)
+    string(REPLACE "--" "" _name "${option}")
+    set(_args "${command}")
+    foreach(_arg IN LISTS ARGN)
+        string(APPEND _args "|${_arg}")
+    endforeach()
+    set(_base "cli.choice.${command}.${_name}")
+    flypath_cli_run_test(${_base}.help "cli"
+        "ARGS=${command}|--help" EXPECT_RC=0 "STDOUT_HAS=${option} TEXT:${choices}")
+    flypath_cli_run_test(${_base}.bad "cli"
+        "ARGS=${_args}|${option}|${bad}" EXPECT_RC=2 STDOUT_EMPTY=ON
+        "STDERR_HAS=${option}: ${bad} not in ${choices}|Run with --help for more information.")
+    flypath_cli_run_test(${_base}.index "cli"
+        "ARGS=${_args}|${option}|1" EXPECT_RC=2 STDOUT_EMPTY=ON
+        "STDERR_HAS=${option}: 1 not in ${choices}")
+endfunction()
+
+flypath_choice_test(sample --orientation "${_orientations}" sqaud "${_data}/example.yaml")
+flypath_choice_test(sample --format "{csv,json}" yaml "${_data}/example.yaml")
+flypath_choice_test(render --orientation "${_orientations}" spin "${_data}/example.yaml")
+flypath_choice_test(render --quality "{preview,final}" fast "${_data}/example.yaml")
+flypath_choice_test(render --progress "{auto,bar,lines,none}" quiet "${_data}/example.yaml")
+flypath_choice_test(emit --orientation "${_orientations}" spin "${_data}/example.yaml")
+flypath_choice_test(emit --quality "{preview,final}" fast "${_data}/example.yaml")
+flypath_choice_test(compare --quality "{preview,final}" fast "${_data}/example.yaml")
+
+# The defaults --help shows are the names of the options' initial values.
+flypath_cli_run_test(cli.choice.render.defaults "cli"
+    "ARGS=render|--help" EXPECT_RC=0
+    "STDOUT_HAS=--quality TEXT:{preview,final}=preview|--progress TEXT:{auto,bar,lines,none}=auto")
