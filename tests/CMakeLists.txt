@@ -27,6 +27,7 @@ add_executable(flypath_tests
     comparison_sequence_test.cpp
     path_motion_test.cpp
     compare_command_test.cpp
+    exit_status_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

@@ -38,3 +38,8 @@ flypath_choice_test(compare --quality "{preview,final}" fast "${_data}/example.y
 flypath_cli_run_test(cli.choice.render.defaults "cli"
     "ARGS=render|--help" EXPECT_RC=0
     "STDOUT_HAS=--quality TEXT:{preview,final}=preview|--progress TEXT:{auto,bar,lines,none}=auto")
+
+# `flypath --version` prints project()'s VERSION in the format it always had.
+flypath_cli_run_test(cli.version "cli"
+    "ARGS=--version" EXPECT_RC=0 "STDOUT_STARTS=flypath ${PROJECT_VERSION}\n" STDOUT_LINES=1
+    STDERR_EMPTY=ON)

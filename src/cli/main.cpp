@@ -2,9 +2,12 @@
 // main() only parses arguments and turns errors into one message and one exit code.
 
 #include <iostream>
+#include <string>
 
 #include "cli/cli.h"
 #include "core/error.h"
+#include "core/exit_status.h"
+#include "core/version.h"
 
 int main(int argc, char** argv) {
     using flypath::ExitCode;
@@ -14,7 +17,7 @@ int main(int argc, char** argv) {
         "Example: flypath render paths/flythrough.yaml -o out/flythrough",
         "flypath"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "flypath 0.1.0");
+    app.set_version_flag("--version", std::string("flypath ") + flypath::kVersion);
 
     flypath::cli::CommandRunner run;
     flypath::cli::addSampleCommand(app, run);
@@ -31,16 +34,5 @@ int main(int argc, char** argv) {
         return printed == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
     }
 
-    try {
-        return run();
-    } catch (const flypath::InputError& e) {
-        flypath::printDiagnostics(std::cerr, e.diagnostics());
-        return static_cast<int>(e.code());
-    } catch (const flypath::Error& e) {
-        std::cerr << "flypath: error: " << e.what() << '\n';
-        return static_cast<int>(e.code());
-    } catch (const std::exception& e) {
-        std::cerr << "flypath: internal error: " << e.what() << '\n';
-        return static_cast<int>(ExitCode::IoError);
-    }
+    return flypath::runReportingErrors(run, std::cerr);
 }

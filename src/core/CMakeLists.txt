@@ -1,1 +1,6 @@
-target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp)
+target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp exit_status.cpp)
+
+# core/version.h, from project()'s VERSION.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
+target_include_directories(flypath_core
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)

@@ -12,12 +12,13 @@ namespace flypath {
 /// The process exit codes flypath documents (README, "Exit codes").
 enum class ExitCode : int {
     Ok = 0,
-    Warnings = 1,       ///< `check`: the path is valid but has warnings.
-    BadInput = 2,       ///< Invalid path file, arguments or scene: nothing was written.
-    FramesFailed = 3,   ///< Some frames failed to render; the others were kept.
-    ToolMissing = 4,    ///< povray (or another required program) is not installed.
-    IoError = 5,        ///< A file or directory could not be read or written.
-    Interrupted = 130,  ///< SIGINT/SIGTERM: children stopped, finished frames kept.
+    Warnings = 1,        ///< `check`: the path is valid but has warnings.
+    BadInput = 2,        ///< Invalid path file, arguments or scene: nothing was written.
+    FramesFailed = 3,    ///< Some frames failed to render; the others were kept.
+    ToolMissing = 4,     ///< povray (or another required program) is not installed.
+    IoError = 5,         ///< A file or directory could not be read or written.
+    InternalError = 70,  ///< A bug in flypath: an exception it never means to throw (EX_SOFTWARE).
+    Interrupted = 130,   ///< SIGINT/SIGTERM: children stopped, finished frames kept.
 };
 
 /// A place in a source file, 1-based as editors show it. line == 0 means "no position".
