@@ -31,6 +31,7 @@ add_executable(flypath_tests
     comparison_sequence_test.cpp
     path_motion_test.cpp
     compare_command_test.cpp
+    exit_status_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.
@@ -48,6 +49,7 @@ include(cli_bad_inputs.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
+include(cli_options.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

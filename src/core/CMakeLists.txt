@@ -1,1 +1,7 @@
-target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp input_file.cpp exact_number.cpp)
+target_sources(flypath_core PRIVATE
+    error.cpp atomic_file.cpp exit_status.cpp input_file.cpp exact_number.cpp)
+
+# core/version.h, from project()'s VERSION.
+configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)
+target_include_directories(flypath_core
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>)
