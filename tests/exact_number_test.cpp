@@ -10,6 +10,7 @@
 
 #include "commands/sample_command.h"
 #include "core/exact_number.h"
+#include "core/exit_status.h"
 #include "pov/scene_writer.h"
 
 using namespace flypath;
@@ -39,6 +40,14 @@ TEST_CASE("exactNumber reads back exactly and refuses nan and infinity", "[core]
     CHECK_THROWS_AS(exactNumber(std::numeric_limits<double>::quiet_NaN(), "x"), NonFiniteOutput);
     CHECK_THROWS_WITH(exactNumber(-std::numeric_limits<double>::infinity(), "a POV-Ray scene"),
                       Catch::Contains("(-inf) was about to be written into a POV-Ray scene"));
+
+    // A bug, not bad input: main's handler exits 70 and says so.
+    std::ostringstream err;
+    const int code = runReportingErrors(
+        [] { return exactNumber(std::numeric_limits<double>::quiet_NaN(), "x").empty() ? 0 : 0; },
+        err);
+    CHECK(code == static_cast<int>(ExitCode::InternalError));
+    CHECK(err.str().find("flypath: internal error: a non-finite number") == 0);
 }
 
 TEST_CASE("a scene is never written with a non-finite number", "[pov]") {
