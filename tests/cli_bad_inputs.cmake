@@ -44,3 +44,33 @@ flypath_path_cli_test(cli.render.size-too-large
     "ARGS=render|${CMAKE_SOURCE_DIR}/paths/orbit.yaml|--size|100000x100000|-o|${CMAKE_CURRENT_BINARY_DIR}/output/size-too-large"
     EXPECT_RC=2 "STDERR_HAS=--size '100000x100000': 10000000000 pixels")
 set_tests_properties(cli.sample.fps-too-high cli.render.size-too-large PROPERTIES TIMEOUT 20)
+
+# Command-line values: a usage error (exit 2) that states the allowed range in
+# words, never CLI11's "not in range 0.000000 to 17976931348623157...".
+set(_orbit "${CMAKE_SOURCE_DIR}/paths/orbit.yaml")
+set(_nowhere "${CMAKE_CURRENT_BINARY_DIR}/output/cli-values")
+flypath_path_cli_test(cli.render.threads-zero
+    "ARGS=render|${_orbit}|--threads|0|-o|${_nowhere}" EXPECT_RC=2
+    "STDERR_HAS=--threads: expected a whole number from 1 to 2147483647, got '0'")
+flypath_path_cli_test(cli.render.jobs-negative
+    "ARGS=render|${_orbit}|-j|-1|-o|${_nowhere}" EXPECT_RC=2
+    "STDERR_HAS=--jobs: expected a whole number from 0 to 2147483647, got '-1'")
+foreach(_value 1e300 nan -1)
+    flypath_path_cli_test(cli.render.timeout-${_value}
+        "ARGS=render|${_orbit}|--timeout|${_value}|-o|${_nowhere}" EXPECT_RC=2
+        "STDERR_HAS=--timeout: expected 0 to 1e+06 seconds, got '${_value}'")
+endforeach()
+# An empty argument cannot travel through cli_path_run.cmake's lists: bash passes it.
+add_test(NAME cli.render.frames-empty
+         COMMAND bash -c [=[out=$("$0" render "$1" --frames '' -o "$2" 2>&1); rc=$?; echo "$out"; [ $rc = 2 ] && grep -q -- '--frames: is empty' <<<"$out"]=]
+                 $<TARGET_FILE:flypath> ${_orbit} ${_nowhere})
+set_tests_properties(cli.render.frames-empty PROPERTIES LABELS "cli;path")
+flypath_path_cli_test(cli.sample.fps-nan
+    "ARGS=sample|${_orbit}|--fps|nan" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=--fps: expected a number greater than 0, got 'nan'")
+foreach(_modes "," "squad,,euler" "squad,")
+    string(MAKE_C_IDENTIFIER "${_modes}" _id)
+    flypath_path_cli_test(cli.compare.modes-${_id}
+        "ARGS=compare|${_orbit}|--modes|${_modes}|--no-render|-o|${_nowhere}" EXPECT_RC=2
+        "STDERR_HAS=--modes: expected names separated by single commas, got '${_modes}'")
+endforeach()

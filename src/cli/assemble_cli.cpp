@@ -25,18 +25,18 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--sheet", *sheet,
                     "Contact sheet to write (default: OUTDIR/contact_sheet.png)");
     cmd->add_option("--fps", options->fps, "Frames per second of the sequence")
-        ->check(CLI::PositiveNumber)
+        ->check(positiveFiniteNumber())
         ->capture_default_str();
     cmd->add_option("--start-time", options->startTime,
                     "Time of frame 0 in seconds, for the contact sheet's labels")
         ->capture_default_str();
     cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
                     "Most thumbnails on the contact sheet (frames are sampled evenly)")
-        ->check(CLI::PositiveNumber)
+        ->check(wholeNumberFrom(1))
         ->capture_default_str();
     cmd->add_option("--thumbnail-width", options->sheetOptions.thumbnailWidth,
                     "Thumbnail width in pixels")
-        ->check(CLI::PositiveNumber)
+        ->check(wholeNumberFrom(1))
         ->capture_default_str();
     cmd->add_flag("--no-gif", options->noGif, "Do not write the GIF");
     cmd->add_flag("--no-mp4", options->noMp4, "Do not write the MP4");

@@ -43,6 +43,22 @@ CLI::Option* addChoiceOption(CLI::App& cmd, const std::string& flags, Target& ta
     return option;
 }
 
+/// Number checks whose messages state the allowed range in words ("a whole
+/// number from 1 to 2147483647, got 0"), where CLI11's own print a
+/// 300-digit bound. Each also refuses nan, infinities and trailing text.
+/// A whole number from `min` to `max`.
+CLI::Validator wholeNumberFrom(long long min, long long max = 2147483647);
+/// A finite number greater than 0.
+CLI::Validator positiveFiniteNumber();
+/// A finite number of seconds from 0 to `max`.
+CLI::Validator secondsUpTo(double max);
+/// Not an empty text.
+CLI::Validator nonEmptyText();
+/// A comma-separated list with no empty item ("a,b"; not "", ",", "a,,b", "a,").
+CLI::Validator commaSeparatedItems();
+/// The items of a comma-separated list, in order.
+std::vector<std::string> splitCommaSeparated(const std::string& text);
+
 /// Adds `--orientation MODE` to a command: one of the orientation modes, through
 /// addChoiceOption. Sets `mode` only when the flag is given.
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,

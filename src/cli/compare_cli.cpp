@@ -24,14 +24,16 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     auto options = std::make_shared<CompareOptions>();
     auto render = std::make_shared<RenderOptions>();
     auto size = std::make_shared<std::string>();
-    options->modes = {"squad", "euler"};
+    // One text split here rather than CLI11's delimiter, which drops empty
+    // items ("squad,,euler") and lets "--modes ," take the next option.
+    auto modes = std::make_shared<std::string>("squad,euler");
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
-    cmd->add_option("--modes", options->modes,
+    cmd->add_option("--modes", *modes,
                     "Orientation modes, comma-separated, of " +
                         joinNames(orientationModeNames().names()) +
                         "; the first is the reference for deviations and heat maps")
-        ->delimiter(',')
+        ->check(commaSeparatedItems())
         ->capture_default_str();
     cmd->add_option("-o,--output", options->outDir,
                     "Output directory (default: out/<path file's name>-compare)");
@@ -40,17 +42,18 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_flag("--no-mp4", options->noMp4, "Do not write compare.mp4");
     cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
                     "Most thumbnails on the contact sheet")
-        ->check(CLI::PositiveNumber)
+        ->check(wholeNumberFrom(1))
         ->capture_default_str();
     cmd->add_option("-j,--jobs", render->jobs,
                     "povray processes rendering at once (default: 8 per core, as `render`)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(wholeNumberFrom(0));
     cmd->add_option("--size", *size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", render->quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_flag("--force", render->force, "Render every frame, changed or not");
 
-    cmd->callback([&run, options, render, size] {
+    cmd->callback([&run, options, render, size, modes] {
+        options->modes = splitCommaSeparated(*modes);
         run = [options, render, size]() -> int {
             if (!size->empty()) {
                 int width = 0, height = 0;

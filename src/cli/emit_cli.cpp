@@ -20,13 +20,14 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
                     "Output directory (default: out/<path file's name>)");
     addOrientationOption(*cmd, options->orientation, "Orientation mode, overriding the path's");
     cmd->add_option("--frames", options->frames,
-                    "Frames to emit, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
+                    "Frames to emit, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
+        ->check(nonEmptyText());
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
-        ->check(CLI::PositiveNumber)
+        ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")

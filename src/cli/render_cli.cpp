@@ -35,13 +35,14 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "povray processes rendering at once (default: 8 per core, measured: POV-Ray "
                     "idles while it polls);\none that has written its frame and only shuts down "
                     "does not count")
-        ->check(CLI::NonNegativeNumber);
+        ->check(wholeNumberFrom(0));
     cmd->add_option("--threads", options->render.threadsPerProcess,
                     "Render threads per povray process (+WT)")
-        ->check(CLI::PositiveNumber)
+        ->check(wholeNumberFrom(1))
         ->capture_default_str();
     cmd->add_option("--frames", options->frames,
-                    "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30");
+                    "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
+        ->check(nonEmptyText());
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
@@ -49,7 +50,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
     cmd->add_option("--timeout", options->render.frameTimeoutSeconds,
                     "Seconds one frame may take before it is stopped (0: no limit)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(secondsUpTo(1e6))
         ->capture_default_str();
     addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none");

@@ -23,7 +23,7 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
     addOrientationOption(*cmd, flags->options.orientation,
                          "Orientation mode instead of the file's");
     cmd->add_option("--fps", flags->fps, "Frames per second instead of the file's")
-        ->check(CLI::PositiveNumber);
+        ->check(positiveFiniteNumber());
     addChoiceOption(*cmd, "--format", flags->options.format, sampleFormatNames(),
                     "Output format: csv (default) or json");
     cmd->callback([&run, flags, cmd] {
