@@ -74,7 +74,7 @@ TEST_CASE("frame ranges are described compactly", "[render]") {
     CHECK(countFrames(ranges) == 3 + 1 + 2147483639LL);
 }
 
-TEST_CASE("--size is at most 2^31-1 pixels, POV-Ray's int", "[render]") {
+TEST_CASE("parseImageSize allows at most 2147483647 pixels, POV-Ray's int", "[render]") {
     int width = 0;
     int height = 0;
     CHECK_THROWS_WITH(parseImageSize("100000x100000", width, height),

@@ -48,7 +48,7 @@ TEST_CASE("a path has at most PathLimits::maxFrames frames", "[yaml]") {
     REQUIRE_ERROR_AT(overLimit, 4, 12, "makes the path 10000001 frames long at 1 fps");
 }
 
-TEST_CASE("an image has at most 2^31-1 pixels, POV-Ray's int", "[yaml]") {
+TEST_CASE("an image has at most 2147483647 pixels, POV-Ray's int", "[yaml]") {
     // 100000x100000 overflowed inside povray: the frame ran until the timeout.
     const PathLoadResult huge = parse(twoKeys("size: [100000, 100000]\n", "0", "1"));
     REQUIRE_ERROR_AT(huge, 1, 7, "'size' 100000x100000 is 10000000000 pixels");
