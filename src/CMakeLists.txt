@@ -13,7 +13,7 @@
 # report/ and the `assemble` and `compare` commands, the only code linked with
 # OpenImageIO. The executable links flypath_core alone and loads
 # flypath_images with dlopen when it first needs an image, because loading
-# OpenImageIO's ~260 libraries costs ~0.35 s (image/image_module.h).
+# OpenImageIO's ~260 libraries costs ~0.35 s (commands/image_module.h).
 add_library(flypath_core SHARED)
 add_library(flypath::core ALIAS flypath_core)
 target_include_directories(flypath_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -21,6 +21,28 @@ target_compile_features(flypath_core PUBLIC cxx_std_17)
 target_link_libraries(flypath_core
     PUBLIC glm::glm yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
     PRIVATE flypath_warnings)
+
+# flypath_core must compile without OpenImageIO (CONTRIBUTING.md, "Layout").
+# OpenImageIO's include folder is /usr/include on Debian, which core needs for
+# everything else, so core's sources instead see, first on their include
+# path, a copy of OpenImageIO's header tree in which every header is an
+# #error: any include of one, however indirect, fails core's build and names
+# the header. (tests/CMakeLists.txt checks that the trap works.)
+get_target_property(_oiio_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+set(FLYPATH_NO_OIIO_DIR ${PROJECT_BINARY_DIR}/no-openimageio)
+set(_poisoned 0)
+foreach(_dir IN LISTS _oiio_dirs)
+    file(GLOB_RECURSE _headers RELATIVE ${_dir} ${_dir}/OpenImageIO/*)
+    foreach(_header IN LISTS _headers)
+        file(CONFIGURE OUTPUT ${FLYPATH_NO_OIIO_DIR}/${_header} CONTENT
+             "#error \"flypath_core includes <${_header}>: OpenImageIO belongs to flypath_images only (CONTRIBUTING.md, Layout)\"\n")
+        math(EXPR _poisoned "${_poisoned} + 1")
+    endforeach()
+endforeach()
+if(_poisoned EQUAL 0)
+    message(FATAL_ERROR "found no OpenImageIO headers under ${_oiio_dirs} to keep out of flypath_core")
+endif()
+target_include_directories(flypath_core BEFORE PRIVATE ${FLYPATH_NO_OIIO_DIR})
 
 add_library(flypath_images SHARED)
 add_library(flypath::images ALIAS flypath_images)

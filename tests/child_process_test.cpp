@@ -7,8 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "core/child_process.h"
 #include "core/error.h"
-#include "render/child_process.h"
 #include "render_test_support.h"
 
 using namespace flypath;

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "golden_support.h"
+#include "image/frame_sequence.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "pov/scene_writer.h"
@@ -152,6 +153,7 @@ RenderOptions batchOptions() {
     options.height = kHeight;
     options.quality = RenderQuality::Preview;
     options.progress = ProgressStyle::Quiet;
+    options.frameCheck = imageReadsBack;
     return options;  // jobs 0: flypath render's default, kDefaultProcessesPerCore
 }
 

@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.h"
+#include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
 #include "render/manifest.h"
 #include "render/render_runner.h"
@@ -30,6 +31,7 @@ RenderOptions quietOptions() {
     RenderOptions options;
     options.progress = ProgressStyle::Quiet;
     options.jobs = 2;
+    options.frameCheck = imageReadsBack;
     return options;
 }
 
@@ -356,4 +358,44 @@ TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resu
 
     const RenderReport resumed = render(path, poses, out, fakeOptions(dir, "ok"));
     CHECK(resumed.summaryLine() == "rendered 2, skipped 1, failed 0");
+}
+
+TEST_CASE("an interrupt stops 16 children that each take 1 s to exit within 3 s", "[render]") {
+    const fs::path dir = test::freshOutputDir("runner_interrupt_many");
+    const fs::path out = dir / "out";
+    const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
+    constexpr int kChildren = 16;
+    RenderOptions options = fakeOptions(dir, "slow-stop");
+    options.jobs = kChildren;
+    options.frameTimeoutSeconds = 20;  // ends the run even if the signal is never sent
+
+    ExitCode code = ExitCode::Ok;
+    std::thread renderer(
+        [&] { code = render(path, test::tinyPoses(kChildren), out, options).exitCode(); });
+    // Each fake povray says when its SIGTERM trap is set.
+    const auto ready = [&] {
+        int count = 0;
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            if (entry.path().filename().string().rfind("crashed-once.ready-", 0) == 0)
+                ++count;
+        }
+        return count;
+    };
+    for (int i = 0; i < 1000 && ready() < kChildren; ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const int started = ready();
+    const auto interrupted = std::chrono::steady_clock::now();
+    if (started == kChildren)
+        ::kill(::getpid(), SIGTERM);
+    renderer.join();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - interrupted).count();
+    REQUIRE(started == kChildren);
+    CHECK(code == ExitCode::Interrupted);
+    // Signalled together, they exit together after about 1 s; stopped one
+    // after another, they would take 16 s. (A bound on correctness, not a
+    // benchmark.)
+    INFO("the run returned " << seconds << " s after SIGTERM");
+    CHECK(seconds < 3.0);
+    CHECK(temporaries(out).empty());
 }

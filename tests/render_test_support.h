@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/child_process.h"
 #include "path/camera_path.h"
 #include "rotation/quaternion.h"
 
@@ -19,21 +20,7 @@ namespace flypath::test {
 inline constexpr int kSkipExitCode = 77;
 
 inline bool povrayAvailable() {
-    const char* path = std::getenv("PATH");
-    std::string dirs = path ? path : "";
-    size_t start = 0;
-    while (start <= dirs.size()) {
-        size_t colon = dirs.find(':', start);
-        if (colon == std::string::npos)
-            colon = dirs.size();
-        const std::filesystem::path candidate =
-            std::filesystem::path(dirs.substr(start, colon - start)) / "povray";
-        std::error_code ec;
-        if (std::filesystem::is_regular_file(candidate, ec))
-            return true;
-        start = colon + 1;
-    }
-    return false;
+    return findOnPath("povray").has_value();
 }
 
 /// Ends the test process as "skipped" when povray is not installed.

@@ -3,7 +3,7 @@
 
 #include "cli/cli.h"
 #include "commands/assemble_command.h"
-#include "image/image_module.h"
+#include "commands/image_module.h"
 
 namespace flypath::cli {
 

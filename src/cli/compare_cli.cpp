@@ -6,8 +6,8 @@
 #include "cli/cli.h"
 #include "commands/compare_command.h"
 #include "commands/compare_render.h"
+#include "commands/image_module.h"
 #include "core/error.h"
-#include "image/image_module.h"
 #include "render/frame_spec.h"
 #include "render/povray.h"
 

@@ -1,5 +1,8 @@
 # Sources of this stage. `assemble` and `compare` read and write images, so
-# they live in flypath_images; the CLI reaches them through image_module.h.
+# they live in flypath_images, with the entry point that hands them (and the
+# frame check) to the rest of flypath; flypath_core holds the loader that the
+# CLI and `render` reach them through (image_module.h).
 target_sources(flypath_core PRIVATE
-    sample_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp)
-target_sources(flypath_images PRIVATE assemble_command.cpp compare_command.cpp)
+    sample_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp
+    image_module_loader.cpp)
+target_sources(flypath_images PRIVATE assemble_command.cpp compare_command.cpp image_module_entry.cpp)

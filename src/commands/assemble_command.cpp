@@ -6,6 +6,8 @@
 
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
+#include "image/sequence_assembler.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -27,7 +29,7 @@ std::string listFrames(const std::vector<int>& frames) {
 
 AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out,
                                std::ostream& err) {
-    const fs::path framesDir = options.outDir / "frames";
+    const fs::path framesDir = OutputLayout(options.outDir).framesDir();
     const std::vector<FrameFile> frames = scanFrames(framesDir);
     if (frames.empty()) {
         throw Error(ExitCode::BadInput, "no frames to assemble in " + framesDir.string() +

@@ -8,9 +8,10 @@
 #include <optional>
 #include <ostream>
 
+#include <vector>
+
 #include "core/error.h"
-#include "image/contact_sheet.h"
-#include "image/sequence_assembler.h"
+#include "image/sequence_types.h"
 
 namespace flypath {
 

@@ -8,6 +8,7 @@
 #include "image/frame_sequence.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
+#include "render/output_layout.h"
 #include "report/motion_report.h"
 #include "report/path_motion.h"
 
@@ -90,7 +91,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
             out << '\n' << table;
             return static_cast<int>(ExitCode::FramesFailed);
         }
-        compared.push_back({name, request.outDir / "frames"});
+        compared.push_back({name, OutputLayout(request.outDir).framesDir()});
         earlier.push_back(request.outDir);
     }
 

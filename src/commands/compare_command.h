@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "image/contact_sheet.h"
+#include "image/sequence_types.h"
 #include "path/camera_path.h"
 
 namespace flypath {

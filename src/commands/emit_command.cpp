@@ -9,6 +9,7 @@
 #include "path/sampling.h"
 #include "pov/scene_writer.h"
 #include "render/frame_spec.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -51,9 +52,9 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         std::string line = shellQuote(povray);
         for (const std::string& arg : povrayArguments(command))
             line += " " + shellQuote(arg);
-        line += " > logs/" + frameStem(job.frame) + ".log 2>&1 || { echo \"frame " +
-                std::to_string(job.frame) + " failed (logs/" + frameStem(job.frame) +
-                ".log)\" >&2; failed=1; }\n";
+        const std::string log = OutputLayout().log(job.frame).string();  // relative to OUTDIR
+        line += " > " + log + " 2>&1 || { echo \"frame " + std::to_string(job.frame) + " failed (" +
+                log + ")\" >&2; failed=1; }\n";
         script += line;
     }
     script += "exit $failed\n";
@@ -68,9 +69,9 @@ int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& 
     const RenderSetup setup = renderSetup(prepared.path, render);
     const std::vector<FrameJob> jobs = frameJobs(prepared.path, prepared.poses, render);
     const fs::path& outDir = prepared.outDir;
-    for (const FrameJob& job : jobs) {
-        writeFileAtomically(outDir / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
-    }
+    const OutputLayout layout(outDir);
+    for (const FrameJob& job : jobs)
+        writeFileAtomically(layout.scene(job.frame), job.sceneText);
     const fs::path script = outDir / "render.sh";
     writeFileAtomically(script, renderScript(setup, render, jobs, render.povray));
     std::error_code ec;
@@ -81,7 +82,7 @@ int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& 
                     "cannot make '" + script.string() + "' executable: " + ec.message());
     }
     out << "wrote " << jobs.size() << (jobs.size() == 1 ? " scene" : " scenes") << " to "
-        << (outDir / "pov").string() << " and " << script.string() << '\n';
+        << layout.povDir().string() << " and " << script.string() << '\n';
     return 0;
 }
 

@@ -5,10 +5,11 @@
 #include <ostream>
 
 #include "commands/assemble_command.h"
-#include "image/image_module.h"
+#include "commands/image_module.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -76,6 +77,8 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
 
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
     RenderOptions render = options.render;
+    if (!render.frameCheck)
+        render.frameCheck = imageModuleFrameCheck();
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
     const PreparedFrames prepared =
@@ -86,7 +89,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     const RenderReport report =
         renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
-        err << "flypath: interrupted: finished frames are kept in " << (outDir / "frames").string()
+        err << "flypath: interrupted: finished frames are kept in "
+            << OutputLayout(outDir).framesDir().string()
             << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {

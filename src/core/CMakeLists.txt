@@ -1,1 +1,1 @@
-target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp)
+target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp child_process.cpp)

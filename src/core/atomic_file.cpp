@@ -1,8 +1,10 @@
 #include "core/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -14,26 +16,61 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
-std::string readWholeFile(const fs::path& file) {
+namespace {
+
+/// What every temporary name holds, followed by the writer's pid.
+constexpr const char* kTemporaryMark = ".tmp-";
+
+std::string temporarySuffix() {
+    return kTemporaryMark + std::to_string(::getpid());
+}
+
+}  // namespace
+
+std::optional<std::string> tryReadWholeFile(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
-    if (!in) {
-        throw Error(ExitCode::IoError,
-                    "cannot read '" + file.string() + "': " + std::strerror(errno));
-    }
+    if (!in)
+        return std::nullopt;
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
 }
 
+std::string readWholeFile(const fs::path& file) {
+    std::optional<std::string> text = tryReadWholeFile(file);
+    if (!text) {
+        throw Error(ExitCode::IoError,
+                    "cannot read '" + file.string() + "': " + std::strerror(errno));
+    }
+    return std::move(*text);
+}
+
+fs::path temporaryFileFor(const fs::path& file) {
+    fs::path temporary = file;
+    temporary += temporarySuffix();
+    return temporary;
+}
+
+fs::path temporaryFileKeepingExtension(const fs::path& file) {
+    return file.parent_path() /
+           (file.stem().string() + temporarySuffix() + file.extension().string());
+}
+
+bool isStaleTemporary(const fs::path& file) {
+    const std::string name = file.filename().string();
+    const size_t mark = name.find(kTemporaryMark);
+    if (mark == std::string::npos)
+        return false;
+    const long pid = std::strtol(name.c_str() + mark + std::strlen(kTemporaryMark), nullptr, 10);
+    if (pid <= 0 || pid == ::getpid())
+        return false;
+    return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
+}
+
 void writeFileAtomically(const fs::path& file, const std::string& text) {
     std::error_code ec;
-    if (fs::exists(file, ec)) {
-        std::ifstream in(file, std::ios::binary);
-        std::ostringstream old;
-        old << in.rdbuf();
-        if (in && old.str() == text)
-            return;
-    }
+    if (fs::exists(file, ec) && tryReadWholeFile(file) == text)
+        return;
     if (file.has_parent_path()) {
         fs::create_directories(file.parent_path(), ec);
         if (ec) {
@@ -41,9 +78,7 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
                                                file.parent_path().string() + "': " + ec.message());
         }
     }
-    // The pid keeps concurrent writers (two runs into one OUTDIR) apart.
-    fs::path temporary = file;
-    temporary += ".tmp-" + std::to_string(::getpid());
+    const fs::path temporary = temporaryFileFor(file);
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << text;

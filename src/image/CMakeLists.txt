@@ -1,5 +1,5 @@
-# Sources of this stage: the OpenImageIO code (flypath_images), and the
-# loader that the rest of flypath reaches it through (flypath_core).
+# Sources of this stage: the OpenImageIO code (flypath_images only; the rest
+# of flypath reaches it through commands/image_module.h).
 target_sources(flypath_images PRIVATE
     frame_sequence.cpp
     text.cpp
@@ -11,6 +11,4 @@ target_sources(flypath_images PRIVATE
     heatmap.cpp
     side_by_side.cpp
     plot.cpp
-    comparison_sequence.cpp
-    image_module_entry.cpp)
-target_sources(flypath_core PRIVATE image_module_loader.cpp)
+    comparison_sequence.cpp)

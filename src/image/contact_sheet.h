@@ -8,20 +8,9 @@
 
 #include <OpenImageIO/imagebuf.h>
 
-namespace flypath {
+#include "image/sequence_types.h"
 
-struct ContactSheetOptions {
-    /// Longer sequences are sampled evenly (first and last frame included).
-    int maxThumbnails = 48;
-    /// Thumbnail width in pixels (never wider than the frames); the height
-    /// keeps the frames' aspect ratio.
-    int thumbnailWidth = 160;
-    /// Columns of the grid; 0 chooses about as many as rows (at most 8).
-    int columns = 0;
-    /// Draws "frame N  T s" in the strip under each thumbnail (the strip is
-    /// there either way).
-    bool labels = true;
-};
+namespace flypath {
 
 /// The placement of one thumbnail on the sheet.
 struct SheetCell {

@@ -10,6 +10,7 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace flypath {
@@ -120,9 +121,8 @@ OIIO::ImageBuf readRgbImage(const fs::path& file) {
 }
 
 fs::path temporarySibling(const fs::path& file) {
-    const std::string name = "." + file.stem().string() + ".tmp-" + std::to_string(::getpid()) +
-                             file.extension().string();
-    return file.parent_path() / name;
+    // Hidden, so that nothing listing the folder takes it for an output.
+    return file.parent_path() / ("." + temporaryFileKeepingExtension(file.filename()).string());
 }
 
 void writeImageAtomically(const OIIO::ImageBuf& image, const fs::path& file) {

@@ -15,6 +15,8 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "image/sequence_types.h"
+
 namespace flypath {
 
 /// The delay a GIF gets for `fps`, and the rate it really plays at.
@@ -24,13 +26,6 @@ struct GifTiming {
 };
 GifTiming gifTiming(double fps);
 
-/// What a GIF file holds, read back from disk.
-struct GifInfo {
-    int frameCount = 0;
-    int width = 0, height = 0;
-    int delayCentiseconds = -1;  ///< -1 when frames disagree or it is missing
-    int loopCount = -1;          ///< 0 loops forever; -1 when missing
-};
 /// Reads every frame of `file` (one at a time) and reports what it holds.
 /// Throws Error(IoError) when it cannot be read.
 GifInfo inspectGif(const std::filesystem::path& file);

@@ -31,16 +31,6 @@ struct SequenceOutputs {
     ContactSheetOptions sheetOptions;
 };
 
-/// What was written.
-struct SequenceResult {
-    int frames = 0;
-    std::optional<GifInfo> gif;  ///< as read back and checked
-    bool sheetWritten = false;
-    bool mp4Written = false;
-    bool ffmpegMissing = false;  ///< an MP4 was asked for but ffmpeg is not on PATH
-    std::string mp4Error;        ///< ffmpeg's failure, when it failed
-};
-
 class SequenceAssembler {
   public:
     /// `frameCount` frames will be added (the sheet samples them evenly).

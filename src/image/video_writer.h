@@ -4,9 +4,6 @@
 /// without it gets a clear error (with the install command) instead of a
 /// broken file.
 
-#include <sys/types.h>
-
-#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -14,13 +11,11 @@
 
 #include <OpenImageIO/imagebuf.h>
 
+#include "core/child_process.h"
+
 namespace flypath {
 
-/// The first executable `name` in the colon-separated `searchPath` (PATH's
-/// syntax; an empty entry means the current directory).
-std::optional<std::filesystem::path> findExecutable(const std::string& name,
-                                                    const std::string& searchPath);
-/// findExecutable("ffmpeg", $PATH).
+/// findOnPath("ffmpeg").
 std::optional<std::filesystem::path> findFfmpeg();
 
 /// The message for a machine without ffmpeg, with the install command.
@@ -53,15 +48,16 @@ class VideoWriter {
 
   private:
     void stopChild();
-    std::string childMessages() const;
+    /// ffmpeg has exited: its status and last messages, for an error.
+    std::string childFailure();
 
     std::filesystem::path file_;
     std::filesystem::path temporary_;
     int width_, height_, encodedWidth_, encodedHeight_;
     int frames_ = 0;
-    int socket_ = -1;  ///< our end of the frame stream
-    pid_t child_ = -1;
-    std::FILE* log_ = nullptr;  ///< ffmpeg's stderr (an anonymous temporary file)
+    /// ffmpeg, reading frames on its stdin, its stderr captured; empty once
+    /// finished or stopped.
+    std::optional<ChildProcess> child_;
     std::vector<unsigned char> row_;
 };
 

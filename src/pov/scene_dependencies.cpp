@@ -1,10 +1,10 @@
 #include "pov/scene_dependencies.h"
 
-#include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 #include <system_error>
+
+#include "core/atomic_file.h"
 
 namespace flypath {
 
@@ -93,10 +93,9 @@ void collect(const fs::path& file, const fs::path& sceneDir,
     out.push_back(file);
     if (!parse)
         return;
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    for (const QuotedName& q : quotedNames(text.str())) {
+    // A file that cannot be read stays in the list (whoever hashes it reports
+    // it) and names nothing further.
+    for (const QuotedName& q : quotedNames(tryReadWholeFile(file).value_or(""))) {
         const fs::path found = resolve(q.name, sceneDir, libraryPaths);
         if (!found.empty())
             collect(found, sceneDir, libraryPaths, seen, out, q.included);

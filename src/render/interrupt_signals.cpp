@@ -4,7 +4,10 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <stdexcept>
+#include <cstring>
+#include <string>
+
+#include "core/error.h"
 
 namespace flypath {
 
@@ -26,11 +29,18 @@ extern "C" void onInterrupt(int signal) {
 }  // namespace
 
 InterruptSignals::InterruptSignals() {
-    if (gSignalPipe >= 0)
-        throw std::logic_error("InterruptSignals is already active");
+    // Two runs at once in one process would steal each other's signals: a
+    // bug in flypath, not in its input. There is no exit code for bugs yet, so
+    // it ends the run as an I/O failure would, saying what it is.
+    if (gSignalPipe >= 0) {
+        throw Error(ExitCode::IoError,
+                    "internal error: a second render started while one was running (a bug "
+                    "in flypath: InterruptSignals is already active)");
+    }
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) {
-        throw std::runtime_error("cannot create the signal pipe");
+        throw Error(ExitCode::IoError,
+                    std::string("cannot create the signal pipe: ") + std::strerror(errno));
     }
     readFd_ = fds[0];
     gSignalPipe = fds[1];

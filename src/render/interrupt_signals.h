@@ -11,8 +11,8 @@
 namespace flypath {
 
 /// While alive, SIGINT and SIGTERM are caught (the previous handlers are
-/// restored on destruction). At most one instance at a time; a second one
-/// throws std::logic_error.
+/// restored on destruction). At most one instance at a time: a second one
+/// throws Error (a bug in flypath), as does a failure to make the pipe.
 class InterruptSignals {
   public:
     InterruptSignals();

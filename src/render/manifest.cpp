@@ -13,13 +13,14 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
 
 fs::path manifestFile(const fs::path& outDir) {
-    return outDir / "manifest.json";
+    return OutputLayout(outDir).manifest();
 }
 
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
@@ -79,7 +80,7 @@ const ManifestEntry* RenderManifest::find(int frame) const {
 OutputDirLock::OutputDirLock(const fs::path& outDir) {
     std::error_code ec;
     fs::create_directories(outDir, ec);
-    const fs::path file = outDir / ".lock";
+    const fs::path file = OutputLayout(outDir).lock();
     fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) {
         throw Error(ExitCode::IoError,

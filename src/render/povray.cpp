@@ -1,12 +1,10 @@
 #include "render/povray.h"
 
-#include <unistd.h>
-
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <system_error>
 
+#include "core/child_process.h"
 #include "core/error.h"
 
 namespace flypath {
@@ -30,31 +28,6 @@ bool parseRenderQuality(const std::string& text, RenderQuality& quality) {
 
 namespace {
 
-bool isExecutableFile(const fs::path& p) {
-    std::error_code ec;
-    return fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0;
-}
-
-fs::path lookUpOnPath(const std::string& program) {
-    if (program.find('/') != std::string::npos) {
-        return isExecutableFile(program) ? fs::path(program) : fs::path();
-    }
-    const char* pathVariable = std::getenv("PATH");
-    const std::string searchPath = pathVariable ? pathVariable : "/usr/local/bin:/usr/bin:/bin";
-    size_t start = 0;
-    while (start <= searchPath.size()) {
-        size_t colon = searchPath.find(':', start);
-        if (colon == std::string::npos)
-            colon = searchPath.size();
-        const std::string dir = searchPath.substr(start, colon - start);
-        const fs::path candidate = fs::path(dir.empty() ? "." : dir) / program;
-        if (isExecutableFile(candidate))
-            return candidate;
-        start = colon + 1;
-    }
-    return {};
-}
-
 std::string trim(const std::string& s) {
     const size_t first = s.find_first_not_of(" \t\r");
     if (first == std::string::npos)
@@ -71,13 +44,14 @@ std::string number(double value) {
 }  // namespace
 
 PovrayTool findPovray(const std::string& program) {
-    const fs::path found = lookUpOnPath(program);
-    if (found.empty()) {
+    const std::optional<fs::path> onPath = findOnPath(program);
+    if (!onPath) {
         throw Error(ExitCode::ToolMissing, "'" + program +
                                                "' (POV-Ray 3.7) is not installed or not on "
                                                "PATH; install it with: " +
                                                kPovrayInstallHint);
     }
+    const fs::path& found = *onPath;
     std::error_code ec;
     const fs::path canonical = fs::canonical(found, ec);
     PovrayTool tool;

@@ -1,29 +1,25 @@
 #include "render/render_runner.h"
 
 #include <poll.h>
-#include <signal.h>
-#include <sys/inotify.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <deque>
-#include <fstream>
 #include <map>
 #include <optional>
 #include <ostream>
-#include <sstream>
 #include <system_error>
 #include <thread>
 
 #include "core/atomic_file.h"
-#include "image/image_module.h"
 #include "pov/scene_dependencies.h"
-#include "pov/scene_writer.h"
+#include "render/closed_file_watch.h"
 #include "render/content_hash.h"
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
+#include "render/output_layout.h"
 #include "render/progress.h"
 
 namespace flypath {
@@ -46,53 +42,16 @@ ExitCode RenderReport::exitCode() const {
 
 namespace {
 
-void createDirectory(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) {
-        throw Error(ExitCode::IoError,
-                    "cannot create output directory '" + dir.string() + "': " + ec.message());
-    }
-    if (::access(dir.c_str(), W_OK) != 0) {
-        throw Error(ExitCode::IoError, "output directory '" + dir.string() + "' is not writable");
-    }
-}
-
-/// Removes `*.tmp-PID*` files in `dir` left by runs that no longer exist
-/// (killed with SIGKILL, or a crash); a live run's temporaries are kept.
-void removeStaleTemporaries(const fs::path& dir) {
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        const size_t mark = name.find(".tmp-");
-        if (mark == std::string::npos)
-            continue;
-        const long pid = std::strtol(name.c_str() + mark + 5, nullptr, 10);
-        if (pid <= 0 || pid == ::getpid())
-            continue;
-        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-            fs::remove(entry.path(), ec);
-        }
-    }
-}
-
-std::string readLog(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 /// POV-Ray names files relative to its working directory (OUTDIR): make
 /// them usable from where the user is.
 std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::path& outDir) {
     std::vector<std::string> lines = povrayErrorLines(log);
+    const std::string relative = "File '" + OutputLayout().povDir().string() + "/";
+    const std::string absolute = "File '" + OutputLayout(outDir).povDir().string() + "/";
     for (std::string& line : lines) {
-        const std::string relative = "File 'pov/";
         const size_t at = line.find(relative);
-        if (at != std::string::npos) {
-            line.replace(at, relative.size(), "File '" + (outDir / "pov").string() + "/");
-        }
+        if (at != std::string::npos)
+            line.replace(at, relative.size(), absolute);
     }
     return lines;
 }
@@ -109,64 +68,6 @@ struct ReuseSource {
 
 }  // namespace
 
-PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
-                                const FrameJob& job) {
-    PovrayFrameCommand command;
-    const std::string stem = frameStem(job.frame);
-    command.sceneFile = fs::path("pov") / (stem + ".pov");
-    command.outputFile = fs::path("frames") / (stem + ".png");
-    command.includeDir = fs::absolute(setup.sceneFile).lexically_normal().parent_path();
-    command.width = setup.width;
-    command.height = setup.height;
-    command.time = job.time;
-    command.quality = options.quality;
-    command.threads = std::max(1, options.threadsPerProcess);
-    return command;
-}
-
-RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
-    if (path.scene.empty()) {
-        const std::string file = path.file.empty() ? "the path" : path.file.string();
-        throw Error(ExitCode::BadInput,
-                    file + " names no scene: add `scene: FILE.pov` to render it");
-    }
-    RenderSetup setup;
-    setup.sceneFile = path.scene;
-    setup.width = options.width.value_or(path.width);
-    setup.height = options.height.value_or(path.height);
-    return setup;
-}
-
-std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
-                                const RenderOptions& options) {
-    const RenderSetup setup = renderSetup(path, options);
-    const std::string include = setup.sceneFile.filename().string();
-    std::map<int, const Pose*> byFrame;
-    for (const Pose& pose : poses)
-        byFrame[pose.frame] = &pose;
-
-    std::vector<const Pose*> selected;
-    if (options.frames.empty()) {
-        for (const Pose& pose : poses)
-            selected.push_back(&pose);
-    } else {
-        for (const int frame : options.frames) {
-            const auto it = byFrame.find(frame);
-            if (it == byFrame.end()) {
-                throw Error(ExitCode::BadInput,
-                            "frame " + std::to_string(frame) + " is not a frame of the path");
-            }
-            selected.push_back(it->second);
-        }
-    }
-    std::vector<FrameJob> jobs;
-    for (const Pose* pose : selected) {
-        jobs.push_back(
-            {pose->frame, pose->time, frameSceneText(*pose, include, setup.width, setup.height)});
-    }
-    return jobs;
-}
-
 RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
     : setup_(std::move(setup)), options_(std::move(options)) {
     std::error_code ec;
@@ -176,6 +77,12 @@ RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
     }
     if (setup_.width <= 0 || setup_.height <= 0) {
         throw Error(ExitCode::BadInput, "image size must be positive");
+    }
+    if (!options_.frameCheck) {
+        // There is no exit code for bugs yet: this ends the run as an I/O failure would.
+        throw Error(ExitCode::IoError,
+                    "internal error: the render runner was given no frame check (a bug in "
+                    "flypath)");
     }
     povray_ = findPovray(options_.povray);
 
@@ -213,52 +120,6 @@ struct RunningFrame {
     bool imageWritten = false;
 };
 
-/// Reports files closed after writing in one folder (inotify), so that the
-/// runner learns when povray has written its image. POV-Ray 3.7 takes about
-/// 0.3 s to shut down after that, polling with sleeps; a process in that
-/// state no longer counts against -j, so the next frame starts at once
-/// instead of leaving the core idle. Without inotify, nothing is reported
-/// and slots free only when povray exits.
-class ClosedFileWatch {
-  public:
-    explicit ClosedFileWatch(const fs::path& dir) {
-        fd_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-        if (fd_ >= 0 && ::inotify_add_watch(fd_, dir.c_str(), IN_CLOSE_WRITE) < 0) {
-            ::close(fd_);
-            fd_ = -1;
-        }
-    }
-    ~ClosedFileWatch() {
-        if (fd_ >= 0)
-            ::close(fd_);
-    }
-    ClosedFileWatch(const ClosedFileWatch&) = delete;
-    ClosedFileWatch& operator=(const ClosedFileWatch&) = delete;
-
-    int fd() const { return fd_; }
-
-    /// The names of the files closed since the last call.
-    std::vector<std::string> take() {
-        std::vector<std::string> names;
-        if (fd_ < 0)
-            return names;
-        alignas(inotify_event) char buffer[4096];
-        ssize_t got;
-        while ((got = ::read(fd_, buffer, sizeof buffer)) > 0) {
-            for (ssize_t at = 0; at < got;) {
-                const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
-                if (event->len > 0)
-                    names.emplace_back(event->name);
-                at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
-            }
-        }
-        return names;
-    }
-
-  private:
-    int fd_ = -1;
-};
-
 }  // namespace
 
 /// One call of RenderRunner::run. plan() writes every frame's scene and
@@ -274,17 +135,15 @@ class RenderRunner::Session {
           setup_(runner.setup_),
           jobs_(jobs),
           outDir_(std::move(outDir)),
-          framesDir_(outDir_ / "frames"),
+          layout_(outDir_),
           err_(err),
           progress_(options_.progress, out, err),
           cores_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
           maxJobs_(options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores_) {}
 
     RenderReport run() {
-        for (const fs::path& dir : {outDir_, outDir_ / "pov", framesDir_, outDir_ / "logs"})
-            createDirectory(dir);
-        for (const fs::path& dir : {outDir_, outDir_ / "pov", framesDir_})
-            removeStaleTemporaries(dir);
+        layout_.create();
+        layout_.removeStaleTemporaries();
         plan();
         render();
         return report();
@@ -312,7 +171,7 @@ class RenderRunner::Session {
         report_.frames.resize(jobs_.size());
         for (size_t i = 0; i < jobs_.size(); ++i) {
             report_.frames[i].frame = jobs_[i].frame;
-            report_.frames[i].image = framesDir_ / (frameStem(jobs_[i].frame) + ".png");
+            report_.frames[i].image = layout_.image(jobs_[i].frame);
         }
         int unchanged = 0;
         std::map<int, ManifestEntry> reusedEntries;
@@ -324,11 +183,10 @@ class RenderRunner::Session {
             const FrameJob& job = jobs_[i];
             FrameResult& result = report_.frames[i];
             result.hash = runner_.contentHash(job);
-            writeFileAtomically(outDir_ / "pov" / (frameStem(job.frame) + ".pov"), job.sceneText);
+            writeFileAtomically(layout_.scene(job.frame), job.sceneText);
 
             const ManifestEntry* entry = manifest.find(job.frame);
-            if (!options_.force && entry && entry->hash == result.hash &&
-                imageModule().imageReadsBack(result.image, setup_.width, setup_.height)) {
+            if (!options_.force && entry && entry->hash == result.hash && readsBack(result.image)) {
                 result.outcome = FrameOutcome::Skipped;
                 ++unchanged;
             } else if (reuseFrame(reuse, result)) {
@@ -351,18 +209,20 @@ class RenderRunner::Session {
         stopStarting_ = report_.interrupted;
     }
 
+    /// The injected frame check at this run's size.
+    bool readsBack(const fs::path& image) const {
+        return options_.frameCheck(image, setup_.width, setup_.height);
+    }
+
     /// Links (or copies) the frame from a `reuseFrom` OUTDIR whose manifest
     /// has the same hash and whose image reads back.
     bool reuseFrame(const std::vector<ReuseSource>& sources, const FrameResult& result) const {
         for (const ReuseSource& source : sources) {
             const ManifestEntry* there = source.manifest.find(result.frame);
-            const fs::path image = source.outDir / "frames" / (frameStem(result.frame) + ".png");
-            if (!there || there->hash != result.hash ||
-                !imageModule().imageReadsBack(image, setup_.width, setup_.height)) {
+            const fs::path image = OutputLayout(source.outDir).image(result.frame);
+            if (!there || there->hash != result.hash || !readsBack(image))
                 continue;
-            }
-            fs::path temporary = result.image;
-            temporary += ".tmp-" + std::to_string(::getpid());
+            const fs::path temporary = temporaryFileFor(result.image);
             std::error_code ec;
             fs::remove(temporary, ec);
             fs::create_hard_link(image, temporary, ec);
@@ -380,11 +240,11 @@ class RenderRunner::Session {
     // --- Rendering ------------------------------------------------------
 
     void render() {
-        closedFiles_.emplace(framesDir_);
+        closedFiles_.emplace(layout_.framesDir());
         while (!report_.interrupted) {
             startWhileRoom();
-            if (!imagesLoaded_ && imagesWanted()) {
-                loadImagesAndCheck();
+            if (!checkStarted_ && checksWanted()) {
+                checkWaitingFrames();
                 startWhileRoom();  // a check may have queued a second attempt
             }
             if (running_.empty())
@@ -437,24 +297,23 @@ class RenderRunner::Session {
         // frame's hash.)
         if (static_cast<int>(queue_.size()) < maxJobs_)
             command.threads = std::max(command.threads, cores_);
-        const std::string stem = frameStem(job.frame);
         if (attempt == 1) {
             std::error_code ec;  // an earlier run's failed attempt: not this one's
-            fs::remove(firstAttemptLog(job.frame), ec);
+            fs::remove(layout_.firstAttemptLog(job.frame), ec);
         }
-        command.outputFile =
-            fs::path("frames") / (stem + ".tmp-" + std::to_string(::getpid()) + ".png");
+        command.outputFile = OutputLayout().imageTemporary(job.frame);  // relative to OUTDIR
         ChildProcess::Spec spec;
         spec.argv.push_back(runner_.povray_.executable.string());
         for (std::string& arg : povrayArguments(command))
             spec.argv.push_back(std::move(arg));
         spec.workingDir = outDir_;
-        spec.outputFile = outDir_ / "logs" / (stem + ".log");
+        spec.outputFile = layout_.log(job.frame);
         result.log = spec.outputFile;
         result.attempts = attempt;
         try {
-            running_.push_back({index, attempt, ChildProcess(spec), outDir_ / command.outputFile,
-                                Clock::now(), Clock::time_point{}, false});
+            running_.push_back({index, attempt, ChildProcess(spec),
+                                layout_.imageTemporary(job.frame), Clock::now(),
+                                Clock::time_point{}, false});
         } catch (const Error& e) {
             fail(result, e.what());
         }
@@ -521,16 +380,21 @@ class RenderRunner::Session {
             std::chrono::duration<double>(options_.frameTimeoutSeconds));
     }
 
+    /// Frames over their timeout are stopped (all under one grace period) and fail.
     void stopTimedOut() {
         if (!hasTimeout())
             return;
+        std::vector<RunningFrame> timedOut;
         for (size_t i = 0; i < running_.size();) {
-            RunningFrame& frame = running_[i];
-            if (Clock::now() - frame.started < timeout()) {
+            if (Clock::now() - running_[i].started < timeout()) {
                 ++i;
                 continue;
             }
-            frame.child.stop(std::chrono::milliseconds(2000));
+            timedOut.push_back(std::move(running_[i]));
+            running_.erase(running_.begin() + static_cast<long>(i));
+        }
+        stopChildren(children(timedOut), kStopGrace);
+        for (RunningFrame& frame : timedOut) {
             FrameResult& result = report_.frames[frame.job];
             result.exit = frame.child.status();
             result.wallSeconds = secondsSince(frame.started);
@@ -539,51 +403,62 @@ class RenderRunner::Session {
             char limit[32];
             std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
             fail(result, std::string("timed out after ") + limit + " s (--timeout)");
-            running_.erase(running_.begin() + static_cast<long>(i));
         }
     }
 
-    // A frame povray finished is checked (read back) with OpenImageIO,
-    // whose loading costs ~0.35 s of CPU (image/image_module.h): enough to
-    // hold back the povray processes of a short run. So the frames povray
+    /// How long povray gets to exit on SIGTERM before SIGKILL.
+    static constexpr auto kStopGrace = std::chrono::milliseconds(2000);
+
+    static std::vector<ChildProcess*> children(std::vector<RunningFrame>& frames) {
+        std::vector<ChildProcess*> all;
+        for (RunningFrame& frame : frames)
+            all.push_back(&frame.child);
+        return all;
+    }
+
+    // A frame povray finished is checked (read back) with the injected frame
+    // check, whose first call may be costly: OpenImageIO's loads
+    // libflypath_images.so, ~0.35 s of CPU (commands/image_module.h), enough
+    // to hold back the povray processes of a short run. So the frames povray
     // finished wait, unchecked and under their temporary names, until a core
     // falls idle: every frame has started and fewer povray processes than
     // cores are still rendering (the last ones finish, or shut down). A long
-    // run loads it kCheckDelay after its first finished frame instead. Failed
-    // attempts need no image check and are handled at once.
+    // run checks them kCheckDelay after its first finished frame instead.
+    // Failed attempts need no image check and are handled at once.
     static constexpr auto kCheckDelay = std::chrono::seconds(2);
 
-    bool imagesWanted() const {
+    bool checksWanted() const {
         const bool coreIdle = queue_.empty() && rendering() < cores_;
         return (coreIdle && !(running_.empty() && unchecked_.empty())) ||
                (!unchecked_.empty() && Clock::now() - unchecked_.front().exited >= kCheckDelay);
     }
 
     void checkLater(RunningFrame& frame) {
-        if (imagesLoaded_ || !frame.child.status().ok()) {
+        if (checkStarted_ || !frame.child.status().ok()) {
             finish(frame);
         } else {
             unchecked_.push_back(std::move(frame));
         }
     }
 
-    void loadImagesAndCheck() {
-        if (!imagesLoaded_) {
-            try {
-                imageModule();
-            } catch (...) {
-                for (RunningFrame& frame : unchecked_) {
-                    std::error_code ec;
-                    fs::remove(frame.temporary, ec);
-                }
-                stopAll();
-                throw;
+    /// Checks the frames waiting for their first check. A check that throws
+    /// (the image library cannot be loaded) ends the run: the waiting
+    /// temporaries are removed and the other children stopped.
+    void checkWaitingFrames() {
+        try {
+            for (RunningFrame& frame : unchecked_)
+                finish(frame);
+        } catch (...) {
+            for (RunningFrame& frame : unchecked_) {
+                std::error_code ec;
+                fs::remove(frame.temporary, ec);
             }
-            imagesLoaded_ = true;
+            unchecked_.clear();
+            stopAll();
+            throw;
         }
-        for (RunningFrame& frame : unchecked_)
-            finish(frame);
         unchecked_.clear();
+        checkStarted_ = true;
     }
 
     /// The frame's povray has exited: move a whole image into place, or
@@ -595,8 +470,7 @@ class RenderRunner::Session {
         result.wallSeconds = std::chrono::duration<double>(frame.exited - frame.started).count();
         report_.cpuSeconds += status.cpuSeconds;
         std::error_code ec;
-        if (status.ok() &&
-            imageModule().imageReadsBack(frame.temporary, setup_.width, setup_.height)) {
+        if (status.ok() && readsBack(frame.temporary)) {
             fs::rename(frame.temporary, result.image, ec);
             if (ec) {
                 fs::remove(frame.temporary, ec);
@@ -609,7 +483,7 @@ class RenderRunner::Session {
             return;
         }
         fs::remove(frame.temporary, ec);
-        const std::string log = readLog(result.log);
+        const std::string log = tryReadWholeFile(result.log).value_or("");
         const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
                                                   "' did not read back as a whole " +
                                                   std::to_string(setup_.width) + "x" +
@@ -620,7 +494,7 @@ class RenderRunner::Session {
             // parse error (seen once in CI: exit code 1, nothing in the log).
             // One more try; the failed attempt's log stays beside the new one.
             result.firstAttemptFailure = why;
-            result.firstAttemptLog = firstAttemptLog(result.frame);
+            result.firstAttemptLog = layout_.firstAttemptLog(result.frame);
             fs::rename(result.log, result.firstAttemptLog, ec);
             if (ec)
                 result.firstAttemptLog.clear();
@@ -641,11 +515,6 @@ class RenderRunner::Session {
         fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
     }
 
-    /// Where the log of a failed first attempt is kept when povray runs again.
-    fs::path firstAttemptLog(int frame) const {
-        return outDir_ / "logs" / (frameStem(frame) + ".attempt1.log");
-    }
-
     void fail(FrameResult& result, std::string why) {
         result.outcome = FrameOutcome::Failed;
         result.failure = std::move(why);
@@ -654,9 +523,11 @@ class RenderRunner::Session {
             stopStarting_ = true;
     }
 
+    /// Stops every povray still running, all at once under one grace period
+    /// (16 children that each take a second to exit take a second, not 16).
     void stopAll() {
+        stopChildren(children(running_), kStopGrace);
         for (RunningFrame& frame : running_) {
-            frame.child.stop(std::chrono::milliseconds(2000));
             std::error_code ec;
             fs::remove(frame.temporary, ec);
         }
@@ -680,17 +551,18 @@ class RenderRunner::Session {
     /// (those that have written their image get a grace period to exit),
     /// stop the others, and leave no partial frame behind.
     void keepFinishedAndStop() {
-        const auto grace = Clock::now() + std::chrono::seconds(2);
+        std::vector<ChildProcess*> shuttingDown;
         for (RunningFrame& frame : running_) {
-            while (frame.imageWritten && !frame.child.tryWait() && Clock::now() < grace)
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            if (frame.imageWritten)
+                shuttingDown.push_back(&frame.child);
         }
+        waitForChildren(shuttingDown, Clock::now() + kStopGrace);
         takeExited();
         for (RunningFrame& frame : exited_)
             checkLater(frame);
         exited_.clear();
         if (!unchecked_.empty())
-            loadImagesAndCheck();
+            checkWaitingFrames();
         stopAll();
         commitPending(true);
         progress_.end();
@@ -725,7 +597,7 @@ class RenderRunner::Session {
     const RenderSetup& setup_;
     const std::vector<FrameJob>& jobs_;
     const fs::path outDir_;
-    const fs::path framesDir_;
+    const OutputLayout layout_;
     std::ostream& err_;
     const Clock::time_point start_ = Clock::now();
     InterruptSignals signals_;
@@ -737,9 +609,9 @@ class RenderRunner::Session {
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
     bool stopStarting_ = false;
     std::vector<RunningFrame> running_;
-    std::vector<RunningFrame> exited_;     ///< povray has exited, not yet handled
-    std::vector<RunningFrame> unchecked_;  ///< exited 0, waiting for OpenImageIO
-    bool imagesLoaded_ = false;
+    std::vector<RunningFrame> exited_;            ///< povray has exited, not yet handled
+    std::vector<RunningFrame> unchecked_;         ///< exited 0, waiting for the first check
+    bool checkStarted_ = false;                   ///< the frame check has run: later ones are cheap
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
     Clock::time_point lastCommit_ = Clock::now();

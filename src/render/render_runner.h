@@ -2,16 +2,10 @@
 /// The parallel, resumable render runner: per-frame POV-Ray scenes in, checked
 /// PNG frames out.
 ///
-/// Layout of an output directory (OUTDIR):
-///   pov/frame_NNNN.pov     the frame's scene (see pov/scene_writer.h)
-///   frames/frame_NNNN.png  the finished frame, renamed into place only when
-///                          povray exited 0 and the image read back whole
-///   logs/frame_NNNN.log    povray's output for the frame
-///   manifest.json          per-frame content hashes (render/manifest.h)
-///   .lock                  flock for manifest updates
-/// povray runs with OUTDIR as its working directory and the scene's folder
-/// as its include path (+L), which keeps reads and writes inside what
-/// Debian's povray.conf permits for a scene kept where the user may read.
+/// The output folder's layout is render/output_layout.h's. povray runs with
+/// OUTDIR as its working directory and the scene's folder as its include path
+/// (+L), which keeps reads and writes inside what Debian's povray.conf
+/// permits for a scene kept where the user may read.
 ///
 /// A frame's content hash (FNV-1a 64, render/content_hash.h) covers the
 /// emitted scene text, every file the path's scene reaches that can be
@@ -35,65 +29,14 @@
 #include <string>
 #include <vector>
 
+#include "core/child_process.h"
 #include "core/error.h"
 #include "path/camera_path.h"
-#include "render/child_process.h"
+#include "render/frame_jobs.h"
 #include "render/povray.h"
+#include "render/render_options.h"
 
 namespace flypath {
-
-/// How progress is shown. The command picks Bar on a terminal, else Lines.
-enum class ProgressStyle {
-    Bar,    ///< one redrawn line: frames done/total, frames per second, ETA
-    Lines,  ///< one line per frame rendered, reused or failed
-    Quiet,  ///< nothing but failures (on the error stream)
-};
-
-/// Measured defaults (README, "Rendering"; bench/render_throughput.sh
-/// --splits): POV-Ray's front end sleeps while it polls its back end, so one
-/// povray process keeps a core idle much of the time. On 2 cores, 25 frames at
-/// 320x240: 2 processes x 1 thread took 11.2 s, 1 x 2 took 20.7 s, 4 x 1
-/// 6.2 s, 8 x 1 3.8 s, 12 x 1 3.8 s (under load). On the quiet machine,
-/// `flypath render -j N --force`: 320x240 8 x 1 4.5-4.8 s, 12 x 1 4.0-4.2 s,
-/// 16 x 1 3.9-4.0 s, 24 x 1 4.0 s; 640x480 8 x 1 10.8 s, 16 x 1 9.9 s. Hence
-/// one thread per process and eight processes per core.
-inline constexpr int kDefaultThreadsPerProcess = 1;
-inline constexpr int kDefaultProcessesPerCore = 8;
-
-struct RenderOptions {
-    /// povray processes rendering at once; 0: kDefaultProcessesPerCore per
-    /// core. One that has written its image and only shuts down (POV-Ray 3.7
-    /// takes ~0.3 s) does not count, up to 2 * jobs processes alive.
-    int jobs = 0;
-    int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
-    RenderQuality quality = RenderQuality::Preview;
-    /// Overrides the path's width and height (`--size WxH`).
-    std::optional<int> width;
-    std::optional<int> height;
-    bool force = false;                  ///< render every selected frame, hashes or not
-    bool failFast = false;               ///< start no new frame after the first failure
-    double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
-    /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
-    std::vector<int> frames;
-    /// Other OUTDIRs to take identical frames from (same content hash).
-    std::vector<std::filesystem::path> reuseFrom;
-    ProgressStyle progress = ProgressStyle::Lines;
-    std::string povray = "povray";  ///< program name or path
-};
-
-/// One frame to render: what the scene file holds and the clock it runs at.
-struct FrameJob {
-    int frame = 0;          ///< names the files; normally also `flypath_frame`
-    double time = 0.0;      ///< passed as +K, POV-Ray's `clock`
-    std::string sceneText;  ///< the complete frame scene (frameSceneText, or any SDL)
-};
-
-/// What every frame of one run shares.
-struct RenderSetup {
-    std::filesystem::path sceneFile;  ///< the path's scene; its folder is +L
-    int width = 320;
-    int height = 240;
-};
 
 enum class FrameOutcome {
     Rendered,  ///< povray ran and the frame is in place
@@ -170,24 +113,9 @@ class RenderRunner {
     std::string invariantHash_;  ///< scene files, options, povray identity
 };
 
-/// The jobs for sampled poses over `path`'s scene: frameSceneText per pose,
-/// filtered by `options.frames` (each must be one of the poses' frames, else
-/// Error(BadInput)), at the path's size unless `options` overrides it.
-std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
-                                const RenderOptions& options);
-
-/// The setup for `path`: its scene (Error(BadInput) when it names none) and
-/// size, overridden by `options`.
-RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options);
-
 /// frameJobs + RenderRunner::run: renders `poses` of `path` into `outDir`.
 RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
                         const std::filesystem::path& outDir, const RenderOptions& options,
                         std::ostream& out, std::ostream& err);
-
-/// The povray command for one frame of `outDir` as the runner runs it, with
-/// OUTDIR as the working directory (used by `flypath emit` for render.sh).
-PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
-                                const FrameJob& job);
 
 }  // namespace flypath

@@ -7,6 +7,9 @@
 #   fail        always exit 1, with no error message
 #   hang        write half a frame to +O, then sleep (for timeouts and SIGTERM)
 #   hang-after-first  frame_0000 succeeds, the other frames hang
+#   slow-stop   writes nothing and sleeps, ignoring SIGTERM for 1 s: on SIGTERM
+#               it exits a second later; touches $FAKE_POVRAY_MARKER.ready-<frame>
+#               once its trap is set
 #   linger      like povray, stay alive after writing the image: frame_0000
 #               waits (up to 10 s) until frame_0001 has started, and says
 #               in its log whether it saw that
@@ -26,6 +29,14 @@ case "$FAKE_POVRAY_MODE" in
     if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; echo "fake povray gives up"; exit 1; fi ;;
   fail) echo "fake povray gives up"; exit 1 ;;
   hang) printf 'partial' > "$out"; exec sleep 30 ;;
+  slow-stop)
+    trap 'sleep 1; exit 143' TERM
+    : > "$FAKE_POVRAY_MARKER.ready-$(basename "$scene" .pov)"
+    # Short sleeps: a SIGTERM that lands in a forked `sleep` before its exec
+    # is lost there, and the shell runs its trap only after that sleep ends.
+    i=0
+    while [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+    exit 1 ;;
   hang-after-first)
     case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
 esac

@@ -1,8 +1,8 @@
 // The entry point of libflypath_images.so. See image_module.h.
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
+#include "commands/image_module.h"
 #include "image/frame_sequence.h"
-#include "image/image_module.h"
 
 extern "C" const flypath::ImageModule* flypath_image_module() {
     static const flypath::ImageModule module = {

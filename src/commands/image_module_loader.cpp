@@ -6,8 +6,8 @@
 #include <mutex>
 #include <string>
 
+#include "commands/image_module.h"
 #include "core/error.h"
-#include "image/image_module.h"
 
 namespace flypath {
 
@@ -54,6 +54,12 @@ const ImageModule& imageModule() {
     // A load that throws leaves the flag unset: a later call tries again.
     std::call_once(gLoaded, [] { gModule = load(); });
     return *gModule;
+}
+
+FrameCheck imageModuleFrameCheck() {
+    return [](const fs::path& image, int width, int height) {
+        return imageModule().imageReadsBack(image, width, height);
+    };
 }
 
 }  // namespace flypath

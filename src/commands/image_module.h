@@ -9,7 +9,13 @@
 /// load time (BIND_NOW), and loading them takes about 0.35 s of CPU on the
 /// machines in the README. So `sample`, `check` and `emit` start in
 /// milliseconds, and `render` loads the library when a core falls idle
-/// (render_runner.cpp: finished frames wait for it, at most 2 s).
+/// (render_runner.cpp: finished frames wait for their first check, at most
+/// 2 s).
+///
+/// The table lives in the commands layer, the highest stage it serves, and
+/// names no OpenImageIO type: the option and result structs it passes carry
+/// plain values (image/sequence_types.h), so flypath_core includes it without
+/// OpenImageIO's headers.
 ///
 /// Tests link libflypath_images.so directly; imageModule() then finds it
 /// already loaded.
@@ -19,6 +25,7 @@
 
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
+#include "render/frame_check.h"
 
 namespace flypath {
 
@@ -54,6 +61,11 @@ std::filesystem::path imageModuleFile();
 /// The loaded library, loading it on first use (once, from any thread).
 /// Throws Error(ToolMissing) naming the file when it cannot be loaded.
 const ImageModule& imageModule();
+
+/// The frame check `render` and `compare` give the render runner: the
+/// library's imageReadsBack, the library loaded on the first call (which
+/// throws Error(ToolMissing) when it cannot be loaded).
+FrameCheck imageModuleFrameCheck();
 
 }  // namespace flypath
 

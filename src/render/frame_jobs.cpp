@@ -1,0 +1,72 @@
+#include "render/frame_jobs.h"
+
+#include <algorithm>
+#include <map>
+
+#include "core/error.h"
+#include "pov/scene_writer.h"
+#include "render/output_layout.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
+                                const FrameJob& job) {
+    const OutputLayout relative;  // povray runs in OUTDIR
+    PovrayFrameCommand command;
+    command.sceneFile = relative.scene(job.frame);
+    command.outputFile = relative.image(job.frame);
+    command.includeDir = fs::absolute(setup.sceneFile).lexically_normal().parent_path();
+    command.width = setup.width;
+    command.height = setup.height;
+    command.time = job.time;
+    command.quality = options.quality;
+    command.threads = std::max(1, options.threadsPerProcess);
+    return command;
+}
+
+RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
+    if (path.scene.empty()) {
+        const std::string file = path.file.empty() ? "the path" : path.file.string();
+        throw Error(ExitCode::BadInput,
+                    file + " names no scene: add `scene: FILE.pov` to render it");
+    }
+    RenderSetup setup;
+    setup.sceneFile = path.scene;
+    setup.width = options.width.value_or(path.width);
+    setup.height = options.height.value_or(path.height);
+    return setup;
+}
+
+std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
+                                const RenderOptions& options) {
+    const RenderSetup setup = renderSetup(path, options);
+    const std::string include = setup.sceneFile.filename().string();
+    std::map<int, const Pose*> byFrame;
+    for (const Pose& pose : poses)
+        byFrame[pose.frame] = &pose;
+
+    std::vector<const Pose*> selected;
+    if (options.frames.empty()) {
+        for (const Pose& pose : poses)
+            selected.push_back(&pose);
+    } else {
+        for (const int frame : options.frames) {
+            const auto it = byFrame.find(frame);
+            if (it == byFrame.end()) {
+                throw Error(ExitCode::BadInput,
+                            "frame " + std::to_string(frame) + " is not a frame of the path");
+            }
+            selected.push_back(it->second);
+        }
+    }
+    std::vector<FrameJob> jobs;
+    for (const Pose* pose : selected) {
+        jobs.push_back(
+            {pose->frame, pose->time, frameSceneText(*pose, include, setup.width, setup.height)});
+    }
+    return jobs;
+}
+
+}  // namespace flypath
