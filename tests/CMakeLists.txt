@@ -44,6 +44,7 @@ include(cli_path.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
+include(layers.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

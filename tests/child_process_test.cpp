@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -93,4 +94,67 @@ TEST_CASE("stop ends a child that ignores SIGTERM and reaps it", "[render]") {
     REQUIRE(child.finished());
     CHECK(child.status().signaled);
     CHECK(child.status().signal == SIGKILL);
+}
+
+TEST_CASE("a child reads the parent's stream on stdin and its stderr is captured", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_pipe");
+    ChildProcess::Spec spec{{"sh", "-c", "tr a-z A-Z; echo oops >&2; exit 4"}, {}, dir / "out.log"};
+    spec.pipeInput = true;
+    spec.captureStderr = true;
+    ChildProcess child(spec);
+    const std::string text = "hello child\n";
+    REQUIRE(child.writeInput(text.data(), text.size()));
+    child.closeInput();
+    child.wait();
+    CHECK(child.status().code == 4);
+    CHECK(contents(dir / "out.log") == "HELLO CHILD\n");  // stdout only
+    CHECK(child.capturedStderr() == "oops\n");
+}
+
+TEST_CASE("writing to a child that stopped reading fails instead of raising SIGPIPE", "[render]") {
+    ChildProcess::Spec spec{{"sh", "-c", "exec 0<&-; exit 0"}, {}, {}};
+    spec.pipeInput = true;
+    ChildProcess child(spec);
+    child.wait();
+    const std::vector<char> block(1 << 20, 'x');  // more than a socket buffer holds
+    CHECK_FALSE(child.writeInput(block.data(), block.size()));
+}
+
+TEST_CASE("findOnPath takes a path as it is and looks a name up on PATH", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_find");
+    const fs::path tool = dir / "tool";
+    std::ofstream(tool) << "#!/bin/sh\n";
+    fs::permissions(tool, fs::perms::owner_all);
+    CHECK(findOnPath(tool.string()) == tool);
+    CHECK_FALSE(findOnPath((dir / "missing").string()));
+    CHECK(findOnPath("sh"));
+    CHECK_FALSE(findOnPath("flypath-no-such-program"));
+    CHECK(findExecutable("tool", "/nonexistent:" + dir.string()) == dir / "tool");
+}
+
+TEST_CASE("stopChildren stops children that ignore SIGTERM under one deadline", "[render]") {
+    const fs::path dir = test::freshOutputDir("child_stop_all");
+    std::vector<ChildProcess> children;
+    for (int i = 0; i < 4; ++i) {
+        const fs::path log = dir / ("child" + std::to_string(i) + ".log");
+        children.emplace_back(ChildProcess::Spec{
+            {"sh", "-c", "trap '' TERM; echo ready; while :; do sleep 0.05; done"}, {}, log});
+        for (int k = 0; k < 500 && contents(log).find("ready") == std::string::npos; ++k)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        REQUIRE_THAT(contents(log), Catch::Contains("ready"));
+    }
+    std::vector<ChildProcess*> all;
+    for (ChildProcess& child : children)
+        all.push_back(&child);
+    const auto start = std::chrono::steady_clock::now();
+    stopChildren(all, std::chrono::milliseconds(300));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const ChildProcess& child : children) {
+        REQUIRE(child.finished());
+        CHECK(child.status().signal == SIGKILL);
+    }
+    // One grace period for all four, not four in a row (1.2 s). A bound on
+    // correctness, not a benchmark.
+    CHECK(seconds < 1.0);
 }

@@ -1,0 +1,19 @@
+# The layering rules (CONTRIBUTING.md, "Layout") as ctests (label `layers`).
+
+# No stage of src/ includes a later stage's headers.
+add_test(NAME layers.no_upward_includes
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(layers.no_upward_includes PROPERTIES LABELS layers)
+
+# flypath_core is compiled with a poisoned copy of OpenImageIO's headers first
+# on its include path (src/CMakeLists.txt), so that building core fails when
+# it includes one. This checks that the trap springs: a file including an
+# OpenImageIO header, compiled with core's include directories, fails and
+# names the rule.
+add_test(NAME layers.core_rejects_openimageio
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only
+            "-I$<JOIN:$<TARGET_PROPERTY:flypath_core,INCLUDE_DIRECTORIES>,;-I>"
+            ${CMAKE_CURRENT_SOURCE_DIR}/data/layers/includes_openimageio.cpp
+    COMMAND_EXPAND_LISTS)
+set_tests_properties(layers.core_rejects_openimageio PROPERTIES LABELS layers
+    PASS_REGULAR_EXPRESSION "includes <OpenImageIO/imagebuf.h>: OpenImageIO belongs to flypath_images only")
