@@ -1,11 +1,10 @@
 #include "render/render_runner.h"
 
 #include <poll.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cmath>
+#include <cstdio>
 #include <deque>
 #include <map>
 #include <optional>
