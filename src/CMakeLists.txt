@@ -22,20 +22,21 @@ target_link_libraries(flypath_core
     PUBLIC glm::glm yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
     PRIVATE flypath_warnings)
 
-# flypath_core must compile without OpenImageIO (CONTRIBUTING.md, "Layout").
-# OpenImageIO's include folder is /usr/include on Debian, which core needs for
-# everything else, so core's sources instead see, first on their include
-# path, a copy of OpenImageIO's header tree in which every header is an
-# #error: any include of one, however indirect, fails core's build and names
-# the header. (tests/CMakeLists.txt checks that the trap works.)
+# flypath_core (and the executable, below) must compile without OpenImageIO
+# (CONTRIBUTING.md, "Layout"). OpenImageIO's include folder is /usr/include on
+# Debian, which core needs for everything else, so core's sources instead see,
+# first on their include path, a copy of OpenImageIO's header tree in which
+# every header is an #error: any include of one, however indirect, fails the
+# build and names the header. (tests/layers.cmake checks that the trap works.)
 get_target_property(_oiio_dirs OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(REMOVE_DUPLICATES _oiio_dirs)
 set(FLYPATH_NO_OIIO_DIR ${PROJECT_BINARY_DIR}/no-openimageio)
 set(_poisoned 0)
 foreach(_dir IN LISTS _oiio_dirs)
     file(GLOB_RECURSE _headers RELATIVE ${_dir} ${_dir}/OpenImageIO/*)
     foreach(_header IN LISTS _headers)
         file(CONFIGURE OUTPUT ${FLYPATH_NO_OIIO_DIR}/${_header} CONTENT
-             "#error \"flypath_core includes <${_header}>: OpenImageIO belongs to flypath_images only (CONTRIBUTING.md, Layout)\"\n")
+             "#error \"code outside flypath_images includes <${_header}>: OpenImageIO belongs to flypath_images only (CONTRIBUTING.md, Layout)\"\n")
         math(EXPR _poisoned "${_poisoned} + 1")
     endforeach()
 endforeach()
@@ -64,6 +65,8 @@ endforeach()
 add_executable(flypath)
 add_subdirectory(cli)
 target_link_libraries(flypath PRIVATE flypath::core CLI11::CLI11 flypath_warnings)
+# The executable, like flypath_core, never sees OpenImageIO's headers.
+target_include_directories(flypath BEFORE PRIVATE ${FLYPATH_NO_OIIO_DIR})
 
 install(TARGETS flypath flypath_core flypath_images
         RUNTIME DESTINATION bin
