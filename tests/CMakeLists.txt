@@ -45,6 +45,7 @@ include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
+include(layers.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

@@ -41,6 +41,18 @@ TEST_CASE("an Error ends with its code and its message", "[exit]") {
     CHECK(o.message == "flypath: error: cannot write 'x'\n");
 }
 
+TEST_CASE("an Error(InternalError) that flypath throws on purpose reads as a bug too", "[exit]") {
+    const Outcome o = run([]() -> int {
+        throw Error(ExitCode::InternalError, "the render runner was given no frame check");
+    });
+    CHECK(o.code == 70);
+    CHECK_THAT(o.message,
+               Catch::StartsWith(
+                   "flypath: internal error: the render runner was given no frame check
+") &&
+                   Catch::Contains("this is a bug in flypath"));
+}
+
 TEST_CASE("an InputError prints each diagnostic with its location and exits 2", "[exit]") {
     Diagnostic located;
     located.where.file = "p.yaml";

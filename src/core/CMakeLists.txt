@@ -1,4 +1,4 @@
-target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp exit_status.cpp)
+target_sources(flypath_core PRIVATE error.cpp atomic_file.cpp exit_status.cpp child_process.cpp)
 
 # core/version.h, from project()'s VERSION.
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)

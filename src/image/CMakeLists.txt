@@ -1,5 +1,5 @@
-# Sources of this stage: the OpenImageIO code (flypath_images), and the
-# loader that the rest of flypath reaches it through (flypath_core).
+# Sources of this stage: the OpenImageIO code (flypath_images only; the rest
+# of flypath reaches it through commands/image_module.h).
 target_sources(flypath_images PRIVATE
     frame_sequence.cpp
     text.cpp
@@ -11,10 +11,4 @@ target_sources(flypath_images PRIVATE
     heatmap.cpp
     side_by_side.cpp
     plot.cpp
-    comparison_sequence.cpp
-    image_module_entry.cpp)
-target_sources(flypath_core PRIVATE image_module_loader.cpp)
-# Where the loader looks for libflypath_images.so, relative to the executable's
-# folder: the same in the build tree and the installed tree (top CMakeLists.txt).
-set_source_files_properties(image_module_loader.cpp TARGET_DIRECTORY flypath_core PROPERTIES
-    COMPILE_DEFINITIONS FLYPATH_IMAGE_MODULE_DIR="${FLYPATH_BIN_TO_PRIVATE_LIBDIR}")
+    comparison_sequence.cpp)
