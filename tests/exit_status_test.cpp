@@ -48,8 +48,7 @@ TEST_CASE("an Error(InternalError) that flypath throws on purpose reads as a bug
     CHECK(o.code == 70);
     CHECK_THAT(o.message,
                Catch::StartsWith(
-                   "flypath: internal error: the render runner was given no frame check
-") &&
+                   "flypath: internal error: the render runner was given no frame check\n") &&
                    Catch::Contains("this is a bug in flypath"));
 }
 
