@@ -28,6 +28,9 @@ int runReportingErrors(const std::function<int()>& command, std::ostream& err) {
         printDiagnostics(err, e.diagnostics());
         return static_cast<int>(e.code());
     } catch (const Error& e) {
+        if (e.code() == ExitCode::InternalError) {
+            return reportInternalError(e.what(), err);
+        }
         err << "flypath: error: " << e.what() << '\n';
         return static_cast<int>(e.code());
     } catch (const std::filesystem::filesystem_error& e) {
