@@ -85,6 +85,34 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
     }
 }
 
+/// squad-timed keys whose Bessel angular velocity no quadrangle point can give (see
+/// squadTimedControlPoints): the key turns slower there, the same way from both sides.
+void checkSquadTimedTangents(const CameraPath& path, std::vector<Diagnostic>& out) {
+    OrientationKeys keys;
+    for (const Keyframe& k : path.keys) {
+        keys.times.push_back(k.time);
+        keys.rotations.push_back(k.orientation);
+    }
+    const TimedControlPoints c = squadTimedControlPoints(keys);
+    for (std::size_t i = 1; i + 1 < path.keys.size(); ++i) {
+        const double target = degrees(glm::length(c.target[i]));
+        const double achieved = degrees(glm::length(c.achieved[i]));
+        if (!(achieved < target * (1.0 - 1e-12)))
+            continue;
+        out.push_back(warningAt(
+            path.keys[i],
+            "squad-timed: " + describeKey(path, i) + " cannot turn at its Bessel target of " +
+                fixed(target) + " deg/s (intervals of " +
+                fixed(path.keys[i].time - path.keys[i - 1].time, 3) + " s and " +
+                fixed(path.keys[i + 1].time - path.keys[i].time, 3) +
+                " s either side): a SQUAD control point reaches at most " +
+                fixed(degrees(2.0 * kSquadTimedControlLimit)) +
+                " degrees from its key. It turns at " + fixed(achieved) +
+                " deg/s instead, the same way and the same from both sides. Even out the key "
+                "times or add a key to get the full rate"));
+    }
+}
+
 /// Euler sweeps of 180 degrees or more per channel, and keys near gimbal lock.
 void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
     const EulerSequence& seq = path.eulerOrder;
@@ -265,6 +293,8 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
         checkEulerKeys(path, out);
     } else {
         checkHalfTurns(path, mode, out);
+        if (mode == OrientationMode::SquadTimed)
+            checkSquadTimedTangents(path, out);
     }
     if (path.speed == SpeedMode::Constant)
         checkConstantSpeed(path, out);

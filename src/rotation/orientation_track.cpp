@@ -25,6 +25,15 @@ Vec3 worldDelta(const Quat& from, const Quat& to) {
     return 2.0 * vectorPart(log(r));
 }
 
+/// Unit keys, hemisphere-aligned.
+std::vector<Quat> alignedKeys(const std::vector<Quat>& rotations) {
+    std::vector<Quat> aligned;
+    aligned.reserve(rotations.size());
+    for (const Quat& q : rotations)
+        aligned.push_back(normalize(q));
+    return alignHemispheres(std::move(aligned));
+}
+
 void validateKeys(const std::vector<double>& times, std::size_t count) {
     if (times.size() < 2)
         throw std::invalid_argument("an orientation track needs 2 or more keys");
@@ -152,36 +161,247 @@ class EulerTrack final : public SegmentTrack<EulerTrack> {
     std::vector<EulerAngles> angles_;
 };
 
-/// Time-aware control points ("squad-timed"). At an interior key i with neighbouring
-/// intervals d0 = t_i - t_{i-1} and d1 = t_{i+1} - t_i, the target angular velocity is
-/// the non-uniform (Catmull-Rom / Bessel) finite difference of the neighbouring deltas
-///   w_i = (d1 * D0 / d0 + d0 * D1 / d1) / (d0 + d1),  D0 = 2 log(q_i q_{i-1}^-1), D1 = ...
-/// The SQUAD derivative at a key is exact: dq/dh q^-1 = L + 2 log(s q^-1) on the
-/// outgoing side, with L = log(q_{i+1} q_i^-1). Solving for separate outgoing and
-/// incoming control points gives w_i on both sides, in time:
-///   s_i+ = exp((w_i d1 / 2 - L1) / 2) q_i,  s_i- = exp((-w_i d0 / 2 - L0) / 2) q_i,
-/// with L1 = log(q_{i+1} q_i^-1), L0 = log(q_{i-1} q_i^-1). For equal intervals both
-/// reduce to Shoemake's s_i. References: Shoemake, "Animating rotation with quaternion
-/// curves", SIGGRAPH 1985; Kim, Kim & Shin, "A general construction scheme for unit
-/// quaternion curves with simple high order derivatives", SIGGRAPH 1995.
-void timedControlPoints(const std::vector<double>& t, const std::vector<Quat>& q,
-                        std::vector<Quat>& outgoing, std::vector<Quat>& incoming) {
-    const std::size_t n = q.size();
-    outgoing = q;
-    incoming = q;
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double d0 = t[i] - t[i - 1];
-        const double d1 = t[i + 1] - t[i];
-        const Vec3 l0 = vectorPart(log(q[i - 1] * conjugate(q[i])));
-        const Vec3 l1 = vectorPart(log(q[i + 1] * conjugate(q[i])));
-        // Half angular velocity (log rate per second) at the key.
-        const Vec3 v = (d1 * (-l0) / d0 + d0 * l1 / d1) / (d0 + d1);
-        outgoing[i] = exp(pure((v * d1 - l1) / 2.0)) * q[i];
-        incoming[i] = exp(pure((-v * d0 - l0) / 2.0)) * q[i];
+/// scipy's RotationSpline (scipy/spatial/transform/_rotation_spline.py, 1.10), rewritten:
+/// on segment k the rotation is q_k exp(r_k(tau)), r_k a cubic in tau = t - t_k in q_k's
+/// own axes with r_k(0) = 0, r_k(dt_k) = the rotation vector of q_k^-1 q_{k+1}. The body
+/// angular rates at the interior keys make the angular acceleration continuous; they solve
+/// a block-tridiagonal system that depends on them through a quadratic term, iterated
+/// (at most 10 times, to 1e-9) as scipy does. The end rates are fixed at the first and
+/// last segments' mean rates (scipy's end conditions), so the curve is the same one.
+class SplineTrack final : public SegmentTrack<SplineTrack> {
+  public:
+    SplineTrack(std::vector<double> times, const std::vector<Quat>& keys)
+        : SegmentTrack(std::move(times)), keys_(keys) {
+        const std::size_t segments = keys.size() - 1;
+        std::vector<double> dt(segments);
+        std::vector<Vec3> rotvecs(segments), rates(segments), rotvecsDot(segments);
+        for (std::size_t k = 0; k < segments; ++k) {
+            dt[k] = times_[k + 1] - times_[k];
+            rotvecs[k] = rotationVector(conjugate(keys[k]) * keys[k + 1]);
+            rates[k] = rotvecs[k] / dt[k];
+        }
+        rotvecsDot = rates;
+        if (segments >= 2)
+            solveForAngularRates(dt, rotvecs, rates, rotvecsDot);
+        for (std::size_t k = 0; k < segments; ++k) {
+            const double d = dt[k];
+            cubic_.push_back((-2.0 * rotvecs[k] + d * rates[k] + d * rotvecsDot[k]) / (d * d * d));
+            quadratic_.push_back((3.0 * rotvecs[k] - 2.0 * d * rates[k] - d * rotvecsDot[k]) /
+                                 (d * d));
+            linear_.push_back(rates[k]);
+        }
+        durations_ = std::move(dt);
     }
+
+    Quat evaluate(std::size_t k, double h) const {
+        const double tau = h * durations_[k];
+        const Vec3 r = ((cubic_[k] * tau + quadratic_[k]) * tau + linear_[k]) * tau;
+        return keys_[k] * exp(pure(0.5 * r));
+    }
+
+  private:
+    static Mat3 skew(const Vec3& x) {
+        Mat3 m(0.0);  // glm: m[column][row]
+        m[1][0] = -x.z;
+        m[2][0] = x.y;
+        m[0][1] = x.z;
+        m[2][1] = -x.x;
+        m[0][2] = -x.y;
+        m[1][2] = x.x;
+        return m;
+    }
+    /// scipy's _angular_rate_to_rotvec_dot_matrix: d r / dt = A(r) omega.
+    static Mat3 rateToRotvecDot(const Vec3& r) {
+        const double n = glm::length(r);
+        const double k =
+            n > 1e-4 ? (1.0 - 0.5 * n / std::tan(0.5 * n)) / (n * n) : 1.0 / 12.0 + n * n / 720.0;
+        const Mat3 s = skew(r);
+        return Mat3(1.0) + 0.5 * s + k * (s * s);
+    }
+    /// scipy's _rotvec_dot_to_angular_rate_matrix: omega = A(r)^-1 d r / dt.
+    static Mat3 rotvecDotToRate(const Vec3& r) {
+        const double n = glm::length(r);
+        const double k1 = n > 1e-4 ? (1.0 - std::cos(n)) / (n * n) : 0.5 - n * n / 24.0;
+        const double k2 = n > 1e-4 ? (n - std::sin(n)) / (n * n * n) : 1.0 / 6.0 - n * n / 120.0;
+        const Mat3 s = skew(r);
+        return Mat3(1.0) - k1 * s + k2 * (s * s);
+    }
+    /// scipy's _angular_acceleration_nonlinear_term.
+    static Vec3 nonlinearTerm(const Vec3& r, const Vec3& rDot) {
+        const double n = glm::length(r);
+        const double dp = glm::dot(r, rDot);
+        const Vec3 cp = glm::cross(r, rDot);
+        const Vec3 ccp = glm::cross(r, cp);
+        const Vec3 dccp = glm::cross(rDot, cp);
+        double k1, k2, k3;
+        if (n > 1e-4) {
+            const double n2 = n * n;
+            k1 = (-n * std::sin(n) - 2.0 * (std::cos(n) - 1.0)) / (n2 * n2);
+            k2 = (-2.0 * n + 3.0 * std::sin(n) - n * std::cos(n)) / (n2 * n2 * n);
+            k3 = (n - std::sin(n)) / (n2 * n);
+        } else {
+            k1 = 1.0 / 12.0 - n * n / 180.0;
+            k2 = -1.0 / 60.0 + n * n / 12604.0;  // scipy's constant, as written
+            k3 = 1.0 / 6.0 - n * n / 120.0;
+        }
+        return dp * (k1 * cp + k2 * ccp) + k3 * dccp;
+    }
+
+    /// scipy's _solve_for_angular_rates. On entry rates[k] = rotvecs[k] / dt[k]; on exit
+    /// rates[k] is the body rate at key k (the start of segment k) and rotvecsDot[k] the
+    /// derivative of r_k at the end of segment k. Row j of the system (unknown: the rate at
+    /// interior key j + 1) is L_j w_j + D_j w_{j+1} + U_j w_{j+2} = b_j; solved by block
+    /// elimination (the blocks are diagonally dominant: D = 4 (1/dt_j + 1/dt_{j+1}) I).
+    static void solveForAngularRates(const std::vector<double>& dt,
+                                     const std::vector<Vec3>& rotvecs, std::vector<Vec3>& rates,
+                                     std::vector<Vec3>& rotvecsDot) {
+        const std::size_t segments = dt.size();
+        const std::size_t m = segments - 1;  // interior keys
+        std::vector<Mat3> a(segments), aInv(segments);
+        for (std::size_t k = 0; k < segments; ++k) {
+            a[k] = rateToRotvecDot(rotvecs[k]);
+            aInv[k] = rotvecDotToRate(rotvecs[k]);
+        }
+        const Vec3 first = rates.front();
+        // During the iteration rates[j] holds the rate at key j + 1 (the last entry stays
+        // the end rate), as in scipy.
+        std::vector<Mat3> lower(m), upper(m);
+        std::vector<double> diagonal(m);
+        std::vector<Vec3> b0(m);
+        for (std::size_t j = 0; j < m; ++j) {
+            lower[j] = 2.0 * aInv[j] / dt[j];
+            upper[j] = 2.0 * a[j + 1] / dt[j + 1];
+            diagonal[j] = 4.0 * (1.0 / dt[j] + 1.0 / dt[j + 1]);
+            b0[j] = 6.0 * (rotvecs[j] / (dt[j] * dt[j]) + rotvecs[j + 1] / (dt[j + 1] * dt[j + 1]));
+        }
+        b0.front() -= lower.front() * first;
+        b0.back() -= upper.back() * rates.back();
+        std::vector<Mat3> c(m);
+        std::vector<Vec3> y(m), solution(m);
+        constexpr int kMaxIterations = 10;
+        constexpr double kTolerance = 1e-9;
+        for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+            for (std::size_t j = 0; j < m; ++j) {
+                const Vec3 b = b0[j] - nonlinearTerm(rotvecs[j], a[j] * rates[j]);
+                const Mat3 pivot =
+                    j == 0 ? Mat3(diagonal[j]) : Mat3(diagonal[j]) - lower[j] * c[j - 1];
+                const Mat3 inverse = glm::inverse(pivot);
+                c[j] = inverse * upper[j];
+                y[j] = inverse * (j == 0 ? b : b - lower[j] * y[j - 1]);
+            }
+            for (std::size_t j = m; j-- > 0;)
+                solution[j] = j + 1 == m ? y[j] : y[j] - c[j] * solution[j + 1];
+            bool converged = true;
+            for (std::size_t j = 0; j < m; ++j) {
+                for (int e = 0; e < 3; ++e) {
+                    converged = converged && std::abs(solution[j][e] - rates[j][e]) <
+                                                 kTolerance * (1.0 + std::abs(solution[j][e]));
+                }
+                rates[j] = solution[j];
+            }
+            if (converged)
+                break;
+        }
+        for (std::size_t k = 0; k < segments; ++k)
+            rotvecsDot[k] = a[k] * rates[k];
+        rates.insert(rates.begin(), first);
+        rates.pop_back();
+    }
+
+    std::vector<Quat> keys_;
+    std::vector<double> durations_;
+    std::vector<Vec3> cubic_, quadratic_, linear_;
+};
+
+/// The largest alpha in [0, 1] with |alpha a - b| <= cap, given |b| < cap (so alpha = 0
+/// qualifies and the feasible alphas form an interval containing it).
+double largestScaleWithin(const Vec3& a, const Vec3& b, double cap) {
+    const double aa = glm::dot(a, a);
+    if (aa == 0.0)
+        return 1.0;
+    const double ab = glm::dot(a, b);
+    const double discriminant = ab * ab - aa * (glm::dot(b, b) - cap * cap);
+    return std::clamp((ab + std::sqrt(std::max(0.0, discriminant))) / aa, 0.0, 1.0);
 }
 
 }  // namespace
+
+TimedControlPoints squadTimedControlPoints(const std::vector<double>& t,
+                                           const std::vector<Quat>& q) {
+    const std::size_t n = q.size();
+    TimedControlPoints c;
+    c.outgoing = q;
+    c.incoming = q;
+    c.target.assign(n, Vec3(0.0));
+    c.achieved.assign(n, Vec3(0.0));
+    std::vector<double> alpha(n, 0.0);
+    std::vector<Vec3> halfRate(n, Vec3(0.0)), l0(n, Vec3(0.0)), l1(n, Vec3(0.0));
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const double d0 = t[i] - t[i - 1];
+        const double d1 = t[i + 1] - t[i];
+        l0[i] = vectorPart(log(q[i - 1] * conjugate(q[i])));
+        l1[i] = vectorPart(log(q[i + 1] * conjugate(q[i])));
+        // Half angular velocity (log rate per second) at the key.
+        halfRate[i] = (d1 * (-l0[i]) / d0 + d0 * l1[i] / d1) / (d0 + d1);
+        // The control rotations X+ = (alpha v d1 - L1) / 2 and X- = (-alpha v d0 - L0) / 2
+        // must stay within the principal range of log; alpha < 1 is the fallback.
+        alpha[i] = std::min(
+            largestScaleWithin(halfRate[i] * d1 / 2.0, l1[i] / 2.0, kSquadTimedControlLimit),
+            largestScaleWithin(-halfRate[i] * d0 / 2.0, l0[i] / 2.0, kSquadTimedControlLimit));
+        c.target[i] = 2.0 * halfRate[i];
+    }
+    const auto place = [&](std::size_t i) {
+        const double d0 = t[i] - t[i - 1];
+        const double d1 = t[i + 1] - t[i];
+        c.achieved[i] = 2.0 * alpha[i] * halfRate[i];
+        c.outgoing[i] = exp(pure((alpha[i] * halfRate[i] * d1 - l1[i]) / 2.0)) * q[i];
+        c.incoming[i] = exp(pure((-alpha[i] * halfRate[i] * d0 - l0[i]) / 2.0)) * q[i];
+    };
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        place(i);
+    // Inside a segment the outer blend slerps from the key arc to the control arc as given;
+    // if the two came antipodal the blend would turn round there and the curve jump. Keep
+    // them within the same limit across each segment, shrinking the tangents at its keys.
+    const auto segmentStaysWithin = [&](std::size_t i) {
+        const Arc keyArc(q[i], q[i + 1]), controlArc(c.outgoing[i], c.incoming[i + 1]);
+        constexpr int kProbes = 64;
+        for (int j = 1; j < kProbes; ++j) {
+            const double h = static_cast<double>(j) / kProbes;
+            if (arcAngle(keyArc.at(h), controlArc.at(h)) > kSquadTimedControlLimit)
+                return false;
+        }
+        return true;
+    };
+    // Each pass shrinks by 0.8 the tangents at both keys of every segment that leaves the
+    // limit (which also changes the neighbouring segments, hence the passes); after 40
+    // passes (0.8^40 ~ 1e-4) the keys still involved get alpha = 0, where the control
+    // points lie on the key arcs' great circles, well within the limit.
+    constexpr int kPasses = 40;
+    for (int pass = 0; pass <= kPasses; ++pass) {
+        bool changed = false;
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (segmentStaysWithin(i))
+                continue;
+            for (std::size_t k : {i, i + 1}) {
+                if (k == 0 || k + 1 == n)
+                    continue;
+                alpha[k] = pass == kPasses ? 0.0 : 0.8 * alpha[k];
+                place(k);
+                changed = true;
+            }
+        }
+        if (!changed)
+            break;
+    }
+    return c;
+}
+
+TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys) {
+    validateKeys(keys.times, keys.rotations.size());
+    return squadTimedControlPoints(keys.times, alignedKeys(keys.rotations));
+}
+
+namespace {}  // namespace
 
 std::string_view toString(OrientationMode mode) {
     switch (mode) {
@@ -283,11 +503,7 @@ Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, doubl
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
                                                        const OrientationKeys& keys) {
     validateKeys(keys.times, keys.rotations.size());
-    std::vector<Quat> aligned;
-    aligned.reserve(keys.rotations.size());
-    for (const Quat& q : keys.rotations)
-        aligned.push_back(normalize(q));
-    aligned = alignHemispheres(std::move(aligned));
+    std::vector<Quat> aligned = alignedKeys(keys.rotations);
 
     switch (mode) {
         case OrientationMode::Slerp:
@@ -299,9 +515,8 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
             return std::make_unique<SquadTrack>(keys.times, aligned, s, s);
         }
         case OrientationMode::SquadTimed: {
-            std::vector<Quat> outgoing, incoming;
-            timedControlPoints(keys.times, aligned, outgoing, incoming);
-            return std::make_unique<SquadTrack>(keys.times, aligned, outgoing, incoming);
+            const TimedControlPoints c = squadTimedControlPoints(keys.times, aligned);
+            return std::make_unique<SquadTrack>(keys.times, aligned, c.outgoing, c.incoming);
         }
         case OrientationMode::Euler:
         case OrientationMode::LookAt:
@@ -309,6 +524,11 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
     }
     throw std::invalid_argument("makeOrientationTrack: mode '" + std::string(toString(mode)) +
                                 "' is not a quaternion track");
+}
+
+std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys) {
+    validateKeys(keys.times, keys.rotations.size());
+    return std::make_unique<SplineTrack>(keys.times, alignedKeys(keys.rotations));
 }
 
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys) {

@@ -81,6 +81,10 @@ class OrientationTrack {
 /// Throws std::invalid_argument for other modes or bad keys.
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
                                                        const OrientationKeys& keys);
+/// scipy's RotationSpline (`spline`): cubic in the rotation vector per segment, angular
+/// rate and acceleration continuous at keys, end rates the first and last segments' mean
+/// rates; agrees with scipy 1.10 to rounding (tests/data/spline-scipy.csv).
+std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys);
 /// Builds the per-channel Euler track.
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys);
 
@@ -91,6 +95,40 @@ std::vector<Quat> alignHemispheres(std::vector<Quat> rotations);
 /// s_i = exp(-(log(q[i+1] q[i]^-1) + log(q[i-1] q[i]^-1)) / 4) q[i],
 /// s_0 = q_0, s_{n-1} = q_{n-1}. Input must already be hemisphere-aligned.
 std::vector<Quat> squadControlPoints(const std::vector<Quat>& aligned);
+
+/// squad-timed's control points. At an interior key i with neighbouring intervals
+/// d0 = t_i - t_{i-1} and d1 = t_{i+1} - t_i, the target angular velocity is the
+/// non-uniform (Bessel / Catmull-Rom) weighting of the neighbouring chords
+///   w_i = (d1 D0 / d0 + d0 D1 / d1) / (d0 + d1),  D0 = 2 log(q_i q_{i-1}^-1), D1 = ...
+/// The SQUAD derivative at a key is exact: dq/dh q^-1 = L + 2 log(s q^-1) on the outgoing
+/// side, with L = log(q_{i+1} q_i^-1). Writing s = exp(X) q, log(s q^-1) = X only while
+/// |X| < pi (the principal range), so the outgoing and incoming control points
+///   s_i+ = exp(X+) q_i,  X+ = (alpha w_i d1 / 2 - L1) / 2,
+///   s_i- = exp(X-) q_i,  X- = (-alpha w_i d0 / 2 - L0) / 2,
+/// give the angular velocity alpha w_i from both sides as long as |X+-| <= the limit
+/// below. alpha is 1 (the target) wherever that holds; otherwise (very uneven intervals
+/// around a large turn) it is the largest alpha in [0, 1] that keeps both control points
+/// within the limit: the key keeps the target's direction, slower, and the same from both
+/// sides (still C1, never reversed). alpha = 0 always qualifies, since |L| <= pi/2 for
+/// hemisphere-aligned keys. For equal intervals and alpha = 1 both points reduce to
+/// Shoemake's s_i. References: Shoemake, "Animating rotation with quaternion curves",
+/// SIGGRAPH 1985; Kim, Kim & Shin, "A general construction scheme for unit quaternion
+/// curves with simple high order derivatives", SIGGRAPH 1995.
+struct TimedControlPoints {
+    std::vector<Quat> outgoing;  ///< s_i+, the start of segment i's control arc
+    std::vector<Quat> incoming;  ///< s_i-, the end of segment i-1's control arc
+    std::vector<Vec3> target;    ///< w_i in rad/s (zero at the end keys)
+    std::vector<Vec3> achieved;  ///< alpha w_i: the angular velocity at key i, both sides
+};
+/// |X| limit for squad-timed's control rotations: 0.9 pi, a 10% margin below the
+/// principal-range edge where log(s q^-1) turns the tangent round.
+constexpr double kSquadTimedControlLimit = 0.9 * kPi;
+/// From hemisphere-aligned unit keys.
+TimedControlPoints squadTimedControlPoints(const std::vector<double>& times,
+                                           const std::vector<Quat>& aligned);
+/// From any keys (normalized and aligned first, as makeOrientationTrack does); the
+/// path checks use `achieved != target` to warn about the fallback.
+TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys);
 
 /// squad(q0, q1, s0, s1, h) = slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1-h)).
 Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, double h);
