@@ -1,0 +1,124 @@
+// `spline`: scipy's RotationSpline, checked against scipy's own output, and C2 at keys.
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <random>
+
+#include "rotation/orientation_track.h"
+#include "test_support.h"
+
+using namespace flypath;
+using Catch::Matchers::WithinAbs;
+using flypath::test::rotationDistanceDegrees;
+using Side = OrientationTrack::Side;
+
+namespace {
+
+struct ReferenceCase {
+    OrientationKeys keys;
+    std::vector<double> sampleTimes;
+    std::vector<Quat> samples;
+};
+
+/// tests/data/spline-scipy.csv (tests/data/make_spline_reference.py), by case.
+std::map<int, ReferenceCase> readSplineReference() {
+    std::map<int, ReferenceCase> cases;
+    for (const auto& row : flypath::test::readCsv(FLYPATH_TEST_DATA_DIR "/spline-scipy.csv")) {
+        REQUIRE(row.size() == 7);
+        ReferenceCase& c = cases[std::stoi(row[0])];
+        const double t = std::stod(row[2]);
+        const Quat q(std::stod(row[3]), std::stod(row[4]), std::stod(row[5]), std::stod(row[6]));
+        if (row[1] == "key") {
+            c.keys.times.push_back(t);
+            c.keys.rotations.push_back(q);
+        } else {
+            c.sampleTimes.push_back(t);
+            c.samples.push_back(q);
+        }
+    }
+    return cases;
+}
+
+}  // namespace
+
+TEST_CASE("spline agrees with scipy's RotationSpline to 1e-9 degrees", "[spline][scipy]") {
+    const auto cases = readSplineReference();
+    REQUIRE(cases.size() == 15);
+    double worst = 0.0;
+    std::size_t samples = 0;
+    for (const auto& [id, c] : cases) {
+        INFO("case " << id << " (" << c.keys.times.size() << " keys)");
+        REQUIRE(c.samples.size() >= 40);
+        const auto track = makeSplineTrack(c.keys);
+        for (std::size_t j = 0; j < c.samples.size(); ++j) {
+            const double error = rotationDistanceDegrees(track->at(c.sampleTimes[j]), c.samples[j]);
+            worst = std::max(worst, error);
+            ++samples;
+            CHECK_THAT(error, WithinAbs(0.0, 1e-9));
+        }
+    }
+    INFO("worst " << worst << " degrees over " << samples << " samples");
+    CHECK(samples > 500);
+}
+
+TEST_CASE("spline is C2 at keys: angular velocity and acceleration agree from both sides",
+          "[spline]") {
+    std::mt19937_64 rng(77);
+    std::uniform_real_distribution<double> interval(0.2, 2.0);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    OrientationKeys keys;
+    double t = 0.0;
+    Quat q = flypath::test::randomRotation(rng);
+    for (int i = 0; i < 9; ++i) {
+        keys.times.push_back(t);
+        keys.rotations.push_back(q);
+        t += interval(rng);
+        q = quatFromAxisAngle(Vec3(unit(rng), unit(rng), unit(rng)) + Vec3(1e-3), 1.5 * unit(rng)) *
+            q;
+    }
+    const auto spline = makeSplineTrack(keys);
+    const auto timed = makeOrientationTrack(OrientationMode::SquadTimed, keys);
+    double largestTimedJump = 0.0;
+    for (std::size_t i = 1; i + 1 < keys.times.size(); ++i) {
+        const double ti = keys.times[i];
+        INFO("key " << i);
+        CHECK(rotationDistanceDegrees(spline->at(ti), keys.rotations[i]) < 1e-9);
+        const Vec3 wb = spline->angularVelocity(ti, Side::Before);
+        const Vec3 wa = spline->angularVelocity(ti, Side::After);
+        CHECK(glm::distance(wb, wa) <= 1e-6 * glm::length(wb));
+        const Vec3 ab = spline->angularAcceleration(ti, Side::Before);
+        const Vec3 aa = spline->angularAcceleration(ti, Side::After);
+        INFO("acceleration before " << glm::length(ab) << " after " << glm::length(aa));
+        CHECK(glm::length(ab) > 0.1);
+        CHECK(glm::distance(ab, aa) <= 1e-3 * glm::length(ab));
+        // squad-timed is only C1: its acceleration jumps (so the check above can fail).
+        const Vec3 tb = timed->angularAcceleration(ti, Side::Before);
+        const Vec3 ta = timed->angularAcceleration(ti, Side::After);
+        largestTimedJump = std::max(largestTimedJump, glm::distance(tb, ta) / glm::length(tb));
+    }
+    CHECK(largestTimedJump > 0.05);
+}
+
+TEST_CASE("spline with two keys is slerp; negated keys change nothing", "[spline]") {
+    OrientationKeys keys;
+    keys.times = {0.5, 2.0};
+    keys.rotations = {quatFromAxisAngle(Vec3(1, 2, 3), 0.3),
+                      quatFromAxisAngle(Vec3(-1, 0, 2), 2.0)};
+    const auto spline = makeSplineTrack(keys);
+    const auto slerped = makeOrientationTrack(OrientationMode::Slerp, keys);
+    for (double t = 0.5; t <= 2.0; t += 0.05)
+        CHECK(rotationDistanceDegrees(spline->at(t), slerped->at(t)) < 1e-9);
+
+    std::mt19937_64 rng(5);
+    OrientationKeys more;
+    more.times = {0.0, 0.4, 1.5, 1.7, 3.0};
+    for (std::size_t i = 0; i < more.times.size(); ++i)
+        more.rotations.push_back(flypath::test::randomRotation(rng));
+    const auto reference = makeSplineTrack(more);
+    more.rotations[2] = -more.rotations[2];
+    more.rotations[4] = -more.rotations[4];
+    const auto flipped = makeSplineTrack(more);
+    for (double t = 0.0; t <= 3.0; t += 0.01)
+        CHECK(rotationDistanceDegrees(reference->at(t), flipped->at(t)) < 1e-9);
+}
