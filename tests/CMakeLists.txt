@@ -10,6 +10,7 @@ add_executable(flypath_tests
     squad_test.cpp
     squad_timed_test.cpp
     spline_test.cpp
+    tcb_test.cpp
     path_file_test.cpp
     sampling_test.cpp
     scene_writer_test.cpp

@@ -326,36 +326,42 @@ double largestScaleWithin(const Vec3& a, const Vec3& b, double cap) {
 
 }  // namespace
 
-TimedControlPoints squadTimedControlPoints(const std::vector<double>& t,
-                                           const std::vector<Quat>& q) {
+namespace {
+
+/// SQUAD control points that give each interior key i the half angular velocities (log
+/// rates per second) outRate[i] leaving it and inRate[i] arriving, each scaled by the
+/// largest alpha_i in [0, 1] that keeps the control rotations within the limit (see
+/// TimedControlPoints).
+TimedControlPoints controlPointsForRates(const std::vector<double>& t, const std::vector<Quat>& q,
+                                         const std::vector<Vec3>& outRate,
+                                         const std::vector<Vec3>& inRate) {
     const std::size_t n = q.size();
     TimedControlPoints c;
     c.outgoing = q;
     c.incoming = q;
     c.target.assign(n, Vec3(0.0));
     c.achieved.assign(n, Vec3(0.0));
-    std::vector<double> alpha(n, 0.0);
-    std::vector<Vec3> halfRate(n, Vec3(0.0)), l0(n, Vec3(0.0)), l1(n, Vec3(0.0));
+    std::vector<double>& alpha = c.scale;
+    alpha.assign(n, 1.0);
+    std::vector<Vec3> l0(n, Vec3(0.0)), l1(n, Vec3(0.0));
     for (std::size_t i = 1; i + 1 < n; ++i) {
         const double d0 = t[i] - t[i - 1];
         const double d1 = t[i + 1] - t[i];
         l0[i] = vectorPart(log(q[i - 1] * conjugate(q[i])));
         l1[i] = vectorPart(log(q[i + 1] * conjugate(q[i])));
-        // Half angular velocity (log rate per second) at the key.
-        halfRate[i] = (d1 * (-l0[i]) / d0 + d0 * l1[i] / d1) / (d0 + d1);
-        // The control rotations X+ = (alpha v d1 - L1) / 2 and X- = (-alpha v d0 - L0) / 2
+        // The control rotations X+ = (alpha v+ d1 - L1) / 2 and X- = (-alpha v- d0 - L0) / 2
         // must stay within the principal range of log; alpha < 1 is the fallback.
         alpha[i] = std::min(
-            largestScaleWithin(halfRate[i] * d1 / 2.0, l1[i] / 2.0, kSquadTimedControlLimit),
-            largestScaleWithin(-halfRate[i] * d0 / 2.0, l0[i] / 2.0, kSquadTimedControlLimit));
-        c.target[i] = 2.0 * halfRate[i];
+            largestScaleWithin(outRate[i] * d1 / 2.0, l1[i] / 2.0, kSquadTimedControlLimit),
+            largestScaleWithin(-inRate[i] * d0 / 2.0, l0[i] / 2.0, kSquadTimedControlLimit));
+        c.target[i] = 2.0 * outRate[i];
     }
     const auto place = [&](std::size_t i) {
         const double d0 = t[i] - t[i - 1];
         const double d1 = t[i + 1] - t[i];
-        c.achieved[i] = 2.0 * alpha[i] * halfRate[i];
-        c.outgoing[i] = exp(pure((alpha[i] * halfRate[i] * d1 - l1[i]) / 2.0)) * q[i];
-        c.incoming[i] = exp(pure((-alpha[i] * halfRate[i] * d0 - l0[i]) / 2.0)) * q[i];
+        c.achieved[i] = 2.0 * alpha[i] * outRate[i];
+        c.outgoing[i] = exp(pure((alpha[i] * outRate[i] * d1 - l1[i]) / 2.0)) * q[i];
+        c.incoming[i] = exp(pure((-alpha[i] * inRate[i] * d0 - l0[i]) / 2.0)) * q[i];
     };
     for (std::size_t i = 1; i + 1 < n; ++i)
         place(i);
@@ -394,6 +400,48 @@ TimedControlPoints squadTimedControlPoints(const std::vector<double>& t,
             break;
     }
     return c;
+}
+
+}  // namespace
+
+TimedControlPoints squadTimedControlPoints(const std::vector<double>& t,
+                                           const std::vector<Quat>& q) {
+    const std::size_t n = q.size();
+    std::vector<Vec3> rate(n, Vec3(0.0));
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const double d0 = t[i] - t[i - 1];
+        const double d1 = t[i + 1] - t[i];
+        const Vec3 l0 = vectorPart(log(q[i - 1] * conjugate(q[i])));
+        const Vec3 l1 = vectorPart(log(q[i + 1] * conjugate(q[i])));
+        // Half the Bessel angular velocity (log rate per second) at the key.
+        rate[i] = (d1 * (-l0) / d0 + d0 * l1 / d1) / (d0 + d1);
+    }
+    return controlPointsForRates(t, q, rate, rate);
+}
+
+TimedControlPoints tcbControlPoints(const std::vector<double>& t, const std::vector<Quat>& q,
+                                    const std::vector<TcbParameters>& tcb) {
+    const std::size_t n = q.size();
+    std::vector<Vec3> out(n, Vec3(0.0)), in(n, Vec3(0.0));
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        const TcbParameters p = i < tcb.size() ? tcb[i] : TcbParameters{};
+        const double d0 = t[i] - t[i - 1];
+        const double d1 = t[i + 1] - t[i];
+        const Vec3 chord0 = -vectorPart(log(q[i - 1] * conjugate(q[i])));  // D0
+        const Vec3 chord1 = vectorPart(log(q[i + 1] * conjugate(q[i])));   // D1
+        const KochanekBartelsWeights w = kochanekBartelsWeights(p);
+        // Per-segment tangents (log change per unit h) scaled to each side's interval
+        // (Kochanek & Bartels' adjustment for uneven spacing), then per second.
+        out[i] = (w.outgoingFromPrevious * chord0 + w.outgoingFromNext * chord1) * 2.0 / (d0 + d1);
+        in[i] = (w.incomingFromPrevious * chord0 + w.incomingFromNext * chord1) * 2.0 / (d0 + d1);
+    }
+    return controlPointsForRates(t, q, out, in);
+}
+
+TimedControlPoints tcbControlPoints(const OrientationKeys& keys,
+                                    const std::vector<TcbParameters>& tcb) {
+    validateKeys(keys.times, keys.rotations.size());
+    return tcbControlPoints(keys.times, alignedKeys(keys.rotations), tcb);
 }
 
 TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys) {
@@ -524,6 +572,16 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
     }
     throw std::invalid_argument("makeOrientationTrack: mode '" + std::string(toString(mode)) +
                                 "' is not a quaternion track");
+}
+
+std::unique_ptr<OrientationTrack> makeTcbTrack(const OrientationKeys& keys,
+                                               const std::vector<TcbParameters>& tcb) {
+    validateKeys(keys.times, keys.rotations.size());
+    if (!tcb.empty() && tcb.size() != keys.rotations.size())
+        throw std::invalid_argument("tcb parameters and keys differ in count");
+    const std::vector<Quat> aligned = alignedKeys(keys.rotations);
+    const TimedControlPoints c = tcbControlPoints(keys.times, aligned, tcb);
+    return std::make_unique<SquadTrack>(keys.times, aligned, c.outgoing, c.incoming);
 }
 
 std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys) {

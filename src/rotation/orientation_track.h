@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rotation/euler.h"
+#include "rotation/kochanek_bartels.h"
 #include "rotation/quaternion.h"
 
 namespace flypath {
@@ -117,8 +118,9 @@ std::vector<Quat> squadControlPoints(const std::vector<Quat>& aligned);
 struct TimedControlPoints {
     std::vector<Quat> outgoing;  ///< s_i+, the start of segment i's control arc
     std::vector<Quat> incoming;  ///< s_i-, the end of segment i-1's control arc
-    std::vector<Vec3> target;    ///< w_i in rad/s (zero at the end keys)
-    std::vector<Vec3> achieved;  ///< alpha w_i: the angular velocity at key i, both sides
+    std::vector<Vec3> target;    ///< w_i in rad/s, leaving key i (zero at the end keys)
+    std::vector<Vec3> achieved;  ///< alpha w_i: the angular velocity leaving key i
+    std::vector<double> scale;   ///< alpha_i (1 where the target is met)
 };
 /// |X| limit for squad-timed's control rotations: 0.9 pi, a 10% margin below the
 /// principal-range edge where log(s q^-1) turns the tangent round.
@@ -129,6 +131,27 @@ TimedControlPoints squadTimedControlPoints(const std::vector<double>& times,
 /// From any keys (normalized and aligned first, as makeOrientationTrack does); the
 /// path checks use `achieved != target` to warn about the fallback.
 TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys);
+
+/// `tcb` (Kochanek-Bartels for quaternions): SQUAD segments whose control points give
+/// key i the leaving and arriving half angular velocities (log rates per second)
+///   v+ = (w.outgoingFromPrevious D0 + w.outgoingFromNext D1) * 2 / (d0 + d1),
+///   v- = (w.incomingFromPrevious D0 + w.incomingFromNext D1) * 2 / (d0 + d1),
+/// D0 = log(q_i q_{i-1}^-1), D1 = log(q_{i+1} q_i^-1), w = kochanekBartelsWeights(key i):
+/// Kochanek and Bartels' tangents with their adjustment for uneven intervals (each side's
+/// tangent per unit h scaled by 2 d / (d0 + d1)). Placed as squad-timed's, with the same
+/// limit and fallback. End keys: s = q, as squad. With t = c = b = 0 and even spacing this
+/// is exactly squad; with uneven spacing the key turns at 2 (D0 + D1) / (d0 + d1) from both
+/// sides (the chord over the two intervals, as the catmull-rom position tangent is), which
+/// is neither squad's (its rate jumps) nor squad-timed's Bessel weighting. Continuity != 0
+/// makes the two sides differ (no longer C1), by design.
+TimedControlPoints tcbControlPoints(const std::vector<double>& times,
+                                    const std::vector<Quat>& aligned,
+                                    const std::vector<TcbParameters>& tcb);
+/// `tcb` holds one entry per key, or is empty (all 0).
+TimedControlPoints tcbControlPoints(const OrientationKeys& keys,
+                                    const std::vector<TcbParameters>& tcb);
+std::unique_ptr<OrientationTrack> makeTcbTrack(const OrientationKeys& keys,
+                                               const std::vector<TcbParameters>& tcb);
 
 /// squad(q0, q1, s0, s1, h) = slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1-h)).
 Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, double h);
