@@ -1,5 +1,6 @@
 // Samples per second of orientation tracks: flypath's SQUAD with precomputed control
-// points against GLM's per-sample glm::intermediate + glm::squad, and slerp.
+// points against GLM's per-sample glm::intermediate + glm::squad, slerp, and the
+// spline (scipy's RotationSpline) and tcb tracks.
 // Run: build/release/bin/bench_rotation
 
 #include <benchmark/benchmark.h>
@@ -106,6 +107,30 @@ void BM_FlypathSquadTimed(benchmark::State& state) {
     trackBenchmark(state, OrientationMode::SquadTimed);
 }
 BENCHMARK(BM_FlypathSquadTimed)->ArgName("in_order")->Arg(0)->Arg(1);
+
+/// The tracks built by their own functions (not OrientationMode values).
+void builtTrackBenchmark(benchmark::State& state, const OrientationTrack& track) {
+    const std::vector<double>& times = timesFor(state);
+    for (auto _ : state) {
+        for (double t : times)
+            benchmark::DoNotOptimize(track.at(t));
+    }
+    state.SetItemsProcessed(state.iterations() * kSamples);
+}
+
+void BM_FlypathSpline(benchmark::State& state) {
+    builtTrackBenchmark(state, *makeSplineTrack(fixture().keys));
+}
+BENCHMARK(BM_FlypathSpline)->ArgName("in_order")->Arg(0)->Arg(1);
+
+void BM_FlypathTcb(benchmark::State& state) {
+    // Varied parameters: the cost does not depend on them, the control points do.
+    std::vector<TcbParameters> tcb(fixture().keys.times.size());
+    for (std::size_t i = 0; i < tcb.size(); ++i)
+        tcb[i] = {0.1 * static_cast<double>(i % 5) - 0.2, 0.0, 0.05 * static_cast<double>(i % 3)};
+    builtTrackBenchmark(state, *makeTcbTrack(fixture().keys, tcb));
+}
+BENCHMARK(BM_FlypathTcb)->ArgName("in_order")->Arg(0)->Arg(1);
 
 void BM_GlmIntermediateAndSquad(benchmark::State& state) {
     const Fixture& f = fixture();
