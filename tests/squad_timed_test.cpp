@@ -4,10 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
 
+#include "path/path_report.h"
 #include "path/sampling.h"
 #include "path_test_support.h"
 #include "rotation/orientation_track.h"
@@ -236,4 +238,21 @@ TEST_CASE(
     INFO(fallbacks << " fallbacks at " << interiorKeys << " interior keys");
     CHECK(fallbacks > 0);
     CHECK(fallbacks < interiorKeys / 4);
+}
+
+TEST_CASE("check's peak angular speed includes the key ends of each segment", "[report]") {
+    const PathLoadResult loaded = flypath::test::parse(kIssuePath);
+    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
+    const PathReport report = buildPathReport(loaded.path, 16);
+    const auto& modes = report.modes;
+    const auto timed = std::find(modes.begin(), modes.end(), OrientationMode::SquadTimed);
+    REQUIRE(timed != modes.end());
+    const std::size_t column = static_cast<std::size_t>(timed - modes.begin());
+    // Segment 1 leaves the middle key at its fastest (658 deg/s, then slowing towards the
+    // overshoot's turning point): the peak is that one-sided rate at the key.
+    const auto track = makeOrientationTrack(OrientationMode::SquadTimed, keysOf(loaded.path));
+    const double atKey = degrees(glm::length(track->angularVelocity(0.1, Side::After)));
+    CHECK_THAT(report.segments[1].peakDegreesPerSecond[column], WithinRel(atKey, 1e-9));
+    // Interior samples alone (1/32 of the segment in) read lower.
+    CHECK(degrees(glm::length(track->angularVelocity(0.1 + 1.0 / 32))) < atKey - 1.0);
 }

@@ -32,10 +32,16 @@ PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
         segment.rotationDegrees =
             degrees(angleBetween(path.keys[i].orientation, path.keys[i + 1].orientation));
         for (const PathSampler& sampler : samplers) {
+            // Both key ends (one-sided, from inside the segment) and evenly spaced interior
+            // points: a peak at a key edge reads in full.
             double peak = 0.0;
-            for (int j = 0; j < samplesPerSegment; ++j) {
-                const double t = segment.start + segment.duration * (j + 0.5) / samplesPerSegment;
-                peak = std::max(peak, glm::length(sampler.angularVelocity(t)));
+            for (int j = 0; j <= samplesPerSegment; ++j) {
+                const double t = segment.start + segment.duration * j / samplesPerSegment;
+                const OrientationTrack::Side side = j == 0 ? OrientationTrack::Side::After
+                                                    : j == samplesPerSegment
+                                                        ? OrientationTrack::Side::Before
+                                                        : OrientationTrack::Side::Central;
+                peak = std::max(peak, glm::length(sampler.angularVelocity(t, side)));
             }
             segment.peakDegreesPerSecond.push_back(degrees(peak));
         }

@@ -20,7 +20,7 @@ struct SegmentReport {
 };
 
 struct PathReport {
-    /// squad, squad-timed, slerp, nlerp, euler, and look-at when every key has look_at.
+    /// Every mode of allOrientationModes(), look-at only when every key has look_at.
     std::vector<OrientationMode> modes;
     std::vector<SegmentReport> segments;
     double duration = 0.0;
@@ -28,8 +28,9 @@ struct PathReport {
     int frames = 0;
 };
 
-/// Samples each segment at `samplesPerSegment` evenly spaced interior times
-/// under every mode. The path must be valid.
+/// Samples each segment at `samplesPerSegment` + 1 evenly spaced times under every
+/// mode, its two key ends included (one-sided, from inside the segment). The path
+/// must be valid.
 PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 256);
 
 /// A fixed-width table: one row per segment, the file's own mode marked `*`.

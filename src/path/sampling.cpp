@@ -164,17 +164,17 @@ double PathSampler::curveTime(double time) const {
     return impl_->curveTime(time);
 }
 
-Vec3 PathSampler::angularVelocity(double time) const {
+Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     const double u = m.curveTime(time);
     if (!m.constantSpeed)
-        return m.track->angularVelocity(u);
+        return m.track->angularVelocity(u, side);
     // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
     const double pace = m.arcLength->totalLength() / (m.t1 - m.t0);
     const double speed = glm::length(m.curves.velocity(u));
     if (speed > 1e-9 * pace)
-        return m.track->angularVelocity(u) * (pace / speed);
+        return m.track->angularVelocity(u, side) * (pace / speed);
     // The curve stands still here (a key where it stops): difference the poses.
     const double h = 1e-6 * (m.t1 - m.t0);
     const double a = std::max(m.t0, time - h);

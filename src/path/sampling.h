@@ -36,8 +36,10 @@ class PathSampler {
     /// World-frame angular velocity (rad/s) and acceleration (rad/s^2) of the
     /// camera at `time`, including any speed reparameterization (chain rule on
     /// the track's finite-difference velocity; the acceleration is a central
-    /// difference of that velocity, h = 1e-4 of the path's duration).
-    Vec3 angularVelocity(double time) const;
+    /// difference of that velocity, h = 1e-4 of the path's duration). `side` picks the
+    /// one-sided limit at a key (the track's, see OrientationTrack::Side).
+    Vec3 angularVelocity(double time,
+                         OrientationTrack::Side side = OrientationTrack::Side::Central) const;
     Vec3 angularAcceleration(double time) const;
 
     /// The keyed time whose curve value is shown at `time`: the identity for
