@@ -256,3 +256,27 @@ TEST_CASE("check's peak angular speed includes the key ends of each segment", "[
     // Interior samples alone (1/32 of the segment in) read lower.
     CHECK(degrees(glm::length(track->angularVelocity(0.1 + 1.0 / 32))) < atKey - 1.0);
 }
+
+TEST_CASE("look-at warns on the roll rate, with its threshold, not on the angle to up",
+          "[yaml][look-at]") {
+    // The camera passes under a target 10 units up and 0.5 aside: the view comes within
+    // 2.9 degrees of up, outside the old 2-degree warning, and rolls at hundreds of deg/s.
+    const std::string text = flypath::test::yamlLines({
+        "interpolation: {orientation: look-at, position: linear}",
+        "keys:",
+        "  - {time: 0, position: [-3, 0, 0], look_at: [0, 10, 0.5]}",
+        "  - {time: 1, position: [3, 0, 0], look_at: [0, 10, 0.5]}",
+    });
+    const PathLoadResult near = flypath::test::parse(text);
+    REQUIRE_FALSE(hasErrors(near.diagnostics));
+    REQUIRE_WARNING_AT(near, 3, 5, "the camera rolls at up to");
+    REQUIRE_WARNING_AT(near, 3, 5, "the warning starts at 90 deg/s");
+    // The same pass 5 units aside rolls slower than the threshold: no warning.
+    std::string wide = text;
+    for (std::size_t at = wide.find("0.5]"); at != std::string::npos; at = wide.find("0.5]"))
+        wide.replace(at, 4, "5]");
+    const PathLoadResult far = flypath::test::parse(wide);
+    REQUIRE_FALSE(hasErrors(far.diagnostics));
+    INFO(flypath::test::dump(far.diagnostics));
+    CHECK(flypath::test::countOf(far.diagnostics, Severity::Warning) == 0);
+}

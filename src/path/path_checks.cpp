@@ -7,12 +7,16 @@
 #include "path/arc_length.h"
 #include "path/path_file.h"
 #include "path/position_curve.h"
+#include "path/sampling.h"
 
 namespace flypath {
 namespace {
 
 constexpr double kGimbalWarningDegrees = 5.0;
-constexpr double kNearUpWarningDegrees = 2.0;
+/// Under look-at, a roll (about the view axis) faster than this is worth a warning: a
+/// quarter turn per second. Near `up` the roll rate grows without bound, and it is the rate,
+/// not the angle to `up`, that shows on screen.
+constexpr double kRollRateWarningDegreesPerSecond = 90.0;
 
 std::string fixed(double v, int decimals = 1) {
     std::ostringstream s;
@@ -156,6 +160,40 @@ void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
     }
 }
 
+/// Under look-at: the fastest roll about the view axis in each segment (key ends included,
+/// one-sided), a warning above kRollRateWarningDegreesPerSecond.
+void checkLookAtRollRate(const CameraPath& path, std::vector<Diagnostic>& out) {
+    const PathSampler sampler(path, OrientationMode::LookAt);
+    const std::vector<double> keyTimes = sampler.keyTimes();
+    constexpr int kSamples = 256;
+    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
+        double fastest = 0.0;
+        double fastestAt = keyTimes[i];
+        for (int j = 0; j <= kSamples; ++j) {
+            const double t = keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * j / kSamples;
+            const OrientationTrack::Side side = j == 0          ? OrientationTrack::Side::After
+                                                : j == kSamples ? OrientationTrack::Side::Before
+                                                                : OrientationTrack::Side::Central;
+            const Vec3 forward = rotate(sampler.poseAt(t).orientation, Vec3(0, 0, 1));
+            const double roll =
+                std::fabs(degrees(glm::dot(sampler.angularVelocity(t, side), forward)));
+            if (roll > fastest) {
+                fastest = roll;
+                fastestAt = t;
+            }
+        }
+        if (fastest > kRollRateWarningDegreesPerSecond) {
+            out.push_back(warningAt(
+                path.keys[i], "orientation: look-at: between " + describeKey(path, i) + " and " +
+                                  describeKey(path, i + 1) + " the camera rolls at up to " +
+                                  fixed(fastest) + " deg/s (near t = " + fixed(fastestAt, 3) +
+                                  " s; the warning starts at " +
+                                  fixed(kRollRateWarningDegreesPerSecond, 0) +
+                                  " deg/s): the view passes close to the interpolated up there"));
+        }
+    }
+}
+
 /// Under look-at: the view direction must stay defined between keys.
 void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
     const PathCurves curves(path);
@@ -204,14 +242,10 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
                                                     "interpolated up (near t = " +
                                                     fixed(smallestAt, 3) +
                                                     " s), where the roll is undefined"));
-        } else if (smallestAngle < kNearUpWarningDegrees) {
-            out.push_back(warningAt(path.keys[i],
-                                    "orientation: look-at: " + between + " the view comes within " +
-                                        fixed(smallestAngle, 2) +
-                                        " degrees of the interpolated up (near t = " +
-                                        fixed(smallestAt, 3) + " s): the camera rolls fast there"));
         }
     }
+    if (!hasErrors(out))
+        checkLookAtRollRate(path, out);
 }
 
 /// `speed: constant` spends no time where the camera does not move.
