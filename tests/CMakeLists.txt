@@ -11,6 +11,7 @@ add_executable(flypath_tests
     squad_timed_test.cpp
     spline_test.cpp
     tcb_test.cpp
+    closed_track_test.cpp
     path_file_test.cpp
     sampling_test.cpp
     scene_writer_test.cpp

@@ -161,6 +161,36 @@ class EulerTrack final : public SegmentTrack<EulerTrack> {
     std::vector<EulerAngles> angles_;
 };
 
+/// A block-tridiagonal system with 3x3 blocks, L_j x_{j-1} + d_j x_j + U_j x_{j+1} = b_j,
+/// factored once by block elimination (no pivoting: the spline's blocks are diagonally
+/// dominant) and solved for any right-hand side.
+class BlockTridiagonal {
+  public:
+    BlockTridiagonal(std::vector<Mat3> lower, const std::vector<double>& diagonal,
+                     const std::vector<Mat3>& upper)
+        : lower_(std::move(lower)), c_(diagonal.size()), pivotInverse_(diagonal.size()) {
+        for (std::size_t j = 0; j < diagonal.size(); ++j) {
+            const Mat3 pivot =
+                j == 0 ? Mat3(diagonal[j]) : Mat3(diagonal[j]) - lower_[j] * c_[j - 1];
+            pivotInverse_[j] = glm::inverse(pivot);
+            c_[j] = pivotInverse_[j] * upper[j];
+        }
+    }
+
+    std::vector<Vec3> solve(const std::vector<Vec3>& b) const {
+        const std::size_t m = b.size();
+        std::vector<Vec3> y(m), x(m);
+        for (std::size_t j = 0; j < m; ++j)
+            y[j] = pivotInverse_[j] * (j == 0 ? b[j] : b[j] - lower_[j] * y[j - 1]);
+        for (std::size_t j = m; j-- > 0;)
+            x[j] = j + 1 == m ? y[j] : y[j] - c_[j] * x[j + 1];
+        return x;
+    }
+
+  private:
+    std::vector<Mat3> lower_, c_, pivotInverse_;
+};
+
 /// scipy's RotationSpline (scipy/spatial/transform/_rotation_spline.py, 1.10), rewritten:
 /// on segment k the rotation is q_k exp(r_k(tau)), r_k a cubic in tau = t - t_k in q_k's
 /// own axes with r_k(0) = 0, r_k(dt_k) = the rotation vector of q_k^-1 q_{k+1}. The body
@@ -170,7 +200,7 @@ class EulerTrack final : public SegmentTrack<EulerTrack> {
 /// last segments' mean rates (scipy's end conditions), so the curve is the same one.
 class SplineTrack final : public SegmentTrack<SplineTrack> {
   public:
-    SplineTrack(std::vector<double> times, const std::vector<Quat>& keys)
+    SplineTrack(std::vector<double> times, const std::vector<Quat>& keys, bool periodic)
         : SegmentTrack(std::move(times)), keys_(keys) {
         const std::size_t segments = keys.size() - 1;
         std::vector<double> dt(segments);
@@ -181,7 +211,9 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rates[k] = rotvecs[k] / dt[k];
         }
         rotvecsDot = rates;
-        if (segments >= 2)
+        if (periodic)
+            solvePeriodic(dt, rotvecs, rates, rotvecsDot);
+        else if (segments >= 2)
             solveForAngularRates(dt, rotvecs, rates, rotvecsDot);
         for (std::size_t k = 0; k < segments; ++k) {
             const double d = dt[k];
@@ -276,21 +308,14 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
         }
         b0.front() -= lower.front() * first;
         b0.back() -= upper.back() * rates.back();
-        std::vector<Mat3> c(m);
-        std::vector<Vec3> y(m), solution(m);
+        const BlockTridiagonal system(lower, diagonal, upper);
+        std::vector<Vec3> b(m);
         constexpr int kMaxIterations = 10;
         constexpr double kTolerance = 1e-9;
         for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
-            for (std::size_t j = 0; j < m; ++j) {
-                const Vec3 b = b0[j] - nonlinearTerm(rotvecs[j], a[j] * rates[j]);
-                const Mat3 pivot =
-                    j == 0 ? Mat3(diagonal[j]) : Mat3(diagonal[j]) - lower[j] * c[j - 1];
-                const Mat3 inverse = glm::inverse(pivot);
-                c[j] = inverse * upper[j];
-                y[j] = inverse * (j == 0 ? b : b - lower[j] * y[j - 1]);
-            }
-            for (std::size_t j = m; j-- > 0;)
-                solution[j] = j + 1 == m ? y[j] : y[j] - c[j] * solution[j + 1];
+            for (std::size_t j = 0; j < m; ++j)
+                b[j] = b0[j] - nonlinearTerm(rotvecs[j], a[j] * rates[j]);
+            const std::vector<Vec3> solution = system.solve(b);
             bool converged = true;
             for (std::size_t j = 0; j < m; ++j) {
                 for (int e = 0; e < 3; ++e) {
@@ -306,6 +331,76 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rotvecsDot[k] = a[k] * rates[k];
         rates.insert(rates.begin(), first);
         rates.pop_back();
+    }
+
+    /// A closed spline: the interior equations at every key, the seam included (key
+    /// segments ≡ key 0), so the system is block-cyclic. x_0 is split off: the other rows
+    /// are block-tridiagonal in x_1 .. x_{m-1} with x_0 on the right (x_k = P_k - Q_k x_0),
+    /// and row 0 then gives x_0. Same iteration, initial guess (the mean rate of the segment
+    /// arriving at each key) and stopping rule as the open spline.
+    static void solvePeriodic(const std::vector<double>& dt, const std::vector<Vec3>& rotvecs,
+                              std::vector<Vec3>& rates, std::vector<Vec3>& rotvecsDot) {
+        const std::size_t m = dt.size();  // unknowns: the rates at keys 0 .. m-1
+        std::vector<Mat3> a(m), aInv(m), lower(m), upper(m);
+        std::vector<double> diagonal(m);
+        std::vector<Vec3> b0(m), omega(m);
+        for (std::size_t k = 0; k < m; ++k) {
+            a[k] = rateToRotvecDot(rotvecs[k]);
+            aInv[k] = rotvecDotToRate(rotvecs[k]);
+        }
+        for (std::size_t k = 0; k < m; ++k) {
+            const std::size_t p = (k + m - 1) % m;  // the segment arriving at key k
+            lower[k] = 2.0 * aInv[p] / dt[p];
+            upper[k] = 2.0 * a[k] / dt[k];
+            diagonal[k] = 4.0 * (1.0 / dt[p] + 1.0 / dt[k]);
+            b0[k] = 6.0 * (rotvecs[p] / (dt[p] * dt[p]) + rotvecs[k] / (dt[k] * dt[k]));
+            omega[k] = rotvecs[p] / dt[p];
+        }
+        const BlockTridiagonal inner(std::vector<Mat3>(lower.begin() + 1, lower.end()),
+                                     std::vector<double>(diagonal.begin() + 1, diagonal.end()),
+                                     std::vector<Mat3>(upper.begin() + 1, upper.end()));
+        // T Q = E, column by column: E's blocks are L_1 (row 1) and U_{m-1} (row m-1).
+        std::array<std::vector<Vec3>, 3> q;
+        for (int column = 0; column < 3; ++column) {
+            std::vector<Vec3> e(m - 1, Vec3(0.0));
+            e.front() += lower[1][column];
+            e.back() += upper[m - 1][column];
+            q[static_cast<std::size_t>(column)] = inner.solve(e);
+        }
+        const auto qBlock = [&](std::size_t k) {  // Q_k, k in 1 .. m-1
+            return Mat3(q[0][k - 1], q[1][k - 1], q[2][k - 1]);
+        };
+        const Mat3 schur = Mat3(diagonal[0]) - lower[0] * qBlock(m - 1) - upper[0] * qBlock(1);
+        const Mat3 schurInverse = glm::inverse(schur);
+        std::vector<Vec3> b(m), bInner(m - 1), solution(m);
+        constexpr int kMaxIterations = 10;
+        constexpr double kTolerance = 1e-9;
+        for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
+            for (std::size_t k = 0; k < m; ++k) {
+                const std::size_t p = (k + m - 1) % m;
+                b[k] = b0[k] - nonlinearTerm(rotvecs[p], a[p] * omega[k]);
+            }
+            std::copy(b.begin() + 1, b.end(), bInner.begin());
+            const std::vector<Vec3> particular = inner.solve(bInner);
+            solution[0] =
+                schurInverse * (b[0] - lower[0] * particular[m - 2] - upper[0] * particular[0]);
+            for (std::size_t k = 1; k < m; ++k)
+                solution[k] = particular[k - 1] - qBlock(k) * solution[0];
+            bool converged = true;
+            for (std::size_t k = 0; k < m; ++k) {
+                for (int e = 0; e < 3; ++e) {
+                    converged = converged && std::abs(solution[k][e] - omega[k][e]) <
+                                                 kTolerance * (1.0 + std::abs(solution[k][e]));
+                }
+            }
+            omega = solution;
+            if (converged)
+                break;
+        }
+        for (std::size_t k = 0; k < m; ++k) {
+            rates[k] = omega[k];
+            rotvecsDot[k] = a[k] * omega[(k + 1) % m];
+        }
     }
 
     std::vector<Quat> keys_;
@@ -328,11 +423,47 @@ double largestScaleWithin(const Vec3& a, const Vec3& b, double cap) {
 
 namespace {
 
+/// What a key's tangent depends on: the log chords to its neighbours, L0 = log(q_{i-1}
+/// q_i^-1) and L1 = log(q_{i+1} q_i^-1), and the intervals either side. Interior keys only;
+/// on a closed track the first and last keys (the same pose) are interior too, with the
+/// second-last and the second key as neighbours.
+struct KeyContext {
+    bool interior = false;
+    Vec3 l0{0.0}, l1{0.0};
+    double d0 = 1.0, d1 = 1.0;
+};
+
+std::vector<KeyContext> keyContexts(const std::vector<double>& t, const std::vector<Quat>& q,
+                                    TrackEnds ends) {
+    const std::size_t n = q.size();
+    std::vector<KeyContext> keys(n);
+    const auto chord = [](const Quat& from, Quat to) {
+        if (dot(from, to) < 0.0)
+            to = -to;  // only at the seam: the aligned keys already agree in sign
+        return vectorPart(log(to * conjugate(from)));
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool seam = ends == TrackEnds::Closed && n >= 3 && (i == 0 || i + 1 == n);
+        if (!seam && (i == 0 || i + 1 == n))
+            continue;
+        const std::size_t previous = i == 0 ? n - 2 : i - 1;
+        const std::size_t next = i + 1 == n ? 1 : i + 1;
+        KeyContext& k = keys[i];
+        k.interior = true;
+        k.l0 = chord(q[i], q[previous]);
+        k.l1 = chord(q[i], q[next]);
+        k.d0 = i == 0 ? t[n - 1] - t[n - 2] : t[i] - t[i - 1];
+        k.d1 = i + 1 == n ? t[1] - t[0] : t[i + 1] - t[i];
+    }
+    return keys;
+}
+
 /// SQUAD control points that give each interior key i the half angular velocities (log
 /// rates per second) outRate[i] leaving it and inRate[i] arriving, each scaled by the
 /// largest alpha_i in [0, 1] that keeps the control rotations within the limit (see
-/// TimedControlPoints).
-TimedControlPoints controlPointsForRates(const std::vector<double>& t, const std::vector<Quat>& q,
+/// TimedControlPoints). On a closed track the seam's two keys share one alpha.
+TimedControlPoints controlPointsForRates(const std::vector<Quat>& q,
+                                         const std::vector<KeyContext>& keys,
                                          const std::vector<Vec3>& outRate,
                                          const std::vector<Vec3>& inRate) {
     const std::size_t n = q.size();
@@ -343,28 +474,30 @@ TimedControlPoints controlPointsForRates(const std::vector<double>& t, const std
     c.achieved.assign(n, Vec3(0.0));
     std::vector<double>& alpha = c.scale;
     alpha.assign(n, 1.0);
-    std::vector<Vec3> l0(n, Vec3(0.0)), l1(n, Vec3(0.0));
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double d0 = t[i] - t[i - 1];
-        const double d1 = t[i + 1] - t[i];
-        l0[i] = vectorPart(log(q[i - 1] * conjugate(q[i])));
-        l1[i] = vectorPart(log(q[i + 1] * conjugate(q[i])));
+    for (std::size_t i = 0; i < n; ++i) {
+        const KeyContext& k = keys[i];
+        if (!k.interior)
+            continue;
         // The control rotations X+ = (alpha v+ d1 - L1) / 2 and X- = (-alpha v- d0 - L0) / 2
         // must stay within the principal range of log; alpha < 1 is the fallback.
         alpha[i] = std::min(
-            largestScaleWithin(outRate[i] * d1 / 2.0, l1[i] / 2.0, kSquadTimedControlLimit),
-            largestScaleWithin(-inRate[i] * d0 / 2.0, l0[i] / 2.0, kSquadTimedControlLimit));
+            largestScaleWithin(outRate[i] * k.d1 / 2.0, k.l1 / 2.0, kSquadTimedControlLimit),
+            largestScaleWithin(-inRate[i] * k.d0 / 2.0, k.l0 / 2.0, kSquadTimedControlLimit));
         c.target[i] = 2.0 * outRate[i];
     }
+    const bool closed = keys.front().interior;
+    if (closed)
+        alpha.front() = alpha.back() = std::min(alpha.front(), alpha.back());
     const auto place = [&](std::size_t i) {
-        const double d0 = t[i] - t[i - 1];
-        const double d1 = t[i + 1] - t[i];
+        const KeyContext& k = keys[i];
         c.achieved[i] = 2.0 * alpha[i] * outRate[i];
-        c.outgoing[i] = exp(pure((alpha[i] * outRate[i] * d1 - l1[i]) / 2.0)) * q[i];
-        c.incoming[i] = exp(pure((-alpha[i] * inRate[i] * d0 - l0[i]) / 2.0)) * q[i];
+        c.outgoing[i] = exp(pure((alpha[i] * outRate[i] * k.d1 - k.l1) / 2.0)) * q[i];
+        c.incoming[i] = exp(pure((-alpha[i] * inRate[i] * k.d0 - k.l0) / 2.0)) * q[i];
     };
-    for (std::size_t i = 1; i + 1 < n; ++i)
-        place(i);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (keys[i].interior)
+            place(i);
+    }
     // Inside a segment the outer blend slerps from the key arc to the control arc as given;
     // if the two came antipodal the blend would turn round there and the curve jump. Keep
     // them within the same limit across each segment, shrinking the tangents at its keys.
@@ -389,10 +522,16 @@ TimedControlPoints controlPointsForRates(const std::vector<double>& t, const std
             if (segmentStaysWithin(i))
                 continue;
             for (std::size_t k : {i, i + 1}) {
-                if (k == 0 || k + 1 == n)
+                if (!keys[k].interior)
                     continue;
                 alpha[k] = pass == kPasses ? 0.0 : 0.8 * alpha[k];
-                place(k);
+                if (closed && (k == 0 || k + 1 == n)) {
+                    alpha.front() = alpha.back() = alpha[k];
+                    place(0);
+                    place(n - 1);
+                } else {
+                    place(k);
+                }
                 changed = true;
             }
         }
@@ -404,49 +543,52 @@ TimedControlPoints controlPointsForRates(const std::vector<double>& t, const std
 
 }  // namespace
 
-TimedControlPoints squadTimedControlPoints(const std::vector<double>& t,
-                                           const std::vector<Quat>& q) {
-    const std::size_t n = q.size();
-    std::vector<Vec3> rate(n, Vec3(0.0));
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const double d0 = t[i] - t[i - 1];
-        const double d1 = t[i + 1] - t[i];
-        const Vec3 l0 = vectorPart(log(q[i - 1] * conjugate(q[i])));
-        const Vec3 l1 = vectorPart(log(q[i + 1] * conjugate(q[i])));
+TimedControlPoints squadTimedControlPoints(const std::vector<double>& t, const std::vector<Quat>& q,
+                                           TrackEnds ends) {
+    const std::vector<KeyContext> keys = keyContexts(t, q, ends);
+    std::vector<Vec3> rate(q.size(), Vec3(0.0));
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        const KeyContext& k = keys[i];
         // Half the Bessel angular velocity (log rate per second) at the key.
-        rate[i] = (d1 * (-l0) / d0 + d0 * l1 / d1) / (d0 + d1);
+        if (k.interior)
+            rate[i] = (k.d1 * (-k.l0) / k.d0 + k.d0 * k.l1 / k.d1) / (k.d0 + k.d1);
     }
-    return controlPointsForRates(t, q, rate, rate);
+    return controlPointsForRates(q, keys, rate, rate);
 }
 
 TimedControlPoints tcbControlPoints(const std::vector<double>& t, const std::vector<Quat>& q,
-                                    const std::vector<TcbParameters>& tcb) {
+                                    const std::vector<TcbParameters>& tcb, TrackEnds ends) {
     const std::size_t n = q.size();
+    const std::vector<KeyContext> keys = keyContexts(t, q, ends);
     std::vector<Vec3> out(n, Vec3(0.0)), in(n, Vec3(0.0));
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const TcbParameters p = i < tcb.size() ? tcb[i] : TcbParameters{};
-        const double d0 = t[i] - t[i - 1];
-        const double d1 = t[i + 1] - t[i];
-        const Vec3 chord0 = -vectorPart(log(q[i - 1] * conjugate(q[i])));  // D0
-        const Vec3 chord1 = vectorPart(log(q[i + 1] * conjugate(q[i])));   // D1
+    for (std::size_t i = 0; i < n; ++i) {
+        const KeyContext& k = keys[i];
+        if (!k.interior)
+            continue;
+        // On a closed track the last key is the first: it takes the first key's parameters.
+        const std::size_t own = k.interior && i + 1 == n && keys.front().interior ? 0 : i;
+        const TcbParameters p = own < tcb.size() ? tcb[own] : TcbParameters{};
+        const double d0 = k.d0, d1 = k.d1;
+        const Vec3 chord0 = -k.l0;  // D0
+        const Vec3 chord1 = k.l1;   // D1
         const KochanekBartelsWeights w = kochanekBartelsWeights(p);
         // Per-segment tangents (log change per unit h) scaled to each side's interval
         // (Kochanek & Bartels' adjustment for uneven spacing), then per second.
         out[i] = (w.outgoingFromPrevious * chord0 + w.outgoingFromNext * chord1) * 2.0 / (d0 + d1);
         in[i] = (w.incomingFromPrevious * chord0 + w.incomingFromNext * chord1) * 2.0 / (d0 + d1);
     }
-    return controlPointsForRates(t, q, out, in);
+    return controlPointsForRates(q, keys, out, in);
 }
 
 TimedControlPoints tcbControlPoints(const OrientationKeys& keys,
-                                    const std::vector<TcbParameters>& tcb) {
+                                    const std::vector<TcbParameters>& tcb, TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
-    return tcbControlPoints(keys.times, alignedKeys(keys.rotations), tcb);
+    return tcbControlPoints(keys.times, alignedKeys(keys.rotations), tcb, ends);
 }
 
-TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys) {
+TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys, TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
-    return squadTimedControlPoints(keys.times, alignedKeys(keys.rotations));
+    return squadTimedControlPoints(keys.times, alignedKeys(keys.rotations), ends);
 }
 
 namespace {}  // namespace
@@ -549,7 +691,8 @@ Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, doubl
 }
 
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
-                                                       const OrientationKeys& keys) {
+                                                       const OrientationKeys& keys,
+                                                       TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
     std::vector<Quat> aligned = alignedKeys(keys.rotations);
 
@@ -559,11 +702,16 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
             return std::make_unique<SlerpTrack>(keys.times, std::move(aligned),
                                                 mode == OrientationMode::Nlerp);
         case OrientationMode::Squad: {
-            const std::vector<Quat> s = squadControlPoints(aligned);
+            std::vector<Quat> s = squadControlPoints(aligned);
+            const std::vector<KeyContext> contexts = keyContexts(keys.times, aligned, ends);
+            for (std::size_t i : {std::size_t{0}, aligned.size() - 1}) {
+                if (contexts[i].interior)
+                    s[i] = exp(pure((contexts[i].l0 + contexts[i].l1) * -0.25)) * aligned[i];
+            }
             return std::make_unique<SquadTrack>(keys.times, aligned, s, s);
         }
         case OrientationMode::SquadTimed: {
-            const TimedControlPoints c = squadTimedControlPoints(keys.times, aligned);
+            const TimedControlPoints c = squadTimedControlPoints(keys.times, aligned, ends);
             return std::make_unique<SquadTrack>(keys.times, aligned, c.outgoing, c.incoming);
         }
         case OrientationMode::Euler:
@@ -575,18 +723,20 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
 }
 
 std::unique_ptr<OrientationTrack> makeTcbTrack(const OrientationKeys& keys,
-                                               const std::vector<TcbParameters>& tcb) {
+                                               const std::vector<TcbParameters>& tcb,
+                                               TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
     if (!tcb.empty() && tcb.size() != keys.rotations.size())
         throw std::invalid_argument("tcb parameters and keys differ in count");
     const std::vector<Quat> aligned = alignedKeys(keys.rotations);
-    const TimedControlPoints c = tcbControlPoints(keys.times, aligned, tcb);
+    const TimedControlPoints c = tcbControlPoints(keys.times, aligned, tcb, ends);
     return std::make_unique<SquadTrack>(keys.times, aligned, c.outgoing, c.incoming);
 }
 
-std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys) {
+std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys, TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
-    return std::make_unique<SplineTrack>(keys.times, alignedKeys(keys.rotations));
+    return std::make_unique<SplineTrack>(keys.times, alignedKeys(keys.rotations),
+                                         ends == TrackEnds::Closed && keys.times.size() >= 3);
 }
 
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys) {

@@ -26,6 +26,12 @@ bool parseOrientationMode(std::string_view name, OrientationMode& mode);
 /// Every mode, in the order above.
 const std::vector<OrientationMode>& allOrientationModes();
 
+/// Open: the first and last keys are ends (SQUAD's s = q there, the spline's end rates).
+/// Closed: the track loops; the last key is the same pose as the first and both are
+/// treated as one interior key between the second-last and the second key (with their
+/// intervals), so the seam has the continuity of any other key.
+enum class TrackEnds { Open, Closed };
+
 /// Keys for a quaternion track. times strictly increasing, at least 2 keys.
 struct OrientationKeys {
     std::vector<double> times;
@@ -81,11 +87,15 @@ class OrientationTrack {
 /// (see orientation_track.cpp and the README for the construction).
 /// Throws std::invalid_argument for other modes or bad keys.
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
-                                                       const OrientationKeys& keys);
+                                                       const OrientationKeys& keys,
+                                                       TrackEnds ends = TrackEnds::Open);
 /// scipy's RotationSpline (`spline`): cubic in the rotation vector per segment, angular
 /// rate and acceleration continuous at keys, end rates the first and last segments' mean
 /// rates; agrees with scipy 1.10 to rounding (tests/data/spline-scipy.csv).
-std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys);
+/// Closed: the same equations at the seam as at every interior key (a periodic system; not
+/// one scipy offers).
+std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys,
+                                                  TrackEnds ends = TrackEnds::Open);
 /// Builds the per-channel Euler track.
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys);
 
@@ -127,10 +137,12 @@ struct TimedControlPoints {
 constexpr double kSquadTimedControlLimit = 0.9 * kPi;
 /// From hemisphere-aligned unit keys.
 TimedControlPoints squadTimedControlPoints(const std::vector<double>& times,
-                                           const std::vector<Quat>& aligned);
+                                           const std::vector<Quat>& aligned,
+                                           TrackEnds ends = TrackEnds::Open);
 /// From any keys (normalized and aligned first, as makeOrientationTrack does); the
 /// path checks use `achieved != target` to warn about the fallback.
-TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys);
+TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys,
+                                           TrackEnds ends = TrackEnds::Open);
 
 /// `tcb` (Kochanek-Bartels for quaternions): SQUAD segments whose control points give
 /// key i the leaving and arriving half angular velocities (log rates per second)
@@ -146,12 +158,16 @@ TimedControlPoints squadTimedControlPoints(const OrientationKeys& keys);
 /// makes the two sides differ (no longer C1), by design.
 TimedControlPoints tcbControlPoints(const std::vector<double>& times,
                                     const std::vector<Quat>& aligned,
-                                    const std::vector<TcbParameters>& tcb);
+                                    const std::vector<TcbParameters>& tcb,
+                                    TrackEnds ends = TrackEnds::Open);
 /// `tcb` holds one entry per key, or is empty (all 0).
+/// Closed: the seam takes the first key's parameters.
 TimedControlPoints tcbControlPoints(const OrientationKeys& keys,
-                                    const std::vector<TcbParameters>& tcb);
+                                    const std::vector<TcbParameters>& tcb,
+                                    TrackEnds ends = TrackEnds::Open);
 std::unique_ptr<OrientationTrack> makeTcbTrack(const OrientationKeys& keys,
-                                               const std::vector<TcbParameters>& tcb);
+                                               const std::vector<TcbParameters>& tcb,
+                                               TrackEnds ends = TrackEnds::Open);
 
 /// squad(q0, q1, s0, s1, h) = slerp(slerp(q0, q1, h), slerp(s0, s1, h), 2h(1-h)).
 Quat squad(const Quat& q0, const Quat& q1, const Quat& s0, const Quat& s1, double h);
