@@ -3,8 +3,10 @@
 # starts south of the city looking north (blue dome ahead), then passes east
 # (looking west at the green pyramid), north (looking south at the yellow
 # gate) and west (looking east at the red mast), counter-clockwise on a map.
-# The first and last keys are the same pose, so the clip loops.
+# The first and last keys are the same pose and the path is closed, so the clip
+# loops without a hitch: velocity and turn rate match at the seam.
 fps: 24
+closed: true
 size: [320, 240]
 scene: ../scenes/city.pov
 interpolation:

@@ -12,6 +12,7 @@ add_executable(flypath_tests
     spline_test.cpp
     tcb_test.cpp
     closed_track_test.cpp
+    interpolation_path_test.cpp
     path_file_test.cpp
     sampling_test.cpp
     scene_writer_test.cpp

@@ -222,7 +222,7 @@ TEST_CASE("enum values list the allowed ones", "[yaml]") {
     }));
     REQUIRE_ERROR_AT(r, 2, 16,
                      "unknown orientation mode 'sqaud'; did you mean 'squad'? "
-                     "Allowed: squad, squad-timed, slerp, nlerp, euler, look-at");
+                     "Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at");
     REQUIRE_ERROR_AT(r, 3, 13, "unknown position mode 'bezier'");
     REQUIRE_ERROR_AT(r, 3, 13, "Allowed: catmull-rom, centripetal, linear");
     REQUIRE_ERROR_AT(r, 4, 10, "unknown speed mode 'fast'");

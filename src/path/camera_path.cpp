@@ -12,6 +12,8 @@ std::string_view toString(PositionMode mode) {
             return "centripetal";
         case PositionMode::Linear:
             return "linear";
+        case PositionMode::Tcb:
+            return "tcb";
     }
     return "catmull-rom";
 }
@@ -36,7 +38,8 @@ std::string_view toString(OrientationForm form) {
 
 const std::vector<PositionMode>& allPositionModes() {
     static const std::vector<PositionMode> modes{PositionMode::CatmullRom,
-                                                 PositionMode::Centripetal, PositionMode::Linear};
+                                                 PositionMode::Centripetal, PositionMode::Linear,
+                                                 PositionMode::Tcb};
     return modes;
 }
 
@@ -63,6 +66,18 @@ bool parseSpeedMode(std::string_view name, SpeedMode& mode) {
         }
     }
     return false;
+}
+
+TrackEnds trackEnds(const CameraPath& path) {
+    return path.closed && path.keys.size() >= 3 ? TrackEnds::Closed : TrackEnds::Open;
+}
+
+std::vector<TcbParameters> tcbParameters(const CameraPath& path) {
+    std::vector<TcbParameters> parameters;
+    parameters.reserve(path.keys.size());
+    for (const Keyframe& k : path.keys)
+        parameters.push_back(k.tcb);
+    return parameters;
 }
 
 bool allKeysHaveLookAt(const CameraPath& path) {

@@ -16,10 +16,10 @@
 
 namespace flypath {
 
-enum class PositionMode { CatmullRom, Centripetal, Linear };
+enum class PositionMode { CatmullRom, Centripetal, Linear, Tcb };
 enum class SpeedMode { Keyed, Constant };
 
-/// "catmull-rom", "centripetal", "linear".
+/// "catmull-rom", "centripetal", "linear", "tcb".
 std::string_view toString(PositionMode mode);
 /// "keyed", "constant".
 std::string_view toString(SpeedMode mode);
@@ -47,7 +47,9 @@ struct Keyframe {
     std::optional<EulerSequence> eulerOrder;  ///< set for euler keys
     EulerAngles eulerDegrees{0.0};            ///< as written, for euler keys
     double fov = 60.0;                        ///< horizontal degrees
-    SourceLocation where;                     ///< the key's first field (just after its `-`)
+    /// `tension`, `continuity`, `bias` (0 unless written); used under `tcb` modes only.
+    TcbParameters tcb;
+    SourceLocation where;  ///< the key's first field (just after its `-`)
 };
 
 struct CameraPath {
@@ -65,7 +67,16 @@ struct CameraPath {
     /// order, else YXZ.
     EulerSequence eulerOrder{{1, 0, 2}, true};
     std::vector<Keyframe> keys;  ///< at least 2, strictly increasing times
+    /// `closed: true` or `append`: the path loops. The last key is then the first key's
+    /// pose (as written, or appended by the loader for `append`), and every curve treats
+    /// the two as one interior key.
+    bool closed = false;
 };
+
+/// TrackEnds::Closed for a closed path with 3 or more keys, else Open.
+TrackEnds trackEnds(const CameraPath& path);
+/// Every key's tension, continuity and bias, in key order.
+std::vector<TcbParameters> tcbParameters(const CameraPath& path);
 
 /// True when every key has a look_at target (what `orientation: look-at` needs).
 bool allKeysHaveLookAt(const CameraPath& path);

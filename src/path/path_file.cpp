@@ -16,11 +16,15 @@
 namespace flypath {
 namespace {
 
-const std::vector<std::string> kTopLevelFields{"fps", "size", "scene", "interpolation", "keys"};
+const std::vector<std::string> kTopLevelFields{"fps",  "size",   "scene",       "interpolation",
+                                               "keys", "closed", "closing_time"};
 const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
                                                     "euler_order"};
-const std::vector<std::string> kKeyFields{"time",       "frame", "position",   "look_at", "up",
-                                          "quaternion", "euler", "axis_angle", "fov"};
+const std::vector<std::string> kKeyFields{"time", "frame",      "position",   "look_at",
+                                          "up",   "quaternion", "euler",      "axis_angle",
+                                          "fov",  "tension",    "continuity", "bias"};
+/// The Kochanek-Bartels key fields, used under `orientation: tcb` or `position: tcb`.
+const std::vector<std::string> kTcbFields{"tension", "continuity", "bias"};
 const std::vector<std::string> kOrientationFields{"look_at", "quaternion", "euler", "axis_angle"};
 const std::vector<std::string> kEulerFields{"order", "degrees"};
 const std::vector<std::string> kAxisAngleFields{"axis", "degrees"};
@@ -116,6 +120,8 @@ class PathParser {
         } else {
             r_.error(root.Mark(), "the path has no 'keys' (a list of at least 2 keys)");
         }
+        checkTcbFieldsHaveAMode();
+        parseClosed(fields.find("closed"), fields.find("closing_time"));
         if (!eulerOrderGiven_) {
             for (const Keyframe& k : path_.keys) {
                 if (k.eulerOrder) {
@@ -127,6 +133,11 @@ class PathParser {
     }
 
     CameraPath& path() { return path_; }
+
+    /// How far the first and last keys of a `closed: true` path may differ: 1e-6 of the
+    /// largest key distance from the origin (at least 1e-6 units), 1e-6 degrees.
+    static constexpr double kClosedTolerance = 1e-6;
+    static constexpr double kClosedToleranceDegrees = 1e-6;
     const std::vector<bool>& keyHasForm() const { return keyHasForm_; }
 
   private:
@@ -281,6 +292,8 @@ class PathParser {
             }
         }
 
+        parseTcbFields(fields, key);
+
         std::vector<const Field*> forms;
         for (const Field& g : fields.all()) {
             if (std::find(kOrientationFields.begin(), kOrientationFields.end(), g.name) !=
@@ -312,6 +325,118 @@ class PathParser {
         }
         path_.keys.push_back(key);
         keyHasForm_.push_back(!forms.empty());
+    }
+
+    /// tension, continuity, bias: numbers in [-1, 1]; the first one written is remembered
+    /// for the check that some `tcb` mode uses them.
+    void parseTcbFields(const Fields& fields, Keyframe& key) {
+        double* targets[] = {&key.tcb.tension, &key.tcb.continuity, &key.tcb.bias};
+        for (std::size_t j = 0; j < kTcbFields.size(); ++j) {
+            const Field* f = fields.find(kTcbFields[j]);
+            if (!f)
+                continue;
+            if (!firstTcbField_)
+                firstTcbField_ = FieldAt{f->name, f->keyMark()};
+            const std::optional<double> v =
+                readNumber(f->value, f->valueMark(), quote(f->name), r_);
+            if (!v)
+                continue;
+            if (!(*v >= -1.0 && *v <= 1.0)) {
+                r_.error(f->valueMark(),
+                         quote(f->name) + " must be between -1 and 1, got " + f->value.Scalar());
+                continue;
+            }
+            *targets[j] = *v;
+        }
+    }
+
+    void checkTcbFieldsHaveAMode() {
+        if (!firstTcbField_ || path_.orientation == OrientationMode::Tcb ||
+            path_.position == PositionMode::Tcb) {
+            return;
+        }
+        r_.error(firstTcbField_->mark,
+                 quote(firstTcbField_->name) +
+                     " shapes only the tcb modes (interpolation: {orientation: tcb} or "
+                     "{position: tcb}); this path interpolates orientation with " +
+                     std::string(toString(path_.orientation)) + " and position with " +
+                     std::string(toString(path_.position)));
+    }
+
+    /// closed: true | false | append, and closing_time: T (append only).
+    void parseClosed(const Field* closed, const Field* closingTime) {
+        bool append = false;
+        if (closed) {
+            const std::optional<std::string> text = readText(*closed, "'closed'", r_);
+            if (!text)
+                return;
+            if (*text == "append") {
+                append = true;
+            } else if (*text != "true" && *text != "false") {
+                r_.error(closed->valueMark(),
+                         "'closed' must be true, false or append, got " + quote(*text));
+                return;
+            }
+            path_.closed = *text != "false";
+        }
+        std::optional<double> closing;
+        if (closingTime) {
+            closing =
+                readNumber(closingTime->value, closingTime->valueMark(), "'closing_time'", r_);
+            if (!append) {
+                r_.error(closingTime->keyMark(),
+                         "'closing_time' is the duration of the segment 'closed: append' adds; "
+                         "this path has no 'closed: append'");
+                return;
+            }
+            if (closing && !(*closing > 0.0)) {
+                r_.error(closingTime->valueMark(),
+                         "'closing_time' must be positive, got " + closingTime->value.Scalar());
+                return;
+            }
+        }
+        if (!path_.closed || r_.hasErrors() || path_.keys.size() < 2)
+            return;
+        const Keyframe& first = path_.keys.front();
+        if (append) {
+            const double span = path_.keys.back().time - first.time;
+            Keyframe closing_key = first;
+            closing_key.time =
+                path_.keys.back().time +
+                (closing ? *closing : span / static_cast<double>(path_.keys.size() - 1));
+            closing_key.where = r_.at(closed->keyMark());
+            path_.keys.push_back(closing_key);
+            keyHasForm_.push_back(true);
+            return;
+        }
+        const Keyframe& last = path_.keys.back();
+        std::string differences;
+        const auto add = [&](const std::string& what) {
+            differences += (differences.empty() ? "" : ", ") + what;
+        };
+        double scale = 1.0;
+        for (const Keyframe& k : path_.keys)
+            scale = std::max(scale, glm::length(k.position));
+        const double moved = glm::length(last.position - first.position);
+        if (moved > kClosedTolerance * scale)
+            add("position by " + formatNumber(moved));
+        const double turned = degrees(angleBetween(first.orientation, last.orientation));
+        if (turned > kClosedToleranceDegrees)
+            add("orientation by " + formatNumber(turned) + " degrees");
+        if (std::fabs(last.fov - first.fov) > kClosedToleranceDegrees)
+            add("fov (" + formatNumber(first.fov) + " and " + formatNumber(last.fov) + ")");
+        if (first.lookAt && last.lookAt &&
+            glm::length(*first.lookAt - *last.lookAt) > kClosedTolerance * scale) {
+            add("look_at target by " + formatNumber(glm::length(*first.lookAt - *last.lookAt)));
+        }
+        if (!differences.empty()) {
+            r_.error(closed->valueMark(),
+                     "closed: true needs the last key to repeat the first; " +
+                         describeKey(path_, path_.keys.size() - 1) + " differs from " +
+                         describeKey(path_, 0) + " in " + differences +
+                         ". Repeat the first key at the end, or write 'closed: append' to have "
+                         "flypath add the closing segment");
+        }
     }
 
     void parseKeyTime(const Fields& fields, const std::string& name, const YAML::Mark& mark,
@@ -477,6 +602,11 @@ class PathParser {
     CameraPath path_;
     std::vector<bool> keyHasForm_;
     bool eulerOrderGiven_ = false;
+    struct FieldAt {
+        std::string name;
+        YAML::Mark mark;
+    };
+    std::optional<FieldAt> firstTcbField_;  ///< the first tension/continuity/bias written
 };
 
 void sortByLocation(std::vector<Diagnostic>& diagnostics) {

@@ -81,7 +81,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         << cell("%g", path.fps, 0) << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed) << ", euler_order "
-        << path.eulerOrder.name() << "\n";
+        << path.eulerOrder.name() << (path.closed ? ", closed" : "") << "\n";
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
     out << "path length: " << cell("%.3f", report.length, 0) << "\n\n";

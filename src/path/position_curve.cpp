@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace flypath {
 
@@ -49,11 +50,35 @@ template class HermiteCurve<Vec3>;
 
 namespace {
 
-enum class TangentRule { Secant, CatmullRom, BarryGoldman };
+enum class TangentRule { Secant, CatmullRom, BarryGoldman, KochanekBartels };
 
+/// The neighbours of key i: on a closed curve the first and last keys (equal values) sit
+/// between the second-last and the second key. nullopt at an open curve's ends.
+struct Neighbours {
+    std::size_t previous, next;
+    double before, after;  ///< knot intervals either side
+};
+
+std::optional<Neighbours> neighboursOf(const std::vector<double>& knots, std::size_t i,
+                                       bool closed) {
+    const std::size_t n = knots.size();
+    const bool end = i == 0 || i + 1 == n;
+    if (end && !(closed && n >= 3))
+        return std::nullopt;
+    Neighbours k;
+    k.previous = i == 0 ? n - 2 : i - 1;
+    k.next = i + 1 == n ? 1 : i + 1;
+    k.before = i == 0 ? knots[n - 1] - knots[n - 2] : knots[i] - knots[i - 1];
+    k.after = i + 1 == n ? knots[1] - knots[0] : knots[i + 1] - knots[i];
+    return k;
+}
+
+/// `tcb` holds per-key parameters for KochanekBartels (on a closed curve the seam takes
+/// the first key's).
 template <class T>
 HermiteCurve<T> makeCurve(const std::vector<double>& knots, const std::vector<T>& values,
-                          TangentRule rule) {
+                          TangentRule rule, bool closed = false,
+                          const std::vector<TcbParameters>& tcb = {}) {
     const std::size_t n = values.size();
     std::vector<T> secants;
     for (std::size_t i = 0; i + 1 < n; ++i) {
@@ -64,39 +89,64 @@ HermiteCurve<T> makeCurve(const std::vector<double>& knots, const std::vector<T>
     if (rule == TangentRule::Secant) {
         out = secants;
         in = secants;
-    } else {
-        std::vector<T> m(n);
-        m.front() = secants.front();
-        m.back() = secants.back();
-        for (std::size_t i = 1; i + 1 < n; ++i) {
-            const T chord = (values[i + 1] - values[i - 1]) / (knots[i + 1] - knots[i - 1]);
-            m[i] = rule == TangentRule::CatmullRom ? chord : secants[i - 1] + secants[i] - chord;
-        }
-        out.assign(m.begin(), m.end() - 1);
-        in.assign(m.begin() + 1, m.end());
+        return HermiteCurve<T>(knots, values, std::move(out), std::move(in));
     }
+    // Leaving and arriving tangents per key (equal except under KochanekBartels).
+    std::vector<T> leave(n), arrive(n);
+    leave.front() = arrive.front() = secants.front();
+    leave.back() = arrive.back() = secants.back();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<Neighbours> k = neighboursOf(knots, i, closed);
+        if (!k)
+            continue;
+        const T before = (values[i] - values[k->previous]) / k->before;  // secant arriving
+        const T after = (values[k->next] - values[i]) / k->after;        // secant leaving
+        const T chord = (values[k->next] - values[k->previous]) / (k->before + k->after);
+        if (rule == TangentRule::CatmullRom) {
+            leave[i] = arrive[i] = chord;
+        } else if (rule == TangentRule::BarryGoldman) {
+            leave[i] = arrive[i] = before + after - chord;
+        } else {
+            // Kochanek and Bartels' tangents on the chords D0 = v_i - v_{i-1} and
+            // D1 = v_{i+1} - v_i, with their adjustment for uneven intervals: per second,
+            // (w0 D0 + w1 D1) * 2 / (d0 + d1). All parameters 0 give the catmull-rom chord.
+            const std::size_t own = closed && i + 1 == n ? 0 : i;
+            const KochanekBartelsWeights w =
+                kochanekBartelsWeights(own < tcb.size() ? tcb[own] : TcbParameters{});
+            const T d0 = values[i] - values[k->previous];
+            const T d1 = values[k->next] - values[i];
+            const double scale = 2.0 / (k->before + k->after);
+            leave[i] = (w.outgoingFromPrevious * d0 + w.outgoingFromNext * d1) * scale;
+            arrive[i] = (w.incomingFromPrevious * d0 + w.incomingFromNext * d1) * scale;
+        }
+    }
+    out.assign(leave.begin(), leave.end() - 1);
+    in.assign(arrive.begin() + 1, arrive.end());
     return HermiteCurve<T>(knots, values, std::move(out), std::move(in));
 }
 
-/// Fritsch-Carlson monotone cubic through (times, params), both increasing.
+/// Fritsch-Butland monotone cubic through (times, params), both increasing: the weighted
+/// harmonic mean of the neighbouring secants (as scipy's PCHIP), the first and last
+/// secants at an open curve's ends.
 HermiteCurve<double> monotoneMap(const std::vector<double>& times,
-                                 const std::vector<double>& params) {
+                                 const std::vector<double>& params, bool closed) {
     const std::size_t n = times.size();
-    std::vector<double> h;
-    std::vector<double> delta;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        h.push_back(times[i + 1] - times[i]);
-        delta.push_back((params[i + 1] - params[i]) / h.back());
-    }
     std::vector<double> m(n);
-    m.front() = delta.front();
-    m.back() = delta.back();
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        // Weighted harmonic mean (Fritsch-Butland, as scipy's PCHIP): never more
-        // than 3 times either secant, which keeps the cubic monotone.
-        const double w1 = 2 * h[i] + h[i - 1];
-        const double w2 = h[i] + 2 * h[i - 1];
-        m[i] = (w1 + w2) / (w1 / delta[i - 1] + w2 / delta[i]);
+    const auto secant = [&](std::size_t i) {
+        return (params[i + 1] - params[i]) / (times[i + 1] - times[i]);
+    };
+    m.front() = secant(0);
+    m.back() = secant(n - 2);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::optional<Neighbours> k = neighboursOf(times, i, closed);
+        if (!k)
+            continue;
+        const double before = secant(i == 0 ? n - 2 : i - 1);
+        const double after = secant(i + 1 == n ? 0 : i);
+        // Never more than 3 times either secant, which keeps the cubic monotone.
+        const double w1 = 2 * k->after + k->before;
+        const double w2 = k->after + 2 * k->before;
+        m[i] = (w1 + w2) / (w1 / before + w2 / after);
     }
     std::vector<double> out(m.begin(), m.end() - 1);
     std::vector<double> in(m.begin() + 1, m.end());
@@ -125,6 +175,8 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
     TangentRule channelRule = TangentRule::CatmullRom;
     if (mode_ == PositionMode::Linear) {
         positionRule = channelRule = TangentRule::Secant;
+    } else if (mode_ == PositionMode::Tcb) {
+        positionRule = TangentRule::KochanekBartels;
     } else if (mode_ == PositionMode::Centripetal) {
         positionRule = TangentRule::BarryGoldman;
         std::vector<double> spacing;
@@ -143,13 +195,14 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
         knots.assign(1, 0.0);
         for (double s : spacing)
             knots.push_back(knots.back() + s);
-        timeToParameter_ = monotoneMap(times_, knots);
+        timeToParameter_ = monotoneMap(times_, knots, path.closed);
     }
-    position_ = makeCurve(knots, positions, positionRule);
-    fov_ = makeCurve(knots, fovs, channelRule);
+    const bool closed = path.closed;
+    position_ = makeCurve(knots, positions, positionRule, closed, tcbParameters(path));
+    fov_ = makeCurve(knots, fovs, channelRule, closed);
     if (hasTargets_) {
-        target_ = makeCurve(knots, targets, channelRule);
-        up_ = makeCurve(knots, ups, channelRule);
+        target_ = makeCurve(knots, targets, channelRule, closed);
+        up_ = makeCurve(knots, ups, channelRule, closed);
     }
 }
 

@@ -13,10 +13,18 @@
 /// - centripetal: Barry-Goldman's non-uniform Catmull-Rom with alpha = 0.5
 ///   (knot spacing sqrt(|p[i+1] - p[i]|), from the positions; no cusps or
 ///   self-intersections within a segment). Its parameter u is mapped from
-///   time by a monotone C1 cubic (Fritsch-Carlson) through (t[i], u[i]), so
-///   the camera still reaches each key at its time with a continuous velocity.
-/// End tangents are the first and last secants (a reflected phantom key).
-/// Under centripetal, fov, targets and up share the positions' knots and time
+///   time by a monotone C1 cubic (Fritsch-Butland's weighted harmonic mean of
+///   the secants, as scipy's PCHIP) through (t[i], u[i]), so the camera still
+///   reaches each key at its time with a continuous velocity.
+/// - tcb: u = time, Kochanek-Bartels tangents from each key's tension,
+///   continuity and bias (rotation/kochanek_bartels.h) with their adjustment
+///   for uneven intervals; all 0 is exactly catmull-rom.
+/// End tangents are the first and last secants (a reflected phantom key). On a
+/// closed path (CameraPath::closed) the first and last keys are one interior
+/// key between the second-last and the second, for every channel and the
+/// time map alike.
+/// Under tcb, fov, targets and up use the catmull-rom rule (the parameters
+/// shape the position only). Under centripetal, fov, targets and up share the positions' knots and time
 /// map but use the Catmull-Rom tangent rule in u: a scalar or a direction has
 /// no geometry of its own to space knots by, and a zoom at a key where the
 /// camera stands still would otherwise get an unbounded tangent.

@@ -78,8 +78,11 @@ struct PathSampler::Impl {
             case OrientationMode::LookAt:
                 track = std::make_unique<LookAtTrack>(path, curves);
                 break;
+            case OrientationMode::Tcb:
+                track = makeTcbTrack({times, rotations}, tcbParameters(path), trackEnds(path));
+                break;
             default:
-                track = makeOrientationTrack(mode, {times, rotations});
+                track = makeOrientationTrack(mode, {times, rotations}, trackEnds(path));
                 break;
         }
         arcLength.emplace(curves);

@@ -599,6 +599,10 @@ std::string_view toString(OrientationMode mode) {
             return "squad";
         case OrientationMode::SquadTimed:
             return "squad-timed";
+        case OrientationMode::Spline:
+            return "spline";
+        case OrientationMode::Tcb:
+            return "tcb";
         case OrientationMode::Slerp:
             return "slerp";
         case OrientationMode::Nlerp:
@@ -613,8 +617,9 @@ std::string_view toString(OrientationMode mode) {
 
 const std::vector<OrientationMode>& allOrientationModes() {
     static const std::vector<OrientationMode> modes = {
-        OrientationMode::Squad, OrientationMode::SquadTimed, OrientationMode::Slerp,
-        OrientationMode::Nlerp, OrientationMode::Euler,      OrientationMode::LookAt};
+        OrientationMode::Squad, OrientationMode::SquadTimed, OrientationMode::Spline,
+        OrientationMode::Tcb,   OrientationMode::Slerp,      OrientationMode::Nlerp,
+        OrientationMode::Euler, OrientationMode::LookAt};
     return modes;
 }
 
@@ -714,6 +719,10 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
             const TimedControlPoints c = squadTimedControlPoints(keys.times, aligned, ends);
             return std::make_unique<SquadTrack>(keys.times, aligned, c.outgoing, c.incoming);
         }
+        case OrientationMode::Spline:
+            return makeSplineTrack(keys, ends);
+        case OrientationMode::Tcb:
+            return makeTcbTrack(keys, {}, ends);
         case OrientationMode::Euler:
         case OrientationMode::LookAt:
             break;

@@ -18,9 +18,9 @@ namespace flypath {
 
 /// The orientation interpolation modes a path can use. LookAt is not a
 /// quaternion track: the path stage aims the camera at interpolated targets.
-enum class OrientationMode { Squad, SquadTimed, Slerp, Nlerp, Euler, LookAt };
+enum class OrientationMode { Squad, SquadTimed, Spline, Tcb, Slerp, Nlerp, Euler, LookAt };
 
-/// "squad", "squad-timed", "slerp", "nlerp", "euler", "look-at".
+/// "squad", "squad-timed", "spline", "tcb", "slerp", "nlerp", "euler", "look-at".
 std::string_view toString(OrientationMode mode);
 bool parseOrientationMode(std::string_view name, OrientationMode& mode);
 /// Every mode, in the order above.
@@ -80,7 +80,8 @@ class OrientationTrack {
     std::vector<double> times_;
 };
 
-/// Builds a quaternion track for Squad, SquadTimed, Slerp or Nlerp. Keys are made
+/// Builds a quaternion track for Squad, SquadTimed, Spline, Tcb (all parameters 0; see
+/// makeTcbTrack for others), Slerp or Nlerp. Keys are made
 /// hemisphere-consistent first, so the curve does not depend on the signs given.
 /// SquadTimed: SQUAD with separate incoming and outgoing control points per key,
 /// placed so that the angular velocity at each key is the same from both sides
