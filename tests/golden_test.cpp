@@ -120,6 +120,15 @@ const std::vector<PathFrame> kMidFrames = {
 const std::vector<int> kLookAtKeys = {0, 3, 8};
 const std::vector<int> kEulerXyzKeys = {0, 1};
 
+// Issue 10's modes, pinned where they differ visibly from squad: mid-tilt on
+// tests/data/golden/tcb_corner.yaml (uneven keys, a tcb key), against squad's
+// frame there (rendered, not pinned).
+const std::vector<PathFrame> kModePinned = {
+    {"tcb_corner", OrientationMode::Spline, 24},
+    {"tcb_corner", OrientationMode::Tcb, 24},
+};
+const PathFrame kModeBaseline = {"tcb_corner", OrientationMode::Squad, 24};
+
 // The frame whose repeat renders must match it exactly, and the frame the
 // wrong cameras turn away from.
 const PathFrame kRepeated = {"gimbal", OrientationMode::Squad, 24};
@@ -130,9 +139,8 @@ fs::path galleryScene() {
 }
 
 fs::path pathFile(const std::string& name) {
-    if (name == "euler_xyz" || name == "corner")
-        return fs::path(FLYPATH_TEST_DATA_DIR) / "golden" / (name + ".yaml");
-    return kSource / "paths" / (name + ".yaml");
+    const fs::path testData = fs::path(FLYPATH_TEST_DATA_DIR) / "golden" / (name + ".yaml");
+    return fs::exists(testData) ? testData : kSource / "paths" / (name + ".yaml");
 }
 
 const CameraPath& loadedPath(const std::string& name) {
@@ -296,6 +304,9 @@ ShotList goldenShots() {
         shots.add(f);
     for (const PathFrame& f : kUnpinned)
         shots.add(f);
+    for (const PathFrame& f : kModePinned)
+        shots.add(f);
+    shots.add(kModeBaseline);
     for (int key : kLookAtKeys) {
         shots.addKey("flythrough", key);
         shots.add(keyName("flythrough", key) + "_povray_look_at",
@@ -472,6 +483,8 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
         REQUIRE(fs::is_regular_file(reference));
         checkSameImage(batch.image(f), reference, name);
     }
+    for (const PathFrame& f : kModePinned)  // compared in their own case below
+        pinned.insert(frameName(f) + ".png");
     // Every reference is one that a test reads: a stale one is an error (update
     // mode removes it).
     std::vector<fs::path> stale;
@@ -488,6 +501,34 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
             FAIL_CHECK("golden/" << file.filename().string()
                                  << " is not pinned by any test: remove it");
         }
+    }
+}
+
+TEST_CASE("spline and tcb frames match their references and differ from squad's", "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const GoldenBatch& batch = goldenBatch();
+    for (const PathFrame& f : kModePinned) {
+        const std::string name = frameName(f);
+        const fs::path reference = kGoldenDir / (name + ".png");
+        if (test::updateGoldenRequested()) {
+            test::writeReferencePng(batch.image(f), reference);
+            std::cout << "golden: updated " << reference.string() << "\n";
+        } else {
+            INFO("reference " << reference.string()
+                              << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see the README)");
+            REQUIRE(fs::is_regular_file(reference));
+            checkSameImage(batch.image(f), reference, name);
+        }
+        // The cameras are 15.5 (spline) and 16.4 (tcb) degrees from squad's here; a
+        // 3-degree turn already fails 10.7 % of the pixels.
+        const double apart = angleDegrees(f, kModeBaseline.mode);
+        const test::ImageComparison against =
+            test::compareImages(batch.image(f), batch.image(kModeBaseline));
+        INFO(name << " is " << apart << " degrees from squad's camera; against squad "
+                  << against.describe());
+        CHECK(apart > 10.0);
+        CHECK(against.verdict == test::Verdict::Fail);
+        CHECK(against.failPercent > kModesDifferPercent);
     }
 }
 
