@@ -21,7 +21,7 @@ flypath_scenes_cli_test(scenes.check.wrap
 flypath_scenes_cli_test(scenes.sample.flythrough
     "ARGS=sample|${_paths}/flythrough.yaml" EXPECT_RC=0 STDOUT_LINES=242 STDERR_EMPTY=ON)
 flypath_scenes_cli_test(scenes.sample.orbit
-    "ARGS=sample|${_paths}/orbit.yaml" EXPECT_RC=0 STDOUT_LINES=194 STDERR_EMPTY=ON)
+    "ARGS=sample|${_paths}/orbit.yaml" EXPECT_RC=0 STDOUT_LINES=193 STDERR_EMPTY=ON)
 flypath_scenes_cli_test(scenes.sample.gimbal-euler
     "ARGS=sample|${_paths}/gimbal.yaml|--orientation|euler" EXPECT_RC=0 STDOUT_LINES=50
     "STDERR_HAS=gimbal.yaml:26:5: warning: orientation: euler sweeps the YXZ angles")

@@ -121,3 +121,22 @@ TEST_CASE("paths/orbit.yaml is a seamless loop", "[closed][sampling]") {
     CHECK(glm::distance(openCurves.velocity(t0), openCurves.velocity(t1)) >
           0.1 * glm::length(openCurves.velocity(t0)));
 }
+
+TEST_CASE("a closed path's frames stop short of the seam, so a loop shows it once",
+          "[closed][sampling]") {
+    const PathLoadResult loaded =
+        loadPathFile(std::filesystem::path(FLYPATH_SOURCE_DIR) / "paths" / "orbit.yaml");
+    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
+    // 8 s at 24 fps: frames 0 .. 191; frame 192 would be frame 0's pose again.
+    CHECK(frameCount(loaded.path) == 192);
+    const std::vector<Pose> poses = sampleTrack(loaded.path, OrientationMode::Squad);
+    REQUIRE(poses.size() == 192);
+    // The step from the last frame round to the first is one ordinary frame step.
+    const auto step = [](const Pose& a, const Pose& b) {
+        return glm::distance(a.position, b.position);
+    };
+    CHECK(step(poses.back(), poses.front()) == Approx(step(poses[0], poses[1])).epsilon(1e-3));
+    CameraPath open = loaded.path;
+    open.closed = false;
+    CHECK(frameCount(open) == 193);
+}

@@ -14,6 +14,10 @@ int frameCount(const CameraPath& path) {
     if (path.keys.size() < 2 || !(path.fps > 0.0))
         return path.keys.empty() ? 0 : 1;
     const double span = path.keys.back().time - path.keys.front().time;
+    // A closed path's last key is its first pose again: the frame there would show the
+    // loop's first frame twice in a row, so frames stop short of it.
+    if (path.closed)
+        return std::max(1, static_cast<int>(std::ceil(span * path.fps - 1e-9)));
     return static_cast<int>(std::floor(span * path.fps + 1e-9)) + 1;
 }
 

@@ -9,7 +9,9 @@
 
 namespace flypath {
 
-/// N = floor((t_last - t0) * fps + 1e-9) + 1.
+/// N = floor((t_last - t0) * fps + 1e-9) + 1; for a closed path the frames before the
+/// last key only, N = ceil((t_last - t0) * fps - 1e-9), so that the sequence loops
+/// without showing the seam's pose twice.
 int frameCount(const CameraPath& path);
 /// t0 + i / fps.
 double frameTime(const CameraPath& path, int frame);
