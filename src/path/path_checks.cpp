@@ -89,31 +89,39 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
     }
 }
 
-/// squad-timed keys whose Bessel angular velocity no quadrangle point can give (see
-/// squadTimedControlPoints): the key turns slower there, the same way from both sides.
-void checkSquadTimedTangents(const CameraPath& path, std::vector<Diagnostic>& out) {
+/// squad-timed and tcb keys whose requested angular velocity no quadrangle point can give
+/// (see TimedControlPoints): the key turns slower there, the same way. On a closed path
+/// the seam is checked once, at the first key.
+void checkControlPointLimits(const CameraPath& path, OrientationMode mode,
+                             std::vector<Diagnostic>& out) {
     OrientationKeys keys;
     for (const Keyframe& k : path.keys) {
         keys.times.push_back(k.time);
         keys.rotations.push_back(k.orientation);
     }
-    const TimedControlPoints c = squadTimedControlPoints(keys);
-    for (std::size_t i = 1; i + 1 < path.keys.size(); ++i) {
+    const TimedControlPoints c = mode == OrientationMode::Tcb
+                                     ? tcbControlPoints(keys, tcbParameters(path), trackEnds(path))
+                                     : squadTimedControlPoints(keys, trackEnds(path));
+    const std::size_t n = path.keys.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (!(c.scale[i] < 1.0))
+            continue;
         const double target = degrees(glm::length(c.target[i]));
         const double achieved = degrees(glm::length(c.achieved[i]));
-        if (!(achieved < target * (1.0 - 1e-12)))
-            continue;
+        const double before = i == 0 ? path.keys[n - 1].time - path.keys[n - 2].time
+                                     : path.keys[i].time - path.keys[i - 1].time;
+        const std::string wanted =
+            mode == OrientationMode::Tcb ? "its Kochanek-Bartels rate" : "its Bessel target";
         out.push_back(warningAt(
             path.keys[i],
-            "squad-timed: " + describeKey(path, i) + " cannot turn at its Bessel target of " +
-                fixed(target) + " deg/s (intervals of " +
-                fixed(path.keys[i].time - path.keys[i - 1].time, 3) + " s and " +
-                fixed(path.keys[i + 1].time - path.keys[i].time, 3) +
+            std::string(toString(mode)) + ": " + describeKey(path, i) + " cannot turn at " +
+                wanted + " of " + fixed(target) + " deg/s (intervals of " + fixed(before, 3) +
+                " s and " + fixed(path.keys[i + 1].time - path.keys[i].time, 3) +
                 " s either side): a SQUAD control point reaches at most " +
                 fixed(degrees(2.0 * kSquadTimedControlLimit)) +
                 " degrees from its key. It turns at " + fixed(achieved) +
-                " deg/s instead, the same way and the same from both sides. Even out the key "
-                "times or add a key to get the full rate"));
+                " deg/s instead, the same way. Even out the key times or add a key to get the "
+                "full rate"));
     }
 }
 
@@ -327,8 +335,8 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
         checkEulerKeys(path, out);
     } else {
         checkHalfTurns(path, mode, out);
-        if (mode == OrientationMode::SquadTimed)
-            checkSquadTimedTangents(path, out);
+        if (mode == OrientationMode::SquadTimed || mode == OrientationMode::Tcb)
+            checkControlPointLimits(path, mode, out);
     }
     if (path.speed == SpeedMode::Constant)
         checkConstantSpeed(path, out);
