@@ -100,10 +100,10 @@ TEST_CASE("squad-timed on the issue's path keeps turning the same way through th
     CHECK(highest < 100.0 + 180.0);
 }
 
-TEST_CASE("squad-timed warns nowhere when the target is reachable", "[squad-timed]") {
+TEST_CASE("squad-timed warns nowhere when the target is reachable (the same turns, even keys)",
+          "[squad-timed]") {
     std::string text = kIssuePath;
     text.replace(text.find("time: 1.1"), 9, "time: 0.2");
-    text.replace(text.find("time: 0.1"), 9, "time: 0.1");
     const PathLoadResult loaded = flypath::test::parse(text);
     REQUIRE_FALSE(hasErrors(loaded.diagnostics));
     CHECK(flypath::test::countOf(loaded.diagnostics, Severity::Warning) == 0);
