@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "rotation/euler.h"
 #include "rotation/kochanek_bartels.h"
 #include "rotation/quaternion.h"
@@ -20,10 +21,12 @@ namespace flypath {
 /// quaternion track: the path stage aims the camera at interpolated targets.
 enum class OrientationMode { Squad, SquadTimed, Spline, Tcb, Slerp, Nlerp, Euler, LookAt };
 
-/// "squad", "squad-timed", "spline", "tcb", "slerp", "nlerp", "euler", "look-at".
+/// "squad", "squad-timed", "spline", "tcb", "slerp", "nlerp", "euler", "look-at", in this
+/// order.
+const EnumNames<OrientationMode>& orientationModeNames();
 std::string_view toString(OrientationMode mode);
 bool parseOrientationMode(std::string_view name, OrientationMode& mode);
-/// Every mode, in the order above.
+/// Every mode, in the order of orientationModeNames().
 const std::vector<OrientationMode>& allOrientationModes();
 
 /// Open: the first and last keys are ends (SQUAD's s = q there, the spline's end rates).
