@@ -8,6 +8,11 @@ add_executable(flypath_tests
     trig_test.cpp
     euler_test.cpp
     squad_test.cpp
+    squad_timed_test.cpp
+    spline_test.cpp
+    tcb_test.cpp
+    closed_track_test.cpp
+    interpolation_path_test.cpp
     path_file_test.cpp
     yaml_documents_test.cpp
     exact_number_test.cpp

@@ -7,7 +7,8 @@ namespace flypath {
 const EnumNames<PositionMode>& positionModeNames() {
     static const EnumNames<PositionMode> names{{PositionMode::CatmullRom, "catmull-rom"},
                                                {PositionMode::Centripetal, "centripetal"},
-                                               {PositionMode::Linear, "linear"}};
+                                               {PositionMode::Linear, "linear"},
+                                               {PositionMode::Tcb, "tcb"}};
     return names;
 }
 
@@ -40,6 +41,18 @@ std::string_view toString(OrientationForm form) {
 const std::vector<PositionMode>& allPositionModes() {
     static const std::vector<PositionMode> modes = positionModeNames().values();
     return modes;
+}
+
+TrackEnds trackEnds(const CameraPath& path) {
+    return path.closed && path.keys.size() >= 3 ? TrackEnds::Closed : TrackEnds::Open;
+}
+
+std::vector<TcbParameters> tcbParameters(const CameraPath& path) {
+    std::vector<TcbParameters> parameters;
+    parameters.reserve(path.keys.size());
+    for (const Keyframe& k : path.keys)
+        parameters.push_back(k.tcb);
+    return parameters;
 }
 
 bool allKeysHaveLookAt(const CameraPath& path) {

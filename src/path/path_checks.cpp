@@ -7,12 +7,16 @@
 #include "path/arc_length.h"
 #include "path/path_file.h"
 #include "path/position_curve.h"
+#include "path/sampling.h"
 
 namespace flypath {
 namespace {
 
 constexpr double kGimbalWarningDegrees = 5.0;
-constexpr double kNearUpWarningDegrees = 2.0;
+/// Under look-at, a roll (about the view axis) faster than this is worth a warning: a
+/// quarter turn per second. Near `up` the roll rate grows without bound, and it is the rate,
+/// not the angle to `up`, that shows on screen.
+constexpr double kRollRateWarningDegreesPerSecond = 90.0;
 
 std::string fixed(double v, int decimals = 1) {
     std::ostringstream s;
@@ -85,6 +89,42 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
     }
 }
 
+/// squad-timed and tcb keys whose requested angular velocity no quadrangle point can give
+/// (see TimedControlPoints): the key turns slower there, the same way. On a closed path
+/// the seam is checked once, at the first key.
+void checkControlPointLimits(const CameraPath& path, OrientationMode mode,
+                             std::vector<Diagnostic>& out) {
+    OrientationKeys keys;
+    for (const Keyframe& k : path.keys) {
+        keys.times.push_back(k.time);
+        keys.rotations.push_back(k.orientation);
+    }
+    const TimedControlPoints c = mode == OrientationMode::Tcb
+                                     ? tcbControlPoints(keys, tcbParameters(path), trackEnds(path))
+                                     : squadTimedControlPoints(keys, trackEnds(path));
+    const std::size_t n = path.keys.size();
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (!(c.scale[i] < 1.0))
+            continue;
+        const double target = degrees(glm::length(c.target[i]));
+        const double achieved = degrees(glm::length(c.achieved[i]));
+        const double before = i == 0 ? path.keys[n - 1].time - path.keys[n - 2].time
+                                     : path.keys[i].time - path.keys[i - 1].time;
+        const std::string wanted =
+            mode == OrientationMode::Tcb ? "its Kochanek-Bartels rate" : "its Bessel target";
+        out.push_back(warningAt(
+            path.keys[i],
+            std::string(toString(mode)) + ": " + describeKey(path, i) + " cannot turn at " +
+                wanted + " of " + fixed(target) + " deg/s (intervals of " + fixed(before, 3) +
+                " s and " + fixed(path.keys[i + 1].time - path.keys[i].time, 3) +
+                " s either side): a SQUAD control point reaches at most " +
+                fixed(degrees(2.0 * kSquadTimedControlLimit)) +
+                " degrees from its key. It turns at " + fixed(achieved) +
+                " deg/s instead, the same way. Even out the key times or add a key to get the "
+                "full rate"));
+    }
+}
+
 /// Euler sweeps of 180 degrees or more per channel, and keys near gimbal lock.
 void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
     const EulerSequence& seq = path.eulerOrder;
@@ -124,6 +164,40 @@ void checkEulerKeys(const CameraPath& path, std::vector<Diagnostic>& out) {
                     "angles (about " +
                     axisLetter(seq, 0) + " and " + axisLetter(seq, 2) +
                     ") fast; squad or slerp do not"));
+        }
+    }
+}
+
+/// Under look-at: the fastest roll about the view axis in each segment (key ends included,
+/// one-sided), a warning above kRollRateWarningDegreesPerSecond.
+void checkLookAtRollRate(const CameraPath& path, std::vector<Diagnostic>& out) {
+    const PathSampler sampler(path, OrientationMode::LookAt);
+    const std::vector<double> keyTimes = sampler.keyTimes();
+    constexpr int kSamples = 256;
+    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
+        double fastest = 0.0;
+        double fastestAt = keyTimes[i];
+        for (int j = 0; j <= kSamples; ++j) {
+            const double t = keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * j / kSamples;
+            const OrientationTrack::Side side = j == 0          ? OrientationTrack::Side::After
+                                                : j == kSamples ? OrientationTrack::Side::Before
+                                                                : OrientationTrack::Side::Central;
+            const Vec3 forward = rotate(sampler.poseAt(t).orientation, Vec3(0, 0, 1));
+            const double roll =
+                std::fabs(degrees(glm::dot(sampler.angularVelocity(t, side), forward)));
+            if (roll > fastest) {
+                fastest = roll;
+                fastestAt = t;
+            }
+        }
+        if (fastest > kRollRateWarningDegreesPerSecond) {
+            out.push_back(warningAt(
+                path.keys[i], "orientation: look-at: between " + describeKey(path, i) + " and " +
+                                  describeKey(path, i + 1) + " the camera rolls at up to " +
+                                  fixed(fastest) + " deg/s (near t = " + fixed(fastestAt, 3) +
+                                  " s; the warning starts at " +
+                                  fixed(kRollRateWarningDegreesPerSecond, 0) +
+                                  " deg/s): the view passes close to the interpolated up there"));
         }
     }
 }
@@ -176,14 +250,10 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
                                                     "interpolated up (near t = " +
                                                     fixed(smallestAt, 3) +
                                                     " s), where the roll is undefined"));
-        } else if (smallestAngle < kNearUpWarningDegrees) {
-            out.push_back(warningAt(path.keys[i],
-                                    "orientation: look-at: " + between + " the view comes within " +
-                                        fixed(smallestAngle, 2) +
-                                        " degrees of the interpolated up (near t = " +
-                                        fixed(smallestAt, 3) + " s): the camera rolls fast there"));
         }
     }
+    if (!hasErrors(out))
+        checkLookAtRollRate(path, out);
 }
 
 /// `speed: constant` spends no time where the camera does not move.
@@ -265,6 +335,8 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
         checkEulerKeys(path, out);
     } else {
         checkHalfTurns(path, mode, out);
+        if (mode == OrientationMode::SquadTimed || mode == OrientationMode::Tcb)
+            checkControlPointLimits(path, mode, out);
     }
     if (path.speed == SpeedMode::Constant)
         checkConstantSpeed(path, out);

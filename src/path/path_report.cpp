@@ -32,10 +32,16 @@ PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
         segment.rotationDegrees =
             degrees(angleBetween(path.keys[i].orientation, path.keys[i + 1].orientation));
         for (const PathSampler& sampler : samplers) {
+            // Both key ends (one-sided, from inside the segment) and evenly spaced interior
+            // points: a peak at a key edge reads in full.
             double peak = 0.0;
-            for (int j = 0; j < samplesPerSegment; ++j) {
-                const double t = segment.start + segment.duration * (j + 0.5) / samplesPerSegment;
-                peak = std::max(peak, glm::length(sampler.angularVelocity(t)));
+            for (int j = 0; j <= samplesPerSegment; ++j) {
+                const double t = segment.start + segment.duration * j / samplesPerSegment;
+                const OrientationTrack::Side side = j == 0 ? OrientationTrack::Side::After
+                                                    : j == samplesPerSegment
+                                                        ? OrientationTrack::Side::Before
+                                                        : OrientationTrack::Side::Central;
+                peak = std::max(peak, glm::length(sampler.angularVelocity(t, side)));
             }
             segment.peakDegreesPerSecond.push_back(degrees(peak));
         }
@@ -75,7 +81,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         << cell("%g", path.fps, 0) << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed) << ", euler_order "
-        << path.eulerOrder.name() << "\n";
+        << path.eulerOrder.name() << (path.closed ? ", closed" : "") << "\n";
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
     out << "path length: " << cell("%.3f", report.length, 0) << "\n\n";

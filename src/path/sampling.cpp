@@ -14,6 +14,10 @@ int frameCount(const CameraPath& path) {
     if (path.keys.size() < 2 || !(path.fps > 0.0))
         return path.keys.empty() ? 0 : 1;
     const double span = path.keys.back().time - path.keys.front().time;
+    // A closed path's last key is its first pose again: the frame there would show the
+    // loop's first frame twice in a row, so frames stop short of it.
+    if (path.closed)
+        return std::max(1, static_cast<int>(std::ceil(span * path.fps - 1e-9)));
     return static_cast<int>(frameCountFor(span, path.fps));
 }
 
@@ -82,8 +86,11 @@ struct PathSampler::Impl {
             case OrientationMode::LookAt:
                 track = std::make_unique<LookAtTrack>(path, curves);
                 break;
+            case OrientationMode::Tcb:
+                track = makeTcbTrack({times, rotations}, tcbParameters(path), trackEnds(path));
+                break;
             default:
-                track = makeOrientationTrack(mode, {times, rotations});
+                track = makeOrientationTrack(mode, {times, rotations}, trackEnds(path));
                 break;
         }
         arcLength.emplace(curves);
@@ -168,17 +175,17 @@ double PathSampler::curveTime(double time) const {
     return impl_->curveTime(time);
 }
 
-Vec3 PathSampler::angularVelocity(double time) const {
+Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     const double u = m.curveTime(time);
     if (!m.constantSpeed)
-        return m.track->angularVelocity(u);
+        return m.track->angularVelocity(u, side);
     // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
     const double pace = m.arcLength->totalLength() / (m.t1 - m.t0);
     const double speed = glm::length(m.curves.velocity(u));
     if (speed > 1e-9 * pace)
-        return m.track->angularVelocity(u) * (pace / speed);
+        return m.track->angularVelocity(u, side) * (pace / speed);
     // The curve stands still here (a key where it stops): difference the poses.
     const double h = 1e-6 * (m.t1 - m.t0);
     const double a = std::max(m.t0, time - h);

@@ -9,7 +9,9 @@
 
 namespace flypath {
 
-/// N = floor((t_last - t0) * fps + 1e-9) + 1.
+/// N = floor((t_last - t0) * fps + 1e-9) + 1; for a closed path the frames before the
+/// last key only, N = ceil((t_last - t0) * fps - 1e-9), so that the sequence loops
+/// without showing the seam's pose twice.
 int frameCount(const CameraPath& path);
 /// The same N for a duration and a frame rate, in double so that nothing
 /// overflows: what loaders compare against PathLimits::maxFrames before any
@@ -40,8 +42,10 @@ class PathSampler {
     /// World-frame angular velocity (rad/s) and acceleration (rad/s^2) of the
     /// camera at `time`, including any speed reparameterization (chain rule on
     /// the track's finite-difference velocity; the acceleration is a central
-    /// difference of that velocity, h = 1e-4 of the path's duration).
-    Vec3 angularVelocity(double time) const;
+    /// difference of that velocity, h = 1e-4 of the path's duration). `side` picks the
+    /// one-sided limit at a key (the track's, see OrientationTrack::Side).
+    Vec3 angularVelocity(double time,
+                         OrientationTrack::Side side = OrientationTrack::Side::Central) const;
     Vec3 angularAcceleration(double time) const;
 
     /// The keyed time whose curve value is shown at `time`: the identity for
