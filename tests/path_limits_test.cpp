@@ -124,3 +124,19 @@ TEST_CASE("a path within every limit samples to finite numbers", "[yaml]") {
         }
     }
 }
+
+TEST_CASE("the segment 'closed: append' adds is held to the same limits as any key", "[yaml]") {
+    // closing_time 1e-300 once reached sampling as two keys at one time
+    // (exit 70, "internal error: key times must be strictly increasing");
+    // 1e300 passed check with a 1e300-second segment.
+    const PathLoadResult tiny =
+        parse(twoKeys("closed: append\nclosing_time: 1e-300\n", "0", "1", "[1, 0, 0]"));
+    REQUIRE_ERROR_AT(tiny, 2, 15, "'closing_time' 1e-300 is too short");
+    const PathLoadResult huge =
+        parse(twoKeys("closed: append\nclosing_time: 1e300\n", "0", "1", "[1, 0, 0]"));
+    REQUIRE_ERROR_AT(huge, 2, 15, "beyond the largest time a path may use");
+    const PathLoadResult slow =
+        parse(twoKeys("fps: 1000\nclosed: append\nclosing_time: 1e5\n", "0", "1", "[1, 0, 0]"));
+    REQUIRE_ERROR_AT(slow, 3, 15, "makes the path 100001001 frames long");
+    REQUIRE_ERROR_AT(slow, 3, 15, "a path has at most 10000000 frames");
+}

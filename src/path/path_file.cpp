@@ -444,6 +444,14 @@ class PathParser {
                          "'closing_time' must be positive, got " + closingTime->value.Scalar());
                 return;
             }
+            // The same bounds as any other key interval (PathLimits).
+            if (closing && *closing < PathLimits::minKeySpacing) {
+                r_.error(closingTime->valueMark(), "'closing_time' " + closingTime->value.Scalar() +
+                                                       " is too short: keys must be at least " +
+                                                       formatNumber(PathLimits::minKeySpacing) +
+                                                       " s apart");
+                return;
+            }
         }
         if (!path_.closed || r_.hasErrors() || path_.keys.size() < 2)
             return;
@@ -455,6 +463,22 @@ class PathParser {
                 path_.keys.back().time +
                 (closing ? *closing : span / static_cast<double>(path_.keys.size() - 1));
             closing_key.where = r_.at(closed->keyMark());
+            const YAML::Mark blame = closingTime ? closingTime->valueMark() : closed->valueMark();
+            if (!(std::abs(closing_key.time) <= PathLimits::maxTime)) {
+                r_.error(blame, "the key 'closed: append' adds would be at " +
+                                    formatNumber(closing_key.time) +
+                                    " s, beyond the largest time a path may use (+-" +
+                                    formatNumber(PathLimits::maxTime) + " s)");
+                return;
+            }
+            const double frames = frameCountFor(closing_key.time - first.time, path_.fps);
+            if (frames > PathLimits::maxFrames) {
+                r_.error(blame, "the segment 'closed: append' adds makes the path " +
+                                    formatCount(frames) + " frames long at " +
+                                    formatNumber(path_.fps) + " fps; a path has at most " +
+                                    std::to_string(PathLimits::maxFrames) + " frames");
+                return;
+            }
             path_.keys.push_back(closing_key);
             keyHasForm_.push_back(true);
             return;
