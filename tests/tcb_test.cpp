@@ -68,9 +68,10 @@ TEST_CASE("tcb with zero parameters and uneven spacing turns at the chord over b
     }
 }
 
-TEST_CASE("tcb: tension 1 stops at the key, continuity -1 is a corner, bias 1 follows the "
-          "arriving chord",
-          "[tcb]") {
+TEST_CASE(
+    "tcb: tension 1 stops at the key, continuity -1 is a corner, bias 1 follows the "
+    "arriving chord",
+    "[tcb]") {
     const OrientationKeys keys = walk(13, {0.0, 1.0, 2.0, 3.0});
     const auto& q = keys.rotations;
     const Vec3 arriving = chord(q[0], q[1]);  // per second: the intervals are 1 s

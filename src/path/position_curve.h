@@ -24,10 +24,10 @@
 /// key between the second-last and the second, for every channel and the
 /// time map alike.
 /// Under tcb, fov, targets and up use the catmull-rom rule (the parameters
-/// shape the position only). Under centripetal, fov, targets and up share the positions' knots and time
-/// map but use the Catmull-Rom tangent rule in u: a scalar or a direction has
-/// no geometry of its own to space knots by, and a zoom at a key where the
-/// camera stands still would otherwise get an unbounded tangent.
+/// shape the position only). Under centripetal, fov, targets and up share the positions' knots and
+/// time map but use the Catmull-Rom tangent rule in u: a scalar or a direction has no geometry of
+/// its own to space knots by, and a zoom at a key where the camera stands still would otherwise get
+/// an unbounded tangent.
 
 #include <cstddef>
 #include <vector>
