@@ -40,6 +40,11 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "Render threads per povray process (+WT)")
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
+    cmd->add_option("--chunk-frames", options->render.chunkFrames,
+                    "Frames one povray process renders in a run (default: chosen from the "
+                    "frame count, the cores and the measured frame time; 1: one process per "
+                    "frame)")
+        ->check(wholeNumberFrom(1));
     cmd->add_option("--frames", options->frames,
                     "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
         ->check(nonEmptyText());

@@ -67,6 +67,17 @@ bool isStaleTemporary(const fs::path& file) {
     return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
+bool isOwnTemporary(const fs::path& file) {
+    const std::string name = file.filename().string();
+    const size_t mark = name.find(kTemporaryMark);
+    if (mark == std::string::npos)
+        return false;
+    const char* digits = name.c_str() + mark + std::strlen(kTemporaryMark);
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    return end != digits && pid == ::getpid();
+}
+
 void writeFileAtomically(const fs::path& file, const std::string& text) {
     std::error_code ec;
     if (fs::exists(file, ec) && tryReadWholeFile(file) == text)

@@ -37,4 +37,7 @@ std::filesystem::path temporaryFileKeepingExtension(const std::filesystem::path&
 /// or a crash. A live process's temporaries, and this process's, are not.
 bool isStaleTemporary(const std::filesystem::path& file);
 
+/// True when `file` is named as a temporary of this process.
+bool isOwnTemporary(const std::filesystem::path& file);
+
 }  // namespace flypath

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -56,6 +57,36 @@ std::optional<fs::path> findOnPath(const std::string& program) {
     }
     const char* path = std::getenv("PATH");
     return findExecutable(program, path ? path : "/usr/local/bin:/usr/bin:/bin");
+}
+
+double ChildProcess::cpuSecondsSoFar() const {
+    if (finished_)
+        return status_.cpuSeconds;
+    if (pid_ <= 0)
+        return 0.0;
+    char file[64];
+    std::snprintf(file, sizeof file, "/proc/%d/stat", static_cast<int>(pid_));
+    const int fd = ::open(file, O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        return 0.0;
+    char text[1024];
+    const ssize_t got = ::read(fd, text, sizeof text - 1);
+    ::close(fd);
+    if (got <= 0)
+        return 0.0;
+    text[got] = '\0';
+    // "pid (comm) state ..." with utime and stime the 14th and 15th fields;
+    // comm may hold spaces and parentheses, so count from the last ')'.
+    const char* at = std::strrchr(text, ')');
+    if (!at)
+        return 0.0;
+    unsigned long utime = 0;
+    unsigned long stime = 0;
+    if (std::sscanf(at + 2, "%*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %lu %lu", &utime,
+                    &stime) != 2) {
+        return 0.0;
+    }
+    return static_cast<double>(utime + stime) / static_cast<double>(::sysconf(_SC_CLK_TCK));
 }
 
 std::string ExitStatus::describe() const {

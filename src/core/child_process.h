@@ -90,6 +90,11 @@ class ChildProcess {
     /// Valid once finished().
     const ExitStatus& status() const { return status_; }
 
+    /// The child's own user + system CPU time so far (its threads, not its
+    /// children), read from /proc; 0 when it cannot be read. Once finished(),
+    /// status().cpuSeconds.
+    double cpuSecondsSoFar() const;
+
     /// Sends `signal` to the child (to its process group when it leads one);
     /// a no-op once finished.
     void signal(int signal);

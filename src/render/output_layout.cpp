@@ -32,6 +32,31 @@ fs::path OutputLayout::firstAttemptLog(int frame) const {
     return logsDir() / (frameStem(frame) + ".attempt1.log");
 }
 
+namespace {
+
+std::string chunkStem(int first, int last) {
+    // frame_FFFF -> chunk_FFFF-LLLL
+    return "chunk_" + frameStem(first).substr(6) + "-" + frameStem(last).substr(6);
+}
+
+}  // namespace
+
+fs::path OutputLayout::chunkScene(int first, int last) const {
+    return povDir() / (chunkStem(first, last) + ".pov");
+}
+
+fs::path OutputLayout::chunkLog(int first, int last) const {
+    return logsDir() / (chunkStem(first, last) + ".log");
+}
+
+fs::path OutputLayout::chunkImageTemporary(int first, int last) const {
+    // The temporary mark before the frame index POV-Ray appends, so that the
+    // writer's pid stays readable (isStaleTemporary).
+    fs::path name = temporaryFileFor(framesDir() / chunkStem(first, last));
+    name += "_.png";
+    return name;
+}
+
 void OutputLayout::create() const {
     for (const fs::path& dir : {root_, povDir(), framesDir(), logsDir()}) {
         std::error_code ec;
@@ -54,6 +79,14 @@ void OutputLayout::removeStaleTemporaries() const {
             if (isStaleTemporary(entry.path()))
                 fs::remove(entry.path(), ec);
         }
+    }
+}
+
+void OutputLayout::removeOwnTemporaries() const {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(framesDir(), ec)) {
+        if (isOwnTemporary(entry.path()))
+            fs::remove(entry.path(), ec);
     }
 }
 

@@ -4,6 +4,10 @@
 ///   frames/frame_NNNN.png  the finished frame
 ///   logs/frame_NNNN.log    povray's output for the frame; a failed first
 ///                          attempt's log is kept as frame_NNNN.attempt1.log
+///   pov/chunk_FFFF-LLLL.pov  the driver scene of a chunk (frames FFFF to
+///                          LLLL in one povray process, render/povray_backend.h)
+///   logs/chunk_FFFF-LLLL.log the chunk's log; each of its frames'
+///                          logs/frame_NNNN.log is a hard link to it
 ///   manifest.json          per-frame content hashes (render/manifest.h)
 ///   .lock                  flock for manifest updates
 /// and the temporary names frames are written under before the rename that
@@ -36,6 +40,13 @@ class OutputLayout {
     /// logs/frame_NNNN.attempt1.log: a failed first attempt's log, kept when
     /// povray runs again.
     std::filesystem::path firstAttemptLog(int frame) const;
+    /// pov/chunk_FFFF-LLLL.pov: the driver scene of a chunk of frames.
+    std::filesystem::path chunkScene(int first, int last) const;
+    /// logs/chunk_FFFF-LLLL.log
+    std::filesystem::path chunkLog(int first, int last) const;
+    /// frames/chunk_FFFF-LLLL.tmp-PID_.png: the name a chunk's povray is given
+    /// (+O); it writes frame k of the chunk as `...tmp-PID_<k>.png`.
+    std::filesystem::path chunkImageTemporary(int first, int last) const;
     std::filesystem::path manifest() const { return root_ / "manifest.json"; }
     std::filesystem::path lock() const { return root_ / ".lock"; }
 
@@ -46,6 +57,9 @@ class OutputLayout {
     /// longer exist left behind (killed with SIGKILL, or a crash); a live run's
     /// temporaries are kept.
     void removeStaleTemporaries() const;
+    /// Removes this process's temporaries in frames/: whatever a renderer
+    /// it started wrote there and did not finish.
+    void removeOwnTemporaries() const;
 
   private:
     std::filesystem::path root_;

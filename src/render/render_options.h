@@ -36,6 +36,9 @@ struct RenderOptions {
     /// takes ~0.3 s) does not count, up to 2 * jobs processes alive.
     int jobs = 0;
     int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
+    /// Frames one process renders in a run (`--chunk-frames`); 0: chosen by
+    /// the runner (render_runner.h, "Chunk size"); 1: one process per frame.
+    int chunkFrames = 0;
     RenderQuality quality = RenderQuality::Preview;
     /// Overrides the path's width and height (`--size WxH`).
     std::optional<int> width;

@@ -19,6 +19,7 @@
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
+#include "render/povray_backend.h"
 #include "render/progress.h"
 
 namespace flypath {
@@ -41,20 +42,6 @@ ExitCode RenderReport::exitCode() const {
 
 namespace {
 
-/// POV-Ray names files relative to its working directory (OUTDIR): make
-/// them usable from where the user is.
-std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::path& outDir) {
-    std::vector<std::string> lines = povrayErrorLines(log);
-    const std::string relative = "File '" + OutputLayout().povDir().string() + "/";
-    const std::string absolute = "File '" + OutputLayout(outDir).povDir().string() + "/";
-    for (std::string& line : lines) {
-        const size_t at = line.find(relative);
-        if (at != std::string::npos)
-            line.replace(at, relative.size(), absolute);
-    }
-    return lines;
-}
-
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -68,7 +55,11 @@ struct ReuseSource {
 }  // namespace
 
 RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
-    : setup_(std::move(setup)), options_(std::move(options)) {
+    : RenderRunner(setup, options, nullptr) {}
+
+RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options,
+                           std::shared_ptr<const RenderBackend> backend)
+    : setup_(std::move(setup)), options_(std::move(options)), backend_(std::move(backend)) {
     std::error_code ec;
     if (!fs::is_regular_file(setup_.sceneFile, ec)) {
         throw Error(ExitCode::BadInput,
@@ -80,53 +71,52 @@ RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
     if (!options_.frameCheck) {
         throw Error(ExitCode::InternalError, "the render runner was given no frame check");
     }
-    povray_ = findPovray(options_.povray);
-
-    ContentHash hash;
-    hash.addField("flypath-render-1");
-    hash.addField(povray_.identity);
-    for (const fs::path& file : sceneDependencies(setup_.sceneFile, povrayLibraryPaths())) {
-        hash.addField(file.string());
-        hash.addField(readWholeFile(file));
-    }
-    invariantHash_ = hash.hex();
+    if (!backend_)
+        backend_ = std::make_shared<PovrayBackend>(setup_, options_);
+    invariantHash_ = backend_->invariantHash();
 }
 
 std::string RenderRunner::contentHash(const FrameJob& job) const {
     ContentHash hash;
     hash.addField(invariantHash_);
     hash.addField(job.sceneText);
-    for (const std::string& option : povrayImageOptions(frameCommand(setup_, options_, job))) {
+    for (const std::string& option : backend_->imageOptions(job))
         hash.addField(option);
-    }
     return hash.hex();
 }
 
 namespace {
 
-/// One povray process at work on one frame.
-struct RunningFrame {
-    size_t job = 0;
-    int attempt = 1;
+/// One process at work on a chunk of frames (render/render_backend.h). Its
+/// frames finish in order: `done` of them are in place.
+struct RunningChunk {
+    std::vector<size_t> jobs;      ///< job indices, in chunk order
+    std::vector<fs::path> images;  ///< where each frame's image appears
+    std::vector<bool> closed;      ///< the backend has closed that image
+    size_t done = 0;               ///< frames moved into place (a prefix)
+    int attempt = 1;               ///< 2: a retry (always one frame)
     ChildProcess child;
-    fs::path temporary;  ///< absolute
     Clock::time_point started;
-    Clock::time_point exited;  ///< when flypath saw povray's exit
-    /// povray closed its output file: it only shuts down from here on.
-    bool imageWritten = false;
+    Clock::time_point frameStarted;  ///< the process start, then each frame's close
+    double cpuAtFrameStart = 0.0;    ///< the process's CPU seconds then
+    Clock::time_point exited;        ///< when flypath saw the process exit
+
+    /// Every image is written: the process only shuts down from here on.
+    bool allWritten() const { return done == jobs.size(); }
 };
 
 }  // namespace
 
 /// One call of RenderRunner::run. plan() writes every frame's scene and
 /// decides what to render (unchanged frames are skipped, identical ones
-/// reused); render() keeps povray processes at work until the queue is done
+/// reused); render() keeps processes at work on chunks until the queue is done
 /// or a signal comes; report() counts the outcomes.
 class RenderRunner::Session {
   public:
     Session(const RenderRunner& runner, const std::vector<FrameJob>& jobs, fs::path outDir,
             std::ostream& out, std::ostream& err)
         : runner_(runner),
+          backend_(*runner.backend_),
           options_(runner.options_),
           setup_(runner.setup_),
           jobs_(jobs),
@@ -184,7 +174,7 @@ class RenderRunner::Session {
             const FrameJob& job = jobs_[i];
             FrameResult& result = report_.frames[i];
             result.hash = runner_.contentHash(job);
-            writeFileAtomically(layout_.scene(job.frame), job.sceneText);
+            writeFileAtomically(backend_.sceneFile(layout_, job.frame), job.sceneText);
 
             const ManifestEntry* entry = manifest.find(job.frame);
             if (!options_.force && entry && entry->hash == result.hash && readsBack(result.image)) {
@@ -208,6 +198,7 @@ class RenderRunner::Session {
                 progress_.frameDone(r);
         }
         stopStarting_ = report_.interrupted;
+        chunkFrames_ = std::max(1, options_.chunkFrames);
     }
 
     /// The injected frame check at this run's size.
@@ -244,25 +235,17 @@ class RenderRunner::Session {
         closedFiles_.emplace(layout_.framesDir());
         while (!report_.interrupted) {
             startWhileRoom();
-            if (!checkStarted_ && checksWanted()) {
-                checkWaitingFrames();
-                startWhileRoom();  // a check may have queued a second attempt
-            }
             if (running_.empty())
                 break;
             waitForEvents();
             if (report_.interrupted)
                 break;
-            takeExited();
+            // Frames whose images are closed are done (and free their slot)
+            // before new chunks start and before exits are handled.
+            acceptClosedImages();
+            startWhileRoom();
+            handleExited();
             stopTimedOut();
-            // New frames start before the exited ones are checked and moved,
-            // so the cores do not wait for that bookkeeping.
-            if (!exited_.empty()) {
-                startWhileRoom();
-                for (RunningFrame& frame : exited_)
-                    checkLater(frame);
-                exited_.clear();
-            }
             if (stopStarting_ && options_.failFast)
                 stopAll();  // --fail-fast: frames still rendering are stopped, not awaited
             commitPending(false);
@@ -271,108 +254,259 @@ class RenderRunner::Session {
         keepFinishedAndStop();
     }
 
-    /// povray processes still rendering: those that have written their image
-    /// and only shut down do not count against -j (up to twice -j alive).
+    /// Processes still rendering: one that has written all its images and
+    /// only shuts down does not count against -j (up to twice -j alive).
     int rendering() const {
         return static_cast<int>(
             std::count_if(running_.begin(), running_.end(),
-                          [](const RunningFrame& f) { return !f.imageWritten; }));
+                          [](const RunningChunk& c) { return !c.allWritten(); }));
     }
 
     void startWhileRoom() {
         while (!stopStarting_ && rendering() < maxJobs_ &&
                static_cast<int>(running_.size()) < 2 * maxJobs_ && !queue_.empty()) {
-            const auto [index, attempt] = queue_.front();
-            queue_.pop_front();
-            start(index, attempt);
+            startChunk(takeChunk());
         }
     }
 
-    void start(size_t index, int attempt) {
-        const FrameJob& job = jobs_[index];
-        FrameResult& result = report_.frames[index];
-        PovrayFrameCommand command = frameCommand(setup_, options_, job);
-        // The last wave: once every frame left has a process, the frames
+    /// The next chunk from the queue: the first waiting frame, then as many
+    /// of the following first attempts as the chunk size and the backend
+    /// allow. A retry renders alone.
+    std::pair<std::vector<size_t>, int> takeChunk() {
+        const auto [index, attempt] = queue_.front();
+        queue_.pop_front();
+        std::vector<size_t> chunk{index};
+        if (attempt > 1)
+            return {chunk, attempt};
+        std::vector<const FrameJob*> run{&jobs_[index]};
+        while (static_cast<int>(chunk.size()) < chunkFrames_ && !queue_.empty() &&
+               queue_.front().second == 1 &&
+               backend_.canExtendChunk(run, jobs_[queue_.front().first])) {
+            chunk.push_back(queue_.front().first);
+            run.push_back(&jobs_[queue_.front().first]);
+            queue_.pop_front();
+        }
+        return {chunk, attempt};
+    }
+
+    void startChunk(const std::pair<std::vector<size_t>, int>& taken) {
+        const std::vector<size_t>& chunk = taken.first;
+        const int attempt = taken.second;
+        ChunkRequest request;
+        request.outDir = outDir_;
+        request.threads = std::max(1, options_.threadsPerProcess);
+        // The last wave: once every frame left has a process, the processes
         // started get a thread per core, so that the last few to finish still
         // keep every core busy. (Threads do not change the pixels, nor the
         // frame's hash.)
         if (static_cast<int>(queue_.size()) < maxJobs_)
-            command.threads = std::max(command.threads, cores_);
-        if (attempt == 1) {
-            std::error_code ec;  // an earlier run's failed attempt: not this one's
-            fs::remove(layout_.firstAttemptLog(job.frame), ec);
+            request.threads = std::max(request.threads, cores_);
+        for (const size_t index : chunk) {
+            const FrameJob& job = jobs_[index];
+            request.frames.push_back({job.frame, job.time, OutputLayout().scene(job.frame)});
+            std::error_code ec;
+            // A log of an earlier run may be a hard link to its chunk's log:
+            // unlink it, never truncate it.
+            fs::remove(layout_.log(job.frame), ec);
+            if (attempt == 1)  // an earlier run's failed attempt: not this one's
+                fs::remove(layout_.firstAttemptLog(job.frame), ec);
+            FrameResult& result = report_.frames[index];
+            result.log = layout_.log(job.frame);
+            result.attempts = attempt;
         }
-        command.outputFile = OutputLayout().imageTemporary(job.frame);  // relative to OUTDIR
-        ChildProcess::Spec spec;
-        spec.argv.push_back(runner_.povray_.executable.string());
-        for (std::string& arg : povrayArguments(command))
-            spec.argv.push_back(std::move(arg));
-        spec.workingDir = outDir_;
-        spec.outputFile = layout_.log(job.frame);
-        result.log = spec.outputFile;
-        result.attempts = attempt;
+        const int first = jobs_[chunk.front()].frame;
+        const int last = jobs_[chunk.back()].frame;
+        const fs::path log = chunk.size() == 1 ? layout_.log(first) : layout_.chunkLog(first, last);
         try {
-            running_.push_back({index, attempt, ChildProcess(spec),
-                                layout_.imageTemporary(job.frame), Clock::now(),
-                                Clock::time_point{}, false});
+            ChunkLaunch launch = backend_.launch(request);
+            launch.process.workingDir = outDir_;
+            launch.process.outputFile = log;
+            RunningChunk running{chunk,
+                                 launch.images,
+                                 std::vector<bool>(chunk.size(), false),
+                                 0,
+                                 attempt,
+                                 ChildProcess(launch.process),
+                                 Clock::now(),
+                                 Clock::now(),
+                                 0.0,
+                                 Clock::time_point{}};
+            if (chunk.size() > 1) {
+                for (const size_t index : chunk) {
+                    std::error_code ec;
+                    fs::create_hard_link(log, report_.frames[index].log, ec);
+                    if (ec)  // no hard links here: the frame's log names the chunk's
+                        report_.frames[index].log = log;
+                }
+            }
+            running_.push_back(std::move(running));
         } catch (const Error& e) {
-            fail(result, e.what());
+            fail(report_.frames[chunk.front()], e.what());
+            for (size_t k = chunk.size(); k-- > 1;)
+                queue_.emplace_front(chunk[k], 1);
         }
     }
 
-    /// Sleeps until a povray exits or closes its image, a signal comes, a
-    /// timeout or check falls due, or the progress bar wants redrawing.
+    /// Sleeps until a process exits or closes an image, a signal comes, a
+    /// timeout falls due, or the progress bar wants redrawing.
     void waitForEvents() {
         std::vector<pollfd> fds;
         fds.push_back({signals_.fd(), POLLIN, 0});
         if (closedFiles_->fd() >= 0)
             fds.push_back({closedFiles_->fd(), POLLIN, 0});
-        bool pollable = true;
+        bool pollable = closedFiles_->fd() >= 0;
         Clock::time_point wakeUp =
             Clock::now() +
             std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
-        for (const RunningFrame& frame : running_) {
-            if (frame.child.exitFd() >= 0) {
-                fds.push_back({frame.child.exitFd(), POLLIN, 0});
+        for (const RunningChunk& chunk : running_) {
+            if (chunk.child.exitFd() >= 0) {
+                fds.push_back({chunk.child.exitFd(), POLLIN, 0});
             } else {
                 pollable = false;
             }
-            if (hasTimeout())
-                wakeUp = std::min(wakeUp, frame.started + timeout());
+            if (hasTimeout() && !chunk.allWritten())
+                wakeUp = std::min(wakeUp, chunk.frameStarted + timeout());
         }
-        if (!unchecked_.empty())
-            wakeUp = std::min(wakeUp, unchecked_.front().exited + kCheckDelay);
         if (!pollable)
             wakeUp = std::min(wakeUp, Clock::now() + std::chrono::milliseconds(10));
         const auto wait =
             std::chrono::duration_cast<std::chrono::milliseconds>(wakeUp - Clock::now());
         const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
         if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
-            throw Error(ExitCode::IoError, "poll failed while waiting for povray");
+            throw Error(ExitCode::IoError, "poll failed while waiting for the renderer");
         }
-        if (signals_.take() != 0) {
+        if (signals_.take() != 0)
             report_.interrupted = true;
-            return;
-        }
+    }
+
+    /// Marks the images the watch reports closed, then moves every chunk's
+    /// closed frames into place, in order.
+    void acceptClosedImages() {
         for (const std::string& name : closedFiles_->take()) {
-            for (RunningFrame& frame : running_) {
-                if (frame.temporary.filename() == name)
-                    frame.imageWritten = true;
+            for (RunningChunk& chunk : running_) {
+                for (size_t k = chunk.done; k < chunk.images.size(); ++k) {
+                    if (chunk.images[k].filename() == name)
+                        chunk.closed[k] = true;
+                }
             }
+        }
+        for (RunningChunk& chunk : running_) {
+            while (!chunk.allWritten() && chunk.closed[chunk.done] && acceptFrame(chunk))
+                ;
         }
     }
 
-    /// Moves the frames whose povray has exited from running_ to exited_.
-    void takeExited() {
+    /// The chunk's next frame has a closed image: checked, renamed into place
+    /// and due for the manifest. False (nothing done) when the image does not
+    /// read back; the process's exit decides then.
+    bool acceptFrame(RunningChunk& chunk) {
+        const size_t k = chunk.done;
+        FrameResult& result = report_.frames[chunk.jobs[k]];
+        if (!readsBack(chunk.images[k]))
+            return false;
+        std::error_code ec;
+        fs::rename(chunk.images[k], result.image, ec);
+        ++chunk.done;
+        const double cpu = chunk.child.cpuSecondsSoFar();
+        result.wallSeconds = secondsSince(chunk.frameStarted);
+        chunk.frameStarted = Clock::now();
+        const double frameCpu = std::max(0.0, cpu - chunk.cpuAtFrameStart);
+        chunk.cpuAtFrameStart = cpu;
+        if (ec) {
+            fs::remove(chunk.images[k], ec);
+            fail(result, "cannot move the frame into '" + result.image.string() + "'");
+            return true;
+        }
+        pending_[result.frame] = {result.hash, frameCpu};
+        result.outcome = FrameOutcome::Rendered;
+        progress_.frameDone(result);
+        return true;
+    }
+
+    /// Handles the chunks whose process has exited.
+    void handleExited() {
         for (size_t i = 0; i < running_.size();) {
-            if (running_[i].child.tryWait()) {
-                running_[i].exited = Clock::now();
-                exited_.push_back(std::move(running_[i]));
-                running_.erase(running_.begin() + static_cast<long>(i));
+            if (!running_[i].child.tryWait()) {
+                ++i;
                 continue;
             }
-            ++i;
+            RunningChunk chunk = std::move(running_[i]);
+            running_.erase(running_.begin() + static_cast<long>(i));
+            chunk.exited = Clock::now();
+            finishChunk(chunk);
         }
+    }
+
+    /// The process has exited: frames whose images read back are kept (the
+    /// watch may have missed a close), the first frame without one failed,
+    /// the later ones are queued again one frame per process.
+    void finishChunk(RunningChunk& chunk) {
+        const ExitStatus& status = chunk.child.status();
+        report_.cpuSeconds += status.cpuSeconds;
+        while (!chunk.allWritten() && fs::exists(chunk.images[chunk.done]) && acceptFrame(chunk))
+            ;
+        if (chunk.allWritten())
+            return;
+        const size_t failed = chunk.done;
+        FrameResult& result = report_.frames[chunk.jobs[failed]];
+        result.exit = status;
+        result.wallSeconds =
+            std::chrono::duration<double>(chunk.exited - chunk.frameStarted).count();
+        const std::string why =
+            status.ok() ? backend_.name() + " exited 0 but '" + chunk.images[failed].string() +
+                              "' did not read back as a whole " + std::to_string(setup_.width) +
+                              "x" + std::to_string(setup_.height) + " image"
+                        : backend_.name() + " " + status.describe();
+        requeueAfter(chunk, failed + 1);
+        removeImages(chunk);
+        failOrRetry(chunk, failed, why);
+    }
+
+    /// Queues the chunk's frames from `from` on again, one per process, at
+    /// the front of the queue and in order.
+    void requeueAfter(const RunningChunk& chunk, size_t from) {
+        for (size_t k = chunk.jobs.size(); k-- > from;)
+            queue_.emplace_front(chunk.jobs[k], 1);
+    }
+
+    /// Removes the images of the chunk's frames that are not in place.
+    static void removeImages(const RunningChunk& chunk) {
+        for (size_t k = chunk.done; k < chunk.images.size(); ++k) {
+            std::error_code ec;
+            fs::remove(chunk.images[k], ec);
+        }
+    }
+
+    /// The chunk's frame `k` did not finish: `why`. A first attempt whose
+    /// log does not blame the scene is tried once more, alone.
+    void failOrRetry(RunningChunk& chunk, size_t k, const std::string& why) {
+        FrameResult& result = report_.frames[chunk.jobs[k]];
+        const std::string log = tryReadWholeFile(result.log).value_or("");
+        const FailureDiagnosis diagnosis = backend_.diagnose(log, outDir_);
+        if (chunk.attempt == 1 && !diagnosis.blamesScene) {
+            // Not the scene's fault: a crash by signal, or a failure with no
+            // parse error (seen once in CI: exit code 1, nothing in the log).
+            // One more try; the failed attempt's log stays beside the new one.
+            result.firstAttemptFailure = why;
+            result.firstAttemptLog = layout_.firstAttemptLog(result.frame);
+            std::error_code ec;
+            fs::rename(result.log, result.firstAttemptLog, ec);
+            if (ec)
+                result.firstAttemptLog.clear();
+            progress_.frameRetried(result);
+            queue_.emplace_front(chunk.jobs[k], 2);
+            return;
+        }
+        result.errorLines = diagnosis.errorLines;
+        if (!diagnosis.refusal.empty()) {
+            fail(result, diagnosis.refusal);
+            return;
+        }
+        if (result.errorLines.empty()) {
+            for (const std::string& line : lastLogLines(log))
+                result.errorLines.push_back("log ends: " + line);
+        }
+        fail(result, why + (chunk.attempt > 1 ? " (second attempt)" : ""));
     }
 
     bool hasTimeout() const { return options_.frameTimeoutSeconds > 0.0; }
@@ -381,13 +515,14 @@ class RenderRunner::Session {
             std::chrono::duration<double>(options_.frameTimeoutSeconds));
     }
 
-    /// Frames over their timeout are stopped (all under one grace period) and fail.
+    /// Chunks whose current frame is over its timeout are stopped (all under
+    /// one grace period): that frame fails, the rest are queued again.
     void stopTimedOut() {
         if (!hasTimeout())
             return;
-        std::vector<RunningFrame> timedOut;
+        std::vector<RunningChunk> timedOut;
         for (size_t i = 0; i < running_.size();) {
-            if (Clock::now() - running_[i].started < timeout()) {
+            if (running_[i].allWritten() || Clock::now() - running_[i].frameStarted < timeout()) {
                 ++i;
                 continue;
             }
@@ -395,125 +530,27 @@ class RenderRunner::Session {
             running_.erase(running_.begin() + static_cast<long>(i));
         }
         stopChildren(children(timedOut), kStopGrace);
-        for (RunningFrame& frame : timedOut) {
-            FrameResult& result = report_.frames[frame.job];
-            result.exit = frame.child.status();
-            result.wallSeconds = secondsSince(frame.started);
-            std::error_code ec;
-            fs::remove(frame.temporary, ec);
+        for (RunningChunk& chunk : timedOut) {
+            report_.cpuSeconds += chunk.child.status().cpuSeconds;
+            FrameResult& result = report_.frames[chunk.jobs[chunk.done]];
+            result.exit = chunk.child.status();
+            result.wallSeconds = secondsSince(chunk.frameStarted);
+            requeueAfter(chunk, chunk.done + 1);
+            removeImages(chunk);
             char limit[32];
             std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
             fail(result, std::string("timed out after ") + limit + " s (--timeout)");
         }
     }
 
-    /// How long povray gets to exit on SIGTERM before SIGKILL.
+    /// How long a process gets to exit on SIGTERM before SIGKILL.
     static constexpr auto kStopGrace = std::chrono::milliseconds(2000);
 
-    static std::vector<ChildProcess*> children(std::vector<RunningFrame>& frames) {
+    static std::vector<ChildProcess*> children(std::vector<RunningChunk>& chunks) {
         std::vector<ChildProcess*> all;
-        for (RunningFrame& frame : frames)
-            all.push_back(&frame.child);
+        for (RunningChunk& chunk : chunks)
+            all.push_back(&chunk.child);
         return all;
-    }
-
-    // A frame povray finished is checked (read back) with the injected frame
-    // check, whose first call may be costly: OpenImageIO's loads
-    // libflypath_images.so, ~0.35 s of CPU (commands/image_module.h), enough
-    // to hold back the povray processes of a short run. So the frames povray
-    // finished wait, unchecked and under their temporary names, until a core
-    // falls idle: every frame has started and fewer povray processes than
-    // cores are still rendering (the last ones finish, or shut down). A long
-    // run checks them kCheckDelay after its first finished frame instead.
-    // Failed attempts need no image check and are handled at once.
-    static constexpr auto kCheckDelay = std::chrono::seconds(2);
-
-    bool checksWanted() const {
-        const bool coreIdle = queue_.empty() && rendering() < cores_;
-        return (coreIdle && !(running_.empty() && unchecked_.empty())) ||
-               (!unchecked_.empty() && Clock::now() - unchecked_.front().exited >= kCheckDelay);
-    }
-
-    void checkLater(RunningFrame& frame) {
-        if (checkStarted_ || !frame.child.status().ok()) {
-            finish(frame);
-        } else {
-            unchecked_.push_back(std::move(frame));
-        }
-    }
-
-    /// Checks the frames waiting for their first check. A check that throws
-    /// (the image library cannot be loaded) ends the run: the waiting
-    /// temporaries are removed and the other children stopped.
-    void checkWaitingFrames() {
-        try {
-            for (RunningFrame& frame : unchecked_)
-                finish(frame);
-        } catch (...) {
-            for (RunningFrame& frame : unchecked_) {
-                std::error_code ec;
-                fs::remove(frame.temporary, ec);
-            }
-            unchecked_.clear();
-            stopAll();
-            throw;
-        }
-        unchecked_.clear();
-        checkStarted_ = true;
-    }
-
-    /// The frame's povray has exited: move a whole image into place, or
-    /// decide between a second attempt and a failure.
-    void finish(RunningFrame& frame) {
-        FrameResult& result = report_.frames[frame.job];
-        const ExitStatus& status = frame.child.status();
-        result.exit = status;
-        result.wallSeconds = std::chrono::duration<double>(frame.exited - frame.started).count();
-        report_.cpuSeconds += status.cpuSeconds;
-        std::error_code ec;
-        if (status.ok() && readsBack(frame.temporary)) {
-            fs::rename(frame.temporary, result.image, ec);
-            if (ec) {
-                fs::remove(frame.temporary, ec);
-                fail(result, "cannot move the frame into '" + result.image.string() + "'");
-                return;
-            }
-            pending_[result.frame] = {result.hash, status.cpuSeconds};
-            result.outcome = FrameOutcome::Rendered;
-            progress_.frameDone(result);
-            return;
-        }
-        fs::remove(frame.temporary, ec);
-        const std::string log = tryReadWholeFile(result.log).value_or("");
-        const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
-                                                  "' did not read back as a whole " +
-                                                  std::to_string(setup_.width) + "x" +
-                                                  std::to_string(setup_.height) + " image"
-                                            : "povray " + status.describe();
-        if (frame.attempt == 1 && !povrayBlamesScene(log)) {
-            // Not the scene's fault: a crash by signal, or a failure with no
-            // parse error (seen once in CI: exit code 1, nothing in the log).
-            // One more try; the failed attempt's log stays beside the new one.
-            result.firstAttemptFailure = why;
-            result.firstAttemptLog = layout_.firstAttemptLog(result.frame);
-            fs::rename(result.log, result.firstAttemptLog, ec);
-            if (ec)
-                result.firstAttemptLog.clear();
-            progress_.frameRetried(result);
-            queue_.emplace_front(frame.job, 2);
-            return;
-        }
-        result.errorLines = errorLinesFromLog(log, outDir_);
-        const std::string refusal = povrayIoRefusal(log);
-        if (!refusal.empty()) {
-            fail(result, refusal);
-            return;
-        }
-        if (result.errorLines.empty()) {
-            for (const std::string& line : lastLogLines(log))
-                result.errorLines.push_back("log ends: " + line);
-        }
-        fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
     }
 
     void fail(FrameResult& result, std::string why) {
@@ -524,13 +561,14 @@ class RenderRunner::Session {
             stopStarting_ = true;
     }
 
-    /// Stops every povray still running, all at once under one grace period
-    /// (16 children that each take a second to exit take a second, not 16).
+    /// Stops every process still running, all at once under one grace period
+    /// (16 children that each take a second to exit take a second, not 16),
+    /// and removes the images they did not finish.
     void stopAll() {
         stopChildren(children(running_), kStopGrace);
-        for (RunningFrame& frame : running_) {
-            std::error_code ec;
-            fs::remove(frame.temporary, ec);
+        for (RunningChunk& chunk : running_) {
+            report_.cpuSeconds += chunk.child.status().cpuSeconds;
+            removeImages(chunk);
         }
         running_.clear();
     }
@@ -548,23 +586,21 @@ class RenderRunner::Session {
         lastCommit_ = Clock::now();
     }
 
-    /// The end, or an interruption: keep every frame povray has finished
-    /// (those that have written their image get a grace period to exit),
-    /// stop the others, and leave no partial frame behind.
+    /// The end, or an interruption: keep every frame whose image is closed,
+    /// give the processes that only shut down a grace period to exit, stop
+    /// the others, and leave no partial frame behind.
     void keepFinishedAndStop() {
+        acceptClosedImages();
         std::vector<ChildProcess*> shuttingDown;
-        for (RunningFrame& frame : running_) {
-            if (frame.imageWritten)
-                shuttingDown.push_back(&frame.child);
+        for (RunningChunk& chunk : running_) {
+            if (chunk.allWritten())
+                shuttingDown.push_back(&chunk.child);
         }
         waitForChildren(shuttingDown, Clock::now() + kStopGrace);
-        takeExited();
-        for (RunningFrame& frame : exited_)
-            checkLater(frame);
-        exited_.clear();
-        if (!unchecked_.empty())
-            checkWaitingFrames();
+        if (!report_.interrupted)
+            handleExited();
         stopAll();
+        layout_.removeOwnTemporaries();  // anything a renderer wrote under another name
         commitPending(true);
         progress_.end();
     }
@@ -594,6 +630,7 @@ class RenderRunner::Session {
     }
 
     const RenderRunner& runner_;
+    const RenderBackend& backend_;
     const RenderOptions& options_;
     const RenderSetup& setup_;
     const std::vector<FrameJob>& jobs_;
@@ -605,14 +642,12 @@ class RenderRunner::Session {
     RenderProgress progress_;
     const int cores_;
     const int maxJobs_;
+    int chunkFrames_ = 1;
     RenderReport report_;
 
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
     bool stopStarting_ = false;
-    std::vector<RunningFrame> running_;
-    std::vector<RunningFrame> exited_;            ///< povray has exited, not yet handled
-    std::vector<RunningFrame> unchecked_;         ///< exited 0, waiting for the first check
-    bool checkStarted_ = false;                   ///< the frame check has run: later ones are cheap
+    std::vector<RunningChunk> running_;
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
     Clock::time_point lastCommit_ = Clock::now();

@@ -1,6 +1,8 @@
 #pragma once
-/// The parallel, resumable render runner: per-frame POV-Ray scenes in, checked
-/// PNG frames out.
+/// The parallel, resumable render runner: per-frame scenes in, checked PNG
+/// frames out. The renderer is behind render/render_backend.h (POV-Ray:
+/// render/povray_backend.h); the runner schedules chunks of frames onto
+/// processes and keeps every promise per frame.
 ///
 /// The output folder's layout is render/output_layout.h's. povray runs with
 /// OUTDIR as its working directory and the scene's folder as its include path
@@ -12,9 +14,21 @@
 /// resolved (pov/scene_dependencies.h: the scene, its `#include`s relative to
 /// its folder and POV-Ray's library path, image maps, fonts), the image
 /// options passed to povray (size, antialiasing, clock, include path) and the
-/// povray binary's identity. A rerun renders only frames whose hash changed or
-/// whose PNG is missing or unreadable. The thread count and -j do not change
-/// pixels and are not hashed.
+/// povray binary's identity (the backend's invariantHash and imageOptions).
+/// A rerun renders only frames whose hash changed or whose PNG is missing or
+/// unreadable. The thread count, -j and the chunking do not change pixels and
+/// are not hashed: a frame rendered in a chunk is skipped by a run of one
+/// frame per process, and the other way round.
+///
+/// Chunks: a process renders a run of frames (render_backend.h gives the
+/// contract, chunk_size.h the rule for their size). Every promise stays per
+/// frame: a frame is checked, renamed and recorded as soon as its image is
+/// closed; when a process fails, the frames it finished are kept, the frame
+/// it was at fails (or is tried once more, alone) and the later ones are
+/// queued again one per process; an interrupt keeps every finished frame.
+/// A chunk's output goes to logs/chunk_FFFF-LLLL.log, and each of its frames'
+/// logs/frame_NNNN.log is a hard link to it (a frame rendered alone later
+/// gets its own file again).
 ///
 /// Reuse by other commands: `flypath compare` renders one path under several
 /// orientation modes into one OUTDIR per mode; passing the earlier modes'
@@ -25,6 +39,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -34,6 +49,7 @@
 #include "path/camera_path.h"
 #include "render/frame_jobs.h"
 #include "render/povray.h"
+#include "render/render_backend.h"
 #include "render/render_options.h"
 
 namespace flypath {
@@ -81,36 +97,42 @@ struct RenderReport {
     ExitCode exitCode() const;
 };
 
-/// Runs povray for a list of jobs. Construction finds povray (throws
-/// Error(ToolMissing) with the install command) and hashes the scene's files
-/// (throws Error(BadInput) when the scene does not exist).
+/// Renders a list of jobs through a backend. Construction checks the scene
+/// and size (Error(BadInput)); the POV-Ray backend finds povray (throws
+/// Error(ToolMissing) with the install command) and hashes the scene's files.
 class RenderRunner {
   public:
+    /// With the POV-Ray backend.
     RenderRunner(RenderSetup setup, RenderOptions options);
+    /// With any backend (render/render_backend.h).
+    RenderRunner(RenderSetup setup, RenderOptions options,
+                 std::shared_ptr<const RenderBackend> backend);
 
     /// The frame's content hash as the manifest records it.
     std::string contentHash(const FrameJob& job) const;
 
-    /// Writes the scene files, skips unchanged frames, renders the rest with up
-    /// to `jobs` povray processes, checks each finished frame and records it in
-    /// the manifest (within about 3 s: a SIGKILL may lose that much, an
-    /// interruption by SIGINT/SIGTERM keeps it), and returns what happened.
-    /// Progress goes to `out`, failures to `err`. On SIGINT/SIGTERM the
-    /// children are stopped, their temporaries removed, and the report says
-    /// `interrupted`. Throws Error only for problems that concern the whole
-    /// run (OUTDIR not writable).
+    /// Writes the scene files, skips unchanged frames, renders the rest in
+    /// chunks (RenderOptions::chunkFrames) with up to `jobs` processes, checks
+    /// each frame as soon as its image is closed, moves it into place and
+    /// records it in the manifest (within about a second: a SIGKILL may lose
+    /// that much, an interruption by SIGINT/SIGTERM keeps it), and returns
+    /// what happened. Progress goes to `out`, failures to `err`. On
+    /// SIGINT/SIGTERM the children are stopped, their temporaries removed, and
+    /// the report says `interrupted`. Throws Error only for problems that
+    /// concern the whole run (OUTDIR not writable).
     RenderReport run(const std::vector<FrameJob>& jobs, const std::filesystem::path& outDir,
                      std::ostream& out, std::ostream& err) const;
 
     const RenderSetup& setup() const { return setup_; }
     const RenderOptions& options() const { return options_; }
+    const RenderBackend& backend() const { return *backend_; }
 
   private:
     class Session;  ///< one call of run(), in render_runner.cpp
     RenderSetup setup_;
     RenderOptions options_;
-    PovrayTool povray_;
-    std::string invariantHash_;  ///< scene files, options, povray identity
+    std::shared_ptr<const RenderBackend> backend_;
+    std::string invariantHash_;  ///< the backend's, computed once per runner
 };
 
 /// frameJobs + RenderRunner::run: renders `poses` of `path` into `outDir`.

@@ -1,0 +1,134 @@
+#include "render/povray_backend.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/atomic_file.h"
+#include "pov/scene_dependencies.h"
+#include "render/content_hash.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", value);
+    return buffer;
+}
+
+/// POV-Ray names files relative to its working directory (OUTDIR): make
+/// them usable from where the user is.
+std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::path& outDir) {
+    std::vector<std::string> lines = povrayErrorLines(log);
+    const std::string relative = "File '" + OutputLayout().povDir().string() + "/";
+    const std::string absolute = "File '" + OutputLayout(outDir).povDir().string() + "/";
+    for (std::string& line : lines) {
+        const size_t at = line.find(relative);
+        if (at != std::string::npos)
+            line.replace(at, relative.size(), absolute);
+    }
+    return lines;
+}
+
+FrameJob jobOf(const ChunkFrame& frame) {
+    return {frame.frame, frame.time, {}};
+}
+
+}  // namespace
+
+PovrayBackend::PovrayBackend(RenderSetup setup, RenderOptions options)
+    : setup_(std::move(setup)), options_(std::move(options)), povray_(findPovray(options_.povray)) {
+    ContentHash hash;
+    hash.addField("flypath-render-1");
+    hash.addField(povray_.identity);
+    for (const fs::path& file : sceneDependencies(setup_.sceneFile, povrayLibraryPaths())) {
+        hash.addField(file.string());
+        hash.addField(readWholeFile(file));
+    }
+    invariantHash_ = hash.hex();
+}
+
+std::vector<std::string> PovrayBackend::imageOptions(const FrameJob& job) const {
+    return povrayImageOptions(frameCommand(setup_, options_, job));
+}
+
+bool PovrayBackend::canExtendChunk(const std::vector<const FrameJob*>& run,
+                                   const FrameJob& next) const {
+    if (run.size() < 2)
+        return true;  // two frames set the step
+    const double step = run[1]->time - run[0]->time;
+    const double gap = next.time - run.back()->time;
+    // POV-Ray's clock is single precision: a progression to 1e-9 is exact there.
+    return std::fabs(gap - step) <= 1e-9 * std::max(1.0, std::fabs(next.time));
+}
+
+std::string chunkDriverText(const ChunkRequest& chunk) {
+    std::string text =
+        "// flypath: " + std::to_string(chunk.frames.size()) +
+        " frames in one povray process (+KFI/+KFF); each frame's own scene, by frame_number.\n"
+        "#version 3.7;\n#switch (frame_number)\n";
+    for (size_t k = 0; k < chunk.frames.size(); ++k) {
+        text += "#case (" + std::to_string(k) + ") #include \"" +
+                chunk.frames[k].scene.generic_string() + "\" #break\n";
+    }
+    text += "#end\n";
+    return text;
+}
+
+ChunkLaunch PovrayBackend::launch(const ChunkRequest& chunk) const {
+    const OutputLayout relative;  // povray runs in OUTDIR
+    const OutputLayout layout(chunk.outDir);
+    const ChunkFrame& first = chunk.frames.front();
+    PovrayFrameCommand command = frameCommand(setup_, options_, jobOf(first));
+    command.threads = std::max(1, chunk.threads);
+    ChunkLaunch launch;
+    launch.process.argv.push_back(povray_.executable.string());
+    if (chunk.frames.size() == 1) {
+        command.outputFile = relative.imageTemporary(first.frame);
+        for (std::string& arg : povrayArguments(command))
+            launch.process.argv.push_back(std::move(arg));
+        launch.images.push_back(layout.imageTemporary(first.frame));
+        return launch;
+    }
+
+    const ChunkFrame& last = chunk.frames.back();
+    writeFileAtomically(layout.chunkScene(first.frame, last.frame), chunkDriverText(chunk));
+    const size_t count = chunk.frames.size();
+    command.sceneFile = relative.chunkScene(first.frame, last.frame);
+    command.outputFile = relative.chunkImageTemporary(first.frame, last.frame);
+    for (std::string& arg : povrayArguments(command)) {
+        if (arg.rfind("+K", 0) == 0) {  // the clock of every frame instead of one
+            arg = "+KFI0";
+            launch.process.argv.push_back(std::move(arg));
+            launch.process.argv.push_back("+KFF" + std::to_string(count - 1));
+            launch.process.argv.push_back("+KI" + number(first.time));
+            launch.process.argv.push_back("+KF" + number(last.time));
+            continue;
+        }
+        launch.process.argv.push_back(std::move(arg));
+    }
+    // POV-Ray numbers its images before the extension, padded to the digits
+    // of the final frame number.
+    const fs::path base = layout.chunkImageTemporary(first.frame, last.frame);
+    const size_t digits = std::to_string(count - 1).size();
+    for (size_t k = 0; k < count; ++k) {
+        std::string index = std::to_string(k);
+        index.insert(0, digits - index.size(), '0');
+        launch.images.push_back(base.parent_path() /
+                                (base.stem().string() + index + base.extension().string()));
+    }
+    return launch;
+}
+
+FailureDiagnosis PovrayBackend::diagnose(const std::string& log, const fs::path& outDir) const {
+    FailureDiagnosis diagnosis;
+    diagnosis.errorLines = errorLinesFromLog(log, outDir);
+    diagnosis.refusal = povrayIoRefusal(log);
+    diagnosis.blamesScene = povrayBlamesScene(log);
+    return diagnosis;
+}
+
+}  // namespace flypath
