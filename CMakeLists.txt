@@ -29,6 +29,8 @@ endif()
 find_package(glm CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+# libpng: the render runner checks frames without OpenImageIO (render/png_check.h).
+find_package(PNG REQUIRED)
 # Debian's OpenImageIO 2.4 config lists /usr/include/opencv4 as an include
 # directory although flypath needs no OpenCV headers; CMake refuses imported
 # targets with missing include paths, so drop the ones that do not exist.

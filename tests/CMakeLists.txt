@@ -25,6 +25,7 @@ add_executable(flypath_tests
     child_process_test.cpp
     render_runner_test.cpp
     chunked_render_test.cpp
+    png_check_test.cpp
     povray_log_test.cpp
     frame_sequence_test.cpp
     contact_sheet_test.cpp

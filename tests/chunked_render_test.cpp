@@ -19,6 +19,7 @@
 #include "core/atomic_file.h"
 #include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
+#include "render/chunk_size.h"
 #include "render/manifest.h"
 #include "render/povray_backend.h"
 #include "render/render_runner.h"
@@ -210,4 +211,21 @@ TEST_CASE(
     INFO("the hashes do not depend on the chunking: a rerun in chunks renders nothing");
     CHECK(chunked.run(jobs, dir / "single", out, err).summaryLine() ==
           "rendered 0, skipped 12, failed 0");
+}
+
+TEST_CASE("the automatic chunk size fills every process slot and stops where start-up is cheap",
+          "[render][chunk]") {
+    const ProcessCosts povray{0.065, 0.3};
+    INFO("nothing measured yet: one frame per process");
+    CHECK(automaticChunkFrames(100, 16, povray, 0.0) == 1);
+    INFO("cheap frames: as many as give each of the 16 slots one chunk");
+    CHECK(automaticChunkFrames(25, 16, povray, 0.06) == 2);
+    CHECK(automaticChunkFrames(16, 16, povray, 0.06) == 1);
+    CHECK(automaticChunkFrames(1000, 16, povray, 0.06) == 22);  // ceil(0.065 / 0.003)
+    CHECK(automaticChunkFrames(1000, 16, povray, 0.13) == 10);
+    INFO("frames that cost 2 CPU-s: start-up is under 5 % already");
+    CHECK(automaticChunkFrames(1000, 16, povray, 2.0) == 1);
+    INFO("a backend that takes seconds to start chunks before anything is measured");
+    CHECK(automaticChunkFrames(100, 8, {3.4, 3.4}, 0.0) == 13);
+    CHECK(automaticChunkFrames(1, 8, {3.4, 3.4}, 0.0) == 1);
 }

@@ -1,15 +1,11 @@
 #include "commands/compare_render.h"
 
-#include "commands/image_module.h"
-
 namespace flypath {
 
 ModeRenderer runnerRenderer(const RenderOptions& options) {
     return [options](const ModeRenderRequest& request, std::ostream& out,
                      std::ostream& err) -> ModeRenderOutcome {
         RenderOptions render = options;
-        if (!render.frameCheck)
-            render.frameCheck = imageModuleFrameCheck();
         render.frames.clear();
         render.reuseFrom = request.reuseFrom;
         const RenderReport report =

@@ -10,7 +10,7 @@ namespace flypath {
 /// passing the earlier modes' folders as RenderOptions::reuseFrom so that a
 /// frame with the same content hash (same pose, same scene text) is linked,
 /// not rendered again. `options` supplies jobs, size, quality, force and
-/// progress (and the frame check: imageModuleFrameCheck() when it has none);
+/// progress (and the frame check: the runner's libpng check when it has none);
 /// its frames and reuseFrom are set per mode.
 ModeRenderer runnerRenderer(const RenderOptions& options);
 

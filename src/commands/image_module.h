@@ -62,11 +62,6 @@ std::filesystem::path imageModuleFile();
 /// Throws Error(ToolMissing) naming the file when it cannot be loaded.
 const ImageModule& imageModule();
 
-/// The frame check `render` and `compare` give the render runner: the
-/// library's imageReadsBack, the library loaded on the first call (which
-/// throws Error(ToolMissing) when it cannot be loaded).
-FrameCheck imageModuleFrameCheck();
-
 }  // namespace flypath
 
 /// Defined by libflypath_images.so (image_module_entry.cpp).

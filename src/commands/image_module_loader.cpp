@@ -56,10 +56,4 @@ const ImageModule& imageModule() {
     return *gModule;
 }
 
-FrameCheck imageModuleFrameCheck() {
-    return [](const fs::path& image, int width, int height) {
-        return imageModule().imageReadsBack(image, width, height);
-    };
-}
-
 }  // namespace flypath

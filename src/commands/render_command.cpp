@@ -76,8 +76,6 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
 
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
     RenderOptions render = options.render;
-    if (!render.frameCheck)
-        render.frameCheck = imageModuleFrameCheck();
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
     const PreparedFrames prepared =

@@ -52,8 +52,8 @@ struct RenderOptions {
     std::vector<std::filesystem::path> reuseFrom;
     ProgressStyle progress = ProgressStyle::Lines;
     std::string povray = "povray";  ///< program name or path
-    /// Tells a finished frame from a broken one (render/frame_check.h).
-    /// Required: the command layer passes imageModuleFrameCheck().
+    /// Tells a finished frame from a broken one (render/frame_check.h);
+    /// empty: render/png_check.h's pngIsWhole.
     FrameCheck frameCheck;
 };
 

@@ -14,11 +14,13 @@
 
 #include "core/atomic_file.h"
 #include "pov/scene_dependencies.h"
+#include "render/chunk_size.h"
 #include "render/closed_file_watch.h"
 #include "render/content_hash.h"
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
+#include "render/png_check.h"
 #include "render/povray_backend.h"
 #include "render/progress.h"
 
@@ -68,9 +70,8 @@ RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options,
     if (setup_.width <= 0 || setup_.height <= 0) {
         throw Error(ExitCode::BadInput, "image size must be positive");
     }
-    if (!options_.frameCheck) {
-        throw Error(ExitCode::InternalError, "the render runner was given no frame check");
-    }
+    if (!options_.frameCheck)
+        options_.frameCheck = pngIsWhole;
     if (!backend_)
         backend_ = std::make_shared<PovrayBackend>(setup_, options_);
     invariantHash_ = backend_->invariantHash();
@@ -198,7 +199,38 @@ class RenderRunner::Session {
                 progress_.frameDone(r);
         }
         stopStarting_ = report_.interrupted;
-        chunkFrames_ = std::max(1, options_.chunkFrames);
+        measuredFrameCpu_ = medianFrameCpu(manifest);
+    }
+
+    /// The median cpu_seconds of an earlier render's frames: what a frame
+    /// costs, for the chunk rule. 0 when there is none.
+    static double medianFrameCpu(const RenderManifest& manifest) {
+        std::vector<double> seconds;
+        for (const auto& [frame, entry] : manifest.frames()) {
+            if (entry.cpuSeconds > 0.0)
+                seconds.push_back(entry.cpuSeconds);
+        }
+        if (seconds.empty())
+            return 0.0;
+        std::nth_element(seconds.begin(), seconds.begin() + seconds.size() / 2, seconds.end());
+        return seconds[seconds.size() / 2];
+    }
+
+    /// Frames for the next chunk: --chunk-frames, else chunk_size.h's rule,
+    /// fixed for the run once a frame's cost is known.
+    int chunkFrames() {
+        if (options_.chunkFrames > 0)
+            return options_.chunkFrames;
+        if (chunkFrames_ > 0)
+            return chunkFrames_;
+        const double frameCpu =
+            measuredFrames_ > 0 ? measuredCpuTotal_ / measuredFrames_ : measuredFrameCpu_;
+        const ProcessCosts costs = backend_.processCosts();
+        const int size =
+            automaticChunkFrames(static_cast<int>(queue_.size()), maxJobs_, costs, frameCpu);
+        if (frameCpu > 0.0 || costs.startWallSeconds >= 1.0)
+            chunkFrames_ = size;
+        return size;
     }
 
     /// The injected frame check at this run's size.
@@ -273,13 +305,14 @@ class RenderRunner::Session {
     /// of the following first attempts as the chunk size and the backend
     /// allow. A retry renders alone.
     std::pair<std::vector<size_t>, int> takeChunk() {
+        const int size = chunkFrames();
         const auto [index, attempt] = queue_.front();
         queue_.pop_front();
         std::vector<size_t> chunk{index};
         if (attempt > 1)
             return {chunk, attempt};
         std::vector<const FrameJob*> run{&jobs_[index]};
-        while (static_cast<int>(chunk.size()) < chunkFrames_ && !queue_.empty() &&
+        while (static_cast<int>(chunk.size()) < size && !queue_.empty() &&
                queue_.front().second == 1 &&
                backend_.canExtendChunk(run, jobs_[queue_.front().first])) {
             chunk.push_back(queue_.front().first);
@@ -418,6 +451,8 @@ class RenderRunner::Session {
             return true;
         }
         pending_[result.frame] = {result.hash, frameCpu};
+        measuredCpuTotal_ += frameCpu;
+        ++measuredFrames_;
         result.outcome = FrameOutcome::Rendered;
         progress_.frameDone(result);
         return true;
@@ -642,7 +677,10 @@ class RenderRunner::Session {
     RenderProgress progress_;
     const int cores_;
     const int maxJobs_;
-    int chunkFrames_ = 1;
+    int chunkFrames_ = 0;            ///< the rule's size, once decided
+    double measuredFrameCpu_ = 0.0;  ///< from the manifest of an earlier run
+    double measuredCpuTotal_ = 0.0;  ///< CPU of the frames this run finished
+    int measuredFrames_ = 0;
     RenderReport report_;
 
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
