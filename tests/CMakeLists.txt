@@ -61,7 +61,7 @@ include(layers.cmake)
 # they render with povray. The hidden case "[.golden-render]" renders every golden
 # frame afresh as a fixture; the discovered cases then compare. Without
 # povray every case exits 77 (skipped). FLYPATH_UPDATE_GOLDEN=1 rewrites
-# golden/*.png (README, "Golden-image tests").
+# golden/*.png (docs/golden-tests.md).
 add_executable(flypath_golden_tests
     test_main.cpp
     golden_test.cpp

@@ -12,7 +12,7 @@
 // tests/test_skip.h).
 //
 // FLYPATH_UPDATE_GOLDEN=1 writes the pinned frames into golden/ instead of
-// comparing them (README, "Golden-image tests").
+// comparing them (docs/golden-tests.md).
 
 #include <catch2/catch.hpp>
 
@@ -104,7 +104,7 @@ const std::vector<PathFrame> kUnpinned = {
 };
 
 // Key frames (frame 0 and the last frame of the two-key paths) and
-// mid-segment frames chosen where squad and euler part most (README).
+// mid-segment frames chosen where squad and euler part most (docs/golden-tests.md).
 const std::vector<PathFrame> kKeyFrames = {
     {"gimbal", OrientationMode::Squad, 0},
     {"gimbal", OrientationMode::Squad, 48},
@@ -481,7 +481,7 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
             continue;
         }
         INFO("reference " << reference.string()
-                          << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see the README)");
+                          << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
         REQUIRE(fs::is_regular_file(reference));
         checkSameImage(batch.image(f), reference, name);
     }
@@ -517,7 +517,7 @@ TEST_CASE("spline and tcb frames match their references and differ from squad's"
             std::cout << "golden: updated " << reference.string() << "\n";
         } else {
             INFO("reference " << reference.string()
-                              << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see the README)");
+                              << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
             REQUIRE(fs::is_regular_file(reference));
             checkSameImage(batch.image(f), reference, name);
         }
@@ -686,7 +686,7 @@ TEST_CASE("the thresholds bite: a camera a few degrees off fails", "[golden]") {
     CHECK(files.difference.parent_path() == dir);
 }
 
-// A measurement behind kGoldenThresholds, run by hand (README): turns six
+// A measurement behind kGoldenThresholds, run by hand (docs/golden-tests.md): turns six
 // golden frames by small yaw and pitch angles and prints the share of failing
 // pixels. Asserts the claims the thresholds rest on: every frame passes when
 // turned by kCalibrationPassDegrees and fails when turned by

@@ -88,7 +88,7 @@ class OrientationTrack {
 /// hemisphere-consistent first, so the curve does not depend on the signs given.
 /// SquadTimed: SQUAD with separate incoming and outgoing control points per key,
 /// placed so that the angular velocity at each key is the same from both sides
-/// (see orientation_track.cpp and the README for the construction).
+/// (see orientation_track.cpp and docs/interpolation.md for the construction).
 /// Throws std::invalid_argument for other modes or bad keys.
 std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
                                                        const OrientationKeys& keys,

@@ -5,7 +5,7 @@
 /// two inner arcs' angles are precomputed; the outer one's comes from a dot
 /// product every sample, and glibc's acos (correctly rounded) was a third of
 /// a sample's cost: 20 ns of 70. This polynomial kernel is within 1e-15 of it
-/// (tests/trig_test.cpp) and brought a sample to 55 ns (README, benchmarks).
+/// (tests/trig_test.cpp) and brought a sample to 55 ns (docs/benchmarks.md).
 /// sin and cos stay libm's: glibc picks FMA versions at run time, which were
 /// faster here than the same kind of polynomial compiled for baseline x86-64
 /// (81 ns a sample with them).
