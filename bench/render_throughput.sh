@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
 # Render throughput: the same scene, poses, size, options and frame count,
-# rendered (a) by `flypath render` and (b) by POV-Ray's own animation loop
-# (+KFI/+KFF, the camera taken from a #switch on frame_number built from the
-# very camera blocks flypath emits). Reports, per size: the wall time of each,
-# the ratio a/b, the CPU-bound limit (the frames' total povray CPU seconds
-# divided by the cores), a's ratio to that limit, and an incremental
-# re-render after editing one key (frames rendered, wall time).
+# rendered (a) by `flypath render` into a fresh OUTDIR (as a first render is)
+# and by POV-Ray's own animation loop (+KFI/+KFF, the camera taken from a
+# #switch on frame_number built from the very camera blocks flypath emits),
+# (b) at one thread (+WT1) and (c) at a thread per core. The three alternate
+# within each run, so that the machine's drift falls on all of them. CPU is
+# user + system time of the command and every child it waited for (for
+# flypath: flypath and all its povray processes). Reports, per size, the
+# issue-12 goals as ratios, min/median/max over the runs:
+#   CPU (a)/(b), wall (a)/(b), wall (a)/CPU-bound limit (a's CPU / cores),
+#   CPU (a)/(c), wall (a)/(c),
+# the raw medians, and an incremental re-render after editing one key.
 #
 # Usage: bench/render_throughput.sh [--flypath BIN] [--sizes "320x240 640x480"]
-#                                   [--work DIR] [--splits]
+#                                   [--runs N] [--work DIR] [--splits]
+#                                   [-- EXTRA FLYPATH RENDER OPTIONS]
+#   --runs N  runs per size (default 3)
 #   --splits  also time `flypath render` for several -j x --threads splits
-#             (how the defaults in src/render/render_runner.h were chosen)
+#             (how the defaults in src/render/render_options.h were chosen)
 # Run it on a quiet machine: other processes distort every number.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,13 +26,17 @@ flypath=build/release/bin/flypath
 sizes="320x240 640x480"
 work=build/bench/render_throughput
 splits=0
+runs=3
+extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --flypath) flypath=$2; shift 2 ;;
     --sizes) sizes=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
     --splits) splits=1; shift ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    --) shift; extra=("$@"); break ;;
+    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
     *) echo "render_throughput: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -53,6 +64,11 @@ timed() {
 }
 
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
+# stats "v1 v2 ...": "min / median / max"
+stats() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{ v[NR] = $1 } END {
+  m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
+  printf "%.2f / %.2f / %.2f", v[1], m, v[NR] }'; }
+median() { stats "$1" | awk -F' / ' '{ print $2 }'; }
 
 # The path: 1 s at 24 fps = 25 frames, six keys around the scene.
 write_path() {  # FILE LAST_KEY_X
@@ -76,11 +92,14 @@ EOF
   echo
   echo "Machine: $cores cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'),"
   echo "$(povray --version 2>&1 | grep -m1 '^POV-Ray'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)."
-  echo "Scene bench/scenes/bench.pov, $frames frames, preview quality (no antialiasing)."
+  echo "Scene bench/scenes/bench.pov, $frames frames, preview quality (no antialiasing), $runs runs;"
+  echo "(a) flypath render ${extra[*]:-(defaults)}, (b) POV-Ray's loop +WT1, (c) POV-Ray's loop +WT$cores."
   echo
-  echo "| size | (a) flypath render | (b) POV-Ray +KFI/+KFF | a/b | CPU-bound limit | a/limit | re-render after one key |"
-  echo "| --- | --- | --- | --- | --- | --- | --- |"
+  echo "| size | ratio | min / median / max | goal |"
+  echo "| --- | --- | --- | --- |"
 } >"$results"
+raw="$work/raw.md"
+: >"$raw"
 
 for size in $sizes; do
   width=${size%x*}
@@ -90,16 +109,7 @@ for size in $sizes; do
   mkdir -p "$dir"
   write_path "$dir/path.yaml" 3
 
-  # (a) flypath render, every frame.
-  timed "$dir/a.log" "$flypath" render "$dir/path.yaml" -o "$dir/a" --size "$size" \
-    --no-assemble --force --progress lines
-  a_wall=$wall
-  tail -n 1 "$dir/a.log" | grep -q "^rendered $frames, skipped 0, failed 0$" || {
-    echo "render_throughput: (a) did not render $frames frames (see $dir/a.log)" >&2; exit 1; }
-  frames_cpu=$(grep -o '"cpu_seconds": [0-9.]*' "$dir/a/manifest.json" | awk '{ s += $2 } END { printf "%.2f", s }')
-  limit=$(awk -v c="$frames_cpu" -v n="$cores" 'BEGIN { printf "%.2f", c / n }')
-
-  # (b) POV-Ray's own loop over the same cameras.
+  # POV-Ray's own loop over the same cameras.
   "$flypath" emit "$dir/path.yaml" -o "$dir/b" --size "$size" >/dev/null
   {
     echo "// The cameras of $dir/b/pov/frame_*.pov in POV-Ray's animation loop."
@@ -115,23 +125,57 @@ for size in $sizes; do
     done
     echo "#end"
   } >"$dir/b/native.pov"
-  mkdir -p "$dir/b/frames"
-  timed "$dir/b.log" env -C "$dir/b" povray -D +Inative.pov +Oframes/native.png +FN \
-    "+W$width" "+H$height" -A "+L$(dirname "$scene")" +KFI0 "+KFF$((frames - 1))" +KI0 +KF1
-  b_wall=$wall
-  b_cpu=$cpu
-  b_frames=$(ls "$dir/b/frames" | grep -c '^native.*\.png$' || true)
-  [ "$b_frames" -eq "$frames" ] || { echo "render_throughput: (b) wrote $b_frames frames (see $dir/b.log)" >&2; exit 1; }
 
-  # Incremental: move the last key, render again without --force.
+  r_cpu_b=(); r_wall_b=(); r_limit=(); r_cpu_c=(); r_wall_c=()
+  a_walls=""; a_cpus=""; b_walls=""; b_cpus=""; c_walls=""; c_cpus=""
+  for ((run = 1; run <= runs; run++)); do
+    # (a) flypath render into a fresh OUTDIR.
+    rm -rf "$dir/a"
+    timed "$dir/a.log" "$flypath" render "$dir/path.yaml" -o "$dir/a" --size "$size" \
+      --no-assemble --progress lines "${extra[@]}"
+    a_wall=$wall a_cpu=$cpu
+    tail -n 1 "$dir/a.log" | grep -q "^rendered $frames, skipped 0, failed 0$" || {
+      echo "render_throughput: (a) did not render $frames frames (see $dir/a.log)" >&2; exit 1; }
+    chunks=$(ls "$dir/a/logs" | grep -c '^chunk_' || true)
+    # (b) and (c): POV-Ray's loop at one thread and at a thread per core.
+    for threads in 1 "$cores"; do
+      rm -rf "$dir/b/frames"
+      mkdir -p "$dir/b/frames"
+      timed "$dir/b.log" env -C "$dir/b" povray -D +Inative.pov +Oframes/native.png +FN \
+        "+W$width" "+H$height" -A "+L$(dirname "$scene")" +KFI0 "+KFF$((frames - 1))" +KI0 +KF1 \
+        "+WT$threads"
+      n=$(ls "$dir/b/frames" | grep -c '^native.*\.png$' || true)
+      [ "$n" -eq "$frames" ] || { echo "render_throughput: POV-Ray's loop wrote $n frames (see $dir/b.log)" >&2; exit 1; }
+      if [ "$threads" = 1 ]; then b_wall=$wall b_cpu=$cpu; else c_wall=$wall c_cpu=$cpu; fi
+    done
+    limit=$(awk -v c="$a_cpu" -v n="$cores" 'BEGIN { printf "%.3f", c / n }')
+    a_walls+=" $a_wall"; a_cpus+=" $a_cpu"; b_walls+=" $b_wall"; b_cpus+=" $b_cpu"
+    c_walls+=" $c_wall"; c_cpus+=" $c_cpu"
+    r_cpu_b+=("$(ratio "$a_cpu" "$b_cpu")"); r_wall_b+=("$(ratio "$a_wall" "$b_wall")")
+    r_limit+=("$(ratio "$a_wall" "$limit")"); r_cpu_c+=("$(ratio "$a_cpu" "$c_cpu")")
+    r_wall_c+=("$(ratio "$a_wall" "$c_wall")")
+    echo "$size run $run: (a) $a_wall s $a_cpu CPU-s ($chunks chunk logs), (b) $b_wall s $b_cpu CPU-s, (c) $c_wall s $c_cpu CPU-s, load $(cut -d' ' -f1 /proc/loadavg)" >&2
+    echo "- $size run $run: (a) $a_wall s, $a_cpu CPU-s, $chunks chunks of several frames; (b) $b_wall s, $b_cpu CPU-s; (c) $c_wall s, $c_cpu CPU-s; load $(cut -d' ' -f1 /proc/loadavg)" >>"$raw"
+  done
+  if [ "$width" -le 320 ]; then goals=("<= 1.3" "<= 0.4" "<= 1.15"); else goals=("<= 1.1" "<= 0.45" "<= 1.1"); fi
+  {
+    echo "| $size | CPU (a) / (b) | $(stats "${r_cpu_b[*]}") | ${goals[0]} |"
+    echo "| $size | wall (a) / (b) | $(stats "${r_wall_b[*]}") | ${goals[1]} |"
+    echo "| $size | wall (a) / CPU-bound limit | $(stats "${r_limit[*]}") | ${goals[2]} |"
+    echo "| $size | CPU (a) / (c) | $(stats "${r_cpu_c[*]}") | |"
+    echo "| $size | wall (a) / (c) | $(stats "${r_wall_c[*]}") | |"
+  } >>"$results"
+  echo "- $size medians: (a) $(median "$a_walls") s, $(median "$a_cpus") CPU-s; (b) $(median "$b_walls") s, $(median "$b_cpus") CPU-s; (c) $(median "$c_walls") s, $(median "$c_cpus") CPU-s" >>"$raw"
+
+  # Incremental: move the last key, render again.
   write_path "$dir/path.yaml" 4
   timed "$dir/incremental.log" "$flypath" render "$dir/path.yaml" -o "$dir/a" --size "$size" \
-    --no-assemble --progress lines
+    --no-assemble --progress lines "${extra[@]}"
   incremental=$(tail -n 1 "$dir/incremental.log")
-
-  echo "| $size | $a_wall s | $b_wall s ($b_cpu CPU-s) | $(ratio "$a_wall" "$b_wall") | $limit s ($frames_cpu CPU-s / $cores) | $(ratio "$a_wall" "$limit") | ${incremental%%,*} of $frames in $wall s |" >>"$results"
-  echo "$size: a $a_wall s, b $b_wall s, limit $limit s, incremental: $incremental in $wall s" >&2
+  echo "- $size re-render after moving one key: ${incremental%%,*} of $frames in $wall s ($cpu CPU-s)" >>"$raw"
+  write_path "$dir/path.yaml" 3
 done
+{ echo; cat "$raw"; } >>"$results"
 
 if [ "$splits" -eq 1 ]; then
   {
