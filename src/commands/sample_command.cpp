@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
-#include <sstream>
 #include <string>
 
 #include "core/exact_number.h"
@@ -57,31 +56,51 @@ const EnumNames<SampleFormat>& sampleFormatNames() {
     return names;
 }
 
-void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
-    out << kSampleCsvHeader << '\n';
-    for (const Pose& p : poses) {
-        const Quat& q = p.orientation;
-        out << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
-            << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
-            << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
-            << '\n';
+SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const CameraPath& path)
+    : out_(out), format_(format) {
+    if (format_ == SampleFormat::Csv) {
+        out_ << kSampleCsvHeader << '\n';
+        return;
     }
+    out_ << "{\n  \"path\": " << jsonString(path.file.string())
+         << ",\n  \"orientation\": " << jsonString(std::string(toString(path.orientation)))
+         << ",\n  \"fps\": " << number(path.fps) << ",\n  \"frames\": [";
+}
+
+void SampleWriter::row(const Pose& p) {
+    const Quat& q = p.orientation;
+    if (format_ == SampleFormat::Csv) {
+        out_ << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
+             << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
+             << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
+             << '\n';
+        return;
+    }
+    out_ << (rows_ == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
+         << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x) << ", "
+         << number(p.position.y) << ", " << number(p.position.z) << "], \"quaternion\": ["
+         << number(q.w) << ", " << number(q.x) << ", " << number(q.y) << ", " << number(q.z)
+         << "], \"fov\": " << number(p.fov) << "}";
+    ++rows_;
+}
+
+void SampleWriter::end() {
+    if (format_ == SampleFormat::Json)
+        out_ << "\n  ]\n}\n";
+}
+
+void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
+    SampleWriter writer(out, SampleFormat::Csv, CameraPath());
+    for (const Pose& p : poses)
+        writer.row(p);
+    writer.end();
 }
 
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses) {
-    out << "{\n  \"path\": " << jsonString(path.file.string())
-        << ",\n  \"orientation\": " << jsonString(std::string(toString(path.orientation)))
-        << ",\n  \"fps\": " << number(path.fps) << ",\n  \"frames\": [";
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        const Pose& p = poses[i];
-        const Quat& q = p.orientation;
-        out << (i == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
-            << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x)
-            << ", " << number(p.position.y) << ", " << number(p.position.z)
-            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", " << number(q.y)
-            << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
-    }
-    out << "\n  ]\n}\n";
+    SampleWriter writer(out, SampleFormat::Json, path);
+    for (const Pose& p : poses)
+        writer.row(p);
+    writer.end();
 }
 
 int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err) {
@@ -108,16 +127,12 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
             return static_cast<int>(ExitCode::BadInput);
         }
     }
-    const std::vector<Pose> poses = sampleTrack(path, path.orientation);
-    // Everything is computed before anything is written.
-    std::ostringstream text;
-    if (options.format == SampleFormat::Json) {
-        writeSamplesJson(text, path, poses);
-    } else {
-        writeSamplesCsv(text, poses);
-    }
+    // The path is valid: rows are written as they are sampled, one pose in
+    // memory at a time (a 100,000-key path has millions of frames).
     printDiagnostics(err, warnings);
-    out << text.str();
+    SampleWriter writer(out, options.format, path);
+    forEachSample(path, path.orientation, [&](const Pose& pose) { writer.row(pose); });
+    writer.end();
     out.flush();
     return static_cast<int>(ExitCode::Ok);
 }

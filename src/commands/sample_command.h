@@ -1,6 +1,7 @@
 #pragma once
 /// `flypath sample`: the pose of every frame, as CSV or JSON.
 
+#include <cstddef>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -24,6 +25,21 @@ struct SampleOptions {
 
 /// The CSV header, a contract read by scripts: keep it exactly as it is.
 inline constexpr const char* kSampleCsvHeader = "frame,time,px,py,pz,qw,qx,qy,qz,fov";
+
+/// Writes `sample`'s output a row at a time: the CSV header or the JSON
+/// opening on construction, then row() per pose, then end().
+class SampleWriter {
+  public:
+    SampleWriter(std::ostream& out, SampleFormat format, const CameraPath& path);
+    /// Throws NonFiniteOutput (core/exact_number.h) for a non-finite number.
+    void row(const Pose& pose);
+    void end();
+
+  private:
+    std::ostream& out_;
+    SampleFormat format_;
+    std::size_t rows_ = 0;
+};
 
 /// One row per pose, numbers with 17 significant digits (%.17g, -0 written 0).
 void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses);

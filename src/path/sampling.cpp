@@ -226,34 +226,52 @@ double PathSampler::segmentLength(std::size_t segment) const {
     return impl_->arcLength->segmentLength(segment);
 }
 
-void alignOutputSigns(std::vector<Pose>& poses) {
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        Quat& q = poses[i].orientation;
-        bool flip = false;
-        if (i == 0) {
-            const double components[4] = {q.w, q.x, q.y, q.z};
-            for (double c : components) {
-                if (c != 0.0) {
-                    flip = c < 0.0;
-                    break;
-                }
+namespace {
+
+/// The output sign convention for one quaternion: the first one's first
+/// non-zero component positive, every later one in its predecessor's
+/// hemisphere.
+void alignSign(Quat& q, const Quat* previous) {
+    bool flip = false;
+    if (!previous) {
+        const double components[4] = {q.w, q.x, q.y, q.z};
+        for (double c : components) {
+            if (c != 0.0) {
+                flip = c < 0.0;
+                break;
             }
-        } else {
-            flip = dot(poses[i - 1].orientation, q) < 0.0;
         }
-        if (flip)
-            q = -q;
+    } else {
+        flip = dot(*previous, q) < 0.0;
+    }
+    if (flip)
+        q = -q;
+}
+
+}  // namespace
+
+void alignOutputSigns(std::vector<Pose>& poses) {
+    for (std::size_t i = 0; i < poses.size(); ++i)
+        alignSign(poses[i].orientation, i == 0 ? nullptr : &poses[i - 1].orientation);
+}
+
+void forEachSample(const CameraPath& path, OrientationMode mode,
+                   const std::function<void(const Pose&)>& each) {
+    const PathSampler sampler(path, mode);
+    const int n = sampler.frameCount();
+    Quat previous;
+    for (int i = 0; i < n; ++i) {
+        Pose pose = sampler.pose(i);
+        alignSign(pose.orientation, i == 0 ? nullptr : &previous);
+        previous = pose.orientation;
+        each(pose);
     }
 }
 
 std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode) {
-    const PathSampler sampler(path, mode);
     std::vector<Pose> poses;
-    const int n = sampler.frameCount();
-    poses.reserve(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i)
-        poses.push_back(sampler.pose(i));
-    alignOutputSigns(poses);
+    poses.reserve(static_cast<std::size_t>(frameCount(path)));
+    forEachSample(path, mode, [&](const Pose& pose) { poses.push_back(pose); });
     return poses;
 }
 

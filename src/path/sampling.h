@@ -2,6 +2,7 @@
 /// Sampling a validated path into per-frame poses.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -73,5 +74,10 @@ std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode);
 
 /// Applies sampleTrack's sign convention to a sequence of poses.
 void alignOutputSigns(std::vector<Pose>& poses);
+
+/// sampleTrack's poses one at a time, in frame order, to `each`: memory does
+/// not grow with the number of frames (`flypath sample` streams its rows).
+void forEachSample(const CameraPath& path, OrientationMode mode,
+                   const std::function<void(const Pose&)>& each);
 
 }  // namespace flypath
