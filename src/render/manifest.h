@@ -30,8 +30,10 @@ class UnknownManifestVersion : public Error {
 
 /// What the manifest remembers about one finished frame.
 struct ManifestEntry {
-    std::string hash;         ///< ContentHash hex of the frame's inputs
-    double cpuSeconds = 0.0;  ///< povray's CPU time for the frame (informational)
+    std::string hash;  ///< ContentHash hex of the frame's inputs
+    /// The renderer process's CPU from the previous frame's close (or its start) to
+    /// this frame's close (informational; the chunk rule's measured frame cost).
+    double cpuSeconds = 0.0;
 };
 
 class RenderManifest {
