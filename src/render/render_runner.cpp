@@ -336,7 +336,8 @@ class RenderRunner::Session {
             request.threads = std::max(request.threads, cores_);
         for (const size_t index : chunk) {
             const FrameJob& job = jobs_[index];
-            request.frames.push_back({job.frame, job.time, OutputLayout().scene(job.frame)});
+            request.frames.push_back(
+                {job.frame, job.time, backend_.sceneFile(OutputLayout(), job.frame)});
             std::error_code ec;
             // A log of an earlier run may be a hard link to its chunk's log:
             // unlink it, never truncate it.
