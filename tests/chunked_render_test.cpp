@@ -229,3 +229,46 @@ TEST_CASE("the automatic chunk size fills every process slot and stops where sta
     CHECK(automaticChunkFrames(100, 8, {3.4, 3.4}, 0.0) == 13);
     CHECK(automaticChunkFrames(1, 8, {3.4, 3.4}, 0.0) == 1);
 }
+
+TEST_CASE("SIGTERM in the middle of a chunk keeps its finished frames, and the run resumes",
+          "[render][chunk][povray]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const fs::path dir = test::freshOutputDir("chunk_interrupted");
+    constexpr int kFrames = 12;
+    const std::vector<FrameJob> jobs = tinyJobs(kFrames);
+    const RenderRunner chunked({tinyScene(), 64, 48}, chunkOptions(kFrames));
+    std::ostringstream out;
+    std::ostringstream err;
+    RenderReport report;
+    // The signal goes to this process, as a user's kill would (see
+    // render_runner_test.cpp on why the render runs on a thread).
+    std::thread renderer([&] { report = chunked.run(jobs, dir, out, err); });
+    bool sent = false;
+    for (int i = 0; i < 2000 && !sent; ++i) {
+        std::error_code ec;
+        if (fs::exists(dir / "frames" / "frame_0001.png", ec) &&
+            !fs::exists(dir / "frames" / "frame_0011.png", ec)) {
+            ::kill(::getpid(), SIGTERM);
+            sent = true;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    renderer.join();
+    REQUIRE(sent);
+    CHECK(report.interrupted);
+    const int kept = report.rendered;
+    CHECK(kept >= 2);
+    CHECK(kept < kFrames);
+    for (int frame = 0; frame < kFrames; ++frame) {
+        const bool done =
+            report.frames[static_cast<size_t>(frame)].outcome == FrameOutcome::Rendered;
+        CHECK(done == (frame < kept));  // a prefix of the chunk
+        CHECK(fs::exists(dir / "frames" / (frameStem(frame) + ".png")) == done);
+    }
+    CHECK(RenderManifest::load(manifestFile(dir)).frames().size() == static_cast<size_t>(kept));
+    CHECK(temporaries(dir).empty());
+
+    const RenderReport resumed = chunked.run(jobs, dir, out, err);
+    CHECK(resumed.summaryLine() == "rendered " + std::to_string(kFrames - kept) + ", skipped " +
+                                       std::to_string(kept) + ", failed 0");
+}
