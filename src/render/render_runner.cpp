@@ -388,7 +388,9 @@ class RenderRunner::Session {
         fds.push_back({signals_.fd(), POLLIN, 0});
         if (closedFiles_->fd() >= 0)
             fds.push_back({closedFiles_->fd(), POLLIN, 0});
-        bool pollable = closedFiles_->fd() >= 0;
+        // Without inotify, frames are accepted when their process exits
+        // (finishChunk); only a kernel without pidfds needs polling.
+        bool pollable = true;
         Clock::time_point wakeUp =
             Clock::now() +
             std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
