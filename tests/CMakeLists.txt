@@ -19,11 +19,13 @@ add_executable(flypath_tests
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp
+    pose_match_test.cpp
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
+    failure_policy_test.cpp
     povray_log_test.cpp
     frame_sequence_test.cpp
     contact_sheet_test.cpp
@@ -55,6 +57,7 @@ include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
+include(cli_compare.cmake)
 include(layers.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because

@@ -18,3 +18,13 @@ add_test(NAME cli_render_bad_frames_message
                  -o ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render/bad_frames --frames 5-2)
 set_tests_properties(cli_render_bad_frames_message PROPERTIES
     PASS_REGULAR_EXPRESSION "--frames '5-2': '5-2' ends before it starts")
+
+# A scene failing every frame alike stops the run (render/failure_policy.h).
+foreach(case stops keep-going)
+    add_test(NAME cli_render_scene_failure_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_failure_test.sh ${case}
+                     $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/cli_failure)
+    set_tests_properties(cli_render_scene_failure_${case} PROPERTIES
+        SKIP_RETURN_CODE 77 LABELS "render")
+endforeach()

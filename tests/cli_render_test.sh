@@ -80,7 +80,7 @@ syntax-error)
   grep -q "frame 0 failed: povray exit code" "$out/err.txt" || fail "no failure line: $(cat "$out/err.txt")"
   grep -q "broken.pov' line 5" "$out/err.txt" || fail "no scene line in: $(cat "$out/err.txt")"
   grep -q "logs/frame_0000.log" "$out/err.txt" || fail "no log named in: $(cat "$out/err.txt")"
-  grep -q "2 frames failed: 0,1" "$out/err.txt" || fail "no list of failed frames"
+  grep -q "2 frames failed: 0-1 (rerun with --frames 0-1 after fixing)" "$out/err.txt" || fail "no list of failed frames"
   [ -f "$out/b/logs/frame_0000.log" ] || fail "no log"
   ;;
 emit)

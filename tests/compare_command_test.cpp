@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "image/gif_writer.h"
 #include "image/video_writer.h"
 #include "image_test_support.h"
+#include "pov/scene_writer.h"
 #include "report/motion_report.h"
 #include "rotation/quaternion.h"
 
@@ -33,13 +35,21 @@ struct FakeRenderer {
     int calls = 0;
     int failFrame = -1;
     std::vector<std::vector<std::filesystem::path>> reuseSeen;
+    std::vector<std::vector<Pose>> posesSeen;
+    std::vector<std::vector<int>> framesSeen;
 
     ModeRenderOutcome operator()(const ModeRenderRequest& request, std::ostream&, std::ostream&) {
         ++calls;
         reuseSeen.push_back(request.reuseFrom);
+        posesSeen.push_back(*request.poses);
+        framesSeen.push_back(request.frames);
         ModeRenderOutcome outcome;
         std::filesystem::create_directories(request.outDir / "frames");
         for (const Pose& pose : *request.poses) {
+            if (!request.frames.empty() && std::find(request.frames.begin(), request.frames.end(),
+                                                     pose.frame) == request.frames.end()) {
+                continue;
+            }
             if (pose.frame == failFrame) {
                 ++outcome.failed;
                 continue;
@@ -221,4 +231,61 @@ TEST_CASE("compare renders each mode once through the runner, reusing identical 
     CHECK(outcomes[0].rendered == 0);
     CHECK(outcomes[1].rendered == 0);
     CHECK(outcomes[1].skipped == 9);
+}
+
+TEST_CASE("compare --frames renders and composes only the selected frames", "[compare]") {
+    const auto dir = test::freshOutputDir("compare_frames");
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
+    options.frames = "2-6x2";
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+    REQUIRE(fake.framesSeen.size() == 2);
+    CHECK(fake.framesSeen[0] == std::vector<int>{2, 4, 6});
+    CHECK(fake.framesSeen[1] == std::vector<int>{2, 4, 6});
+    const auto sideBySide = scanFrames(options.outDir / CompareFiles::sideBySideDir);
+    REQUIRE(sideBySide.size() == 3);
+    CHECK(sideBySide[0].number == 2);
+    CHECK(sideBySide[2].number == 6);
+    CHECK(inspectGif(options.outDir / CompareFiles::gif).frameCount == 3);
+    // The motion report still covers all 9 frames (one row per frame and mode).
+    std::ifstream motion(options.outDir / "report" / ReportFiles::motionCsv);
+    int rows = -1;
+    for (std::string line; std::getline(motion, line);)
+        ++rows;
+    CHECK(rows == 9 * 2);
+
+    // A selection outside the path is bad input before anything renders.
+    options.frames = "0-9";
+    FakeRenderer none;
+    CHECK_THROWS_WITH(runCompare(options, std::ref(none), out, err),
+                      Catch::Contains("out of range"));
+    CHECK(none.calls == 0);
+}
+
+TEST_CASE("compare gives a camera that an earlier mode shares that mode's pose exactly",
+          "[compare]") {
+    // compare_tiny.yaml has two keys: squad and slerp trace the same curve and
+    // differ by rounding only; euler leaves it between the keys.
+    const auto dir = test::freshOutputDir("compare_same_pose");
+    const CompareOptions options = tinyOptions(dir, {"squad", "euler", "slerp"});
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+    REQUIRE(fake.posesSeen.size() == 3);
+    const std::vector<Pose>& squad = fake.posesSeen[0];
+    const std::vector<Pose>& euler = fake.posesSeen[1];
+    const std::vector<Pose>& slerp = fake.posesSeen[2];
+    REQUIRE(squad.size() == 9);
+    const auto scene = [](const Pose& pose) { return frameSceneText(pose, "scene.pov", 32, 24); };
+    int differentFromSquad = 0;
+    for (std::size_t i = 0; i < squad.size(); ++i) {
+        INFO("frame " << i);
+        // The same scene text, hence the same content hash: rendered once.
+        CHECK(scene(slerp[i]) == scene(squad[i]));
+        if (scene(euler[i]) != scene(squad[i]))
+            ++differentFromSquad;
+    }
+    // Between the keys euler looks elsewhere and keeps its own pose.
+    CHECK(differentFromSquad >= 5);
 }

@@ -85,3 +85,13 @@ TEST_CASE("parseImageSize allows at most 2147483647 pixels, POV-Ray's int", "[re
     CHECK(width == 46340);
     CHECK(height == 46340);
 }
+
+TEST_CASE("frame lists become ranges and a --frames spec that selects them again", "[render]") {
+    const std::vector<int> frames{0, 1, 2, 5, 7, 8, 96};
+    const std::vector<FrameRange> ranges = frameRanges(frames);
+    CHECK(ranges == std::vector<FrameRange>{{0, 2}, {5, 5}, {7, 8}, {96, 96}});
+    CHECK(frameSpecText(ranges) == "0-2,5,7-8,96");
+    CHECK(parseFrameSpec(frameSpecText(ranges), 97) == frames);
+    CHECK(frameSpecText(frameRanges(allFrames(97))) == "0-96");
+    CHECK(frameRanges({}).empty());
+}

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/enum_names.h"
+#include "render/render_options.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath::cli {
@@ -63,6 +64,21 @@ std::vector<std::string> splitCommaSeparated(const std::string& text);
 /// addChoiceOption. Sets `mode` only when the flag is given.
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,
                                   const std::string& help);
+
+/// The render options `render` and `compare` share, declared once so that
+/// their help and checks agree.
+/// `--progress auto|bar|lines|none`; auto (unset) is a bar on a terminal, else lines.
+CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress);
+/// `--threads N`: render threads per povray process.
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads);
+/// `--timeout S`: seconds one attempt of a frame may take (0: no limit).
+CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds);
+/// `--povray PROGRAM`: a name on PATH or a path.
+CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program);
+/// `--keep-going`: render every frame even when the first ones fail alike in the scene.
+CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
+/// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
+CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 
 void addSampleCommand(CLI::App& app, CommandRunner& run);
 void addCheckCommand(CLI::App& app, CommandRunner& run);

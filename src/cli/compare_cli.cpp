@@ -28,6 +28,7 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     // One text split here rather than CLI11's delimiter, which drops empty
     // items ("squad,,euler") and lets "--modes ," take the next option.
     auto modes = std::make_shared<std::string>("squad,euler");
+    auto progress = std::make_shared<std::optional<ProgressStyle>>();
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("--modes", *modes,
@@ -52,17 +53,25 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     addChoiceOption(*cmd, "--quality", render->quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_flag("--force", render->force, "Render every frame, changed or not");
+    addFramesOption(*cmd, options->frames,
+                    "Frames to render and compose side by side (the motion report covers all)");
+    addProgressOption(*cmd, *progress);
+    addThreadsOption(*cmd, render->threadsPerProcess);
+    addTimeoutOption(*cmd, render->frameTimeoutSeconds);
+    addPovrayOption(*cmd, render->povray);
+    addKeepGoingFlag(*cmd, render->keepGoing);
 
-    cmd->callback([&run, options, render, size, modes] {
+    cmd->callback([&run, options, render, size, modes, progress] {
         options->modes = splitCommaSeparated(*modes);
-        run = [options, render, size]() -> int {
+        run = [options, render, size, progress]() -> int {
             if (!size->empty()) {
                 int width = 0, height = 0;
                 parseImageSize(*size, width, height);
                 render->width = width;
                 render->height = height;
             }
-            render->progress = ::isatty(STDOUT_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
+            render->progress = progress->value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
+                                                                          : ProgressStyle::Lines);
             return imageModule().runCompare(*options, runnerRenderer(*render), std::cout,
                                             std::cerr);
         };

@@ -112,4 +112,54 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
     return addChoiceOption(cmd, "--orientation", mode, orientationModeNames(), help);
 }
 
+namespace {
+
+/// `--progress`: no value (auto) lets the command pick a bar on a terminal, else lines.
+const EnumNames<std::optional<ProgressStyle>>& progressNames() {
+    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
+                                                               {ProgressStyle::Bar, "bar"},
+                                                               {ProgressStyle::Lines, "lines"},
+                                                               {ProgressStyle::Quiet, "none"}};
+    return names;
+}
+
+}  // namespace
+
+CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress) {
+    return addChoiceOption(
+        cmd, "--progress", progress, progressNames(),
+        "auto (a bar on a terminal, else one line per frame), bar, lines or none");
+}
+
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
+    return cmd.add_option("--threads", threads, "Render threads per povray process (+WT)")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+}
+
+CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds) {
+    return cmd
+        .add_option("--timeout", seconds,
+                    "Seconds one frame may take before it is stopped (0: no limit)")
+        ->check(secondsUpTo(1e6))
+        ->capture_default_str();
+}
+
+CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program) {
+    return cmd.add_option("--povray", program, "The povray program: a name on PATH or a path")
+        ->capture_default_str();
+}
+
+CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing) {
+    return cmd.add_flag("--keep-going", keepGoing,
+                        "Render every frame even when the first ones all fail with the same error "
+                        "in the scene (by default the run stops after 3 and reports it once)");
+}
+
+CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what) {
+    return cmd
+        .add_option("--frames", spec, what + ", 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
+        ->check(nonEmptyText());
+}
+
 }  // namespace flypath::cli

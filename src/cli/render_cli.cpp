@@ -6,18 +6,6 @@
 #include "render/povray.h"
 
 namespace flypath::cli {
-namespace {
-
-/// `--progress`: no value (auto) lets runRender pick a bar on a terminal, else lines.
-const EnumNames<std::optional<ProgressStyle>>& progressNames() {
-    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
-                                                               {ProgressStyle::Bar, "bar"},
-                                                               {ProgressStyle::Lines, "lines"},
-                                                               {ProgressStyle::Quiet, "none"}};
-    return names;
-}
-
-}  // namespace
 
 void addRenderCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand(
@@ -36,28 +24,18 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "idles while it polls);\none that has written its frame and only shuts down "
                     "does not count")
         ->check(wholeNumberFrom(0));
-    cmd->add_option("--threads", options->render.threadsPerProcess,
-                    "Render threads per povray process (+WT)")
-        ->check(wholeNumberFrom(1))
-        ->capture_default_str();
-    cmd->add_option("--frames", options->frames,
-                    "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
-        ->check(nonEmptyText());
+    addThreadsOption(*cmd, options->render.threadsPerProcess);
+    addFramesOption(*cmd, options->frames, "Frames to render");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_flag("--force", options->render.force, "Render every frame, changed or not");
     cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
-    cmd->add_option("--timeout", options->render.frameTimeoutSeconds,
-                    "Seconds one frame may take before it is stopped (0: no limit)")
-        ->check(secondsUpTo(1e6))
-        ->capture_default_str();
-    addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
-                    "auto (a bar on a terminal, else one line per frame), bar, lines or none");
+    addKeepGoingFlag(*cmd, options->render.keepGoing);
+    addTimeoutOption(*cmd, options->render.frameTimeoutSeconds);
+    addProgressOption(*cmd, options->progress);
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
-    cmd->add_option("--povray", options->render.povray,
-                    "The povray program: a name on PATH or a path")
-        ->capture_default_str();
+    addPovrayOption(*cmd, options->render.povray);
 
     cmd->callback([&run, options, noAssemble] {
         run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {

@@ -7,8 +7,10 @@
 #include "image/comparison_sequence.h"
 #include "image/frame_sequence.h"
 #include "path/path_file.h"
+#include "path/pose_match.h"
 #include "path/sampling.h"
 #include "path/suggest.h"
+#include "render/frame_spec.h"
 #include "render/output_layout.h"
 #include "report/motion_report.h"
 #include "report/path_motion.h"
@@ -55,6 +57,11 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     // The report needs only the sampled poses: it comes first and stands even
     // when rendering fails.
     const MotionReport report = measurePathMotion(path, modes);
+    // A bad --frames is bad input before anything is written.
+    const std::vector<int> selected =
+        options.frames.empty()
+            ? report.frames
+            : parseFrameSpec(options.frames, static_cast<int>(report.frames.size()));
     const std::vector<ModeSummary> summary = writeMotionReport(report, reportDir);
     out << "wrote the motion report to " << reportDir.string() << '\n';
     const std::string table = formatSummaryTable(summary);
@@ -65,15 +72,22 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
 
     std::vector<ComparedMode> compared;
     std::vector<fs::path> earlier;
+    std::vector<std::vector<Pose>> earlierPoses;
     for (OrientationMode mode : modes) {
         const std::string name(toString(mode));
-        const std::vector<Pose> poses = sampleTrack(path, mode);
+        std::vector<Pose> poses = sampleTrack(path, mode);
+        // A camera an earlier mode has at the same frame (within a tolerance far
+        // below a pixel) is given that mode's pose exactly: the same scene text,
+        // so the runner links the earlier frame instead of rendering it again.
+        shareSamePoses(poses, earlierPoses);
         ModeRenderRequest request;
         request.path = &path;
         request.mode = mode;
         request.poses = &poses;
         request.outDir = outDir / name;
         request.reuseFrom = earlier;
+        if (!options.frames.empty())
+            request.frames = selected;
         out << "== " << name << " -> " << request.outDir.string() << '\n';
         const ModeRenderOutcome outcome = render(request, out, err);
         out << name << ": rendered " << outcome.rendered << ", reused from an earlier mode "
@@ -89,8 +103,12 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         }
         compared.push_back({name, OutputLayout(request.outDir).framesDir()});
         earlier.push_back(request.outDir);
+        earlierPoses.push_back(std::move(poses));
     }
 
+    std::vector<double> selectedTimes;
+    for (int frame : selected)
+        selectedTimes.push_back(report.times[static_cast<std::size_t>(frame)]);
     SequenceOutputs outputs;
     outputs.fps = path.fps;
     outputs.startTime = report.times.front();
@@ -100,10 +118,10 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         outputs.mp4 = outDir / CompareFiles::mp4;
     outputs.sheetOptions = options.sheetOptions;
     const ComparisonResult result = writeComparisonSequence(
-        compared, report.frames, report.times, outDir / CompareFiles::sideBySideDir, outputs, err);
+        compared, selected, selectedTimes, outDir / CompareFiles::sideBySideDir, outputs, err);
     writeDifferenceCsv(result, compared.front().name, reportDir / CompareFiles::imageDifferenceCsv);
 
-    out << "wrote " << report.frames.size() << " side-by-side frames to "
+    out << "wrote " << selected.size() << " side-by-side frames to "
         << (outDir / CompareFiles::sideBySideDir).string() << '\n';
     if (result.sequence.gif)
         out << "wrote " << outputs.gif->string() << '\n';

@@ -44,6 +44,8 @@ struct ModeRenderRequest {
     const std::vector<Pose>* poses = nullptr;
     std::filesystem::path outDir;
     std::vector<std::filesystem::path> reuseFrom;
+    /// The frames to render, by Pose::frame, sorted; empty: every pose.
+    std::vector<int> frames;
 };
 
 struct ModeRenderOutcome {
@@ -63,7 +65,10 @@ struct CompareOptions {
     std::filesystem::path pathFile;
     std::vector<std::string> modes;  ///< at least two, distinct; the first is the reference
     std::filesystem::path outDir;    ///< empty: out/<path file's stem>-compare
-    bool noRender = false;           ///< the report only, from sampled poses
+    /// `--frames` spec: the frames rendered and composed side by side (the
+    /// motion report always covers every frame); empty: all.
+    std::string frames;
+    bool noRender = false;  ///< the report only, from sampled poses
     bool noMp4 = false;
     /// Side-by-side frames are wide: fewer, larger thumbnails than `assemble`'s.
     ContactSheetOptions sheetOptions = compareSheetOptions();

@@ -10,7 +10,7 @@ ModeRenderer runnerRenderer(const RenderOptions& options) {
         RenderOptions render = options;
         if (!render.frameCheck)
             render.frameCheck = imageModuleFrameCheck();
-        render.frames.clear();
+        render.frames = request.frames;
         render.reuseFrom = request.reuseFrom;
         const RenderReport report =
             renderPath(*request.path, *request.poses, request.outDir, render, out, err);

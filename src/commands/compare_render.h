@@ -11,7 +11,7 @@ namespace flypath {
 /// frame with the same content hash (same pose, same scene text) is linked,
 /// not rendered again. `options` supplies jobs, size, quality, force and
 /// progress (and the frame check: imageModuleFrameCheck() when it has none);
-/// its frames and reuseFrom are set per mode.
+/// its frames and reuseFrom are the request's.
 ModeRenderer runnerRenderer(const RenderOptions& options);
 
 }  // namespace flypath

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <ostream>
 
 #include "commands/assemble_command.h"
@@ -38,16 +39,15 @@ ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std
     }
 }
 
-std::string frameList(const RenderReport& report) {
-    std::string list;
+/// The frames of `report` with `outcome`, as ranges.
+std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outcome) {
+    std::vector<int> frames;
     for (const FrameResult& r : report.frames) {
-        if (r.outcome != FrameOutcome::Failed)
-            continue;
-        if (!list.empty())
-            list += ",";
-        list += std::to_string(r.frame);
+        if (r.outcome == outcome)
+            frames.push_back(r.frame);
     }
-    return list;
+    std::sort(frames.begin(), frames.end());
+    return frameRanges(frames);
 }
 
 }  // namespace
@@ -93,9 +93,15 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {
+        const std::vector<FrameRange> failed = framesWith(report, FrameOutcome::Failed);
         err << "flypath: " << report.failed << (report.failed == 1 ? " frame" : " frames")
-            << " failed: " << frameList(report) << " (rerun with --frames " << frameList(report)
-            << " after fixing)\n";
+            << " failed: " << describeFrameRanges(failed, 20) << " (rerun with --frames "
+            << frameSpecText(failed) << " after fixing)\n";
+        const std::vector<FrameRange> notRun = framesWith(report, FrameOutcome::NotRun);
+        if (!notRun.empty() && !report.interrupted) {
+            err << "flypath: " << countFrames(notRun)
+                << " not rendered: " << describeFrameRanges(notRun, 20) << '\n';
+        }
     }
     ExitCode code = report.exitCode();
     if (options.assemble && code == ExitCode::Ok) {

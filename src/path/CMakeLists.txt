@@ -5,6 +5,7 @@ target_sources(flypath_core PRIVATE
     position_curve.cpp
     arc_length.cpp
     path_report.cpp
+    pose_match.cpp
     sampling.cpp
     suggest.cpp
     yaml_documents.cpp

@@ -69,6 +69,28 @@ std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size
     return text;
 }
 
+std::vector<FrameRange> frameRanges(const std::vector<int>& frames) {
+    std::vector<FrameRange> ranges;
+    for (const int frame : frames) {
+        if (!ranges.empty() && ranges.back().last + 1 == frame)
+            ranges.back().last = frame;
+        else
+            ranges.push_back({frame, frame});
+    }
+    return ranges;
+}
+
+std::string frameSpecText(const std::vector<FrameRange>& ranges) {
+    std::string text;
+    for (const FrameRange& r : ranges) {
+        text += text.empty() ? "" : ",";
+        text += std::to_string(r.first);
+        if (r.last != r.first)
+            text += "-" + std::to_string(r.last);
+    }
+    return text;
+}
+
 std::vector<int> allFrames(int frameCount) {
     std::vector<int> frames(static_cast<size_t>(std::max(frameCount, 0)));
     for (size_t i = 0; i < frames.size(); ++i)

@@ -33,6 +33,13 @@ long long countFrames(const std::vector<FrameRange>& ranges);
 /// `3-7, 12, 20-99`: at most `maxShown` ranges, then `, ...`.
 std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size_t maxShown);
 
+/// Runs of consecutive numbers in `frames` (sorted, no duplicates): 0,1,2,5 ->
+/// 0-2, 5.
+std::vector<FrameRange> frameRanges(const std::vector<int>& frames);
+
+/// `0-2,5`: the ranges as a `--frames` spec that selects exactly them.
+std::string frameSpecText(const std::vector<FrameRange>& ranges);
+
 /// Every frame 0 .. frameCount-1.
 std::vector<int> allFrames(int frameCount);
 

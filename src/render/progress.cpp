@@ -12,6 +12,11 @@ RenderProgress::RenderProgress(ProgressStyle style, std::ostream& out, std::ostr
 
 std::string describeFailure(const FrameResult& r) {
     std::string text = "flypath: frame " + std::to_string(r.frame) + " failed: " + r.failure;
+    if (r.sameErrorAsFrame >= 0) {
+        // One block per distinct error: a broken scene fails every frame alike.
+        return text + " (log: " + r.log.string() + "), the same error as frame " +
+               std::to_string(r.sameErrorAsFrame) + "\n";
+    }
     if (!r.log.empty())
         text += " (log: " + r.log.string() + ")";
     text += "\n";

@@ -40,8 +40,11 @@ struct RenderOptions {
     /// Overrides the path's width and height (`--size WxH`).
     std::optional<int> width;
     std::optional<int> height;
-    bool force = false;                  ///< render every selected frame, hashes or not
-    bool failFast = false;               ///< start no new frame after the first failure
+    bool force = false;     ///< render every selected frame, hashes or not
+    bool failFast = false;  ///< start no new frame after the first failure
+    /// Render every frame even when the first ones all fail with the same
+    /// scene error (`--keep-going`; render/failure_policy.h stops such runs).
+    bool keepGoing = false;
     double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;

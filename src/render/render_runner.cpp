@@ -16,6 +16,7 @@
 #include "pov/scene_dependencies.h"
 #include "render/closed_file_watch.h"
 #include "render/content_hash.h"
+#include "render/failure_policy.h"
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
@@ -263,8 +264,10 @@ class RenderRunner::Session {
                     checkLater(frame);
                 exited_.clear();
             }
-            if (stopStarting_ && options_.failFast)
-                stopAll();  // --fail-fast: frames still rendering are stopped, not awaited
+            // --fail-fast, or a scene that fails every frame: frames still
+            // rendering are stopped, not awaited.
+            if (stopStarting_ && (options_.failFast || failurePolicy_.stopped()))
+                stopAll();
             commitPending(false);
             progress_.tick();
         }
@@ -316,7 +319,7 @@ class RenderRunner::Session {
                                 layout_.imageTemporary(job.frame), Clock::now(),
                                 Clock::time_point{}, false});
         } catch (const Error& e) {
-            fail(result, e.what());
+            fail(result, e.what(), false);
         }
     }
 
@@ -403,7 +406,7 @@ class RenderRunner::Session {
             fs::remove(frame.temporary, ec);
             char limit[32];
             std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
-            fail(result, std::string("timed out after ") + limit + " s (--timeout)");
+            fail(result, std::string("timed out after ") + limit + " s (--timeout)", false);
         }
     }
 
@@ -475,11 +478,12 @@ class RenderRunner::Session {
             fs::rename(frame.temporary, result.image, ec);
             if (ec) {
                 fs::remove(frame.temporary, ec);
-                fail(result, "cannot move the frame into '" + result.image.string() + "'");
+                fail(result, "cannot move the frame into '" + result.image.string() + "'", false);
                 return;
             }
             pending_[result.frame] = {result.hash, status.cpuSeconds};
             result.outcome = FrameOutcome::Rendered;
+            failurePolicy_.frameSucceeded();
             progress_.frameDone(result);
             return;
         }
@@ -506,20 +510,27 @@ class RenderRunner::Session {
         result.errorLines = errorLinesFromLog(log, outDir_);
         const std::string refusal = povrayIoRefusal(log);
         if (!refusal.empty()) {
-            fail(result, refusal);
+            fail(result, refusal, true);
             return;
         }
         if (result.errorLines.empty()) {
             for (const std::string& line : lastLogLines(log))
                 result.errorLines.push_back("log ends: " + line);
         }
-        fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
+        fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""), povrayBlamesScene(log));
     }
 
-    void fail(FrameResult& result, std::string why) {
+    void fail(FrameResult& result, std::string why, bool sceneError) {
         result.outcome = FrameOutcome::Failed;
         result.failure = std::move(why);
+        const FailureVerdict verdict =
+            failurePolicy_.frameFailed(result.frame, sceneError, result.errorLines);
+        result.sameErrorAsFrame = verdict.sameAsFrame;
         progress_.frameDone(result);
+        if (verdict.stopRun) {
+            err_ << failurePolicyStopMessage(failurePolicy_) << '\n';
+            stopStarting_ = true;
+        }
         if (options_.failFast)
             stopStarting_ = true;
     }
@@ -603,6 +614,7 @@ class RenderRunner::Session {
     const Clock::time_point start_ = Clock::now();
     InterruptSignals signals_;
     RenderProgress progress_;
+    FailurePolicy failurePolicy_{options_.keepGoing};
     const int cores_;
     const int maxJobs_;
     RenderReport report_;

@@ -57,6 +57,9 @@ struct FrameResult {
     double wallSeconds = 0.0;             ///< of the last attempt
     std::string failure;                  ///< why it failed, in words (Failed only)
     std::vector<std::string> errorLines;  ///< POV-Ray's first error messages
+    /// An earlier frame of the run failed with the same error lines (printed
+    /// once, there); -1 otherwise (render/failure_policy.h).
+    int sameErrorAsFrame = -1;
     /// A first attempt that failed without blaming the scene (a crash, or
     /// povray's exit code 1 with no parse error) is tried once more: why it
     /// failed, and its log, kept as logs/frame_NNNN.attempt1.log.

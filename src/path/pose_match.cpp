@@ -1,0 +1,34 @@
+#include "path/pose_match.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "rotation/quaternion.h"
+
+namespace flypath {
+
+bool samePose(const Pose& a, const Pose& b) {
+    const double scale = std::max({1.0, glm::length(a.position), glm::length(b.position)});
+    return angleBetween(a.orientation, b.orientation) <= kSamePoseTolerance &&
+           glm::length(a.position - b.position) <= kSamePoseTolerance * scale &&
+           std::abs(a.fov - b.fov) <= kSamePoseTolerance;
+}
+
+int shareSamePoses(std::vector<Pose>& poses, const std::vector<std::vector<Pose>>& earlier) {
+    int shared = 0;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        for (const std::vector<Pose>& other : earlier) {
+            if (i < other.size() && other[i].frame == poses[i].frame &&
+                samePose(poses[i], other[i])) {
+                poses[i] = other[i];
+                ++shared;
+                break;
+            }
+        }
+    }
+    return shared;
+}
+
+}  // namespace flypath

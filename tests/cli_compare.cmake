@@ -1,0 +1,33 @@
+# Command-line tests of `flypath compare`'s frame selection and the render
+# options it passes through (issue 15). Run through cli_image_check.cmake.
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/cli_image_check.cmake)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/output/cli_compare)
+set(_tiny ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml)
+
+# A selection outside the path's 9 frames is bad input: nothing is written.
+add_test(NAME cli.compare.frames_out_of_range
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/bad_frames
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--frames;0-9;-o;${_out}/bad_frames"
+            -DEXIT=2 "-DOUTPUT=--frames '0-9': '0-9' is out of range: the path has 9 frames"
+            "-DABSENT=${_out}/bad_frames/squad;${_out}/bad_frames/side_by_side" -P ${_check})
+# --povray reaches the runner: a program that does not exist is exit 4, after
+# the report (which needs no POV-Ray) is written.
+add_test(NAME cli.compare.povray_option
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/no_povray
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--povray;${_out}/no/povray;-o;${_out}/no_povray"
+            -DEXIT=4 "-DOUTPUT=povray"
+            "-DFILES=${_out}/no_povray/report/summary.txt"
+            "-DABSENT=${_out}/no_povray/side_by_side" -P ${_check})
+# Three frames of three modes with every pass-through option: squad and slerp
+# are the same curve (two keys), so slerp renders nothing and takes squad's
+# frames; `--progress none` prints no per-frame lines.
+add_test(NAME cli.compare.frames_and_render_options
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/frames -DSKIP_WITHOUT=povray
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--modes;squad,euler,slerp;--frames;2-4;--progress;none;--threads;2;--timeout;120;--povray;povray;--no-mp4;-o;${_out}/frames"
+            -DEXIT=0
+            "-DOUTPUT=squad: rendered 3, reused from an earlier mode 0.*slerp: rendered 0, reused from an earlier mode 3.*wrote 3 side-by-side frames"
+            "-DFILES=${_out}/frames/side_by_side/frame_0002.png;${_out}/frames/side_by_side/frame_0004.png;${_out}/frames/compare.gif"
+            "-DABSENT=${_out}/frames/side_by_side/frame_0001.png;${_out}/frames/side_by_side/frame_0005.png;${_out}/frames/squad/frames/frame_0000.png"
+            -P ${_check})
+set_tests_properties(cli.compare.frames_and_render_options PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
