@@ -36,6 +36,7 @@ add_executable(flypath_tests
     plot_test.cpp
     motion_report_test.cpp
     comparison_sequence_test.cpp
+    side_by_side_test.cpp
     path_motion_test.cpp
     compare_command_test.cpp
     exit_status_test.cpp

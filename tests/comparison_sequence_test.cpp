@@ -34,7 +34,8 @@ TEST_CASE("the comparison sequence has a panel per mode and a heat map per furth
     const std::vector<int> frames{0, 1, 2, 3, 4, 5};
     const std::vector<double> times{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
     const ComparisonResult result =
-        writeComparisonSequence({{"squad", dir / "a" / "frames"}, {"euler", dir / "b" / "frames"}},
+        writeComparisonSequence({{"squad", dir / "a" / "frames", {0, 0, 0, 0, 0, 0}},
+                                 {"euler", dir / "b" / "frames", {0, 1, 2, 3, 4, 5}}},
                                 frames, times, dir / "side_by_side", outputs, warnings);
 
     const auto sideBySide = scanFrames(dir / "side_by_side");
@@ -42,7 +43,7 @@ TEST_CASE("the comparison sequence has a panel per mode and a heat map per furth
     CHECK(sideBySide.back().number == 5);
     const OIIO::ImageBuf first = readRgbImage(sideBySide.front().file);
     CHECK(first.spec().width == 3 * 40 + 2 * kPanelGap);
-    CHECK(first.spec().height == 30 + kPanelLabelHeight);
+    CHECK(first.spec().height == 30 + kPanelLabelHeight + kFrameCaptionHeight);
 
     REQUIRE(result.differences.size() == 6);
     CHECK(result.differences[0].mode == "euler");
@@ -53,7 +54,7 @@ TEST_CASE("the comparison sequence has a panel per mode and a heat map per furth
     // The heat map panel is dark where frames agree (frame 0) and not at frame 2.
     auto heatSum = [&](const OIIO::ImageBuf& image) {
         float sum = 0, p[3];
-        for (int y = kPanelLabelHeight; y < image.spec().height; ++y) {
+        for (int y = kPanelLabelHeight; y < kPanelLabelHeight + 30; ++y) {
             for (int x = 2 * (40 + kPanelGap); x < image.spec().width; ++x) {
                 image.getpixel(x, y, p);
                 sum += p[0] + p[1] + p[2];
@@ -88,8 +89,30 @@ TEST_CASE("a missing frame of one mode is an error naming it", "[compare]") {
     outputs.gif = dir / "compare.gif";
     std::ostringstream warnings;
     CHECK_THROWS_WITH(
-        writeComparisonSequence({{"squad", dir / "a"}, {"euler", dir / "b"}}, {0, 1, 2},
+        writeComparisonSequence({{"squad", dir / "a", {}}, {"euler", dir / "b", {}}}, {0, 1, 2},
                                 {0.0, 0.1, 0.2}, dir / "sbs", outputs, warnings),
         Catch::Contains("frame 2 of euler is missing"));
     CHECK_FALSE(std::filesystem::exists(dir / "compare.gif"));
+}
+
+TEST_CASE("compare_sheet.png keeps 160 px per panel, so its captions read as in the frames",
+          "[image][compare][captions]") {
+    // Five panels of 320x240 frames: squeezed into 360 px they were unreadable.
+    const auto dir = test::freshOutputDir("comparison_sheet");
+    for (const char* mode : {"a", "b", "c"})
+        test::writeSyntheticFrames(dir / mode, 2, 320, 240);
+    SequenceOutputs outputs;
+    outputs.fps = 4;
+    outputs.sheet = dir / "compare_sheet.png";
+    std::ostringstream warnings;
+    writeComparisonSequence(
+        {{"squad", dir / "a", {0, 0}}, {"euler", dir / "b", {0, 10}}, {"slerp", dir / "c", {0, 0}}},
+        {0, 1}, {0.0, 0.25}, dir / "sbs", outputs, warnings);
+    const OIIO::ImageBuf sheet = readRgbImage(dir / "compare_sheet.png");
+    const int composedWidth = 5 * kSheetPanelWidth + 4 * kPanelGap;
+    // Each thumbnail is a whole frame composed at 160 px per panel (not scaled down).
+    CHECK(sheet.spec().width >= composedWidth);
+    CHECK(sheet.spec().width < 3 * composedWidth);
+    const OIIO::ImageBuf frame = readRgbImage(dir / "sbs" / "frame_0000.png");
+    CHECK(frame.spec().width == 5 * 320 + 4 * kPanelGap);
 }

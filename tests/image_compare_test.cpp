@@ -45,9 +45,10 @@ TEST_CASE("the heat map is dark where frames agree and bright where they differ"
 TEST_CASE("side-by-side frames put labelled panels left to right", "[image][compare]") {
     const OIIO::ImageBuf a = test::syntheticFrame(0, 30, 20);
     const OIIO::ImageBuf b = test::syntheticFrame(5, 30, 20);
-    const OIIO::ImageBuf frame = composeSideBySide({{&a, "squad"}, {&b, "euler"}}, "frame 3");
+    const OIIO::ImageBuf frame = composeSideBySide(
+        {{&a, "squad", {}, std::nullopt}, {&b, "euler", {}, std::nullopt}}, "frame 3");
     CHECK(frame.spec().width == 30 + kPanelGap + 30);
-    CHECK(frame.spec().height == 20 + kPanelLabelHeight);
+    CHECK(frame.spec().height == 20 + kPanelLabelHeight + kFrameCaptionHeight);
     float got[3], want[3];
     frame.getpixel(30 + kPanelGap + 1, kPanelLabelHeight + 1, got);
     b.getpixel(1, 1, want);
@@ -63,5 +64,6 @@ TEST_CASE("side-by-side frames put labelled panels left to right", "[image][comp
     }
     CHECK(bright);
     const OIIO::ImageBuf tall = test::syntheticFrame(0, 30, 21);
-    CHECK_THROWS_AS(composeSideBySide({{&a, "a"}, {&tall, "b"}}), Error);
+    CHECK_THROWS_AS(
+        composeSideBySide({{&a, "a", {}, std::nullopt}, {&tall, "b", {}, std::nullopt}}), Error);
 }

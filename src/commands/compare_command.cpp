@@ -101,7 +101,11 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
             out << '\n' << table;
             return static_cast<int>(ExitCode::FramesFailed);
         }
-        compared.push_back({name, OutputLayout(request.outDir).framesDir()});
+        std::vector<double> deviation;
+        const std::vector<double>& all = report.modes[compared.size()].deviation;
+        for (int frame : selected)
+            deviation.push_back(all[static_cast<std::size_t>(frame)]);
+        compared.push_back({name, OutputLayout(request.outDir).framesDir(), std::move(deviation)});
         earlier.push_back(request.outDir);
         earlierPoses.push_back(std::move(poses));
     }

@@ -70,14 +70,14 @@ struct CompareOptions {
     std::string frames;
     bool noRender = false;  ///< the report only, from sampled poses
     bool noMp4 = false;
-    /// Side-by-side frames are wide: fewer, larger thumbnails than `assemble`'s.
+    /// Side-by-side frames are wide: fewer thumbnails than `assemble`'s, each
+    /// composed at kSheetPanelWidth per panel (image/comparison_sequence.h
+    /// sets the width and columns).
     ContactSheetOptions sheetOptions = compareSheetOptions();
 
     static ContactSheetOptions compareSheetOptions() {
         ContactSheetOptions sheet;
         sheet.maxThumbnails = 24;
-        sheet.thumbnailWidth = 360;
-        sheet.columns = 4;
         return sheet;
     }
 };

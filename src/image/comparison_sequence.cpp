@@ -1,12 +1,18 @@
 #include "image/comparison_sequence.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
 
+#include <OpenImageIO/imagebufalgo.h>
+
 #include "core/error.h"
+#include "image/contact_sheet.h"
 #include "image/frame_sequence.h"
 #include "image/heatmap.h"
 #include "image/side_by_side.h"
@@ -19,7 +25,57 @@ std::string heatmapLabel(const std::string& mode, const std::string& reference) 
     return "|" + mode + " - " + reference + "|";
 }
 
+std::string deviationCaption(double degrees, const std::string& reference, bool isReference) {
+    if (isReference)
+        return "reference";
+    char text[96];
+    std::snprintf(text, sizeof text, "%.2f deg from %s", degrees, reference.c_str());
+    return text;
+}
+
 namespace {
+
+/// `image` scaled to `width` pixels wide (kept when it is not wider).
+OIIO::ImageBuf scaledToWidth(const OIIO::ImageBuf& image, int width) {
+    const OIIO::ImageSpec& spec = image.spec();
+    if (spec.width <= width)
+        return image;
+    const int height =
+        std::max(1, static_cast<int>(std::lround(double(width) * spec.height / spec.width)));
+    return OIIO::ImageBufAlgo::resize(image, "", 0.0f,
+                                      OIIO::ROI(0, width, 0, height, 0, 1, 0, spec.nchannels));
+}
+
+/// The sheet's layout for composed frames `width` wide: at their own size,
+/// as many columns as fit about 1700 pixels (at most 4), without the sheet's
+/// own labels (each frame's caption already names the frame and time).
+ContactSheetOptions sheetLayout(ContactSheetOptions options, int width) {
+    options.thumbnailWidth = width;
+    options.labels = false;
+    options.columns = std::clamp(1700 / std::max(1, width), 1, 4);
+    return options;
+}
+
+/// The panels of one frame: each mode's image, then each further mode's heat map.
+std::vector<Panel> framePanels(const std::vector<ComparedMode>& modes,
+                               const std::vector<OIIO::ImageBuf>& images, std::size_t frameIndex) {
+    std::vector<Panel> panels;
+    for (std::size_t m = 0; m < modes.size(); ++m) {
+        Panel panel{&images[m], modes[m].name, {}, std::nullopt};
+        if (frameIndex < modes[m].deviationDegrees.size()) {
+            panel.detail =
+                deviationCaption(modes[m].deviationDegrees[frameIndex], modes[0].name, m == 0);
+        }
+        panels.push_back(panel);
+    }
+    for (std::size_t m = 1; m < modes.size(); ++m) {
+        panels.push_back({&images[modes.size() + m - 1],
+                          heatmapLabel(modes[m].name, modes[0].name),
+                          {},
+                          1.0 / kHeatmapGain});
+    }
+    return panels;
+}
 
 void removeStaleFrames(const fs::path& dir, const std::vector<int>& frames) {
     const std::set<int> keep(frames.begin(), frames.end());
@@ -52,7 +108,11 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
     removeStaleFrames(sideBySideDir, frames);
 
     ComparisonResult result;
-    SequenceAssembler assembler(outputs, static_cast<int>(frames.size()), warnings);
+    // The sheet is composed apart, from panels at kSheetPanelWidth.
+    SequenceOutputs sequenceOutputs = outputs;
+    sequenceOutputs.sheet.reset();
+    std::optional<ContactSheet> sheet;
+    SequenceAssembler assembler(sequenceOutputs, static_cast<int>(frames.size()), warnings);
     for (std::size_t i = 0; i < frames.size(); ++i) {
         const int frame = frames[i];
         std::vector<OIIO::ImageBuf> images;
@@ -74,25 +134,38 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                                     std::to_string(a.height));
             }
         }
-        std::vector<Panel> panels;
-        for (std::size_t m = 0; m < modes.size(); ++m)
-            panels.push_back({&images[m], modes[m].name});
         for (std::size_t m = 1; m < modes.size(); ++m) {
             result.differences.push_back(
                 {frame, modes[m].name, compareImages(images[0], images[m])});
-            images.push_back(differenceHeatmap(images[0], images[m]));
-        }
-        for (std::size_t m = 1; m < modes.size(); ++m) {
-            panels.push_back(
-                {&images[modes.size() + m - 1], heatmapLabel(modes[m].name, modes[0].name)});
+            images.push_back(differenceHeatmap(images[0], images[m], kHeatmapGain));
         }
         char caption[64];
         std::snprintf(caption, sizeof caption, "frame %d  %.3f s", frame, times[i]);
-        const OIIO::ImageBuf composed = composeSideBySide(panels, caption);
+        const OIIO::ImageBuf composed = composeSideBySide(framePanels(modes, images, i), caption);
         writeImageAtomically(composed, sideBySideDir / frameFileName(frame));
         assembler.add(composed, frame);
+
+        if (!outputs.sheet)
+            continue;
+        std::vector<OIIO::ImageBuf> small;
+        small.reserve(images.size());
+        for (const OIIO::ImageBuf& image : images)
+            small.push_back(scaledToWidth(image, kSheetPanelWidth));
+        if (!sheet) {
+            const OIIO::ImageBuf probe = composeSideBySide(framePanels(modes, small, i), caption);
+            sheet.emplace(static_cast<int>(frames.size()), probe.spec().width, probe.spec().height,
+                          sheetLayout(outputs.sheetOptions, probe.spec().width));
+        }
+        if (sheet->slotOf(static_cast<int>(i)) >= 0) {
+            sheet->add(static_cast<int>(i),
+                       composeSideBySide(framePanels(modes, small, i), caption), frame, times[i]);
+        }
     }
     result.sequence = assembler.finish();
+    if (sheet) {
+        sheet->write(*outputs.sheet);
+        result.sequence.sheetWritten = true;
+    }
     return result;
 }
 

@@ -18,7 +18,15 @@ namespace flypath {
 struct ComparedMode {
     std::string name;
     std::filesystem::path framesDir;
+    /// Degrees from the first mode's orientation at each frame of the
+    /// sequence (in the order of `frames`), shown in the panel's caption;
+    /// empty: none shown.
+    std::vector<double> deviationDegrees;
 };
+
+/// Width of each panel on compare_sheet.png: wide enough for the captions,
+/// which are drawn at this size (not drawn large and scaled down).
+constexpr int kSheetPanelWidth = 160;
 
 /// The image difference of one mode against the first, at one frame.
 struct FrameComparison {
@@ -34,11 +42,20 @@ struct ComparisonResult {
 
 /// The label of the heat map of `mode` against `reference`: "|euler - squad|".
 std::string heatmapLabel(const std::string& mode, const std::string& reference);
+/// A panel's second caption line: "reference" for the first mode, else
+/// "30.00 deg from squad".
+std::string deviationCaption(double degrees, const std::string& reference, bool isReference);
+
+/// The heat maps' gain (image/heatmap.h): they saturate at a difference of 1/gain.
+constexpr float kHeatmapGain = 2.0f;
 
 /// Composes frames `frames` (each must exist for every mode, all the same
 /// size) into `sideBySideDir/frame_NNNN.png` (stale frames with other numbers
 /// are removed) and feeds them to the outputs. `times[i]` is frames[i]'s time,
-/// shown in the caption. At least two modes.
+/// shown in the caption. At least two modes. Each mode's caption names it and
+/// its deviation from the first; each heat map has a colour bar. The contact
+/// sheet is composed again from panels kSheetPanelWidth wide, so that its
+/// captions read at the same size.
 ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,

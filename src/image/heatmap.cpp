@@ -32,4 +32,21 @@ OIIO::ImageBuf differenceHeatmap(const OIIO::ImageBuf& a, const OIIO::ImageBuf& 
     return result;
 }
 
+OIIO::ImageBuf heatmapColourBar(int width, int height) {
+    if (width < 2 || height < 1)
+        throw Error(ExitCode::BadInput, "a colour bar needs at least 2x1 pixels");
+    OIIO::ImageBuf ramp(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
+    for (int x = 0; x < width; ++x) {
+        const float value = static_cast<float>(x) / static_cast<float>(width - 1);
+        IBA::fill(ramp, &value, OIIO::ROI(x, x + 1, 0, height, 0, 1, 0, 1));
+    }
+    OIIO::ImageBuf coloured = IBA::color_map(ramp, 0, "inferno");
+    if (coloured.has_error() || !coloured.initialized()) {
+        throw Error(ExitCode::IoError, "cannot colour the colour bar: " + coloured.geterror());
+    }
+    OIIO::ImageBuf result;
+    result.copy(coloured, OIIO::TypeDesc::UINT8);
+    return result;
+}
+
 }  // namespace flypath

@@ -13,4 +13,9 @@ namespace flypath {
 OIIO::ImageBuf differenceHeatmap(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
                                  float gain = 2.0f);
 
+/// The heat map's scale as a horizontal bar of `width` x `height` pixels:
+/// left black (no difference), right the colour of a difference of 1/gain
+/// or more, through the same "inferno" map. 8-bit RGB.
+OIIO::ImageBuf heatmapColourBar(int width, int height);
+
 }  // namespace flypath
