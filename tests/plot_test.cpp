@@ -4,6 +4,9 @@
 
 #include "image/plot.h"
 #include "image_test_support.h"
+#include "path/path_file.h"
+#include "report/motion_plots.h"
+#include "report/path_motion.h"
 
 using namespace flypath;
 
@@ -101,4 +104,42 @@ TEST_CASE("a plot draws text (title, ticks, legend names) and writes a PNG", "[i
     const auto dir = test::freshOutputDir("plot");
     writePlot(spec, dir / "speed.png");
     CHECK(std::filesystem::exists(dir / "speed.png"));
+}
+
+TEST_CASE("coinciding motion curves stay distinguishable and the legend says they coincide",
+          "[image][report][plot]") {
+    // compare_tiny.yaml has two keys: squad and slerp are the same curve.
+    const CameraPath path =
+        loadPathFileOrThrow(std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "compare_tiny.yaml");
+    const MotionReport report = measurePathMotion(
+        path, {OrientationMode::Squad, OrientationMode::Euler, OrientationMode::Slerp});
+    const PlotSpec spec = motionPlot(report, MotionQuantity::AngularSpeed);
+    REQUIRE(spec.curves.size() == 3);
+    CHECK(spec.curves[0].name == "squad");
+    CHECK(spec.curves[1].name == "euler");
+    CHECK(spec.curves[2].name == "slerp (same as squad)");
+    CHECK(spec.curves[0].dash == 0);
+    CHECK(spec.curves[2].dash > 0);
+    PlotLayout layout;
+    const OIIO::ImageBuf image = renderPlot(spec, &layout);
+    // squad shows through the gaps of slerp's dashes, and slerp is drawn.
+    CHECK(pixelsOfColour(image, spec.curves[0].colour, layout.plotArea) > 200);
+    CHECK(pixelsOfColour(image, spec.curves[2].colour, layout.plotArea) > 100);
+}
+
+TEST_CASE("key-time markers at the first and last time are visible inside the axes",
+          "[image][plot]") {
+    PlotSpec spec = threeCurves();
+    spec.markers = {0.0, 5.0};  // the x range's ends
+    PlotLayout layout;
+    const OIIO::ImageBuf image = renderPlot(spec, &layout);
+    const Rgb marker{0.6f, 0.6f, 0.6f};
+    const OIIO::ROI area = layout.plotArea;
+    const int edge = area.width() / 20;
+    // Apart from the axes (3 pixels or more), not merged into them.
+    const OIIO::ROI left(area.xbegin + 3, area.xbegin + edge, area.ybegin, area.yend, 0, 1, 0, 3);
+    const OIIO::ROI right(area.xend - edge, area.xend - 3, area.ybegin, area.yend, 0, 1, 0, 3);
+    // A dashed line the height of the plot: half its pixels drawn.
+    CHECK(pixelsOfColour(image, marker, left) > area.height() / 4);
+    CHECK(pixelsOfColour(image, marker, right) > area.height() / 4);
 }

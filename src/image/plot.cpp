@@ -43,10 +43,18 @@ class Canvas {
     /// A line `thickness` pixels wide (a square brush on a Bresenham line);
     /// with dash > 0, `dash` pixels on and `dash` off.
     void line(int x0, int y0, int x1, int y1, const Rgb& c, int thickness, int dash = 0) {
+        int phase = 0;
+        line(x0, y0, x1, y1, c, thickness, dash, phase);
+    }
+
+    /// The same, the dash pattern continuing from `phase` (pixels drawn so
+    /// far along a polyline), which it advances.
+    void line(int x0, int y0, int x1, int y1, const Rgb& c, int thickness, int dash, int& phase) {
         const int dx = std::abs(x1 - x0), sx = x0 < x1 ? 1 : -1;
         const int dy = -std::abs(y1 - y0), sy = y0 < y1 ? 1 : -1;
         int error = dx + dy;
-        for (int step = 0;; ++step) {
+        for (int step = phase;; ++step) {
+            phase = step;
             if (dash <= 0 || (step / dash) % 2 == 0) {
                 for (int by = 0; by < thickness; ++by)
                     for (int bx = 0; bx < thickness; ++bx)
@@ -146,6 +154,8 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
     }
     if (xr.hi - xr.lo <= 0.0)
         xr = {xr.lo - 0.5, xr.hi + 0.5};
+    const double pad = kPlotXPadding * (xr.hi - xr.lo);
+    xr = {xr.lo - pad, xr.hi + pad};
     if (yr.hi - yr.lo <= 1e-12 * std::max(1.0, std::abs(yr.hi))) {
         yr.hi = yr.lo + std::max(1.0, std::abs(yr.lo) * 0.1);
     }
@@ -212,6 +222,7 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
     for (const PlotCurve& c : spec.curves) {
         bool havePrevious = false;
         int x0 = 0, y0 = 0;
+        int phase = 0;
         for (std::size_t i = 0; i < std::min(c.x.size(), c.y.size()); ++i) {
             if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) {
                 havePrevious = false;
@@ -219,9 +230,9 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
             }
             const int x1 = px(c.x[i]), y1 = py(c.y[i]);
             if (havePrevious) {
-                inside.line(x0, y0, x1, y1, c.colour, 2);
+                inside.line(x0, y0, x1, y1, c.colour, c.thickness, c.dash, phase);
             } else {
-                inside.line(x1, y1, x1, y1, c.colour, 2);
+                inside.line(x1, y1, x1, y1, c.colour, c.thickness, c.dash, phase);
             }
             x0 = x1;
             y0 = y1;
@@ -256,7 +267,8 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
     everywhere.line(legend.xend - 1, legend.ybegin, legend.xend - 1, legend.yend - 1, kBlack, 1);
     int rowY = legend.ybegin + 4 + 9;
     for (const PlotCurve& c : spec.curves) {
-        everywhere.line(legend.xbegin + 6, rowY - 1, legend.xbegin + 6 + 22, rowY - 1, c.colour, 3);
+        everywhere.line(legend.xbegin + 6, rowY - 1, legend.xbegin + 6 + 22, rowY - 1, c.colour,
+                        std::max(3, c.thickness), c.dash > 0 ? std::min(c.dash, 5) : 0);
         drawText(image, legend.xbegin + 6 + 24 + 4, rowY, c.name, kTickSize, kBlack,
                  IBA::TextAlignX::Left, IBA::TextAlignY::Center);
         rowY += 18;

@@ -1,9 +1,11 @@
 #pragma once
 /// A small line-plot renderer drawing into an OpenImageIO ImageBuf: axes with
-/// ticks and tick labels, axis labels, a title, one solid colour per curve, a
-/// legend beside the plot, and dashed vertical markers (e.g. key times).
-/// Curves are drawn without antialiasing, two pixels wide, in exactly their
-/// colour, so that tests can find every curve by its colour.
+/// ticks and tick labels, axis labels, a title, one colour (and dash pattern)
+/// per curve, a legend beside the plot, and dashed vertical markers (e.g. key
+/// times), which stay clear of the axes: the x range is padded by
+/// kPlotXPadding at both ends. Curves are drawn in order without
+/// antialiasing, in exactly their colour, so that tests can find every curve
+/// by its colour.
 
 #include <filesystem>
 #include <string>
@@ -19,6 +21,10 @@ struct PlotCurve {
     std::string name;
     std::vector<double> x, y;  ///< same length; non-finite points break the line
     Rgb colour{0.0f, 0.0f, 0.0f};
+    /// 0: solid; else `dash` pixels drawn and `dash` left out along the curve,
+    /// so that a curve drawn over an equal one leaves it showing.
+    int dash = 0;
+    int thickness = 2;  ///< pixels
 };
 
 struct PlotSpec {
@@ -38,6 +44,10 @@ struct PlotLayout {
     OIIO::ROI plotArea;    ///< inside the axes
     OIIO::ROI legendArea;  ///< the legend box, right of the plot area
 };
+
+/// The share of the x range added at each end, so that a marker at the
+/// first or last x is not hidden by the axes.
+constexpr double kPlotXPadding = 0.015;
 
 /// Colour i of the curve palette (Tableau 10 without its grey): distinct,
 /// saturated and exact in 8 bits. Wraps after 9.

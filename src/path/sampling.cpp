@@ -196,15 +196,18 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
     return 2.0 * Vec3(log(r).x, log(r).y, log(r).z) / (b - a);
 }
 
-Vec3 PathSampler::angularAcceleration(double time) const {
+Vec3 PathSampler::angularAcceleration(double time, OrientationTrack::Side side) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     if (!m.constantSpeed)
-        return m.track->angularAcceleration(time);
+        return m.track->angularAcceleration(time, side);
+    using Side = OrientationTrack::Side;
     const double h = 1e-4 * (m.t1 - m.t0);
-    const double a = std::max(m.t0, time - h);
-    const double b = std::min(m.t1, time + h);
-    return (angularVelocity(b) - angularVelocity(a)) / (b - a);
+    const double a =
+        side == Side::After ? time : std::max(m.t0, time - (side == Side::Before ? 2 * h : h));
+    const double b =
+        side == Side::Before ? time : std::min(m.t1, time + (side == Side::After ? 2 * h : h));
+    return (angularVelocity(b, side) - angularVelocity(a, side)) / (b - a);
 }
 
 std::vector<double> PathSampler::keyTimes() const {

@@ -46,7 +46,8 @@ class PathSampler {
     /// one-sided limit at a key (the track's, see OrientationTrack::Side).
     Vec3 angularVelocity(double time,
                          OrientationTrack::Side side = OrientationTrack::Side::Central) const;
-    Vec3 angularAcceleration(double time) const;
+    Vec3 angularAcceleration(double time,
+                             OrientationTrack::Side side = OrientationTrack::Side::Central) const;
 
     /// The keyed time whose curve value is shown at `time`: the identity for
     /// `speed: keyed`, the arc-length reparameterization for `constant`.

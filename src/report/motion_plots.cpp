@@ -1,6 +1,32 @@
 #include "report/motion_plots.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace flypath {
+
+namespace {
+
+/// Dash lengths (pixels) of curves 1, 2, ...; curve 0 is solid.
+int curveDash(std::size_t index) {
+    static const int dashes[] = {9, 4, 14, 6, 2};
+    return index == 0 ? 0 : dashes[(index - 1) % (sizeof dashes / sizeof dashes[0])];
+}
+
+bool coincide(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size())
+        return false;
+    double scale = 1.0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        scale = std::max({scale, std::abs(a[i]), std::abs(b[i])});
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!(std::abs(a[i] - b[i]) <= kCoincidentCurves * scale))
+            return false;
+    }
+    return true;
+}
+
+}  // namespace
 
 PlotSpec motionPlot(const MotionReport& report, MotionQuantity quantity) {
     PlotSpec spec;
@@ -30,6 +56,14 @@ PlotSpec motionPlot(const MotionReport& report, MotionQuantity quantity) {
         curve.y = quantity == MotionQuantity::AngularSpeed          ? mode.angularSpeed
                   : quantity == MotionQuantity::AngularAcceleration ? mode.angularAcceleration
                                                                     : mode.deviation;
+        curve.dash = curveDash(m);
+        curve.thickness = m == 0 ? 4 : 2;
+        for (std::size_t k = 0; k < m; ++k) {
+            if (coincide(curve.y, spec.curves[k].y)) {
+                curve.name += " (same as " + report.modes[k].name + ")";
+                break;
+            }
+        }
         spec.curves.push_back(std::move(curve));
     }
     return spec;

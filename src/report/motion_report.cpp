@@ -92,6 +92,7 @@ std::vector<ModeSummary> summarize(const MotionReport& report) {
         s.totalRotation = mode.totalRotation;
         s.maxDeviation = deviation;
         s.maxDeviationFrame = report.frames[deviationAt];
+        s.velocityJumps = mode.velocityJumps;
         summary.push_back(s);
     }
     return summary;
@@ -123,6 +124,18 @@ void writeSummaryCsv(const std::vector<ModeSummary>& summary, const fs::path& fi
     writeTextAtomically(file, csv.str());
 }
 
+void writeVelocityJumpsCsv(const std::vector<ModeSummary>& summary, const fs::path& file) {
+    std::ostringstream csv;
+    csv << "mode,key,time,speed_before_deg_s,speed_after_deg_s,jump_deg_s\n";
+    for (const ModeSummary& s : summary) {
+        for (const VelocityJump& j : s.velocityJumps) {
+            csv << s.name << ',' << j.key << ',' << number(j.time) << ',' << number(j.speedBefore)
+                << ',' << number(j.speedAfter) << ',' << number(j.jump) << '\n';
+        }
+    }
+    writeTextAtomically(file, csv.str());
+}
+
 std::string formatSummaryTable(const std::vector<ModeSummary>& summary) {
     std::size_t nameWidth = 4;
     for (const ModeSummary& s : summary)
@@ -131,17 +144,32 @@ std::string formatSummaryTable(const std::vector<ModeSummary>& summary) {
         summary.empty() ? std::string("first mode") : summary.front().name;
     std::ostringstream table;
     char line[256];
-    std::snprintf(line, sizeof line, "%-*s  %14s  %17s  %14s  %s\n", static_cast<int>(nameWidth),
-                  "mode", "peak speed", "peak accel", "total rotation",
-                  ("max deviation from " + reference).c_str());
+    const std::string deviationHeading = "max deviation from " + reference;
+    const int deviationWidth = std::max(24, static_cast<int>(deviationHeading.size()));
+    std::snprintf(line, sizeof line, "%-*s  %10s  %12s  %14s  %-*s  %s\n",
+                  static_cast<int>(nameWidth), "mode", "peak speed", "peak accel", "total rotation",
+                  deviationWidth, deviationHeading.c_str(), "largest velocity jump");
     table << line;
-    std::snprintf(line, sizeof line, "%-*s  %14s  %17s  %14s  %s\n", static_cast<int>(nameWidth),
-                  "", "(deg/s)", "(deg/s^2)", "(deg)", "(deg, at frame)");
+    std::snprintf(line, sizeof line, "%-*s  %10s  %12s  %14s  %-*s  %s\n",
+                  static_cast<int>(nameWidth), "", "(deg/s)", "(deg/s^2)", "(deg)", deviationWidth,
+                  "(deg, at frame)", "(deg/s, at key)");
     table << line;
     for (const ModeSummary& s : summary) {
-        std::snprintf(line, sizeof line, "%-*s  %14.2f  %17.2f  %14.2f  %8.2f at frame %d\n",
+        char deviation[64];
+        std::snprintf(deviation, sizeof deviation, "%8.2f at frame %d", s.maxDeviation,
+                      s.maxDeviationFrame);
+        std::string jump = "none";
+        const auto largest = std::max_element(
+            s.velocityJumps.begin(), s.velocityJumps.end(),
+            [](const VelocityJump& a, const VelocityJump& b) { return a.jump < b.jump; });
+        if (largest != s.velocityJumps.end()) {
+            char text[64];
+            std::snprintf(text, sizeof text, "%.2f at key %d", largest->jump, largest->key);
+            jump = text;
+        }
+        std::snprintf(line, sizeof line, "%-*s  %10.2f  %12.2f  %14.2f  %-*s  %s\n",
                       static_cast<int>(nameWidth), s.name.c_str(), s.peakSpeed, s.peakAcceleration,
-                      s.totalRotation, s.maxDeviation, s.maxDeviationFrame);
+                      s.totalRotation, deviationWidth, deviation, jump.c_str());
         table << line;
     }
     return table.str();
@@ -156,6 +184,7 @@ std::vector<ModeSummary> writeMotionReport(const MotionReport& report, const fs:
     writeMotionCsv(report, dir / ReportFiles::motionCsv);
     writeSummaryCsv(summary, dir / ReportFiles::summaryCsv);
     writeTextAtomically(dir / ReportFiles::summaryText, formatSummaryTable(summary));
+    writeVelocityJumpsCsv(summary, dir / ReportFiles::velocityJumpsCsv);
     writeMotionPlots(report, dir);
     return summary;
 }

@@ -23,13 +23,31 @@ struct MotionSource {
     std::function<Vec3(double)> angularAcceleration;  ///< rad/s^2, world frame
 };
 
+/// A key where a mode's angular velocity jumps (a corner, or squad's speed
+/// change at unevenly spaced keys): the limits from either side differ. Such
+/// a jump is reported as what it is, not as an acceleration.
+struct VelocityJump {
+    int key = 0;               ///< index in the path's keys
+    double time = 0.0;         ///< s, when the key is reached
+    double speedBefore = 0.0;  ///< deg/s, |omega| arriving
+    double speedAfter = 0.0;   ///< deg/s, |omega| leaving
+    double jump = 0.0;         ///< deg/s, |omega_after - omega_before|
+};
+
+/// Velocity jumps below this (deg/s) are finite-difference noise (the
+/// one-sided differences agree to ~1e-9 relative): not reported.
+constexpr double kVelocityJumpNoiseDegPerSec = 1e-3;
+
 /// The per-frame series of one mode.
 struct ModeMotion {
     std::string name;
-    std::vector<double> angularSpeed;         ///< deg/s, |omega|
-    std::vector<double> angularAcceleration;  ///< deg/s^2, |d omega / dt|
+    std::vector<double> angularSpeed;  ///< deg/s, |omega|
+    /// deg/s^2, |d omega / dt| within the segment the frame is in (at a key,
+    /// the segment it starts), never a difference across a key.
+    std::vector<double> angularAcceleration;
     std::vector<double> deviation;            ///< deg, angle to the first mode's orientation
     double totalRotation = 0.0;               ///< deg travelled over the whole path
+    std::vector<VelocityJump> velocityJumps;  ///< at interior keys, in key order
 };
 
 struct MotionReport {
@@ -49,6 +67,7 @@ struct ModeSummary {
     double totalRotation = 0.0;  ///< deg
     double maxDeviation = 0.0;   ///< deg from the first mode
     int maxDeviationFrame = 0;
+    std::vector<VelocityJump> velocityJumps;  ///< as in ModeMotion
 };
 
 /// Deviations below this (degrees) are rounding noise and reported as 0.
@@ -77,6 +96,7 @@ struct ReportFiles {
     static constexpr const char* speedPlot = "angular_speed.png";
     static constexpr const char* accelerationPlot = "angular_acceleration.png";
     static constexpr const char* deviationPlot = "deviation.png";
+    static constexpr const char* velocityJumpsCsv = "velocity_jumps.csv";
 };
 
 /// `frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg`,
@@ -85,10 +105,14 @@ void writeMotionCsv(const MotionReport& report, const std::filesystem::path& fil
 /// `mode,peak_angular_speed_deg_s,peak_speed_frame,peak_angular_acceleration_deg_s2,
 /// peak_acceleration_frame,total_rotation_deg,max_deviation_deg,max_deviation_frame`.
 void writeSummaryCsv(const std::vector<ModeSummary>& summary, const std::filesystem::path& file);
-/// The table `compare` prints: one row per mode, aligned columns.
+/// `mode,key,time,speed_before_deg_s,speed_after_deg_s,jump_deg_s`, one row per jump.
+void writeVelocityJumpsCsv(const std::vector<ModeSummary>& summary,
+                           const std::filesystem::path& file);
+/// The table `compare` prints: one row per mode, aligned columns, the
+/// largest velocity jump at a key in the last column.
 std::string formatSummaryTable(const std::vector<ModeSummary>& summary);
 
-/// Writes motion.csv, summary.csv, summary.txt and the three plots into
+/// Writes motion.csv, summary.csv, summary.txt, velocity_jumps.csv and the three plots into
 /// `dir` (created if needed). Returns the summary.
 std::vector<ModeSummary> writeMotionReport(const MotionReport& report,
                                            const std::filesystem::path& dir);
