@@ -38,6 +38,7 @@ add_executable(flypath_tests
     comparison_sequence_test.cpp
     side_by_side_test.cpp
     path_motion_test.cpp
+    path_map_test.cpp
     compare_command_test.cpp
     exit_status_test.cpp
 )

@@ -31,3 +31,19 @@ add_test(NAME cli.compare.frames_and_render_options
             -P ${_check})
 set_tests_properties(cli.compare.frames_and_render_options PROPERTIES
     SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
+
+# The top-down map without rendering: `check --plot` and compare's report.
+add_test(NAME cli.check.plot
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/plot
+            "-DCOMMAND=$<TARGET_FILE:flypath>;check;${PROJECT_SOURCE_DIR}/paths/flythrough.yaml;--plot;${_out}/plot/map.png"
+            -DEXIT=0 "-DOUTPUT=wrote the map of the path to .*map.png"
+            "-DFILES=${_out}/plot/map.png" -P ${_check})
+add_test(NAME cli.check.plot_bad_file
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/plot_bad
+            "-DCOMMAND=$<TARGET_FILE:flypath>;check;${CMAKE_CURRENT_SOURCE_DIR}/data/path/bad.yaml;--plot;${_out}/plot_bad/map.png"
+            -DEXIT=2 "-DOUTPUT=bad.yaml: 4 errors" "-DABSENT=${_out}/plot_bad/map.png" -P ${_check})
+add_test(NAME cli.compare.path_map
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/map
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--no-render;-o;${_out}/map"
+            -DEXIT=0 "-DFILES=${_out}/map/report/path_map.png;${_out}/map/report/velocity_jumps.csv"
+            -P ${_check})

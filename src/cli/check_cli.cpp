@@ -14,6 +14,10 @@ void addCheckCommand(CLI::App& app, CommandRunner& run) {
         "every orientation mode, and the warnings. Exit 0 clean, 1 warnings, 2 errors.");
     cmd->footer("Example: flypath check paths/flythrough.yaml");
     cmd->add_option("PATH", options->pathFile, "The path file (YAML)")->required();
+    cmd->add_option("--plot", options->plotFile,
+                    "Also write a top-down map of the path (x-z from above: positions, view "
+                    "directions, numbered keys) to this PNG, without rendering")
+        ->check(nonEmptyText());
     cmd->callback(
         [&run, options] { run = [options] { return runCheck(*options, std::cout, std::cerr); }; });
 }

@@ -3,6 +3,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "commands/image_module.h"
 #include "path/path_file.h"
 #include "path/path_report.h"
 
@@ -23,6 +24,10 @@ int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
     }
     std::ostringstream text;
     printPathReport(text, loaded.path, buildPathReport(loaded.path));
+    if (!options.plotFile.empty()) {
+        imageModule().writePathMap(loaded.path, {loaded.path.orientation}, options.plotFile);
+        text << "\nwrote the map of the path to " << options.plotFile.string() << "\n";
+    }
     if (warnings > 0) {
         text << "\n";
         printDiagnostics(text, loaded.diagnostics);

@@ -9,6 +9,9 @@ namespace flypath {
 
 struct CheckOptions {
     std::filesystem::path pathFile;
+    /// `--plot FILE.png`: also write the top-down map of the path under its
+    /// own orientation mode (report/path_map.h), without rendering.
+    std::filesystem::path plotFile;
 };
 
 /// Errors go to `err` (exit 2, no table); otherwise the table and the

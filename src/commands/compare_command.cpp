@@ -13,6 +13,7 @@
 #include "render/frame_spec.h"
 #include "render/output_layout.h"
 #include "report/motion_report.h"
+#include "report/path_map.h"
 #include "report/path_motion.h"
 
 namespace flypath {
@@ -63,6 +64,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
             ? report.frames
             : parseFrameSpec(options.frames, static_cast<int>(report.frames.size()));
     const std::vector<ModeSummary> summary = writeMotionReport(report, reportDir);
+    writePathMap(path, modes, reportDir / ReportFiles::pathMap);
     out << "wrote the motion report to " << reportDir.string() << '\n';
     const std::string table = formatSummaryTable(summary);
     if (options.noRender) {

@@ -22,6 +22,7 @@
 
 #include <filesystem>
 #include <ostream>
+#include <vector>
 
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
@@ -45,9 +46,12 @@ struct ImageModule {
     /// compare_command.h
     int (*runCompare)(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
                       std::ostream& err) = nullptr;
+    /// report/path_map.h: the top-down map (`flypath check --plot`)
+    void (*writePathMap)(const CameraPath& path, const std::vector<OrientationMode>& modes,
+                         const std::filesystem::path& file) = nullptr;
 };
 
-inline constexpr int kImageModuleVersion = 1;
+inline constexpr int kImageModuleVersion = 2;
 
 /// The name of the library's one exported C function, which returns its
 /// ImageModule.

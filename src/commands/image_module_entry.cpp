@@ -3,11 +3,12 @@
 #include "commands/compare_command.h"
 #include "commands/image_module.h"
 #include "image/frame_sequence.h"
+#include "report/path_map.h"
 
 extern "C" const flypath::ImageModule* flypath_image_module() {
     static const flypath::ImageModule module = {
         flypath::kImageModuleVersion, &flypath::imageReadsBack, &flypath::assembleOutputs,
-        &flypath::runAssemble,        &flypath::runCompare,
+        &flypath::runAssemble,        &flypath::runCompare,     &flypath::writePathMap,
     };
     return &module;
 }

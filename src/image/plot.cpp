@@ -134,16 +134,26 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
     // Data ranges.
     Range xr{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     Range yr = xr;
+    auto include = [&](double x, double y) {
+        if (!std::isfinite(x) || !std::isfinite(y))
+            return;
+        xr.lo = std::min(xr.lo, x);
+        xr.hi = std::max(xr.hi, x);
+        yr.lo = std::min(yr.lo, y);
+        yr.hi = std::max(yr.hi, y);
+    };
     for (const PlotCurve& c : spec.curves) {
-        for (std::size_t i = 0; i < std::min(c.x.size(), c.y.size()); ++i) {
-            if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i]))
-                continue;
-            xr.lo = std::min(xr.lo, c.x[i]);
-            xr.hi = std::max(xr.hi, c.x[i]);
-            yr.lo = std::min(yr.lo, c.y[i]);
-            yr.hi = std::max(yr.hi, c.y[i]);
+        for (std::size_t i = 0; i < std::min(c.x.size(), c.y.size()); ++i)
+            include(c.x[i], c.y[i]);
+    }
+    for (const PlotSegments& set : spec.segmentSets) {
+        for (const PlotSegment& s : set.segments) {
+            include(s.x0, s.y0);
+            include(s.x1, s.y1);
         }
     }
+    for (const PlotPoint& p : spec.points)
+        include(p.x, p.y);
     if (!(xr.lo <= xr.hi))
         xr = {0.0, 1.0};
     if (!(yr.lo <= yr.hi))
@@ -159,33 +169,60 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
     if (yr.hi - yr.lo <= 1e-12 * std::max(1.0, std::abs(yr.hi))) {
         yr.hi = yr.lo + std::max(1.0, std::abs(yr.lo) * 0.1);
     }
-    // Round the y range out to whole ticks so the top tick is labelled.
-    {
+    if (spec.equalAspect) {
+        const double yPad = kPlotXPadding * (yr.hi - yr.lo);
+        yr = {yr.lo - yPad, yr.hi + yPad};
+    } else {
+        // Round the y range out to whole ticks so the top tick is labelled.
         const std::vector<double> rough = niceTicks(yr.lo, yr.hi);
         const double step = tickStep(rough, yr);
         yr.lo = std::floor(yr.lo / step + 1e-9) * step;
         yr.hi = std::ceil(yr.hi / step - 1e-9) * step;
     }
+
+    // Layout: y tick labels set the left margin; the legend sits right of the plot.
+    int widestName = textExtent(spec.markerName, kTickSize)[0];
+    for (const PlotCurve& c : spec.curves)
+        widestName = std::max(widestName, textExtent(c.name, kTickSize)[0]);
+    for (const PlotSegments& set : spec.segmentSets)
+        widestName = std::max(widestName, textExtent(set.name, kTickSize)[0]);
+    if (!spec.points.empty())
+        widestName = std::max(widestName, textExtent(spec.pointName, kTickSize)[0]);
+    const int legendRows = static_cast<int>(spec.curves.size() + spec.segmentSets.size()) +
+                           (spec.markers.empty() ? 0 : 1) + (spec.points.empty() ? 0 : 1);
+    const int legendWidth = 24 + 8 + widestName + 12;
+    const int legendHeight = 8 + 18 * legendRows;
+    const int top = 44;
+    const int bottom = spec.height - 46;
+    const int right = spec.width - legendWidth - 24;
+    auto widestTickOf = [](const std::vector<double>& ticks, double step) {
+        int widest = 0;
+        for (double t : ticks)
+            widest = std::max(widest, textExtent(tickLabel(t, step), kTickSize)[0]);
+        return widest;
+    };
+    int left =
+        widestTickOf(niceTicks(yr.lo, yr.hi, 6), tickStep(niceTicks(yr.lo, yr.hi, 6), yr)) + 14;
+    if (spec.equalAspect && right - left > 2 && bottom - top > 2) {
+        // One unit is as long across as up: widen the range that is short for its side.
+        const double unitsPerPixelX = (xr.hi - xr.lo) / (right - left - 2);
+        const double unitsPerPixelY = (yr.hi - yr.lo) / (bottom - top - 2);
+        if (unitsPerPixelX > unitsPerPixelY) {
+            const double grow = unitsPerPixelX * (bottom - top - 2) - (yr.hi - yr.lo);
+            yr = {yr.lo - grow / 2, yr.hi + grow / 2};
+        } else {
+            const double grow = unitsPerPixelY * (right - left - 2) - (xr.hi - xr.lo);
+            xr = {xr.lo - grow / 2, xr.hi + grow / 2};
+        }
+        // The new y ticks may be wider; keep the margin that fits the widest.
+        left = std::max(left, widestTickOf(niceTicks(yr.lo, yr.hi, 6),
+                                           tickStep(niceTicks(yr.lo, yr.hi, 6), yr)) +
+                                  14);
+    }
     const std::vector<double> xTicks = niceTicks(xr.lo, xr.hi, 8);
     const std::vector<double> yTicks = niceTicks(yr.lo, yr.hi, 6);
     const double xStep = tickStep(xTicks, xr);
     const double yStep = tickStep(yTicks, yr);
-
-    // Layout: y tick labels set the left margin; the legend sits right of the plot.
-    int widestTick = 0;
-    for (double t : yTicks)
-        widestTick = std::max(widestTick, textExtent(tickLabel(t, yStep), kTickSize)[0]);
-    int widestName = textExtent(spec.markerName, kTickSize)[0];
-    for (const PlotCurve& c : spec.curves) {
-        widestName = std::max(widestName, textExtent(c.name, kTickSize)[0]);
-    }
-    const int legendRows = static_cast<int>(spec.curves.size()) + (spec.markers.empty() ? 0 : 1);
-    const int legendWidth = 24 + 8 + widestName + 12;
-    const int legendHeight = 8 + 18 * legendRows;
-    const int left = widestTick + 14;
-    const int top = 44;
-    const int bottom = spec.height - 46;
-    const int right = spec.width - legendWidth - 24;
     if (right - left < 60 || bottom - top < 40) {
         throw Error(ExitCode::BadInput, "plot too small for its labels and legend");
     }
@@ -240,6 +277,21 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
         }
     }
 
+    for (const PlotSegments& set : spec.segmentSets) {
+        for (const PlotSegment& seg : set.segments) {
+            inside.line(px(seg.x0), py(seg.y0), px(seg.x1), py(seg.y1), set.colour, set.thickness);
+        }
+    }
+    for (const PlotPoint& p : spec.points) {
+        const int x = px(p.x), y = py(p.y);
+        for (int dy = -3; dy <= 3; ++dy)
+            inside.line(x - 3, y + dy, x + 3, y + dy, kBlack, 1);
+        // Above right of the point, or below it at the top of the plot.
+        const int baseline = y - 5 - kTickSize < top ? y + 5 + kTickSize : y - 5;
+        drawText(image, x + 6, baseline, p.label, kTickSize, kBlack, IBA::TextAlignX::Left,
+                 IBA::TextAlignY::Baseline, area);
+    }
+
     // Axes box, ticks and their labels.
     everywhere.line(left - 1, top - 1, right, top - 1, kBlack, 1);
     everywhere.line(left - 1, bottom, right, bottom, kBlack, 1);
@@ -273,9 +325,24 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
                  IBA::TextAlignX::Left, IBA::TextAlignY::Center);
         rowY += 18;
     }
+    for (const PlotSegments& set : spec.segmentSets) {
+        everywhere.line(legend.xbegin + 6, rowY - 1, legend.xbegin + 6 + 22, rowY - 1, set.colour,
+                        std::max(3, set.thickness));
+        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, set.name, kTickSize, kBlack,
+                 IBA::TextAlignX::Left, IBA::TextAlignY::Center);
+        rowY += 18;
+    }
     if (!spec.markers.empty()) {
         everywhere.line(legend.xbegin + 6, rowY, legend.xbegin + 6 + 22, rowY, kMarker, 1, 4);
         drawText(image, legend.xbegin + 6 + 24 + 4, rowY, spec.markerName, kTickSize, kBlack,
+                 IBA::TextAlignX::Left, IBA::TextAlignY::Center);
+        rowY += 18;
+    }
+    if (!spec.points.empty()) {
+        for (int dy = -3; dy <= 3; ++dy)
+            everywhere.line(legend.xbegin + 14, rowY + dy, legend.xbegin + 20, rowY + dy, kBlack,
+                            1);
+        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, spec.pointName, kTickSize, kBlack,
                  IBA::TextAlignX::Left, IBA::TextAlignY::Center);
     }
     return image;

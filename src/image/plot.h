@@ -27,14 +27,40 @@ struct PlotCurve {
     int thickness = 2;  ///< pixels
 };
 
+/// A straight line from (x0, y0) to (x1, y1), in data units.
+struct PlotSegment {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+/// Segments drawn in one colour, with one legend entry (e.g. a mode's view
+/// directions on a map).
+struct PlotSegments {
+    std::string name;
+    Rgb colour{0.0f, 0.0f, 0.0f};
+    std::vector<PlotSegment> segments;
+    int thickness = 2;
+};
+
+/// A marked and labelled point (e.g. a numbered key on a map), drawn as a
+/// black square with its label beside it.
+struct PlotPoint {
+    double x = 0, y = 0;
+    std::string label;
+};
+
 struct PlotSpec {
     std::string title;
     std::string xLabel;
     std::string yLabel;
     std::vector<PlotCurve> curves;
-    std::vector<double> markers;           ///< x positions of dashed vertical lines
-    std::string markerName = "key times";  ///< the markers' legend entry
+    std::vector<double> markers;            ///< x positions of dashed vertical lines
+    std::string markerName = "key times";   ///< the markers' legend entry
+    std::vector<PlotSegments> segmentSets;  ///< drawn over the curves
+    std::vector<PlotPoint> points;          ///< drawn last
+    std::string pointName = "keys";         ///< the points' legend entry
     bool yIncludesZero = true;
+    /// One data unit is as many pixels across as up (a map); the ranges widen to fit.
+    bool equalAspect = false;
     int width = 800;
     int height = 420;
 };

@@ -97,6 +97,7 @@ struct ReportFiles {
     static constexpr const char* accelerationPlot = "angular_acceleration.png";
     static constexpr const char* deviationPlot = "deviation.png";
     static constexpr const char* velocityJumpsCsv = "velocity_jumps.csv";
+    static constexpr const char* pathMap = "path_map.png";  ///< report/path_map.h
 };
 
 /// `frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg`,
