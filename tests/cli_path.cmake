@@ -64,3 +64,14 @@ flypath_path_cli_test(cli.check.errors
     "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode|bad.yaml: 4 errors, 0 warnings")
 flypath_path_cli_test(cli.check.help
     "ARGS=check|--help" EXPECT_RC=0 "STDOUT_HAS=Example: flypath check")
+# The table fits 100 columns (issue 15): the columns that do not fit are named,
+# --wide shows them all; euler_order only under orientation: euler.
+flypath_path_cli_test(cli.check.fits-100-columns
+    "ARGS=check|${_data}/orbit-look-at.yaml" EXPECT_RC=0 STDOUT_MAX_WIDTH=100
+    "STDOUT_HAS=look-at*|(not shown to fit 100 columns: spline, tcb, nlerp|--wide shows every mode)"
+    "STDOUT_LACKS=euler_order")
+flypath_path_cli_test(cli.check.wide
+    "ARGS=check|${_data}/orbit-look-at.yaml|--wide" EXPECT_RC=0
+    "STDOUT_HAS=      spline          tcb|        nlerp|duration s" "STDOUT_LACKS=not shown")
+flypath_path_cli_test(cli.check.euler-order-when-used
+    "ARGS=check|${_data}/wrap.yaml" EXPECT_RC=1 "STDOUT_HAS=orientation euler, position catmull-rom, speed keyed, euler_order YXZ")

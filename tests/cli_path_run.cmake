@@ -9,6 +9,8 @@
 #   STDOUT_EMPTY      ON: nothing on stdout (nothing written on errors)
 #   STDERR_EMPTY      ON: nothing on stderr
 #   STDOUT_LINES      the number of lines on stdout
+#   STDOUT_LACKS      texts stdout must not contain
+#   STDOUT_MAX_WIDTH  no line of stdout is longer
 string(REPLACE "|" ";" _args "${ARGS}")
 execute_process(COMMAND "${FLYPATH}" ${_args}
                 RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
@@ -47,6 +49,24 @@ if(DEFINED STDOUT_LINES)
     if(NOT _lines EQUAL STDOUT_LINES)
         string(APPEND _failed "stdout has ${_lines} lines, expected ${STDOUT_LINES}\n")
     endif()
+endif()
+if(DEFINED STDOUT_LACKS)
+    string(REPLACE "|" ";" _texts "${STDOUT_LACKS}")
+    foreach(_text IN LISTS _texts)
+        string(FIND "${_out}" "${_text}" _at)
+        if(NOT _at EQUAL -1)
+            string(APPEND _failed "stdout has: ${_text}\n")
+        endif()
+    endforeach()
+endif()
+if(DEFINED STDOUT_MAX_WIDTH)
+    string(REPLACE "\n" ";" _lines "${_out}")
+    foreach(_line IN LISTS _lines)
+        string(LENGTH "${_line}" _n)
+        if(_n GREATER STDOUT_MAX_WIDTH)
+            string(APPEND _failed "a line of ${_n} characters: ${_line}\n")
+        endif()
+    endforeach()
 endif()
 if(_failed)
     message(FATAL_ERROR "flypath ${ARGS}\n${_failed}--- stdout:\n${_out}--- stderr:\n${_err}")

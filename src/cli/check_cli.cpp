@@ -18,6 +18,8 @@ void addCheckCommand(CLI::App& app, CommandRunner& run) {
                     "Also write a top-down map of the path (x-z from above: positions, view "
                     "directions, numbered keys) to this PNG, without rendering")
         ->check(nonEmptyText());
+    cmd->add_flag("--wide", options->wide,
+                  "Show every orientation mode's column (by default the table fits 100 columns)");
     cmd->callback(
         [&run, options] { run = [options] { return runCheck(*options, std::cout, std::cerr); }; });
 }

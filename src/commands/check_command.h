@@ -12,6 +12,8 @@ struct CheckOptions {
     /// `--plot FILE.png`: also write the top-down map of the path under its
     /// own orientation mode (report/path_map.h), without rendering.
     std::filesystem::path plotFile;
+    /// `--wide`: every mode's column, whatever the width (default: 100 columns).
+    bool wide = false;
 };
 
 /// Errors go to `err` (exit 2, no table); otherwise the table and the

@@ -75,13 +75,38 @@ std::string padLeft(std::string s, std::size_t width) {
 
 }  // namespace
 
-void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report) {
+namespace {
+
+/// The modes `check` shows in its default table, most wanted first: the file's
+/// own, the three the README compares, then the rest; nlerp (within a fraction
+/// of a degree of slerp) last.
+int columnPriority(OrientationMode mode, OrientationMode fileMode) {
+    static const OrientationMode order[] = {OrientationMode::Squad,  OrientationMode::Slerp,
+                                            OrientationMode::Euler,  OrientationMode::SquadTimed,
+                                            OrientationMode::Spline, OrientationMode::Tcb,
+                                            OrientationMode::LookAt, OrientationMode::Nlerp};
+    if (mode == fileMode)
+        return -1;
+    for (std::size_t i = 0; i < sizeof order / sizeof order[0]; ++i) {
+        if (order[i] == mode)
+            return static_cast<int>(i);
+    }
+    return 100;
+}
+
+}  // namespace
+
+void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report,
+                     bool wide) {
     out << path.file.string() << ": " << path.keys.size() << " keys, "
         << cell("%.3f", report.duration, 0) << " s, " << report.frames << " frames at "
         << cell("%g", path.fps, 0) << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
-        << toString(path.position) << ", speed " << toString(path.speed) << ", euler_order "
-        << path.eulerOrder.name() << (path.closed ? ", closed" : "") << "\n";
+        << toString(path.position) << ", speed " << toString(path.speed);
+    // euler_order only matters to the file's own mode when that is euler.
+    if (path.orientation == OrientationMode::Euler)
+        out << ", euler_order " << path.eulerOrder.name();
+    out << (path.closed ? ", closed" : "") << "\n";
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
     out << "path length: " << cell("%.3f", report.length, 0) << "\n\n";
@@ -93,23 +118,77 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
             name += "*";
         modeNames.push_back(name);
     }
-    std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
-                         padLeft("duration s", 12) + padLeft("length", 10) +
-                         padLeft("turn deg", 10);
+    if (wide) {
+        std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
+                             padLeft("duration s", 12) + padLeft("length", 10) +
+                             padLeft("turn deg", 10);
+        std::string speedHeader;
+        for (const std::string& name : modeNames)
+            speedHeader += padLeft(name, 13);
+        out << std::string(header.size(), ' ')
+            << "  peak angular speed, deg/s (* = the file's mode)\n";
+        out << header << speedHeader << "\n";
+        for (const SegmentReport& s : report.segments) {
+            std::string row =
+                padRight(std::to_string(s.fromKey), 9) +
+                padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 10) +
+                cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 12) +
+                cell("%.3f", s.length, 10) + cell("%.1f", s.rotationDegrees, 10);
+            for (double peak : s.peakDegreesPerSecond)
+                row += cell("%.1f", peak, 13);
+            out << row << "\n";
+        }
+        return;
+    }
+
+    // The default table fits kCheckTableColumns: mode columns as narrow as their
+    // names allow, added by priority while they fit, shown in the usual order.
+    const std::string header = padRight("keys", 9) + padLeft("start s", 9) + padLeft("dur s", 9) +
+                               padLeft("length", 10) + padLeft("turn deg", 9);
+    std::vector<std::size_t> byPriority(report.modes.size());
+    for (std::size_t i = 0; i < byPriority.size(); ++i)
+        byPriority[i] = i;
+    std::stable_sort(byPriority.begin(), byPriority.end(), [&](std::size_t a, std::size_t b) {
+        return columnPriority(report.modes[a], path.orientation) <
+               columnPriority(report.modes[b], path.orientation);
+    });
+    std::vector<bool> shown(report.modes.size(), false);
+    std::size_t width = header.size();
+    std::vector<std::string> hidden;
+    for (const std::size_t i : byPriority) {
+        const std::size_t column = std::max<std::size_t>(modeNames[i].size() + 2, 8);
+        if (width + column <= kCheckTableColumns) {
+            shown[i] = true;
+            width += column;
+        } else {
+            hidden.push_back(std::string(toString(report.modes[i])));
+        }
+    }
     std::string speedHeader;
-    for (const std::string& name : modeNames)
-        speedHeader += padLeft(name, 13);
+    for (std::size_t i = 0; i < modeNames.size(); ++i) {
+        if (shown[i])
+            speedHeader += padLeft(modeNames[i], std::max<std::size_t>(modeNames[i].size() + 2, 8));
+    }
     out << std::string(header.size(), ' ') << "  peak angular speed, deg/s (* = the file's mode)\n";
     out << header << speedHeader << "\n";
     for (const SegmentReport& s : report.segments) {
         std::string row =
-            padRight(std::to_string(s.fromKey), 9) +
-            padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 10) +
-            cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 12) + cell("%.3f", s.length, 10) +
-            cell("%.1f", s.rotationDegrees, 10);
-        for (double peak : s.peakDegreesPerSecond)
-            row += cell("%.1f", peak, 13);
+            padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 9) +
+            cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 9) + cell("%.3f", s.length, 10) +
+            cell("%.1f", s.rotationDegrees, 9);
+        for (std::size_t i = 0; i < s.peakDegreesPerSecond.size(); ++i) {
+            if (shown[i])
+                row += cell("%.1f", s.peakDegreesPerSecond[i],
+                            static_cast<int>(std::max<std::size_t>(modeNames[i].size() + 2, 8)));
+        }
         out << row << "\n";
+    }
+    if (!hidden.empty()) {
+        std::string names;
+        for (const std::string& name : hidden)
+            names += (names.empty() ? "" : ", ") + name;
+        out << "(not shown to fit " << kCheckTableColumns << " columns: " << names
+            << "; --wide shows every mode)\n";
     }
 }
 

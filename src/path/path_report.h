@@ -33,7 +33,14 @@ struct PathReport {
 /// must be valid.
 PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 256);
 
+/// The widest line of check's default table.
+constexpr std::size_t kCheckTableColumns = 100;
+
 /// A fixed-width table: one row per segment, the file's own mode marked `*`.
-void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report);
+/// By default at most kCheckTableColumns wide: the mode columns that do not
+/// fit (the file's own always does) are left out and named under the table;
+/// `wide` shows every mode in the original 13-column layout.
+void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report,
+                     bool wide = false);
 
 }  // namespace flypath
