@@ -1,7 +1,7 @@
 # Enum-valued options (issue 9): --help lists each option's choices, a value
-# outside them is a usage error (exit 2, CLI11's message and the --help hint,
-# nothing on stdout), and so is the number CLI11's CheckedTransformer would
-# otherwise take for a choice (its index in the table).
+# outside them is a usage error (exit 2, `flypath: error:` with the allowed
+# names, nothing on stdout), and so is the number CLI11's CheckedTransformer
+# would otherwise take for a choice (its index in the table).
 set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
 set(_orientations "{squad,squad-timed,spline,tcb,slerp,nlerp,euler,look-at}")
 
@@ -19,10 +19,10 @@ function(flypath_choice_test command option choices bad)
         "ARGS=${command}|--help" EXPECT_RC=0 "STDOUT_HAS=${option} TEXT:${choices}")
     flypath_cli_run_test(${_base}.bad "cli"
         "ARGS=${_args}|${option}|${bad}" EXPECT_RC=2 STDOUT_EMPTY=ON
-        "STDERR_HAS=${option}: ${bad} not in ${choices}|Run with --help for more information.")
+        "STDERR_HAS=flypath: error: ${option}: unknown value '${bad}'|Allowed: ")
     flypath_cli_run_test(${_base}.index "cli"
         "ARGS=${_args}|${option}|1" EXPECT_RC=2 STDOUT_EMPTY=ON
-        "STDERR_HAS=${option}: 1 not in ${choices}")
+        "STDERR_HAS=flypath: error: ${option}: unknown value '1'")
 endfunction()
 
 flypath_choice_test(sample --orientation "${_orientations}" sqaud "${_data}/example.yaml")
@@ -43,3 +43,22 @@ flypath_cli_run_test(cli.choice.render.defaults "cli"
 flypath_cli_run_test(cli.version "cli"
     "ARGS=--version" EXPECT_RC=0 "STDOUT_STARTS=flypath ${PROJECT_VERSION}\n" STDOUT_LINES=1
     STDERR_EMPTY=ON)
+
+# CLI11's own errors read like flypath's, with a did-you-mean (issue 15).
+flypath_cli_run_test(cli.usage.choice-did-you-mean "cli"
+    "ARGS=sample|${_data}/example.yaml|--orientation|SQUAD" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: --orientation: unknown value 'SQUAD'\; did you mean 'squad'? Allowed: squad, squad-timed, spline")
+flypath_cli_run_test(cli.usage.unknown-option "cli"
+    "ARGS=render|${_data}/example.yaml|--fram|1" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: unknown option '--fram' for flypath render\; did you mean '--frames'?")
+flypath_cli_run_test(cli.usage.unknown-command "cli"
+    "ARGS=rendr|${_data}/example.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: unknown command 'rendr'\; did you mean 'render'? Commands: sample, check")
+flypath_cli_run_test(cli.usage.no-command "cli"
+    "ARGS=" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: a command is required: sample, check, render")
+flypath_cli_run_test(cli.usage.extra-argument "cli"
+    "ARGS=check|${_data}/example.yaml|more.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: unexpected argument 'more.yaml' for flypath check")
+flypath_cli_run_test(cli.usage.missing-argument "cli"
+    "ARGS=check" EXPECT_RC=2 STDOUT_EMPTY=ON "STDERR_HAS=flypath: error: PATH is required")

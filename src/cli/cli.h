@@ -21,6 +21,11 @@ namespace flypath::cli {
 /// What main() calls after a successful parse; returns the exit code.
 using CommandRunner = std::function<int()>;
 
+/// Accepts exactly one of `names`; its description is `{a,b,c}` (what --help
+/// shows) and its message "unknown value 'SQUAD'; did you mean 'squad'?
+/// Allowed: a, b, c".
+CLI::Validator choiceValidator(const std::vector<std::string>& names);
+
 /// Adds an option whose value is one of the names in `choices`: --help lists them
 /// (`TEXT:{a,b,c}`), any other value is a usage error (exit 2), and `target` is set to the
 /// chosen value only when the option is given. When `target` holds a value of the table
@@ -34,10 +39,10 @@ CLI::Option* addChoiceOption(CLI::App& cmd, const std::string& flags, Target& ta
     CLI::Option* option = cmd.add_option_function<std::size_t>(
         flags, [&target, &choices](std::size_t i) { target = choices.entries()[i].value; }, help);
     // CheckedTransformer turns a name into its index in the table. It would also take the
-    // index itself ("1"), so IsMember, which CLI11 runs first (a transform added later runs
-    // earlier), accepts the names alone and is the one --help and the error message show.
+    // index itself ("1"), so choiceValidator, which CLI11 runs first (a transform added later
+    // runs earlier), accepts the names alone; its message has a did-you-mean.
     option->transform(CLI::CheckedTransformer(indexOfName).description(""));
-    option->transform(CLI::IsMember(choices.names()));
+    option->transform(choiceValidator(choices.names()));
     option->type_name("TEXT");
     if constexpr (std::is_same_v<Target, Value>)
         option->default_str(std::string(choices.nameOf(target)));

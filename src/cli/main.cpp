@@ -3,8 +3,10 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/cli.h"
+#include "cli/parse_errors.h"
 #include "core/error.h"
 #include "core/exit_status.h"
 #include "core/version.h"
@@ -30,8 +32,14 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int printed = app.exit(e);  // prints help, version or the parse error
-        return printed == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+            return app.exit(e);  // --help, --version
+        // Usage errors read like every other error, with a did-you-mean.
+        std::cerr << "flypath: error: "
+                  << flypath::cli::describeParseError(
+                         app, e, std::vector<std::string>(argv + 1, argv + argc))
+                  << '\n';
+        return static_cast<int>(ExitCode::BadInput);
     }
 
     return flypath::runReportingErrors(run, std::cerr);

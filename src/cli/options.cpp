@@ -1,11 +1,14 @@
 #include "cli/cli.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <sstream>
 #include <string>
+
+#include "path/suggest.h"
 
 namespace flypath::cli {
 
@@ -34,6 +37,23 @@ std::string formatSeconds(double seconds) {
 }
 
 }  // namespace
+
+CLI::Validator choiceValidator(const std::vector<std::string>& names) {
+    std::string description = "{";
+    for (const std::string& name : names)
+        description += (description.size() > 1 ? "," : "") + name;
+    description += "}";
+    return CLI::Validator(
+        [names](std::string& text) -> std::string {
+            if (std::find(names.begin(), names.end(), text) != names.end())
+                return "";
+            const std::string match = closestMatch(text, names);
+            return "unknown value " + shown(text) +
+                   (match.empty() ? "" : "; did you mean '" + match + "'?") +
+                   " Allowed: " + joinNames(names);
+        },
+        description);
+}
 
 CLI::Validator wholeNumberFrom(long long min, long long max) {
     const std::string range =
