@@ -41,7 +41,7 @@ flypath_path_cli_test(cli.sample.bad-file
     "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode 'sqaud'|did you mean 'squad'? Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at|bad.yaml:10:5: error: unknown field 'postion' in key 1|did you mean 'position'?|bad.yaml:12:11: error: key 2: time 0.5 is not after key 1's time 1 (line 9)")
 flypath_path_cli_test(cli.sample.look-at-needs-targets
     "ARGS=sample|${_data}/example.yaml|--orientation|look-at" EXPECT_RC=2 STDOUT_EMPTY=ON
-    "STDERR_HAS=example.yaml:15:5: error: orientation: look-at needs a 'look_at' in every key")
+    "STDERR_HAS=example.yaml:15:5: error: --orientation look-at (given on the command line) needs a 'look_at' in every key")
 flypath_path_cli_test(cli.sample.missing-file
     "ARGS=sample|${_data}/no-such-path.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
     "STDERR_HAS=no-such-path.yaml: error: the path file does not exist")
@@ -75,3 +75,16 @@ flypath_path_cli_test(cli.check.wide
     "STDOUT_HAS=      spline          tcb|        nlerp|duration s" "STDOUT_LACKS=not shown")
 flypath_path_cli_test(cli.check.euler-order-when-used
     "ARGS=check|${_data}/wrap.yaml" EXPECT_RC=1 "STDOUT_HAS=orientation euler, position catmull-rom, speed keyed, euler_order YXZ")
+# Only rendering needs the scene (issue 15): sample and check warn, render refuses.
+flypath_path_cli_test(cli.sample.missing-scene
+    "ARGS=sample|${_data}/missing-scene.yaml" EXPECT_RC=0 STDOUT_LINES=4
+    "STDERR_HAS=missing-scene.yaml:3:8: warning: scene file 'no-such-scene.pov' does not exist")
+flypath_path_cli_test(cli.check.missing-scene
+    "ARGS=check|${_data}/missing-scene.yaml" EXPECT_RC=1
+    "STDOUT_HAS=missing-scene.yaml:3:8: warning: scene file 'no-such-scene.pov' does not exist|valid, 1 warning")
+flypath_path_cli_test(cli.render.missing-scene
+    "ARGS=render|${_data}/missing-scene.yaml|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_path/missing-scene" EXPECT_RC=2
+    "STDERR_HAS=flypath: error: scene file '")
+flypath_path_cli_test(cli.check.misspelt-orientation
+    "ARGS=check|${_data}/misspelt.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=misspelt.yaml:6:5: error: unknown field 'lookat' in key 0|misspelt.yaml:9:20: error: unknown Euler order 'ypr'. Allowed: |misspelt.yaml: 2 errors")

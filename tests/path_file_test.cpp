@@ -517,10 +517,11 @@ TEST_CASE("scene: resolved against the path file's folder, and must exist", "[ya
         CHECK(r.path.scene == (root / "scenes" / "box.pov").lexically_normal());
         CHECK(r.path.file == pathFile);
     }
-    SECTION("a missing one is an error naming where it was looked for") {
+    SECTION("a missing one is a warning naming where it was looked for: only rendering needs it") {
         const PathLoadResult r =
             parsePathText(withTwoKeys({"scene: ../scenes/nowhere.pov"}), pathFile);
-        REQUIRE_ERROR_AT(r, 1, 8,
+        CHECK_FALSE(hasErrors(r.diagnostics));
+        REQUIRE_WARNING_AT(r, 1, 8,
                          "scene file '../scenes/nowhere.pov' does not exist (looked for " +
                              (root / "scenes" / "nowhere.pov").lexically_normal().string());
         CHECK(r.diagnostics.front().where.file == pathFile.string());
@@ -824,4 +825,26 @@ TEST_CASE("every shipped path in paths/ loads without errors", "[yaml][paths]") 
         INFO(file.string() << "\n" << dump(r.diagnostics));
         CHECK(!hasErrors(r.diagnostics));
     }
+}
+
+TEST_CASE("a misspelt orientation field is reported as that, not first as a key without one",
+          "[yaml]") {
+    const PathLoadResult r = parse(yamlLines({
+        "keys:",                       // 1
+        "  - time: 0",                 // 2
+        "    position: [0, 0, 0]",     // 3
+        "    lookat: [0, 0, 1]",       // 4
+        "  - time: 1",                 // 5
+        "    position: [0, 0, 1]",     // 6
+        "    euler: {order: ypr, degrees: [0, 0, 0]}",  // 7
+        "  - time: 2",                 // 8
+        "    position: [0, 0, 2]",     // 9
+    }));
+    REQUIRE_ERROR_AT(r, 4, 5, "unknown field 'lookat' in key 0; did you mean 'look_at'?");
+    for (const Diagnostic& d : r.diagnostics)
+        CHECK_THAT(d.message, !Catch::Contains("key 0 has no orientation"));
+    // A key with no orientation field at all still says so.
+    REQUIRE_ERROR_AT(r, 8, 5, "key 2 has no orientation; give exactly one of");
+    // "'ypr' Allowed" had no stop between the sentences.
+    REQUIRE_ERROR_AT(r, 7, 20, "unknown Euler order 'ypr'. Allowed: the 24 scipy names");
 }

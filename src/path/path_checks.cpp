@@ -308,6 +308,24 @@ std::string describeTurnDirection(const Vec3& localAxis) {
     return "";
 }
 
+namespace {
+
+/// Messages about a mode the command line chose (`--orientation look-at`) say
+/// so, instead of "orientation: look-at" as if the file had chosen it.
+void attributeMode(const CameraPath& path, OrientationMode mode, std::vector<Diagnostic>& out) {
+    if (mode == path.orientation)
+        return;
+    const std::string fromFile = "orientation: " + std::string(toString(mode));
+    for (Diagnostic& d : out) {
+        if (d.message.rfind(fromFile, 0) == 0) {
+            d.message = "--orientation " + std::string(toString(mode)) +
+                        " (given on the command line)" + d.message.substr(fromFile.size());
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, OrientationMode mode,
                                                 const std::vector<bool>& keyHasForm) {
     std::vector<Diagnostic> errors;
@@ -321,6 +339,7 @@ std::vector<Diagnostic> lookAtRequirementErrors(const CameraPath& path, Orientat
                                           describeKey(path, i) + " is oriented by '" +
                                           std::string(toString(key.form)) + "' instead"));
     }
+    attributeMode(path, mode, errors);
     return errors;
 }
 
@@ -340,6 +359,7 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
     }
     if (path.speed == SpeedMode::Constant)
         checkConstantSpeed(path, out);
+    attributeMode(path, mode, out);
     std::stable_sort(out.begin(), out.end(), [](const Diagnostic& a, const Diagnostic& b) {
         return a.where.line != b.where.line ? a.where.line < b.where.line
                                             : a.where.column < b.where.column;

@@ -76,8 +76,8 @@ std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string
         if (!suggestion.empty())
             message += "; did you mean " + quote(suggestion) + "?";
     }
-    message += " Allowed: the 24 scipy names " + joinNames(eulerSequenceNames()) +
-               " (upper-case intrinsic, lower-case extrinsic)";
+    message += std::string(message.back() == '?' ? " " : ". ") + "Allowed: the 24 scipy names " +
+               joinNames(eulerSequenceNames()) + " (upper-case intrinsic, lower-case extrinsic)";
     r.error(f.valueMark(), message);
     return std::nullopt;
 }
@@ -215,9 +215,12 @@ class PathParser {
         path_.scene = scene;
         const auto status = std::filesystem::status(scene, ec);
         if (!std::filesystem::exists(status)) {
-            r_.error(f.valueMark(), "scene file " + quote(*text) + " does not exist (looked for " +
-                                        scene.string() +
-                                        "; a relative scene is relative to the path file)");
+            // Only rendering needs the scene: `sample` and `check` go on, and
+            // the render runner refuses to start without it.
+            r_.warning(f.valueMark(), "scene file " + quote(*text) +
+                                          " does not exist (looked for " + scene.string() +
+                                          "; a relative scene is relative to the path file); "
+                                          "sample and check do not need it, rendering does");
         } else if (std::filesystem::is_directory(status)) {
             r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" + scene.string() +
                                         "), not a .pov file");
@@ -351,7 +354,15 @@ class PathParser {
                 forms.push_back(&g);
             }
         }
-        if (forms.empty()) {
+        // A misspelt orientation ('lookat') is reported as the unknown field it
+        // is (later in the file); saying first that the key has none would
+        // put the effect before its cause.
+        const std::vector<std::string>& meant = fields.suggestedForUnknown();
+        const bool misspeltForm = std::any_of(meant.begin(), meant.end(), [](const std::string& m) {
+            return std::find(kOrientationFields.begin(), kOrientationFields.end(), m) !=
+                   kOrientationFields.end();
+        });
+        if (forms.empty() && !misspeltForm) {
             r_.error(mark, name + " has no orientation; give exactly one of " +
                                joinNames(kOrientationFields));
         }

@@ -21,6 +21,10 @@ void Reporter::error(const YAML::Mark& mark, std::string message) {
     diagnostics_.push_back({Severity::Error, at(mark), std::move(message)});
 }
 
+void Reporter::warning(const YAML::Mark& mark, std::string message) {
+    diagnostics_.push_back({Severity::Warning, at(mark), std::move(message)});
+}
+
 std::string quote(const std::string& s) {
     return "'" + s + "'";
 }
@@ -56,8 +60,10 @@ Fields::Fields(const YAML::Node& map, const std::string& context,
         if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
             std::string message = "unknown field " + quote(name) + " " + context;
             const std::string suggestion = closestMatch(name, allowed);
-            if (!suggestion.empty())
+            if (!suggestion.empty()) {
                 message += "; did you mean " + quote(suggestion) + "?";
+                suggested_.push_back(suggestion);
+            }
             message += " (allowed: " + joinNames(allowed) + ")";
             reporter.error(key.Mark(), message);
             continue;

@@ -25,6 +25,7 @@ class Reporter {
     /// The location of `mark` in this reporter's file (no line:col when unknown).
     SourceLocation at(const YAML::Mark& mark) const;
     void error(const YAML::Mark& mark, std::string message);
+    void warning(const YAML::Mark& mark, std::string message);
     bool hasErrors() const { return flypath::hasErrors(diagnostics_); }
     std::vector<Diagnostic>& diagnostics() { return diagnostics_; }
 
@@ -61,9 +62,13 @@ class Fields {
 
     const Field* find(const std::string& name) const;
     const std::vector<Field>& all() const { return fields_; }
+    /// The allowed names that the unknown fields (reported already) were
+    /// likely meant to be, e.g. "look_at" for a field 'lookat'.
+    const std::vector<std::string>& suggestedForUnknown() const { return suggested_; }
 
   private:
     std::vector<Field> fields_;
+    std::vector<std::string> suggested_;
 };
 
 /// A finite number, or an error naming `what` at `mark`.
