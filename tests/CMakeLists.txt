@@ -41,8 +41,10 @@ add_executable(flypath_tests
     path_map_test.cpp
     compare_command_test.cpp
     exit_status_test.cpp
+    sample_command_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
+target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
+    nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -26,7 +26,7 @@ flypath_path_cli_test(cli.sample.csv
     STDOUT_LINES=170 STDERR_EMPTY=ON)
 flypath_path_cli_test(cli.sample.json
     "ARGS=sample|${_data}/example.yaml|--format|json|--fps|2" EXPECT_RC=0
-    "STDOUT_HAS=\"fps\": 2,|{\"frame\": 14, \"time\": 7, \"position\": [6, 3, 4]"
+    "STDOUT_HAS=\"fps\": 2.0,|{\"frame\":14,\"time\":7.0,\"position\":[6.0,3.0,4.0]"
     STDERR_EMPTY=ON)
 flypath_path_cli_test(cli.sample.orientation
     "ARGS=sample|${_data}/example.yaml|--orientation|slerp|--fps|1" EXPECT_RC=0

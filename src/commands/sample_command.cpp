@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <ostream>
 #include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/exact_number.h"
 #include "path/path_file.h"
@@ -20,33 +21,17 @@ std::string number(double v) {
     return exactNumber(v, "sample's output");
 }
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        switch (c) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    char escaped[8];
-                    std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-                    out += escaped;
-                } else {
-                    out += c;
-                }
-        }
-    }
-    return out + "\"";
+/// A finite number as JSON: checked as the CSV's numbers are (NonFiniteOutput
+/// otherwise), and -0 written as 0.
+nlohmann::ordered_json jsonNumber(double v) {
+    exactNumber(v, "sample's output");
+    return v == 0.0 ? 0.0 : v;
+}
+
+/// nlohmann-json writes every string escaped as JSON requires; bytes that are not
+/// UTF-8 (a file name is any bytes) become U+FFFD instead of invalid JSON.
+std::string dumpJson(const nlohmann::ordered_json& value) {
+    return value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace
@@ -69,17 +54,21 @@ void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
 }
 
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses) {
-    out << "{\n  \"path\": " << jsonString(path.file.string())
-        << ",\n  \"orientation\": " << jsonString(std::string(toString(path.orientation)))
-        << ",\n  \"fps\": " << number(path.fps) << ",\n  \"frames\": [";
+    // One frame per line: the document is nlohmann-json's, the line breaks are ours.
+    out << "{\n  \"path\": " << dumpJson(path.file.string())
+        << ",\n  \"orientation\": " << dumpJson(std::string(toString(path.orientation)))
+        << ",\n  \"fps\": " << dumpJson(jsonNumber(path.fps)) << ",\n  \"frames\": [";
     for (std::size_t i = 0; i < poses.size(); ++i) {
         const Pose& p = poses[i];
         const Quat& q = p.orientation;
-        out << (i == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
-            << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x)
-            << ", " << number(p.position.y) << ", " << number(p.position.z)
-            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", " << number(q.y)
-            << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
+        nlohmann::ordered_json frame;
+        frame["frame"] = p.frame;
+        frame["time"] = jsonNumber(p.time);
+        frame["position"] = {jsonNumber(p.position.x), jsonNumber(p.position.y),
+                             jsonNumber(p.position.z)};
+        frame["quaternion"] = {jsonNumber(q.w), jsonNumber(q.x), jsonNumber(q.y), jsonNumber(q.z)};
+        frame["fov"] = jsonNumber(p.fov);
+        out << (i == 0 ? "\n    " : ",\n    ") << dumpJson(frame);
     }
     out << "\n  ]\n}\n";
 }

@@ -28,7 +28,9 @@ inline constexpr const char* kSampleCsvHeader = "frame,time,px,py,pz,qw,qx,qy,qz
 /// One row per pose, numbers with 17 significant digits (%.17g, -0 written 0).
 void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses);
 /// {"path", "orientation", "fps", "frames": [{"frame", "time", "position",
-/// "quaternion" [w, x, y, z], "fov"}, ...]}, same numbers as the CSV.
+/// "quaternion" [w, x, y, z], "fov"}, ...]}, the CSV's numbers (written by
+/// nlohmann-json as the shortest text that reads back the same double), one
+/// frame per line; bytes of the file name that are not UTF-8 become U+FFFD.
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses);
 
 /// Loads, validates and samples; writes the table to `out` only when the path
