@@ -47,3 +47,23 @@ add_test(NAME cli.compare.path_map
             "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--no-render;-o;${_out}/map"
             -DEXIT=0 "-DFILES=${_out}/map/report/path_map.png;${_out}/map/report/velocity_jumps.csv"
             -P ${_check})
+
+# --version without povray on PATH says so; --quiet and --verbose while rendering.
+add_test(NAME cli.version.no_povray
+    COMMAND ${CMAKE_COMMAND} -DPATH_ENV=${_out}
+            "-DCOMMAND=$<TARGET_FILE:flypath>;--version" -DEXIT=0
+            "-DOUTPUT=POV-Ray: not found on PATH \\(install: apt-get install povray" -P ${_check})
+add_test(NAME cli.quiet.render
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/quiet_render -DSKIP_WITHOUT=povray
+            "-DCOMMAND=$<TARGET_FILE:flypath>;render;${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml;--quiet;--no-assemble;-o;${_out}/quiet_render"
+            -DEXIT=0 "-DOUTPUT=^rendered 10, skipped 0, failed 0\n$" -P ${_check})
+add_test(NAME cli.verbose.render
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/verbose_render -DSKIP_WITHOUT=povray
+            "-DCOMMAND=$<TARGET_FILE:flypath>;render;${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml;--verbose;--no-assemble;--frames;0-1;-o;${_out}/verbose_render"
+            -DEXIT=0 "-DOUTPUT=frame_0000 rendered.*rendered 2, skipped 0, failed 0" -P ${_check})
+add_test(NAME cli.quiet.emit
+    COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/quiet_emit
+            "-DCOMMAND=$<TARGET_FILE:flypath>;emit;${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml;--frames;0-1;-q;-o;${_out}/quiet_emit"
+            -DEXIT=0 "-DOUTPUT=^$" "-DFILES=${_out}/quiet_emit/render.sh" -P ${_check})
+set_tests_properties(cli.quiet.render cli.verbose.render PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")

@@ -39,9 +39,11 @@ flypath_cli_run_test(cli.choice.render.defaults "cli"
     "ARGS=render|--help" EXPECT_RC=0
     "STDOUT_HAS=--quality TEXT:{preview,final}=preview|--progress TEXT:{auto,bar,lines,none}=auto")
 
-# `flypath --version` prints project()'s VERSION in the format it always had.
+# `flypath --version`: the first line as it always was, then the build and the
+# versions of OpenImageIO, yaml-cpp and the povray on PATH (issue 15).
 flypath_cli_run_test(cli.version "cli"
-    "ARGS=--version" EXPECT_RC=0 "STDOUT_STARTS=flypath ${PROJECT_VERSION}\n" STDOUT_LINES=1
+    "ARGS=--version" EXPECT_RC=0 "STDOUT_STARTS=flypath ${PROJECT_VERSION}\n" STDOUT_LINES=5
+    "STDOUT_HAS=\nbuild: ${CMAKE_BUILD_TYPE}, |\nOpenImageIO ${OpenImageIO_VERSION} (built with)|\nyaml-cpp ${yaml-cpp_VERSION} (built with)|\nPOV-Ray "
     STDERR_EMPTY=ON)
 
 # CLI11's own errors read like flypath's, with a did-you-mean (issue 15).
@@ -62,3 +64,24 @@ flypath_cli_run_test(cli.usage.extra-argument "cli"
     "STDERR_HAS=flypath: error: unexpected argument 'more.yaml' for flypath check")
 flypath_cli_run_test(cli.usage.missing-argument "cli"
     "ARGS=check" EXPECT_RC=2 STDOUT_EMPTY=ON "STDERR_HAS=flypath: error: PATH is required")
+
+# --quiet and --verbose on every command (issue 15).
+flypath_cli_run_test(cli.quiet.sample "cli"
+    "ARGS=sample|${_data}/wrap.yaml|--quiet" EXPECT_RC=0 STDOUT_LINES=12 STDERR_EMPTY=ON)
+flypath_cli_run_test(cli.verbose.sample "cli"
+    "ARGS=sample|${_data}/example.yaml|-v" EXPECT_RC=0 STDOUT_LINES=170
+    "STDERR_HAS=flypath: sampled 169 frames of ")
+flypath_cli_run_test(cli.quiet.check "cli"
+    "ARGS=check|${_data}/wrap.yaml|-q" EXPECT_RC=1
+    "STDOUT_HAS=wrap.yaml:9:5: warning: orientation: euler sweeps|valid, 1 warning"
+    "STDOUT_LACKS=peak angular speed")
+flypath_cli_run_test(cli.verbose.check "cli"
+    "ARGS=check|${_data}/orbit-look-at.yaml|--verbose" EXPECT_RC=0
+    "STDOUT_HAS=duration s|        nlerp" "STDOUT_LACKS=not shown")
+flypath_cli_run_test(cli.quiet.excludes-verbose "cli"
+    "ARGS=check|${_data}/example.yaml|-q|-v" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: error: ")
+flypath_cli_run_test(cli.quiet.compare "cli"
+    "ARGS=compare|${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml|--no-render|--quiet|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/quiet_compare"
+    EXPECT_RC=0 "STDOUT_HAS=max deviation from squad" "STDOUT_LACKS=wrote the motion report"
+    STDERR_EMPTY=ON)

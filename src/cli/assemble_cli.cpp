@@ -7,7 +7,7 @@
 
 namespace flypath::cli {
 
-void addAssembleCommand(CLI::App& app, CommandRunner& run) {
+void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "assemble",
         "Assemble a render's frames (OUTDIR/frames/frame_NNNN.png) into an animated GIF, an MP4\n"
@@ -42,15 +42,16 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_flag("--no-mp4", options->noMp4, "Do not write the MP4");
     cmd->add_flag("--no-sheet", options->noSheet, "Do not write the contact sheet");
 
-    cmd->callback([&run, options, gif, mp4, sheet] {
-        run = [options, gif, mp4, sheet]() -> int {
+    cmd->callback([&run, &verbosity, options, gif, mp4, sheet] {
+        run = [&verbosity, options, gif, mp4, sheet]() -> int {
             if (!gif->empty())
                 options->gif = *gif;
             if (!mp4->empty())
                 options->mp4 = *mp4;
             if (!sheet->empty())
                 options->sheet = *sheet;
-            return imageModule().runAssemble(*options, std::cout, std::cerr);
+            std::ostream& out = verbosity == Verbosity::Quiet ? discardedOutput() : std::cout;
+            return imageModule().runAssemble(*options, out, std::cerr);
         };
     });
 }

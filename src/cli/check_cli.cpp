@@ -6,7 +6,7 @@
 
 namespace flypath::cli {
 
-void addCheckCommand(CLI::App& app, CommandRunner& run) {
+void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     auto options = std::make_shared<CheckOptions>();
     CLI::App* cmd = app.add_subcommand(
         "check",
@@ -20,8 +20,13 @@ void addCheckCommand(CLI::App& app, CommandRunner& run) {
         ->check(nonEmptyText());
     cmd->add_flag("--wide", options->wide,
                   "Show every orientation mode's column (by default the table fits 100 columns)");
-    cmd->callback(
-        [&run, options] { run = [options] { return runCheck(*options, std::cout, std::cerr); }; });
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options] {
+            options->table = verbosity != Verbosity::Quiet;
+            options->wide = options->wide || verbosity == Verbosity::Verbose;
+            return runCheck(*options, std::cout, std::cerr);
+        };
+    });
 }
 
 }  // namespace flypath::cli

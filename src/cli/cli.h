@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -20,6 +21,21 @@ namespace flypath::cli {
 
 /// What main() calls after a successful parse; returns the exit code.
 using CommandRunner = std::function<int()>;
+
+/// `--quiet` / `--verbose`, which every command takes (addVerbosityFlags);
+/// main() owns it, the commands' run functions read it when they run.
+enum class Verbosity { Quiet, Normal, Verbose };
+
+/// Adds `-q,--quiet` and `-v,--verbose` (mutually exclusive) to `cmd`.
+void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity);
+
+/// `flypath --version`: flypath's version, the build, and the versions of
+/// OpenImageIO and yaml-cpp it was built with and of the povray on PATH.
+std::string versionText();
+
+/// A stream that drops what it is given: `out` of a quiet command whose
+/// standard output is only informational.
+std::ostream& discardedOutput();
 
 /// Accepts exactly one of `names`; its description is `{a,b,c}` (what --help
 /// shows) and its message "unknown value 'SQUAD'; did you mean 'squad'?
@@ -85,11 +101,11 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
 /// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 
-void addSampleCommand(CLI::App& app, CommandRunner& run);
-void addCheckCommand(CLI::App& app, CommandRunner& run);
-void addRenderCommand(CLI::App& app, CommandRunner& run);
-void addEmitCommand(CLI::App& app, CommandRunner& run);
-void addAssembleCommand(CLI::App& app, CommandRunner& run);
-void addCompareCommand(CLI::App& app, CommandRunner& run);
+void addSampleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 
 }  // namespace flypath::cli

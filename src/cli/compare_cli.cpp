@@ -14,7 +14,7 @@
 
 namespace flypath::cli {
 
-void addCompareCommand(CLI::App& app, CommandRunner& run) {
+void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "compare",
         "Render one path under several orientation modes and compare them: side-by-side frames\n"
@@ -61,9 +61,14 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
     addPovrayOption(*cmd, render->povray);
     addKeepGoingFlag(*cmd, render->keepGoing);
 
-    cmd->callback([&run, options, render, size, modes, progress] {
+    cmd->callback([&run, &verbosity, options, render, size, modes, progress] {
         options->modes = splitCommaSeparated(*modes);
-        run = [options, render, size, progress]() -> int {
+        run = [&verbosity, options, render, size, progress]() -> int {
+            options->quiet = verbosity == Verbosity::Quiet;
+            if (!*progress && verbosity == Verbosity::Quiet)
+                *progress = ProgressStyle::Quiet;
+            if (!*progress && verbosity == Verbosity::Verbose)
+                *progress = ProgressStyle::Lines;
             if (!size->empty()) {
                 int width = 0, height = 0;
                 parseImageSize(*size, width, height);

@@ -7,7 +7,7 @@
 
 namespace flypath::cli {
 
-void addEmitCommand(CLI::App& app, CommandRunner& run) {
+void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "emit",
         "Write the per-frame POV-Ray scenes and a render.sh, to render elsewhere.\n"
@@ -33,8 +33,11 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 
-    cmd->callback([&run, options] {
-        run = [options]() -> int { return runEmit(*options, std::cout, std::cerr); };
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options]() -> int {
+            return runEmit(*options, verbosity == Verbosity::Quiet ? discardedOutput() : std::cout,
+                           std::cerr);
+        };
     });
 }
 

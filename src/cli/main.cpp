@@ -19,15 +19,21 @@ int main(int argc, char** argv) {
         "Example: flypath render paths/flythrough.yaml -o out/flythrough",
         "flypath"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string("flypath ") + flypath::kVersion);
+    app.set_version_flag(
+        "--version", [] { return flypath::cli::versionText(); },
+        "Print flypath's version, its build, and the versions of POV-Ray, "
+        "OpenImageIO and yaml-cpp, and exit");
 
     flypath::cli::CommandRunner run;
-    flypath::cli::addSampleCommand(app, run);
-    flypath::cli::addCheckCommand(app, run);
-    flypath::cli::addRenderCommand(app, run);
-    flypath::cli::addEmitCommand(app, run);
-    flypath::cli::addAssembleCommand(app, run);
-    flypath::cli::addCompareCommand(app, run);
+    flypath::cli::Verbosity verbosity = flypath::cli::Verbosity::Normal;
+    flypath::cli::addSampleCommand(app, run, verbosity);
+    flypath::cli::addCheckCommand(app, run, verbosity);
+    flypath::cli::addRenderCommand(app, run, verbosity);
+    flypath::cli::addEmitCommand(app, run, verbosity);
+    flypath::cli::addAssembleCommand(app, run, verbosity);
+    flypath::cli::addCompareCommand(app, run, verbosity);
+    for (CLI::App* command : app.get_subcommands({}))
+        flypath::cli::addVerbosityFlags(*command, verbosity);
 
     try {
         app.parse(argc, argv);

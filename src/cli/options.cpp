@@ -145,6 +145,22 @@ const EnumNames<std::optional<ProgressStyle>>& progressNames() {
 
 }  // namespace
 
+void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity) {
+    CLI::Option* quiet = cmd.add_flag_callback(
+        "-q,--quiet", [&verbosity] { verbosity = Verbosity::Quiet; },
+        "Print only errors and the command's results (no progress, warnings or notes)");
+    CLI::Option* verbose = cmd.add_flag_callback(
+        "-v,--verbose", [&verbosity] { verbosity = Verbosity::Verbose; },
+        "Print more: a line per frame while rendering, every mode's column in check");
+    quiet->excludes(verbose);
+}
+
+std::ostream& discardedOutput() {
+    // An ostream without a buffer is in a failed state and writes nothing.
+    static std::ostream discarded(nullptr);
+    return discarded;
+}
+
 CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress) {
     return addChoiceOption(
         cmd, "--progress", progress, progressNames(),

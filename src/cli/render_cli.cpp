@@ -7,7 +7,7 @@
 
 namespace flypath::cli {
 
-void addRenderCommand(CLI::App& app, CommandRunner& run) {
+void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Render every frame of a path with POV-Ray, in parallel, resuming where it stopped.\n"
@@ -37,9 +37,14 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
     addPovrayOption(*cmd, options->render.povray);
 
-    cmd->callback([&run, options, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {
+    cmd->callback([&run, &verbosity, options, noAssemble] {
+        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble]() -> int {
             options->assemble = !*noAssemble;
+            // --progress, when given, wins over --quiet and --verbose.
+            if (!options->progress && verbosity == Verbosity::Quiet)
+                options->progress = ProgressStyle::Quiet;
+            if (!options->progress && verbosity == Verbosity::Verbose)
+                options->progress = ProgressStyle::Lines;
             return runRender(*options, out, err);
         };
     });

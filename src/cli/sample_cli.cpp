@@ -7,7 +7,7 @@
 
 namespace flypath::cli {
 
-void addSampleCommand(CLI::App& app, CommandRunner& run) {
+void addSampleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     struct Flags {
         SampleOptions options;
         double fps = 0.0;
@@ -26,10 +26,14 @@ void addSampleCommand(CLI::App& app, CommandRunner& run) {
         ->check(positiveFiniteNumber());
     addChoiceOption(*cmd, "--format", flags->options.format, sampleFormatNames(),
                     "Output format: csv (default) or json");
-    cmd->callback([&run, flags, cmd] {
+    cmd->callback([&run, &verbosity, flags, cmd] {
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;
-        run = [flags] { return runSample(flags->options, std::cout, std::cerr); };
+        run = [&verbosity, flags] {
+            flags->options.warnings = verbosity != Verbosity::Quiet;
+            flags->options.describe = verbosity == Verbosity::Verbose;
+            return runSample(flags->options, std::cout, std::cerr);
+        };
     });
 }
 

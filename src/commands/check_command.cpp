@@ -23,7 +23,8 @@ int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
         return static_cast<int>(ExitCode::BadInput);
     }
     std::ostringstream text;
-    printPathReport(text, loaded.path, buildPathReport(loaded.path), options.wide);
+    if (options.table)
+        printPathReport(text, loaded.path, buildPathReport(loaded.path), options.wide);
     if (!options.plotFile.empty()) {
         imageModule().writePathMap(loaded.path, {loaded.path.orientation}, options.plotFile);
         text << "\nwrote the map of the path to " << options.plotFile.string() << "\n";

@@ -14,6 +14,8 @@ struct CheckOptions {
     std::filesystem::path plotFile;
     /// `--wide`: every mode's column, whatever the width (default: 100 columns).
     bool wide = false;
+    /// The per-segment table (off with `--quiet`: the warnings and the verdict only).
+    bool table = true;
 };
 
 /// Errors go to `err` (exit 2, no table); otherwise the table and the

@@ -49,6 +49,9 @@ fs::path compareOutDir(const CompareOptions& options) {
 int runCompare(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
                std::ostream& err) {
     const std::vector<OrientationMode> modes = parseCompareModes(options.modes);
+    // --quiet: what is not the summary table goes nowhere (a stream without a buffer).
+    std::ostream discarded(nullptr);
+    std::ostream& info = options.quiet ? discarded : out;
     std::vector<Diagnostic> warnings;
     const CameraPath path = loadPathFileOrThrow(options.pathFile, &warnings);
     printDiagnostics(err, warnings);
@@ -65,7 +68,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
             : parseFrameSpec(options.frames, static_cast<int>(report.frames.size()));
     const std::vector<ModeSummary> summary = writeMotionReport(report, reportDir);
     writePathMap(path, modes, reportDir / ReportFiles::pathMap);
-    out << "wrote the motion report to " << reportDir.string() << '\n';
+    info << "wrote the motion report to " << reportDir.string() << '\n';
     const std::string table = formatSummaryTable(summary);
     if (options.noRender) {
         out << '\n' << table;
@@ -90,11 +93,11 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         request.reuseFrom = earlier;
         if (!options.frames.empty())
             request.frames = selected;
-        out << "== " << name << " -> " << request.outDir.string() << '\n';
-        const ModeRenderOutcome outcome = render(request, out, err);
-        out << name << ": rendered " << outcome.rendered << ", reused from an earlier mode "
-            << outcome.reused << ", unchanged " << (outcome.skipped - outcome.reused) << ", failed "
-            << outcome.failed << '\n';
+        info << "== " << name << " -> " << request.outDir.string() << '\n';
+        const ModeRenderOutcome outcome = render(request, info, err);
+        info << name << ": rendered " << outcome.rendered << ", reused from an earlier mode "
+             << outcome.reused << ", unchanged " << (outcome.skipped - outcome.reused)
+             << ", failed " << outcome.failed << '\n';
         if (outcome.interrupted)
             return static_cast<int>(ExitCode::Interrupted);
         if (outcome.failed > 0) {
@@ -127,14 +130,14 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         compared, selected, selectedTimes, outDir / CompareFiles::sideBySideDir, outputs, err);
     writeDifferenceCsv(result, compared.front().name, reportDir / CompareFiles::imageDifferenceCsv);
 
-    out << "wrote " << selected.size() << " side-by-side frames to "
-        << (outDir / CompareFiles::sideBySideDir).string() << '\n';
+    info << "wrote " << selected.size() << " side-by-side frames to "
+         << (outDir / CompareFiles::sideBySideDir).string() << '\n';
     if (result.sequence.gif)
-        out << "wrote " << outputs.gif->string() << '\n';
+        info << "wrote " << outputs.gif->string() << '\n';
     if (result.sequence.mp4Written)
-        out << "wrote " << outputs.mp4->string() << '\n';
+        info << "wrote " << outputs.mp4->string() << '\n';
     if (result.sequence.sheetWritten)
-        out << "wrote " << outputs.sheet->string() << '\n';
+        info << "wrote " << outputs.sheet->string() << '\n';
     out << '\n' << table;
     if (!result.sequence.mp4Error.empty()) {
         err << "flypath: error: " << result.sequence.mp4Error << '\n';

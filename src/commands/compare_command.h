@@ -69,6 +69,8 @@ struct CompareOptions {
     /// motion report always covers every frame); empty: all.
     std::string frames;
     bool noRender = false;  ///< the report only, from sampled poses
+    /// `--quiet`: only errors and the summary table on `out` (no per-mode lines).
+    bool quiet = false;
     bool noMp4 = false;
     /// Side-by-side frames are wide: fewer thumbnails than `assemble`'s, each
     /// composed at kSheetPanelWidth per panel (image/comparison_sequence.h

@@ -105,7 +105,12 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
     } else {
         writeSamplesCsv(text, poses);
     }
-    printDiagnostics(err, warnings);
+    if (options.warnings)
+        printDiagnostics(err, warnings);
+    if (options.describe) {
+        err << "flypath: sampled " << poses.size() << " frames of " << path.file.string() << " at "
+            << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
+    }
     out << text.str();
     out.flush();
     return static_cast<int>(ExitCode::Ok);

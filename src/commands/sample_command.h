@@ -20,6 +20,8 @@ struct SampleOptions {
     std::optional<OrientationMode> orientation;  ///< overrides the file's mode
     std::optional<double> fps;                   ///< overrides the file's fps
     SampleFormat format = SampleFormat::Csv;
+    bool warnings = true;   ///< print the path's warnings (off with `--quiet`)
+    bool describe = false;  ///< `--verbose`: one line on stderr saying what was sampled
 };
 
 /// The CSV header, a contract read by scripts: keep it exactly as it is.

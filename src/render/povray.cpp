@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include "core/child_process.h"
@@ -56,6 +57,23 @@ PovrayTool findPovray(const std::string& program) {
         tool.identity += " mtime=" + std::to_string(mtime.time_since_epoch().count());
     }
     return tool;
+}
+
+std::optional<std::string> povrayVersion(const std::string& program) {
+    const std::optional<fs::path> onPath = findOnPath(program);
+    if (!onPath)
+        return std::nullopt;
+    ChildProcess::Spec spec;
+    spec.argv = {onPath->string(), "--version"};
+    spec.captureStderr = true;  // POV-Ray 3.7 prints its banner there
+    ChildProcess child(spec);
+    child.wait();
+    std::istringstream lines(child.capturedStderr());
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("POV-Ray ", 0) == 0)
+            return trim(line.substr(8));
+    }
+    return std::nullopt;
 }
 
 std::vector<fs::path> povrayLibraryPaths() {

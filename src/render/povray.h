@@ -4,6 +4,7 @@
 /// its log.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,10 @@ inline constexpr const char* kPovrayInstallHint = "apt-get install povray povray
 /// Finds `program` (a name looked up on PATH, or a path containing '/').
 /// Throws Error(ToolMissing) with the install command when it is not there.
 PovrayTool findPovray(const std::string& program = "povray");
+
+/// The version `program --version` reports ("3.7.0.10.unofficial"), or
+/// nullopt when it is not installed or says no version.
+std::optional<std::string> povrayVersion(const std::string& program = "povray");
 
 /// POV-Ray's include search path: the `Library_Path` entries of the system
 /// povray.ini (/etc/povray/3.7/povray.ini), or the Debian default folders when
