@@ -12,13 +12,16 @@ using namespace flypath;
 
 namespace {
 
+CameraPath validPath(const std::filesystem::path& file) {
+    const PathLoadResult loaded = loadPathFile(file);
+    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
+    return loaded.path;
+}
+
 /// paths/gimbal.yaml: pitch 60 to pitch 120 over the nadir, written
 /// canonically as YXZ (0, 60, 0) and (180, 60, 180).
 CameraPath gimbalPath() {
-    const PathLoadResult loaded =
-        loadPathFile(std::filesystem::path(FLYPATH_SOURCE_DIR) / "paths" / "gimbal.yaml");
-    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
-    return loaded.path;
+    return validPath(std::filesystem::path(FLYPATH_SOURCE_DIR) / "paths" / "gimbal.yaml");
 }
 
 }  // namespace
@@ -57,10 +60,7 @@ namespace {
 /// tests/data/golden/corner.yaml: a pan of 60 degrees in 1 s, then a tilt of
 /// 50 degrees in 1 s, keys evenly spaced; frame 24 falls on the middle key.
 CameraPath cornerPath() {
-    const PathLoadResult loaded =
-        loadPathFile(std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "golden" / "corner.yaml");
-    REQUIRE_FALSE(hasErrors(loaded.diagnostics));
-    return loaded.path;
+    return validPath(std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "golden" / "corner.yaml");
 }
 
 }  // namespace
