@@ -24,7 +24,7 @@ flypath_scenes_cli_test(scenes.sample.orbit
     "ARGS=sample|${_paths}/orbit.yaml" EXPECT_RC=0 STDOUT_LINES=193 STDERR_EMPTY=ON)
 flypath_scenes_cli_test(scenes.sample.gimbal-euler
     "ARGS=sample|${_paths}/gimbal.yaml|--orientation|euler" EXPECT_RC=0 STDOUT_LINES=50
-    "STDERR_HAS=gimbal.yaml:26:5: warning: orientation: euler sweeps the YXZ angles")
+    "STDERR_HAS=gimbal.yaml:26:5: warning: --orientation euler (given on the command line) sweeps the YXZ angles")
 
 foreach(_scene IN ITEMS gallery city)
     add_test(NAME scenes.render.${_scene}
