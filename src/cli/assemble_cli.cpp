@@ -50,7 +50,8 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verb
                 options->mp4 = *mp4;
             if (!sheet->empty())
                 options->sheet = *sheet;
-            std::ostream& out = verbosity == Verbosity::Quiet ? discardedOutput() : std::cout;
+            std::ostream discarded(nullptr);  // no buffer: writes nothing
+            std::ostream& out = verbosity == Verbosity::Quiet ? discarded : std::cout;
             return imageModule().runAssemble(*options, out, std::cerr);
         };
     });

@@ -33,10 +33,6 @@ void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity);
 /// OpenImageIO and yaml-cpp it was built with and of the povray on PATH.
 std::string versionText();
 
-/// A stream that drops what it is given: `out` of a quiet command whose
-/// standard output is only informational.
-std::ostream& discardedOutput();
-
 /// Accepts exactly one of `names`; its description is `{a,b,c}` (what --help
 /// shows) and its message "unknown value 'SQUAD'; did you mean 'squad'?
 /// Allowed: a, b, c".

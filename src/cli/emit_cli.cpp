@@ -35,7 +35,8 @@ void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosit
 
     cmd->callback([&run, &verbosity, options] {
         run = [&verbosity, options]() -> int {
-            return runEmit(*options, verbosity == Verbosity::Quiet ? discardedOutput() : std::cout,
+            std::ostream discarded(nullptr);  // no buffer: writes nothing
+            return runEmit(*options, verbosity == Verbosity::Quiet ? discarded : std::cout,
                            std::cerr);
         };
     });

@@ -155,12 +155,6 @@ void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity) {
     quiet->excludes(verbose);
 }
 
-std::ostream& discardedOutput() {
-    // An ostream without a buffer is in a failed state and writes nothing.
-    static std::ostream discarded(nullptr);
-    return discarded;
-}
-
 CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress) {
     return addChoiceOption(
         cmd, "--progress", progress, progressNames(),
