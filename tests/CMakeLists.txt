@@ -19,6 +19,7 @@ add_executable(flypath_tests
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp
+    pose_match_test.cpp
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
@@ -26,6 +27,7 @@ add_executable(flypath_tests
     render_runner_test.cpp
     chunked_render_test.cpp
     png_check_test.cpp
+    failure_policy_test.cpp
     povray_log_test.cpp
     frame_sequence_test.cpp
     contact_sheet_test.cpp
@@ -36,11 +38,15 @@ add_executable(flypath_tests
     plot_test.cpp
     motion_report_test.cpp
     comparison_sequence_test.cpp
+    side_by_side_test.cpp
     path_motion_test.cpp
+    path_map_test.cpp
     compare_command_test.cpp
     exit_status_test.cpp
+    sample_command_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
+target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
+    nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -57,6 +63,7 @@ include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
+include(cli_compare.cmake)
 include(layers.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because

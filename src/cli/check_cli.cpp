@@ -6,7 +6,7 @@
 
 namespace flypath::cli {
 
-void addCheckCommand(CLI::App& app, CommandRunner& run) {
+void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     auto options = std::make_shared<CheckOptions>();
     CLI::App* cmd = app.add_subcommand(
         "check",
@@ -14,8 +14,19 @@ void addCheckCommand(CLI::App& app, CommandRunner& run) {
         "every orientation mode, and the warnings. Exit 0 clean, 1 warnings, 2 errors.");
     cmd->footer("Example: flypath check paths/flythrough.yaml");
     cmd->add_option("PATH", options->pathFile, "The path file (YAML)")->required();
-    cmd->callback(
-        [&run, options] { run = [options] { return runCheck(*options, std::cout, std::cerr); }; });
+    cmd->add_option("--plot", options->plotFile,
+                    "Also write a top-down map of the path (x-z from above: positions, view "
+                    "directions, numbered keys) to this PNG, without rendering")
+        ->check(nonEmptyText());
+    cmd->add_flag("--wide", options->wide,
+                  "Show every orientation mode's column (by default the table fits 100 columns)");
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options] {
+            options->table = verbosity != Verbosity::Quiet;
+            options->wide = options->wide || verbosity == Verbosity::Verbose;
+            return runCheck(*options, std::cout, std::cerr);
+        };
+    });
 }
 
 }  // namespace flypath::cli

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -13,12 +14,29 @@
 #include <CLI/CLI.hpp>
 
 #include "core/enum_names.h"
+#include "render/render_options.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath::cli {
 
 /// What main() calls after a successful parse; returns the exit code.
 using CommandRunner = std::function<int()>;
+
+/// `--quiet` / `--verbose`, which every command takes (addVerbosityFlags);
+/// main() owns it, the commands' run functions read it when they run.
+enum class Verbosity { Quiet, Normal, Verbose };
+
+/// Adds `-q,--quiet` and `-v,--verbose` (mutually exclusive) to `cmd`.
+void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity);
+
+/// `flypath --version`: flypath's version, the build, and the versions of
+/// OpenImageIO and yaml-cpp it was built with and of the povray on PATH.
+std::string versionText();
+
+/// Accepts exactly one of `names`; its description is `{a,b,c}` (what --help
+/// shows) and its message "unknown value 'SQUAD'; did you mean 'squad'?
+/// Allowed: a, b, c".
+CLI::Validator choiceValidator(const std::vector<std::string>& names);
 
 /// Adds an option whose value is one of the names in `choices`: --help lists them
 /// (`TEXT:{a,b,c}`), any other value is a usage error (exit 2), and `target` is set to the
@@ -33,10 +51,10 @@ CLI::Option* addChoiceOption(CLI::App& cmd, const std::string& flags, Target& ta
     CLI::Option* option = cmd.add_option_function<std::size_t>(
         flags, [&target, &choices](std::size_t i) { target = choices.entries()[i].value; }, help);
     // CheckedTransformer turns a name into its index in the table. It would also take the
-    // index itself ("1"), so IsMember, which CLI11 runs first (a transform added later runs
-    // earlier), accepts the names alone and is the one --help and the error message show.
+    // index itself ("1"), so choiceValidator, which CLI11 runs first (a transform added later
+    // runs earlier), accepts the names alone; its message has a did-you-mean.
     option->transform(CLI::CheckedTransformer(indexOfName).description(""));
-    option->transform(CLI::IsMember(choices.names()));
+    option->transform(choiceValidator(choices.names()));
     option->type_name("TEXT");
     if constexpr (std::is_same_v<Target, Value>)
         option->default_str(std::string(choices.nameOf(target)));
@@ -64,11 +82,26 @@ std::vector<std::string> splitCommaSeparated(const std::string& text);
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,
                                   const std::string& help);
 
-void addSampleCommand(CLI::App& app, CommandRunner& run);
-void addCheckCommand(CLI::App& app, CommandRunner& run);
-void addRenderCommand(CLI::App& app, CommandRunner& run);
-void addEmitCommand(CLI::App& app, CommandRunner& run);
-void addAssembleCommand(CLI::App& app, CommandRunner& run);
-void addCompareCommand(CLI::App& app, CommandRunner& run);
+/// The render options `render` and `compare` share, declared once so that
+/// their help and checks agree.
+/// `--progress auto|bar|lines|none`; auto (unset) is a bar on a terminal, else lines.
+CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress);
+/// `--threads N`: render threads per povray process.
+CLI::Option* addThreadsOption(CLI::App& cmd, int& threads);
+/// `--timeout S`: seconds one attempt of a frame may take (0: no limit).
+CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds);
+/// `--povray PROGRAM`: a name on PATH or a path.
+CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program);
+/// `--keep-going`: render every frame even when the first ones fail alike in the scene.
+CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
+/// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
+CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
+
+void addSampleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 
 }  // namespace flypath::cli

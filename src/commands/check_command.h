@@ -9,6 +9,13 @@ namespace flypath {
 
 struct CheckOptions {
     std::filesystem::path pathFile;
+    /// `--plot FILE.png`: also write the top-down map of the path under its
+    /// own orientation mode (report/path_map.h), without rendering.
+    std::filesystem::path plotFile;
+    /// `--wide`: every mode's column, whatever the width (default: 100 columns).
+    bool wide = false;
+    /// The per-segment table (off with `--quiet`: the warnings and the verdict only).
+    bool table = true;
 };
 
 /// Errors go to `err` (exit 2, no table); otherwise the table and the

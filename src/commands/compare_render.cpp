@@ -6,7 +6,7 @@ ModeRenderer runnerRenderer(const RenderOptions& options) {
     return [options](const ModeRenderRequest& request, std::ostream& out,
                      std::ostream& err) -> ModeRenderOutcome {
         RenderOptions render = options;
-        render.frames.clear();
+        render.frames = request.frames;
         render.reuseFrom = request.reuseFrom;
         const RenderReport report =
             renderPath(*request.path, *request.poses, request.outDir, render, out, err);

@@ -17,6 +17,7 @@
 #include "render/chunk_size.h"
 #include "render/closed_file_watch.h"
 #include "render/content_hash.h"
+#include "render/failure_policy.h"
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
@@ -278,8 +279,10 @@ class RenderRunner::Session {
             startWhileRoom();
             handleExited();
             stopTimedOut();
-            if (stopStarting_ && options_.failFast)
-                stopAll();  // --fail-fast: frames still rendering are stopped, not awaited
+            // --fail-fast, or a scene that fails every frame: frames still
+            // rendering are stopped, not awaited.
+            if (stopStarting_ && (options_.failFast || failurePolicy_.stopped()))
+                stopAll();
             commitPending(false);
             progress_.tick();
         }
@@ -375,7 +378,7 @@ class RenderRunner::Session {
             }
             running_.push_back(std::move(running));
         } catch (const Error& e) {
-            fail(report_.frames[chunk.front()], e.what());
+            fail(report_.frames[chunk.front()], e.what(), false);
             for (size_t k = chunk.size(); k-- > 1;)
                 queue_.emplace_front(chunk[k], 1);
         }
@@ -450,13 +453,14 @@ class RenderRunner::Session {
         chunk.cpuAtFrameStart = cpu;
         if (ec) {
             fs::remove(chunk.images[k], ec);
-            fail(result, "cannot move the frame into '" + result.image.string() + "'");
+            fail(result, "cannot move the frame into '" + result.image.string() + "'", false);
             return true;
         }
         pending_[result.frame] = {result.hash, frameCpu};
         measuredCpuTotal_ += frameCpu;
         ++measuredFrames_;
         result.outcome = FrameOutcome::Rendered;
+        failurePolicy_.frameSucceeded();
         progress_.frameDone(result);
         return true;
     }
@@ -537,14 +541,14 @@ class RenderRunner::Session {
         }
         result.errorLines = diagnosis.errorLines;
         if (!diagnosis.refusal.empty()) {
-            fail(result, diagnosis.refusal);
+            fail(result, diagnosis.refusal, true);
             return;
         }
         if (result.errorLines.empty()) {
             for (const std::string& line : lastLogLines(log))
                 result.errorLines.push_back("log ends: " + line);
         }
-        fail(result, why + (chunk.attempt > 1 ? " (second attempt)" : ""));
+        fail(result, why + (chunk.attempt > 1 ? " (second attempt)" : ""), diagnosis.blamesScene);
     }
 
     bool hasTimeout() const { return options_.frameTimeoutSeconds > 0.0; }
@@ -577,7 +581,7 @@ class RenderRunner::Session {
             removeImages(chunk);
             char limit[32];
             std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
-            fail(result, std::string("timed out after ") + limit + " s (--timeout)");
+            fail(result, std::string("timed out after ") + limit + " s (--timeout)", false);
         }
     }
 
@@ -591,10 +595,17 @@ class RenderRunner::Session {
         return all;
     }
 
-    void fail(FrameResult& result, std::string why) {
+    void fail(FrameResult& result, std::string why, bool sceneError) {
         result.outcome = FrameOutcome::Failed;
         result.failure = std::move(why);
+        const FailureVerdict verdict =
+            failurePolicy_.frameFailed(result.frame, sceneError, result.errorLines);
+        result.sameErrorAsFrame = verdict.sameAsFrame;
         progress_.frameDone(result);
+        if (verdict.stopRun) {
+            err_ << failurePolicyStopMessage(failurePolicy_) << '\n';
+            stopStarting_ = true;
+        }
         if (options_.failFast)
             stopStarting_ = true;
     }
@@ -678,6 +689,7 @@ class RenderRunner::Session {
     const Clock::time_point start_ = Clock::now();
     InterruptSignals signals_;
     RenderProgress progress_;
+    FailurePolicy failurePolicy_{options_.keepGoing};
     const int cores_;
     const int maxJobs_;
     int chunkFrames_ = 0;            ///< the rule's size, once decided
