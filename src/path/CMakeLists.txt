@@ -6,6 +6,7 @@ target_sources(flypath_core PRIVATE
     arc_length.cpp
     path_report.cpp
     sampling.cpp
+    scene_name.cpp
     suggest.cpp
     yaml_documents.cpp
     yaml_reader.cpp)

@@ -11,6 +11,7 @@
 #include "core/input_file.h"
 #include "path/path_checks.h"
 #include "path/sampling.h"
+#include "path/scene_name.h"
 #include "path/suggest.h"
 #include "path/yaml_documents.h"
 #include "path/yaml_reader.h"
@@ -221,6 +222,10 @@ class PathParser {
         } else if (std::filesystem::is_directory(status)) {
             r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" + scene.string() +
                                         "), not a .pov file");
+        } else if (const std::string problem = sceneFileNameProblem(scene.filename().string());
+                   !problem.empty()) {
+            r_.error(f.valueMark(), "scene file " + quote(withVisibleControls(*text)) +
+                                        " cannot be included by POV-Ray: " + problem);
         }
     }
 

@@ -3,7 +3,9 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/exact_number.h"
+#include "path/scene_name.h"
 #include "rotation/quaternion.h"
 
 namespace flypath {
@@ -17,6 +19,21 @@ std::string number(double value) {
 }
 
 }  // namespace
+
+std::string sdlIncludeName(const std::string& fileName) {
+    const std::string problem = sceneFileNameProblem(fileName);
+    if (!problem.empty()) {
+        throw Error(ExitCode::BadInput, "scene file '" + withVisibleControls(fileName) +
+                                            "' cannot be included by POV-Ray: " + problem);
+    }
+    std::string literal = "\"";
+    for (const char c : fileName) {
+        if (c == '"')
+            literal += '\\';
+        literal += c;
+    }
+    return literal + "\"";
+}
 
 std::string frameStem(int frame) {
     char buffer[32];
@@ -47,7 +64,7 @@ std::string frameSceneText(const Pose& pose, const std::string& sceneInclude, in
     text += "#version 3.7;\n";
     text += "#declare flypath_frame = " + std::to_string(pose.frame) + ";\n";
     text += "#declare flypath_time = " + number(pose.time) + ";\n";
-    text += "#include \"" + sceneInclude + "\"\n";
+    text += "#include " + sdlIncludeName(sceneInclude) + "\n";
     text += cameraText(pose, width, height);
     return text;
 }

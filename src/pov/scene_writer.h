@@ -25,8 +25,14 @@ std::string frameStem(int frame);
 /// read back exactly.
 std::string cameraText(const Pose& pose, int width, int height);
 
+/// `fileName` as the string of an `#include`: in quotes, each quote in it
+/// written `\"` (POV-Ray 3.7 takes every other character of an include name
+/// as written). Throws Error(BadInput) for a name POV-Ray cannot include
+/// (sceneFileNameProblem), so that no name ever becomes SDL.
+std::string sdlIncludeName(const std::string& fileName);
+
 /// The whole per-frame scene: `#version 3.7;`, `flypath_frame`, `flypath_time`,
-/// `#include "<sceneInclude>"`, then cameraText(). `sceneInclude` is the name
+/// `#include "<sceneInclude>"` (sdlIncludeName), then cameraText(). `sceneInclude` is the name
 /// POV-Ray resolves through its library path (the runner passes the scene's
 /// folder as `+L`), normally the scene file's name.
 std::string frameSceneText(const Pose& pose, const std::string& sceneInclude, int width,
