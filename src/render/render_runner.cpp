@@ -10,9 +10,9 @@
 #include <optional>
 #include <ostream>
 #include <system_error>
-#include <thread>
 
 #include "core/atomic_file.h"
+#include "core/usable_cpus.h"
 #include "pov/scene_dependencies.h"
 #include "render/closed_file_watch.h"
 #include "render/content_hash.h"
@@ -134,12 +134,14 @@ class RenderRunner::Session {
           layout_(outDir_),
           err_(err),
           progress_(options_.progress, out, err),
-          cores_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+          cpus_(usableCpus()),
+          cores_(cpus_.count),
           maxJobs_(options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores_) {}
 
     RenderReport run() {
         layout_.create();
         layout_.removeStaleTemporaries();
+        err_ << capNote("--threads", options_.threadsPerProcess, cpus_);
         plan();
         render();
         return report();
@@ -292,6 +294,7 @@ class RenderRunner::Session {
         const FrameJob& job = jobs_[index];
         FrameResult& result = report_.frames[index];
         PovrayFrameCommand command = frameCommand(setup_, options_, job);
+        command.threads = std::min(command.threads, cores_);  // capNote said so
         // The last wave: once every frame left has a process, the frames
         // started get a thread per core, so that the last few to finish still
         // keep every core busy. (Threads do not change the pixels, nor the
@@ -603,7 +606,8 @@ class RenderRunner::Session {
     const Clock::time_point start_ = Clock::now();
     InterruptSignals signals_;
     RenderProgress progress_;
-    const int cores_;
+    const UsableCpus cpus_;
+    const int cores_;  ///< CPUs flypath may use (core/usable_cpus.h)
     const int maxJobs_;
     RenderReport report_;
 

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# End-to-end tests of flypath's reliability promises (ctest: cli_harden_*).
+# Usage: cli_harden_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
+# Exits 77 (ctest: skipped) when a program or privilege the case needs is missing.
+set -uo pipefail
+case_name=$1
+flypath=$2
+data=$3
+out=$4/$case_name
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+skip() { echo "SKIPPED: $*"; exit 77; }
+need() { command -v "$1" >/dev/null || skip "$1 is not installed"; }
+rm -rf "$out"
+mkdir -p "$out"
+cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
+
+case "$case_name" in
+threads-capped)
+  # Under `taskset -c 0` flypath may use one CPU: --threads 4 is capped with
+  # a note, and povray runs with +WT1 (the last wave's thread per core too).
+  need taskset
+  need povray
+  export FAKE_POVRAY_MODE=ok FAKE_POVRAY_IMAGE="$out/fake.png" FAKE_POVRAY_MARKER="$out/marker"
+  "$flypath" render "$out/tiny.yaml" -o "$out/seed" --frames 0 --no-assemble >/dev/null 2>&1 \
+    || fail "seed render failed"
+  cp "$out/seed/frames/frame_0000.png" "$out/fake.png"
+  taskset -c 0 "$flypath" render "$out/tiny.yaml" -o "$out/t" --no-assemble --progress none \
+    --threads 4 --povray "$data/fake_povray.sh" >"$out/1.txt" 2>"$out/err.txt" \
+    || fail "render exited $? ($(cat "$out/err.txt"))"
+  grep -q "note: --threads 4 is more than the 1 CPU flypath may use (limited by the CPU affinity mask); using 1" \
+    "$out/err.txt" || fail "no note on the cap: $(cat "$out/err.txt")"
+  for log in "$out"/t/logs/frame_*.log; do
+    grep -q -- ' +WT1$' "$log" || fail "$(basename "$log"): $(head -n 1 "$log")"
+  done
+  [ "$(tail -n 1 "$out/1.txt")" = "rendered 10, skipped 0, failed 0" ] || fail "$(cat "$out/1.txt")"
+  ;;
+*) fail "unknown case $case_name" ;;
+esac
+echo "PASS: $case_name"
