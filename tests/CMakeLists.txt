@@ -37,8 +37,9 @@ add_executable(flypath_tests
     path_motion_test.cpp
     compare_command_test.cpp
     exit_status_test.cpp
-    scene_name_test.cpp
     usable_cpus_test.cpp
+    scene_name_test.cpp
+    render_hardening_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
 # Tests read data copied into the repository (tests/data), never ../shared.

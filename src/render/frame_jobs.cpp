@@ -11,13 +11,17 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
+fs::path sceneFolder(const RenderSetup& setup) {
+    return fs::absolute(setup.sceneFile).lexically_normal().parent_path();
+}
+
 PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
                                 const FrameJob& job) {
     const OutputLayout relative;  // povray runs in OUTDIR
     PovrayFrameCommand command;
     command.sceneFile = relative.scene(job.frame);
     command.outputFile = relative.image(job.frame);
-    command.includeDir = fs::absolute(setup.sceneFile).lexically_normal().parent_path();
+    command.includeDir = sceneFolder(setup);
     command.width = setup.width;
     command.height = setup.height;
     command.time = job.time;

@@ -36,6 +36,9 @@ std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>&
 /// size, overridden by `options`.
 RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options);
 
+/// The folder of the setup's scene, absolute: POV-Ray's include folder (+L).
+std::filesystem::path sceneFolder(const RenderSetup& setup);
+
 /// The povray command for one frame as the runner runs it, with OUTDIR as the
 /// working directory (used by `flypath emit` for render.sh): the scene and
 /// image named relative to OUTDIR (render/output_layout.h).

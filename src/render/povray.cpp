@@ -1,7 +1,9 @@
 #include "render/povray.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/child_process.h"
@@ -81,7 +83,10 @@ std::vector<fs::path> povrayLibraryPaths() {
     return paths;
 }
 
-std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+namespace {
+
+/// povrayImageOptions without the include folder.
+std::vector<std::string> imageOptionsWithoutLibrary(const PovrayFrameCommand& c) {
     std::vector<std::string> options = {"+FN", "+W" + std::to_string(c.width),
                                         "+H" + std::to_string(c.height)};
     if (c.quality == RenderQuality::Final) {
@@ -91,6 +96,15 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
         options.emplace_back("-A");
     }
     options.push_back("+K" + number(c.time));
+    return options;
+}
+
+}  // namespace
+
+// The folder is hashed as `+L` wherever it is passed (so a manifest written
+// before the INI file existed stays valid).
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+    std::vector<std::string> options = imageOptionsWithoutLibrary(c);
     options.push_back("+L" + c.includeDir.string());
     return options;
 }
@@ -98,10 +112,26 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
     std::vector<std::string> args = {"-D", "+I" + c.sceneFile.string(),
                                      "+O" + c.outputFile.string()};
-    for (std::string& option : povrayImageOptions(c))
+    for (std::string& option : imageOptionsWithoutLibrary(c))
         args.push_back(std::move(option));
+    args.push_back(c.libraryIni.empty() ? "+L" + c.includeDir.string() : c.libraryIni.string());
     args.push_back("+WT" + std::to_string(c.threads));
     return args;
+}
+
+bool povrayIniCanName(const fs::path& folder) {
+    const std::string& name = folder.native();
+    return std::all_of(name.begin(), name.end(),
+                       [](char c) { return c >= 0x20 && c < 0x7f && c != '"'; });
+}
+
+std::string povrayLibraryIniText(const fs::path& folder) {
+    if (!povrayIniCanName(folder))
+        throw std::logic_error("povrayLibraryIniText: an INI file cannot name '" + folder.string() +
+                               "'");
+    return "; Written by flypath for the povray processes of one run.\n"
+           "Library_Path=\"" +
+           folder.string() + "\"\n";
 }
 
 bool isHiddenPovrayWarning(const std::string& line) {

@@ -47,6 +47,11 @@ struct PovrayFrameCommand {
     double time = 0.0;  ///< +K: the scene's `clock`
     RenderQuality quality = RenderQuality::Preview;
     int threads = 1;  ///< +WT
+    /// When set, the include folder reaches povray through this INI file
+    /// (relative to the working dir; povrayLibraryIniText) instead of `+L`,
+    /// which POV-Ray splits at a space, `'` or `$(`. `flypath emit` leaves it
+    /// empty: its render.sh keeps `+L`.
+    std::filesystem::path libraryIni;
 };
 
 /// The options that determine the image (everything but file names and the
@@ -54,9 +59,20 @@ struct PovrayFrameCommand {
 std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
 
 /// The full argument list after the program name: `-D` (no display), `+I`,
-/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`. Shell-outs stay forbidden by
-/// povray.conf; nothing here loosens it.
+/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L` (or the libraryIni
+/// file in its place), `+WT`. Shell-outs stay forbidden by povray.conf;
+/// nothing here loosens it.
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
+
+/// True when an INI file can name `folder` as it is: printable ASCII without
+/// `"`. Measured with POV-Ray 3.7.0.10: a quoted Library_Path holds spaces,
+/// `'`, `$(`, `;`, `#`, `=` and backslashes, but POV-Ray turns each non-ASCII
+/// character of an option into a space and a `"` ends the value.
+bool povrayIniCanName(const std::filesystem::path& folder);
+
+/// The INI text that adds `folder` to POV-Ray's include search path:
+/// `Library_Path="FOLDER"`. Throws std::logic_error when !povrayIniCanName.
+std::string povrayLibraryIniText(const std::filesystem::path& folder);
 
 /// The first error messages of a POV-Ray log (continuation lines joined),
 /// e.g. "File 'gallery.pov' line 12: Parse Error: Expected ...". Skips the

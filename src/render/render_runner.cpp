@@ -19,6 +19,7 @@
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
+#include "render/povray_library.h"
 #include "render/progress.h"
 
 namespace flypath {
@@ -141,6 +142,7 @@ class RenderRunner::Session {
     RenderReport run() {
         layout_.create();
         layout_.removeStaleTemporaries();
+        library_.emplace(layout_, sceneFolder(setup_));
         err_ << capNote("--threads", options_.threadsPerProcess, cpus_);
         plan();
         render();
@@ -306,6 +308,7 @@ class RenderRunner::Session {
             fs::remove(layout_.firstAttemptLog(job.frame), ec);
         }
         command.outputFile = OutputLayout().imageTemporary(job.frame);  // relative to OUTDIR
+        command.libraryIni = library_->iniFile();
         ChildProcess::Spec spec;
         spec.argv.push_back(runner_.povray_.executable.string());
         for (std::string& arg : povrayArguments(command))
@@ -487,7 +490,7 @@ class RenderRunner::Session {
             return;
         }
         fs::remove(frame.temporary, ec);
-        const std::string log = tryReadWholeFile(result.log).value_or("");
+        const std::string log = library_->withRealFolder(tryReadWholeFile(result.log).value_or(""));
         const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
                                                   "' did not read back as a whole " +
                                                   std::to_string(setup_.width) + "x" +
@@ -610,6 +613,8 @@ class RenderRunner::Session {
     const int cores_;  ///< CPUs flypath may use (core/usable_cpus.h)
     const int maxJobs_;
     RenderReport report_;
+    /// How povray finds the scene's folder; outlives every povray of the run.
+    std::optional<PovrayLibrary> library_;
 
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
     bool stopStarting_ = false;

@@ -1,0 +1,113 @@
+// The runner against hostile surroundings: scene folders of any name
+// (render/povray_library.h), POV-Ray's .pov-state files, a full disk.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/atomic_file.h"
+#include "image/frame_sequence.h"
+#include "render/povray.h"
+#include "render/render_runner.h"
+#include "render_test_support.h"
+
+using namespace flypath;
+namespace fs = std::filesystem;
+
+namespace {
+
+RenderOptions quietOptions() {
+    RenderOptions options;
+    options.progress = ProgressStyle::Quiet;
+    options.jobs = 2;
+    options.frameCheck = imageReadsBack;
+    return options;
+}
+
+/// Every file in `dir` and below whose name contains `part`.
+std::vector<std::string> filesNamed(const fs::path& dir, const std::string& part) {
+    std::vector<std::string> found;
+    for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+        const std::string name = entry.path().filename().string();
+        if (name.find(part) != std::string::npos)
+            found.push_back(entry.path().string());
+    }
+    return found;
+}
+
+}  // namespace
+
+TEST_CASE("povray gets the scene folder from an INI file instead of +L", "[render]") {
+    PovrayFrameCommand command;
+    command.sceneFile = "pov/frame_0000.pov";
+    command.outputFile = "frames/frame_0000.png";
+    command.includeDir = "/home/me/my scenes/it's $(here)";
+    // flypath emit's render.sh: +L as before.
+    const std::vector<std::string> plain = povrayArguments(command);
+    CHECK(std::count(plain.begin(), plain.end(), "+L/home/me/my scenes/it's $(here)") == 1);
+    command.libraryIni = "pov/povray.tmp-1.ini";
+    const std::vector<std::string> args = povrayArguments(command);
+    CHECK(std::count(args.begin(), args.end(), "pov/povray.tmp-1.ini") == 1);
+    CHECK(std::none_of(args.begin(), args.end(),
+                       [](const std::string& a) { return a.rfind("+L", 0) == 0; }));
+    // The hash sees the folder the same way whichever way it is passed.
+    CHECK(povrayImageOptions(command).back() == "+L/home/me/my scenes/it's $(here)");
+    CHECK(povrayLibraryIniText(command.includeDir)
+              .find("Library_Path=\"/home/me/my scenes/it's $(here)\"\n") != std::string::npos);
+    CHECK(povrayIniCanName("/a b/c;d#e=f\\g"));
+    CHECK_FALSE(povrayIniCanName("/a\"b"));
+    CHECK_FALSE(povrayIniCanName("/caf\xc3\xa9"));
+    CHECK_FALSE(povrayIniCanName("/a\nb"));
+}
+
+TEST_CASE("a scene folder of any name renders: spaces, quotes, $(, ;, #, non-ASCII",
+          "[render][povray]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const fs::path dir = test::freshOutputDir("render_hardening_test/folders");
+    const std::vector<std::string> folders = {"my scenes", "it's $(touch owned)", "a;b#c",
+                                              "caf\xc3\xa9 \"quoted\""};
+    for (const std::string& name : folders) {
+        INFO(name);
+        const fs::path scenes = dir / name;
+        fs::create_directories(scenes);
+        test::copyRenderData("tiny_parts.inc", scenes);  // reached through the library path
+        const fs::path scene = test::copyRenderData("tiny.pov", scenes);
+        const fs::path outDir = dir / "out";
+        std::ostringstream out;
+        std::ostringstream err;
+        RenderOptions options = quietOptions();
+        options.force = true;
+        const RenderReport report =
+            renderPath(test::tinyPath(scene), test::tinyPoses(1), outDir, options, out, err);
+        INFO(err.str());
+        INFO(tryReadWholeFile(outDir / "logs" / "frame_0000.log").value_or(""));
+        CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
+        // The run's INI file and link are gone with it.
+        CHECK(filesNamed(outDir, ".tmp-").empty());
+    }
+    CHECK_FALSE(fs::exists(dir / "out" / "owned"));
+}
+
+TEST_CASE("an error in a scene reached through the link names the real folder",
+          "[render][povray]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const fs::path dir = test::freshOutputDir("render_hardening_test/link_errors");
+    const fs::path scenes = dir / "sc\xc3\xa8nes";
+    fs::create_directories(scenes);
+    const fs::path scene = test::copyRenderData("broken.pov", scenes);
+    std::ostringstream out;
+    std::ostringstream err;
+    const RenderReport report = renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out",
+                                           quietOptions(), out, err);
+    REQUIRE(report.failed == 1);
+    const FrameResult& frame = report.frames.front();
+    REQUIRE_FALSE(frame.errorLines.empty());
+    INFO(frame.errorLines.front());
+    CHECK(frame.errorLines.front().find("File '" + scene.string() + "' line 5") !=
+          std::string::npos);
+}
