@@ -1,4 +1,8 @@
 #include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <fstream>
 #include <sstream>
@@ -157,4 +161,68 @@ TEST_CASE("stopChildren stops children that ignore SIGTERM under one deadline", 
     // One grace period for all four, not four in a row (1.2 s). A bound on
     // correctness, not a benchmark.
     CHECK(seconds < 1.0);
+}
+
+namespace {
+
+bool processExists(pid_t pid) {
+    return ::kill(pid, 0) == 0 || errno != ESRCH;
+}
+
+}  // namespace
+
+TEST_CASE("a child dies with its parent, even when the parent gets SIGKILL", "[render]") {
+    // A stand-in for flypath: a forked process that starts a long child,
+    // reports the child's pid, and waits to be killed.
+    int report[2];
+    REQUIRE(::pipe(report) == 0);
+    const pid_t parent = ::fork();
+    REQUIRE(parent >= 0);
+    if (parent == 0) {
+        ::close(report[0]);
+        try {
+            ChildProcess child({{"sleep", "30"}, {}, {}});
+            const pid_t pid = child.pid();
+            if (::write(report[1], &pid, sizeof pid) != sizeof pid)
+                ::_exit(2);
+            ::pause();
+        } catch (...) {
+        }
+        ::_exit(1);
+    }
+    ::close(report[1]);
+    pid_t child = -1;
+    const ssize_t got = ::read(report[0], &child, sizeof child);
+    ::close(report[0]);
+    REQUIRE(got == static_cast<ssize_t>(sizeof child));
+    REQUIRE(processExists(child));
+    ::kill(parent, SIGKILL);
+    int ignored = 0;
+    REQUIRE(::waitpid(parent, &ignored, 0) == parent);
+    // The kernel sends the parent-death signal as the parent exits; the
+    // orphan is reaped by init (or a subreaper) soon after.
+    for (int i = 0; i < 500 && processExists(child); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    CHECK_FALSE(processExists(child));
+    if (processExists(child))
+        ::kill(child, SIGKILL);  // not left behind by a failing test
+}
+
+TEST_CASE("a child starts with SIGPIPE at its default even when flypath ignores it", "[render]") {
+    // exec keeps an ignored signal ignored: the child must reset it itself.
+    struct sigaction ignore {};
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    struct sigaction previous {};
+    REQUIRE(::sigaction(SIGPIPE, &ignore, &previous) == 0);
+    ExitStatus status;
+    try {
+        status = runToEnd({{"sh", "-c", "kill -PIPE $$; sleep 5"}, {}, {}});
+    } catch (...) {
+        ::sigaction(SIGPIPE, &previous, nullptr);
+        throw;
+    }
+    ::sigaction(SIGPIPE, &previous, nullptr);
+    CHECK(status.signaled);
+    CHECK(status.signal == SIGPIPE);
 }

@@ -2,7 +2,7 @@
 # (README, "Reliability"): CPU limits, SIGKILL of flypath, a full disk,
 # POV-Ray's state files. Cases that need povray, taskset or a tmpfs mount
 # exit 77: ctest reports them as skipped.
-foreach(case threads-capped)
+foreach(case threads-capped orphans)
     add_test(NAME cli_harden_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_harden_test.sh ${case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render

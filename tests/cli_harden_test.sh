@@ -35,6 +35,34 @@ threads-capped)
   done
   [ "$(tail -n 1 "$out/1.txt")" = "rendered 10, skipped 0, failed 0" ] || fail "$(cat "$out/1.txt")"
   ;;
+orphans)
+  # kill -9 of flypath takes its povray processes with it (PR_SET_PDEATHSIG).
+  # The fake povray execs `sleep 30`: the same process, so the signal reaches it.
+  export FAKE_POVRAY_MODE=hang FAKE_POVRAY_IMAGE=/dev/null FAKE_POVRAY_MARKER="$out/marker"
+  "$flypath" render "$out/tiny.yaml" -o "$out/k" --no-assemble --progress none -j 3 \
+    --povray "$data/fake_povray.sh" >"$out/1.txt" 2>&1 &
+  pid=$!
+  children=""
+  for _ in $(seq 1 500); do
+    children=$(pgrep -P "$pid" | tr '\n' ' ')
+    [ "$(echo $children | wc -w)" -ge 3 ] && break
+    sleep 0.01
+  done
+  [ "$(echo $children | wc -w)" -ge 3 ] || { kill -9 "$pid"; fail "3 povray processes never started"; }
+  kill -9 "$pid"
+  wait "$pid" 2>/dev/null
+  left=""
+  for _ in $(seq 1 200); do
+    left=""
+    for child in $children; do kill -0 "$child" 2>/dev/null && left="$left $child"; done
+    [ -z "$left" ] && break
+    sleep 0.01
+  done
+  if [ -n "$left" ]; then
+    kill -9 $left 2>/dev/null
+    fail "povray processes outlived flypath:$left"
+  fi
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

@@ -2,8 +2,10 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sched.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/mman.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -15,8 +17,10 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <utility>
 
 #include "core/error.h"
+#include "core/unique_fd.h"
 
 namespace flypath {
 
@@ -78,49 +82,134 @@ int openPidfd(pid_t pid) {
 #endif
 }
 
-// posix_spawn's attribute and file-action objects, destroyed on every path.
-struct SpawnSetup {
-    posix_spawnattr_t attributes;
-    posix_spawn_file_actions_t actions;
-    SpawnSetup() {
-        posix_spawnattr_init(&attributes);
-        posix_spawn_file_actions_init(&actions);
-    }
-    ~SpawnSetup() {
-        posix_spawn_file_actions_destroy(&actions);
-        posix_spawnattr_destroy(&attributes);
-    }
-    SpawnSetup(const SpawnSetup&) = delete;
-    SpawnSetup& operator=(const SpawnSetup&) = delete;
+/// Everything the child needs between clone() and exec, prepared by the
+/// parent: the child may only make async-signal-safe calls (it shares the
+/// parent's memory until it execs).
+struct ChildSetup {
+    const char* program = nullptr;  ///< a path: the PATH search is done before
+    char* const* argv = nullptr;
+    char* const* envp = nullptr;
+    const char* workingDir = nullptr;  ///< nullptr: the parent's
+    int stdinFd = -1;                  ///< -1: /dev/null
+    int stdoutFd = -1;
+    int stderrFd = -1;
+    bool ownProcessGroup = true;
+    pid_t parent = 0;
+    int error = 0;  ///< errno of the step that failed, written by the child
+    const char* failedStep = "";
 };
 
-// A file descriptor closed on every path unless released.
-struct Descriptor {
-    int fd = -1;
-    Descriptor() = default;
-    ~Descriptor() {
-        if (fd >= 0)
-            ::close(fd);
+#define FLYPATH_CHILD_CODE __attribute__((no_sanitize("address", "undefined")))
+
+/// The child's way out: what failed goes to the parent (shared memory).
+[[noreturn]] FLYPATH_CHILD_CODE void childFail(ChildSetup* setup, const char* step) {
+    setup->error = errno;
+    setup->failedStep = step;
+    ::_exit(127);
+}
+
+/// The child's side: it dies with its parent, then gets its group, default
+/// signal dispositions, an empty mask, its descriptors and folder, and execs.
+/// Not instrumented: it runs on its own stack in the parent's memory, where
+/// the sanitizers' bookkeeping would see another thread's stack.
+FLYPATH_CHILD_CODE int childMain(void* argument) {
+    auto* setup = static_cast<ChildSetup*>(argument);
+    // SIGKILL when the parent dies, even by SIGKILL. A parent that died
+    // before this call is seen in getppid(): the child was reparented.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0)
+        childFail(setup, "prctl(PR_SET_PDEATHSIG)");
+    if (::getppid() != setup->parent)
+        ::_exit(127);
+    if (setup->ownProcessGroup && ::setpgid(0, 0) != 0)
+        childFail(setup, "setpgid");
+    // Every handler back to its default (a handler of flypath's must never run
+    // here), and the signals flypath handles or ignores too.
+    struct sigaction defaults {};
+    defaults.sa_handler = SIG_DFL;
+    sigemptyset(&defaults.sa_mask);
+    for (int sig = 1; sig < NSIG; ++sig) {
+        struct sigaction current {};
+        if (::sigaction(sig, nullptr, &current) != 0)
+            continue;  // SIGKILL, SIGSTOP, the C library's own
+        const bool handled = current.sa_handler != SIG_DFL && current.sa_handler != SIG_IGN;
+        const bool reset =
+            sig == SIGINT || sig == SIGTERM || sig == SIGPIPE || sig == SIGHUP || sig == SIGQUIT;
+        if (handled || reset)
+            ::sigaction(sig, &defaults, nullptr);
     }
-    Descriptor(const Descriptor&) = delete;
-    Descriptor& operator=(const Descriptor&) = delete;
-    int release() {
-        const int kept = fd;
-        fd = -1;
-        return kept;
+    int in = setup->stdinFd;
+    if (in < 0 && (in = ::open("/dev/null", O_RDONLY)) < 0)
+        childFail(setup, "open /dev/null");
+    if (::dup2(in, STDIN_FILENO) < 0 || ::dup2(setup->stdoutFd, STDOUT_FILENO) < 0 ||
+        ::dup2(setup->stderrFd, STDERR_FILENO) < 0)
+        childFail(setup, "dup2");
+    if (setup->workingDir && ::chdir(setup->workingDir) != 0)
+        childFail(setup, "chdir");
+    sigset_t none;
+    sigemptyset(&none);
+    ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    ::execve(setup->program, setup->argv, setup->envp);
+    childFail(setup, "exec");
+    return 127;
+}
+
+/// All signals blocked in the calling thread while alive: a signal that came
+/// between clone() and the child's reset of its handlers would run flypath's
+/// handler in the child.
+class AllSignalsBlocked {
+  public:
+    AllSignalsBlocked() {
+        sigset_t all;
+        sigfillset(&all);
+        ::pthread_sigmask(SIG_SETMASK, &all, &previous_);
     }
+    ~AllSignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+    AllSignalsBlocked(const AllSignalsBlocked&) = delete;
+    AllSignalsBlocked& operator=(const AllSignalsBlocked&) = delete;
+
+  private:
+    sigset_t previous_;
 };
+
+/// Starts the child as glibc's posix_spawn does, with clone(CLONE_VM |
+/// CLONE_VFORK) on a stack of its own: the parent waits until the child has
+/// exec'd or failed. Returns the pid; setup.error is set when the child failed.
+pid_t cloneChild(ChildSetup& setup) {
+    constexpr size_t kStackSize = 256 * 1024;
+    void* stack = ::mmap(nullptr, kStackSize, PROT_READ | PROT_WRITE,
+                         MAP_PRIVATE | MAP_ANONYMOUS | MAP_STACK, -1, 0);
+    if (stack == MAP_FAILED)
+        return -1;
+    pid_t pid;
+    {
+        const AllSignalsBlocked blocked;
+        pid = ::clone(childMain, static_cast<char*>(stack) + kStackSize,
+                      CLONE_VM | CLONE_VFORK | SIGCHLD, &setup);
+    }
+    const int cloneError = errno;
+    ::munmap(stack, kStackSize);
+    errno = cloneError;
+    return pid;
+}
 
 }  // namespace
 
-// posix_spawn rather than fork + exec: glibc starts the child with
-// clone(CLONE_VM | CLONE_VFORK), so starting povray does not copy flypath's
-// page tables (fork() of flypath with OpenImageIO's ~260 libraries mapped
-// took 2-30 ms per child under strace on a busy machine), and no code of ours
-// runs in a child that shares locks with the parent's threads.
+// clone(CLONE_VM | CLONE_VFORK) rather than fork + exec, as glibc's
+// posix_spawn does: starting povray does not copy flypath's page tables
+// (fork() of flypath with OpenImageIO's ~260 libraries mapped took 2-30 ms per
+// child under strace on a busy machine). Not posix_spawn itself: it cannot
+// ask for a parent-death signal, and a povray must not outlive a flypath
+// killed with SIGKILL (it did, as an orphan, growing to 2.7 GB).
 ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
     if (spec.argv.empty())
         throw Error(ExitCode::IoError, "no program to run");
+    const std::optional<fs::path> program = findOnPath(spec.argv[0]);
+    if (!program) {
+        throw Error(ExitCode::IoError,
+                    "cannot run '" + spec.argv[0] + "': " + std::strerror(ENOENT));
+    }
+    // Absolute: the child changes folder before it execs.
+    const std::string programPath = fs::absolute(*program).string();
     std::vector<char*> argv;
     for (const std::string& arg : spec.argv)
         argv.push_back(const_cast<char*>(arg.c_str()));
@@ -134,18 +223,18 @@ ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
         }
     }
     // The files are opened here, so that failing to open one is an error of
-    // its own. Every descriptor of ours is closed on return; the ones the
+    // its own. Every descriptor is CLOEXEC and closed on return; the ones the
     // object keeps are moved into it only once the child runs.
-    Descriptor output;
-    Descriptor input;  // the child's end of its stdin stream
-    Descriptor ours;   // the parent's end
-    Descriptor errors;
     const std::string outputFile =
         spec.outputFile.empty() ? std::string("/dev/null") : spec.outputFile.string();
-    output.fd = ::open(outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (output.fd < 0) {
+    const UniqueFd output(
+        ::open(outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+    if (!output.valid()) {
         throw Error(ExitCode::IoError, "cannot open '" + outputFile + "': " + std::strerror(errno));
     }
+    UniqueFd input;  // the child's end of its stdin stream
+    UniqueFd ours;   // the parent's end
+    UniqueFd errors;
     if (spec.pipeInput) {
         // A socket rather than a pipe: send() with MSG_NOSIGNAL reports a
         // child that stopped reading as an error instead of raising SIGPIPE.
@@ -154,117 +243,84 @@ ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
             throw Error(ExitCode::IoError, "cannot create the input stream for '" + spec.argv[0] +
                                                "': " + std::strerror(errno));
         }
-        ours.fd = ends[0];
-        input.fd = ends[1];
+        ours.reset(ends[0]);
+        input.reset(ends[1]);
     }
     if (spec.captureStderr) {
         std::string name = (fs::temp_directory_path() / "flypath-stderr-XXXXXX").string();
-        errors.fd = ::mkostemp(name.data(), O_CLOEXEC);
-        if (errors.fd < 0) {
+        errors.reset(::mkostemp(name.data(), O_CLOEXEC));
+        if (!errors.valid()) {
             throw Error(ExitCode::IoError, "cannot create a file for the messages of '" +
                                                spec.argv[0] + "': " + std::strerror(errno));
         }
         ::unlink(name.c_str());  // anonymous: gone with the descriptor
     }
 
-    SpawnSetup setup;
-    if (spec.pipeInput) {
-        posix_spawn_file_actions_adddup2(&setup.actions, input.fd, STDIN_FILENO);
-    } else {
-        posix_spawn_file_actions_addopen(&setup.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    }
-    posix_spawn_file_actions_adddup2(&setup.actions, output.fd, STDOUT_FILENO);
-    posix_spawn_file_actions_adddup2(&setup.actions, spec.captureStderr ? errors.fd : output.fd,
-                                     STDERR_FILENO);
-    if (!spec.workingDir.empty())
-        posix_spawn_file_actions_addchdir_np(&setup.actions, spec.workingDir.c_str());
-
-    // Default dispositions for the signals flypath handles or ignores, and an
-    // empty mask, whatever flypath inherited.
-    sigset_t none;
-    sigemptyset(&none);
-    sigset_t defaults;
-    sigemptyset(&defaults);
-    for (const int sig : {SIGINT, SIGTERM, SIGPIPE, SIGHUP, SIGQUIT})
-        sigaddset(&defaults, sig);
-    short flags = POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF;
-    if (spec.ownProcessGroup) {
-        posix_spawnattr_setpgroup(&setup.attributes, 0);
-        flags |= POSIX_SPAWN_SETPGROUP;
-    }
-    posix_spawnattr_setsigmask(&setup.attributes, &none);
-    posix_spawnattr_setsigdefault(&setup.attributes, &defaults);
-    posix_spawnattr_setflags(&setup.attributes, flags);
-
-    pid_t pid = -1;
-    const int failed =
-        ::posix_spawnp(&pid, argv[0], &setup.actions, &setup.attributes, argv.data(), environ);
-    if (failed != 0) {
+    ChildSetup setup;
+    setup.program = programPath.c_str();
+    setup.argv = argv.data();
+    setup.envp = environ;
+    setup.workingDir = spec.workingDir.empty() ? nullptr : spec.workingDir.c_str();
+    setup.stdinFd = input.get();
+    setup.stdoutFd = output.get();
+    setup.stderrFd = spec.captureStderr ? errors.get() : output.get();
+    setup.ownProcessGroup = spec.ownProcessGroup;
+    setup.parent = ::getpid();
+    const pid_t pid = cloneChild(setup);
+    if (pid < 0) {
         throw Error(ExitCode::IoError,
-                    "cannot run '" + spec.argv[0] + "': " + std::strerror(failed));
+                    "cannot start '" + spec.argv[0] + "': " + std::strerror(errno));
+    }
+    if (setup.error != 0) {
+        int ignored = 0;
+        while (::waitpid(pid, &ignored, 0) < 0 && errno == EINTR) {
+        }
+        throw Error(ExitCode::IoError, "cannot run '" + spec.argv[0] +
+                                           "': " + std::strerror(setup.error) + " (" +
+                                           setup.failedStep + ")");
     }
     pid_ = pid;
-    pidfd_ = openPidfd(pid_);
-    inputFd_ = ours.release();
-    stderrFd_ = errors.release();
+    pidfd_.reset(openPidfd(pid_));
+    inputFd_ = std::move(ours);
+    stderrFd_ = std::move(errors);
 }
 
 ChildProcess::~ChildProcess() {
     if (pid_ > 0 && !finished_)
         stop(std::chrono::milliseconds(0));
-    release();
 }
 
 ChildProcess::ChildProcess(ChildProcess&& other) noexcept
-    : pid_(other.pid_),
-      pidfd_(other.pidfd_),
-      inputFd_(other.inputFd_),
-      stderrFd_(other.stderrFd_),
+    : pid_(std::exchange(other.pid_, -1)),
+      pidfd_(std::move(other.pidfd_)),
+      inputFd_(std::move(other.inputFd_)),
+      stderrFd_(std::move(other.stderrFd_)),
       ownGroup_(other.ownGroup_),
       finished_(other.finished_),
-      status_(other.status_) {
-    other.pid_ = -1;
-    other.pidfd_ = -1;
-    other.inputFd_ = -1;
-    other.stderrFd_ = -1;
-}
+      status_(other.status_) {}
 
 ChildProcess& ChildProcess::operator=(ChildProcess&& other) noexcept {
     if (this != &other) {
         if (pid_ > 0 && !finished_)
             stop(std::chrono::milliseconds(0));
-        release();
-        pid_ = other.pid_;
-        pidfd_ = other.pidfd_;
-        inputFd_ = other.inputFd_;
-        stderrFd_ = other.stderrFd_;
+        pid_ = std::exchange(other.pid_, -1);
+        pidfd_ = std::move(other.pidfd_);
+        inputFd_ = std::move(other.inputFd_);
+        stderrFd_ = std::move(other.stderrFd_);
         ownGroup_ = other.ownGroup_;
         finished_ = other.finished_;
         status_ = other.status_;
-        other.pid_ = -1;
-        other.pidfd_ = -1;
-        other.inputFd_ = -1;
-        other.stderrFd_ = -1;
     }
     return *this;
-}
-
-void ChildProcess::release() {
-    closeInput();
-    for (int* fd : {&pidfd_, &stderrFd_}) {
-        if (*fd >= 0)
-            ::close(*fd);
-        *fd = -1;
-    }
 }
 
 bool ChildProcess::writeInput(const void* data, std::size_t size) {
     const char* bytes = static_cast<const char*>(data);
     std::size_t sent = 0;
     while (sent < size) {
-        if (inputFd_ < 0)
+        if (!inputFd_.valid())
             return false;
-        const ssize_t n = ::send(inputFd_, bytes + sent, size - sent, MSG_NOSIGNAL);
+        const ssize_t n = ::send(inputFd_.get(), bytes + sent, size - sent, MSG_NOSIGNAL);
         if (n < 0 && errno == EINTR)
             continue;
         if (n <= 0)
@@ -275,19 +331,17 @@ bool ChildProcess::writeInput(const void* data, std::size_t size) {
 }
 
 void ChildProcess::closeInput() {
-    if (inputFd_ >= 0)
-        ::close(inputFd_);
-    inputFd_ = -1;
+    inputFd_.reset();
 }
 
 std::string ChildProcess::capturedStderr() const {
     std::string text;
-    if (stderrFd_ < 0)
+    if (!stderrFd_.valid())
         return text;
     char buffer[4096];
     off_t at = 0;
     ssize_t n;
-    while ((n = ::pread(stderrFd_, buffer, sizeof buffer, at)) > 0) {
+    while ((n = ::pread(stderrFd_.get(), buffer, sizeof buffer, at)) > 0) {
         text.append(buffer, static_cast<std::size_t>(n));
         at += n;
     }

@@ -2,9 +2,13 @@
 /// Child processes: the one way flypath starts a program (povray, ffmpeg) and
 /// the one PATH search.
 ///
-/// A child is started with posix_spawn and owned by one object (RAII): a
-/// child still running when its ChildProcess is destroyed is killed and
-/// reaped, so no error path leaves processes behind.
+/// A child is owned by one object (RAII): a child still running when its
+/// ChildProcess is destroyed is killed and reaped, so no error path leaves
+/// processes behind, and every child gets SIGKILL when flypath dies, even by
+/// SIGKILL (PR_SET_PDEATHSIG), so no povray outlives it as an orphan. The
+/// kernel sends that signal when the *thread* that started the child ends:
+/// start children from a thread that lives as long as they should (flypath
+/// starts them all from its main thread).
 
 #include <sys/types.h>
 
@@ -14,6 +18,8 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "core/unique_fd.h"
 
 namespace flypath {
 
@@ -57,10 +63,10 @@ class ChildProcess {
         bool ownProcessGroup = true;
     };
 
-    /// Starts the child with default dispositions and an empty mask for the
-    /// signals flypath handles, whatever flypath inherited. Throws
-    /// Error(IoError) when the working folder or the output file cannot be
-    /// used, or the program cannot be run.
+    /// Starts the child with default dispositions and an empty signal mask,
+    /// whatever flypath inherited or installed, and a parent-death signal
+    /// (SIGKILL). Throws Error(IoError) when the working folder or the output
+    /// file cannot be used, or the program cannot be found or run.
     explicit ChildProcess(const Spec& spec);
     ~ChildProcess();
     ChildProcess(const ChildProcess&) = delete;
@@ -71,7 +77,7 @@ class ChildProcess {
     pid_t pid() const { return pid_; }
     /// A descriptor that poll() reports readable once the child has exited
     /// (a pidfd), or -1 when the kernel has none: then poll with a timeout.
-    int exitFd() const { return pidfd_; }
+    int exitFd() const { return pidfd_.get(); }
 
     /// Writes to the child's stdin (Spec::pipeInput). The stream is a socket
     /// written with MSG_NOSIGNAL: a child that has closed its input makes this
@@ -97,11 +103,10 @@ class ChildProcess {
     void stop(std::chrono::milliseconds grace);
 
   private:
-    void release();
     pid_t pid_ = -1;
-    int pidfd_ = -1;
-    int inputFd_ = -1;   ///< our end of the child's stdin (pipeInput)
-    int stderrFd_ = -1;  ///< the file holding the child's stderr (captureStderr)
+    UniqueFd pidfd_;
+    UniqueFd inputFd_;   ///< our end of the child's stdin (pipeInput)
+    UniqueFd stderrFd_;  ///< the file holding the child's stderr (captureStderr)
     bool ownGroup_ = true;
     bool finished_ = false;
     ExitStatus status_;

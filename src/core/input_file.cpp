@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "core/unique_fd.h"
 
 namespace flypath {
 namespace {
@@ -31,22 +32,6 @@ const char* kindOfFile(mode_t mode) {
         return "a socket";
     return "a special file";
 }
-
-class FileDescriptor {
-  public:
-    explicit FileDescriptor(int fd) : fd_(fd) {}
-    ~FileDescriptor() {
-        if (fd_ >= 0)
-            ::close(fd_);
-    }
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    int get() const { return fd_; }
-
-  private:
-    int fd_;
-};
-
 }  // namespace
 
 std::string readInputFile(const std::filesystem::path& file, const std::string& what,
@@ -56,7 +41,7 @@ std::string readInputFile(const std::filesystem::path& file, const std::string& 
     };
     // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever.
     // It changes nothing for a regular file, the only kind read below.
-    const FileDescriptor fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    const UniqueFd fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
     if (fd.get() < 0) {
         if (errno == ENOENT || errno == ENOTDIR)
             throw fail("does not exist");

@@ -10,24 +10,23 @@
 #include <string>
 #include <vector>
 
+#include "core/unique_fd.h"
+
 namespace flypath {
 
 class ClosedFileWatch {
   public:
     /// Watches `dir` (which must exist); watches nothing when inotify fails.
     explicit ClosedFileWatch(const std::filesystem::path& dir);
-    ~ClosedFileWatch();
-    ClosedFileWatch(const ClosedFileWatch&) = delete;
-    ClosedFileWatch& operator=(const ClosedFileWatch&) = delete;
 
     /// Readable (poll()) when files were closed; -1 when nothing is watched.
-    int fd() const { return fd_; }
+    int fd() const { return fd_.get(); }
 
     /// The names of the files closed since the last call.
     std::vector<std::string> take();
 
   private:
-    int fd_ = -1;
+    UniqueFd fd_;
 };
 
 }  // namespace flypath
