@@ -3,7 +3,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -110,4 +114,76 @@ TEST_CASE("an error in a scene reached through the link names the real folder",
     INFO(frame.errorLines.front());
     CHECK(frame.errorLines.front().find("File '" + scene.string() + "' line 5") !=
           std::string::npos);
+}
+
+namespace {
+
+fs::path fakePovray() {
+    return fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "fake_povray.sh";
+}
+
+RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
+    ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
+    ::setenv("FAKE_POVRAY_IMAGE", "/dev/null", 1);
+    ::setenv("FAKE_POVRAY_MARKER", (dir / "marker").c_str(), 1);
+    RenderOptions options = quietOptions();
+    options.povray = fakePovray().string();
+    return options;
+}
+
+/// A pid that no process has: a child that has exited and been reaped.
+pid_t deadPid() {
+    const pid_t pid = ::fork();
+    if (pid == 0)
+        ::_exit(0);
+    int ignored = 0;
+    ::waitpid(pid, &ignored, 0);
+    return pid;
+}
+
+}  // namespace
+
+TEST_CASE("POV-Ray's .pov-state files go with a frame's other temporaries", "[render]") {
+    const fs::path dir = test::freshOutputDir("render_hardening_test/pov_state");
+    const fs::path scene = test::copyRenderData("tiny.pov", dir);
+    std::ostringstream out;
+    std::ostringstream err;
+
+    SECTION("on --timeout") {
+        RenderOptions options = fakeOptions(dir, "hang-with-state");
+        options.frameTimeoutSeconds = 0.3;
+        const RenderReport report =
+            renderPath(test::tinyPath(scene), test::tinyPoses(2), dir / "out", options, out, err);
+        CHECK(report.failed == 2);
+    }
+    SECTION("on a failure (after the second attempt)") {
+        const RenderReport report =
+            renderPath(test::tinyPath(scene), test::tinyPoses(2), dir / "out",
+                       fakeOptions(dir, "fail-with-state"), out, err);
+        CHECK(report.failed == 2);
+    }
+    INFO(err.str());
+    CHECK(filesNamed(dir / "out" / "frames", ".pov-state").empty());
+    CHECK(filesNamed(dir / "out" / "frames", ".tmp-").empty());
+}
+
+TEST_CASE("stale .pov-state files of a run that no longer exists are removed at the start",
+          "[render]") {
+    const fs::path dir = test::freshOutputDir("render_hardening_test/stale_state");
+    const fs::path scene = test::copyRenderData("tiny.pov", dir);
+    const fs::path frames = dir / "out" / "frames";
+    fs::create_directories(frames);
+    const std::string dead = std::to_string(deadPid());
+    const fs::path stale = frames / ("frame_0001.tmp-" + dead + ".pov-state");
+    const fs::path live = frames / ("frame_0001.tmp-" + std::to_string(::getppid()) + ".pov-state");
+    const fs::path user = frames / "notes.pov-state";  // not named as flypath names them
+    for (const fs::path& file : {stale, live, user})
+        std::ofstream(file) << "state";
+    std::ostringstream out;
+    std::ostringstream err;
+    renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out", fakeOptions(dir, "fail"),
+               out, err);
+    CHECK_FALSE(fs::exists(stale));
+    CHECK(fs::exists(live));  // another live process's (the test's parent)
+    CHECK(fs::exists(user));
 }

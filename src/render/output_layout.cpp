@@ -24,6 +24,17 @@ fs::path OutputLayout::imageTemporary(int frame) const {
     return temporaryFileKeepingExtension(image(frame));
 }
 
+fs::path OutputLayout::renderState(const fs::path& imageTemporary) {
+    fs::path state = imageTemporary;
+    return state.replace_extension(".pov-state");
+}
+
+void OutputLayout::removeFrameTemporaries(const fs::path& imageTemporary) {
+    std::error_code ec;
+    fs::remove(imageTemporary, ec);
+    fs::remove(renderState(imageTemporary), ec);
+}
+
 fs::path OutputLayout::log(int frame) const {
     return logsDir() / (frameStem(frame) + ".log");
 }

@@ -31,6 +31,12 @@ class OutputLayout {
     /// frames/frame_NNNN.tmp-PID.png: where this process's povray writes the
     /// frame (the extension last, for povray's +O).
     std::filesystem::path imageTemporary(int frame) const;
+    /// POV-Ray's render-state file for the image it writes to
+    /// `imageTemporary` (it names it after +O): frames/frame_NNNN.tmp-PID.pov-state.
+    /// A povray stopped by a signal leaves it behind (250 MB for two large frames).
+    static std::filesystem::path renderState(const std::filesystem::path& imageTemporary);
+    /// Removes a frame's temporaries: the image povray writes and its render state.
+    static void removeFrameTemporaries(const std::filesystem::path& imageTemporary);
     /// logs/frame_NNNN.log
     std::filesystem::path log(int frame) const;
     /// logs/frame_NNNN.attempt1.log: a failed first attempt's log, kept when
@@ -43,8 +49,9 @@ class OutputLayout {
     /// writable. Throws Error(IoError) naming the folder.
     void create() const;
     /// Removes the temporaries in OUTDIR, pov/ and frames/ that runs which no
-    /// longer exist left behind (killed with SIGKILL, or a crash); a live run's
-    /// temporaries are kept.
+    /// longer exist left behind (killed with SIGKILL, or a crash), their
+    /// povray's render-state files among them; a live run's temporaries are
+    /// kept.
     void removeStaleTemporaries() const;
 
   private:

@@ -405,8 +405,7 @@ class RenderRunner::Session {
             FrameResult& result = report_.frames[frame.job];
             result.exit = frame.child.status();
             result.wallSeconds = secondsSince(frame.started);
-            std::error_code ec;
-            fs::remove(frame.temporary, ec);
+            OutputLayout::removeFrameTemporaries(frame.temporary);
             char limit[32];
             std::snprintf(limit, sizeof limit, "%g", options_.frameTimeoutSeconds);
             fail(result, std::string("timed out after ") + limit + " s (--timeout)");
@@ -456,10 +455,8 @@ class RenderRunner::Session {
             for (RunningFrame& frame : unchecked_)
                 finish(frame);
         } catch (...) {
-            for (RunningFrame& frame : unchecked_) {
-                std::error_code ec;
-                fs::remove(frame.temporary, ec);
-            }
+            for (RunningFrame& frame : unchecked_)
+                OutputLayout::removeFrameTemporaries(frame.temporary);
             unchecked_.clear();
             stopAll();
             throw;
@@ -479,9 +476,10 @@ class RenderRunner::Session {
         std::error_code ec;
         if (status.ok() && readsBack(frame.temporary)) {
             fs::rename(frame.temporary, result.image, ec);
+            OutputLayout::removeFrameTemporaries(frame.temporary);
             if (ec) {
-                fs::remove(frame.temporary, ec);
-                fail(result, "cannot move the frame into '" + result.image.string() + "'");
+                fail(result,
+                     "cannot move the frame into '" + result.image.string() + "': " + ec.message());
                 return;
             }
             pending_[result.frame] = {result.hash, status.cpuSeconds};
@@ -489,7 +487,7 @@ class RenderRunner::Session {
             progress_.frameDone(result);
             return;
         }
-        fs::remove(frame.temporary, ec);
+        OutputLayout::removeFrameTemporaries(frame.temporary);
         const std::string log = library_->withRealFolder(tryReadWholeFile(result.log).value_or(""));
         const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
                                                   "' did not read back as a whole " +
@@ -534,10 +532,8 @@ class RenderRunner::Session {
     /// (16 children that each take a second to exit take a second, not 16).
     void stopAll() {
         stopChildren(children(running_), kStopGrace);
-        for (RunningFrame& frame : running_) {
-            std::error_code ec;
-            fs::remove(frame.temporary, ec);
-        }
+        for (RunningFrame& frame : running_)
+            OutputLayout::removeFrameTemporaries(frame.temporary);
         running_.clear();
     }
 

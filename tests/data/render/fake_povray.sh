@@ -6,6 +6,9 @@
 #   fail-once   exit 1 with no error message the first time, then succeed
 #   fail        always exit 1, with no error message
 #   hang        write half a frame to +O, then sleep (for timeouts and SIGTERM)
+#   hang-with-state  the same, and a render-state file beside it, as POV-Ray
+#               writes one (+O's name with .pov-state)
+#   fail-with-state  write the render-state file, then fail as `fail` does
 #   hang-after-first  frame_0000 succeeds, the other frames hang
 #   slow-stop   writes nothing and sleeps, ignoring SIGTERM for 1 s: on SIGTERM
 #               it exits a second later; touches $FAKE_POVRAY_MARKER.ready-<frame>
@@ -29,6 +32,10 @@ case "$FAKE_POVRAY_MODE" in
     if [ ! -e "$FAKE_POVRAY_MARKER" ]; then : > "$FAKE_POVRAY_MARKER"; echo "fake povray gives up"; exit 1; fi ;;
   fail) echo "fake povray gives up"; exit 1 ;;
   hang) printf 'partial' > "$out"; exec sleep 30 ;;
+  hang-with-state)
+    printf 'partial' > "$out"; printf 'state' > "${out%.png}.pov-state"; exec sleep 30 ;;
+  fail-with-state)
+    printf 'state' > "${out%.png}.pov-state"; echo "fake povray gives up"; exit 1 ;;
   slow-stop)
     trap 'sleep 1; exit 143' TERM
     : > "$FAKE_POVRAY_MARKER.ready-$(basename "$scene" .pov)"
