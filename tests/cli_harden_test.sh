@@ -63,6 +63,39 @@ orphans)
     fail "povray processes outlived flypath:$left"
   fi
   ;;
+full-disk)
+  # OUTDIR on a small tmpfs that fills up: every message says why, nothing is
+  # retried as if the scene were to blame, the summary line stays last, no
+  # temporary is left, and the same command resumes once there is room.
+  need povray
+  mnt="$out/mnt"
+  mkdir -p "$mnt"
+  mount -t tmpfs -o size=1m flypath-test "$mnt" 2>/dev/null || skip "cannot mount a tmpfs (needs root)"
+  trap 'umount "$mnt"' EXIT
+  # The scenes first (emit writes the same ones render would), then fill
+  # the disk but for 16 KiB: room for a log or two, not for the frames.
+  "$flypath" emit "$out/tiny.yaml" -o "$mnt/o" >/dev/null 2>&1 || fail "emit into the tmpfs failed"
+  avail=$(df -k --output=avail "$mnt" | tail -n 1)
+  dd if=/dev/zero of="$mnt/filler" bs=1k count=$((avail - 16)) 2>/dev/null
+  "$flypath" render "$out/tiny.yaml" -o "$mnt/o" --no-assemble --progress lines \
+    >"$out/1.txt" 2>"$out/err.txt"
+  status=$?
+  [ "$status" -eq 3 ] || fail "exit $status, expected 3 ($(cat "$out/err.txt"))"
+  tail -n 1 "$out/1.txt" | grep -Eq '^rendered [0-9]+, skipped 0, failed [1-9][0-9]*$' \
+    || fail "last line: '$(tail -n 1 "$out/1.txt")'"
+  grep -q "No space left on device" "$out/err.txt" || fail "no reason given: $(cat "$out/err.txt")"
+  grep -q "rendering it once more" "$out/err.txt" && fail "a full disk was retried: $(cat "$out/err.txt")"
+  grep -q "is out of space: no more frames were started" "$out/err.txt" \
+    || fail "no word that the run stopped: $(cat "$out/err.txt")"
+  left=$(find "$mnt/o" -name '*.tmp-*' -o -name '*.pov-state')
+  [ -z "$left" ] || fail "temporaries left: $left"
+  rm "$mnt/filler"
+  "$flypath" render "$out/tiny.yaml" -o "$mnt/o" --no-assemble --progress lines \
+    >"$out/2.txt" 2>"$out/err2.txt" || fail "resume exited $? ($(cat "$out/err2.txt"))"
+  tail -n 1 "$out/2.txt" | grep -Eq '^rendered [0-9]+, skipped [0-9]+, failed 0$' \
+    || fail "resume: '$(tail -n 1 "$out/2.txt")'"
+  [ "$(ls "$mnt/o/frames" | grep -c '^frame_[0-9]*\.png$')" -eq 10 ] || fail "not 10 frames after resume"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

@@ -84,9 +84,12 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
         out << text;
         out.flush();
         if (!out) {
+            const int reason = errno;  // the failed write's, e.g. ENOSPC
             out.close();
             fs::remove(temporary, ec);
-            throw Error(ExitCode::IoError, "cannot write '" + temporary.string() + "'");
+            errno = reason;
+            throw Error(ExitCode::IoError,
+                        "cannot write '" + temporary.string() + "': " + std::strerror(reason));
         }
     }
     fs::rename(temporary, file, ec);

@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/disk_space.h"
 #include "core/usable_cpus.h"
 #include "pov/scene_dependencies.h"
 #include "render/closed_file_watch.h"
@@ -142,10 +143,19 @@ class RenderRunner::Session {
     RenderReport run() {
         layout_.create();
         layout_.removeStaleTemporaries();
-        library_.emplace(layout_, sceneFolder(setup_));
+        try {
+            library_.emplace(layout_, sceneFolder(setup_));
+        } catch (const Error& e) {
+            libraryFailure_ = e.what();  // each frame fails with it (a full disk)
+        }
         err_ << capNote("--threads", options_.threadsPerProcess, cpus_);
         plan();
         render();
+        if (outOfSpace_) {
+            err_ << "flypath: " << layout_.root().string()
+                 << " is out of space: no more frames were started; free some and run the same "
+                    "command to resume\n";
+        }
         return report();
     }
 
@@ -188,7 +198,16 @@ class RenderRunner::Session {
             const FrameJob& job = jobs_[i];
             FrameResult& result = report_.frames[i];
             result.hash = runner_.contentHash(job);
-            writeFileAtomically(layout_.scene(job.frame), job.sceneText);
+            try {
+                writeFileAtomically(layout_.scene(job.frame), job.sceneText);
+            } catch (const Error& e) {
+                // A full disk fails the frame, not the run: the summary still comes.
+                result.outcome = FrameOutcome::Failed;
+                result.failure = e.what();
+                if (framesOutOfSpace())
+                    outOfSpace_ = stopStarting_ = true;
+                continue;
+            }
 
             const ManifestEntry* entry = manifest.find(job.frame);
             if (!options_.force && entry && entry->hash == result.hash && readsBack(result.image)) {
@@ -206,12 +225,15 @@ class RenderRunner::Session {
         const int reusedCount = static_cast<int>(
             std::count_if(report_.frames.begin(), report_.frames.end(),
                           [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
-        progress_.begin(static_cast<int>(queue_.size()) + reusedCount, unchanged);
+        const int unwritten = static_cast<int>(
+            std::count_if(report_.frames.begin(), report_.frames.end(),
+                          [](const FrameResult& r) { return r.outcome == FrameOutcome::Failed; }));
+        progress_.begin(static_cast<int>(queue_.size()) + reusedCount + unwritten, unchanged);
         for (const FrameResult& r : report_.frames) {
-            if (r.outcome == FrameOutcome::Reused)
+            if (r.outcome == FrameOutcome::Reused || r.outcome == FrameOutcome::Failed)
                 progress_.frameDone(r);
         }
-        stopStarting_ = report_.interrupted;
+        stopStarting_ = stopStarting_ || report_.interrupted;
     }
 
     /// The injected frame check at this run's size.
@@ -308,6 +330,12 @@ class RenderRunner::Session {
             fs::remove(layout_.firstAttemptLog(job.frame), ec);
         }
         command.outputFile = OutputLayout().imageTemporary(job.frame);  // relative to OUTDIR
+        if (!library_) {
+            if (framesOutOfSpace())
+                outOfSpace_ = stopStarting_ = true;
+            fail(result, libraryFailure_);
+            return;
+        }
         command.libraryIni = library_->iniFile();
         ChildProcess::Spec spec;
         spec.argv.push_back(runner_.povray_.executable.string());
@@ -487,13 +515,20 @@ class RenderRunner::Session {
             progress_.frameDone(result);
             return;
         }
-        OutputLayout::removeFrameTemporaries(frame.temporary);
-        const std::string log = library_->withRealFolder(tryReadWholeFile(result.log).value_or(""));
         const std::string why = status.ok() ? "povray exited 0 but '" + frame.temporary.string() +
                                                   "' did not read back as a whole " +
                                                   std::to_string(setup_.width) + "x" +
                                                   std::to_string(setup_.height) + " image"
                                             : "povray " + status.describe();
+        // Asked before the temporaries go (they hold the space povray got).
+        const std::optional<std::string> full = framesOutOfSpace();
+        OutputLayout::removeFrameTemporaries(frame.temporary);
+        if (full) {
+            // Not the scene's fault, and another attempt would fail the same way.
+            failForLackOfSpace(result, why + ": " + *full + " in " + layout_.framesDir().string());
+            return;
+        }
+        const std::string log = library_->withRealFolder(tryReadWholeFile(result.log).value_or(""));
         if (frame.attempt == 1 && !povrayBlamesScene(log)) {
             // Not the scene's fault: a crash by signal, or a failure with no
             // parse error (seen once in CI: exit code 1, nothing in the log).
@@ -518,6 +553,22 @@ class RenderRunner::Session {
                 result.errorLines.push_back("log ends: " + line);
         }
         fail(result, why + (frame.attempt > 1 ? " (second attempt)" : ""));
+    }
+
+    /// The reason when frames/ has no room for another frame ("No space left
+    /// on device"): room for an uncompressed RGB frame and 64 KiB is probed.
+    std::optional<std::string> framesOutOfSpace() const {
+        const std::uintmax_t frameBytes =
+            3ull * static_cast<std::uintmax_t>(setup_.width) * setup_.height + 65536;
+        return outOfSpaceReason(layout_.framesDir(),
+                                std::min<std::uintmax_t>(frameBytes, 64 << 20));
+    }
+
+    /// A frame that failed for lack of space: no second attempt, and no new
+    /// frame starts (each would fail the same way); those running finish.
+    void failForLackOfSpace(FrameResult& result, std::string why) {
+        outOfSpace_ = stopStarting_ = true;
+        fail(result, std::move(why));
     }
 
     void fail(FrameResult& result, std::string why) {
@@ -545,9 +596,20 @@ class RenderRunner::Session {
             return;
         if (!now && Clock::now() - lastCommit_ < std::chrono::seconds(1))
             return;
-        commitManifestEntries(outDir_, pending_);
-        pending_.clear();
         lastCommit_ = Clock::now();
+        try {
+            commitManifestEntries(outDir_, pending_);
+        } catch (const Error& e) {
+            // The frames are in place; only their entries wait (tried again
+            // each second; lost, they only cost a re-render).
+            if (!manifestWarned_)
+                err_ << "flypath: warning: " << e.what() << "; finished frames are kept\n";
+            manifestWarned_ = true;
+            if (framesOutOfSpace())
+                outOfSpace_ = stopStarting_ = true;
+            return;
+        }
+        pending_.clear();
     }
 
     /// The end, or an interruption: keep every frame povray has finished
@@ -611,6 +673,7 @@ class RenderRunner::Session {
     RenderReport report_;
     /// How povray finds the scene's folder; outlives every povray of the run.
     std::optional<PovrayLibrary> library_;
+    std::string libraryFailure_;  ///< why library_ could not be made
 
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
     bool stopStarting_ = false;
@@ -620,6 +683,8 @@ class RenderRunner::Session {
     bool checkStarted_ = false;                   ///< the frame check has run: later ones are cheap
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
+    bool manifestWarned_ = false;                 ///< a manifest write failed (said once)
+    bool outOfSpace_ = false;                     ///< a frame failed for lack of space
     Clock::time_point lastCommit_ = Clock::now();
 };
 
