@@ -37,7 +37,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "does not count")
         ->check(wholeNumberFrom(0));
     cmd->add_option("--threads", options->render.threadsPerProcess,
-                    "Render threads per povray process (+WT)")
+                    "Render threads per povray process (+WT); at most the CPUs flypath may use")
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
     cmd->add_option("--frames", options->frames,
