@@ -176,14 +176,19 @@ TEST_CASE("stale .pov-state files of a run that no longer exists are removed at 
     const std::string dead = std::to_string(deadPid());
     const fs::path stale = frames / ("frame_0001.tmp-" + dead + ".pov-state");
     const fs::path live = frames / ("frame_0001.tmp-" + std::to_string(::getppid()) + ".pov-state");
-    const fs::path user = frames / "notes.pov-state";  // not named as flypath names them
-    for (const fs::path& file : {stale, live, user})
+    // Not named as flypath names them, even with a dead process's .tmp-PID.
+    const fs::path user = frames / "notes.pov-state";
+    const fs::path userTmp = frames / ("notes.tmp-" + dead + ".pov-state");
+    const fs::path staleImage = frames / ("frame_0002.tmp-" + dead + ".png");
+    for (const fs::path& file : {stale, live, user, userTmp, staleImage})
         std::ofstream(file) << "state";
     std::ostringstream out;
     std::ostringstream err;
     renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out", fakeOptions(dir, "fail"),
                out, err);
     CHECK_FALSE(fs::exists(stale));
+    CHECK_FALSE(fs::exists(staleImage));
     CHECK(fs::exists(live));  // another live process's (the test's parent)
     CHECK(fs::exists(user));
+    CHECK(fs::exists(userTmp));
 }

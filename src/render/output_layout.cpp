@@ -58,10 +58,49 @@ void OutputLayout::create() const {
     }
 }
 
+namespace {
+
+bool skipDigits(const std::string& text, size_t& at) {
+    const size_t start = at;
+    while (at < text.size() && text[at] >= '0' && text[at] <= '9')
+        ++at;
+    return at > start;
+}
+
+bool consume(const std::string& text, size_t& at, const std::string& part) {
+    if (text.compare(at, part.size(), part) != 0)
+        return false;
+    at += part.size();
+    return true;
+}
+
+/// Named as flypath names the temporaries in frames/: `frame_N.tmp-PID.png`
+/// (povray's image), `frame_N.tmp-PID.pov-state` (its render state) or
+/// `frame_N.png.tmp-PID` (a reused frame's link). Anything else there, a
+/// user's `notes.tmp-12.pov-state` say, is left alone.
+bool isFrameTemporaryName(const std::string& name) {
+    size_t at = 0;
+    if (!consume(name, at, "frame_") || !skipDigits(name, at))
+        return false;
+    const size_t afterFrame = at;
+    if (consume(name, at, ".png.tmp-") && skipDigits(name, at) && at == name.size())
+        return true;
+    at = afterFrame;
+    if (!consume(name, at, ".tmp-") || !skipDigits(name, at))
+        return false;
+    const std::string rest = name.substr(at);
+    return rest == ".png" || rest == ".pov-state";
+}
+
+}  // namespace
+
 void OutputLayout::removeStaleTemporaries() const {
     for (const fs::path& dir : {root_, povDir(), framesDir()}) {
+        const bool frames = dir == framesDir();
         std::error_code ec;
         for (const auto& entry : fs::directory_iterator(dir, ec)) {
+            if (frames && !isFrameTemporaryName(entry.path().filename().string()))
+                continue;
             if (isStaleTemporary(entry.path()))
                 fs::remove(entry.path(), ec);
         }

@@ -51,7 +51,8 @@ class OutputLayout {
     /// Removes the temporaries in OUTDIR, pov/ and frames/ that runs which no
     /// longer exist left behind (killed with SIGKILL, or a crash), their
     /// povray's render-state files among them; a live run's temporaries are
-    /// kept.
+    /// kept. In frames/ only names flypath gives (`frame_N.tmp-PID.png`,
+    /// `frame_N.tmp-PID.pov-state`, `frame_N.png.tmp-PID`) are candidates.
     void removeStaleTemporaries() const;
 
   private:
