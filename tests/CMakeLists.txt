@@ -44,6 +44,9 @@ add_executable(flypath_tests
     compare_command_test.cpp
     exit_status_test.cpp
     sample_command_test.cpp
+    usable_cpus_test.cpp
+    scene_name_test.cpp
+    render_hardening_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
     nlohmann_json::nlohmann_json)
@@ -65,6 +68,7 @@ include(cli_image.cmake)
 include(cli_options.cmake)
 include(cli_compare.cmake)
 include(layers.cmake)
+include(cli_harden.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

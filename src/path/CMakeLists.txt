@@ -7,6 +7,7 @@ target_sources(flypath_core PRIVATE
     path_report.cpp
     pose_match.cpp
     sampling.cpp
+    scene_name.cpp
     suggest.cpp
     yaml_documents.cpp
     yaml_reader.cpp)

@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
+#include "render/povray_library.h"
 
 namespace flypath {
 
@@ -36,6 +37,19 @@ std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::pat
 FrameJob jobOf(const ChunkFrame& frame) {
     return {frame.frame, frame.time, {}};
 }
+
+/// A run's PovrayLibrary behind the seam.
+class PovrayRun : public BackendRun {
+  public:
+    PovrayRun(const OutputLayout& layout, const fs::path& folder) : library_(layout, folder) {}
+    std::string userFacingLog(std::string log) const override {
+        return library_.withRealFolder(std::move(log));
+    }
+    const PovrayLibrary& library() const { return library_; }
+
+  private:
+    PovrayLibrary library_;
+};
 
 }  // namespace
 
@@ -78,12 +92,18 @@ std::string chunkDriverText(const ChunkRequest& chunk) {
     return text;
 }
 
+std::unique_ptr<BackendRun> PovrayBackend::beginRun(const OutputLayout& layout) const {
+    return std::make_unique<PovrayRun>(layout, sceneFolder(setup_));
+}
+
 ChunkLaunch PovrayBackend::launch(const ChunkRequest& chunk) const {
     const OutputLayout relative;  // povray runs in OUTDIR
     const OutputLayout layout(chunk.outDir);
     const ChunkFrame& first = chunk.frames.front();
     PovrayFrameCommand command = frameCommand(setup_, options_, jobOf(first));
     command.threads = std::max(1, chunk.threads);
+    if (chunk.run)  // without one (a test), +L names the folder
+        command.libraryIni = static_cast<const PovrayRun*>(chunk.run)->library().iniFile();
     ChunkLaunch launch;
     launch.process.argv.push_back(povray_.executable.string());
     if (chunk.frames.size() == 1) {

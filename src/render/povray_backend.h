@@ -44,6 +44,9 @@ class PovrayBackend : public RenderBackend {
     std::vector<std::string> imageOptions(const FrameJob& job) const override;
     bool canExtendChunk(const std::vector<const FrameJob*>& run,
                         const FrameJob& next) const override;
+    /// The INI file (and link) through which povray finds the scene's folder
+    /// (render/povray_library.h).
+    std::unique_ptr<BackendRun> beginRun(const OutputLayout& layout) const override;
     ChunkLaunch launch(const ChunkRequest& chunk) const override;
     FailureDiagnosis diagnose(const std::string& log,
                               const std::filesystem::path& outDir) const override;

@@ -42,6 +42,7 @@
 /// before its first frame.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,18 @@
 #include "render/output_layout.h"
 
 namespace flypath {
+
+/// What a backend keeps in OUTDIR for one run, shared by all its processes
+/// (POV-Ray: the INI file that names the scene's folder, and a link to a
+/// folder no INI can name). The runner holds it from before the first launch
+/// until every process has exited; destroying it removes those files.
+class BackendRun {
+  public:
+    virtual ~BackendRun() = default;
+    /// A process's log with the names this run introduced (a link) replaced
+    /// by the user's, so that messages name the user's files.
+    virtual std::string userFacingLog(std::string log) const { return log; }
+};
 
 /// One frame of a chunk as the backend sees it.
 struct ChunkFrame {
@@ -63,6 +76,7 @@ struct ChunkRequest {
     std::vector<ChunkFrame> frames;  ///< at least one, in the order they render
     std::filesystem::path outDir;    ///< the working directory, absolute or as given
     int threads = 1;                 ///< render threads (never changes pixels)
+    const BackendRun* run = nullptr;  ///< beginRun()'s object for this run
 };
 
 /// What the runner starts for a chunk.
@@ -108,6 +122,13 @@ class RenderBackend {
     /// its pixels (size, quality, clock, include path). Never file names or
     /// thread counts, nor the chunk a frame renders in.
     virtual std::vector<std::string> imageOptions(const FrameJob& job) const = 0;
+    /// Called once per run, before the first launch: writes what the run's
+    /// processes share into `layout`'s OUTDIR. Throws Error when it cannot
+    /// (a full disk); every frame of the run then fails with that message.
+    virtual std::unique_ptr<BackendRun> beginRun(const OutputLayout& layout) const {
+        (void)layout;
+        return std::make_unique<BackendRun>();
+    }
     /// Where the runner writes the frame's scene text (FrameJob::sceneText).
     virtual std::filesystem::path sceneFile(const OutputLayout& layout, int frame) const {
         return layout.scene(frame);

@@ -10,9 +10,10 @@
 #include <optional>
 #include <ostream>
 #include <system_error>
-#include <thread>
 
 #include "core/atomic_file.h"
+#include "core/disk_space.h"
+#include "core/usable_cpus.h"
 #include "pov/scene_dependencies.h"
 #include "render/chunk_size.h"
 #include "render/closed_file_watch.h"
@@ -126,14 +127,26 @@ class RenderRunner::Session {
           layout_(outDir_),
           err_(err),
           progress_(options_.progress, out, err),
-          cores_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
+          cpus_(usableCpus()),
+          cores_(cpus_.count),
           maxJobs_(options_.jobs > 0 ? options_.jobs : kDefaultProcessesPerCore * cores_) {}
 
     RenderReport run() {
         layout_.create();
         layout_.removeStaleTemporaries();
+        try {
+            backendRun_ = backend_.beginRun(layout_);
+        } catch (const Error& e) {
+            backendRunFailure_ = e.what();  // each frame fails with it (a full disk)
+        }
+        err_ << capNote("--threads", options_.threadsPerProcess, cpus_);
         plan();
         render();
+        if (outOfSpace_) {
+            err_ << "flypath: " << layout_.root().string()
+                 << " is out of space: no more frames were started; free some and run the same "
+                    "command to resume\n";
+        }
         return report();
     }
 
@@ -176,7 +189,16 @@ class RenderRunner::Session {
             const FrameJob& job = jobs_[i];
             FrameResult& result = report_.frames[i];
             result.hash = runner_.contentHash(job);
-            writeFileAtomically(backend_.sceneFile(layout_, job.frame), job.sceneText);
+            try {
+                writeFileAtomically(backend_.sceneFile(layout_, job.frame), job.sceneText);
+            } catch (const Error& e) {
+                // A full disk fails the frame, not the run: the summary still comes.
+                result.outcome = FrameOutcome::Failed;
+                result.failure = e.what();
+                if (framesOutOfSpace())
+                    outOfSpace_ = stopStarting_ = true;
+                continue;
+            }
 
             const ManifestEntry* entry = manifest.find(job.frame);
             if (!options_.force && entry && entry->hash == result.hash && readsBack(result.image)) {
@@ -194,12 +216,15 @@ class RenderRunner::Session {
         const int reusedCount = static_cast<int>(
             std::count_if(report_.frames.begin(), report_.frames.end(),
                           [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
-        progress_.begin(static_cast<int>(queue_.size()) + reusedCount, unchanged);
+        const int unwritten = static_cast<int>(
+            std::count_if(report_.frames.begin(), report_.frames.end(),
+                          [](const FrameResult& r) { return r.outcome == FrameOutcome::Failed; }));
+        progress_.begin(static_cast<int>(queue_.size()) + reusedCount + unwritten, unchanged);
         for (const FrameResult& r : report_.frames) {
-            if (r.outcome == FrameOutcome::Reused)
+            if (r.outcome == FrameOutcome::Reused || r.outcome == FrameOutcome::Failed)
                 progress_.frameDone(r);
         }
-        stopStarting_ = report_.interrupted;
+        stopStarting_ = stopStarting_ || report_.interrupted;
         measuredFrameCpu_ = medianFrameCpu(manifest);
     }
 
@@ -328,9 +353,20 @@ class RenderRunner::Session {
     void startChunk(const std::pair<std::vector<size_t>, int>& taken) {
         const std::vector<size_t>& chunk = taken.first;
         const int attempt = taken.second;
+        if (!backendRun_) {  // its files could not be written: no frame can render
+            FrameResult& result = report_.frames[chunk.front()];
+            if (framesOutOfSpace())
+                outOfSpace_ = stopStarting_ = true;
+            fail(result, backendRunFailure_, false);
+            for (size_t k = chunk.size(); k-- > 1;)
+                queue_.emplace_front(chunk[k], 1);
+            return;
+        }
         ChunkRequest request;
         request.outDir = outDir_;
-        request.threads = std::max(1, options_.threadsPerProcess);
+        request.run = backendRun_.get();
+        // --threads is capped at the CPUs flypath may use (capNote said so).
+        request.threads = std::min(std::max(1, options_.threadsPerProcess), cores_);
         // The last wave: once every frame left has a process, the processes
         // started get a thread per core, so that the last few to finish still
         // keep every core busy. (Threads do not change the pixels, nor the
@@ -452,8 +488,10 @@ class RenderRunner::Session {
         const double frameCpu = std::max(0.0, cpu - chunk.cpuAtFrameStart);
         chunk.cpuAtFrameStart = cpu;
         if (ec) {
-            fs::remove(chunk.images[k], ec);
-            fail(result, "cannot move the frame into '" + result.image.string() + "'", false);
+            const std::string reason = ec.message();
+            OutputLayout::removeFrameTemporaries(chunk.images[k]);
+            fail(result, "cannot move the frame into '" + result.image.string() + "': " + reason,
+                 false);
             return true;
         }
         pending_[result.frame] = {result.hash, frameCpu};
@@ -499,8 +537,15 @@ class RenderRunner::Session {
                               "' did not read back as a whole " + std::to_string(setup_.width) +
                               "x" + std::to_string(setup_.height) + " image"
                         : backend_.name() + " " + status.describe();
+        // Asked before the temporaries go (they hold the space the renderer got).
+        const std::optional<std::string> full = framesOutOfSpace();
         requeueAfter(chunk, failed + 1);
         removeImages(chunk);
+        if (full) {
+            // Not the scene's fault, and another attempt would fail the same way.
+            failForLackOfSpace(result, why + ": " + *full + " in " + layout_.framesDir().string());
+            return;
+        }
         failOrRetry(chunk, failed, why);
     }
 
@@ -513,17 +558,15 @@ class RenderRunner::Session {
 
     /// Removes the images of the chunk's frames that are not in place.
     static void removeImages(const RunningChunk& chunk) {
-        for (size_t k = chunk.done; k < chunk.images.size(); ++k) {
-            std::error_code ec;
-            fs::remove(chunk.images[k], ec);
-        }
+        for (size_t k = chunk.done; k < chunk.images.size(); ++k)
+            OutputLayout::removeFrameTemporaries(chunk.images[k]);
     }
 
     /// The chunk's frame `k` did not finish: `why`. A first attempt whose
     /// log does not blame the scene is tried once more, alone.
     void failOrRetry(RunningChunk& chunk, size_t k, const std::string& why) {
         FrameResult& result = report_.frames[chunk.jobs[k]];
-        const std::string log = tryReadWholeFile(result.log).value_or("");
+        const std::string log = backendRun_->userFacingLog(tryReadWholeFile(result.log).value_or(""));
         const FailureDiagnosis diagnosis = backend_.diagnose(log, outDir_);
         if (chunk.attempt == 1 && !diagnosis.blamesScene) {
             // Not the scene's fault: a crash by signal, or a failure with no
@@ -595,6 +638,22 @@ class RenderRunner::Session {
         return all;
     }
 
+    /// The reason when frames/ has no room for another frame ("No space left
+    /// on device"): room for an uncompressed RGB frame and 64 KiB is probed.
+    std::optional<std::string> framesOutOfSpace() const {
+        const std::uintmax_t frameBytes =
+            3ull * static_cast<std::uintmax_t>(setup_.width) * setup_.height + 65536;
+        return outOfSpaceReason(layout_.framesDir(),
+                                std::min<std::uintmax_t>(frameBytes, 64 << 20));
+    }
+
+    /// A frame that failed for lack of space: no second attempt, and no new
+    /// frame starts (each would fail the same way); those running finish.
+    void failForLackOfSpace(FrameResult& result, std::string why) {
+        outOfSpace_ = stopStarting_ = true;
+        fail(result, std::move(why), false);
+    }
+
     void fail(FrameResult& result, std::string why, bool sceneError) {
         result.outcome = FrameOutcome::Failed;
         result.failure = std::move(why);
@@ -630,9 +689,20 @@ class RenderRunner::Session {
             return;
         if (!now && Clock::now() - lastCommit_ < std::chrono::seconds(1))
             return;
-        commitManifestEntries(outDir_, pending_);
-        pending_.clear();
         lastCommit_ = Clock::now();
+        try {
+            commitManifestEntries(outDir_, pending_);
+        } catch (const Error& e) {
+            // The frames are in place; only their entries wait (tried again
+            // each second; lost, they only cost a re-render).
+            if (!manifestWarned_)
+                err_ << "flypath: warning: " << e.what() << "; finished frames are kept\n";
+            manifestWarned_ = true;
+            if (framesOutOfSpace())
+                outOfSpace_ = stopStarting_ = true;
+            return;
+        }
+        pending_.clear();
     }
 
     /// The end, or an interruption: keep every frame whose image is closed,
@@ -690,19 +760,26 @@ class RenderRunner::Session {
     InterruptSignals signals_;
     RenderProgress progress_;
     FailurePolicy failurePolicy_{options_.keepGoing};
-    const int cores_;
+    const UsableCpus cpus_;
+    const int cores_;  ///< CPUs flypath may use (core/usable_cpus.h)
     const int maxJobs_;
     int chunkFrames_ = 0;            ///< the rule's size, once decided
     double measuredFrameCpu_ = 0.0;  ///< from the manifest of an earlier run
     double measuredCpuTotal_ = 0.0;  ///< CPU of the frames this run finished
     int measuredFrames_ = 0;
     RenderReport report_;
+    /// The backend's files for this run (render_backend.h); outlives every
+    /// process of the run.
+    std::unique_ptr<BackendRun> backendRun_;
+    std::string backendRunFailure_;  ///< why backendRun_ could not be made
 
     std::deque<std::pair<size_t, int>> queue_;  ///< job index, attempt
     bool stopStarting_ = false;
     std::vector<RunningChunk> running_;
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
+    bool manifestWarned_ = false;                 ///< a manifest write failed (said once)
+    bool outOfSpace_ = false;                     ///< a frame failed for lack of space
     Clock::time_point lastCommit_ = Clock::now();
 };
 
