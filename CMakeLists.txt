@@ -28,6 +28,8 @@ endif()
 
 find_package(glm CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
+# JSON that flypath reads and writes (manifest.json): Debian nlohmann-json3-dev.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO 2.4 config lists /usr/include/opencv4 as an include
 # directory although flypath needs no OpenCV headers; CMake refuses imported

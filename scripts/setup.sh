@@ -9,7 +9,7 @@ packages=(
   # build
   cmake g++ make pkg-config
   # libraries
-  libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev
+  libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev
   # fuzzing (fuzz/run.sh: clang with libFuzzer and the sanitizer runtimes)

@@ -20,7 +20,7 @@ target_include_directories(flypath_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(flypath_core PUBLIC cxx_std_17)
 target_link_libraries(flypath_core
     PUBLIC glm::glm yaml-cpp Threads::Threads ${CMAKE_DL_LIBS}
-    PRIVATE flypath_warnings)
+    PRIVATE flypath_warnings nlohmann_json::nlohmann_json)
 
 # flypath_core (and the executable, below) must compile without OpenImageIO
 # (CONTRIBUTING.md, "Layout"). OpenImageIO's include folder is /usr/include on

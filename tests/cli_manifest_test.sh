@@ -21,14 +21,18 @@ case "$case_name" in
 damaged-entry)
   # One bad entry used to discard the whole manifest: every frame rendered again.
   render 1.txt || fail "first render exited $? ($(cat "$out/1.txt"))"
-  sed -i 's/^\(    "4": {"hash": "\)[0-9a-f]*/\1not-a-hash/' "$out/r/manifest.json"
-  grep -q '"4": {"hash": "not-a-hash"' "$out/r/manifest.json" || fail "could not damage entry 4"
+  # The manifest is nlohmann-json's dump with an indent of 2: a frame's hash is
+  # on the line after its key.
+  sed -i '/^    "4": {$/{n;s/"hash": "[0-9a-f]*"/"hash": "not-a-hash"/}' "$out/r/manifest.json"
+  grep -A1 '^    "4": {$' "$out/r/manifest.json" | grep -q '"hash": "not-a-hash"' \
+    || fail "could not damage entry 4"
   render 2.txt || fail "second render exited $? ($(cat "$out/2.txt"))"
   grep -q "manifest.json: left out 1 damaged entry (frame 4: hash 'not-a-hash' is not 16 hex digits); its frame renders again" "$out/2.txt" \
     || fail "no warning naming the entry: $(cat "$out/2.txt")"
   [ "$(tail -n 1 "$out/2.txt")" = "rendered 1, skipped 9, failed 0" ] \
     || fail "last line: $(tail -n 1 "$out/2.txt")"
-  grep -q '"4": {"hash": "[0-9a-f]\{16\}"' "$out/r/manifest.json" || fail "entry 4 not rewritten"
+  grep -A1 '^    "4": {$' "$out/r/manifest.json" | grep -q '"hash": "[0-9a-f]\{16\}"' \
+    || fail "entry 4 not rewritten"
   ;;
 future-version)
   # A newer flypath's manifest was read as version 1 and overwritten.

@@ -10,10 +10,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <optional>
 #include <system_error>
 
-#include <yaml-cpp/yaml.h>
+#include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -23,11 +24,19 @@ namespace flypath {
 
 namespace fs = std::filesystem;
 
+namespace {
+/// Bytes that are not UTF-8 become U+FFFD: the output is always valid JSON.
+constexpr auto kReplace = nlohmann::ordered_json::error_handler_t::replace;
+}  // namespace
+
 fs::path manifestFile(const fs::path& outDir) {
     return OutputLayout(outDir).manifest();
 }
 
 namespace {
+
+// ordered: messages name damaged entries in file order, and the file keeps its order.
+using Json = nlohmann::ordered_json;
 
 /// A whole non-negative decimal number that fits an int: digits only.
 std::optional<int> frameNumber(const std::string& text) {
@@ -40,38 +49,37 @@ std::optional<int> frameNumber(const std::string& text) {
     return value;
 }
 
-/// ContentHash::hex(): 16 lowercase hex digits (also what keeps toJson's
-/// unescaped strings valid JSON).
+/// ContentHash::hex(): 16 lowercase hex digits.
 bool isContentHash(const std::string& text) {
     return text.size() == 16 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
 }
 
+/// A short quotation of a JSON value for a message.
+std::string quoted(const Json& value) {
+    const std::string text =
+        value.is_string() ? value.get<std::string>() : value.dump(-1, ' ', false, kReplace);
+    return "'" + text.substr(0, 40) + "'";
+}
+
 /// The entry for one frame, or why it is not one.
-std::optional<ManifestEntry> readEntry(const YAML::Node& value, std::string& problem) {
-    if (!value.IsMap()) {
+std::optional<ManifestEntry> readEntry(const Json& value, std::string& problem) {
+    if (!value.is_object()) {
         problem = "not an object";
         return std::nullopt;
     }
-    const YAML::Node hash = value["hash"];
-    if (!hash || !hash.IsScalar()) {
+    const auto hash = value.find("hash");
+    if (hash == value.end() || !hash->is_string()) {
         problem = "no hash";
         return std::nullopt;
     }
-    if (!isContentHash(hash.Scalar())) {
-        problem = "hash '" + hash.Scalar().substr(0, 40) + "' is not 16 hex digits";
+    if (!isContentHash(hash->get<std::string>())) {
+        problem = "hash " + quoted(*hash) + " is not 16 hex digits";
         return std::nullopt;
     }
     ManifestEntry entry;
-    entry.hash = hash.Scalar();
-    if (const YAML::Node cpu = value["cpu_seconds"]) {
-        double seconds = -1.0;
-        if (cpu.IsScalar()) {
-            const std::string& text = cpu.Scalar();
-            char* end = nullptr;
-            seconds = std::strtod(text.c_str(), &end);
-            if (text.empty() || end != text.c_str() + text.size())
-                seconds = -1.0;
-        }
+    entry.hash = hash->get<std::string>();
+    if (const auto cpu = value.find("cpu_seconds"); cpu != value.end()) {
+        const double seconds = cpu->is_number() ? cpu->get<double>() : -1.0;
         if (!std::isfinite(seconds) || seconds < 0.0) {
             problem = "cpu_seconds is not a number >= 0";
             return std::nullopt;
@@ -81,44 +89,126 @@ std::optional<ManifestEntry> readEntry(const YAML::Node& value, std::string& pro
     return entry;
 }
 
+/// The `render` record, or why it is not one.
+std::optional<RenderRecord> readRecord(const Json& value, std::string& problem) {
+    problem.clear();
+    if (!value.is_object()) {
+        problem = "not an object";
+        return std::nullopt;
+    }
+    RenderRecord record;
+    auto text = [&](const char* key, std::string& field) {
+        const auto it = value.find(key);
+        if (it == value.end() || !it->is_string())
+            problem = problem.empty() ? std::string("no ") + key + " text" : problem;
+        else
+            field = it->get<std::string>();
+    };
+    auto number = [&](const char* key, double& field) {
+        const auto it = value.find(key);
+        if (it == value.end() || !it->is_number() || !std::isfinite(it->get<double>()))
+            problem = problem.empty() ? std::string("no ") + key + " number" : problem;
+        else
+            field = it->get<double>();
+    };
+    auto whole = [&](const char* key, int& field, int min) {
+        const auto it = value.find(key);
+        if (it == value.end() || !it->is_number_integer() || it->get<long long>() < min ||
+            it->get<long long>() > std::numeric_limits<int>::max())
+            problem = problem.empty() ? std::string("no ") + key + " whole number" : problem;
+        else
+            field = it->get<int>();
+    };
+    text("path", record.pathFile);
+    text("orientation", record.orientation);
+    number("fps", record.fps);
+    number("start_time", record.startTime);
+    text("quality", record.quality);
+    whole("frame_count", record.frameCount, 1);
+    text("selection", record.selection);
+    whole("digits", record.digits, 1);
+    whole("start_number", record.startNumber, 0);
+    const auto size = value.find("size");
+    if (size == value.end() || !size->is_array() || size->size() != 2 ||
+        !(*size)[0].is_number_integer() || !(*size)[1].is_number_integer() ||
+        (*size)[0].get<long long>() < 1 || (*size)[1].get<long long>() < 1 ||
+        (*size)[0].get<long long>() > std::numeric_limits<int>::max() ||
+        (*size)[1].get<long long>() > std::numeric_limits<int>::max()) {
+        problem = problem.empty() ? "no size [width, height]" : problem;
+    } else {
+        record.width = (*size)[0].get<int>();
+        record.height = (*size)[1].get<int>();
+    }
+    if (problem.empty() && !(record.fps > 0.0))
+        problem = "fps is not > 0";
+    if (!problem.empty())
+        return std::nullopt;
+    return record;
+}
+
+Json recordJson(const RenderRecord& record) {
+    return Json{{"path", jsonText(record.pathFile)},
+                {"orientation", jsonText(record.orientation)},
+                {"fps", record.fps},
+                {"start_time", record.startTime},
+                {"size", {record.width, record.height}},
+                {"quality", jsonText(record.quality)},
+                {"frame_count", record.frameCount},
+                {"selection", jsonText(record.selection)},
+                {"digits", record.digits},
+                {"start_number", record.startNumber}};
+}
+
 }  // namespace
+
+std::string jsonText(const std::string& text) {
+    // nlohmann's own replacement, so that what is compared is what is written.
+    return Json::parse(Json(text).dump(-1, ' ', false, kReplace)).get<std::string>();
+}
 
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
     RenderManifest manifest;
+    Json root;
     try {
-        const YAML::Node root = YAML::Load(text);
-        if (!root.IsMap() || !root["flypath_manifest"] || !root["frames"] ||
-            !root["frames"].IsMap()) {
-            throw Error(ExitCode::IoError, "'" + origin + "' is not a flypath render manifest");
-        }
-        const YAML::Node version = root["flypath_manifest"];
-        const std::string versionText = version.IsScalar() ? version.Scalar() : "?";
-        if (versionText != std::to_string(kManifestVersion)) {
-            throw UnknownManifestVersion(
-                "'" + origin + "' is a render manifest of version " + versionText.substr(0, 40) +
-                "; this flypath reads and writes version " + std::to_string(kManifestVersion) +
-                " only: render into another folder, or delete the file to render every frame "
-                "again");
-        }
-        for (const auto& item : root["frames"]) {
-            const std::string key = item.first.IsScalar() ? item.first.Scalar() : "?";
-            const std::optional<int> frame = frameNumber(key);
-            if (!frame) {
-                manifest.dropped_.push_back("'" + key.substr(0, 40) + "' is not a frame number");
-                continue;
-            }
-            const std::string name = "frame " + std::to_string(*frame);
-            std::string problem;
-            const std::optional<ManifestEntry> entry = readEntry(item.second, problem);
-            if (!entry) {
-                manifest.dropped_.push_back(name + ": " + problem);
-            } else if (!manifest.frames_.emplace(*frame, *entry).second) {
-                manifest.dropped_.push_back(name + ": given twice (the first kept)");
-            }
-        }
-    } catch (const YAML::Exception& e) {
+        root = Json::parse(text);
+    } catch (const Json::exception& e) {
         throw Error(ExitCode::IoError,
                     "'" + origin + "' is not a valid render manifest: " + e.what());
+    }
+    if (!root.is_object() || !root.contains("flypath_manifest") || !root.contains("frames") ||
+        !root["frames"].is_object()) {
+        throw Error(ExitCode::IoError, "'" + origin + "' is not a flypath render manifest");
+    }
+    const Json& version = root["flypath_manifest"];
+    if (!version.is_number_integer() || version.get<long long>() != kManifestVersion) {
+        throw UnknownManifestVersion(
+            "'" + origin + "' is a render manifest of version " +
+            (version.is_string() ? version.get<std::string>().substr(0, 40)
+                                 : version.dump(-1, ' ', false, kReplace).substr(0, 40)) +
+            "; this flypath reads and writes version " + std::to_string(kManifestVersion) +
+            " only: render into another folder, or delete the file to render every frame "
+            "again");
+    }
+    if (const auto record = root.find("render"); record != root.end()) {
+        std::string problem;
+        manifest.record_ = readRecord(*record, problem);
+        if (!manifest.record_)
+            manifest.dropped_.push_back("the render record: " + problem);
+    }
+    for (const auto& [key, value] : root["frames"].items()) {
+        const std::optional<int> frame = frameNumber(key);
+        if (!frame) {
+            manifest.dropped_.push_back("'" + jsonText(key).substr(0, 40) +
+                                        "' is not a frame number");
+            continue;
+        }
+        std::string problem;
+        const std::optional<ManifestEntry> entry = readEntry(value, problem);
+        if (!entry) {
+            manifest.dropped_.push_back("frame " + std::to_string(*frame) + ": " + problem);
+        } else {
+            manifest.frames_.emplace(*frame, *entry);
+        }
     }
     return manifest;
 }
@@ -145,19 +235,17 @@ RenderManifest RenderManifest::load(const fs::path& file) {
 }
 
 std::string RenderManifest::toJson() const {
-    std::string json = "{\n  \"flypath_manifest\": 1,\n  \"hash\": \"fnv1a-64\",\n  \"frames\": {";
-    bool first = true;
+    Json root = {{"flypath_manifest", kManifestVersion}, {"hash", "fnv1a-64"}};
+    if (record_)
+        root["render"] = recordJson(*record_);
+    Json frames = Json::object();
     for (const auto& [frame, entry] : frames_) {
-        char cpu[32];
-        std::snprintf(cpu, sizeof cpu, "%.3f", entry.cpuSeconds);
-        // Hashes are hex digits: nothing in them needs escaping.
-        json += first ? "\n" : ",\n";
-        json += "    \"" + std::to_string(frame) + "\": {\"hash\": \"" + entry.hash +
-                "\", \"cpu_seconds\": " + cpu + "}";
-        first = false;
+        // Milliseconds are plenty, and keep the file short.
+        frames[std::to_string(frame)] = {{"hash", jsonText(entry.hash)},
+                                         {"cpu_seconds", std::round(entry.cpuSeconds * 1e3) / 1e3}};
     }
-    json += first ? "}\n}\n" : "\n  }\n}\n";
-    return json;
+    root["frames"] = std::move(frames);
+    return root.dump(2, ' ', false, kReplace) + "\n";
 }
 
 const ManifestEntry* RenderManifest::find(int frame) const {
@@ -189,17 +277,24 @@ OutputDirLock::~OutputDirLock() {
         ::close(fd_);  // closing releases the flock
 }
 
+RenderManifest loadManifestForUpdate(const fs::path& outDir, std::string& problem) {
+    problem.clear();
+    try {
+        return RenderManifest::load(manifestFile(outDir));
+    } catch (const UnknownManifestVersion&) {
+        throw;  // never overwrite another version's manifest
+    } catch (const Error& e) {
+        // A damaged manifest only costs re-renders: start again.
+        problem = e.what();
+        return {};
+    }
+}
+
 RenderManifest commitManifestEntries(const fs::path& outDir,
                                      const std::map<int, ManifestEntry>& entries) {
     const OutputDirLock lock(outDir);
-    RenderManifest manifest;
-    try {
-        manifest = RenderManifest::load(manifestFile(outDir));
-    } catch (const UnknownManifestVersion&) {
-        throw;  // never overwrite another version's manifest
-    } catch (const Error&) {
-        // A damaged manifest only costs re-renders: start again from these entries.
-    }
+    std::string ignored;
+    RenderManifest manifest = loadManifestForUpdate(outDir, ignored);
     for (const auto& [frame, entry] : entries)
         manifest.set(frame, entry);
     writeFileAtomically(manifestFile(outDir), manifest.toJson());

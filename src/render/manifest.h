@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,27 @@ class UnknownManifestVersion : public Error {
         : Error(ExitCode::BadInput, message) {}
 };
 
+/// What `flypath render` records about the frames of an OUTDIR (the
+/// `"render"` object of manifest.json): which path, at which size and quality,
+/// their timing, which frames were selected and how the files are named. An
+/// OUTDIR holds frames of one path, size and quality (render/output_folder.h);
+/// `flypath assemble` takes its defaults from this.
+struct RenderRecord {
+    std::string pathFile;     ///< the path file, absolute (as UTF-8: see jsonText)
+    std::string orientation;  ///< the orientation mode rendered
+    double fps = 24.0;        ///< the path's frames per second
+    double startTime = 0.0;   ///< time of frame 0 in seconds
+    int width = 0, height = 0;
+    std::string quality;  ///< renderQualityNames(): preview, final
+    int frameCount = 0;   ///< frames of the path (0 .. frameCount-1)
+    /// The frames selected by the renders of these settings, as a frame spec
+    /// (`0-96x4`, `0-9,20-29`; formatFrameSpec); the union when several
+    /// renders with these settings selected different frames.
+    std::string selection;
+    int digits = 4;       ///< frame file names: `frame_` and this many digits (at least)
+    int startNumber = 0;  ///< the number in the file name of frame 0 (`--start-number`)
+};
+
 /// What the manifest remembers about one finished frame.
 struct ManifestEntry {
     std::string hash;         ///< ContentHash hex of the frame's inputs
@@ -36,31 +58,46 @@ struct ManifestEntry {
 
 class RenderManifest {
   public:
-    /// Parses manifest JSON (read with yaml-cpp, which accepts JSON). Throws
+    /// Parses manifest JSON (nlohmann-json). Throws
     /// Error(IoError) naming `origin` when it is not a flypath manifest (not
     /// JSON, no `flypath_manifest`, no `frames` map), UnknownManifestVersion
     /// when `flypath_manifest` is not kManifestVersion. A damaged entry (a key
     /// that is not a frame number, a hash that is not 16 hex digits, a
-    /// cpu_seconds that is not a finite number >= 0, a frame given twice) is
-    /// left out and described in dropped(); the other entries are kept.
+    /// cpu_seconds that is not a finite number >= 0) is left out and
+    /// described in dropped(); the other entries are kept. A damaged `render`
+    /// record is left out the same way.
     static RenderManifest parse(const std::string& text, const std::string& origin);
     /// Loads `file`; a missing file is an empty manifest.
     static RenderManifest load(const std::filesystem::path& file);
 
-    /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", "frames":
-    /// {"0": {"hash": "...", "cpu_seconds": 0.12}, ...}}`, frames in order.
+    /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", "render":
+    /// {...}, "frames": {"0": {"hash": "...", "cpu_seconds": 0.12}, ...}}`,
+    /// frames in order, `render` only when there is a record. Always valid
+    /// JSON: bytes of a file name that are not UTF-8 are written as U+FFFD.
     std::string toJson() const;
+
+    const std::optional<RenderRecord>& record() const { return record_; }
+    void setRecord(std::optional<RenderRecord> record) { record_ = std::move(record); }
+    /// Forgets every frame entry (the record stays).
+    void clearFrames() { frames_.clear(); }
 
     const ManifestEntry* find(int frame) const;
     void set(int frame, ManifestEntry entry) { frames_[frame] = std::move(entry); }
+    void erase(int frame) { frames_.erase(frame); }
     const std::map<int, ManifestEntry>& frames() const { return frames_; }
     /// What parse() left out, one text per entry (e.g. "frame 7: no hash").
     const std::vector<std::string>& dropped() const { return dropped_; }
 
   private:
     std::map<int, ManifestEntry> frames_;
+    std::optional<RenderRecord> record_;
     std::vector<std::string> dropped_;
 };
+
+/// `text` as a manifest stores it: valid UTF-8, each byte that is not part of
+/// a UTF-8 sequence replaced by U+FFFD (what toJson writes), so that a name
+/// read back compares equal to jsonText of the same name.
+std::string jsonText(const std::string& text);
 
 /// "FILE: left out 2 damaged entries (frame 7: no hash, ...); their frames
 /// render again", naming at most five; empty when nothing was dropped.
@@ -89,6 +126,11 @@ std::filesystem::path manifestFile(const std::filesystem::path& outDir);
 /// Returns the merged manifest.
 RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int frame,
                                    const ManifestEntry& entry);
+
+/// Under the lock (held by the caller): the manifest on disk, empty when it is
+/// missing or damaged (a warning for `err` in `problem`), throwing
+/// UnknownManifestVersion for another version's.
+RenderManifest loadManifestForUpdate(const std::filesystem::path& outDir, std::string& problem);
 
 /// commitManifestEntry for several frames in one locked read-merge-write.
 RenderManifest commitManifestEntries(const std::filesystem::path& outDir,
