@@ -22,6 +22,7 @@ add_executable(flypath_tests
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    output_folder_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
     povray_log_test.cpp
@@ -38,7 +39,8 @@ add_executable(flypath_tests
     compare_command_test.cpp
     exit_status_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
+target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
+    nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -119,6 +119,110 @@ assemble)
     || fail "render --no-assemble exited $?"
   [ -e "$out/b/animation.gif" ] && fail "--no-assemble still wrote animation.gif"
   ;;
+folder-size)
+  # issue 15: a render of another size into the same OUTDIR mixed 64x48 and
+  # 32x24 frames, then failed in assemble. Now it is refused, or replaces the
+  # frames with --force.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress none >"$out/1.txt" 2>&1 \
+    || fail "first render exited $? ($(cat "$out/1.txt"))"
+  cp "$out/r/animation.gif" "$out/old.gif"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --size 32x24 --frames 0-9x2 --progress none \
+    >"$out/2.txt" 2>&1
+  status=$?
+  [ "$status" -eq 2 ] || fail "exit $status, expected 2 ($(cat "$out/2.txt"))"
+  grep -q "holds frames at 64x48; this render is at 32x24" "$out/2.txt" || fail "message: $(cat "$out/2.txt")"
+  grep -q -- "-o $out/r-32x24" "$out/2.txt" || fail "no -o suggested: $(cat "$out/2.txt")"
+  grep -q -- "--force to replace its frames" "$out/2.txt" || fail "no --force suggested"
+  grep -q "^rendered" "$out/2.txt" && fail "it rendered: $(cat "$out/2.txt")"
+  cmp -s "$out/old.gif" "$out/r/animation.gif" || fail "the GIF was changed"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --size 32x24 --frames 0-9x2 --progress none \
+    --force >"$out/3.txt" 2>&1 || fail "--force exited $? ($(cat "$out/3.txt"))"
+  grep -q "removed the frames at 64x48" "$out/3.txt" || fail "no word about the removal: $(cat "$out/3.txt")"
+  expect_last "$out/3.txt" "rendered 5, skipped 0, failed 0"
+  [ "$(ls "$out/r/frames" | grep -c '\.png$')" -eq 5 ] || fail "frames: $(ls "$out/r/frames")"
+  grep -q "animation.gif (5 frames" "$out/3.txt" || fail "GIF: $(cat "$out/3.txt")"
+  "$flypath" assemble "$out/r" --no-mp4 --progress none >"$out/4.txt" 2>&1 \
+    || fail "assemble after --force exited $? ($(cat "$out/4.txt"))"
+  ;;
+stale-frames)
+  # issue 11: 10 frames, then the path shortened to 7 and rendered into the
+  # same OUTDIR: assemble took all 10 without a word.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --no-assemble --progress none >/dev/null 2>&1 \
+    || fail "first render exited $?"
+  sed -i 's/frame: 6/frame: 4/; s/frame: 9/frame: 6/' "$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress none >"$out/1.txt" 2>&1 \
+    || fail "second render exited $? ($(cat "$out/1.txt"))"
+  grep -q "holds 3 frame files the path no longer has (7-9; it has 7 frames): assemble leaves them out" "$out/1.txt" \
+    || fail "render did not report the stale frames: $(cat "$out/1.txt")"
+  grep -q "animation.gif (7 frames" "$out/1.txt" || fail "render assembled: $(cat "$out/1.txt")"
+  expect_last "$out/1.txt" "rendered 5, skipped 2, failed 0"
+  "$flypath" assemble "$out/r" --no-mp4 --progress none >"$out/2.txt" 2>&1 \
+    || fail "assemble exited $? ($(cat "$out/2.txt"))"
+  grep -q "left out 3 frame files of .* that the path no longer has (7-9" "$out/2.txt" \
+    || fail "assemble did not say what it left out: $(cat "$out/2.txt")"
+  grep -q "animation.gif (7 frames" "$out/2.txt" || fail "GIF: $(cat "$out/2.txt")"
+  grep -q "missing" "$out/2.txt" && fail "a warning about missing frames: $(cat "$out/2.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --no-assemble --force --progress none >"$out/3.txt" 2>&1 \
+    || fail "--force exited $?"
+  [ "$(ls "$out/r/frames" | grep -c '\.png$')" -eq 7 ] || fail "--force left: $(ls "$out/r/frames")"
+  ;;
+stride)
+  # issue 15: --frames 0-9x3 played every 3rd frame at the path's fps and
+  # warned about the frames it skipped on purpose.
+  need_povray
+  sed -i 's/^fps: 24/fps: 30/' "$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-9x3 --progress none >"$out/1.txt" 2>&1 \
+    || fail "render exited $? ($(cat "$out/1.txt"))"
+  grep -q "missing" "$out/1.txt" && fail "warned about frames outside the selection: $(cat "$out/1.txt")"
+  # 30 fps / 3 = 10 fps: 10/100 s per frame, with or without ffmpeg.
+  grep -q "animation.gif (4 frames, 10/100 s each = 10 fps)" "$out/1.txt" \
+    || fail "the stride does not play at fps/3: $(cat "$out/1.txt")"
+  rm "$out/r/frames/frame_0006.png"
+  "$flypath" assemble "$out/r" --no-mp4 --progress none >"$out/2.txt" 2>&1 \
+    || fail "assemble exited $? ($(cat "$out/2.txt"))"
+  grep -q "frames missing from .*: 6 (1 frame in 1 gap of the selection 0-9x3); assembling the 3 that are there" "$out/2.txt" \
+    || fail "no warning about the missing frame of the selection: $(cat "$out/2.txt")"
+  ;;
+assemble-defaults)
+  # issue 15: assemble assumed 24 fps; it now takes the path's from the manifest.
+  need_povray
+  sed -i 's/^fps: 24/fps: 20/' "$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --no-assemble --progress none >/dev/null 2>&1 \
+    || fail "render exited $?"
+  grep -q '"fps": 20' "$out/r/manifest.json" || fail "no fps in the manifest: $(cat "$out/r/manifest.json")"
+  grep -q '"selection": "0-9"' "$out/r/manifest.json" || fail "no selection in the manifest"
+  "$flypath" assemble "$out/r" --no-mp4 --progress none >"$out/1.txt" 2>&1 || fail "assemble exited $?"
+  grep -q "animation.gif (10 frames, 5/100 s each = 20 fps)" "$out/1.txt" || fail "GIF: $(cat "$out/1.txt")"
+  "$flypath" assemble "$out/r" --no-mp4 --fps 10 --progress none >"$out/2.txt" 2>&1 || fail "assemble --fps exited $?"
+  grep -q "animation.gif (10 frames, 10/100 s each = 10 fps)" "$out/2.txt" || fail "--fps: $(cat "$out/2.txt")"
+  ;;
+start-number)
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --start-number 1 --progress lines >"$out/1.txt" 2>&1 \
+    || fail "render exited $? ($(cat "$out/1.txt"))"
+  [ -f "$out/r/frames/frame_0001.png" ] && [ -f "$out/r/frames/frame_0010.png" ] \
+    || fail "frames: $(ls "$out/r/frames")"
+  [ -e "$out/r/frames/frame_0000.png" ] && fail "frame_0000.png written with --start-number 1"
+  [ -f "$out/r/logs/frame_0010.log" ] || fail "logs: $(ls "$out/r/logs")"
+  grep -q "^frame_0010 rendered" "$out/1.txt" || fail "progress names: $(cat "$out/1.txt")"
+  grep -q "animation.gif (10 frames" "$out/1.txt" || fail "GIF: $(cat "$out/1.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress none >"$out/2.txt" 2>&1
+  [ $? -eq 2 ] || fail "another start number into the folder was not refused: $(cat "$out/2.txt")"
+  grep -q "named frame_0001.png for frame 0; this render is named frame_0000.png for frame 0" "$out/2.txt" \
+    || fail "message: $(cat "$out/2.txt")"
+  ;;
+wide-names)
+  # 10001 frames (0-10000): every name has 5 digits, so they sort in frame order.
+  sed -i 's/^fps: 24/fps: 1000/; s/frame: 9$/frame: 10/' "$out/tiny.yaml"
+  sed -i 's/- frame: \([0-9]*\)$/- time: \1/' "$out/tiny.yaml"
+  "$flypath" emit "$out/tiny.yaml" -o "$out/e" --frames 0,10000 >"$out/1.txt" 2>&1 \
+    || fail "emit exited $? ($(cat "$out/1.txt"))"
+  [ -f "$out/e/pov/frame_00000.pov" ] && [ -f "$out/e/pov/frame_10000.pov" ] \
+    || fail "scenes: $(ls "$out/e/pov")"
+  grep -q "+Oframes/frame_10000.png" "$out/e/render.sh" || fail "render.sh: $(cat "$out/e/render.sh")"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

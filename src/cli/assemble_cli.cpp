@@ -12,6 +12,8 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
         "assemble",
         "Assemble a render's frames (OUTDIR/frames/frame_NNNN.png) into an animated GIF, an MP4\n"
         "(with ffmpeg) and a contact sheet.\n"
+        "The frames, their rate and start time come from OUTDIR/manifest.json when a render "
+        "wrote it.\n"
         "Example: flypath assemble out/flythrough --fps 24");
     auto options = std::make_shared<AssembleOptions>();
     auto gif = std::make_shared<std::string>();
@@ -24,12 +26,21 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run) {
                     "makes a missing ffmpeg an error (exit 4)");
     cmd->add_option("--sheet", *sheet,
                     "Contact sheet to write (default: OUTDIR/contact_sheet.png)");
-    cmd->add_option("--fps", options->fps, "Frames per second of the sequence")
-        ->check(positiveFiniteNumber())
-        ->capture_default_str();
+    cmd->add_option("--fps", options->fps,
+                    "Frames per second the GIF and MP4 play at (default: the path's, from the "
+                    "manifest, divided by the selection's step: 0-96x4 plays at fps/4; 24 "
+                    "without a manifest)")
+        ->check(positiveFiniteNumber());
     cmd->add_option("--start-time", options->startTime,
-                    "Time of frame 0 in seconds, for the contact sheet's labels")
+                    "Time of frame 0 in seconds, for the contact sheet's labels (default: the "
+                    "manifest's, else 0)");
+    cmd->add_option("--crf", options->crf,
+                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
+        ->check(wholeNumberFrom(0, 51))
         ->capture_default_str();
+    addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
+                    "Progress on stderr: auto (a bar on a terminal, else a line per step), bar, "
+                    "lines or none");
     cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
                     "Most thumbnails on the contact sheet (frames are sampled evenly)")
         ->check(wholeNumberFrom(1))

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/enum_names.h"
+#include "render/render_options.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath::cli {
@@ -58,6 +59,9 @@ CLI::Validator nonEmptyText();
 CLI::Validator commaSeparatedItems();
 /// The items of a comma-separated list, in order.
 std::vector<std::string> splitCommaSeparated(const std::string& text);
+
+/// `--progress`: auto (no value: a bar on a terminal, else lines), bar, lines, none.
+const EnumNames<std::optional<ProgressStyle>>& progressNames();
 
 /// Adds `--orientation MODE` to a command: one of the orientation modes, through
 /// addChoiceOption. Sets `mode` only when the flag is given.

@@ -112,4 +112,12 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
     return addChoiceOption(cmd, "--orientation", mode, orientationModeNames(), help);
 }
 
+const EnumNames<std::optional<ProgressStyle>>& progressNames() {
+    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
+                                                               {ProgressStyle::Bar, "bar"},
+                                                               {ProgressStyle::Lines, "lines"},
+                                                               {ProgressStyle::Quiet, "none"}};
+    return names;
+}
+
 }  // namespace flypath::cli

@@ -6,18 +6,6 @@
 #include "render/povray.h"
 
 namespace flypath::cli {
-namespace {
-
-/// `--progress`: no value (auto) lets runRender pick a bar on a terminal, else lines.
-const EnumNames<std::optional<ProgressStyle>>& progressNames() {
-    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
-                                                               {ProgressStyle::Bar, "bar"},
-                                                               {ProgressStyle::Lines, "lines"},
-                                                               {ProgressStyle::Quiet, "none"}};
-    return names;
-}
-
-}  // namespace
 
 void addRenderCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand(
@@ -26,6 +14,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
         "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
     auto options = std::make_shared<RenderCommandOptions>();
     auto noAssemble = std::make_shared<bool>(false);
+    auto startNumber = std::make_shared<int>(0);
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
@@ -55,13 +44,23 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none");
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    cmd->add_option("--start-number", *startNumber,
+                    "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
+                    "that count from 1")
+        ->check(wholeNumberFrom(0))
+        ->capture_default_str();
+    cmd->add_option("--crf", options->crf,
+                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
+        ->check(wholeNumberFrom(0, 51))
+        ->capture_default_str();
     cmd->add_option("--povray", options->render.povray,
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();
 
-    cmd->callback([&run, options, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {
+    cmd->callback([&run, options, noAssemble, startNumber] {
+        run = [&out = std::cout, &err = std::cerr, options, noAssemble, startNumber]() -> int {
             options->assemble = !*noAssemble;
+            options->render.naming = FrameNaming{4, *startNumber};
             return runRender(*options, out, err);
         };
     });

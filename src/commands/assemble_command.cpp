@@ -1,5 +1,9 @@
 #include "commands/assemble_command.h"
 
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -7,38 +11,250 @@
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
 #include "image/sequence_assembler.h"
+#include "render/interrupt_signals.h"
+#include "render/manifest.h"
+#include "render/output_folder.h"
 #include "render/output_layout.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Assembly's progress on the error stream: a redrawn bar on a terminal
+/// (frames read, then each output being finished), else one line per step.
+class AssembleProgress {
+  public:
+    AssembleProgress(ProgressStyle style, std::ostream& err) : style_(style), err_(err) {}
+    ~AssembleProgress() { endLine(); }
+
+    void begin(int frames, const std::string& outputs) {
+        total_ = frames;
+        outputs_ = outputs;
+        if (style_ == ProgressStyle::Lines) {
+            err_ << "assembling " << frames << (frames == 1 ? " frame" : " frames") << " into "
+                 << outputs << '\n';
+            err_.flush();
+        }
+        draw(true);
+    }
+    void frameAdded(int done) {
+        done_ = done;
+        draw(done == total_);
+    }
+    void step(const std::string& what) {
+        step_ = what;
+        if (style_ == ProgressStyle::Lines) {
+            err_ << "assembling: finishing the " << what << '\n';
+            err_.flush();
+        }
+        draw(true);
+    }
+    /// Ends the bar's line (before anything else is printed).
+    void endLine() {
+        if (shown_) {
+            err_ << '\n';
+            err_.flush();
+            shown_ = false;
+        }
+    }
+
+  private:
+    void draw(bool force) {
+        if (style_ != ProgressStyle::Bar)
+            return;
+        const auto now = std::chrono::steady_clock::now();
+        if (!force && now - lastDraw_ < std::chrono::milliseconds(250))
+            return;
+        lastDraw_ = now;
+        constexpr int kWidth = 30;
+        const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
+        std::string bar(static_cast<std::size_t>(filled), '#');
+        bar.resize(kWidth, '-');
+        err_ << "\rassembling [" << bar << "] " << done_ << '/' << total_ << " frames";
+        if (!step_.empty())
+            err_ << "  finishing the " << step_;
+        else
+            err_ << "  (" << outputs_ << ")";
+        err_ << "\033[K";
+        err_.flush();
+        shown_ = true;
+    }
+
+    ProgressStyle style_;
+    std::ostream& err_;
+    int total_ = 0;
+    int done_ = 0;
+    std::string outputs_;
+    std::string step_;
+    bool shown_ = false;
+    std::chrono::steady_clock::time_point lastDraw_;
+};
+
+std::string frameCount(long long n, const char* what = "frame") {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+/// Which files of frames/ to assemble, and at which rate.
+struct FrameChoice {
+    std::vector<FrameFile> frames;  ///< numbered by the path's frame (0-based)
+    std::vector<FrameRange> missing, notSelected, beyondPath;
+    double fps = 24.0;       ///< playback
+    double labelFps = 24.0;  ///< frame numbers to times
+    double startTime = 0.0;
+    int step = 1;  ///< the selection's stride
+    int frameCount = 0;
+    std::string selection;
+};
+
+/// With a record: the frames of its path and selection.
+FrameChoice chooseRecorded(const std::vector<FrameFile>& files, const RenderRecord& record,
+                           const AssembleOptions& options) {
+    FrameChoice choice;
+    const std::vector<int> selected = selectedFrames(record);
+    const FrameNaming naming = namingOf(record);
+    std::vector<int> notSelected, beyondPath, missing;
+    std::size_t next = 0;  // the first selected frame not yet seen among the files
+    for (const FrameFile& f : files) {
+        const long long frame = naming.frameOf(f.number);
+        if (frame < 0 || frame >= record.frameCount) {
+            beyondPath.push_back(f.number);
+            continue;
+        }
+        while (next < selected.size() && selected[next] < frame)
+            missing.push_back(selected[next++]);
+        if (next < selected.size() && selected[next] == frame) {
+            choice.frames.push_back({static_cast<int>(frame), f.file});
+            ++next;
+        } else {
+            notSelected.push_back(f.number);
+        }
+    }
+    while (next < selected.size())
+        missing.push_back(selected[next++]);
+    choice.missing = rangesOf(missing);
+    choice.notSelected = rangesOf(notSelected);
+    choice.beyondPath = rangesOf(beyondPath);
+    choice.step = selectionStep(selected);
+    choice.labelFps = record.fps;
+    choice.fps = options.fps.value_or(record.fps / choice.step);
+    choice.startTime = options.startTime.value_or(record.startTime);
+    choice.frameCount = record.frameCount;
+    choice.selection = record.selection;
+    return choice;
+}
+
+/// Without a record (an older flypath's folder, or frames from elsewhere):
+/// every frame file, gaps reported.
+FrameChoice chooseAll(std::vector<FrameFile> files, const AssembleOptions& options) {
+    FrameChoice choice;
+    choice.missing = missingFrames(files);
+    choice.frames = std::move(files);
+    choice.fps = options.fps.value_or(24.0);
+    choice.labelFps = choice.fps;
+    choice.startTime = options.startTime.value_or(0.0);
+    return choice;
+}
+
+void warnAboutChoice(const FrameChoice& choice, const fs::path& framesDir, std::ostream& err) {
+    if (!choice.beyondPath.empty()) {
+        err << "flypath: note: left out "
+            << frameCount(countFrames(choice.beyondPath), "frame file") << " of "
+            << framesDir.string() << " that the path no longer has ("
+            << describeFrameRanges(choice.beyondPath, 10) << "; it has "
+            << frameCount(choice.frameCount) << ")\n";
+    }
+    if (!choice.notSelected.empty()) {
+        err << "flypath: note: left out "
+            << frameCount(countFrames(choice.notSelected), "frame file") << " of "
+            << framesDir.string() << " that no render selected ("
+            << describeFrameRanges(choice.notSelected, 10) << "; the selection is "
+            << choice.selection << ")\n";
+    }
+    if (!choice.missing.empty()) {
+        const long long missing = countFrames(choice.missing);
+        err << "flypath: warning: frames missing from " << framesDir.string() << ": "
+            << describeFrameRanges(choice.missing, 10) << " (" << frameCount(missing) << " in "
+            << choice.missing.size() << (choice.missing.size() == 1 ? " gap" : " gaps")
+            << (choice.selection.empty() ? "" : " of the selection " + choice.selection)
+            << "); assembling the " << choice.frames.size() << " that are there\n";
+    }
+}
+
+std::string outputList(const SequenceOutputs& outputs) {
+    std::string list;
+    for (const auto& file : {outputs.gif, outputs.mp4, outputs.sheet}) {
+        if (file)
+            list += (list.empty() ? "" : ", ") + file->filename().string();
+    }
+    return list;
+}
+
+ProgressStyle progressStyle(const AssembleOptions& options) {
+    return options.progress.value_or(::isatty(STDERR_FILENO) ? ProgressStyle::Bar
+                                                             : ProgressStyle::Lines);
+}
+
+}  // namespace
+
 AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out,
                                std::ostream& err) {
+    // Caught from here on: a Ctrl-C stops the assembly between frames or while
+    // ffmpeg runs, and the writers remove their temporaries as they unwind.
+    InterruptSignals signals;
     const fs::path framesDir = OutputLayout(options.outDir).framesDir();
-    const std::vector<FrameFile> frames = scanFrames(framesDir);
-    if (frames.empty()) {
+    const std::vector<FrameFile> files = scanFrames(framesDir);
+
+    std::optional<RenderRecord> record;
+    try {
+        record = RenderManifest::load(manifestFile(options.outDir)).record();
+    } catch (const Error& e) {
+        err << "flypath: warning: " << e.what() << "; assembling every frame file\n";
+    }
+    FrameChoice choice;
+    if (record) {
+        try {
+            choice = chooseRecorded(files, *record, options);
+        } catch (const Error& e) {
+            err << "flypath: warning: " << manifestFile(options.outDir).string()
+                << ": the render's selection '" << record->selection
+                << "' does not read: " << e.what() << "; assembling every frame file\n";
+            record.reset();
+        }
+    }
+    if (!record)
+        choice = chooseAll(files, options);
+    if (choice.frames.empty()) {
         throw Error(ExitCode::BadInput, "no frames to assemble in " + framesDir.string() +
-                                            " (expected frame_NNNN.png files)");
+                                            (files.empty() ? " (expected frame_NNNN.png files)"
+                                                           : " of the render's selection"));
     }
+    warnAboutChoice(choice, framesDir, err);
+
     AssembleResult result;
-    result.missingFrames = missingFrames(frames);
-    if (!result.missingFrames.empty()) {
-        const long long missing = countFrames(result.missingFrames);
-        err << "flypath: warning: frames missing from " << framesDir.string() << ": "
-            << describeFrameRanges(result.missingFrames, 10) << " (" << missing
-            << (missing == 1 ? " frame" : " frames") << " in " << result.missingFrames.size()
-            << (result.missingFrames.size() == 1 ? " gap" : " gaps") << "); assembling the "
-            << frames.size() << " that are there\n";
-    }
+    result.missingFrames = choice.missing;
+    result.leftOut = choice.beyondPath;
+    result.leftOut.insert(result.leftOut.end(), choice.notSelected.begin(),
+                          choice.notSelected.end());
+    result.fps = choice.fps;
     result.gif = options.gif.value_or(options.outDir / AssembleFiles::gif);
     result.mp4 = options.mp4.value_or(options.outDir / AssembleFiles::mp4);
     result.sheet = options.sheet.value_or(options.outDir / AssembleFiles::sheet);
 
+    AssembleProgress progress(progressStyle(options), err);
     SequenceOutputs outputs;
-    outputs.fps = options.fps;
-    outputs.startTime = options.startTime;
+    outputs.fps = choice.fps;
+    outputs.labelFps = choice.labelFps;
+    outputs.startTime = choice.startTime;
     outputs.sheetOptions = options.sheetOptions;
+    outputs.crf = options.crf;
+    outputs.onStep = [&progress](const std::string& what) { progress.step(what); };
+    bool interrupted = false;
+    outputs.interrupted = [&signals, &interrupted] {
+        interrupted = interrupted || signals.take() != 0;
+        return interrupted;
+    };
     if (!options.noGif)
         outputs.gif = result.gif;
     if (!options.noMp4)
@@ -56,30 +272,64 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
         }
     }
 
-    result.sequence = assembleFrames(frames, outputs, err);
+    const auto stopped = [&progress] {
+        progress.endLine();
+        return Error(ExitCode::Interrupted,
+                     "interrupted: assembly stopped, its temporaries removed; the outputs of "
+                     "earlier runs are kept");
+    };
+    try {
+        SequenceAssembler assembler(outputs, static_cast<int>(choice.frames.size()), err);
+        progress.begin(static_cast<int>(choice.frames.size()), outputList(outputs));
+        int done = 0;
+        for (const FrameFile& f : choice.frames) {
+            if (outputs.interrupted())
+                throw stopped();
+            assembler.add(readRgbImage(f.file), f.number, f.file);
+            progress.frameAdded(++done);
+        }
+        if (outputs.interrupted())
+            throw stopped();
+        result.sequence = assembler.finish();
+    } catch (const Error& e) {
+        if (e.code() == ExitCode::Interrupted || outputs.interrupted())
+            throw stopped();
+        throw;
+    }
+    progress.endLine();
     if (!result.sequence.mp4Error.empty()) {
         result.code = ExitCode::IoError;
     } else if (result.sequence.ffmpegMissing && options.mp4) {
         result.code = ExitCode::ToolMissing;
     }
-    printAssembleResult(result, options.fps, out, err);
+    printAssembleResult(result, out, err);
     return result;
 }
 
-void printAssembleResult(const AssembleResult& result, double fps, std::ostream& out,
-                         std::ostream& err) {
+void printAssembleResult(const AssembleResult& result, std::ostream& out, std::ostream& err) {
     const SequenceResult& s = result.sequence;
+    const double fps = result.fps;
     if (s.gif) {
-        const GifTiming timing = gifTiming(fps);
-        char line[200];
-        if (std::abs(timing.playbackFps - fps) > 1e-9) {
+        const GifInfo& gif = *s.gif;
+        char line[240];
+        if (gif.writtenByFfmpeg && gif.minDelayCentiseconds != gif.maxDelayCentiseconds) {
             std::snprintf(line, sizeof line,
-                          " (%d frames, %d/100 s each = %.4g fps; %.4g fps asked, and GIF delays "
-                          "are whole hundredths of a second)",
-                          s.gif->frameCount, timing.delayCentiseconds, timing.playbackFps, fps);
+                          " (%d frames, %d or %d/100 s each, %.4g fps on average; %.4g fps asked)",
+                          gif.frameCount, gif.minDelayCentiseconds, gif.maxDelayCentiseconds,
+                          100.0 * gif.frameCount / static_cast<double>(gif.totalDelayCentiseconds),
+                          fps);
         } else {
-            std::snprintf(line, sizeof line, " (%d frames, %d/100 s each = %.4g fps)",
-                          s.gif->frameCount, timing.delayCentiseconds, timing.playbackFps);
+            const int delay = gif.minDelayCentiseconds;
+            const double plays = 100.0 / delay;
+            if (std::abs(plays - fps) > 1e-9) {
+                std::snprintf(line, sizeof line,
+                              " (%d frames, %d/100 s each = %.4g fps; %.4g fps asked, and GIF "
+                              "delays are whole hundredths of a second)",
+                              gif.frameCount, delay, plays, fps);
+            } else {
+                std::snprintf(line, sizeof line, " (%d frames, %d/100 s each = %.4g fps)",
+                              gif.frameCount, delay, plays);
+            }
         }
         out << "wrote " << result.gif.string() << line << '\n';
     }

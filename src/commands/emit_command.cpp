@@ -52,7 +52,9 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         std::string line = shellQuote(povray);
         for (const std::string& arg : povrayArguments(command))
             line += " " + shellQuote(arg);
-        const std::string log = OutputLayout().log(job.frame).string();  // relative to OUTDIR
+        // relative to OUTDIR
+        const std::string log =
+            OutputLayout({}, options.naming.value_or(FrameNaming{})).log(job.frame).string();
         line += " > " + log + " 2>&1 || { echo \"frame " + std::to_string(job.frame) + " failed (" +
                 log + ")\" >&2; failed=1; }\n";
         script += line;
@@ -69,7 +71,7 @@ int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& 
     const RenderSetup setup = renderSetup(prepared.path, render);
     const std::vector<FrameJob> jobs = frameJobs(prepared.path, prepared.poses, render);
     const fs::path& outDir = prepared.outDir;
-    const OutputLayout layout(outDir);
+    const OutputLayout layout(outDir, render.naming.value_or(FrameNaming{}));
     for (const FrameJob& job : jobs)
         writeFileAtomically(layout.scene(job.frame), job.sceneText);
     const fs::path script = outDir / "render.sh";

@@ -9,6 +9,7 @@
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
+#include "render/output_folder.h"
 #include "render/output_layout.h"
 
 namespace flypath {
@@ -23,13 +24,15 @@ namespace {
 
 // The one place where `flypath render` hands its frames to `flypath assemble`. Runs only
 // when every selected frame is in place, and before the summary line so that the summary
-// stays last. A failed assembly keeps the frames and turns into the exit code.
-ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std::ostream& out,
-                             std::ostream& err) {
+// stays last. A failed assembly keeps the frames and turns into the exit code. Assemble
+// takes the frames, their rate and start time from the manifest's record.
+ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions& options,
+                             std::ostream& out, std::ostream& err) {
     AssembleOptions assemble;
     assemble.outDir = outDir;
-    assemble.fps = path.fps;
-    assemble.startTime = path.keys.front().time;
+    // A bar on a terminal as the render's; lines or nothing as the render's.
+    assemble.progress = options.progress;
+    assemble.crf = options.crf;
     try {
         return imageModule().assembleOutputs(assemble, out, err).code;
     } catch (const Error& e) {
@@ -52,6 +55,26 @@ std::string frameList(const RenderReport& report) {
 
 }  // namespace
 
+RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options) {
+    const RenderSetup setup = renderSetup(prepared.path, prepared.render);
+    RenderRecord record;
+    record.pathFile = fs::absolute(options.pathFile).lexically_normal().string();
+    record.orientation =
+        orientationModeNames().nameOf(options.orientation.value_or(prepared.path.orientation));
+    record.fps = prepared.path.fps;
+    record.startTime = prepared.path.keys.front().time;
+    record.width = setup.width;
+    record.height = setup.height;
+    record.quality = renderQualityNames().nameOf(prepared.render.quality);
+    record.frameCount = static_cast<int>(prepared.poses.size());
+    record.selection = formatFrameSpec(prepared.render.frames.empty() ? allFrames(record.frameCount)
+                                                                      : prepared.render.frames);
+    const FrameNaming naming = prepared.render.naming.value_or(FrameNaming{});
+    record.digits = naming.digits;
+    record.startNumber = naming.startNumber;
+    return record;
+}
+
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
                              const std::optional<OrientationMode>& orientation,
                              const std::string& frames, const std::string& size,
@@ -70,6 +93,8 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
     std::vector<Pose> poses = sampleTrack(path, orientation.value_or(path.orientation));
     if (!frames.empty())
         render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()));
+    render.naming = FrameNaming::forFrames(static_cast<int>(poses.size()),
+                                           render.naming ? render.naming->startNumber : 0);
     return {std::move(path), std::move(poses), std::move(render),
             outDir.empty() ? defaultOutDir(pathFile) : outDir};
 }
@@ -84,6 +109,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
                       options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
     const RenderReport report =
         renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
@@ -99,7 +125,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     }
     ExitCode code = report.exitCode();
     if (options.assemble && code == ExitCode::Ok) {
-        code = assembleAfterRender(prepared.path, outDir, out, err);
+        code = assembleAfterRender(outDir, options, out, err);
     }
     err.flush();
     out << report.summaryLine() << '\n';

@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "image/sequence_types.h"  // kDefaultCrf (no OpenImageIO)
 #include "path/camera_path.h"
+#include "render/manifest.h"
 
 #include "render/render_runner.h"
 #include "rotation/orientation_track.h"
@@ -22,8 +24,9 @@ struct RenderCommandOptions {
     std::string size;                            ///< `--size WxH`; empty: the path's
     /// Progress style; unset: a bar when stdout is a terminal, else lines.
     std::optional<ProgressStyle> progress;
-    bool assemble = true;  ///< run `flypath assemble` at the end (`--no-assemble`)
-    RenderOptions render;  ///< jobs, threads, quality, force, fail-fast, timeout
+    bool assemble = true;   ///< run `flypath assemble` at the end (`--no-assemble`)
+    int crf = kDefaultCrf;  ///< the MP4's H.264 quality (`--crf`)
+    RenderOptions render;   ///< jobs, threads, quality, force, fail-fast, timeout
 };
 
 /// OUTDIR for a path file when none is given: `out/<stem>`.
@@ -39,12 +42,19 @@ struct PreparedFrames {
     std::filesystem::path outDir;
 };
 
+/// The frame naming follows the path's frame count (FrameNaming::forFrames),
+/// from `render.naming`'s start number when it is set.
 /// Throws InputError for a bad path file and Error (bad input) for a bad size or frame spec.
 PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
                              const std::filesystem::path& outDir,
                              const std::optional<OrientationMode>& orientation,
                              const std::string& frames, const std::string& size,
                              RenderOptions render, std::ostream& err);
+
+/// What the manifest records about this render (render/output_folder.h): the
+/// path file (absolute), mode, fps, start time, size, quality, frame count,
+/// the selection and the frame naming.
+RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -43,6 +44,18 @@ std::string readWholeFile(const fs::path& file) {
                     "cannot read '" + file.string() + "': " + std::strerror(errno));
     }
     return std::move(*text);
+}
+
+void syncFile(const fs::path& file) {
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+        const int saved = errno;
+        if (fd >= 0)
+            ::close(fd);
+        throw Error(ExitCode::IoError,
+                    "cannot write '" + file.string() + "': " + std::strerror(saved));
+    }
+    ::close(fd);
 }
 
 fs::path temporaryFileFor(const fs::path& file) {

@@ -14,6 +14,12 @@ namespace flypath {
 /// Creates missing parent folders. Throws Error(IoError) naming the path.
 void writeFileAtomically(const std::filesystem::path& file, const std::string& text);
 
+/// Flushes `file` to the disk (fsync): a full disk or a failing device shows
+/// here at the latest, before a rename could put a short file in place.
+/// Throws Error(IoError) naming the file and the reason ("No space left on
+/// device").
+void syncFile(const std::filesystem::path& file);
+
 /// The whole content of a file. Throws Error(IoError) naming the path when it
 /// cannot be read.
 std::string readWholeFile(const std::filesystem::path& file);

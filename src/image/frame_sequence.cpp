@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
-#include <limits>
-#include <regex>
 #include <system_error>
 
 #include <OpenImageIO/imageio.h>
@@ -19,57 +17,7 @@ namespace flypath {
 namespace fs = std::filesystem;
 
 std::string frameFileName(int frame) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-    return name;
-}
-
-namespace {
-
-/// The frame number a file name's digits spell, leading zeros ignored.
-int frameNumberOf(const std::string& digits, const fs::path& file) {
-    const std::size_t firstSignificant = std::min(digits.find_first_not_of('0'), digits.size());
-    const std::string significant = digits.substr(firstSignificant);
-    long long number = 0;
-    if (significant.size() <= 10)  // 10 digits always fit in a long long
-        number = significant.empty() ? 0 : std::stoll(significant);
-    if (significant.size() > 10 || number > std::numeric_limits<int>::max()) {
-        throw Error(ExitCode::BadInput, file.string() + ": frame number " + significant +
-                                            " is beyond the largest flypath writes (" +
-                                            std::to_string(std::numeric_limits<int>::max()) + ")");
-    }
-    return static_cast<int>(number);
-}
-
-}  // namespace
-
-std::vector<FrameFile> scanFrames(const fs::path& dir) {
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-        throw Error(ExitCode::BadInput, "no frames directory: " + dir.string());
-    }
-    static const std::regex pattern(R"(frame_([0-9]+)\.png)");
-    std::vector<FrameFile> frames;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        std::smatch match;
-        if (!entry.is_regular_file() || !std::regex_match(name, match, pattern))
-            continue;
-        frames.push_back({frameNumberOf(match[1].str(), entry.path()), entry.path()});
-    }
-    if (ec)
-        throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
-    std::sort(frames.begin(), frames.end(),
-              [](const FrameFile& a, const FrameFile& b) { return a.number < b.number; });
-    // frame_7.png and frame_0007.png name the same frame: keep one, say which.
-    for (std::size_t i = 1; i < frames.size(); ++i) {
-        if (frames[i].number == frames[i - 1].number) {
-            throw Error(ExitCode::BadInput,
-                        "two files for frame " + std::to_string(frames[i].number) + ": " +
-                            frames[i - 1].file.string() + " and " + frames[i].file.string());
-        }
-    }
-    return frames;
+    return FrameNaming{}.stem(frame) + ".png";
 }
 
 std::vector<FrameRange> missingFrames(const std::vector<FrameFile>& frames) {
@@ -137,6 +85,22 @@ OIIO::ImageBuf readRgbImage(const fs::path& file) {
     return rgb;
 }
 
+namespace {
+
+/// imageReadsBack for a PNG; any other format opens at the right size.
+bool readsBackWhole(const fs::path& file, int width, int height) {
+    if (file.extension() == ".png")
+        return imageReadsBack(file, width, height);
+    auto in = OIIO::ImageInput::open(file.string());
+    if (!in) {
+        (void)OIIO::geterror();
+        return false;
+    }
+    return in->spec().width == width && in->spec().height == height;
+}
+
+}  // namespace
+
 fs::path temporarySibling(const fs::path& file) {
     // Hidden, so that nothing listing the folder takes it for an output.
     return file.parent_path() / ("." + temporaryFileKeepingExtension(file.filename()).string());
@@ -150,6 +114,22 @@ void writeImageAtomically(const OIIO::ImageBuf& image, const fs::path& file) {
         std::error_code ignored;
         fs::remove(temporary, ignored);
         throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + image.geterror());
+    }
+    // A writer may not notice a full disk: the file replaces the old one only
+    // once it is on disk and reads back whole.
+    try {
+        syncFile(temporary);
+    } catch (const Error& e) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError, "cannot write " + file.string() + ": " + e.what());
+    }
+    if (!readsBackWhole(temporary, image.spec().width, image.spec().height)) {
+        std::error_code ignored;
+        fs::remove(temporary, ignored);
+        throw Error(ExitCode::IoError, "cannot write " + file.string() +
+                                           ": it did not read back whole (a full disk?); the "
+                                           "old file is kept");
     }
     std::error_code ec;
     fs::rename(temporary, file, ec);

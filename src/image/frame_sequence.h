@@ -10,24 +10,12 @@
 #include <OpenImageIO/imagebuf.h>
 
 #include "render/frame_spec.h"
+#include "render/output_layout.h"  // FrameFile, scanFrames
 
 namespace flypath {
 
-/// One frame image of a sequence.
-struct FrameFile {
-    int number = 0;              ///< 0-based frame number, from the file name
-    std::filesystem::path file;  ///< e.g. OUTDIR/frames/frame_0007.png
-};
-
 /// `frame_0007.png` for frame 7 (at least 4 digits, more when needed).
 std::string frameFileName(int frame);
-
-/// Every `frame_<digits>.png` in `dir`, sorted by frame number; the digits
-/// may have any width (`frame_0000000007.png` is frame 7). Other files
-/// (temporaries, logs) are ignored. Throws Error(BadInput) when `dir` is not a
-/// directory, when two files name one frame, and when a frame number is beyond
-/// the largest frame flypath writes (2147483647), naming the file.
-std::vector<FrameFile> scanFrames(const std::filesystem::path& dir);
 
 /// The gaps between the first and the last frame of `frames` (sorted by
 /// number), one range per gap however long: memory grows with the number of

@@ -1,13 +1,17 @@
 #include "image/gif_writer.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <system_error>
 
 #include <OpenImageIO/imageio.h>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/frame_sequence.h"
+#include "image/video_writer.h"
 
 namespace flypath {
 
@@ -35,6 +39,7 @@ GifInfo inspectGif(const fs::path& file) {
     info.height = input->spec().height;
     info.loopCount = input->spec().get_int_attribute("oiio:LoopCount", -1);
     bool delaysAgree = true;
+    bool delaysKnown = true;
     int delay = -1;
     while (input->seek_subimage(info.frameCount, 0)) {
         const OIIO::ImageSpec& spec = input->spec();
@@ -43,18 +48,25 @@ GifInfo inspectGif(const fs::path& file) {
             if (fps->type() == OIIO::TypeRational) {
                 const int* r = static_cast<const int*>(fps->data());
                 // OpenImageIO reports a delay of d hundredths as 100/d.
-                if (r[0] == 100 && r[1] > 0)
-                    frameDelay = r[1];
+                if (r[0] > 0 && r[1] > 0)
+                    frameDelay = static_cast<int>(std::lround(100.0 * r[1] / r[0]));
             }
         }
         if (info.frameCount == 0) {
             delay = frameDelay;
+            info.minDelayCentiseconds = info.maxDelayCentiseconds = frameDelay;
         } else if (frameDelay != delay) {
             delaysAgree = false;
         }
+        delaysKnown = delaysKnown && frameDelay > 0;
+        info.minDelayCentiseconds = std::min(info.minDelayCentiseconds, frameDelay);
+        info.maxDelayCentiseconds = std::max(info.maxDelayCentiseconds, frameDelay);
+        info.totalDelayCentiseconds += frameDelay;
         ++info.frameCount;
     }
     info.delayCentiseconds = delaysAgree ? delay : -1;
+    if (!delaysKnown)
+        info.minDelayCentiseconds = -1;
     return info;
 }
 
@@ -139,10 +151,166 @@ GifInfo GifWriter::finish() {
     if (info.loopCount != 0) {
         throw fail("loop count read back " + std::to_string(info.loopCount) + ", expected 0");
     }
+    try {
+        syncFile(temporary_);
+    } catch (const Error& e) {
+        throw fail(e.what());
+    }
     std::error_code ec;
     fs::rename(temporary_, file_, ec);
     if (ec)
         throw fail("cannot rename into place: " + ec.message());
+    return info;
+}
+
+bool delaysAverage(const GifInfo& info, double fps) {
+    const double exact = 100.0 / fps;
+    const int lowest = std::max(2, static_cast<int>(std::floor(exact)));
+    const int highest = std::max(2, static_cast<int>(std::ceil(exact)));
+    return info.minDelayCentiseconds >= lowest && info.maxDelayCentiseconds <= highest &&
+           std::abs(static_cast<double>(info.totalDelayCentiseconds) - info.frameCount * exact) <=
+               2.0;
+}
+
+namespace {
+
+/// A name as ffmpeg's concat demuxer reads it: in single quotes, a quote
+/// itself as '\''.
+std::string concatQuoted(const std::string& name) {
+    std::string quoted = "'";
+    for (const char c : name)
+        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+/// The frame rate as ffmpeg reads it: 17 significant digits.
+std::string rateText(double fps) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", fps);
+    return text;
+}
+
+}  // namespace
+
+FfmpegGifWriter::FfmpegGifWriter(fs::path file, int width, int height, double fps)
+    : file_(std::move(file)),
+      temporary_(temporarySibling(file_)),
+      list_(temporarySibling(fs::path(file_).replace_extension(".frames.txt"))),
+      palette_(temporarySibling(fs::path(file_).replace_extension(".palette.png"))),
+      width_(width),
+      height_(height),
+      fps_(fps) {
+    if (width < 1 || height < 1)
+        throw Error(ExitCode::BadInput, "GIF frames must not be empty");
+    if (!(fps > 0.0) || fps > kFfmpegGifMaxFps)
+        throw Error(ExitCode::BadInput, "ffmpeg's GIF needs a rate in (0, 50] fps");
+    const std::optional<fs::path> ffmpeg = findFfmpeg();
+    if (!ffmpeg)
+        throw Error(ExitCode::ToolMissing, ffmpegMissingMessage());
+    ffmpeg_ = *ffmpeg;
+    listOut_.open(list_, std::ios::binary | std::ios::trunc);
+    if (!listOut_)
+        throw Error(ExitCode::IoError, "cannot write " + list_.string());
+    listOut_ << "ffconcat version 1.0\n";
+}
+
+FfmpegGifWriter::~FfmpegGifWriter() {
+    if (!finished_)
+        removeTemporaries();
+}
+
+void FfmpegGifWriter::removeTemporaries() {
+    listOut_.close();
+    std::error_code ignored;
+    for (const fs::path& file : {temporary_, list_, palette_})
+        fs::remove(file, ignored);
+}
+
+void FfmpegGifWriter::append(const fs::path& frameFile) {
+    listOut_ << "file " << concatQuoted(fs::absolute(frameFile).string()) << "\n";
+    if (!listOut_)
+        throw Error(ExitCode::IoError, "cannot write " + list_.string());
+    ++frames_;
+}
+
+GifInfo FfmpegGifWriter::finish(const std::function<bool()>& interrupted) {
+    if (frames_ == 0)
+        throw Error(ExitCode::BadInput, "a GIF needs at least one frame");
+    listOut_.close();
+    auto fail = [this](const std::string& why) {
+        removeTemporaries();
+        finished_ = true;
+        return Error(ExitCode::IoError, "cannot write GIF " + file_.string() + ": " + why);
+    };
+    if (!listOut_)
+        throw fail("cannot write " + list_.string());
+    const std::vector<std::string> input = {"-f", "concat", "-safe", "0", "-i", list_.string()};
+    std::vector<std::string> palette = {"-vf", "palettegen", "-f", "image2", palette_.string()};
+    // Frame i at i / fps exactly (settb, setpts): the GIF muxer rounds each
+    // time to hundredths, so the delays average the rate.
+    const std::string rate = rateText(fps_);
+    // The last frame's delay brings the total to round(100 N / fps) too
+    // (ffmpeg would round its duration on its own).
+    const auto shownAt = [this](int frame) { return std::lround(100.0 * frame / fps_); };
+    const long finalDelay = std::max(2L, shownAt(frames_) - shownAt(frames_ - 1));
+    std::vector<std::string> gif = {"-i",
+                                    palette_.string(),
+                                    "-final_delay",
+                                    std::to_string(finalDelay),
+                                    "-lavfi",
+                                    "[0:v]settb=1/(" + rate + "),setpts=N[v];[v][1:v]paletteuse",
+                                    "-r",
+                                    rate,
+                                    "-loop",
+                                    "0",
+                                    "-f",
+                                    "gif",
+                                    temporary_.string()};
+    for (std::vector<std::string>* pass : {&palette, &gif}) {
+        std::vector<std::string> argv = {ffmpeg_.string(), "-hide_banner", "-loglevel",
+                                         "error",          "-nostdin",     "-y"};
+        argv.insert(argv.end(), input.begin(), input.end());
+        argv.insert(argv.end(), pass->begin(), pass->end());
+        std::string messages;
+        const ExitStatus status = runFfmpeg(argv, interrupted, messages, [this] {
+            removeTemporaries();
+            finished_ = true;
+        });
+        if (!status.ok())
+            throw fail("ffmpeg " + status.describe() + (messages.empty() ? "" : ":\n" + messages));
+    }
+    GifInfo info;
+    try {
+        syncFile(temporary_);
+        info = inspectGif(temporary_);
+    } catch (const Error& e) {
+        throw fail(e.what());
+    }
+    info.writtenByFfmpeg = true;
+    if (info.frameCount != frames_) {
+        throw fail(std::to_string(frames_) + " frames given, " + std::to_string(info.frameCount) +
+                   " read back");
+    }
+    if (info.width != width_ || info.height != height_) {
+        throw fail("size read back " + std::to_string(info.width) + "x" +
+                   std::to_string(info.height));
+    }
+    if (!delaysAverage(info, fps_)) {
+        throw fail("frame delays read back from " + std::to_string(info.minDelayCentiseconds) +
+                   " to " + std::to_string(info.maxDelayCentiseconds) + " cs, " +
+                   std::to_string(info.totalDelayCentiseconds) + " cs in all, for " +
+                   std::to_string(frames_) + " frames at " + rate + " fps");
+    }
+    if (info.loopCount != 0)
+        throw fail("loop count read back " + std::to_string(info.loopCount) + ", expected 0");
+    std::error_code ec;
+    fs::rename(temporary_, file_, ec);
+    if (ec)
+        throw fail("cannot rename into place: " + ec.message());
+    std::error_code ignored;
+    fs::remove(list_, ignored);
+    fs::remove(palette_, ignored);
+    finished_ = true;
     return info;
 }
 

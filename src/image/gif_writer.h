@@ -11,6 +11,8 @@
 /// 33.3 fps, 60 -> 2 cs = 50 fps.
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <memory>
 
 #include <OpenImageIO/imagebuf.h>
@@ -25,6 +27,10 @@ struct GifTiming {
     double playbackFps = 25.0;
 };
 GifTiming gifTiming(double fps);
+
+/// The highest rate ffmpeg's GIF gets: above it a frame's delay would be 1/100 s,
+/// which browsers play as 10/100.
+inline constexpr double kFfmpegGifMaxFps = 50.0;
 
 /// Reads every frame of `file` (one at a time) and reports what it holds.
 /// Throws Error(IoError) when it cannot be read.
@@ -57,5 +63,49 @@ class GifWriter {
     int frames_ = 0;
     std::unique_ptr<OIIO::ImageOutput> output_;
 };
+
+}  // namespace flypath
+
+namespace flypath {
+
+/// Writes an animated, looping GIF with ffmpeg from the frames' files: a
+/// palette made from every frame (palettegen), then the frames mapped to it
+/// (paletteuse). Frame i is shown from round(100 i / fps) hundredths of a
+/// second, so the delays differ by at most one hundredth and average the exact
+/// rate (24 fps: 4, 4, 4, 5, ...). Constant memory: ffmpeg reads the frames
+/// from a list of files, twice. The file appears only after finish() has read
+/// it back and checked it; until then it is a temporary, removed if the
+/// writer is destroyed unfinished. For rates up to kFfmpegGifMaxFps.
+class FfmpegGifWriter {
+  public:
+    /// Throws Error(ToolMissing) when ffmpeg is not on PATH.
+    FfmpegGifWriter(std::filesystem::path file, int width, int height, double fps);
+    ~FfmpegGifWriter();
+    FfmpegGifWriter(const FfmpegGifWriter&) = delete;
+    FfmpegGifWriter& operator=(const FfmpegGifWriter&) = delete;
+
+    /// Appends the next frame, a file of the constructor's size.
+    void append(const std::filesystem::path& frameFile);
+    /// Runs ffmpeg's two passes, reads the GIF back and checks the frame
+    /// count, the size, the delays and the looping; throws Error(IoError)
+    /// naming what is wrong, Error(Interrupted) when `interrupted` turns true
+    /// while ffmpeg runs (ffmpeg stopped, temporaries removed).
+    GifInfo finish(const std::function<bool()>& interrupted);
+
+  private:
+    void removeTemporaries();
+    std::filesystem::path file_, temporary_, list_, palette_;
+    std::filesystem::path ffmpeg_;
+    int width_, height_;
+    double fps_;
+    int frames_ = 0;
+    std::ofstream listOut_;
+    bool finished_ = false;
+};
+
+/// The delays a GIF of `frames` frames at `fps` may have and still average
+/// it: each within one hundredth of 100/fps (at least 2), the total within 2
+/// hundredths of 100 frames / fps. Used to check ffmpeg's GIF.
+bool delaysAverage(const GifInfo& info, double fps);
 
 }  // namespace flypath

@@ -16,15 +16,25 @@ SequenceAssembler::SequenceAssembler(SequenceOutputs outputs, int frameCount,
 
 SequenceAssembler::~SequenceAssembler() = default;
 
-void SequenceAssembler::open(int width, int height) {
-    if (outputs_.gif)
-        gif_ = std::make_unique<GifWriter>(*outputs_.gif, width, height, outputs_.fps);
+void SequenceAssembler::open(int width, int height, bool haveFile) {
+    width_ = width;
+    height_ = height;
+    if (outputs_.gif) {
+        if (outputs_.gifWithFfmpeg && haveFile && outputs_.fps <= kFfmpegGifMaxFps &&
+            findFfmpeg()) {
+            ffmpegGif_ =
+                std::make_unique<FfmpegGifWriter>(*outputs_.gif, width, height, outputs_.fps);
+        } else {
+            gif_ = std::make_unique<GifWriter>(*outputs_.gif, width, height, outputs_.fps);
+        }
+    }
     if (outputs_.sheet) {
         sheet_ = std::make_unique<ContactSheet>(frameCount_, width, height, outputs_.sheetOptions);
     }
     if (outputs_.mp4) {
         try {
-            video_ = std::make_unique<VideoWriter>(*outputs_.mp4, width, height, outputs_.fps);
+            video_ = std::make_unique<VideoWriter>(*outputs_.mp4, width, height, outputs_.fps,
+                                                   outputs_.crf);
         } catch (const Error& e) {
             if (e.code() != ExitCode::ToolMissing)
                 throw;
@@ -34,17 +44,37 @@ void SequenceAssembler::open(int width, int height) {
     }
 }
 
-void SequenceAssembler::add(const OIIO::ImageBuf& frame, int frameNumber) {
+void SequenceAssembler::step(const std::string& what) const {
+    if (outputs_.onStep)
+        outputs_.onStep(what);
+}
+
+void SequenceAssembler::add(const OIIO::ImageBuf& frame, int frameNumber,
+                            const std::filesystem::path& file) {
     if (added_ >= frameCount_) {
         throw Error(ExitCode::BadInput,
                     "more frames than the " + std::to_string(frameCount_) + " announced");
     }
     if (added_ == 0)
-        open(frame.spec().width, frame.spec().height);
+        open(frame.spec().width, frame.spec().height, !file.empty());
+    if (frame.spec().width != width_ || frame.spec().height != height_) {
+        throw Error(ExitCode::BadInput, "frame " + std::to_string(frameNumber) +
+                                            (file.empty() ? "" : " (" + file.string() + ")") +
+                                            " is " + std::to_string(frame.spec().width) + "x" +
+                                            std::to_string(frame.spec().height) +
+                                            ", the sequence's first is " + std::to_string(width_) +
+                                            "x" + std::to_string(height_));
+    }
     if (gif_)
         gif_->append(frame);
+    if (ffmpegGif_) {
+        if (file.empty())
+            throw Error(ExitCode::InternalError, "ffmpeg's GIF needs every frame's file");
+        ffmpegGif_->append(file);
+    }
     if (sheet_) {
-        sheet_->add(added_, frame, frameNumber, outputs_.startTime + frameNumber / outputs_.fps);
+        sheet_->add(added_, frame, frameNumber,
+                    outputs_.startTime + frameNumber / outputs_.labelFps.value_or(outputs_.fps));
     }
     if (video_) {
         try {
@@ -64,6 +94,7 @@ SequenceResult SequenceAssembler::finish() {
     }
     result_.frames = added_;
     if (video_) {
+        step("MP4");
         try {
             video_->finish();
             result_.mp4Written = true;
@@ -73,13 +104,20 @@ SequenceResult SequenceAssembler::finish() {
         video_.reset();
     }
     if (sheet_) {
+        step("contact sheet");
         sheet_->write(*outputs_.sheet);
         result_.sheetWritten = true;
         sheet_.reset();
     }
     if (gif_) {
+        step("GIF");
         result_.gif = gif_->finish();
         gif_.reset();
+    }
+    if (ffmpegGif_) {
+        step("GIF (ffmpeg: palette, then frames)");
+        result_.gif = ffmpegGif_->finish(outputs_.interrupted);
+        ffmpegGif_.reset();
     }
     return result_;
 }
@@ -88,7 +126,7 @@ SequenceResult assembleFrames(const std::vector<FrameFile>& frames, const Sequen
                               std::ostream& warnings) {
     SequenceAssembler assembler(outputs, static_cast<int>(frames.size()), warnings);
     for (const FrameFile& f : frames)
-        assembler.add(readRgbImage(f.file), f.number);
+        assembler.add(readRgbImage(f.file), f.number, f.file);
     return assembler.finish();
 }
 

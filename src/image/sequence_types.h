@@ -8,6 +8,9 @@
 
 namespace flypath {
 
+/// The MP4's H.264 quality by default (`--crf`; libx264's own default).
+inline constexpr int kDefaultCrf = 23;
+
 /// How a contact sheet is laid out (image/contact_sheet.h).
 struct ContactSheetOptions {
     /// Longer sequences are sampled evenly (first and last frame included).
@@ -26,8 +29,12 @@ struct ContactSheetOptions {
 struct GifInfo {
     int frameCount = 0;
     int width = 0, height = 0;
-    int delayCentiseconds = -1;  ///< -1 when frames disagree or it is missing
-    int loopCount = -1;          ///< 0 loops forever; -1 when missing
+    int delayCentiseconds = -1;     ///< -1 when frames disagree or it is missing
+    int minDelayCentiseconds = -1;  ///< the shortest frame delay; -1 when one is missing
+    int maxDelayCentiseconds = -1;
+    long long totalDelayCentiseconds = 0;  ///< one pass through the animation
+    bool writtenByFfmpeg = false;          ///< palettegen/paletteuse, else OpenImageIO
+    int loopCount = -1;                    ///< 0 loops forever; -1 when missing
 };
 
 /// What a SequenceAssembler wrote (image/sequence_assembler.h).

@@ -1,9 +1,11 @@
 #include "image/video_writer.h"
 
 #include <cstring>
+#include <fstream>
 #include <sstream>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/frame_sequence.h"
 
@@ -39,9 +41,75 @@ std::string formatRate(double fps) {
 // abandoned.
 constexpr std::chrono::milliseconds kStopGrace(2000);
 
+/// The end of ffmpeg's messages: the lines that say what went wrong.
+std::string lastMessages(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
+        text.pop_back();
+    if (text.size() > 2000)
+        text = "..." + text.substr(text.size() - 2000);
+    return text;
+}
+
 }  // namespace
 
-VideoWriter::VideoWriter(fs::path file, int width, int height, double fps)
+ExitStatus runFfmpeg(const std::vector<std::string>& argv, const std::function<bool()>& interrupted,
+                     std::string& messages, const std::function<void()>& cleanUp) {
+    ChildProcess::Spec spec;
+    spec.argv = argv;
+    spec.captureStderr = true;
+    ChildProcess child(spec);
+    while (!waitForChildren({&child},
+                            std::chrono::steady_clock::now() + std::chrono::milliseconds(100))) {
+        if (interrupted && interrupted()) {
+            child.stop(kStopGrace);
+            cleanUp();
+            throw Error(ExitCode::Interrupted, "interrupted while ffmpeg was writing");
+        }
+    }
+    messages = lastMessages(child.capturedStderr());
+    return child.status();
+}
+
+bool mp4IsComplete(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::error_code ec;
+    const auto size = fs::file_size(file, ec);
+    if (!in || ec)
+        return false;
+    unsigned long long at = 0;
+    bool ftyp = false, moov = false, mdat = false, moovFirst = false;
+    while (at < size) {
+        unsigned char header[16];
+        in.seekg(static_cast<std::streamoff>(at));
+        if (!in.read(reinterpret_cast<char*>(header), 8))
+            return false;
+        unsigned long long length = 0;
+        for (int i = 0; i < 4; ++i)
+            length = length << 8 | header[i];
+        const std::string type(reinterpret_cast<const char*>(header + 4), 4);
+        if (length == 1) {  // a 64-bit size follows the type
+            if (!in.read(reinterpret_cast<char*>(header + 8), 8))
+                return false;
+            length = 0;
+            for (int i = 8; i < 16; ++i)
+                length = length << 8 | header[i];
+        } else if (length == 0) {  // to the end of the file
+            length = size - at;
+        }
+        if (length < 8 || length > size - at)
+            return false;
+        ftyp = ftyp || type == "ftyp";
+        if (type == "moov") {
+            moov = true;
+            moovFirst = !mdat;
+        }
+        mdat = mdat || type == "mdat";
+        at += length;
+    }
+    return ftyp && moov && mdat && moovFirst;
+}
+
+VideoWriter::VideoWriter(fs::path file, int width, int height, double fps, int crf)
     : file_(std::move(file)),
       temporary_(temporarySibling(file_)),
       width_(width),
@@ -75,14 +143,29 @@ VideoWriter::VideoWriter(fs::path file, int width, int height, double fps)
                  "-",
                  "-c:v",
                  "libx264",
+                 "-crf",
+                 std::to_string(crf),
+                 "-vf",
+                 "scale=out_color_matrix=bt709:out_range=tv",
                  "-pix_fmt",
                  "yuv420p",
+                 "-colorspace",
+                 "bt709",
+                 "-color_primaries",
+                 "bt709",
+                 "-color_trc",
+                 "bt709",
+                 "-color_range",
+                 "tv",
+                 "-movflags",
+                 "+faststart",
                  "-f",
                  "mp4",
                  temporary_.string()};
     spec.pipeInput = true;
     spec.captureStderr = true;
-    spec.ownProcessGroup = false;
+    // Its own process group: a Ctrl-C reaches flypath alone, which stops
+    // ffmpeg and removes the temporary (flypath assemble exits 130).
     try {
         child_.emplace(spec);
     } catch (const Error& e) {
@@ -107,12 +190,7 @@ void VideoWriter::stopChild() {
 }
 
 std::string VideoWriter::childFailure() {
-    std::string text = child_->capturedStderr();
-    // The last few lines are the ones that say what went wrong.
-    while (!text.empty() && (text.back() == '\n' || text.back() == '\r'))
-        text.pop_back();
-    if (text.size() > 2000)
-        text = "..." + text.substr(text.size() - 2000);
+    const std::string text = lastMessages(child_->capturedStderr());
     return " (it " + describeStatus(child_->status()) + ")" + (text.empty() ? "" : ":\n" + text);
 }
 
@@ -167,6 +245,17 @@ void VideoWriter::finish() {
     if (!ok || frames_ == 0) {
         fs::remove(temporary_, ec);
         throw Error(ExitCode::IoError, "ffmpeg failed to write " + file_.string() + failure);
+    }
+    try {
+        syncFile(temporary_);
+    } catch (const Error& e) {
+        fs::remove(temporary_, ec);
+        throw Error(ExitCode::IoError, std::string(e.what()) + " (ffmpeg's MP4)");
+    }
+    if (!mp4IsComplete(temporary_)) {
+        fs::remove(temporary_, ec);
+        throw Error(ExitCode::IoError, "ffmpeg's MP4 for " + file_.string() +
+                                           " is not complete (a full disk?); the old file is kept");
     }
     fs::rename(temporary_, file_, ec);
     if (ec) {

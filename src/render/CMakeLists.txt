@@ -1,1 +1,1 @@
-target_sources(flypath_core PRIVATE frame_spec.cpp content_hash.cpp manifest.cpp povray.cpp interrupt_signals.cpp progress.cpp output_layout.cpp frame_jobs.cpp closed_file_watch.cpp render_runner.cpp)
+target_sources(flypath_core PRIVATE frame_spec.cpp output_folder.cpp content_hash.cpp manifest.cpp povray.cpp interrupt_signals.cpp progress.cpp output_layout.cpp frame_jobs.cpp closed_file_watch.cpp render_runner.cpp)

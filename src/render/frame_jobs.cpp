@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
                                 const FrameJob& job) {
-    const OutputLayout relative;  // povray runs in OUTDIR
+    const OutputLayout relative({},
+                                options.naming.value_or(FrameNaming{}));  // povray runs in OUTDIR
     PovrayFrameCommand command;
     command.sceneFile = relative.scene(job.frame);
     command.outputFile = relative.image(job.frame);

@@ -69,6 +69,43 @@ std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size
     return text;
 }
 
+std::vector<FrameRange> rangesOf(const std::vector<int>& frames) {
+    std::vector<FrameRange> ranges;
+    for (const int frame : frames) {
+        if (!ranges.empty() && ranges.back().last + 1 == frame) {
+            ranges.back().last = frame;
+        } else {
+            ranges.push_back({frame, frame});
+        }
+    }
+    return ranges;
+}
+
+std::string formatFrameSpec(const std::vector<int>& frames) {
+    std::string spec;
+    for (std::size_t i = 0; i < frames.size();) {
+        // The longest run with one step from here; three or more frames (two
+        // when consecutive) make a range.
+        std::size_t end = i + 1;
+        const long long step =
+            end < frames.size() ? static_cast<long long>(frames[end]) - frames[i] : 0;
+        while (end < frames.size() && static_cast<long long>(frames[end]) - frames[end - 1] == step)
+            ++end;
+        const std::size_t length = end - i;
+        spec += spec.empty() ? "" : ",";
+        if (length >= 3 || (length == 2 && step == 1)) {
+            spec += std::to_string(frames[i]) + "-" + std::to_string(frames[end - 1]);
+            if (step != 1)
+                spec += "x" + std::to_string(step);
+            i = end;
+        } else {
+            spec += std::to_string(frames[i]);
+            ++i;
+        }
+    }
+    return spec;
+}
+
 std::vector<int> allFrames(int frameCount) {
     std::vector<int> frames(static_cast<size_t>(std::max(frameCount, 0)));
     for (size_t i = 0; i < frames.size(); ++i)

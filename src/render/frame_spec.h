@@ -33,6 +33,14 @@ long long countFrames(const std::vector<FrameRange>& ranges);
 /// `3-7, 12, 20-99`: at most `maxShown` ranges, then `, ...`.
 std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size_t maxShown);
 
+/// Sorted, distinct frame numbers as ranges of consecutive ones.
+std::vector<FrameRange> rangesOf(const std::vector<int>& frames);
+
+/// A frame spec that parseFrameSpec reads back as `frames` (sorted, distinct):
+/// runs with one step as `A-BxS` (`A-B` for step 1), the rest as single
+/// frames, e.g. `0-96x4`, `0-9,20-29`, `3,7`. Empty for no frames.
+std::string formatFrameSpec(const std::vector<int>& frames);
+
 /// Every frame 0 .. frameCount-1.
 std::vector<int> allFrames(int frameCount);
 

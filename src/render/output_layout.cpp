@@ -2,22 +2,88 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <regex>
 #include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "pov/scene_writer.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
 
+std::string FrameNaming::stem(int frame) const {
+    char name[48];
+    std::snprintf(name, sizeof name, "frame_%0*lld", digits,
+                  static_cast<long long>(startNumber) + frame);
+    return name;
+}
+
+FrameNaming FrameNaming::forFrames(int frameCount, int startNumber) {
+    FrameNaming naming;
+    naming.startNumber = startNumber;
+    const long long last = static_cast<long long>(startNumber) + std::max(frameCount, 1) - 1;
+    naming.digits = std::max(4, static_cast<int>(std::to_string(last).size()));
+    return naming;
+}
+
+namespace {
+
+/// The number a file name's digits spell, leading zeros ignored.
+int fileNumberOf(const std::string& digits, const fs::path& file) {
+    const std::size_t firstSignificant = std::min(digits.find_first_not_of('0'), digits.size());
+    const std::string significant = digits.substr(firstSignificant);
+    long long number = 0;
+    if (significant.size() <= 10)  // 10 digits always fit in a long long
+        number = significant.empty() ? 0 : std::stoll(significant);
+    if (significant.size() > 10 || number > std::numeric_limits<int>::max()) {
+        throw Error(ExitCode::BadInput, file.string() + ": frame number " + significant +
+                                            " is beyond the largest flypath writes (" +
+                                            std::to_string(std::numeric_limits<int>::max()) + ")");
+    }
+    return static_cast<int>(number);
+}
+
+}  // namespace
+
+std::vector<FrameFile> scanFrames(const fs::path& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+        throw Error(ExitCode::BadInput, "no frames directory: " + dir.string());
+    }
+    static const std::regex pattern(R"(frame_([0-9]+)\.png)");
+    std::vector<FrameFile> frames;
+    for (const auto& entry : fs::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::smatch match;
+        if (!entry.is_regular_file() || !std::regex_match(name, match, pattern))
+            continue;
+        frames.push_back({fileNumberOf(match[1].str(), entry.path()), entry.path()});
+    }
+    if (ec)
+        throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
+    std::sort(frames.begin(), frames.end(),
+              [](const FrameFile& a, const FrameFile& b) { return a.number < b.number; });
+    // frame_7.png and frame_0007.png name the same frame: keep one, say which.
+    for (std::size_t i = 1; i < frames.size(); ++i) {
+        if (frames[i].number == frames[i - 1].number) {
+            throw Error(ExitCode::BadInput,
+                        "two files for frame " + std::to_string(frames[i].number) + ": " +
+                            frames[i - 1].file.string() + " and " + frames[i].file.string());
+        }
+    }
+    return frames;
+}
+
 fs::path OutputLayout::scene(int frame) const {
-    return povDir() / (frameStem(frame) + ".pov");
+    return povDir() / (naming_.stem(frame) + ".pov");
 }
 
 fs::path OutputLayout::image(int frame) const {
-    return framesDir() / (frameStem(frame) + ".png");
+    return framesDir() / (naming_.stem(frame) + ".png");
 }
 
 fs::path OutputLayout::imageTemporary(int frame) const {
@@ -25,11 +91,11 @@ fs::path OutputLayout::imageTemporary(int frame) const {
 }
 
 fs::path OutputLayout::log(int frame) const {
-    return logsDir() / (frameStem(frame) + ".log");
+    return logsDir() / (naming_.stem(frame) + ".log");
 }
 
 fs::path OutputLayout::firstAttemptLog(int frame) const {
-    return logsDir() / (frameStem(frame) + ".attempt1.log");
+    return logsDir() / (naming_.stem(frame) + ".attempt1.log");
 }
 
 void OutputLayout::create() const {
@@ -55,6 +121,16 @@ void OutputLayout::removeStaleTemporaries() const {
                 fs::remove(entry.path(), ec);
         }
     }
+}
+
+}  // namespace flypath
+
+namespace flypath {
+
+void OutputLayout::removeFrame(int frame) const {
+    std::error_code ec;
+    for (const fs::path& file : {image(frame), scene(frame), log(frame), firstAttemptLog(frame)})
+        fs::remove(file, ec);
 }
 
 }  // namespace flypath

@@ -4,22 +4,69 @@
 ///   frames/frame_NNNN.png  the finished frame
 ///   logs/frame_NNNN.log    povray's output for the frame; a failed first
 ///                          attempt's log is kept as frame_NNNN.attempt1.log
-///   manifest.json          per-frame content hashes (render/manifest.h)
+///   manifest.json          per-frame content hashes and what the frames are
+///                          of (render/manifest.h)
 ///   .lock                  flock for manifest updates
+///   animation.gif, animation.mp4, contact_sheet.png   `flypath assemble`'s outputs
+/// NNNN is the frame's file number (FrameNaming: padded to the width of the
+/// path's last one, at least 4 digits, optionally counted from
+/// `--start-number`).
 /// and the temporary names frames are written under before the rename that
 /// puts them in place (core/atomic_file.h names them all).
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace flypath {
+
+/// How frame files are named: `frame_` and the file number, zero-padded to
+/// `digits`. A path's frames all get the width of its last file number, so
+/// that they sort by name in frame order (`frame_09999`, `frame_10000`).
+struct FrameNaming {
+    int digits = 4;       ///< at least this many digits (more when a number needs them)
+    int startNumber = 0;  ///< the file number of frame 0 (`--start-number`)
+
+    /// `frame_0007` for frame 7 (at startNumber 0).
+    std::string stem(int frame) const;
+    /// The frame a file number names (file number - startNumber).
+    long long frameOf(long long fileNumber) const { return fileNumber - startNumber; }
+    /// The naming for a path of `frameCount` frames: as many digits as its
+    /// last file number (startNumber + frameCount - 1) has, at least 4.
+    static FrameNaming forFrames(int frameCount, int startNumber = 0);
+    bool operator==(const FrameNaming& o) const {
+        return digits == o.digits && startNumber == o.startNumber;
+    }
+    bool operator!=(const FrameNaming& o) const { return !(*this == o); }
+};
+
+/// One frame image file of a folder (`frame_<digits>.png`).
+struct FrameFile {
+    int number = 0;              ///< the number in its name (0-based unless --start-number)
+    std::filesystem::path file;  ///< e.g. OUTDIR/frames/frame_0007.png
+};
+
+/// Every `frame_<digits>.png` in `dir`, sorted by number; the digits may have
+/// any width (`frame_0000000007.png` is 7). Other files (temporaries, logs)
+/// are ignored. Throws Error(BadInput) when `dir` is not a directory, when two
+/// files name one number, and when a number is beyond 2147483647, naming the
+/// file.
+std::vector<FrameFile> scanFrames(const std::filesystem::path& dir);
 
 class OutputLayout {
   public:
     /// The layout under `root`. An empty root names every file relative to
     /// OUTDIR, as povray sees them: it runs with OUTDIR as its working folder.
-    explicit OutputLayout(std::filesystem::path root = {}) : root_(std::move(root)) {}
+    explicit OutputLayout(std::filesystem::path root = {}, FrameNaming naming = {})
+        : root_(std::move(root)), naming_(naming) {}
+
+    /// The default names of assemble's outputs in OUTDIR.
+    static constexpr const char* kGif = "animation.gif";
+    static constexpr const char* kMp4 = "animation.mp4";
+    static constexpr const char* kSheet = "contact_sheet.png";
 
     const std::filesystem::path& root() const { return root_; }
+    const FrameNaming& naming() const { return naming_; }
     std::filesystem::path povDir() const { return root_ / "pov"; }
     std::filesystem::path framesDir() const { return root_ / "frames"; }
     std::filesystem::path logsDir() const { return root_ / "logs"; }
@@ -47,8 +94,12 @@ class OutputLayout {
     /// temporaries are kept.
     void removeStaleTemporaries() const;
 
+    /// Removes frame `frame`'s image, scene and logs (all names of it).
+    void removeFrame(int frame) const;
+
   private:
     std::filesystem::path root_;
+    FrameNaming naming_;
 };
 
 }  // namespace flypath

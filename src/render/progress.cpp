@@ -46,7 +46,8 @@ void RenderProgress::frameDone(const FrameResult& r) {
     if (style_ == ProgressStyle::Lines) {
         char seconds[32];
         std::snprintf(seconds, sizeof seconds, "%.2f", r.wallSeconds);
-        out_ << frameStem(r.frame) << ' ';
+        // The frame's file name (FrameNaming), as the user finds it in frames/.
+        out_ << (r.image.empty() ? frameStem(r.frame) : r.image.stem().string()) << ' ';
         switch (r.outcome) {
             case FrameOutcome::Rendered:
                 out_ << "rendered in " << seconds << " s";
@@ -103,6 +104,8 @@ void RenderProgress::drawBar(bool force) {
         return;
     lastDraw_ = now;
     const double elapsed = std::chrono::duration<double>(now - start_).count();
+    // Frames per second of rendering, written "frames/s": "fps" would read as
+    // the path's frame rate.
     const double fps = elapsed > 0.0 ? done_ / elapsed : 0.0;
     constexpr int kWidth = 30;
     const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
@@ -110,11 +113,11 @@ void RenderProgress::drawBar(bool force) {
     bar.resize(kWidth, '-');
     char text[160];
     if (fps > 0.0 && done_ < total_) {
-        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps  ETA %.0f s\033[K",
+        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f frames/s  ETA %.0f s\033[K",
                       bar.c_str(), done_, total_, fps, (total_ - done_) / fps);
     } else {
-        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f fps\033[K", bar.c_str(), done_,
-                      total_, fps);
+        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f frames/s\033[K", bar.c_str(),
+                      done_, total_, fps);
     }
     out_ << text;
     out_.flush();

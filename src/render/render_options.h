@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/frame_check.h"
+#include "render/output_layout.h"
 #include "render/povray.h"
 
 namespace flypath {
@@ -45,6 +46,9 @@ struct RenderOptions {
     double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;
+    /// How frame files are named; unset: FrameNaming::forFrames of the poses
+    /// (renderPath), or 4 digits from 0 (RenderRunner::run).
+    std::optional<FrameNaming> naming;
     /// Other OUTDIRs to take identical frames from (same content hash).
     std::vector<std::filesystem::path> reuseFrom;
     ProgressStyle progress = ProgressStyle::Lines;

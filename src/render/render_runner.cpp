@@ -131,7 +131,7 @@ class RenderRunner::Session {
           setup_(runner.setup_),
           jobs_(jobs),
           outDir_(std::move(outDir)),
-          layout_(outDir_),
+          layout_(outDir_, options_.naming.value_or(FrameNaming{})),
           err_(err),
           progress_(options_.progress, out, err),
           cores_(std::max(1, static_cast<int>(std::thread::hardware_concurrency()))),
@@ -220,7 +220,8 @@ class RenderRunner::Session {
     bool reuseFrame(const std::vector<ReuseSource>& sources, const FrameResult& result) const {
         for (const ReuseSource& source : sources) {
             const ManifestEntry* there = source.manifest.find(result.frame);
-            const fs::path image = OutputLayout(source.outDir).image(result.frame);
+            const fs::path image =
+                OutputLayout(source.outDir, layout_.naming()).image(result.frame);
             if (!there || there->hash != result.hash || !readsBack(image))
                 continue;
             const fs::path temporary = temporaryFileFor(result.image);
@@ -302,7 +303,8 @@ class RenderRunner::Session {
             std::error_code ec;  // an earlier run's failed attempt: not this one's
             fs::remove(layout_.firstAttemptLog(job.frame), ec);
         }
-        command.outputFile = OutputLayout().imageTemporary(job.frame);  // relative to OUTDIR
+        // relative to OUTDIR
+        command.outputFile = OutputLayout({}, layout_.naming()).imageTemporary(job.frame);
         ChildProcess::Spec spec;
         spec.argv.push_back(runner_.povray_.executable.string());
         for (std::string& arg : povrayArguments(command))
@@ -626,8 +628,11 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
 RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
                         const fs::path& outDir, const RenderOptions& options, std::ostream& out,
                         std::ostream& err) {
-    const RenderRunner runner(renderSetup(path, options), options);
-    return runner.run(frameJobs(path, poses, options), outDir, out, err);
+    RenderOptions named = options;
+    if (!named.naming)
+        named.naming = FrameNaming::forFrames(static_cast<int>(poses.size()));
+    const RenderRunner runner(renderSetup(path, named), named);
+    return runner.run(frameJobs(path, poses, named), outDir, out, err);
 }
 
 }  // namespace flypath
