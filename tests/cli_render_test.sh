@@ -223,6 +223,56 @@ wide-names)
     || fail "scenes: $(ls "$out/e/pov")"
   grep -q "+Oframes/frame_10000.png" "$out/e/render.sh" || fail "render.sh: $(cat "$out/e/render.sh")"
   ;;
+assemble-interrupt|render-assembly-interrupt)
+  # issue 15: Ctrl-C during assemble (alone, or at the end of render) killed
+  # flypath by the signal, with no message, and left .animation.tmp-PID.* behind.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress none >/dev/null 2>&1 || fail "render exited $?"
+  cp "$out/r/animation.mp4" "$out/old.mp4"
+  mkdir -p "$out/bin"
+  cp "$data/fake_ffmpeg.sh" "$out/bin/ffmpeg"
+  export FAKE_FFMPEG_MARKER="$out/ffmpeg-started"
+  if [ "$case_name" = assemble-interrupt ]; then
+    PATH="$out/bin:$PATH" "$flypath" assemble "$out/r" --progress lines >"$out/1.txt" 2>&1 &
+  else
+    PATH="$out/bin:$PATH" "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress lines >"$out/1.txt" 2>&1 &
+  fi
+  pid=$!
+  for _ in $(seq 1 1000); do [ -e "$FAKE_FFMPEG_MARKER" ] && break; sleep 0.01; done
+  [ -e "$FAKE_FFMPEG_MARKER" ] || fail "ffmpeg never ran: $(cat "$out/1.txt")"
+  ls -a "$out/r" | grep -q '\.tmp-' || fail "no temporary while ffmpeg ran: $(ls -a "$out/r")"
+  kill -INT "$pid"
+  wait "$pid"
+  status=$?
+  [ "$status" -eq 130 ] || fail "exit $status, expected 130 ($(cat "$out/1.txt"))"
+  grep -q "interrupted: assembly stopped, its temporaries removed" "$out/1.txt" \
+    || fail "no message: $(cat "$out/1.txt")"
+  ls -a "$out/r" | grep -q '\.tmp-' && fail "temporaries left: $(ls -a "$out/r")"
+  cmp -s "$out/old.mp4" "$out/r/animation.mp4" || fail "the old MP4 was changed"
+  if [ "$case_name" = render-assembly-interrupt ]; then
+    expect_last "$out/1.txt" "rendered 0, skipped 10, failed 0"
+  fi
+  pgrep -f "$out/bin/ffmpeg" >/dev/null && fail "the fake ffmpeg still runs"
+  ;;
+progress)
+  # issue 15: assembly was silent (the bar sat at its end for 17 s), and the
+  # bar's "fps" read as the path's frame rate.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --progress bar >"$out/bar.out" 2>"$out/bar.err" \
+    || fail "render --progress bar exited $?"
+  grep -q "frames/s" "$out/bar.out" || fail "the bar does not say frames/s: $(cat "$out/bar.out")"
+  grep -q 'frames  [0-9.]* fps' "$out/bar.out" && fail "the bar still says fps: $(cat "$out/bar.out")"
+  grep -q "assembling \[#*-*\] 10/10 frames" "$out/bar.err" || fail "no assembly bar on stderr: $(cat "$out/bar.err")"
+  grep -q "finishing the GIF" "$out/bar.err" || fail "no GIF step: $(cat "$out/bar.err")"
+  grep -q "assembling" "$out/bar.out" && fail "assembly progress on stdout"
+  "$flypath" assemble "$out/r" --progress lines >"$out/lines.out" 2>"$out/lines.err" || fail "assemble exited $?"
+  grep -q "^assembling 10 frames into animation.gif, animation.mp4, contact_sheet.png$" "$out/lines.err" \
+    || fail "lines: $(cat "$out/lines.err")"
+  grep -q "^assembling: finishing the contact sheet$" "$out/lines.err" || fail "lines: $(cat "$out/lines.err")"
+  "$flypath" assemble "$out/r" --progress none >"$out/none.out" 2>"$out/none.err" || fail "assemble exited $?"
+  grep -q "assembling" "$out/none.err" && fail "--progress none: $(cat "$out/none.err")"
+  [ "$(grep -c '^wrote ' "$out/none.out")" -ge 2 ] || fail "outputs: $(cat "$out/none.out")"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

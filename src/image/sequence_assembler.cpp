@@ -96,9 +96,11 @@ SequenceResult SequenceAssembler::finish() {
     if (video_) {
         step("MP4");
         try {
-            video_->finish();
+            video_->finish(outputs_.interrupted);
             result_.mp4Written = true;
         } catch (const Error& e) {
+            if (e.code() == ExitCode::Interrupted)
+                throw;
             result_.mp4Error = e.what();
         }
         video_.reset();

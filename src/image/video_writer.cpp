@@ -233,11 +233,17 @@ void VideoWriter::append(const OIIO::ImageBuf& frame) {
     ++frames_;
 }
 
-void VideoWriter::finish() {
+void VideoWriter::finish(const std::function<bool()>& interrupted) {
     if (!child_)
         throw Error(ExitCode::IoError, "MP4 " + file_.string() + " is already finished");
     child_->closeInput();  // end of input: ffmpeg flushes and exits
-    child_->wait();
+    while (!waitForChildren({&*child_},
+                            std::chrono::steady_clock::now() + std::chrono::milliseconds(100))) {
+        if (interrupted && interrupted()) {
+            stopChild();
+            throw Error(ExitCode::Interrupted, "interrupted while ffmpeg was writing");
+        }
+    }
     const bool ok = child_->status().ok();
     const std::string failure = childFailure();
     child_.reset();

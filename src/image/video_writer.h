@@ -60,8 +60,10 @@ class VideoWriter {
     /// Sends one RGB frame of the constructor's size.
     void append(const OIIO::ImageBuf& frame);
     /// Ends the stream, waits for ffmpeg, checks its exit status and renames
-    /// the file into place. Throws Error(IoError) with ffmpeg's messages.
-    void finish();
+    /// the file into place. Throws Error(IoError) with ffmpeg's messages;
+    /// Error(Interrupted) when `interrupted` turns true while ffmpeg finishes
+    /// (ffmpeg stopped, the temporary removed).
+    void finish(const std::function<bool()>& interrupted = {});
 
     int framesWritten() const { return frames_; }
     int encodedWidth() const { return encodedWidth_; }
