@@ -273,6 +273,45 @@ progress)
   grep -q "assembling" "$out/none.err" && fail "--progress none: $(cat "$out/none.err")"
   [ "$(grep -c '^wrote ' "$out/none.out")" -ge 2 ] || fail "outputs: $(cat "$out/none.out")"
   ;;
+full-disk)
+  # issue 11: on a full disk, assemble replaced good outputs with truncated
+  # ones (ffmpeg even exits 0 there). An output now replaces the old one only
+  # once it is complete and verified. A small tmpfs plays the full disk.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --no-assemble --progress none >/dev/null 2>&1 \
+    || fail "render exited $?"
+  mkdir -p "$out/small" "$out/old"
+  mount -t tmpfs -o size=64k flypath-test "$out/small" 2>"$out/mount.txt" \
+    || { echo "SKIPPED: cannot mount a tmpfs ($(cat "$out/mount.txt"))"; exit 77; }
+  trap 'umount "$out/small"' EXIT
+  outputs=(--gif "$out/small/a.gif" --mp4 "$out/small/a.mp4" --sheet "$out/small/s.png" --progress none)
+  "$flypath" assemble "$out/r" "${outputs[@]}" >"$out/1.txt" 2>&1 || fail "first assemble exited $? ($(cat "$out/1.txt"))"
+  cp "$out/small/"* "$out/old/"
+  free_kb=$(df -k --output=avail "$out/small" | tail -n 1)
+  dd if=/dev/zero of="$out/small/filler" bs=1k count=$((free_kb - 4)) 2>/dev/null
+  check_kept() {  # LOG PATTERN: the reason given, the old outputs byte for byte, no temporaries
+    grep -q "$2" "$out/$1" || fail "no reason given: $(cat "$out/$1")"
+    for f in a.gif a.mp4 s.png; do
+      cmp -s "$out/old/$f" "$out/small/$f" || fail "$f was replaced on a full disk ($(cat "$out/$1"))"
+    done
+    ls -a "$out/small" | grep -q '\.tmp-' && fail "temporaries left: $(ls -a "$out/small")"
+    return 0
+  }
+  command -v ffmpeg >/dev/null || { echo "SKIPPED: ffmpeg is not installed"; exit 77; }
+  "$flypath" assemble "$out/r" "${outputs[@]}" >"$out/2.txt" 2>&1
+  status=$?
+  [ "$status" -eq 5 ] || fail "exit $status on a full disk, expected 5 ($(cat "$out/2.txt"))"
+  check_kept 2.txt "No space left on device"
+  grep -q "a.mp4 is not complete (a full disk?); the old file is kept" "$out/2.txt" \
+    || fail "the MP4 (ffmpeg exits 0 on a full disk) was not caught: $(cat "$out/2.txt")"
+  # OpenImageIO's GIF writer (no ffmpeg on PATH) is held to the same.
+  mkdir -p "$out/empty-path"
+  PATH="$out/empty-path" "$flypath" assemble "$out/r" --gif "$out/small/a.gif" --no-mp4 --no-sheet \
+    --progress none >"$out/3.txt" 2>&1
+  status=$?
+  [ "$status" -eq 5 ] || fail "exit $status with OpenImageIO's GIF, expected 5 ($(cat "$out/3.txt"))"
+  check_kept 3.txt "GIF check failed for .*a.gif: 10 frames written, [0-9] read back"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "PASS: $case_name"

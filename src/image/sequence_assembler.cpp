@@ -1,5 +1,7 @@
 #include "image/sequence_assembler.h"
 
+#include <functional>
+
 #include "core/error.h"
 #include "image/video_writer.h"
 
@@ -105,21 +107,40 @@ SequenceResult SequenceAssembler::finish() {
         }
         video_.reset();
     }
+    // Each output is finished whatever became of the others (a full disk may
+    // leave room for one); the failures are thrown together at the end.
+    std::string failures;
+    const auto attempt = [&failures](const std::function<void()>& finishOne) {
+        try {
+            finishOne();
+        } catch (const Error& e) {
+            if (e.code() == ExitCode::Interrupted)
+                throw;
+            failures += (failures.empty() ? "" : "; ") + std::string(e.what());
+        }
+    };
     if (sheet_) {
         step("contact sheet");
-        sheet_->write(*outputs_.sheet);
-        result_.sheetWritten = true;
+        attempt([this] {
+            sheet_->write(*outputs_.sheet);
+            result_.sheetWritten = true;
+        });
         sheet_.reset();
     }
     if (gif_) {
         step("GIF");
-        result_.gif = gif_->finish();
+        attempt([this] { result_.gif = gif_->finish(); });
         gif_.reset();
     }
     if (ffmpegGif_) {
         step("GIF (ffmpeg: palette, then frames)");
-        result_.gif = ffmpegGif_->finish(outputs_.interrupted);
+        attempt([this] { result_.gif = ffmpegGif_->finish(outputs_.interrupted); });
         ffmpegGif_.reset();
+    }
+    if (!failures.empty()) {
+        if (!result_.mp4Error.empty())
+            failures += "; " + result_.mp4Error;
+        throw Error(ExitCode::IoError, failures);
     }
     return result_;
 }

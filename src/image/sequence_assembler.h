@@ -55,7 +55,9 @@ class SequenceAssembler {
     /// GIF is OpenImageIO's).
     void add(const OIIO::ImageBuf& frame, int frameNumber, const std::filesystem::path& file = {});
     /// Finishes every output (GIF read back and checked). A failing ffmpeg is
-    /// reported in the result, not thrown, so that the other outputs stand.
+    /// reported in the result, not thrown, so that the other outputs stand;
+    /// a failing sheet or GIF is thrown (Error(IoError), all failures in one
+    /// message) once every output has been tried.
     SequenceResult finish();
 
   private:
