@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 #include "image/video_writer.h"
@@ -103,4 +104,39 @@ TEST_CASE("an ffmpeg that fails is reported with its exit code, not a SIGPIPE", 
     }
     CHECK(threw);
     CHECK_FALSE(std::filesystem::exists(dir / "out.mp4"));
+}
+
+TEST_CASE("the MP4 has BT.709 tags, its index first, and --crf's quality", "[image]") {
+    FLYPATH_SKIP_WITHOUT_FFMPEG();
+    FLYPATH_SKIP_UNLESS(findExecutable("ffprobe", std::getenv("PATH")).has_value(), "ffprobe",
+                        "apt-get install ffmpeg");
+    const auto dir = test::freshOutputDir("video_tags");
+    std::uintmax_t sizes[2] = {};
+    const int crfs[2] = {18, 40};
+    for (int k = 0; k < 2; ++k) {
+        const auto file = dir / ("crf" + std::to_string(crfs[k]) + ".mp4");
+        VideoWriter writer(file, 64, 48, 24, crfs[k]);
+        for (int i = 0; i < 12; ++i)
+            writer.append(test::syntheticFrame(i, 64, 48));
+        writer.finish();
+        sizes[k] = std::filesystem::file_size(file);
+        CHECK(
+            capture("ffprobe -v error -select_streams v:0 -show_entries "
+                    "stream=color_space,color_transfer,color_primaries,color_range -of csv=p=0 '" +
+                    file.string() + "'") == "tv,bt709,bt709,bt709");
+        // +faststart: the index (moov) before the data (mdat).
+        CHECK(mp4IsComplete(file));
+        std::ifstream in(file, std::ios::binary);
+        const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+        CHECK(bytes.find("moov") < bytes.find("mdat"));
+    }
+    CHECK(sizes[0] > sizes[1]);  // a lower CRF keeps more
+
+    // A short file (what a full disk leaves) is not a complete MP4.
+    const auto whole = dir / "crf18.mp4";
+    const auto cut = dir / "cut.mp4";
+    std::filesystem::copy_file(whole, cut);
+    std::filesystem::resize_file(cut, std::filesystem::file_size(whole) - 100);
+    CHECK_FALSE(mp4IsComplete(cut));
+    CHECK_FALSE(mp4IsComplete(dir / "missing.mp4"));
 }
