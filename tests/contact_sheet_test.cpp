@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "image/contact_sheet.h"
+#include "image/text.h"
 #include "image_test_support.h"
 
 using namespace flypath;
@@ -83,4 +84,29 @@ TEST_CASE("a contact sheet refuses frames of another size", "[image]") {
     ContactSheet sheet(3, 64, 48);
     CHECK_THROWS_AS(sheet.add(0, test::syntheticFrame(0, 32, 48), 0, 0.0), Error);
     CHECK_THROWS_AS(ContactSheet(0, 64, 48), Error);
+}
+
+TEST_CASE("a contact sheet's labels take one form for the whole sheet", "[image]") {
+    // issue 15: `frame 0  10.000 s`, then `115  13.19s` on one sheet.
+    ContactSheetOptions options;
+    // Just wide enough for "frame 9  10.375 s": "frame 115  14.792 s" does not fit.
+    options.thumbnailWidth = textExtent(ContactSheet::label(9, 10.375), 11)[0] + 4;
+    REQUIRE(options.thumbnailWidth < 200);
+    ContactSheet sheet(2, 200, 150, options);
+    sheet.add(0, OIIO::ImageBuf(OIIO::ImageSpec(200, 150, 3, OIIO::TypeDesc::UINT8)), 9, 10.375);
+    CHECK(sheet.labelForm() == ContactSheet::LabelForm::Full);
+    sheet.add(1, OIIO::ImageBuf(OIIO::ImageSpec(200, 150, 3, OIIO::TypeDesc::UINT8)), 115, 14.7916);
+    CHECK(sheet.labelForm() == ContactSheet::LabelForm::Short);
+    CHECK(ContactSheet::label(115, 14.7916, ContactSheet::LabelForm::Short) == "115  14.79 s");
+    CHECK(ContactSheet::label(9, 10.375, ContactSheet::LabelForm::Number) == "9");
+
+    // Both labels drawn in the short form: the first strip equals the strip of
+    // a sheet whose only label is frame 9's in that form.
+    ContactSheet alone(1, 200, 150, options);
+    alone.add(0, OIIO::ImageBuf(OIIO::ImageSpec(200, 150, 3, OIIO::TypeDesc::UINT8)), 9, 10.375);
+    CHECK(alone.labelForm() == ContactSheet::LabelForm::Full);
+    const SheetCell c = sheet.cell(0);
+    const OIIO::ROI strip(c.labelX, c.labelX + sheet.thumbnailWidth(), c.labelY,
+                          c.labelY + sheet.labelHeight(), 0, 1, 0, 3);
+    CHECK(differingPixels(sheet.image(), alone.image(), strip) > 0);  // the forms differ
 }

@@ -62,12 +62,6 @@ SheetCell ContactSheet::cell(int slot) const {
     return c;
 }
 
-std::string ContactSheet::label(int frameNumber, double time) {
-    char text[64];
-    std::snprintf(text, sizeof text, "frame %d  %.3f s", frameNumber, time);
-    return text;
-}
-
 void ContactSheet::add(int index, const OIIO::ImageBuf& frame, int frameNumber, double time) {
     const int slot = slotOf(index);
     if (slot < 0)
@@ -91,27 +85,59 @@ void ContactSheet::add(int index, const OIIO::ImageBuf& frame, int frameNumber, 
                                    OIIO::ROI(0, thumbWidth_, 0, thumbHeight_, 0, 1, 0, 3))) {
         throw Error(ExitCode::IoError, "cannot place a thumbnail: " + sheet_.geterror());
     }
-    if (options_.labels) {
-        // The longest form of the label that fits the thumbnail's width.
-        std::string text = label(frameNumber, time);
-        if (textExtent(text, kLabelFontSize)[0] > thumbWidth_ - 4) {
-            char shorter[48];
-            std::snprintf(shorter, sizeof shorter, "%d  %.2fs", frameNumber, time);
-            text = shorter;
-            if (textExtent(text, kLabelFontSize)[0] > thumbWidth_ - 4) {
-                text = std::to_string(frameNumber);
-            }
-        }
-        drawText(sheet_, c.labelX + 2, c.labelY + labelHeight_ - 5, text, kLabelFontSize,
-                 kLabelColour, OIIO::ImageBufAlgo::TextAlignX::Left,
-                 OIIO::ImageBufAlgo::TextAlignY::Baseline,
-                 OIIO::ROI(c.labelX, c.labelX + thumbWidth_, c.labelY, c.labelY + labelHeight_, 0,
-                           1, 0, 3));
+    if (options_.labels)
+        labels_.push_back({slot, frameNumber, time});
+    labelsDrawn_ = false;
+}
+
+std::string ContactSheet::label(int frameNumber, double time, LabelForm form) {
+    char text[64];
+    switch (form) {
+        case LabelForm::Full:
+            std::snprintf(text, sizeof text, "frame %d  %.3f s", frameNumber, time);
+            break;
+        case LabelForm::Short:
+            std::snprintf(text, sizeof text, "%d  %.2f s", frameNumber, time);
+            break;
+        case LabelForm::Number:
+            std::snprintf(text, sizeof text, "%d", frameNumber);
+            break;
     }
+    return text;
+}
+
+ContactSheet::LabelForm ContactSheet::labelForm() const {
+    // The longest form in which every label of the sheet fits its thumbnail:
+    // one form for the whole sheet, so the labels read alike.
+    for (const LabelForm form : {LabelForm::Full, LabelForm::Short}) {
+        const bool fits = std::all_of(labels_.begin(), labels_.end(), [&](const Label& l) {
+            return textExtent(label(l.frameNumber, l.time, form), kLabelFontSize)[0] <=
+                   thumbWidth_ - 4;
+        });
+        if (fits)
+            return form;
+    }
+    return LabelForm::Number;
+}
+
+const OIIO::ImageBuf& ContactSheet::image() const {
+    if (!labelsDrawn_) {
+        const LabelForm form = labelForm();
+        for (const Label& l : labels_) {
+            const SheetCell c = cell(l.slot);
+            drawText(sheet_, c.labelX + 2, c.labelY + labelHeight_ - 5,
+                     label(l.frameNumber, l.time, form), kLabelFontSize, kLabelColour,
+                     OIIO::ImageBufAlgo::TextAlignX::Left, OIIO::ImageBufAlgo::TextAlignY::Baseline,
+                     OIIO::ROI(c.labelX, c.labelX + thumbWidth_, c.labelY, c.labelY + labelHeight_,
+                               0, 1, 0, 3));
+        }
+        labelsDrawn_ = true;
+    }
+    return sheet_;
 }
 
 void ContactSheet::write(const std::filesystem::path& file) const {
-    writeImageAtomically(sheet_, file);
+    writeImageAtomically(image(), file);
 }
 
 }  // namespace flypath

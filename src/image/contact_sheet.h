@@ -4,6 +4,7 @@
 /// whole sequence.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <OpenImageIO/imagebuf.h>
@@ -32,7 +33,9 @@ class ContactSheet {
     /// ignored.
     void add(int index, const OIIO::ImageBuf& frame, int frameNumber, double time);
 
-    const OIIO::ImageBuf& image() const { return sheet_; }
+    /// The sheet with its labels, all in one form: the longest that fits
+    /// every label of the sheet (drawn once every frame is in).
+    const OIIO::ImageBuf& image() const;
     /// Writes the sheet atomically (format from the extension).
     void write(const std::filesystem::path& file) const;
 
@@ -44,8 +47,11 @@ class ContactSheet {
     int labelHeight() const { return labelHeight_; }
     SheetCell cell(int slot) const;
 
-    /// The label text of a thumbnail: "frame 12  0.500 s".
-    static std::string label(int frameNumber, double time);
+    /// A label's forms, longest first: "frame 12  0.500 s", "12  0.50 s", "12".
+    enum class LabelForm { Full, Short, Number };
+    static std::string label(int frameNumber, double time, LabelForm form = LabelForm::Full);
+    /// The form this sheet's labels take.
+    LabelForm labelForm() const;
 
   private:
     ContactSheetOptions options_;
@@ -53,7 +59,15 @@ class ContactSheet {
     std::vector<int> indices_;  ///< sequence positions on the sheet, increasing
     int columns_ = 1, rows_ = 1;
     int thumbWidth_ = 1, thumbHeight_ = 1, labelHeight_ = 0;
-    OIIO::ImageBuf sheet_;
+    struct Label {
+        int slot = 0;
+        int frameNumber = 0;
+        double time = 0.0;
+    };
+    std::vector<Label> labels_;  ///< at most maxThumbnails
+    // The labels are drawn on first use of the image, when all are known.
+    mutable OIIO::ImageBuf sheet_;
+    mutable bool labelsDrawn_ = false;
 };
 
 }  // namespace flypath
