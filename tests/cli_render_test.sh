@@ -144,6 +144,11 @@ folder-size)
   grep -q "animation.gif (5 frames" "$out/3.txt" || fail "GIF: $(cat "$out/3.txt")"
   "$flypath" assemble "$out/r" --no-mp4 --progress none >"$out/4.txt" 2>&1 \
     || fail "assemble after --force exited $? ($(cat "$out/4.txt"))"
+  # The same path file through a link is the same path.
+  ln -s tiny.yaml "$out/link.yaml"
+  "$flypath" render "$out/link.yaml" -o "$out/r" --size 32x24 --frames 0-9x2 --no-assemble \
+    --progress none >"$out/5.txt" 2>&1 || fail "render through a link exited $? ($(cat "$out/5.txt"))"
+  expect_last "$out/5.txt" "rendered 0, skipped 5, failed 0"
   ;;
 stale-frames)
   # issue 11: 10 frames, then the path shortened to 7 and rendered into the

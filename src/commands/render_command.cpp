@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <ostream>
+#include <system_error>
 
 #include "commands/assemble_command.h"
 #include "commands/image_module.h"
@@ -58,7 +59,10 @@ std::string frameList(const RenderReport& report) {
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options) {
     const RenderSetup setup = renderSetup(prepared.path, prepared.render);
     RenderRecord record;
-    record.pathFile = fs::absolute(options.pathFile).lexically_normal().string();
+    // Links resolved: two spellings of one file are one path.
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(options.pathFile, ec);
+    record.pathFile = (ec ? fs::absolute(options.pathFile).lexically_normal() : canonical).string();
     record.orientation =
         orientationModeNames().nameOf(options.orientation.value_or(prepared.path.orientation));
     record.fps = prepared.path.fps;

@@ -52,7 +52,7 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
                              RenderOptions render, std::ostream& err);
 
 /// What the manifest records about this render (render/output_folder.h): the
-/// path file (absolute), mode, fps, start time, size, quality, frame count,
+/// path file (absolute, links resolved), mode, fps, start time, size, quality, frame count,
 /// the selection and the frame naming.
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options);
 
