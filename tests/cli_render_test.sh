@@ -104,6 +104,7 @@ povray-missing)
   status=$?
   [ "$status" -eq 4 ] || fail "exit $status, expected 4 (tool missing)"
   grep -q "apt-get install povray povray-includes" "$out/1.txt" || fail "message: $(cat "$out/1.txt")"
+  [ -e "$out/m" ] && fail "a missing povray left an output folder: $(ls -a "$out/m")"
   ;;
 assemble)
   need_povray

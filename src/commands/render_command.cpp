@@ -12,6 +12,7 @@
 #include "render/frame_spec.h"
 #include "render/output_folder.h"
 #include "render/output_layout.h"
+#include "render/povray.h"
 
 namespace flypath {
 
@@ -113,6 +114,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
                       options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    // A missing povray (exit 4) claims no folder.
+    findPovray(prepared.render.povray);
     claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
     const RenderReport report =
