@@ -46,8 +46,9 @@ struct RenderOptions {
     double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;
-    /// How frame files are named; unset: FrameNaming::forFrames of the poses
-    /// (renderPath), or 4 digits from 0 (RenderRunner::run).
+    /// How frame files are named; unset: 4 digits from 0. `render` and `emit`
+    /// set FrameNaming::forFrames of the path (prepareFrames); compare's
+    /// folders keep the default, which its side-by-side step reads.
     std::optional<FrameNaming> naming;
     /// Other OUTDIRs to take identical frames from (same content hash).
     std::vector<std::filesystem::path> reuseFrom;

@@ -628,11 +628,8 @@ RenderReport RenderRunner::run(const std::vector<FrameJob>& jobs, const fs::path
 RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
                         const fs::path& outDir, const RenderOptions& options, std::ostream& out,
                         std::ostream& err) {
-    RenderOptions named = options;
-    if (!named.naming)
-        named.naming = FrameNaming::forFrames(static_cast<int>(poses.size()));
-    const RenderRunner runner(renderSetup(path, named), named);
-    return runner.run(frameJobs(path, poses, named), outDir, out, err);
+    const RenderRunner runner(renderSetup(path, options), options);
+    return runner.run(frameJobs(path, poses, options), outDir, out, err);
 }
 
 }  // namespace flypath
