@@ -23,6 +23,7 @@ add_executable(flypath_tests
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    output_folder_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
     chunked_render_test.cpp

@@ -77,6 +77,9 @@ CLI::Validator commaSeparatedItems();
 /// The items of a comma-separated list, in order.
 std::vector<std::string> splitCommaSeparated(const std::string& text);
 
+/// `--progress`: auto (no value: a bar on a terminal, else lines), bar, lines, none.
+const EnumNames<std::optional<ProgressStyle>>& progressNames();
+
 /// Adds `--orientation MODE` to a command: one of the orientation modes, through
 /// addChoiceOption. Sets `mode` only when the flag is given.
 CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>& mode,

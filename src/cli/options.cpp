@@ -132,8 +132,6 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
     return addChoiceOption(cmd, "--orientation", mode, orientationModeNames(), help);
 }
 
-namespace {
-
 /// `--progress`: no value (auto) lets the command pick a bar on a terminal, else lines.
 const EnumNames<std::optional<ProgressStyle>>& progressNames() {
     static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
@@ -142,8 +140,6 @@ const EnumNames<std::optional<ProgressStyle>>& progressNames() {
                                                                {ProgressStyle::Quiet, "none"}};
     return names;
 }
-
-}  // namespace
 
 void addVerbosityFlags(CLI::App& cmd, Verbosity& verbosity) {
     CLI::Option* quiet = cmd.add_flag_callback(

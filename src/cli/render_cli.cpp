@@ -14,6 +14,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
         "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
     auto options = std::make_shared<RenderCommandOptions>();
     auto noAssemble = std::make_shared<bool>(false);
+    auto startNumber = std::make_shared<int>(0);
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
@@ -40,11 +41,22 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
     addTimeoutOption(*cmd, options->render.frameTimeoutSeconds);
     addProgressOption(*cmd, options->progress);
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    cmd->add_option("--start-number", *startNumber,
+                    "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
+                    "that count from 1")
+        ->check(wholeNumberFrom(0))
+        ->capture_default_str();
+    cmd->add_option("--crf", options->crf,
+                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
+        ->check(wholeNumberFrom(0, 51))
+        ->capture_default_str();
     addPovrayOption(*cmd, options->render.povray);
 
-    cmd->callback([&run, &verbosity, options, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble]() -> int {
+    cmd->callback([&run, &verbosity, options, noAssemble, startNumber] {
+        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble,
+               startNumber]() -> int {
             options->assemble = !*noAssemble;
+            options->render.naming = FrameNaming{4, *startNumber};
             // --progress, when given, wins over --quiet and --verbose.
             if (!options->progress && verbosity == Verbosity::Quiet)
                 options->progress = ProgressStyle::Quiet;

@@ -91,6 +91,31 @@ std::string frameSpecText(const std::vector<FrameRange>& ranges) {
     return text;
 }
 
+std::string formatFrameSpec(const std::vector<int>& frames) {
+    std::string spec;
+    for (std::size_t i = 0; i < frames.size();) {
+        // The longest run with one step from here; three or more frames (two
+        // when consecutive) make a range.
+        std::size_t end = i + 1;
+        const long long step =
+            end < frames.size() ? static_cast<long long>(frames[end]) - frames[i] : 0;
+        while (end < frames.size() && static_cast<long long>(frames[end]) - frames[end - 1] == step)
+            ++end;
+        const std::size_t length = end - i;
+        spec += spec.empty() ? "" : ",";
+        if (length >= 3 || (length == 2 && step == 1)) {
+            spec += std::to_string(frames[i]) + "-" + std::to_string(frames[end - 1]);
+            if (step != 1)
+                spec += "x" + std::to_string(step);
+            i = end;
+        } else {
+            spec += std::to_string(frames[i]);
+            ++i;
+        }
+    }
+    return spec;
+}
+
 std::vector<int> allFrames(int frameCount) {
     std::vector<int> frames(static_cast<size_t>(std::max(frameCount, 0)));
     for (size_t i = 0; i < frames.size(); ++i)

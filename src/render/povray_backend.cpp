@@ -97,8 +97,8 @@ std::unique_ptr<BackendRun> PovrayBackend::beginRun(const OutputLayout& layout) 
 }
 
 ChunkLaunch PovrayBackend::launch(const ChunkRequest& chunk) const {
-    const OutputLayout relative;  // povray runs in OUTDIR
-    const OutputLayout layout(chunk.outDir);
+    const OutputLayout relative({}, chunk.naming);  // povray runs in OUTDIR
+    const OutputLayout layout(chunk.outDir, chunk.naming);
     const ChunkFrame& first = chunk.frames.front();
     PovrayFrameCommand command = frameCommand(setup_, options_, jobOf(first));
     command.threads = std::max(1, chunk.threads);

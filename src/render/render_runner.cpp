@@ -124,7 +124,7 @@ class RenderRunner::Session {
           setup_(runner.setup_),
           jobs_(jobs),
           outDir_(std::move(outDir)),
-          layout_(outDir_),
+          layout_(outDir_, options_.naming.value_or(FrameNaming{})),
           err_(err),
           progress_(options_.progress, out, err),
           cpus_(usableCpus()),
@@ -269,7 +269,8 @@ class RenderRunner::Session {
     bool reuseFrame(const std::vector<ReuseSource>& sources, const FrameResult& result) const {
         for (const ReuseSource& source : sources) {
             const ManifestEntry* there = source.manifest.find(result.frame);
-            const fs::path image = OutputLayout(source.outDir).image(result.frame);
+            const fs::path image =
+                OutputLayout(source.outDir, layout_.naming()).image(result.frame);
             if (!there || there->hash != result.hash || !readsBack(image))
                 continue;
             const fs::path temporary = temporaryFileFor(result.image);
@@ -364,6 +365,7 @@ class RenderRunner::Session {
         }
         ChunkRequest request;
         request.outDir = outDir_;
+        request.naming = layout_.naming();
         request.run = backendRun_.get();
         // --threads is capped at the CPUs flypath may use (capNote said so).
         request.threads = std::min(std::max(1, options_.threadsPerProcess), cores_);
@@ -376,7 +378,7 @@ class RenderRunner::Session {
         for (const size_t index : chunk) {
             const FrameJob& job = jobs_[index];
             request.frames.push_back(
-                {job.frame, job.time, backend_.sceneFile(OutputLayout(), job.frame)});
+                {job.frame, job.time, backend_.sceneFile(OutputLayout({}, layout_.naming()), job.frame)});
             std::error_code ec;
             // A log of an earlier run may be a hard link to its chunk's log:
             // unlink it, never truncate it.
