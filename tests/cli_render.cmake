@@ -1,6 +1,6 @@
 # Command-line tests of `flypath render` and `flypath emit`. The cases that run
 # povray exit 77 when it is missing: ctest reports them as skipped.
-foreach(case resume interrupt syntax-error emit bad-frames povray-missing assemble)
+foreach(case resume interrupt syntax-error emit bad-frames chunks povray-missing assemble)
     add_test(NAME cli_render_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh ${case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render

@@ -93,11 +93,43 @@ emit)
   [ -f "$out/e/frames/frame_0001.png" ] || fail "render.sh wrote no frame"
   ;;
 bad-frames)
-  "$flypath" render "$out/tiny.yaml" -o "$out/f" --frames 0-99 >"$out/1.txt" 2>&1
+  "$flypath" render "$out/tiny.yaml" -o "$out/f" --frames 10-99 >"$out/1.txt" 2>&1
   status=$?
   [ "$status" -eq 2 ] || fail "exit $status, expected 2 (bad input)"
   grep -q "out of range: the path has 10 frames (0-9)" "$out/1.txt" || fail "message: $(cat "$out/1.txt")"
   [ -e "$out/f/frames" ] && fail "a bad --frames wrote output"
+  ;;
+chunks)
+  # --chunk-size/--chunk-index render one run of the selection; a past-the-end
+  # index is a no-op; SLURM_ARRAY_TASK_ID stands in for --chunk-index; a
+  # --frames range past the last frame is cut there.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/c" --chunk-size 4 --chunk-index 2 \
+    --progress lines >"$out/1.txt" 2>&1 || fail "chunk 2 exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 2, skipped 0, failed 0"
+  grep -q "chunk 2 of chunks 0-2: frames 8 to 9 (2 frames)" "$out/1.txt" || fail "message: $(cat "$out/1.txt")"
+  [ "$(ls "$out/c/frames")" = "$(printf 'frame_0008.png\nframe_0009.png')" ] \
+    || fail "chunk 2 wrote $(ls "$out/c/frames" | tr '\n' ' ')"
+  [ -e "$out/c/animation.gif" ] && fail "a chunk assembled"
+  "$flypath" render "$out/tiny.yaml" -o "$out/c" --chunk-size 4 --chunk-index 3 >"$out/2.txt" 2>&1 \
+    || fail "a past-the-end chunk exited $?"
+  expect_last "$out/2.txt" "rendered 0, skipped 0, failed 0"
+  grep -q "chunk 3 is past the end: the selection's 10 frames make 3 chunks of 4 (0-2); nothing to render" \
+    "$out/2.txt" || fail "message: $(cat "$out/2.txt")"
+  SLURM_ARRAY_TASK_ID=1 "$flypath" render "$out/tiny.yaml" -o "$out/c" --chunk-size 2 \
+    --frames 0-9x3 --progress lines >"$out/3.txt" 2>&1 || fail "array task 1 exited $?"
+  expect_last "$out/3.txt" "rendered 1, skipped 1, failed 0"  # frames 6 and 9; 9 is there
+  [ -f "$out/c/frames/frame_0006.png" ] || fail "array task 1 did not render frame 6"
+  "$flypath" render "$out/tiny.yaml" -o "$out/c" --chunk-size 4 >"$out/4.txt" 2>&1
+  status=$?
+  [ "$status" -eq 2 ] || fail "--chunk-size without an index exited $status, expected 2"
+  grep -q "needs --chunk-index" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
+  SLURM_ARRAY_TASK_ID=x "$flypath" render "$out/tiny.yaml" -o "$out/c" --chunk-size 4 >"$out/5.txt" 2>&1
+  [ $? -eq 2 ] || fail "a bad SLURM_ARRAY_TASK_ID was accepted"
+  "$flypath" render "$out/tiny.yaml" -o "$out/c" --frames 8-19 --no-assemble >"$out/6.txt" 2>&1 \
+    || fail "--frames 8-19 on 10 frames exited $?"
+  expect_last "$out/6.txt" "rendered 0, skipped 2, failed 0"
+  grep -q "'8-19' cut at the last frame, 9" "$out/6.txt" || fail "message: $(cat "$out/6.txt")"
   ;;
 povray-missing)
   "$flypath" render "$out/tiny.yaml" -o "$out/m" --povray /nonexistent/povray >"$out/1.txt" 2>&1

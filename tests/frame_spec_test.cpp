@@ -35,6 +35,45 @@ TEST_CASE("frame specs: single frames, ranges, steps and lists", "[render]") {
     CHECK(allFrames(3) == std::vector<int>{0, 1, 2});
 }
 
+TEST_CASE("frame specs: a range past the last frame is cut there, and says so", "[render]") {
+    std::string cut;
+    CHECK(parseFrameSpec("40-49", 45, &cut) == std::vector<int>{40, 41, 42, 43, 44});
+    CHECK(cut == "--frames: '40-49' cut at the last frame, 44 (the path has 45 frames)");
+    cut.clear();
+    CHECK(parseFrameSpec("0-9,38-60x4", 45, &cut) ==
+          std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 38, 42});
+    CHECK_THAT(cut, Catch::Contains("'38-60x4' cut"));
+    cut.clear();
+    CHECK(parseFrameSpec("0-44", 45, &cut).size() == 45);
+    CHECK(cut.empty());  // nothing cut, nothing said
+    CHECK_THAT(specError("45-49", 45), Catch::Contains("out of range"));  // starts past the end
+    CHECK_THAT(specError("45", 45), Catch::Contains("(0-44)"));           // a single frame
+}
+
+TEST_CASE("chunks: contiguous runs of the selection, the last cut short", "[render]") {
+    const std::vector<int> every = allFrames(45);
+    CHECK(chunkCount(45, 10) == 5);
+    CHECK(chunkCount(40, 10) == 4);
+    CHECK(chunkCount(0, 10) == 0);
+    CHECK(chunkCount(1, 10) == 1);
+    CHECK(frameChunk(every, 10, 0) == parseFrameSpec("0-9", 45));
+    CHECK(frameChunk(every, 10, 3) == parseFrameSpec("30-39", 45));
+    CHECK(frameChunk(every, 10, 4) == parseFrameSpec("40-44", 45));
+    CHECK(frameChunk(every, 10, 5).empty());  // past the end
+    CHECK(frameChunk(every, 10, -1).empty());
+    // Chunks of a selection, not of frame numbers: every third frame, in twos.
+    const std::vector<int> stride = parseFrameSpec("0-44x3", 45);
+    CHECK(frameChunk(stride, 2, 1) == std::vector<int>{6, 9});
+    CHECK(frameChunk(stride, 2, 7) == std::vector<int>{42});
+    // The chunks of a selection are the selection, in order, each frame once.
+    std::vector<int> joined;
+    for (int k = 0; k < chunkCount(stride.size(), 4); ++k) {
+        const std::vector<int> chunk = frameChunk(stride, 4, k);
+        joined.insert(joined.end(), chunk.begin(), chunk.end());
+    }
+    CHECK(joined == stride);
+}
+
 TEST_CASE("bad frame specs give a clear error", "[render]") {
     CHECK_THAT(specError(""), Catch::Contains("empty"));
     CHECK_THAT(specError("abc"), Catch::Contains("'abc' is not a frame number"));
@@ -49,7 +88,7 @@ TEST_CASE("bad frame specs give a clear error", "[render]") {
     CHECK_THAT(specError(" 1"), Catch::Contains("not a frame number"));
     CHECK_THAT(specError("1.5"), Catch::Contains("not a frame number"));
     CHECK_THAT(specError("99999999999999999999"), Catch::Contains("not a frame number"));
-    CHECK_THAT(specError("0-100", 100), Catch::Contains("out of range: the path has 100 frames"));
+    CHECK_THAT(specError("100-109", 100), Catch::Contains("out of range: the path has 100 frames"));
     CHECK_THAT(specError("120", 100), Catch::Contains("(0-99)"));
     CHECK_THAT(specError("0-99", 100), Catch::Equals(""));
 }

@@ -43,6 +43,14 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--frames", options->frames,
                     "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
         ->check(nonEmptyText());
+    cmd->add_option("--chunk-size", options->chunkSize,
+                    "Render only one run of N frames of the selection (the last run cut short), "
+                    "the one --chunk-index names; a chunked render does not assemble")
+        ->check(wholeNumberFrom(1));
+    cmd->add_option("--chunk-index", options->chunkIndex,
+                    "Which run of --chunk-size frames, from 0 (default: $SLURM_ARRAY_TASK_ID); "
+                    "an index past the end renders nothing and exits 0")
+        ->check(wholeNumberFrom(0));
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <charconv>
+#include <cstdlib>
 #include <ostream>
 
 #include "commands/assemble_command.h"
@@ -68,11 +70,72 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
         render.height = height;
     }
     std::vector<Pose> poses = sampleTrack(path, orientation.value_or(path.orientation));
-    if (!frames.empty())
-        render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()));
+    if (!frames.empty()) {
+        std::string cut;
+        render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()), &cut);
+        if (!cut.empty())
+            err << "flypath: note: " << cut << '\n';
+    }
     return {std::move(path), std::move(poses), std::move(render),
             outDir.empty() ? defaultOutDir(pathFile) : outDir};
 }
+
+std::optional<int> chunkIndexFor(const std::optional<int>& chunkSize,
+                                 const std::optional<int>& chunkIndex,
+                                 const char* slurmArrayTaskId) {
+    if (!chunkSize) {
+        if (chunkIndex)
+            throw Error(ExitCode::BadInput, "--chunk-index needs --chunk-size");
+        return std::nullopt;
+    }
+    if (chunkIndex)
+        return chunkIndex;
+    if (!slurmArrayTaskId) {
+        throw Error(ExitCode::BadInput,
+                    "--chunk-size needs --chunk-index (or SLURM_ARRAY_TASK_ID, as a Slurm array "
+                    "task has)");
+    }
+    const std::string text = slurmArrayTaskId;
+    int index = -1;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), index);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || index < 0) {
+        throw Error(ExitCode::BadInput, "SLURM_ARRAY_TASK_ID='" + text.substr(0, 40) +
+                                            "' is not a chunk index (a whole number >= 0)");
+    }
+    return index;
+}
+
+namespace {
+
+/// Narrows the selection to the chunk `--chunk-size`/`--chunk-index` name.
+/// False (after saying so on `err`) when the chunk is past the end.
+bool selectChunk(const RenderCommandOptions& options, PreparedFrames& prepared, std::ostream& err) {
+    const std::optional<int> index =
+        chunkIndexFor(options.chunkSize, options.chunkIndex, std::getenv("SLURM_ARRAY_TASK_ID"));
+    if (!index)
+        return true;
+    std::vector<int>& frames = prepared.render.frames;
+    if (frames.empty())
+        frames = allFrames(static_cast<int>(prepared.poses.size()));
+    const int size = *options.chunkSize;
+    const int chunks = chunkCount(frames.size(), size);
+    std::vector<int> chunk = frameChunk(frames, size, *index);
+    if (chunk.empty()) {
+        err << "flypath: chunk " << *index << " is past the end: the selection's " << frames.size()
+            << (frames.size() == 1 ? " frame make " : " frames make ") << chunks
+            << (chunks == 1 ? " chunk" : " chunks") << " of " << size
+            << (chunks > 0 ? " (0-" + std::to_string(chunks - 1) + ")" : std::string())
+            << "; nothing to render\n";
+        return false;
+    }
+    err << "flypath: chunk " << *index << " of chunks 0-" << chunks - 1 << ": frames "
+        << chunk.front() << " to " << chunk.back() << " (" << chunk.size()
+        << (chunk.size() == 1 ? " frame)\n" : " frames)\n");
+    frames = std::move(chunk);
+    return true;
+}
+
+}  // namespace
 
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
     RenderOptions render = options.render;
@@ -80,10 +143,13 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         render.frameCheck = imageModuleFrameCheck();
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
-    const PreparedFrames prepared =
-        prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
-                      options.size, render, err);
+    PreparedFrames prepared = prepareFrames(options.pathFile, options.outDir, options.orientation,
+                                            options.frames, options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    if (!selectChunk(options, prepared, err)) {
+        out << RenderReport().summaryLine() << '\n';
+        return static_cast<int>(ExitCode::Ok);
+    }
 
     const RenderReport report =
         renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
@@ -98,7 +164,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << " after fixing)\n";
     }
     ExitCode code = report.exitCode();
-    if (options.assemble && code == ExitCode::Ok) {
+    if (options.assemble && !options.chunkSize && code == ExitCode::Ok) {
         code = assembleAfterRender(prepared.path, outDir, out, err);
     }
     err.flush();

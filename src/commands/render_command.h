@@ -23,8 +23,20 @@ struct RenderCommandOptions {
     /// Progress style; unset: a bar when stdout is a terminal, else lines.
     std::optional<ProgressStyle> progress;
     bool assemble = true;  ///< run `flypath assemble` at the end (`--no-assemble`)
+    /// `--chunk-size N --chunk-index K`: render only the K-th run of N frames
+    /// of the selection (frameChunk); a chunked render never assembles.
+    std::optional<int> chunkSize;
+    std::optional<int> chunkIndex;
     RenderOptions render;  ///< jobs, threads, quality, force, fail-fast, timeout
 };
+
+/// `--chunk-index`, or when it is not given, the SLURM_ARRAY_TASK_ID a Slurm
+/// array task runs with (`slurmArrayTaskId`, null when unset). Throws
+/// Error(BadInput) when a chunk size has no index, an index no size, or the
+/// variable is not a whole number.
+std::optional<int> chunkIndexFor(const std::optional<int>& chunkSize,
+                                 const std::optional<int>& chunkIndex,
+                                 const char* slurmArrayTaskId);
 
 /// OUTDIR for a path file when none is given: `out/<stem>`.
 std::filesystem::path defaultOutDir(const std::filesystem::path& pathFile);

@@ -76,10 +76,11 @@ std::vector<int> allFrames(int frameCount) {
     return frames;
 }
 
-std::vector<int> parseFrameSpec(std::string_view spec, int frameCount) {
+std::vector<int> parseFrameSpec(std::string_view spec, int frameCount, std::string* cut) {
     if (spec.empty())
         badSpec(spec, spec, "is empty");
     std::vector<int> frames;
+    std::string cutItems;
     size_t start = 0;
     while (start <= spec.size()) {
         const size_t comma = std::min(spec.find(',', start), spec.size());
@@ -110,6 +111,10 @@ std::vector<int> parseFrameSpec(std::string_view spec, int frameCount) {
             if (last < first)
                 badSpec(spec, item, "ends before it starts");
         }
+        if (first != last && first < frameCount && last >= frameCount) {
+            cutItems += (cutItems.empty() ? "'" : ", '") + std::string(item) + "'";
+            last = frameCount - 1;
+        }
         if (last >= frameCount) {
             badSpec(spec, item,
                     "is out of range: the path has " + std::to_string(frameCount) + " frames (0-" +
@@ -121,7 +126,26 @@ std::vector<int> parseFrameSpec(std::string_view spec, int frameCount) {
     }
     std::sort(frames.begin(), frames.end());
     frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+    if (cut && !cutItems.empty()) {
+        *cut = "--frames: " + cutItems + " cut at the last frame, " +
+               std::to_string(frameCount - 1) + " (the path has " + std::to_string(frameCount) +
+               " frames)";
+    }
     return frames;
+}
+
+int chunkCount(std::size_t frameCount, int chunkSize) {
+    const std::size_t size = static_cast<std::size_t>(std::max(chunkSize, 1));
+    return static_cast<int>((frameCount + size - 1) / size);
+}
+
+std::vector<int> frameChunk(const std::vector<int>& selection, int chunkSize, int chunkIndex) {
+    if (chunkSize < 1 || chunkIndex < 0 || chunkIndex >= chunkCount(selection.size(), chunkSize))
+        return {};
+    const std::size_t begin = static_cast<std::size_t>(chunkIndex) * chunkSize;
+    const std::size_t end = std::min(selection.size(), begin + chunkSize);
+    return {selection.begin() + static_cast<long>(begin),
+            selection.begin() + static_cast<long>(end)};
 }
 
 }  // namespace flypath

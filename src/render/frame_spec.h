@@ -11,10 +11,23 @@ namespace flypath {
 
 /// Parses `0-99`, `0-99x2` (every second frame), `5,9,20-30`: comma-separated
 /// items, each a frame `N`, a range `A-B` (inclusive, A <= B) or a stepped
-/// range `A-BxS` (S >= 1). Frames are 0-based and must be below `frameCount`.
-/// Returns the selected frames sorted and without duplicates. Throws
-/// Error(BadInput) with a message naming the offending item.
-std::vector<int> parseFrameSpec(std::string_view spec, int frameCount);
+/// range `A-BxS` (S >= 1). Frames are 0-based. A range that starts at a frame
+/// of the path and ends past its last frame is cut there, so that a farm's
+/// generator can hand out fixed chunks (`40-49` of a 45-frame path is 40-44);
+/// `cut`, when given, then receives a note naming the items cut. A single
+/// frame, or a range that starts, past the last frame is an error. Returns the
+/// selected frames sorted and without duplicates. Throws Error(BadInput) with
+/// a message naming the offending item.
+std::vector<int> parseFrameSpec(std::string_view spec, int frameCount, std::string* cut = nullptr);
+
+/// How many chunks of `chunkSize` (>= 1) frames `frameCount` frames make: the
+/// last one may be shorter.
+int chunkCount(std::size_t frameCount, int chunkSize);
+
+/// The `chunkIndex`-th run of `chunkSize` consecutive entries of `selection`
+/// (0-based; the last run cut short), as `flypath render --chunk-size N
+/// --chunk-index K` renders it; empty when the index is past the end.
+std::vector<int> frameChunk(const std::vector<int>& selection, int chunkSize, int chunkIndex);
 
 /// Parses `--size WxH` (e.g. `320x240`): two whole numbers >= 1 whose product
 /// is at most PathLimits::maxPixels. Throws Error(BadInput) naming the text.
