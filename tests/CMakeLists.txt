@@ -22,6 +22,7 @@ add_executable(flypath_tests
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    atomic_file_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
     povray_log_test.cpp
@@ -53,6 +54,7 @@ include(cli_path.cmake)
 include(cli_bad_inputs.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
+include(farm.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
 include(layers.cmake)

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -18,11 +20,36 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// What every temporary name holds, followed by the writer's pid.
+/// What every temporary name holds, followed by the writer's pid and
+/// machine id.
 constexpr const char* kTemporaryMark = ".tmp-";
+constexpr std::size_t kMachineIdDigits = 12;
 
 std::string temporarySuffix() {
-    return kTemporaryMark + std::to_string(::getpid());
+    return kTemporaryMark + std::to_string(::getpid()) + "-" + processMachineId();
+}
+
+std::string firstLine(const char* file) {
+    std::string line;
+    std::ifstream in(file);
+    std::getline(in, line);
+    return line;
+}
+
+std::string machineId() {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    std::error_code ec;
+    // "pid:[4026531836]": the pid namespace pids are numbered in.
+    const std::string pidNamespace = fs::read_symlink("/proc/self/ns/pid", ec).string();
+    const std::string id = std::string(host) + '\n' + firstLine("/proc/sys/kernel/random/boot_id") +
+                           '\n' + pidNamespace;
+    std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64: stable across builds
+    for (const unsigned char c : id)
+        hash = (hash ^ c) * 0x100000001b3ULL;
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    return std::string(hex, kMachineIdDigits);
 }
 
 }  // namespace
@@ -45,6 +72,12 @@ std::string readWholeFile(const fs::path& file) {
     return std::move(*text);
 }
 
+const std::string& processMachineId() {
+    // Fixed for the process's life: computed once.
+    static const std::string id = machineId();
+    return id;
+}
+
 fs::path temporaryFileFor(const fs::path& file) {
     fs::path temporary = file;
     temporary += temporarySuffix();
@@ -61,7 +94,14 @@ bool isStaleTemporary(const fs::path& file) {
     const size_t mark = name.find(kTemporaryMark);
     if (mark == std::string::npos)
         return false;
-    const long pid = std::strtol(name.c_str() + mark + std::strlen(kTemporaryMark), nullptr, 10);
+    const char* const digits = name.c_str() + mark + std::strlen(kTemporaryMark);
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    if (end == digits || *end != '-' ||
+        name.compare(static_cast<std::size_t>(end + 1 - name.c_str()), kMachineIdDigits,
+                     processMachineId()) != 0) {
+        return false;  // another machine's, or the old form without one: never provably dead
+    }
     if (pid <= 0 || pid == ::getpid())
         return false;
     return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;

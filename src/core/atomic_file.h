@@ -23,18 +23,28 @@ std::string readWholeFile(const std::filesystem::path& file);
 std::optional<std::string> tryReadWholeFile(const std::filesystem::path& file);
 
 /// The name `file` is written under before the rename that puts it in place:
-/// `FILE.tmp-PID` (writeFileAtomically). The pid keeps concurrent writers
-/// (two runs into one folder) apart and tells a later run whether the writer
-/// is still alive (isStaleTemporary).
+/// `FILE.tmp-PID-MACHINE` (writeFileAtomically), MACHINE being
+/// processMachineId(). Together they keep concurrent writers (two runs into
+/// one folder, on one node or several) apart and let a later run tell
+/// whether the writer is provably gone (isStaleTemporary).
 std::filesystem::path temporaryFileFor(const std::filesystem::path& file);
 
-/// The same with the extension kept last, `NAME.tmp-PID.EXT`, for programs
-/// that choose a file's format by its extension (povray's +O).
+/// The same with the extension kept last, `NAME.tmp-PID-MACHINE.EXT`, for
+/// programs that choose a file's format by its extension (povray's +O).
 std::filesystem::path temporaryFileKeepingExtension(const std::filesystem::path& file);
 
-/// True when `file` is named as a temporary (`.tmp-PID` anywhere in its
-/// name) of another process that no longer exists: a run killed with SIGKILL,
-/// or a crash. A live process's temporaries, and this process's, are not.
+/// 12 hex digits naming where this process's pid means something: a hash of
+/// the host name, the kernel's boot id and the pid namespace. A pid from
+/// another node, another boot or another pid namespace (a container,
+/// `unshare -p`) gets another id, so nobody takes it for one of its own.
+const std::string& processMachineId();
+
+/// True when `file` is named as a temporary (`.tmp-PID-MACHINE` anywhere in
+/// its name) that is provably stale: written on this machine id (same host,
+/// boot and pid namespace) by a process that no longer exists (kill(pid, 0)
+/// fails with ESRCH): a run killed with SIGKILL, or a crash. Another
+/// machine's temporaries, a live process's, this process's and names in the
+/// old `.tmp-PID` form (whose machine is unknown) are never stale.
 bool isStaleTemporary(const std::filesystem::path& file);
 
 }  // namespace flypath

@@ -57,7 +57,7 @@ void writeImageAtomically(const OIIO::ImageBuf& image, const std::filesystem::pa
 void writeTextAtomically(const std::filesystem::path& file, const std::string& text);
 
 /// A temporary name next to `file` for writing it atomically
-/// (`.name.tmp-<pid>` in the same folder, the extension kept last).
+/// (`.name.tmp-PID-MACHINE` in the same folder, the extension kept last).
 std::filesystem::path temporarySibling(const std::filesystem::path& file);
 
 }  // namespace flypath

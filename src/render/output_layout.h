@@ -28,7 +28,7 @@ class OutputLayout {
     std::filesystem::path scene(int frame) const;
     /// frames/frame_NNNN.png
     std::filesystem::path image(int frame) const;
-    /// frames/frame_NNNN.tmp-PID.png: where this process's povray writes the
+    /// frames/frame_NNNN.tmp-PID-MACHINE.png: where this process's povray writes the
     /// frame (the extension last, for povray's +O).
     std::filesystem::path imageTemporary(int frame) const;
     /// logs/frame_NNNN.log

@@ -10,10 +10,16 @@
 #   slow-stop   writes nothing and sleeps, ignoring SIGTERM for 1 s: on SIGTERM
 #               it exits a second later; touches $FAKE_POVRAY_MARKER.ready-<frame>
 #               once its trap is set
+#   hold-open   open +O at once (as povray does), then wait until the file
+#               $FAKE_POVRAY_RELEASE exists (up to 20 s) and write the image
+#               through that descriptor: a run that deletes the temporary
+#               meanwhile loses the frame, as it would povray's
 #   linger      like povray, stay alive after writing the image: frame_0000
 #               waits (up to 10 s) until frame_0001 has started, and says
 #               in its log whether it saw that
 # Success copies $FAKE_POVRAY_IMAGE to the +O file.
+# `--version`, as flypath asks to identify povray: answer, render nothing.
+if [ "$1" = --version ]; then echo "POV-Ray 3.7 stand-in (tests/data/render/fake_povray.sh)"; exit 0; fi
 out=""
 scene=""
 for arg in "$@"; do
@@ -37,6 +43,12 @@ case "$FAKE_POVRAY_MODE" in
     i=0
     while [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
     exit 1 ;;
+  hold-open)
+    exec 3>"$out"
+    i=0
+    while [ ! -e "$FAKE_POVRAY_RELEASE" ] && [ $i -lt 400 ]; do sleep 0.05; i=$((i + 1)); done
+    cat "$FAKE_POVRAY_IMAGE" >&3
+    exit 0 ;;
   hang-after-first)
     case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
 esac

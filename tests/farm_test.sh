@@ -1,0 +1,69 @@
+#!/usr/bin/env bash
+# End-to-end tests of what render farms rely on (ctest: farm_*): runs that
+# share an OUTDIR across nodes or PID namespaces, hashes that do not depend on
+# where things are installed, `flypath status`, `flypath farm slurm`'s files and
+# `flypath emit --bundle`.
+# Usage: farm_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
+# Exits 77 (ctest: skipped) when a program the case needs is missing.
+set -uo pipefail
+case_name=$1
+flypath=$2
+data=$3
+out=$4/$case_name
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+skip() { echo "SKIPPED: $*"; exit 77; }
+last_line() { tail -n 1 "$1"; }
+expect_last() {  # FILE TEXT
+  [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
+}
+need_povray() { command -v povray >/dev/null || skip "povray is not installed"; }
+
+rm -rf "$out"
+mkdir -p "$out"
+cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
+
+case "$case_name" in
+pid-namespaces)
+  # Two runs on one OUTDIR, each in its own PID namespace (as two nodes, or
+  # two containers, whose pids mean nothing to each other). Run A's povray
+  # processes hold their temporaries open while run B starts, renders and
+  # cleans up; neither may lose a frame.
+  need_povray
+  unshare -pf --mount-proc true 2>/dev/null || skip "unshare -pf --mount-proc is not permitted here"
+  "$flypath" render "$out/tiny.yaml" -o "$out/seed" --frames 0 --no-assemble >/dev/null 2>&1 \
+    || fail "seed render failed"
+  export FAKE_POVRAY_IMAGE="$out/seed/frames/frame_0000.png" FAKE_POVRAY_MARKER="$out/marker"
+  export FAKE_POVRAY_RELEASE="$out/release"
+  # A's flypath gets a pid above B's: the processes before it in its
+  # namespace take the low ones, so that its pid is free in B's namespace.
+  FAKE_POVRAY_MODE=hold-open unshare -pf --mount-proc bash -c \
+    '/bin/true; /bin/true; /bin/true; "$@"; exit $?' a "$flypath" render "$out/tiny.yaml" -o "$out/o" \
+    --frames 0-4 --no-assemble --progress lines --povray "$data/fake_povray.sh" >"$out/a.txt" 2>&1 &
+  a=$!
+  for _ in $(seq 1 400); do
+    [ "$(ls "$out/o/frames" 2>/dev/null | grep -c '\.tmp-')" -ge 5 ] && break
+    sleep 0.05
+  done
+  [ "$(ls "$out/o/frames" | grep -c '\.tmp-')" -ge 5 ] || fail "run A never started its frames"
+  unshare -pf --mount-proc "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 5-9 \
+    --no-assemble --progress lines --povray "$data/fake_povray.sh" >"$out/b.txt" 2>&1 \
+    || fail "run B exited $? ($(cat "$out/b.txt"))"
+  expect_last "$out/b.txt" "rendered 5, skipped 0, failed 0"
+  [ "$(ls "$out/o/frames" | grep -c '\.tmp-')" -ge 5 ] \
+    || fail "run B removed run A's temporaries: $(ls "$out/o/frames" | tr '\n' ' ')"
+  : > "$FAKE_POVRAY_RELEASE"
+  wait "$a" || fail "run A exited $? ($(cat "$out/a.txt"))"
+  expect_last "$out/a.txt" "rendered 5, skipped 0, failed 0"
+  [ "$(ls "$out/o/frames" | grep -c '^frame_....\.png$')" -eq 10 ] \
+    || fail "frames: $(ls "$out/o/frames" | tr '\n' ' ')"
+  ls "$out/o/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/o/frames")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble --povray "$data/fake_povray.sh" \
+    >"$out/c.txt" 2>&1 || fail "check run exited $?"
+  expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
+  ;;
+*)
+  fail "unknown case '$case_name'"
+  ;;
+esac
+echo "PASS: $case_name"
