@@ -62,6 +62,28 @@ pid-namespaces)
     >"$out/c.txt" 2>&1 || fail "check run exited $?"
   expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
   ;;
+portable-hashes)
+  # An OUTDIR rendered with the scene and path in one folder and povray at one
+  # path is unchanged with the same files copied to another folder (another
+  # mount point) and the same povray copied elsewhere with another mtime.
+  need_povray
+  mkdir -p "$out/node-a/job" "$out/bin"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$out/node-a/job/"
+  "$flypath" render "$out/node-a/job/tiny.yaml" -o "$out/node-a/out" --no-assemble \
+    >"$out/1.txt" 2>&1 || fail "first render exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 10, skipped 0, failed 0"
+  cp -r "$out/node-a" "$out/node-b"
+  cp "$(command -v povray)" "$out/bin/povray-copy"
+  touch -d '2001-02-03 04:05:06' "$out/bin/povray-copy"
+  "$flypath" render "$out/node-b/job/tiny.yaml" -o "$out/node-b/out" --no-assemble \
+    --povray "$out/bin/povray-copy" >"$out/2.txt" 2>&1 || fail "second render exited $?"
+  expect_last "$out/2.txt" "rendered 0, skipped 10, failed 0"
+  # The hashes still cover the files' content: an edited include renders again.
+  echo "// edited" >>"$out/node-b/job/tiny_parts.inc"
+  "$flypath" render "$out/node-b/job/tiny.yaml" -o "$out/node-b/out" --no-assemble \
+    --povray "$out/bin/povray-copy" >"$out/3.txt" 2>&1 || fail "third render exited $?"
+  expect_last "$out/3.txt" "rendered 10, skipped 0, failed 0"
+  ;;
 *)
   fail "unknown case '$case_name'"
   ;;

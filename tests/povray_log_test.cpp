@@ -80,4 +80,6 @@ TEST_CASE("povray's command line for one frame", "[render]") {
     const auto options = povrayImageOptions(command);
     CHECK(std::find(options.begin(), options.end(), "+A0.3") != options.end());
     CHECK(std::find(options.begin(), options.end(), "+WT2") == options.end());  // not hashed
+    // A location, not hashed: the scene's files are, by content and relative name.
+    CHECK(std::find(options.begin(), options.end(), "+L/scenes") == options.end());
 }

@@ -161,3 +161,19 @@ TEST_CASE("scene dependencies follow #include through the scene folder and libra
     CHECK(deps[1] == (library / "colors.inc").lexically_normal());
     CHECK(deps[2].filename() == "tiny_parts.inc");
 }
+
+TEST_CASE("dependencies are hashed under names that do not depend on the mount point", "[pov]") {
+    const std::vector<std::filesystem::path> library = {"/usr/share/povray-3.7/include"};
+    for (const std::filesystem::path& root :
+         {std::filesystem::path("/mnt/a/job"), std::filesystem::path("/scratch/b c/job")}) {
+        INFO(root);
+        const std::filesystem::path scene = root / "scenes/gallery.pov";
+        CHECK(portableDependencyName(scene, scene, library) == "gallery.pov");
+        CHECK(portableDependencyName(root / "scenes/inc/parts.inc", scene, library) ==
+              "inc/parts.inc");
+        CHECK(portableDependencyName(root / "textures/wood.png", scene, library) ==
+              "../textures/wood.png");
+        CHECK(portableDependencyName("/usr/share/povray-3.7/include/colors.inc", scene, library) ==
+              "<library>/colors.inc");
+    }
+}

@@ -113,4 +113,20 @@ std::vector<fs::path> sceneDependencies(const fs::path& scene,
     return out;
 }
 
+std::string portableDependencyName(const fs::path& file, const fs::path& scene,
+                                   const std::vector<fs::path>& libraryPaths) {
+    const fs::path absolute = fs::absolute(file).lexically_normal();
+    const fs::path sceneDir = fs::absolute(scene).lexically_normal().parent_path();
+    const fs::path inSceneDir = absolute.lexically_relative(sceneDir);
+    if (!inSceneDir.empty() && *inSceneDir.begin() != "..")
+        return inSceneDir.generic_string();
+    for (const fs::path& dir : libraryPaths) {
+        const fs::path inLibrary =
+            absolute.lexically_relative(fs::absolute(dir).lexically_normal());
+        if (!inLibrary.empty() && *inLibrary.begin() != "..")
+            return "<library>/" + inLibrary.generic_string();
+    }
+    return inSceneDir.generic_string();
+}
+
 }  // namespace flypath

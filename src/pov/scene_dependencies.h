@@ -4,6 +4,7 @@
 /// included file re-renders the frames.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace flypath {
@@ -17,5 +18,15 @@ namespace flypath {
 /// appears once, in the order first reached; the result is deterministic.
 std::vector<std::filesystem::path> sceneDependencies(
     const std::filesystem::path& scene, const std::vector<std::filesystem::path>& libraryPaths);
+
+/// The name under which a dependency's content is hashed, independent of
+/// where the scene and POV-Ray are installed: a file under the scene's folder
+/// relative to it (`parts.inc`), else a file in POV-Ray's library path as
+/// `<library>/NAME` (relative to the first of `libraryPaths` that holds it),
+/// else relative to the scene's folder (`../textures/wood.png`). The same scene folder copied to
+/// another mount point gives the same names.
+std::string portableDependencyName(const std::filesystem::path& file,
+                                   const std::filesystem::path& scene,
+                                   const std::vector<std::filesystem::path>& libraryPaths);
 
 }  // namespace flypath

@@ -1,11 +1,14 @@
 #include "render/povray.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
+#include "render/content_hash.h"
 
 namespace flypath {
 
@@ -26,6 +29,23 @@ std::string trim(const std::string& s) {
     return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
 }
 
+std::vector<std::string> splitLines(const std::string& text) {
+    std::vector<std::string> lines;
+    size_t start = 0;
+    while (start < text.size()) {
+        const size_t end = std::min(text.find('\n', start), text.size());
+        lines.push_back(trim(text.substr(start, end - start)));
+        start = end + 1;
+    }
+    return lines;
+}
+
+std::string contentHashOf(const std::string& bytes) {
+    ContentHash hash;
+    hash.addBytes(bytes);
+    return hash.hex();
+}
+
 std::string number(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", value);
@@ -42,20 +62,30 @@ PovrayTool findPovray(const std::string& program) {
                                                "PATH; install it with: " +
                                                kPovrayInstallHint);
     }
-    const fs::path& found = *onPath;
-    std::error_code ec;
-    const fs::path canonical = fs::canonical(found, ec);
     PovrayTool tool;
-    tool.executable = found;
-    tool.identity = (ec ? found : canonical).string();
-    const auto size = fs::file_size(ec ? found : canonical, ec);
-    if (!ec)
-        tool.identity += " size=" + std::to_string(size);
-    const auto mtime = fs::last_write_time(canonical, ec);
-    if (!ec) {
-        tool.identity += " mtime=" + std::to_string(mtime.time_since_epoch().count());
-    }
+    tool.executable = *onPath;
+    tool.identity = povrayVersionLine(tool.executable) + "\ncontent " +
+                    contentHashOf(tryReadWholeFile(tool.executable).value_or(""));
     return tool;
+}
+
+std::string povrayVersionLine(const fs::path& executable) {
+    ChildProcess::Spec spec;
+    spec.argv = {executable.string(), "--version"};
+    spec.captureStderr = true;  // povray 3.7 prints its version on stderr
+    try {
+        ChildProcess child(spec);
+        child.wait();
+        // Only the version line: the rest names the user's home folder
+        // ("cannot open the user configuration file /root/...").
+        for (const std::string& line : splitLines(child.capturedStderr())) {
+            if (line.rfind("POV-Ray ", 0) == 0)
+                return line;
+        }
+    } catch (const Error&) {
+        // Cannot run: the render will say so; the content hash still identifies it.
+    }
+    return "POV-Ray version unknown";
 }
 
 std::vector<fs::path> povrayLibraryPaths() {
@@ -91,7 +121,6 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
         options.emplace_back("-A");
     }
     options.push_back("+K" + number(c.time));
-    options.push_back("+L" + c.includeDir.string());
     return options;
 }
 
@@ -100,6 +129,7 @@ std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
                                      "+O" + c.outputFile.string()};
     for (std::string& option : povrayImageOptions(c))
         args.push_back(std::move(option));
+    args.push_back("+L" + c.includeDir.string());
     args.push_back("+WT" + std::to_string(c.threads));
     return args;
 }

@@ -20,8 +20,11 @@ const EnumNames<RenderQuality>& renderQualityNames();
 /// The povray executable and a string that changes when it does.
 struct PovrayTool {
     std::filesystem::path executable;
-    /// Canonical path, size and modification time of the binary: cheaper than
-    /// `povray --version` (a quarter second here) and changes with any update.
+    /// What identifies the program wherever it is installed: the `POV-Ray
+    /// ...` line of `povray --version` and a hash of the executable's content.
+    /// Its path and modification time are left out, so that the same povray
+    /// at another path (another node, a container) hashes alike. Costs one
+    /// `--version` run per render (0.23 s of wall time here, nearly no CPU).
     std::string identity;
 };
 
@@ -31,6 +34,10 @@ inline constexpr const char* kPovrayInstallHint = "apt-get install povray povray
 /// Finds `program` (a name looked up on PATH, or a path containing '/').
 /// Throws Error(ToolMissing) with the install command when it is not there.
 PovrayTool findPovray(const std::string& program = "povray");
+
+/// The `POV-Ray 3.7.0.10...` line `executable --version` prints on stderr, or
+/// "POV-Ray version unknown" when it prints none or cannot run.
+std::string povrayVersionLine(const std::filesystem::path& executable);
 
 /// POV-Ray's include search path: the `Library_Path` entries of the system
 /// povray.ini (/etc/povray/3.7/povray.ini), or the Debian default folders when
@@ -49,12 +56,16 @@ struct PovrayFrameCommand {
     int threads = 1;  ///< +WT
 };
 
-/// The options that determine the image (everything but file names and the
-/// thread count), in the order they are passed: hashed by the manifest.
+/// The options that determine the image (everything but file names, the
+/// include path and the thread count), in the order they are passed: hashed by
+/// the manifest. The include path (+L) is the scene's folder, a location: the
+/// manifest hashes the files found there by content and relative name
+/// instead, so that the same inputs at another mount point hash alike.
 std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
 
 /// The full argument list after the program name: `-D` (no display), `+I`,
-/// `+O`, `+FN` (PNG), `+W`/`+H`, antialiasing, `+K`, `+L`, `+WT`. Shell-outs stay forbidden by
+/// `+O`, then povrayImageOptions (`+FN` (PNG), `+W`/`+H`, antialiasing,
+/// `+K`), `+L`, `+WT`. Shell-outs stay forbidden by
 /// povray.conf; nothing here loosens it.
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
 

@@ -83,10 +83,12 @@ RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options)
     povray_ = findPovray(options_.povray);
 
     ContentHash hash;
-    hash.addField("flypath-render-1");
+    hash.addField("flypath-render-2");
     hash.addField(povray_.identity);
-    for (const fs::path& file : sceneDependencies(setup_.sceneFile, povrayLibraryPaths())) {
-        hash.addField(file.string());
+    // By content and portable name: the same inputs at another mount point hash alike.
+    const std::vector<fs::path> library = povrayLibraryPaths();
+    for (const fs::path& file : sceneDependencies(setup_.sceneFile, library)) {
+        hash.addField(portableDependencyName(file, setup_.sceneFile, library));
         hash.addField(readWholeFile(file));
     }
     invariantHash_ = hash.hex();

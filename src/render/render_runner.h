@@ -10,11 +10,14 @@
 /// A frame's content hash (FNV-1a 64, render/content_hash.h) covers the
 /// emitted scene text, every file the path's scene reaches that can be
 /// resolved (pov/scene_dependencies.h: the scene, its `#include`s relative to
-/// its folder and POV-Ray's library path, image maps, fonts), the image
-/// options passed to povray (size, antialiasing, clock, include path) and the
-/// povray binary's identity. A rerun renders only frames whose hash changed or
-/// whose PNG is missing or unreadable. The thread count and -j do not change
-/// pixels and are not hashed.
+/// its folder and POV-Ray's library path, image maps, fonts) by content and
+/// by portable name (relative to the scene's folder or the library path:
+/// portableDependencyName), the image options passed to povray (size,
+/// antialiasing, clock) and povray's identity (its version line and content,
+/// PovrayTool). No absolute path goes in: an OUTDIR rendered on one node is
+/// unchanged (`rendered 0`) on another that mounts the same inputs elsewhere. A rerun renders only
+/// frames whose hash changed or whose PNG is missing or unreadable. The thread count and -j do not
+/// change pixels and are not hashed.
 ///
 /// Reuse by other commands: `flypath compare` renders one path under several
 /// orientation modes into one OUTDIR per mode; passing the earlier modes'

@@ -19,7 +19,7 @@
 #               in its log whether it saw that
 # Success copies $FAKE_POVRAY_IMAGE to the +O file.
 # `--version`, as flypath asks to identify povray: answer, render nothing.
-if [ "$1" = --version ]; then echo "POV-Ray 3.7 stand-in (tests/data/render/fake_povray.sh)"; exit 0; fi
+if [ "$1" = --version ]; then echo "POV-Ray 3.7 stand-in (tests/data/render/fake_povray.sh)" >&2; exit 0; fi
 out=""
 scene=""
 for arg in "$@"; do
