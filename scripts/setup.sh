@@ -16,6 +16,8 @@ packages=(
   clang libclang-rt-14-dev
   # rendering and assembly
   povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
+  # render farms (tests/slurm_test.sh starts a single-node cluster: scripts/slurm_cluster.sh)
+  slurm-wlm munge
 )
 
 missing=()

@@ -84,6 +84,45 @@ portable-hashes)
     --povray "$out/bin/povray-copy" >"$out/3.txt" 2>&1 || fail "third render exited $?"
   expect_last "$out/3.txt" "rendered 10, skipped 0, failed 0"
   ;;
+status)
+  # `flypath status` of a farm OUTDIR: frames done, missing and stale, per
+  # chunk; exit 0 only when complete.
+  need_povray
+  "$flypath" farm slurm "$out/tiny.yaml" -o "$out/o" --chunk-size 4 >"$out/farm.txt" 2>&1 \
+    || fail "farm slurm exited $? ($(cat "$out/farm.txt"))"
+  grep -q "10 frames in 3 chunks of 4" "$out/farm.txt" || fail "farm: $(cat "$out/farm.txt")"
+  for f in render.yaml render.sbatch assemble.sbatch submit.sh resubmit.sh; do
+    [ -f "$out/o/farm/$f" ] || fail "no farm/$f"
+  done
+  grep -q '^#SBATCH --array=0-2$' "$out/o/farm/render.sbatch" || fail "render.sbatch: no array 0-2"
+  for k in 0 2; do
+    "$flypath" render "$out/tiny.yaml" -o "$out/o" --chunk-size 4 --chunk-index $k >/dev/null 2>&1 \
+      || fail "chunk $k exited $?"
+  done
+  "$flypath" status "$out/o" >"$out/1.txt" 2>&1
+  [ $? -eq 1 ] || fail "status of an incomplete OUTDIR did not exit 1 ($(cat "$out/1.txt"))"
+  grep -q "6 of 10 frames done, 4 missing, 0 stale" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  grep -qx "chunk 1 (frames 4 to 7) incomplete: 4-7" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 1 ] || fail "--incomplete-chunks is not 1"
+  # An edited include makes the rendered frames stale.
+  echo "// edited" >>"$out/tiny_parts.inc"
+  "$flypath" status "$out/o" --json >"$out/2.json" 2>&1
+  [ $? -eq 1 ] || fail "status --json did not exit 1"
+  grep -q '"stale_frames": \[0, 1, 2, 3, 8, 9\]' "$out/2.json" || fail "json: $(cat "$out/2.json")"
+  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0,1,2 ] || fail "not every chunk incomplete"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >/dev/null 2>&1 || fail "full render exited $?"
+  "$flypath" status "$out/o" >"$out/3.txt" 2>&1 || fail "status of a complete OUTDIR exited $? ($(cat "$out/3.txt"))"
+  grep -q "10 of 10 frames done, 0 missing, 0 stale" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
+  grep -q "chunks of 4: 3 of 3 complete" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
+  # An OUTDIR farm did not make needs its path file.
+  "$flypath" render "$out/tiny.yaml" -o "$out/plain" --frames 0-4 --no-assemble >/dev/null 2>&1 || fail "render exited $?"
+  "$flypath" status "$out/plain" >"$out/4.txt" 2>&1
+  [ $? -eq 2 ] || fail "status without a path file did not exit 2"
+  grep -q "give the path file it renders with --path" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
+  "$flypath" status "$out/plain" --path "$out/tiny.yaml" >"$out/5.txt" 2>&1
+  [ $? -eq 1 ] || fail "status --path of a half-rendered OUTDIR did not exit 1"
+  grep -qx "missing: 5-9" "$out/5.txt" || fail "status: $(cat "$out/5.txt")"
+  ;;
 *)
   fail "unknown case '$case_name'"
   ;;

@@ -70,5 +70,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run);
 void addEmitCommand(CLI::App& app, CommandRunner& run);
 void addAssembleCommand(CLI::App& app, CommandRunner& run);
 void addCompareCommand(CLI::App& app, CommandRunner& run);
+void addStatusCommand(CLI::App& app, CommandRunner& run);
+void addFarmCommand(CLI::App& app, CommandRunner& run);
 
 }  // namespace flypath::cli

@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
     flypath::cli::addEmitCommand(app, run);
     flypath::cli::addAssembleCommand(app, run);
     flypath::cli::addCompareCommand(app, run);
+    flypath::cli::addStatusCommand(app, run);
+    flypath::cli::addFarmCommand(app, run);
 
     try {
         app.parse(argc, argv);

@@ -4,7 +4,7 @@
 # CLI and `render` reach them through (image_module.h).
 target_sources(flypath_core PRIVATE
     sample_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp
-    image_module_loader.cpp)
+    image_module_loader.cpp shell_words.cpp farm_settings.cpp status_command.cpp farm_command.cpp)
 target_sources(flypath_images PRIVATE assemble_command.cpp compare_command.cpp image_module_entry.cpp)
 # Where the loader looks for libflypath_images.so, relative to the executable's
 # folder: the same in the build tree and the installed tree (top CMakeLists.txt).

@@ -4,6 +4,7 @@
 #include <system_error>
 
 #include "commands/render_command.h"
+#include "commands/shell_words.h"
 #include "core/atomic_file.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
@@ -14,28 +15,6 @@
 namespace flypath {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// Single quotes keep every character literal in sh; a quote itself is '\''.
-std::string shellQuote(const std::string& word) {
-    const bool plain = !word.empty() && word.find_first_not_of(
-                                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                            "0123456789+-_./=:,") == std::string::npos;
-    if (plain)
-        return word;
-    std::string quoted = "'";
-    for (const char c : word) {
-        if (c == '\'') {
-            quoted += "'\\''";
-        } else {
-            quoted += c;
-        }
-    }
-    return quoted + "'";
-}
-
-}  // namespace
 
 std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
                          const std::vector<FrameJob>& jobs, const std::string& povray) {

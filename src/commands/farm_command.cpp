@@ -1,0 +1,226 @@
+#include "commands/farm_command.h"
+
+#include <cstdio>
+#include <ostream>
+#include <system_error>
+
+#include "commands/render_command.h"
+#include "commands/shell_words.h"
+#include "core/atomic_file.h"
+#include "core/child_process.h"
+#include "core/error.h"
+#include "render/frame_spec.h"
+#include "render/render_options.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return text;
+}
+
+/// A value that goes into an `#SBATCH` line as is: Slurm does not unquote
+/// those lines as sh would, so spaces and quotes are refused.
+void requireSbatchWord(const std::string& flag, const std::string& value) {
+    if (value.find_first_of(" \t\n'\"\\$`") != std::string::npos) {
+        throw Error(ExitCode::BadInput, flag + " '" + value + "' holds a space, quote or '$'");
+    }
+}
+
+void writeScript(const fs::path& file, const std::string& text) {
+    writeFileAtomically(file, text);
+    std::error_code ec;
+    fs::permissions(file, fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                    fs::perm_options::add, ec);
+    if (ec)
+        throw Error(ExitCode::IoError, "cannot make '" + file.string() + "' executable");
+}
+
+/// `flypath render`'s arguments for one task, after the chunk options.
+std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir) {
+    const FarmSettings& s = o.settings;
+    std::string args = shellQuote(s.pathFile.string()) + " -o " + shellQuote(outDir.string()) +
+                       " --chunk-size " + std::to_string(s.chunkSize) +
+                       " --no-assemble --progress lines";
+    if (s.orientation)
+        args += " --orientation " + std::string(orientationModeNames().nameOf(*s.orientation));
+    if (!s.frames.empty())
+        args += " --frames " + shellQuote(s.frames);
+    if (!s.size.empty())
+        args += " --size " + shellQuote(s.size);
+    args += " --quality " + std::string(renderQualityNames().nameOf(s.quality));
+    args += " --threads " + std::to_string(o.threadsPerProcess);
+    args += " --timeout " + number(o.frameTimeoutSeconds);
+    args += " --povray " + shellQuote(s.povray);
+    return args;
+}
+
+std::string renderSbatch(const FarmCommandOptions& o, const fs::path& outDir, int chunks) {
+    std::string text =
+        "#!/bin/bash\n"
+        "# Written by flypath farm slurm: one array task per chunk of " +
+        std::to_string(o.settings.chunkSize) +
+        " frames. Task K renders the K-th chunk (--chunk-index defaults to\n"
+        "# SLURM_ARRAY_TASK_ID). submit.sh and resubmit.sh submit it from OUTDIR, so that the\n"
+        "# logs go to OUTDIR/farm/logs/render-JOB_TASK.log.\n"
+        "#SBATCH --job-name=flypath-render\n"
+        "#SBATCH --array=0-" +
+        std::to_string(chunks - 1) + (o.maxRunning ? "%" + std::to_string(*o.maxRunning) : "") +
+        "\n"
+        "#SBATCH --requeue\n"
+        "#SBATCH --output=farm/logs/render-%A_%a.log\n";
+    if (o.cpusPerTask)
+        text += "#SBATCH --cpus-per-task=" + std::to_string(*o.cpusPerTask) + "\n";
+    if (!o.partition.empty())
+        text += "#SBATCH --partition=" + o.partition + "\n";
+    if (!o.time.empty())
+        text += "#SBATCH --time=" + o.time + "\n";
+    text +=
+        "set -u\n"
+        "# -j from the CPUs Slurm gave the task: " +
+        std::to_string(kDefaultProcessesPerCore) +
+        " povray processes per CPU, as flypath render does per core.\n"
+        "cpus=${SLURM_CPUS_PER_TASK:-1}\n"
+        "exec " +
+        shellQuote(o.flypath.string()) + " render " + renderArguments(o, outDir) +
+        " -j \"$((cpus * " + std::to_string(kDefaultProcessesPerCore) + "))\"\n";
+    return text;
+}
+
+std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, double fps,
+                           double startTime) {
+    const std::string flypath = shellQuote(o.flypath.string());
+    const std::string dir = shellQuote(outDir.string());
+    std::string text =
+        "#!/bin/bash\n"
+        "# Written by flypath farm slurm: once every frame is done, the GIF, MP4 and contact\n"
+        "# sheet at the path's fps. submit.sh runs it after the render array (afterok).\n"
+        "#SBATCH --job-name=flypath-assemble\n"
+        "#SBATCH --output=farm/logs/assemble-%j.log\n";
+    if (!o.partition.empty())
+        text += "#SBATCH --partition=" + o.partition + "\n";
+    text += "set -u\n" + flypath + " status " + dir +
+            " || { echo \"flypath farm: not every frame is done (above); not assembling\" >&2; "
+            "exit 1; }\n"
+            "exec " +
+            flypath + " assemble " + dir + " --fps " + number(fps) + " --start-time " +
+            number(startTime) + "\n";
+    return text;
+}
+
+constexpr const char* kScriptStart =
+    "set -eu\n"
+    "cd \"$(dirname \"$0\")/..\"  # OUTDIR: the sbatch files name their logs relative to it\n"
+    "# sbatch --parsable prints JOBID or JOBID;CLUSTER\n"
+    "jobid() { id=$(sbatch --parsable \"$@\") || exit 1; echo \"${id%%;*}\"; }\n";
+
+std::string submitScript(int chunks) {
+    return std::string(
+               "#!/bin/sh\n"
+               "# Written by flypath farm slurm: submits the render array (chunks 0-") +
+           std::to_string(chunks - 1) +
+           "), then assemble.sbatch, which runs only\n"
+           "# once every render task has succeeded (afterok). Prints the job ids, also kept in\n"
+           "# farm/render.jobid and farm/assemble.jobid.\n" +
+           kScriptStart +
+           "render=$(jobid farm/render.sbatch)\n"
+           "assemble=$(jobid --dependency=afterok:\"$render\" farm/assemble.sbatch)\n"
+           "echo \"$render\" > farm/render.jobid\n"
+           "echo \"$assemble\" > farm/assemble.jobid\n"
+           "echo \"render job $render\"\n"
+           "echo \"assemble job $assemble\"\n";
+}
+
+std::string resubmitScript(const FarmCommandOptions& o, const fs::path& outDir) {
+    return std::string(
+               "#!/bin/sh\n"
+               "# Written by flypath farm slurm: after a failed task, renders only the chunks\n"
+               "# `flypath status` finds incomplete, then a new assemble job after them (an\n"
+               "# afterok dependency never fires once a task has failed, so the old assemble\n"
+               "# job is cancelled). Prints the job ids, as submit.sh does.\n") +
+           kScriptStart + "set +e\nchunks=$(" + shellQuote(o.flypath.string()) + " status " +
+           shellQuote(outDir.string()) +
+           " --incomplete-chunks)\n"
+           "status=$?\n"
+           "set -e\n"
+           "[ \"$status\" -le 1 ] || { echo \"resubmit: flypath status failed ($status)\" >&2; "
+           "exit \"$status\"; }\n"
+           "if [ -s farm/assemble.jobid ]; then scancel \"$(cat farm/assemble.jobid)\" || true; "
+           "fi\n"
+           "if [ -n \"$chunks\" ]; then\n"
+           "  render=$(jobid --array=\"$chunks" +
+           (o.maxRunning ? "%" + std::to_string(*o.maxRunning) : std::string()) +
+           "\" farm/render.sbatch)\n"
+           "  echo \"$render\" > farm/render.jobid\n"
+           "  echo \"render job $render (chunks $chunks)\"\n"
+           "  assemble=$(jobid --dependency=afterok:\"$render\" farm/assemble.sbatch)\n"
+           "else\n"
+           "  echo \"every chunk is complete\"\n"
+           "  assemble=$(jobid farm/assemble.sbatch)\n"
+           "fi\n"
+           "echo \"$assemble\" > farm/assemble.jobid\n"
+           "echo \"assemble job $assemble\"\n";
+}
+
+}  // namespace
+
+int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostream& err) {
+    if (!options.partition.empty())
+        requireSbatchWord("--partition", options.partition);
+    if (!options.time.empty())
+        requireSbatchWord("--time", options.time);
+    FarmCommandOptions o = options;
+    o.settings.pathFile = fs::absolute(o.settings.pathFile).lexically_normal();
+    if (o.settings.povray.find('/') != std::string::npos)  // a path, not a name on PATH
+        o.settings.povray = fs::absolute(o.settings.povray).lexically_normal().string();
+    RenderOptions render;
+    render.quality = o.settings.quality;
+    const PreparedFrames prepared =
+        prepareFrames(o.settings.pathFile, o.outDir, o.settings.orientation, o.settings.frames,
+                      o.settings.size, render, err);
+    renderSetup(prepared.path, prepared.render);  // a path without a scene is refused here
+    const fs::path outDir = fs::absolute(prepared.outDir).lexically_normal();
+    const std::size_t selected =
+        prepared.render.frames.empty() ? prepared.poses.size() : prepared.render.frames.size();
+    const int chunks = chunkCount(selected, o.settings.chunkSize);
+
+    const fs::path dir = farmDir(outDir);
+    std::error_code ec;
+    fs::create_directories(dir / "logs", ec);
+    if (ec) {
+        throw Error(ExitCode::IoError,
+                    "cannot create '" + (dir / "logs").string() + "': " + ec.message());
+    }
+    writeFarmSettings(outDir, o.settings);
+    writeScript(dir / "render.sbatch", renderSbatch(o, outDir, chunks));
+    writeScript(dir / "assemble.sbatch",
+                assembleSbatch(o, outDir, prepared.path.fps, prepared.path.keys.front().time));
+    writeScript(dir / "submit.sh", submitScript(chunks));
+    writeScript(dir / "resubmit.sh", resubmitScript(o, outDir));
+    out << "wrote " << dir.string() << ": " << selected << " frames in " << chunks
+        << (chunks == 1 ? " chunk" : " chunks") << " of " << o.settings.chunkSize
+        << " (render.sbatch, assemble.sbatch, submit.sh, resubmit.sh)\n";
+    if (!o.submit)
+        return 0;
+
+    ChildProcess::Spec spec;
+    spec.argv = {"/bin/sh", (dir / "submit.sh").string()};
+    spec.outputFile = dir / "submit.log";
+    ChildProcess submit(spec);
+    submit.wait();
+    const std::string log = tryReadWholeFile(spec.outputFile).value_or("");
+    out << log;
+    if (!submit.status().ok()) {
+        err << "flypath: submit.sh " << submit.status().describe()
+            << " (its output: " << spec.outputFile.string() << ")\n";
+        return static_cast<int>(ExitCode::IoError);
+    }
+    return 0;
+}
+
+}  // namespace flypath

@@ -1,0 +1,80 @@
+#include "commands/farm_settings.h"
+
+#include <system_error>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+fs::path farmDir(const fs::path& outDir) {
+    return outDir / "farm";
+}
+
+fs::path farmSettingsFile(const fs::path& outDir) {
+    return farmDir(outDir) / "render.yaml";
+}
+
+void writeFarmSettings(const fs::path& outDir, const FarmSettings& settings) {
+    YAML::Emitter yaml;
+    yaml << YAML::Comment("Written by flypath farm: what this OUTDIR renders (flypath status)");
+    yaml << YAML::BeginMap;
+    yaml << YAML::Key << "flypath_farm" << YAML::Value << 1;
+    yaml << YAML::Key << "path" << YAML::Value << YAML::DoubleQuoted << settings.pathFile.string();
+    if (settings.orientation) {
+        yaml << YAML::Key << "orientation" << YAML::Value
+             << std::string(orientationModeNames().nameOf(*settings.orientation));
+    }
+    yaml << YAML::Key << "frames" << YAML::Value << YAML::DoubleQuoted << settings.frames;
+    yaml << YAML::Key << "size" << YAML::Value << YAML::DoubleQuoted << settings.size;
+    yaml << YAML::Key << "quality" << YAML::Value
+         << std::string(renderQualityNames().nameOf(settings.quality));
+    yaml << YAML::Key << "povray" << YAML::Value << YAML::DoubleQuoted << settings.povray;
+    yaml << YAML::Key << "chunk_size" << YAML::Value << settings.chunkSize;
+    yaml << YAML::EndMap;
+    writeFileAtomically(farmSettingsFile(outDir), std::string(yaml.c_str()) + "\n");
+}
+
+std::optional<FarmSettings> readFarmSettings(const fs::path& outDir) {
+    const fs::path file = farmSettingsFile(outDir);
+    std::error_code ec;
+    if (!fs::exists(file, ec))
+        return std::nullopt;
+    const std::string what = "'" + file.string() + "' is not a flypath farm settings file";
+    try {
+        const YAML::Node root = YAML::Load(readWholeFile(file));
+        if (!root.IsMap() || !root["flypath_farm"] || root["flypath_farm"].as<int>() != 1 ||
+            !root["path"]) {
+            throw Error(ExitCode::IoError, what);
+        }
+        FarmSettings settings;
+        settings.pathFile = root["path"].as<std::string>();
+        if (root["orientation"]) {
+            settings.orientation =
+                orientationModeNames().parse(root["orientation"].as<std::string>());
+            if (!settings.orientation)
+                throw Error(ExitCode::IoError, what + ": unknown orientation");
+        }
+        settings.frames = root["frames"] ? root["frames"].as<std::string>() : "";
+        settings.size = root["size"] ? root["size"].as<std::string>() : "";
+        if (root["quality"]) {
+            const auto quality = renderQualityNames().parse(root["quality"].as<std::string>());
+            if (!quality)
+                throw Error(ExitCode::IoError, what + ": unknown quality");
+            settings.quality = *quality;
+        }
+        settings.povray = root["povray"] ? root["povray"].as<std::string>() : "povray";
+        settings.chunkSize = root["chunk_size"] ? root["chunk_size"].as<int>() : 1;
+        if (settings.chunkSize < 1)
+            throw Error(ExitCode::IoError, what + ": chunk_size must be 1 or more");
+        return settings;
+    } catch (const YAML::Exception& e) {
+        throw Error(ExitCode::IoError, what + ": " + e.what());
+    }
+}
+
+}  // namespace flypath
