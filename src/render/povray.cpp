@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/atomic_file.h"
@@ -129,9 +130,24 @@ std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
                                      "+O" + c.outputFile.string()};
     for (std::string& option : povrayImageOptions(c))
         args.push_back(std::move(option));
-    args.push_back("+L" + c.includeDir.string());
+    args.push_back(c.libraryIni.empty() ? "+L" + c.includeDir.string() : c.libraryIni.string());
     args.push_back("+WT" + std::to_string(c.threads));
     return args;
+}
+
+bool povrayIniCanName(const fs::path& folder) {
+    const std::string& name = folder.native();
+    return std::all_of(name.begin(), name.end(),
+                       [](char c) { return c >= 0x20 && c < 0x7f && c != '"'; });
+}
+
+std::string povrayLibraryIniText(const fs::path& folder) {
+    if (!povrayIniCanName(folder))
+        throw std::logic_error("povrayLibraryIniText: an INI file cannot name '" + folder.string() +
+                               "'");
+    return "; Written by flypath for the povray processes of one run.\n"
+           "Library_Path=\"" +
+           folder.string() + "\"\n";
 }
 
 bool isHiddenPovrayWarning(const std::string& line) {
