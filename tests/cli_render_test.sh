@@ -88,7 +88,7 @@ emit)
   "$flypath" emit "$out/tiny.yaml" -o "$out/e" --frames 0-1 >"$out/1.txt" 2>&1 || fail "emit exited $?"
   [ -f "$out/e/pov/frame_0001.pov" ] || fail "no scene file"
   [ -x "$out/e/render.sh" ] || fail "render.sh is not executable"
-  [ "$(grep -c -- ' -D ' "$out/e/render.sh")" -eq 2 ] || fail "render.sh has not one povray line per frame"
+  [ "$(grep -c -- '^    [01]) clock=' "$out/e/render.sh")" -eq 2 ] || fail "render.sh has not one clock per frame"
   "$out/e/render.sh" || fail "render.sh exited $?"
   [ -f "$out/e/frames/frame_0001.png" ] || fail "render.sh wrote no frame"
   ;;

@@ -123,6 +123,73 @@ status)
   [ $? -eq 1 ] || fail "status --path of a half-rendered OUTDIR did not exit 1"
   grep -qx "missing: 5-9" "$out/5.txt" || fail "status: $(cat "$out/5.txt")"
   ;;
+bundle)
+  # emit --bundle in a folder named with a space, a quote and $( ; moved to
+  # another such folder with the original scene gone, its render.sh renders a
+  # frame spec in parallel, skips finished frames, and needs only povray: the
+  # wrapper hides POV-Ray's own include folder, so colors.inc comes from the
+  # bundle. Frames equal flypath render's.
+  need_povray
+  command -v ffmpeg >/dev/null || skip "ffmpeg is not installed (the pixel comparison)"
+  src="$out/my scenes/it's \$(here)"
+  mkdir -p "$src"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$src/"
+  "$flypath" emit "$src/tiny.yaml" -o "$src/b" --bundle --frames 0-5 >"$out/1.txt" 2>&1 \
+    || fail "emit --bundle exited $? ($(cat "$out/1.txt"))"
+  grep -q "copied 3 scene files" "$out/1.txt" || fail "emit: $(cat "$out/1.txt")"
+  # A second emit into the same folder leaves no scene of the first's frames.
+  "$flypath" emit "$src/tiny.yaml" -o "$src/b" --bundle --frames 0-3 >"$out/2.txt" 2>&1 \
+    || fail "second emit exited $?"
+  grep -q "removed 2 scenes of frames no longer emitted" "$out/2.txt" || fail "emit: $(cat "$out/2.txt")"
+  [ "$(ls "$src/b/pov")" = "$(printf 'frame_0000.pov\nframe_0001.pov\nframe_0002.pov\nframe_0003.pov')" ] \
+    || fail "pov/ holds $(ls "$src/b/pov" | tr '\n' ' ')"
+  "$flypath" render "$src/tiny.yaml" -o "$out/ref" --frames 0-3 --no-assemble >/dev/null 2>&1 \
+    || fail "reference render exited $?"
+  dest="$out/elsewhere/a 'b' \$(c)"
+  mkdir -p "$out/elsewhere"
+  mv "$src/b" "$dest"
+  rm -rf "$out/my scenes"
+  povray_only=$out/povray-without-includes
+  mkdir -p "$out/empty"
+  if unshare -m true 2>/dev/null; then
+    cat >"$povray_only" <<WRAPPER
+#!/bin/sh
+exec unshare -m sh -c 'mount --bind "\$0" /usr/share/povray-3.7/include && exec povray "\$@"' '$out/empty' "\$@"
+WRAPPER
+  else
+    echo "note: unshare -m is not permitted: POV-Ray's own include folder stays visible"
+    printf '#!/bin/sh\nexec povray "$@"\n' >"$povray_only"
+  fi
+  chmod +x "$povray_only"
+  (cd / && POVRAY=$povray_only "$dest/render.sh" -j 4 0-1) >"$out/3.txt" 2>&1 \
+    || fail "render.sh 0-1 exited $? ($(cat "$out/3.txt"))"
+  expect_last "$out/3.txt" "rendered 2, skipped 0, failed 0"
+  (cd / && POVRAY=$povray_only "$dest/render.sh") >"$out/4.txt" 2>&1 || fail "render.sh exited $?"
+  expect_last "$out/4.txt" "rendered 2, skipped 2, failed 0"
+  ls "$dest/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$dest/frames")"
+  pixels() { ffmpeg -loglevel error -i "$1/frames/frame_%04d.png" -f framemd5 - | grep -v '^#software'; }
+  pixels "$out/ref" >"$out/ref.md5" && pixels "$dest" >"$out/bundle.md5" || fail "ffmpeg could not read the frames"
+  diff "$out/ref.md5" "$out/bundle.md5" >/dev/null || fail "the bundle's frames differ from flypath render's"
+  # Bad specs and failures.
+  "$dest/render.sh" 2-9 >"$out/5.txt" 2>&1
+  [ $? -eq 2 ] || fail "render.sh 2-9 (frames not emitted) did not exit 2"
+  grep -q "frame 4 was not emitted" "$out/5.txt" || fail "render.sh: $(cat "$out/5.txt")"
+  "$dest/render.sh" 1-x >/dev/null 2>&1
+  [ $? -eq 2 ] || fail "render.sh 1-x did not exit 2"
+  rm "$dest/frames/frame_0003.png"
+  POVRAY=/bin/false "$dest/render.sh" >"$out/6.txt" 2>&1
+  [ $? -eq 3 ] || fail "a failing povray did not make render.sh exit 3"
+  expect_last "$out/6.txt" "rendered 0, skipped 3, failed 1"
+  grep -q "frame_0003 failed (logs/frame_0003.log)" "$out/6.txt" || fail "render.sh: $(cat "$out/6.txt")"
+  [ -e "$dest/frames/frame_0003.png" ] && fail "a failed frame was put in place"
+  ls "$dest/frames" | grep -q '\.tmp-' && fail "a failed frame left its temporary"
+  # Without --bundle, render.sh reaches the scene's folder, whatever its name.
+  mkdir -p "$src"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$src/"
+  "$flypath" emit "$src/tiny.yaml" -o "$src/e" --frames 0-1 >/dev/null 2>&1 || fail "emit exited $?"
+  "$src/e/render.sh" >"$out/7.txt" 2>&1 || fail "render.sh of a plain emit exited $? ($(cat "$out/7.txt"))"
+  expect_last "$out/7.txt" "rendered 2, skipped 0, failed 0"
+  ;;
 *)
   fail "unknown case '$case_name'"
   ;;

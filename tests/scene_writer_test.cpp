@@ -163,7 +163,8 @@ TEST_CASE("scene dependencies follow #include through the scene folder and libra
 }
 
 TEST_CASE("dependencies are hashed under names that do not depend on the mount point", "[pov]") {
-    const std::vector<std::filesystem::path> library = {"/usr/share/povray-3.7/include"};
+    const std::vector<std::filesystem::path> library = {"/usr/share/povray-3.7",
+                                                        "/usr/share/povray-3.7/include"};
     for (const std::filesystem::path& root :
          {std::filesystem::path("/mnt/a/job"), std::filesystem::path("/scratch/b c/job")}) {
         INFO(root);

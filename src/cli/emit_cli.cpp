@@ -10,7 +10,8 @@ namespace flypath::cli {
 void addEmitCommand(CLI::App& app, CommandRunner& run) {
     CLI::App* cmd = app.add_subcommand(
         "emit",
-        "Write the per-frame POV-Ray scenes and a render.sh, to render elsewhere.\n"
+        "Write the per-frame POV-Ray scenes and a render.sh (parallel, resumable, takes a frame "
+        "spec), to render elsewhere.\n"
         "Example: flypath emit paths/flythrough.yaml -o out/flythrough && "
         "out/flythrough/render.sh");
     auto options = std::make_shared<EmitCommandOptions>();
@@ -30,6 +31,9 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
+    cmd->add_flag("--bundle", options->bundle,
+                  "Copy the scene and every file it reaches into OUTDIR (scene/, library/), so "
+                  "that OUTDIR renders on any machine with povray");
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 

@@ -19,16 +19,31 @@ struct EmitCommandOptions {
     std::string frames;    ///< `--frames` spec; empty: all
     std::string size;      ///< `--size WxH`; empty: the path's
     RenderOptions render;  ///< quality and threads go into render.sh
+    /// `--bundle`: copy the scene and every file it reaches into OUTDIR, so
+    /// that OUTDIR renders anywhere povray is installed.
+    bool bundle = false;
 };
 
-/// The text of render.sh for `jobs` (one povray command per frame, run from
-/// the script's folder; exits non-zero if any frame failed).
-std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
-                         const std::vector<FrameJob>& jobs, const std::string& povray);
+/// Where `--bundle` puts the scene's folder (the scene and the files it
+/// reaches, by their names relative to it) and the files it reaches through
+/// POV-Ray's library path, relative to OUTDIR.
+inline constexpr const char* kBundleSceneDir = "scene";
+inline constexpr const char* kBundleLibraryDir = "library";
 
-/// Writes OUTDIR/pov/frame_NNNN.pov for each frame and an executable
-/// OUTDIR/render.sh; prints what it wrote. Returns 0; throws Error on bad
-/// input (2) or I/O trouble (5).
+/// The text of render.sh for `jobs`: a POSIX sh script run from its folder
+/// that takes a frame spec, skips frames already in frames/, runs povray
+/// processes in parallel (xargs -P), writes each frame under a temporary name
+/// renamed once povray exits 0, ends with `rendered N, skipped M, failed K`
+/// and exits 3 when a frame failed. `library` is how povray finds the scene
+/// (`+Lscene +Llibrary` in a bundle, else an INI file), plain words only.
+std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
+                         const std::vector<FrameJob>& jobs, const std::string& povray,
+                         const std::string& library);
+
+/// Writes OUTDIR/pov/frame_NNNN.pov for each frame (removing other frames'
+/// scenes an earlier emit left), the scene's copy with `bundle`, and an
+/// executable OUTDIR/render.sh; prints what it wrote. Returns 0; throws Error
+/// on bad input (2) or I/O trouble (5).
 int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace flypath

@@ -120,12 +120,20 @@ std::string portableDependencyName(const fs::path& file, const fs::path& scene,
     const fs::path inSceneDir = absolute.lexically_relative(sceneDir);
     if (!inSceneDir.empty() && *inSceneDir.begin() != "..")
         return inSceneDir.generic_string();
+    // The deepest library folder holding it: the name an `#include` finds it by
+    // (`colors.inc` in .../include, not `include/colors.inc` in its parent).
+    std::string shortest;
     for (const fs::path& dir : libraryPaths) {
         const fs::path inLibrary =
             absolute.lexically_relative(fs::absolute(dir).lexically_normal());
-        if (!inLibrary.empty() && *inLibrary.begin() != "..")
-            return "<library>/" + inLibrary.generic_string();
+        if (inLibrary.empty() || *inLibrary.begin() == "..")
+            continue;
+        const std::string name = inLibrary.generic_string();
+        if (shortest.empty() || name.size() < shortest.size())
+            shortest = name;
     }
+    if (!shortest.empty())
+        return "<library>/" + shortest;
     return inSceneDir.generic_string();
 }
 

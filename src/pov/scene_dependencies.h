@@ -22,7 +22,7 @@ std::vector<std::filesystem::path> sceneDependencies(
 /// The name under which a dependency's content is hashed, independent of
 /// where the scene and POV-Ray are installed: a file under the scene's folder
 /// relative to it (`parts.inc`), else a file in POV-Ray's library path as
-/// `<library>/NAME` (relative to the first of `libraryPaths` that holds it),
+/// `<library>/NAME` (relative to the deepest of `libraryPaths` holding it),
 /// else relative to the scene's folder (`../textures/wood.png`). The same scene folder copied to
 /// another mount point gives the same names.
 std::string portableDependencyName(const std::filesystem::path& file,
