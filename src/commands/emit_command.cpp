@@ -1,6 +1,5 @@
 #include "commands/emit_command.h"
 
-#include <cstdio>
 #include <ostream>
 #include <set>
 #include <system_error>
@@ -8,6 +7,7 @@
 #include "commands/render_command.h"
 #include "commands/shell_words.h"
 #include "core/atomic_file.h"
+#include "core/exact_number.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "pov/scene_dependencies.h"
@@ -20,12 +20,6 @@ namespace flypath {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    return text;
-}
 
 // The script's fixed part: options, the frame spec, skipping, the parallel
 // run through xargs (each frame a `--one` call of the script itself), the
@@ -147,7 +141,8 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
     script += "library=" + shellQuote(library) + "\n";
     script += "# POV-Ray's clock for each frame.\nclock_of() {\n  case $1 in\n";
     for (const FrameJob& job : jobs)
-        script += "    " + std::to_string(job.frame) + ") clock=" + number(job.time) + " ;;\n";
+        script += "    " + std::to_string(job.frame) +
+                  ") clock=" + exactNumber(job.time, "render.sh") + " ;;\n";
     script += "    *) clock=0 ;;\n  esac\n}\n";
     return script + kScriptBody;
 }

@@ -1,6 +1,5 @@
 #include "commands/farm_command.h"
 
-#include <cstdio>
 #include <ostream>
 #include <system_error>
 
@@ -9,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
+#include "core/exact_number.h"
 #include "render/frame_spec.h"
 #include "render/render_options.h"
 
@@ -17,12 +17,6 @@ namespace flypath {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.17g", value);
-    return text;
-}
 
 /// A value that goes into an `#SBATCH` line as is: Slurm does not unquote
 /// those lines as sh would, so spaces and quotes are refused.
@@ -55,7 +49,7 @@ std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir)
         args += " --size " + shellQuote(s.size);
     args += " --quality " + std::string(renderQualityNames().nameOf(s.quality));
     args += " --threads " + std::to_string(o.threadsPerProcess);
-    args += " --timeout " + number(o.frameTimeoutSeconds);
+    args += " --timeout " + exactNumber(o.frameTimeoutSeconds, "a Slurm script");
     args += " --povray " + shellQuote(s.povray);
     return args;
 }
@@ -108,8 +102,8 @@ std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, 
             " || { echo \"flypath farm: not every frame is done (above); not assembling\" >&2; "
             "exit 1; }\n"
             "exec " +
-            flypath + " assemble " + dir + " --fps " + number(fps) + " --start-time " +
-            number(startTime) + "\n";
+            flypath + " assemble " + dir + " --fps " + exactNumber(fps, "a Slurm script") +
+            " --start-time " + exactNumber(startTime, "a Slurm script") + "\n";
     return text;
 }
 
