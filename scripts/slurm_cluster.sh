@@ -55,6 +55,9 @@ done
 [ "$(id -u)" -eq 0 ] || { echo "$0: must run as root (slurmd)" >&2; exit 1; }
 
 port=${FLYPATH_SLURM_PORT:-6817}
+# Daemons an earlier start in DIR left running (a test killed on the spot)
+# hold the ports: stop them by their pid files before those are removed.
+[ -d "$dir" ] && stop_all
 rm -rf "$dir"
 mkdir -p "$dir/munge" "$dir/ctld" "$dir/spool" "$dir/logs"
 dir=$(cd "$dir" && pwd)

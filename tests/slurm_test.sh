@@ -29,6 +29,7 @@ mkdir -p "$out/job" "$out/bin"
 cluster=$out/cluster
 cleanup() { "$source_dir/scripts/slurm_cluster.sh" stop "$cluster"; }
 trap cleanup EXIT
+trap 'exit 143' TERM INT  # a ctest timeout: still stop the daemons (EXIT trap)
 FLYPATH_SLURM_PORT=${FLYPATH_SLURM_PORT:-16817} \
   "$source_dir/scripts/slurm_cluster.sh" start "$cluster" >"$out/cluster.txt" 2>&1
 status=$?

@@ -1,5 +1,7 @@
 #include "commands/status_command.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <ostream>
 #include <system_error>
 
