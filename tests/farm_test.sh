@@ -190,6 +190,24 @@ WRAPPER
   "$src/e/render.sh" >"$out/7.txt" 2>&1 || fail "render.sh of a plain emit exited $? ($(cat "$out/7.txt"))"
   expect_last "$out/7.txt" "rendered 2, skipped 0, failed 0"
   ;;
+lock-free)
+  # --lock-free-manifest: two runs at once on one OUTDIR, each recording its
+  # frames in its own fragment, no flock; status and a later run merge them.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 0-4 --no-assemble --lock-free-manifest \
+    >"$out/a.txt" 2>&1 &
+  a=$!
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 5-9 --no-assemble --lock-free-manifest \
+    >"$out/b.txt" 2>&1 || fail "run B exited $?"
+  wait "$a" || fail "run A exited $?"
+  [ -e "$out/o/manifest.json" ] && fail "a lock-free run wrote manifest.json"
+  [ -e "$out/o/.lock" ] && fail "a lock-free run took the lock"
+  [ "$(ls "$out/o/manifest.d" | grep -c '\.json$')" -eq 2 ] || fail "fragments: $(ls "$out/o/manifest.d")"
+  "$flypath" status "$out/o" --path "$out/tiny.yaml" >"$out/s.txt" 2>&1 || fail "status: $(cat "$out/s.txt")"
+  grep -q "10 of 10 frames done" "$out/s.txt" || fail "status: $(cat "$out/s.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >"$out/c.txt" 2>&1 || fail "rerun exited $?"
+  expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
+  ;;
 *)
   fail "unknown case '$case_name'"
   ;;

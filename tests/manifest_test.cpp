@@ -1,4 +1,6 @@
+#include <chrono>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -130,4 +132,42 @@ TEST_CASE("a manifest of another version is refused and never overwritten", "[re
     std::ifstream in(manifestFile(dir));
     const std::string kept{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
     CHECK(kept == future);
+}
+
+TEST_CASE("lock-free mode: each run writes its own fragment, readers merge them", "[render]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = test::freshOutputDir("manifest_test/fragments");
+    const std::string a = "aaaaaaaaaaaaaaaa";
+    const std::string b = "bbbbbbbbbbbbbbbb";
+    const std::string c = "cccccccccccccccc";
+    // A locked run wrote frames 0 and 1 earlier.
+    commitManifestEntries(dir, {{0, {a, 0.5}}, {1, {a, 0.5}}});
+    fs::last_write_time(manifestFile(dir),
+                        fs::last_write_time(manifestFile(dir)) - std::chrono::seconds(10));
+    // A lock-free run renders frame 1 again and frame 2: its fragment only.
+    ManifestWriter writer(dir, true);
+    writer.commit({{1, {b, 0.25}}});
+    writer.commit({{2, {b, 0.25}}});  // the fragment keeps every entry of the run
+    CHECK_FALSE(fs::exists(dir / ".lock.tmp"));
+    REQUIRE(fs::is_directory(manifestFragmentsDir(dir)));
+    const auto fragments =
+        std::distance(fs::directory_iterator(manifestFragmentsDir(dir)), fs::directory_iterator());
+    CHECK(fragments == 1);
+    CHECK(RenderManifest::load(manifestFile(dir)).find(2) == nullptr);  // manifest.json untouched
+    RenderManifest merged = loadOutputManifest(dir);
+    REQUIRE(merged.frames().size() == 3);
+    CHECK(merged.find(0)->hash == a);
+    CHECK(merged.find(1)->hash == b);  // the newer file wins
+    CHECK(merged.find(2)->hash == b);
+    // A newer locked commit wins over the older fragment for its frame.
+    commitManifestEntries(dir, {{2, {c, 0.1}}});
+    merged = loadOutputManifest(dir);
+    CHECK(merged.find(2)->hash == c);
+    CHECK(merged.find(1)->hash == b);
+    // A damaged fragment is skipped and named; the others stay.
+    std::ofstream(manifestFragmentsDir(dir) / "broken.json") << "not json {";
+    merged = loadOutputManifest(dir);
+    CHECK(merged.frames().size() == 3);
+    REQUIRE(merged.dropped().size() == 1);
+    CHECK_THAT(merged.dropped().front(), Catch::Contains("broken.json"));
 }

@@ -41,6 +41,9 @@ void addFarmCommand(CLI::App& app, CommandRunner& run) {
                     "CPUs per task; each task runs 8 povray processes per CPU")
         ->check(wholeNumberFrom(1));
     cmd->add_flag("--submit", options->submit, "Run submit.sh and print the job ids");
+    cmd->add_flag("--lock-free-manifest", options->lockFreeManifest,
+                  "Tasks record their frames in manifest fragments, without flock (for NFS "
+                  "mounted with nolock or local_lock)");
     addOrientationOption(*cmd, settings.orientation, "Orientation mode, overriding the path's");
     cmd->add_option("--frames", settings.frames,
                     "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")

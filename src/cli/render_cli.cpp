@@ -63,6 +63,9 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none");
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    cmd->add_flag("--lock-free-manifest", options->render.lockFreeManifest,
+                  "Record finished frames in this run's own OUTDIR/manifest.d fragment, without "
+                  "flock (NFS mounted with nolock or local_lock)");
     cmd->add_option("--povray", options->render.povray,
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();

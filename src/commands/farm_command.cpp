@@ -51,6 +51,8 @@ std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir)
     args += " --threads " + std::to_string(o.threadsPerProcess);
     args += " --timeout " + exactNumber(o.frameTimeoutSeconds, "a Slurm script");
     args += " --povray " + shellQuote(s.povray);
+    if (o.lockFreeManifest)
+        args += " --lock-free-manifest";
     return args;
 }
 

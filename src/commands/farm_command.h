@@ -21,6 +21,7 @@ struct FarmCommandOptions {
     std::string partition;           ///< `--partition`; empty: the cluster's default
     std::string time;                ///< `--time`; empty: the partition's limit
     std::optional<int> cpusPerTask;  ///< `--cpus-per-task`; unset: Slurm's default (1)
+    bool lockFreeManifest = false;   ///< tasks render with --lock-free-manifest
     bool submit = false;             ///< run submit.sh and print the job ids
     std::filesystem::path flypath;   ///< the flypath the jobs run (this one, absolute)
 };

@@ -94,7 +94,7 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
 
     RenderManifest manifest;
     try {
-        manifest = RenderManifest::load(manifestFile(options.outDir));
+        manifest = loadOutputManifest(options.outDir);
     } catch (const UnknownManifestVersion&) {
         throw;
     } catch (const Error& e) {

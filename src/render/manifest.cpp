@@ -4,6 +4,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -160,6 +161,16 @@ std::string RenderManifest::toJson() const {
     return json;
 }
 
+void RenderManifest::noteDropped(std::string what) {
+    dropped_.push_back(std::move(what));
+}
+
+void RenderManifest::mergeFrom(const RenderManifest& other) {
+    for (const auto& [frame, entry] : other.frames_)
+        frames_[frame] = entry;
+    dropped_.insert(dropped_.end(), other.dropped_.begin(), other.dropped_.end());
+}
+
 const ManifestEntry* RenderManifest::find(int frame) const {
     const auto it = frames_.find(frame);
     return it == frames_.end() ? nullptr : &it->second;
@@ -194,7 +205,9 @@ RenderManifest commitManifestEntries(const fs::path& outDir,
     const OutputDirLock lock(outDir);
     RenderManifest manifest;
     try {
-        manifest = RenderManifest::load(manifestFile(outDir));
+        // With the fragments of lock-free runs: the file written now is the
+        // newest, so it must hold their entries too.
+        manifest = loadOutputManifest(outDir);
     } catch (const UnknownManifestVersion&) {
         throw;  // never overwrite another version's manifest
     } catch (const Error&) {
@@ -208,6 +221,53 @@ RenderManifest commitManifestEntries(const fs::path& outDir,
 
 RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {
     return commitManifestEntries(outDir, {{frame, entry}});
+}
+
+fs::path manifestFragmentsDir(const fs::path& outDir) {
+    return outDir / "manifest.d";
+}
+
+RenderManifest loadOutputManifest(const fs::path& outDir) {
+    std::vector<std::pair<fs::file_time_type, fs::path>> files;
+    std::error_code ec;
+    const fs::path main = manifestFile(outDir);
+    if (fs::exists(main, ec))
+        files.emplace_back(fs::last_write_time(main, ec), main);
+    for (const auto& entry : fs::directory_iterator(manifestFragmentsDir(outDir), ec)) {
+        if (entry.path().extension() == ".json" && entry.is_regular_file(ec))
+            files.emplace_back(entry.last_write_time(ec), entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    RenderManifest merged;
+    for (const auto& [time, file] : files) {
+        if (file == main) {
+            merged.mergeFrom(RenderManifest::load(file));  // its errors are the caller's
+            continue;
+        }
+        try {
+            merged.mergeFrom(RenderManifest::load(file));
+        } catch (const UnknownManifestVersion&) {
+            throw;
+        } catch (const Error& e) {
+            merged.noteDropped(std::string(e.what()) + " (a fragment: skipped)");
+        }
+    }
+    return merged;
+}
+
+ManifestWriter::ManifestWriter(fs::path outDir, bool lockFree)
+    : outDir_(std::move(outDir)), lockFree_(lockFree) {}
+
+void ManifestWriter::commit(const std::map<int, ManifestEntry>& entries) {
+    if (!lockFree_) {
+        commitManifestEntries(outDir_, entries);
+        return;
+    }
+    for (const auto& [frame, entry] : entries)
+        written_.set(frame, entry);
+    const fs::path fragment = manifestFragmentsDir(outDir_) /
+                              (processMachineId() + "-" + std::to_string(::getpid()) + ".json");
+    writeFileAtomically(fragment, written_.toJson());
 }
 
 }  // namespace flypath

@@ -53,6 +53,11 @@ class RenderManifest {
 
     const ManifestEntry* find(int frame) const;
     void set(int frame, ManifestEntry entry) { frames_[frame] = std::move(entry); }
+    /// Takes every entry of `other` (replacing this one's for the same
+    /// frames) and what it dropped.
+    void mergeFrom(const RenderManifest& other);
+    /// Adds to dropped(): something left out while reading.
+    void noteDropped(std::string what);
     const std::map<int, ManifestEntry>& frames() const { return frames_; }
     /// What parse() left out, one text per entry (e.g. "frame 7: no hash").
     const std::vector<std::string>& dropped() const { return dropped_; }
@@ -82,7 +87,8 @@ class OutputDirLock {
 /// `OUTDIR/manifest.json`.
 std::filesystem::path manifestFile(const std::filesystem::path& outDir);
 
-/// Under the lock: reads the manifest on disk, sets `frame` to `entry`, and
+/// Under the lock: reads the manifest on disk (with any lock-free fragments:
+/// loadOutputManifest), sets `frame` to `entry`, and
 /// writes it back atomically. Other frames' entries, including those another
 /// run wrote meanwhile, are kept; a damaged file is replaced. Throws
 /// UnknownManifestVersion (writing nothing) for another version's manifest.
@@ -93,5 +99,34 @@ RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int fram
 /// commitManifestEntry for several frames in one locked read-merge-write.
 RenderManifest commitManifestEntries(const std::filesystem::path& outDir,
                                      const std::map<int, ManifestEntry>& entries);
+
+// The lock-free mode, for shared filesystems whose locks are local to each
+// node (NFS mounted with `nolock` or `local_lock=flock`): every run writes
+// only its own fragment, OUTDIR/manifest.d/MACHINE-PID.json (same format),
+// replaced atomically as it goes, and readers merge them. No flock anywhere.
+
+/// OUTDIR/manifest.d.
+std::filesystem::path manifestFragmentsDir(const std::filesystem::path& outDir);
+
+/// What OUTDIR records: manifest.json and every fragment in manifest.d
+/// merged, applied oldest file first, so that for a frame several files hold
+/// the most recently written one wins. A damaged fragment is skipped and
+/// named in dropped(); another version's manifest or fragment throws
+/// UnknownManifestVersion; a missing file is empty.
+RenderManifest loadOutputManifest(const std::filesystem::path& outDir);
+
+/// Where one run records the frames it finished: manifest.json under the
+/// lock (commitManifestEntries), or, lock-free, its own fragment.
+class ManifestWriter {
+  public:
+    ManifestWriter(std::filesystem::path outDir, bool lockFree);
+    /// Records `entries`. Throws Error(IoError) when the file cannot be written.
+    void commit(const std::map<int, ManifestEntry>& entries);
+
+  private:
+    std::filesystem::path outDir_;
+    bool lockFree_ = false;
+    RenderManifest written_;  ///< lock-free: everything this run recorded
+};
 
 }  // namespace flypath

@@ -48,6 +48,10 @@ struct RenderOptions {
     /// Other OUTDIRs to take identical frames from (same content hash).
     std::vector<std::filesystem::path> reuseFrom;
     ProgressStyle progress = ProgressStyle::Lines;
+    /// Record finished frames in this run's own manifest fragment
+    /// (OUTDIR/manifest.d) instead of manifest.json under a flock: for
+    /// shared filesystems whose locks are local to each node (render/manifest.h).
+    bool lockFreeManifest = false;
     std::string povray = "povray";  ///< program name or path
     /// Tells a finished frame from a broken one (render/frame_check.h).
     /// Required: the command layer passes imageModuleFrameCheck().

@@ -167,7 +167,7 @@ class RenderRunner::Session {
     void plan() {
         RenderManifest manifest;
         try {
-            manifest = RenderManifest::load(manifestFile(outDir_));
+            manifest = loadOutputManifest(outDir_);
         } catch (const UnknownManifestVersion&) {
             throw;  // refused before anything is rendered or overwritten
         } catch (const Error& e) {
@@ -223,7 +223,7 @@ class RenderRunner::Session {
             }
         }
         if (!reusedEntries.empty())
-            commitManifestEntries(outDir_, reusedEntries);
+            manifestWriter_.commit(reusedEntries);
         const int reusedCount = static_cast<int>(
             std::count_if(report_.frames.begin(), report_.frames.end(),
                           [](const FrameResult& r) { return r.outcome == FrameOutcome::Reused; }));
@@ -600,7 +600,7 @@ class RenderRunner::Session {
             return;
         lastCommit_ = Clock::now();
         try {
-            commitManifestEntries(outDir_, pending_);
+            manifestWriter_.commit(pending_);
         } catch (const Error& e) {
             // The frames are in place; only their entries wait (tried again
             // each second; lost, they only cost a re-render).
@@ -685,8 +685,9 @@ class RenderRunner::Session {
     bool checkStarted_ = false;                   ///< the frame check has run: later ones are cheap
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     std::map<int, ManifestEntry> pending_;        ///< finished, not yet in the manifest
-    bool manifestWarned_ = false;                 ///< a manifest write failed (said once)
-    bool outOfSpace_ = false;                     ///< a frame failed for lack of space
+    ManifestWriter manifestWriter_{outDir_, options_.lockFreeManifest};
+    bool manifestWarned_ = false;  ///< a manifest write failed (said once)
+    bool outOfSpace_ = false;      ///< a frame failed for lack of space
     Clock::time_point lastCommit_ = Clock::now();
 };
 
