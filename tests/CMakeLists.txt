@@ -24,6 +24,7 @@ add_executable(flypath_tests
     frame_spec_test.cpp
     manifest_test.cpp
     output_folder_test.cpp
+    atomic_file_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
     chunked_render_test.cpp
@@ -65,6 +66,7 @@ include(cli_path.cmake)
 include(cli_bad_inputs.cmake)
 include(cli_scenes.cmake)
 include(cli_render.cmake)
+include(farm.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
 include(cli_compare.cmake)

@@ -59,8 +59,11 @@ TEST_CASE("povray gets the scene folder from an INI file instead of +L", "[rende
     CHECK(std::count(args.begin(), args.end(), "pov/povray.tmp-1.ini") == 1);
     CHECK(std::none_of(args.begin(), args.end(),
                        [](const std::string& a) { return a.rfind("+L", 0) == 0; }));
-    // The hash sees the folder the same way whichever way it is passed.
-    CHECK(povrayImageOptions(command).back() == "+L/home/me/my scenes/it's $(here)");
+    // The hash sees no folder whichever way it is passed: the folder's files are
+    // hashed by content and relative name instead (portable hashes, issue 14).
+    const std::vector<std::string> hashed = povrayImageOptions(command);
+    CHECK(std::none_of(hashed.begin(), hashed.end(),
+                       [](const std::string& a) { return a.rfind("+L", 0) == 0; }));
     CHECK(povrayLibraryIniText(command.includeDir)
               .find("Library_Path=\"/home/me/my scenes/it's $(here)\"\n") != std::string::npos);
     CHECK(povrayIniCanName("/a b/c;d#e=f\\g"));
@@ -174,12 +177,14 @@ TEST_CASE("stale .pov-state files of a run that no longer exists are removed at 
     const fs::path frames = dir / "out" / "frames";
     fs::create_directories(frames);
     const std::string dead = std::to_string(deadPid());
-    const fs::path stale = frames / ("frame_0001.tmp-" + dead + ".pov-state");
-    const fs::path live = frames / ("frame_0001.tmp-" + std::to_string(::getppid()) + ".pov-state");
-    // Not named as flypath names them, even with a dead process's .tmp-PID.
+    const std::string machine = "-" + processMachineId();
+    const fs::path stale = frames / ("frame_0001.tmp-" + dead + machine + ".pov-state");
+    const fs::path live =
+        frames / ("frame_0001.tmp-" + std::to_string(::getppid()) + machine + ".pov-state");
+    // Not named as flypath names them, even with a dead process's temporary mark.
     const fs::path user = frames / "notes.pov-state";
-    const fs::path userTmp = frames / ("notes.tmp-" + dead + ".pov-state");
-    const fs::path staleImage = frames / ("frame_0002.tmp-" + dead + ".png");
+    const fs::path userTmp = frames / ("notes.tmp-" + dead + machine + ".pov-state");
+    const fs::path staleImage = frames / ("frame_0002.tmp-" + dead + machine + ".png");
     for (const fs::path& file : {stale, live, user, userTmp, staleImage})
         std::ofstream(file) << "state";
     std::ostringstream out;

@@ -106,5 +106,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
 void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addStatusCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addFarmCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 
 }  // namespace flypath::cli

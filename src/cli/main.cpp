@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
     flypath::cli::addEmitCommand(app, run, verbosity);
     flypath::cli::addAssembleCommand(app, run, verbosity);
     flypath::cli::addCompareCommand(app, run, verbosity);
+    flypath::cli::addStatusCommand(app, run, verbosity);
+    flypath::cli::addFarmCommand(app, run, verbosity);
     for (CLI::App* command : app.get_subcommands({}))
         flypath::cli::addVerbosityFlags(*command, verbosity);
 

@@ -32,6 +32,14 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
                     "frame)")
         ->check(wholeNumberFrom(1));
     addFramesOption(*cmd, options->frames, "Frames to render");
+    cmd->add_option("--chunk-size", options->chunkSize,
+                    "Render only one run of N frames of the selection (the last run cut short), "
+                    "the one --chunk-index names; a chunked render does not assemble")
+        ->check(wholeNumberFrom(1));
+    cmd->add_option("--chunk-index", options->chunkIndex,
+                    "Which run of --chunk-size frames, from 0 (default: $SLURM_ARRAY_TASK_ID); "
+                    "an index past the end renders nothing and exits 0")
+        ->check(wholeNumberFrom(0));
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
@@ -41,6 +49,9 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
     addTimeoutOption(*cmd, options->render.frameTimeoutSeconds);
     addProgressOption(*cmd, options->progress);
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    cmd->add_flag("--lock-free-manifest", options->render.lockFreeManifest,
+                  "Record finished frames in this run's own OUTDIR/manifest.d fragment, without "
+                  "flock (NFS mounted with nolock or local_lock)");
     cmd->add_option("--start-number", *startNumber,
                     "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
                     "that count from 1")

@@ -113,4 +113,28 @@ std::vector<fs::path> sceneDependencies(const fs::path& scene,
     return out;
 }
 
+std::string portableDependencyName(const fs::path& file, const fs::path& scene,
+                                   const std::vector<fs::path>& libraryPaths) {
+    const fs::path absolute = fs::absolute(file).lexically_normal();
+    const fs::path sceneDir = fs::absolute(scene).lexically_normal().parent_path();
+    const fs::path inSceneDir = absolute.lexically_relative(sceneDir);
+    if (!inSceneDir.empty() && *inSceneDir.begin() != "..")
+        return inSceneDir.generic_string();
+    // The deepest library folder holding it: the name an `#include` finds it by
+    // (`colors.inc` in .../include, not `include/colors.inc` in its parent).
+    std::string shortest;
+    for (const fs::path& dir : libraryPaths) {
+        const fs::path inLibrary =
+            absolute.lexically_relative(fs::absolute(dir).lexically_normal());
+        if (inLibrary.empty() || *inLibrary.begin() == "..")
+            continue;
+        const std::string name = inLibrary.generic_string();
+        if (shortest.empty() || name.size() < shortest.size())
+            shortest = name;
+    }
+    if (!shortest.empty())
+        return "<library>/" + shortest;
+    return inSceneDir.generic_string();
+}
+
 }  // namespace flypath

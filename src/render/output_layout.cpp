@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <limits>
 #include <regex>
@@ -167,19 +168,44 @@ bool consume(const std::string& text, size_t& at, const std::string& part) {
     return true;
 }
 
-/// Named as flypath names the temporaries in frames/: `frame_N.tmp-PID.png`
-/// (povray's image), `frame_N.tmp-PID.pov-state` (its render state) or
-/// `frame_N.png.tmp-PID` (a reused frame's link). Anything else there, a
-/// user's `notes.tmp-12.pov-state` say, is left alone.
+/// The mark of a temporary after its name: `.tmp-PID`, then `-MACHINE`
+/// (core/atomic_file.h: 12 hex digits) when it has one.
+bool skipTemporaryMark(const std::string& text, size_t& at) {
+    if (!consume(text, at, ".tmp-") || !skipDigits(text, at))
+        return false;
+    size_t hex = at;
+    if (consume(text, hex, "-")) {
+        const size_t start = hex;
+        while (hex < text.size() && std::isxdigit(static_cast<unsigned char>(text[hex])))
+            ++hex;
+        if (hex > start)
+            at = hex;
+    }
+    return true;
+}
+
+/// Named as flypath names the temporaries in frames/: `frame_N.tmp-MARK.png`
+/// (povray's image), `frame_N.tmp-MARK.pov-state` (its render state),
+/// `frame_N.png.tmp-MARK` (a reused frame's link), and a chunk's images
+/// `chunk_F-L.tmp-MARK_K.png` (render/povray_backend.h). Anything else there,
+/// a user's `notes.tmp-12.pov-state` say, is left alone.
 bool isFrameTemporaryName(const std::string& name) {
     size_t at = 0;
+    if (consume(name, at, "chunk_")) {
+        if (!skipDigits(name, at) || !consume(name, at, "-") || !skipDigits(name, at) ||
+            !skipTemporaryMark(name, at) || !consume(name, at, "_"))
+            return false;
+        skipDigits(name, at);  // POV-Ray's frame index (none in its state file's name)
+        const std::string rest = name.substr(at);
+        return rest == ".png" || rest == ".pov-state";
+    }
     if (!consume(name, at, "frame_") || !skipDigits(name, at))
         return false;
     const size_t afterFrame = at;
-    if (consume(name, at, ".png.tmp-") && skipDigits(name, at) && at == name.size())
+    if (consume(name, at, ".png") && skipTemporaryMark(name, at) && at == name.size())
         return true;
     at = afterFrame;
-    if (!consume(name, at, ".tmp-") || !skipDigits(name, at))
+    if (!skipTemporaryMark(name, at))
         return false;
     const std::string rest = name.substr(at);
     return rest == ".png" || rest == ".pov-state";

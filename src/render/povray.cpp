@@ -7,8 +7,10 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
+#include "render/content_hash.h"
 
 namespace flypath {
 
@@ -29,6 +31,23 @@ std::string trim(const std::string& s) {
     return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
 }
 
+std::vector<std::string> splitLines(const std::string& text) {
+    std::vector<std::string> lines;
+    size_t start = 0;
+    while (start < text.size()) {
+        const size_t end = std::min(text.find('\n', start), text.size());
+        lines.push_back(trim(text.substr(start, end - start)));
+        start = end + 1;
+    }
+    return lines;
+}
+
+std::string contentHashOf(const std::string& bytes) {
+    ContentHash hash;
+    hash.addBytes(bytes);
+    return hash.hex();
+}
+
 std::string number(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", value);
@@ -45,19 +64,10 @@ PovrayTool findPovray(const std::string& program) {
                                                "PATH; install it with: " +
                                                kPovrayInstallHint);
     }
-    const fs::path& found = *onPath;
-    std::error_code ec;
-    const fs::path canonical = fs::canonical(found, ec);
     PovrayTool tool;
-    tool.executable = found;
-    tool.identity = (ec ? found : canonical).string();
-    const auto size = fs::file_size(ec ? found : canonical, ec);
-    if (!ec)
-        tool.identity += " size=" + std::to_string(size);
-    const auto mtime = fs::last_write_time(canonical, ec);
-    if (!ec) {
-        tool.identity += " mtime=" + std::to_string(mtime.time_since_epoch().count());
-    }
+    tool.executable = *onPath;
+    tool.identity = povrayVersionLine(tool.executable) + "\ncontent " +
+                    contentHashOf(tryReadWholeFile(tool.executable).value_or(""));
     return tool;
 }
 
@@ -65,17 +75,29 @@ std::optional<std::string> povrayVersion(const std::string& program) {
     const std::optional<fs::path> onPath = findOnPath(program);
     if (!onPath)
         return std::nullopt;
+    const std::string line = povrayVersionLine(*onPath);
+    if (line.rfind("POV-Ray version unknown", 0) == 0)
+        return std::nullopt;
+    return trim(line.substr(8));
+}
+
+std::string povrayVersionLine(const fs::path& executable) {
     ChildProcess::Spec spec;
-    spec.argv = {onPath->string(), "--version"};
-    spec.captureStderr = true;  // POV-Ray 3.7 prints its banner there
-    ChildProcess child(spec);
-    child.wait();
-    std::istringstream lines(child.capturedStderr());
-    for (std::string line; std::getline(lines, line);) {
-        if (line.rfind("POV-Ray ", 0) == 0)
-            return trim(line.substr(8));
+    spec.argv = {executable.string(), "--version"};
+    spec.captureStderr = true;  // povray 3.7 prints its version on stderr
+    try {
+        ChildProcess child(spec);
+        child.wait();
+        // Only the version line: the rest names the user's home folder
+        // ("cannot open the user configuration file /root/...").
+        for (const std::string& line : splitLines(child.capturedStderr())) {
+            if (line.rfind("POV-Ray ", 0) == 0)
+                return line;
+        }
+    } catch (const Error&) {
+        // Cannot run: the render will say so; the content hash still identifies it.
     }
-    return std::nullopt;
+    return "POV-Ray version unknown";
 }
 
 std::vector<fs::path> povrayLibraryPaths() {
@@ -101,10 +123,7 @@ std::vector<fs::path> povrayLibraryPaths() {
     return paths;
 }
 
-namespace {
-
-/// povrayImageOptions without the include folder.
-std::vector<std::string> imageOptionsWithoutLibrary(const PovrayFrameCommand& c) {
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
     std::vector<std::string> options = {"+FN", "+W" + std::to_string(c.width),
                                         "+H" + std::to_string(c.height)};
     if (c.quality == RenderQuality::Final) {
@@ -117,20 +136,10 @@ std::vector<std::string> imageOptionsWithoutLibrary(const PovrayFrameCommand& c)
     return options;
 }
 
-}  // namespace
-
-// The folder is hashed as `+L` wherever it is passed (so a manifest written
-// before the INI file existed stays valid).
-std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
-    std::vector<std::string> options = imageOptionsWithoutLibrary(c);
-    options.push_back("+L" + c.includeDir.string());
-    return options;
-}
-
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
     std::vector<std::string> args = {"-D", "+I" + c.sceneFile.string(),
                                      "+O" + c.outputFile.string()};
-    for (std::string& option : imageOptionsWithoutLibrary(c))
+    for (std::string& option : povrayImageOptions(c))
         args.push_back(std::move(option));
     args.push_back(c.libraryIni.empty() ? "+L" + c.includeDir.string() : c.libraryIni.string());
     args.push_back("+WT" + std::to_string(c.threads));

@@ -1,0 +1,215 @@
+#!/usr/bin/env bash
+# End-to-end tests of what render farms rely on (ctest: farm_*): runs that
+# share an OUTDIR across nodes or PID namespaces, hashes that do not depend on
+# where things are installed, `flypath status`, `flypath farm slurm`'s files and
+# `flypath emit --bundle`.
+# Usage: farm_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
+# Exits 77 (ctest: skipped) when a program the case needs is missing.
+set -uo pipefail
+case_name=$1
+flypath=$2
+data=$3
+out=$4/$case_name
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+skip() { echo "SKIPPED: $*"; exit 77; }
+last_line() { tail -n 1 "$1"; }
+expect_last() {  # FILE TEXT
+  [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
+}
+need_povray() { command -v povray >/dev/null || skip "povray is not installed"; }
+
+rm -rf "$out"
+mkdir -p "$out"
+cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
+
+case "$case_name" in
+pid-namespaces)
+  # Two runs on one OUTDIR, each in its own PID namespace (as two nodes, or
+  # two containers, whose pids mean nothing to each other). Run A's povray
+  # processes hold their temporaries open while run B starts, renders and
+  # cleans up; neither may lose a frame.
+  need_povray
+  unshare -pf --mount-proc true 2>/dev/null || skip "unshare -pf --mount-proc is not permitted here"
+  "$flypath" render "$out/tiny.yaml" -o "$out/seed" --frames 0 --no-assemble >/dev/null 2>&1 \
+    || fail "seed render failed"
+  export FAKE_POVRAY_IMAGE="$out/seed/frames/frame_0000.png" FAKE_POVRAY_MARKER="$out/marker"
+  export FAKE_POVRAY_RELEASE="$out/release"
+  # A's flypath gets a pid above B's: the processes before it in its
+  # namespace take the low ones, so that its pid is free in B's namespace.
+  FAKE_POVRAY_MODE=hold-open unshare -pf --mount-proc bash -c \
+    '/bin/true; /bin/true; /bin/true; "$@"; exit $?' a "$flypath" render "$out/tiny.yaml" -o "$out/o" \
+    --frames 0-4 --no-assemble --progress lines --povray "$data/fake_povray.sh" >"$out/a.txt" 2>&1 &
+  a=$!
+  for _ in $(seq 1 400); do
+    [ "$(ls "$out/o/frames" 2>/dev/null | grep -c '\.tmp-')" -ge 5 ] && break
+    sleep 0.05
+  done
+  [ "$(ls "$out/o/frames" | grep -c '\.tmp-')" -ge 5 ] || fail "run A never started its frames"
+  unshare -pf --mount-proc "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 5-9 \
+    --no-assemble --progress lines --povray "$data/fake_povray.sh" >"$out/b.txt" 2>&1 \
+    || fail "run B exited $? ($(cat "$out/b.txt"))"
+  expect_last "$out/b.txt" "rendered 5, skipped 0, failed 0"
+  [ "$(ls "$out/o/frames" | grep -c '\.tmp-')" -ge 5 ] \
+    || fail "run B removed run A's temporaries: $(ls "$out/o/frames" | tr '\n' ' ')"
+  : > "$FAKE_POVRAY_RELEASE"
+  wait "$a" || fail "run A exited $? ($(cat "$out/a.txt"))"
+  expect_last "$out/a.txt" "rendered 5, skipped 0, failed 0"
+  [ "$(ls "$out/o/frames" | grep -c '^frame_....\.png$')" -eq 10 ] \
+    || fail "frames: $(ls "$out/o/frames" | tr '\n' ' ')"
+  ls "$out/o/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/o/frames")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble --povray "$data/fake_povray.sh" \
+    >"$out/c.txt" 2>&1 || fail "check run exited $?"
+  expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
+  ;;
+portable-hashes)
+  # An OUTDIR rendered with the scene and path in one folder and povray at one
+  # path is unchanged with the same files copied to another folder (another
+  # mount point) and the same povray copied elsewhere with another mtime.
+  need_povray
+  mkdir -p "$out/node-a/job" "$out/bin"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$out/node-a/job/"
+  "$flypath" render "$out/node-a/job/tiny.yaml" -o "$out/node-a/out" --no-assemble \
+    >"$out/1.txt" 2>&1 || fail "first render exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 10, skipped 0, failed 0"
+  cp -r "$out/node-a" "$out/node-b"
+  cp "$(command -v povray)" "$out/bin/povray-copy"
+  touch -d '2001-02-03 04:05:06' "$out/bin/povray-copy"
+  "$flypath" render "$out/node-b/job/tiny.yaml" -o "$out/node-b/out" --no-assemble \
+    --povray "$out/bin/povray-copy" >"$out/2.txt" 2>&1 || fail "second render exited $?"
+  expect_last "$out/2.txt" "rendered 0, skipped 10, failed 0"
+  # The hashes still cover the files' content: an edited include renders again.
+  echo "// edited" >>"$out/node-b/job/tiny_parts.inc"
+  "$flypath" render "$out/node-b/job/tiny.yaml" -o "$out/node-b/out" --no-assemble \
+    --povray "$out/bin/povray-copy" >"$out/3.txt" 2>&1 || fail "third render exited $?"
+  expect_last "$out/3.txt" "rendered 10, skipped 0, failed 0"
+  ;;
+status)
+  # `flypath status` of a farm OUTDIR: frames done, missing and stale, per
+  # chunk; exit 0 only when complete.
+  need_povray
+  "$flypath" farm slurm "$out/tiny.yaml" -o "$out/o" --chunk-size 4 >"$out/farm.txt" 2>&1 \
+    || fail "farm slurm exited $? ($(cat "$out/farm.txt"))"
+  grep -q "10 frames in 3 chunks of 4" "$out/farm.txt" || fail "farm: $(cat "$out/farm.txt")"
+  for f in render.yaml render.sbatch assemble.sbatch submit.sh resubmit.sh; do
+    [ -f "$out/o/farm/$f" ] || fail "no farm/$f"
+  done
+  grep -q '^#SBATCH --array=0-2$' "$out/o/farm/render.sbatch" || fail "render.sbatch: no array 0-2"
+  for k in 0 2; do
+    "$flypath" render "$out/tiny.yaml" -o "$out/o" --chunk-size 4 --chunk-index $k >/dev/null 2>&1 \
+      || fail "chunk $k exited $?"
+  done
+  "$flypath" status "$out/o" >"$out/1.txt" 2>&1
+  [ $? -eq 1 ] || fail "status of an incomplete OUTDIR did not exit 1 ($(cat "$out/1.txt"))"
+  grep -q "6 of 10 frames done, 4 missing, 0 stale" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  grep -qx "chunk 1 (frames 4 to 7) incomplete: 4-7" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 1 ] || fail "--incomplete-chunks is not 1"
+  # An edited include makes the rendered frames stale.
+  echo "// edited" >>"$out/tiny_parts.inc"
+  "$flypath" status "$out/o" --json >"$out/2.json" 2>&1
+  [ $? -eq 1 ] || fail "status --json did not exit 1"
+  grep -q '"stale_frames": \[0, 1, 2, 3, 8, 9\]' "$out/2.json" || fail "json: $(cat "$out/2.json")"
+  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0,1,2 ] || fail "not every chunk incomplete"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >/dev/null 2>&1 || fail "full render exited $?"
+  "$flypath" status "$out/o" >"$out/3.txt" 2>&1 || fail "status of a complete OUTDIR exited $? ($(cat "$out/3.txt"))"
+  grep -q "10 of 10 frames done, 0 missing, 0 stale" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
+  grep -q "chunks of 4: 3 of 3 complete" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
+  # An OUTDIR farm did not make needs its path file.
+  "$flypath" render "$out/tiny.yaml" -o "$out/plain" --frames 0-4 --no-assemble >/dev/null 2>&1 || fail "render exited $?"
+  "$flypath" status "$out/plain" >"$out/4.txt" 2>&1
+  [ $? -eq 2 ] || fail "status without a path file did not exit 2"
+  grep -q "give the path file it renders with --path" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
+  "$flypath" status "$out/plain" --path "$out/tiny.yaml" >"$out/5.txt" 2>&1
+  [ $? -eq 1 ] || fail "status --path of a half-rendered OUTDIR did not exit 1"
+  grep -qx "missing: 5-9" "$out/5.txt" || fail "status: $(cat "$out/5.txt")"
+  ;;
+bundle)
+  # emit --bundle in a folder named with a space, a quote and $( ; moved to
+  # another such folder with the original scene gone, its render.sh renders a
+  # frame spec in parallel, skips finished frames, and needs only povray: the
+  # wrapper hides POV-Ray's own include folder, so colors.inc comes from the
+  # bundle. Frames equal flypath render's.
+  need_povray
+  command -v ffmpeg >/dev/null || skip "ffmpeg is not installed (the pixel comparison)"
+  src="$out/my scenes/it's \$(here)"
+  mkdir -p "$src"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$src/"
+  "$flypath" emit "$src/tiny.yaml" -o "$src/b" --bundle --frames 0-5 >"$out/1.txt" 2>&1 \
+    || fail "emit --bundle exited $? ($(cat "$out/1.txt"))"
+  grep -q "copied 3 scene files" "$out/1.txt" || fail "emit: $(cat "$out/1.txt")"
+  # A second emit into the same folder leaves no scene of the first's frames.
+  "$flypath" emit "$src/tiny.yaml" -o "$src/b" --bundle --frames 0-3 >"$out/2.txt" 2>&1 \
+    || fail "second emit exited $?"
+  grep -q "removed 2 scenes of frames no longer emitted" "$out/2.txt" || fail "emit: $(cat "$out/2.txt")"
+  [ "$(ls "$src/b/pov")" = "$(printf 'frame_0000.pov\nframe_0001.pov\nframe_0002.pov\nframe_0003.pov')" ] \
+    || fail "pov/ holds $(ls "$src/b/pov" | tr '\n' ' ')"
+  "$flypath" render "$src/tiny.yaml" -o "$out/ref" --frames 0-3 --no-assemble >/dev/null 2>&1 \
+    || fail "reference render exited $?"
+  dest="$out/elsewhere/a 'b' \$(c)"
+  mkdir -p "$out/elsewhere"
+  mv "$src/b" "$dest"
+  rm -rf "$out/my scenes"
+  povray_only=$out/povray-without-includes
+  mkdir -p "$out/empty"
+  if unshare -m true 2>/dev/null; then
+    cat >"$povray_only" <<WRAPPER
+#!/bin/sh
+exec unshare -m sh -c 'mount --bind "\$0" /usr/share/povray-3.7/include && exec povray "\$@"' '$out/empty' "\$@"
+WRAPPER
+  else
+    echo "note: unshare -m is not permitted: POV-Ray's own include folder stays visible"
+    printf '#!/bin/sh\nexec povray "$@"\n' >"$povray_only"
+  fi
+  chmod +x "$povray_only"
+  (cd / && POVRAY=$povray_only "$dest/render.sh" -j 4 0-1) >"$out/3.txt" 2>&1 \
+    || fail "render.sh 0-1 exited $? ($(cat "$out/3.txt"))"
+  expect_last "$out/3.txt" "rendered 2, skipped 0, failed 0"
+  (cd / && POVRAY=$povray_only "$dest/render.sh") >"$out/4.txt" 2>&1 || fail "render.sh exited $?"
+  expect_last "$out/4.txt" "rendered 2, skipped 2, failed 0"
+  ls "$dest/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$dest/frames")"
+  pixels() { ffmpeg -loglevel error -i "$1/frames/frame_%04d.png" -f framemd5 - | grep -v '^#software'; }
+  pixels "$out/ref" >"$out/ref.md5" && pixels "$dest" >"$out/bundle.md5" || fail "ffmpeg could not read the frames"
+  diff "$out/ref.md5" "$out/bundle.md5" >/dev/null || fail "the bundle's frames differ from flypath render's"
+  # Bad specs and failures.
+  "$dest/render.sh" 2-9 >"$out/5.txt" 2>&1
+  [ $? -eq 2 ] || fail "render.sh 2-9 (frames not emitted) did not exit 2"
+  grep -q "frame 4 was not emitted" "$out/5.txt" || fail "render.sh: $(cat "$out/5.txt")"
+  "$dest/render.sh" 1-x >/dev/null 2>&1
+  [ $? -eq 2 ] || fail "render.sh 1-x did not exit 2"
+  rm "$dest/frames/frame_0003.png"
+  POVRAY=/bin/false "$dest/render.sh" >"$out/6.txt" 2>&1
+  [ $? -eq 3 ] || fail "a failing povray did not make render.sh exit 3"
+  expect_last "$out/6.txt" "rendered 0, skipped 3, failed 1"
+  grep -q "frame_0003 failed (logs/frame_0003.log)" "$out/6.txt" || fail "render.sh: $(cat "$out/6.txt")"
+  [ -e "$dest/frames/frame_0003.png" ] && fail "a failed frame was put in place"
+  ls "$dest/frames" | grep -q '\.tmp-' && fail "a failed frame left its temporary"
+  # Without --bundle, render.sh reaches the scene's folder, whatever its name.
+  mkdir -p "$src"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$src/"
+  "$flypath" emit "$src/tiny.yaml" -o "$src/e" --frames 0-1 >/dev/null 2>&1 || fail "emit exited $?"
+  "$src/e/render.sh" >"$out/7.txt" 2>&1 || fail "render.sh of a plain emit exited $? ($(cat "$out/7.txt"))"
+  expect_last "$out/7.txt" "rendered 2, skipped 0, failed 0"
+  ;;
+lock-free)
+  # --lock-free-manifest: two runs at once on one OUTDIR, each recording its
+  # frames in its own fragment, no flock; status and a later run merge them.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 0-4 --no-assemble --lock-free-manifest \
+    >"$out/a.txt" 2>&1 &
+  a=$!
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 5-9 --no-assemble --lock-free-manifest \
+    >"$out/b.txt" 2>&1 || fail "run B exited $?"
+  wait "$a" || fail "run A exited $?"
+  [ -e "$out/o/manifest.json" ] && fail "a lock-free run wrote manifest.json"
+  [ -e "$out/o/.lock" ] && fail "a lock-free run took the lock"
+  [ "$(ls "$out/o/manifest.d" | grep -c '\.json$')" -eq 2 ] || fail "fragments: $(ls "$out/o/manifest.d")"
+  "$flypath" status "$out/o" --path "$out/tiny.yaml" >"$out/s.txt" 2>&1 || fail "status: $(cat "$out/s.txt")"
+  grep -q "10 of 10 frames done" "$out/s.txt" || fail "status: $(cat "$out/s.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >"$out/c.txt" 2>&1 || fail "rerun exited $?"
+  expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
+  ;;
+*)
+  fail "unknown case '$case_name'"
+  ;;
+esac
+echo "PASS: $case_name"
