@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # Checks that no stage of src/ includes a later stage's headers (CONTRIBUTING.md,
 # "Layout"). The order of the data flow:
-#   core < rotation < path < pov < render < image = report < commands < cli
+#   core < rotation < path < pov = blender < render < image = report < commands < cli
 # Prints every include that points up and exits 1, or prints
 # "no include from a lower layer to a higher one" and exits 0.
 # Usage: scripts/check_layers.sh [SRC_DIR]   (default: src beside this script)
 set -euo pipefail
 src=${1:-"$(dirname "$0")/../src"}
 
-declare -A rank=([core]=0 [rotation]=1 [path]=2 [pov]=3 [render]=4 [image]=5 [report]=5
+declare -A rank=([core]=0 [rotation]=1 [path]=2 [pov]=3 [blender]=3 [render]=4 [image]=5 [report]=5
                  [commands]=6 [cli]=7)
 violations=0
 checked=0

@@ -4,6 +4,7 @@
 #   rotation/  quaternions, Euler conventions, SQUAD and other orientation tracks
 #   path/      path files (YAML), validation, sampling into per-frame poses
 #   pov/       POV-Ray scene emission
+#   blender/   Blender's frame, camera scripts for Blender, glTF and .chan export
 #   render/    frame ranges, manifest, child processes, the parallel runner
 #   image/     OpenImageIO: sequences, contact sheets, GIF/MP4, comparison, plots
 #   report/    motion metrics and reports
@@ -57,7 +58,7 @@ target_link_libraries(flypath_images
 target_compile_options(flypath_core PRIVATE -fno-semantic-interposition)
 target_compile_options(flypath_images PRIVATE -fno-semantic-interposition)
 
-foreach(stage core rotation path pov render image report commands)
+foreach(stage core rotation path pov blender render image report commands)
     add_subdirectory(${stage})
 endforeach()
 

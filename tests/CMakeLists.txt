@@ -20,6 +20,7 @@ add_executable(flypath_tests
     input_file_test.cpp
     sampling_test.cpp
     scene_writer_test.cpp
+    camera_frames_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp

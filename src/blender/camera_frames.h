@@ -1,0 +1,77 @@
+#pragma once
+/// The one place where flypath's poses change frame (README, "Blender"):
+/// POV-Ray's frame (left-handed, +x right, +y up, +z forward; the camera looks
+/// along local +z with local +y up) to and from
+/// - Blender's (right-handed, Z up; a camera looks along local -Z, local +Y up), and
+/// - the Y-up right-handed frame of glTF 2.0 and Nuke's .chan (camera looks -Z, +Y up).
+/// and the field of view to and from a focal length.
+///
+/// Blender: a point maps by M, which swaps y and z (determinant -1, so a
+/// handedness change with nothing mirrored in the picture: +x stays right, up
+/// stays up, forward +z becomes +Y). A camera's rotation maps as
+/// R_b = M R_p S with S = diag(1, 1, -1) (local +z forward becomes local -Z), a
+/// proper rotation; the identity pose becomes Blender's camera rotated 90
+/// degrees about X, looking along +Y. Both maps are their own inverses.
+///
+/// Y-up: a point maps by S (z negated) and a rotation as R_y = S R_p S.
+
+#include "path/camera_path.h"
+#include "rotation/euler.h"
+#include "rotation/quaternion.h"
+
+namespace flypath::blender {
+
+/// (x, y, z) in POV-Ray's frame -> (x, z, y) in Blender's. Its own inverse.
+Vec3 toBlenderPoint(const Vec3& pov);
+Vec3 fromBlenderPoint(const Vec3& blender);
+
+/// R_b = M R_p S: the columns of the result are Blender's images of the camera's
+/// local X, Y, Z (right, up, backward). Its own inverse (M and S are involutions).
+Mat3 toBlenderRotation(const Mat3& pov);
+Mat3 fromBlenderRotation(const Mat3& blender);
+
+/// The same rotation as a quaternion [w, x, y, z]:
+/// q_b = sqrt(1/2) (w + x, w - x, -(y + z), z - y), and the same formula back.
+Quat toBlenderQuat(const Quat& pov);
+Quat fromBlenderQuat(const Quat& blender);
+
+/// (x, y, z) in POV-Ray's frame -> (x, y, -z) in the Y-up frame (glTF, .chan).
+Vec3 toYUpPoint(const Vec3& pov);
+Vec3 fromYUpPoint(const Vec3& yUp);
+/// R_y = S R_p S; as a quaternion (w, -x, -y, z).
+Mat3 toYUpRotation(const Mat3& pov);
+Quat toYUpQuat(const Quat& pov);
+Quat fromYUpQuat(const Quat& yUp);
+
+/// A Blender camera with rotation_mode 'XYZ' and rotation_euler (a, b, c) in degrees
+/// (R_b = Rz(c) Ry(b) Rx(a)) is, in POV-Ray's frame, intrinsic YZX [-c, -b, 90 - a]:
+/// M Rz(c) M = Ry(-c), M Ry(b) M = Rz(-b), M Rx(a) M = Rx(-a), and M S = Rx(90). The map is
+/// affine in the angles, so Blender's per-channel LINEAR Euler interpolation is flypath's
+/// `orientation: euler` in this order.
+EulerSequence blenderEulerXYZOrder();  ///< YZX, intrinsic
+EulerAngles fromBlenderEulerXYZ(const EulerAngles& blenderDegrees);
+
+/// Blender's default sensor width (mm), the one exported cameras use.
+inline constexpr double kSensorWidthMm = 36.0;
+
+/// With sensor_fit HORIZONTAL: lens = sensor_width / (2 tan(fov / 2)), fov in degrees
+/// (horizontal, POV-Ray's `angle`), lens and sensor in mm.
+double lensFromFov(double fovDegrees, double sensorWidthMm = kSensorWidthMm);
+double fovFromLens(double lensMm, double sensorWidthMm = kSensorWidthMm);
+/// The vertical field of view (degrees) of a width x height picture whose
+/// horizontal one is `fovDegrees`, pixels square: 2 atan(tan(fov / 2) h / w).
+double verticalFov(double fovDegrees, int width, int height);
+double horizontalFov(double verticalFovDegrees, int width, int height);
+
+/// One frame's camera in Blender's frame.
+struct BlenderPose {
+    int frame = 0;  ///< flypath's frame number (Blender's is frame + offset)
+    Vec3 location{0.0};
+    Quat rotation = identityQuat();  ///< rotation_quaternion [w, x, y, z]
+    double lens = 50.0;              ///< mm, with sensor_fit HORIZONTAL and kSensorWidthMm
+};
+BlenderPose toBlenderPose(const Pose& pose);
+/// Back to POV-Ray's frame (time is left 0: Blender frames carry none).
+Pose fromBlenderPose(const BlenderPose& pose);
+
+}  // namespace flypath::blender
