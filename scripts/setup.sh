@@ -16,6 +16,8 @@ packages=(
   clang libclang-rt-14-dev
   # rendering and assembly
   povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
+  # Blender scenes, export round trips and import (issue 13)
+  blender
 )
 
 missing=()

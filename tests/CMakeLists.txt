@@ -21,6 +21,7 @@ add_executable(flypath_tests
     sampling_test.cpp
     scene_writer_test.cpp
     camera_frames_test.cpp
+    blender_export_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp

@@ -43,3 +43,13 @@ flypath_cli_run_test(cli.choice.render.defaults "cli"
 flypath_cli_run_test(cli.version "cli"
     "ARGS=--version" EXPECT_RC=0 "STDOUT_STARTS=flypath ${PROJECT_VERSION}\n" STDOUT_LINES=1
     STDERR_EMPTY=ON)
+
+# flypath export (issue 13): --format's choices; -o and --format are required; a frame
+# offset outside Blender's frames is a usage error.
+flypath_choice_test(export --format "{blender,chan,gltf}" fbx "${_data}/example.yaml" -o unused.py)
+flypath_cli_run_test(cli.export.needs_output "cli"
+    "ARGS=export|${_data}/example.yaml|--format|chan" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=--output is required")
+flypath_cli_run_test(cli.export.negative_offset "cli"
+    "ARGS=export|${_data}/example.yaml|--format|chan|-o|unused.chan|--frame-offset|-1"
+    EXPECT_RC=2 STDOUT_EMPTY=ON "STDERR_HAS=--frame-offset")

@@ -65,6 +65,7 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
                                   const std::string& help);
 
 void addSampleCommand(CLI::App& app, CommandRunner& run);
+void addExportCommand(CLI::App& app, CommandRunner& run);
 void addCheckCommand(CLI::App& app, CommandRunner& run);
 void addRenderCommand(CLI::App& app, CommandRunner& run);
 void addEmitCommand(CLI::App& app, CommandRunner& run);

@@ -98,14 +98,11 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
         return static_cast<int>(ExitCode::BadInput);
     }
     if (options.fps) {
-        path.fps = *options.fps;
-        const double frames =
-            frameCountFor(path.keys.back().time - path.keys.front().time, path.fps);
-        if (frames > PathLimits::maxFrames) {
-            err << "flypath: error: --fps " << *options.fps << " makes the path "
-                << static_cast<long long>(std::min(frames, 1e18))
-                << " frames long; a path has at most " << PathLimits::maxFrames << " frames\n";
-            return static_cast<int>(ExitCode::BadInput);
+        try {
+            setFrameRate(path, *options.fps);
+        } catch (const Error& e) {
+            err << "flypath: error: " << e.what() << '\n';
+            return static_cast<int>(e.code());
         }
     }
     const std::vector<Pose> poses = sampleTrack(path, path.orientation);

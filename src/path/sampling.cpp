@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <sstream>
 
+#include "core/error.h"
 #include "path/arc_length.h"
 #include "path/path_checks.h"
 #include "path/position_curve.h"
@@ -23,6 +25,20 @@ int frameCount(const CameraPath& path) {
 
 double frameCountFor(double duration, double fps) {
     return std::floor(duration * fps + 1e-9) + 1.0;
+}
+
+void setFrameRate(CameraPath& path, double fps) {
+    if (!(std::isfinite(fps) && fps > 0.0))
+        throw Error(ExitCode::BadInput, "--fps must be a positive number");
+    const double frames = frameCountFor(path.keys.back().time - path.keys.front().time, fps);
+    if (frames > PathLimits::maxFrames) {
+        std::ostringstream message;
+        message << "--fps " << fps << " makes the path "
+                << static_cast<long long>(std::min(frames, 1e18))
+                << " frames long; a path has at most " << PathLimits::maxFrames << " frames";
+        throw Error(ExitCode::BadInput, message.str());
+    }
+    path.fps = fps;
 }
 
 double frameTime(const CameraPath& path, int frame) {

@@ -17,6 +17,9 @@ int frameCount(const CameraPath& path);
 /// overflows: what loaders compare against PathLimits::maxFrames before any
 /// int holds it.
 double frameCountFor(double duration, double fps);
+/// Sets the path's frame rate (a command's `--fps`): throws Error(BadInput) when `fps`
+/// is not a finite positive number or makes the path longer than PathLimits::maxFrames.
+void setFrameRate(CameraPath& path, double fps);
 /// t0 + i / fps.
 double frameTime(const CameraPath& path, int frame);
 

@@ -1,0 +1,32 @@
+#pragma once
+/// `flypath export PATH.yaml --format blender|chan|gltf -o FILE`: the sampled camera
+/// as a file other tools read (blender/camera_export.h; README, "Blender").
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+
+#include "core/enum_names.h"
+#include "rotation/orientation_track.h"
+
+namespace flypath {
+
+enum class ExportFormat { Blender, Chan, Gltf };
+/// "blender", "chan", "gltf".
+const EnumNames<ExportFormat>& exportFormatNames();
+
+struct ExportOptions {
+    std::filesystem::path pathFile;
+    std::filesystem::path output;
+    ExportFormat format = ExportFormat::Blender;
+    std::optional<OrientationMode> orientation;  ///< overrides the file's mode
+    std::optional<double> fps;                   ///< overrides the file's fps
+    int frameOffset = 0;                         ///< flypath frame i is frame i + offset
+};
+
+/// Loads, validates and samples the path and writes the file atomically; prints what it
+/// wrote to `out`, warnings and notes about what the format cannot carry to `err`.
+/// Returns 0; throws InputError or Error(BadInput) on bad input (2), Error(IoError) (5).
+int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace flypath

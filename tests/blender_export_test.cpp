@@ -1,0 +1,176 @@
+// flypath export: the files it writes, and round trips through real Blender. One Blender
+// process builds the camera three ways (the exported script, Blender's glTF importer and
+// its .chan importer) and reads each back per frame with scene.frame_set(f)
+// (tests/blender/dump_cameras.py); the poses must be flypath's sampled ones.
+
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "blender/camera_export.h"
+#include "blender/camera_frames.h"
+#include "blender_test_support.h"
+#include "commands/export_command.h"
+#include "path/path_file.h"
+#include "path/sampling.h"
+#include "render_test_support.h"
+#include "test_support.h"
+
+using namespace flypath;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kRoundTripPath = fs::path(FLYPATH_TEST_DATA_DIR) / "blender" / "roundtrip.yaml";
+
+std::vector<Pose> sampled(double fps) {
+    CameraPath path = loadPathFileOrThrow(kRoundTripPath);
+    setFrameRate(path, fps);
+    return sampleTrack(path, path.orientation);
+}
+
+void exportTo(const fs::path& file, ExportFormat format, std::optional<double> fps,
+              int frameOffset) {
+    ExportOptions options;
+    options.pathFile = kRoundTripPath;
+    options.output = file;
+    options.format = format;
+    options.fps = fps;
+    options.frameOffset = frameOffset;
+    std::ostringstream out, err;
+    REQUIRE(runExport(options, out, err) == 0);
+}
+
+struct Deviation {
+    int rows = 0;
+    double position = 0.0;  ///< largest distance, over the path size
+    double angle = 0.0;     ///< degrees
+    double fov = 0.0;       ///< degrees, against `fovOf`
+    double determinant = 1.0;
+};
+
+// Blender's per-frame poses (a dump_cameras.py CSV, POV-Ray's frame) against flypath's.
+Deviation compare(const fs::path& csv, const std::vector<Pose>& poses, int frameOffset,
+                  bool fovFromFirstFrame) {
+    Deviation d;
+    const double size = test::pathSize(poses);
+    for (const std::vector<std::string>& row : test::readCsv(csv.string())) {
+        REQUIRE(row.size() == 14);
+        std::vector<double> v;
+        for (const std::string& field : row)
+            v.push_back(std::stod(field));
+        const int frame = static_cast<int>(v[0]) - frameOffset;
+        REQUIRE(frame >= 0);
+        REQUIRE(frame < static_cast<int>(poses.size()));
+        const Pose& pose = poses[frame];
+        const Mat3 blender(Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9]),
+                           Vec3(v[10], v[11], v[12]));
+        d.position =
+            std::max(d.position, glm::length(Vec3(v[1], v[2], v[3]) - pose.position) / size);
+        d.angle = std::max(d.angle, test::matrixAngleDegrees(blender, toMatrix(pose.orientation)));
+        const double fov = fovFromFirstFrame ? poses.front().fov : pose.fov;
+        d.fov = std::max(d.fov, std::abs(v[13] - fov));
+        d.determinant = std::min(d.determinant, glm::determinant(blender));
+        ++d.rows;
+    }
+    return d;
+}
+
+}  // namespace
+
+TEST_CASE("Blender's frame rate is a whole fps over fps_base", "[blender]") {
+    CHECK(blender::blenderFrameRate(24.0).fps == 24);
+    CHECK(blender::blenderFrameRate(24.0).fpsBase == 1.0);
+    const blender::BlenderFrameRate ntsc = blender::blenderFrameRate(29.97);
+    CHECK(ntsc.fps == 30);
+    CHECK(ntsc.fps / ntsc.fpsBase == Approx(29.97).epsilon(1e-15));
+    CHECK(blender::blenderFrameRate(0.25).fps == 1);
+    CHECK(1 / blender::blenderFrameRate(0.25).fpsBase == 0.25);
+}
+
+TEST_CASE("export writes one row per frame, offset, in each format", "[blender]") {
+    const fs::path dir = test::freshOutputDir("blender_export_files");
+    exportTo(dir / "cam.py", ExportFormat::Blender, std::nullopt, 5);
+    exportTo(dir / "cam.chan", ExportFormat::Chan, std::nullopt, 5);
+    exportTo(dir / "cam.gltf", ExportFormat::Gltf, std::nullopt, 0);
+    const std::string script = readWholeFile(dir / "cam.py");
+    CHECK(script.find("    (5, 0, -8, 1.6000000000000001, ") != std::string::npos);
+    CHECK(script.find("    (29, ") != std::string::npos);  // 25 frames: 5 .. 29
+    CHECK(script.find("    (30, ") == std::string::npos);
+    const std::vector<std::string> lines = [&] {
+        std::vector<std::string> out;
+        std::istringstream in(readWholeFile(dir / "cam.chan"));
+        for (std::string line; std::getline(in, line);)
+            out.push_back(line);
+        return out;
+    }();
+    REQUIRE(lines.size() == 25);
+    CHECK(lines.front().rfind("5 0 1.6000000000000001 8 ", 0) == 0);  // z negated: Y-up
+    CHECK(lines.back().rfind("29 ", 0) == 0);
+    const std::string gltf = readWholeFile(dir / "cam.gltf");
+    CHECK(gltf.find("\"interpolation\": \"LINEAR\"") != std::string::npos);
+    CHECK(gltf.find("\"count\": 25") != std::string::npos);
+}
+
+TEST_CASE("export warns that glTF cannot animate the field of view", "[blender]") {
+    const fs::path dir = test::freshOutputDir("blender_export_warning");
+    ExportOptions options;
+    options.pathFile = kRoundTripPath;
+    options.output = dir / "cam.gltf";
+    options.format = ExportFormat::Gltf;
+    std::ostringstream out, err;
+    REQUIRE(runExport(options, out, err) == 0);
+    CHECK(err.str().find("warning: the field of view animates (it changes by 45 degrees)") !=
+          std::string::npos);
+    CHECK(err.str().find("ignores fps_base") != std::string::npos);
+}
+
+TEST_CASE("exported cameras read back in Blender as flypath's poses", "[blender][blender-run]") {
+    FLYPATH_SKIP_WITHOUT_BLENDER();
+    const fs::path dir = test::freshOutputDir("blender_roundtrip");
+    // The script at 29.97 fps (Blender's fps 30, fps_base 1.001), the others at the
+    // path's 12 (the glTF importer uses the scene's whole fps), .chan offset by 3.
+    exportTo(dir / "cam.py", ExportFormat::Blender, 29.97, 0);
+    exportTo(dir / "cam.gltf", ExportFormat::Gltf, std::nullopt, 0);
+    exportTo(dir / "cam.chan", ExportFormat::Chan, std::nullopt, 3);
+    const std::vector<Pose> at2997 = sampled(29.97), at12 = sampled(12.0);
+    const ExitStatus status = test::runBlender(
+        {"--python", test::blenderTestScript("dump_cameras.py").string(), "--", dir.string(), "160",
+         "120", "--camera-script", (dir / "cam.py").string(), "--gltf", (dir / "cam.gltf").string(),
+         "12", "--chan", (dir / "cam.chan").string(), "12", "3",
+         std::to_string(3 + at12.size() - 1)},
+        dir / "blender.log");
+    INFO("Blender's log: " << (dir / "blender.log").string());
+    REQUIRE(status.ok());
+
+    const std::string scene = readWholeFile(dir / "blender-scene.txt");
+    INFO(scene);
+    CHECK(scene.rfind("fps 30 fps_base 1.00100", 0) == 0);
+    CHECK(scene.find("frames 0 59 size 160 120 camera flypath_camera fit HORIZONTAL") !=
+          std::string::npos);
+
+    // One Blender run, three checks (a SECTION would run Blender again for each).
+    struct Expected {
+        const char* csv;
+        const std::vector<Pose>* poses;
+        int frameOffset;
+        bool fovFromFirstFrame;  ///< glTF: core glTF cannot animate the field of view
+    };
+    for (const Expected& e :
+         {Expected{"blender.csv", &at2997, 0, false}, Expected{"gltf.csv", &at12, 0, true},
+          Expected{"chan.csv", &at12, 3, false}}) {
+        const Deviation d = compare(dir / e.csv, *e.poses, e.frameOffset, e.fovFromFirstFrame);
+        INFO(e.csv << ": position " << d.position << " of the path's size, angle " << d.angle
+                   << " deg, fov " << d.fov << " deg");
+        CHECK(d.rows == static_cast<int>(e.poses->size()));
+        CHECK(d.position < 1e-5);
+        CHECK(d.angle < 1e-3);
+        CHECK(d.fov < 1e-3);
+        CHECK(d.determinant > 0.999);
+        WARN(e.csv << ": position " << d.position << " of the path's size, angle " << d.angle
+                   << " deg, fov " << d.fov << " deg");
+    }
+}
