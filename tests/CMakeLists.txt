@@ -22,6 +22,7 @@ add_executable(flypath_tests
     scene_writer_test.cpp
     camera_frames_test.cpp
     blender_export_test.cpp
+    blender_proof_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,31 @@ inline ExitStatus runBlender(const std::vector<std::string>& args,
     ChildProcess child(spec);
     child.wait();
     return child.status();
+}
+
+/// build/.../tests/output/blender/markers.blend: scenes/markers.pov's balls as a Blender
+/// scene, built by scenes/markers_blend.py when missing or older than either file (one
+/// Blender run, ~3.5 s). Written under a temporary name and renamed, so concurrent tests
+/// never read half a file. Throws when Blender fails.
+inline std::filesystem::path markersBlend() {
+    namespace fs = std::filesystem;
+    const fs::path source = fs::path(FLYPATH_SOURCE_DIR) / "scenes";
+    const fs::path pov = source / "markers.pov", script = source / "markers_blend.py";
+    const fs::path dir = fs::path(FLYPATH_TEST_OUTPUT_DIR) / "blender";
+    const fs::path blend = dir / "markers.blend";
+    fs::create_directories(dir);
+    if (fs::exists(blend) && fs::last_write_time(blend) > fs::last_write_time(pov) &&
+        fs::last_write_time(blend) > fs::last_write_time(script))
+        return blend;
+    const fs::path temporary = temporaryFileKeepingExtension(blend);
+    const ExitStatus status =
+        runBlender({"--python", script.string(), "--", pov.string(), temporary.string()},
+                   dir / "markers_blend.log");
+    if (!status.ok() || !fs::exists(temporary))
+        throw std::runtime_error("scenes/markers_blend.py failed: " + status.describe() + ", see " +
+                                 (dir / "markers_blend.log").string());
+    fs::rename(temporary, blend);
+    return blend;
 }
 
 /// The diagonal of the box around the poses' positions: the "path size" tolerances scale with.
