@@ -23,6 +23,7 @@ add_executable(flypath_tests
     camera_frames_test.cpp
     blender_export_test.cpp
     blender_proof_test.cpp
+    blender_import_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp

@@ -44,41 +44,6 @@ void exportTo(const fs::path& file, ExportFormat format, std::optional<double> f
     REQUIRE(runExport(options, out, err) == 0);
 }
 
-struct Deviation {
-    int rows = 0;
-    double position = 0.0;  ///< largest distance, over the path size
-    double angle = 0.0;     ///< degrees
-    double fov = 0.0;       ///< degrees, against `fovOf`
-    double determinant = 1.0;
-};
-
-// Blender's per-frame poses (a dump_cameras.py CSV, POV-Ray's frame) against flypath's.
-Deviation compare(const fs::path& csv, const std::vector<Pose>& poses, int frameOffset,
-                  bool fovFromFirstFrame) {
-    Deviation d;
-    const double size = test::pathSize(poses);
-    for (const std::vector<std::string>& row : test::readCsv(csv.string())) {
-        REQUIRE(row.size() == 14);
-        std::vector<double> v;
-        for (const std::string& field : row)
-            v.push_back(std::stod(field));
-        const int frame = static_cast<int>(v[0]) - frameOffset;
-        REQUIRE(frame >= 0);
-        REQUIRE(frame < static_cast<int>(poses.size()));
-        const Pose& pose = poses[frame];
-        const Mat3 blender(Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9]),
-                           Vec3(v[10], v[11], v[12]));
-        d.position =
-            std::max(d.position, glm::length(Vec3(v[1], v[2], v[3]) - pose.position) / size);
-        d.angle = std::max(d.angle, test::matrixAngleDegrees(blender, toMatrix(pose.orientation)));
-        const double fov = fovFromFirstFrame ? poses.front().fov : pose.fov;
-        d.fov = std::max(d.fov, std::abs(v[13] - fov));
-        d.determinant = std::min(d.determinant, glm::determinant(blender));
-        ++d.rows;
-    }
-    return d;
-}
-
 }  // namespace
 
 TEST_CASE("Blender's frame rate is a whole fps over fps_base", "[blender]") {
@@ -162,7 +127,8 @@ TEST_CASE("exported cameras read back in Blender as flypath's poses", "[blender]
     for (const Expected& e :
          {Expected{"blender.csv", &at2997, 0, false}, Expected{"gltf.csv", &at12, 0, true},
           Expected{"chan.csv", &at12, 3, false}}) {
-        const Deviation d = compare(dir / e.csv, *e.poses, e.frameOffset, e.fovFromFirstFrame);
+        const test::Deviation d =
+            test::compareWithCsv(dir / e.csv, *e.poses, e.frameOffset, e.fovFromFirstFrame);
         INFO(e.csv << ": position " << d.position << " of the path's size, angle " << d.angle
                    << " deg, fov " << d.fov << " deg");
         CHECK(d.rows == static_cast<int>(e.poses->size()));

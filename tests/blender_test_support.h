@@ -10,11 +10,14 @@
 #include <string>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "path/camera_path.h"
 #include "rotation/quaternion.h"
 #include "test_skip.h"
+#include "test_support.h"
 
 namespace flypath::test {
 
@@ -86,6 +89,42 @@ inline double matrixAngleDegrees(const Mat3& a, const Mat3& b) {
         for (int r = 0; r < 3; ++r)
             squares += (a[c][r] - b[c][r]) * (a[c][r] - b[c][r]);
     return degrees(2.0 * std::asin(std::min(1.0, std::sqrt(squares) / (2.0 * std::sqrt(2.0)))));
+}
+
+/// The largest differences between Blender's per-frame poses (a camera_csv.py CSV, in
+/// POV-Ray's frame) and flypath's: CSV frame f against poses[f - frameOffset].
+struct Deviation {
+    int rows = 0;
+    double position = 0.0;     ///< largest distance, over the path size
+    double angle = 0.0;        ///< degrees
+    double fov = 0.0;          ///< degrees
+    double determinant = 1.0;  ///< smallest: a mirrored camera shows as -1
+};
+
+inline Deviation compareWithCsv(const std::filesystem::path& csv, const std::vector<Pose>& poses,
+                                int frameOffset, bool fovFromFirstFrame) {
+    Deviation d;
+    const double size = pathSize(poses);
+    for (const std::vector<std::string>& row : readCsv(csv.string())) {
+        REQUIRE(row.size() == 14);
+        std::vector<double> v;
+        for (const std::string& field : row)
+            v.push_back(std::stod(field));
+        const int frame = static_cast<int>(v[0]) - frameOffset;
+        REQUIRE(frame >= 0);
+        REQUIRE(frame < static_cast<int>(poses.size()));
+        const Pose& pose = poses[frame];
+        const Mat3 blender(Vec3(v[4], v[5], v[6]), Vec3(v[7], v[8], v[9]),
+                           Vec3(v[10], v[11], v[12]));
+        d.position =
+            std::max(d.position, glm::length(Vec3(v[1], v[2], v[3]) - pose.position) / size);
+        d.angle = std::max(d.angle, matrixAngleDegrees(blender, toMatrix(pose.orientation)));
+        const double fov = fovFromFirstFrame ? poses.front().fov : pose.fov;
+        d.fov = std::max(d.fov, std::abs(v[13] - fov));
+        d.determinant = std::min(d.determinant, glm::determinant(blender));
+        ++d.rows;
+    }
+    return d;
 }
 
 }  // namespace flypath::test

@@ -66,6 +66,7 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
 
 void addSampleCommand(CLI::App& app, CommandRunner& run);
 void addExportCommand(CLI::App& app, CommandRunner& run);
+void addImportCommand(CLI::App& app, CommandRunner& run);
 void addCheckCommand(CLI::App& app, CommandRunner& run);
 void addRenderCommand(CLI::App& app, CommandRunner& run);
 void addEmitCommand(CLI::App& app, CommandRunner& run);

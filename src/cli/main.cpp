@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     flypath::cli::CommandRunner run;
     flypath::cli::addSampleCommand(app, run);
     flypath::cli::addExportCommand(app, run);
+    flypath::cli::addImportCommand(app, run);
     flypath::cli::addCheckCommand(app, run);
     flypath::cli::addRenderCommand(app, run);
     flypath::cli::addEmitCommand(app, run);

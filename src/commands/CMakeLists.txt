@@ -3,7 +3,7 @@
 # frame check) to the rest of flypath; flypath_core holds the loader that the
 # CLI and `render` reach them through (image_module.h).
 target_sources(flypath_core PRIVATE
-    sample_command.cpp export_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp
+    sample_command.cpp export_command.cpp import_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp
     image_module_loader.cpp)
 target_sources(flypath_images PRIVATE assemble_command.cpp compare_command.cpp image_module_entry.cpp)
 # Where the loader looks for libflypath_images.so, relative to the executable's

@@ -2,12 +2,8 @@
 #   blender -b --factory-startup --python dump_cameras.py -- OUT_DIR WIDTH HEIGHT \
 #       [--camera-script cam.py] [--gltf cam.gltf FPS] [--chan cam.chan FPS FIRST LAST]
 # For each input it builds a camera in a fresh scene the way a user would (the export
-# script; Blender's own glTF and .chan importers) and writes OUT_DIR/<kind>.csv: per
-# frame the camera's world pose read back with scene.frame_set(f), converted to POV-Ray's
-# frame from the definitions alone (points swap y and z; the camera's right, up and
-# forward are its local +X, +Y and -Z), and Blender's own horizontal field of view.
-# Columns: frame,px,py,pz,rx,ry,rz,ux,uy,uz,fx,fy,fz,fov (r, u, f: right, up, forward).
-import math
+# script; Blender's own glTF and .chan importers) and writes OUT_DIR/<kind>.csv, the
+# camera's pose per frame (camera_csv.py).
 import os
 import runpy
 import sys
@@ -15,13 +11,12 @@ import sys
 import addon_utils
 import bpy
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from camera_csv import write_poses  # noqa: E402
+
 args = sys.argv[sys.argv.index("--") + 1:]
 out_dir, width, height = args[0], int(args[1]), int(args[2])
 rest = args[3:]
-
-
-def pov(v):
-    return (v[0], v[2], v[1])
 
 
 def fresh_scene(fps=None):
@@ -36,31 +31,8 @@ def fresh_scene(fps=None):
     return scene
 
 
-def horizontal_fov(camera):
-    """The horizontal angle Blender renders with at this resolution."""
-    aspect = width / height
-    fit = camera.sensor_fit
-    if fit == 'AUTO':
-        fit = 'HORIZONTAL' if aspect >= 1 else 'VERTICAL'
-    if fit == 'HORIZONTAL':
-        return math.degrees(camera.angle_x)
-    return math.degrees(2 * math.atan(math.tan(camera.angle_y / 2) * aspect))
-
-
 def dump(scene, obj, kind, first, last):
-    rows = ["frame,px,py,pz,rx,ry,rz,ux,uy,uz,fx,fy,fz,fov"]
-    for frame in range(first, last + 1):
-        scene.frame_set(frame)
-        m = obj.matrix_world
-        location = pov(m.translation)
-        right = pov(m.col[0].xyz)
-        up = pov(m.col[1].xyz)
-        forward = pov(-m.col[2].xyz)
-        values = [*location, *right, *up, *forward, horizontal_fov(obj.data)]
-        rows.append(str(frame) + "," + ",".join(repr(float(v)) for v in values))
-    with open(os.path.join(out_dir, kind + ".csv"), "w") as f:
-        f.write("\n".join(rows) + "\n")
-    print("dump_cameras: %s frames %d-%d" % (kind, first, last))
+    write_poses(scene, obj, os.path.join(out_dir, kind + ".csv"), first, last, width, height)
 
 
 while rest:

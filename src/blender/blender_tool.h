@@ -1,0 +1,24 @@
+#pragma once
+/// Finding and running Blender (`import`, and Blender renders).
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/child_process.h"
+
+namespace flypath::blender {
+
+inline constexpr const char* kBlenderInstallHint = "apt-get install blender";
+
+/// Where `program` is (a path, or a name on PATH); throws Error(ToolMissing), exit 4, with
+/// the install command when it is not there.
+std::filesystem::path findBlender(const std::string& program);
+
+/// Runs `BLENDER -b --factory-startup -Y ARGS...` (no user preferences, no Python embedded in
+/// a .blend) to the end, stdout and stderr into `log`. Blender prints EGL errors on stderr when
+/// headless and then works: only the exit status counts.
+ExitStatus runBlender(const std::filesystem::path& blender, const std::vector<std::string>& args,
+                      const std::filesystem::path& log);
+
+}  // namespace flypath::blender

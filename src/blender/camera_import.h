@@ -1,0 +1,76 @@
+#pragma once
+/// Reading an animated Blender camera into a flypath path (`flypath import`; README,
+/// "Blender"). Blender itself reads the .blend: cameraReaderScript() runs inside
+/// `blender -b SCENE.blend --python` and writes a plain-text dump (one record per line)
+/// that parseCameraDump() reads; importedPath() turns it into a path file in POV-Ray's
+/// frame, with the keys at the camera's keyframes, and measures how far flypath's
+/// sampling of that file is from Blender's own per-frame poses.
+
+#include <string>
+#include <vector>
+
+#include "path/camera_path.h"
+#include "rotation/quaternion.h"
+
+namespace flypath::blender {
+
+/// The Python script: `blender -b SCENE.blend --python FILE -- DUMP SCENE.blend [CAMERA]`.
+std::string cameraReaderScript();
+
+/// What the script found, in Blender's frame.
+struct CameraDump {
+    std::string error;  ///< non-empty: the script could not read a camera (the message)
+    double fps = 24.0;  ///< fps / fps_base
+    int width = 320, height = 240;
+    std::string camera;
+    std::string rotationMode;  ///< QUATERNION, XYZ, ..., AXIS_ANGLE
+    bool worldOnly = false;    ///< parented, constrained, delta transforms or drivers
+    std::string locationKeys;  ///< the keyframes' interpolations: LINEAR, BEZIER, ...; "" none
+    std::string rotationKeys;  ///< comma-separated when mixed
+    std::string lensKeys;
+    std::vector<std::string> notes;  ///< what the script saw that a path cannot carry
+    struct Key {
+        double frame = 0.0;
+        Vec3 location{0.0};
+        glm::dvec4 rotation{0.0};  ///< quaternion (w, x, y, z), or Euler (a, b, c, 0) degrees
+        double fov = 60.0;         ///< horizontal degrees as rendered
+    };
+    std::vector<Key> keys;  ///< at the camera's keyframes (world poses when worldOnly)
+    struct Frame {
+        int frame = 0;
+        Vec3 location{0.0};
+        Mat3 rotation{1.0};  ///< matrix_world's rotation (columns: local X, Y, Z)
+        double fov = 60.0;
+    };
+    std::vector<Frame> frames;  ///< every whole frame from the first key to the last
+};
+
+/// Parses the script's dump; throws Error(InternalError) on a malformed line (a bug).
+CameraDump parseCameraDump(const std::string& text);
+
+/// How far a path's sampling is from Blender's per-frame poses (flypath frame i against
+/// Blender frame first + i).
+struct ImportDeviation {
+    int frames = 0;
+    double position = 0.0;  ///< scene units
+    double pathSize = 0.0;  ///< diagonal of the box around the positions
+    double angle = 0.0;     ///< degrees
+    double fov = 0.0;       ///< degrees
+};
+
+struct ImportedPath {
+    std::string yaml;
+    std::vector<std::string> warnings;  ///< what could not be carried, with the deviation
+    ImportDeviation deviation;
+    int keys = 0;
+    std::string orientation;  ///< the mode written
+};
+
+/// The path file for `dump`: keys at its keyframes (or, with everyFrame, at every frame
+/// from world poses, `slerp` and `linear`), `source` named in the header comment.
+ImportedPath importedPath(const CameraDump& dump, bool everyFrame, const std::string& source);
+
+/// The deviation of `poses` (sampled from the imported path) from the dump's frames.
+ImportDeviation deviationFromBlender(const CameraDump& dump, const std::vector<Pose>& poses);
+
+}  // namespace flypath::blender
