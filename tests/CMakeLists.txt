@@ -24,6 +24,7 @@ add_executable(flypath_tests
     blender_export_test.cpp
     blender_proof_test.cpp
     blender_import_test.cpp
+    blender_render_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     child_process_test.cpp

@@ -53,3 +53,10 @@ flypath_cli_run_test(cli.export.needs_output "cli"
 flypath_cli_run_test(cli.export.negative_offset "cli"
     "ARGS=export|${_data}/example.yaml|--format|chan|-o|unused.chan|--frame-offset|-1"
     EXPECT_RC=2 STDOUT_EMPTY=ON "STDERR_HAS=--frame-offset")
+
+# flypath render of a .blend scene without Blender: exit 4 with the install command.
+flypath_cli_run_test(cli.render.blender_missing "cli"
+    "ARGS=render|${CMAKE_CURRENT_SOURCE_DIR}/data/blender/needs_blender.yaml|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_blender_missing|--blender|flypath-no-such-blender"
+    EXPECT_RC=4 "STDERR_HAS=install it with: apt-get install blender")
+flypath_choice_test(render --engine "{workbench,eevee,cycles}" luxcore "${_data}/example.yaml")
+flypath_choice_test(render --renderer "{povray,blender}" mitsuba "${_data}/example.yaml")

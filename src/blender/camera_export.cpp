@@ -45,6 +45,52 @@ std::string pythonString(const std::string& text) {
     return out + "\"";
 }
 
+// Shared by the export script and the render driver: the camera object and what makes
+// its pose exactly the one given.
+const char* kCameraPython = R"PY(
+CAMERA_NAME = "flypath_camera"
+
+
+def flypath_camera(scene):
+    obj = bpy.data.objects.get(CAMERA_NAME)
+    if obj is not None and obj.type != 'CAMERA':
+        raise SystemExit("flypath: error: the object '%s' is a %s, not a camera"
+                         % (CAMERA_NAME, obj.type))
+    if obj is None:
+        obj = bpy.data.objects.new(CAMERA_NAME, bpy.data.cameras.new(CAMERA_NAME))
+    if scene.objects.get(obj.name) is None:
+        scene.collection.objects.link(obj)
+    return obj
+
+
+def prepare_camera(obj):
+    """Nothing but the pose given moves the camera; its lens is mm on a 36 mm sensor."""
+    obj.parent = None
+    obj.constraints.clear()
+    obj.scale = (1.0, 1.0, 1.0)
+    obj.delta_location = (0.0, 0.0, 0.0)
+    obj.delta_rotation_quaternion = (1.0, 0.0, 0.0, 0.0)
+    obj.delta_rotation_euler = (0.0, 0.0, 0.0)
+    obj.delta_scale = (1.0, 1.0, 1.0)
+    obj.rotation_mode = 'QUATERNION'
+    camera = obj.data
+    camera.type = 'PERSP'
+    camera.lens_unit = 'MILLIMETERS'
+    camera.sensor_fit = 'HORIZONTAL'
+    camera.sensor_width = SENSOR_WIDTH
+    camera.shift_x = 0.0
+    camera.shift_y = 0.0
+
+
+def set_render_size(scene, width, height):
+    render = scene.render
+    render.resolution_x = width
+    render.resolution_y = height
+    render.resolution_percentage = 100
+    render.pixel_aspect_x = 1.0
+    render.pixel_aspect_y = 1.0
+)PY";
+
 const char* kBlenderScriptBody = R"PY(
 
 def script_arguments():
@@ -59,18 +105,6 @@ def parse_arguments():
         description="Creates or updates the camera 'flypath_camera' from a flypath path.")
     parser.add_argument("--save", metavar="OUT.blend", help="save the .blend file afterwards")
     return parser.parse_args(script_arguments())
-
-
-def flypath_camera(scene):
-    obj = bpy.data.objects.get(CAMERA_NAME)
-    if obj is not None and obj.type != 'CAMERA':
-        raise SystemExit("flypath: error: the object '%s' is a %s, not a camera"
-                         % (CAMERA_NAME, obj.type))
-    if obj is None:
-        obj = bpy.data.objects.new(CAMERA_NAME, bpy.data.cameras.new(CAMERA_NAME))
-    if scene.objects.get(obj.name) is None:
-        scene.collection.objects.link(obj)
-    return obj
 
 
 def key_every_frame(id_data, action_name, channels):
@@ -96,34 +130,16 @@ def main():
     args = parse_arguments()
     scene = bpy.context.scene
     obj = flypath_camera(scene)
-    # The pose is exactly the path's: nothing else moves the camera.
-    obj.parent = None
-    obj.constraints.clear()
-    obj.scale = (1.0, 1.0, 1.0)
-    obj.delta_location = (0.0, 0.0, 0.0)
-    obj.delta_rotation_quaternion = (1.0, 0.0, 0.0, 0.0)
-    obj.delta_rotation_euler = (0.0, 0.0, 0.0)
-    obj.delta_scale = (1.0, 1.0, 1.0)
-    obj.rotation_mode = 'QUATERNION'
+    prepare_camera(obj)
     camera = obj.data
-    camera.type = 'PERSP'
-    camera.lens_unit = 'MILLIMETERS'
-    camera.sensor_fit = 'HORIZONTAL'
-    camera.sensor_width = SENSOR_WIDTH
-    camera.shift_x = 0.0
-    camera.shift_y = 0.0
     key_every_frame(obj, CAMERA_NAME + "_action",
                     [("location", 0, 1), ("location", 1, 2), ("location", 2, 3),
                      ("rotation_quaternion", 0, 4), ("rotation_quaternion", 1, 5),
                      ("rotation_quaternion", 2, 6), ("rotation_quaternion", 3, 7)])
     key_every_frame(camera, CAMERA_NAME + "_lens", [("lens", 0, 8)])
 
+    set_render_size(scene, WIDTH, HEIGHT)
     render = scene.render
-    render.resolution_x = WIDTH
-    render.resolution_y = HEIGHT
-    render.resolution_percentage = 100
-    render.pixel_aspect_x = 1.0
-    render.pixel_aspect_y = 1.0
     render.fps = FPS
     render.fps_base = FPS_BASE
     scene.frame_start = FRAMES[0][0]
@@ -155,7 +171,6 @@ std::string blenderCameraScript(const CameraExport& camera) {
         "#   blender -b [SCENE.blend] --python THIS_FILE [-- --save OUT.blend]\n"
         "# Creates or updates the camera 'flypath_camera' and keys it on every frame.\n"
         "import argparse\nimport os\nimport sys\n\nimport bpy\n\n";
-    text += "CAMERA_NAME = \"flypath_camera\"\n";
     text += "WIDTH = " + std::to_string(path.width) + "\n";
     text += "HEIGHT = " + std::to_string(path.height) + "\n";
     text += "FPS = " + std::to_string(rate.fps) + "\n";
@@ -174,7 +189,74 @@ std::string blenderCameraScript(const CameraExport& camera) {
                 number(b.rotation.y) + ", " + number(b.rotation.z) + ", " + number(b.lens) + "),\n";
     }
     text += "]\n";
+    text += kCameraPython;
     text += kBlenderScriptBody;
+    return text;
+}
+
+std::string blenderFrameText(const Pose& pose) {
+    const BlenderPose b = toBlenderPose(pose);
+    return "# flypath frame " + std::to_string(pose.frame) +
+           ": location, rotation_quaternion, lens (mm), in Blender's frame\nPOSE = (" +
+           number(b.location.x) + ", " + number(b.location.y) + ", " + number(b.location.z) + ", " +
+           number(b.rotation.w) + ", " + number(b.rotation.x) + ", " + number(b.rotation.y) + ", " +
+           number(b.rotation.z) + ", " + number(b.lens) + ")\n";
+}
+
+std::string blenderRenderScript() {
+    std::string text =
+        "# Generated by flypath render: renders a run of frames in one Blender process.\n"
+        "#   blender -b -Y SCENE.blend --python THIS_FILE -- CHUNK ENGINE SAMPLES WIDTH HEIGHT\n"
+        "# CHUNK: one line per frame, tab-separated: frame, its pose file, its image.\n"
+        "import ast\nimport sys\n\nimport bpy\n\n";
+    text += "SENSOR_WIDTH = " + number(kSensorWidthMm) + "\n";
+    text += kCameraPython;
+    text += R"PY(
+
+ENGINES = {"workbench": "BLENDER_WORKBENCH", "eevee": "BLENDER_EEVEE", "cycles": "CYCLES"}
+
+
+def main():
+    args = sys.argv[sys.argv.index("--") + 1:]
+    chunk, engine, samples = args[0], args[1], int(args[2])
+    width, height = int(args[3]), int(args[4])
+    scene = bpy.context.scene
+    render = scene.render
+    render.engine = ENGINES[engine]
+    if engine == "cycles":
+        scene.cycles.samples = samples
+        scene.cycles.device = 'CPU'
+        scene.cycles.use_denoising = False  # Debian's Blender has no OpenImageDenoise
+        for layer in scene.view_layers:
+            layer.cycles.use_denoising = False
+    elif engine == "eevee":
+        scene.eevee.taa_render_samples = samples
+    set_render_size(scene, width, height)
+    render.use_file_extension = False
+    render.image_settings.file_format = 'PNG'
+    render.image_settings.color_mode = 'RGB'
+    render.image_settings.color_depth = '8'
+    obj = flypath_camera(scene)
+    prepare_camera(obj)
+    obj.animation_data_clear()
+    obj.data.animation_data_clear()
+    scene.camera = obj
+    with open(chunk) as f:
+        rows = [line.rstrip("\n").split("\t") for line in f if line.strip()]
+    for frame, pose_file, image in rows:
+        with open(pose_file) as f:
+            pose = ast.literal_eval(f.read().split("=", 1)[1].strip())
+        scene.frame_set(int(frame))
+        obj.location = pose[0:3]
+        obj.rotation_quaternion = pose[3:7]
+        obj.data.lens = pose[7]
+        render.filepath = image
+        bpy.ops.render.render(write_still=True)
+        print("flypath: frame %s rendered" % frame, flush=True)
+
+
+main()
+)PY";
     return text;
 }
 

@@ -36,6 +36,17 @@ struct CameraExport {
 /// camera. `--save OUT.blend` saves the result.
 std::string blenderCameraScript(const CameraExport& camera);
 
+/// One frame's pose for the render driver (and the frame's hash): a Python line
+/// `POSE = (x, y, z, qw, qx, qy, qz, lens)` in Blender's frame, after a comment.
+std::string blenderFrameText(const Pose& pose);
+
+/// The render driver: `blender -b -Y SCENE.blend --python FILE -- CHUNK ENGINE SAMPLES W H`
+/// sets the engine (workbench, eevee, cycles: CPU, denoising off; SAMPLES for eevee and
+/// cycles), the size, 8-bit RGB PNG, puts `flypath_camera` (created if missing, its
+/// animation cleared) at each frame's pose, frame_set(frame) for the scene's own animation,
+/// and writes each image to the path CHUNK names, in order.
+std::string blenderRenderScript();
+
 /// The sensor that makes a .chan importer reproduce the horizontal fov: 36 mm wide, as
 /// tall as the picture's proportions make it (36 x 27 for 4:3).
 struct ChanSensor {

@@ -64,6 +64,18 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();
 
+    addChoiceOption(*cmd, "--renderer", options->renderer, rendererNames(),
+                    "povray or blender, for a path whose scene names both (default: the one it "
+                    "names, POV-Ray when both)");
+    cmd->add_option("--blender", options->blender.program,
+                    "The Blender program, for a .blend scene")
+        ->capture_default_str();
+    addChoiceOption(*cmd, "--engine", options->blender.engine, blenderEngineNames(),
+                    "Blender's render engine");
+    cmd->add_option("--samples", options->blender.samples, "Render samples for eevee and cycles")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+
     cmd->callback([&run, options, noAssemble] {
         run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {
             options->assemble = !*noAssemble;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <ostream>
+#include <thread>
 
 #include "commands/assemble_command.h"
 #include "commands/image_module.h"
@@ -52,6 +53,41 @@ std::string frameList(const RenderReport& report) {
 
 }  // namespace
 
+const EnumNames<Renderer>& rendererNames() {
+    static const EnumNames<Renderer> names{{Renderer::Povray, "povray"},
+                                           {Renderer::Blender, "blender"}};
+    return names;
+}
+
+Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested) {
+    if (requested == Renderer::Blender && path.blenderScene.empty()) {
+        throw Error(ExitCode::BadInput,
+                    "--renderer blender: the path names no Blender scene (scene: FILE.blend, or "
+                    "scene: {povray: FILE.pov, blender: FILE.blend})");
+    }
+    if (requested == Renderer::Povray && path.scene.empty() && !path.blenderScene.empty()) {
+        throw Error(ExitCode::BadInput,
+                    "--renderer povray: the path names only a Blender scene (scene: {povray: "
+                    "FILE.pov, blender: FILE.blend} names both)");
+    }
+    if (requested)
+        return *requested;
+    return path.scene.empty() && !path.blenderScene.empty() ? Renderer::Blender : Renderer::Povray;
+}
+
+RenderReport renderWithBlender(const PreparedFrames& prepared, const BlenderRenderOptions& blender,
+                               std::ostream& out, std::ostream& err) {
+    RenderOptions render = prepared.render;
+    if (render.jobs == 0)
+        render.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    const RenderSetup setup{prepared.path.blenderScene, render.width.value_or(prepared.path.width),
+                            render.height.value_or(prepared.path.height)};
+    const auto backend =
+        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
+    const RenderRunner runner(setup, render, backend);
+    return runner.run(blenderFrameJobs(prepared.poses, render), prepared.outDir, out, err);
+}
+
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
                              const std::optional<OrientationMode>& orientation,
                              const std::string& frames, const std::string& size,
@@ -84,7 +120,9 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     const fs::path& outDir = prepared.outDir;
 
     const RenderReport report =
-        renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
+        chooseRenderer(prepared.path, options.renderer) == Renderer::Blender
+            ? renderWithBlender(prepared, options.blender, out, err)
+            : renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
         err << "flypath: interrupted: finished frames are kept in "
             << OutputLayout(outDir).framesDir().string()

@@ -9,10 +9,22 @@
 
 #include "path/camera_path.h"
 
+#include "core/enum_names.h"
+#include "render/blender_backend.h"
 #include "render/render_runner.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath {
+
+/// Which renderer draws a path: POV-Ray over `scene` or Blender over `blenderScene`.
+enum class Renderer { Povray, Blender };
+/// "povray", "blender".
+const EnumNames<Renderer>& rendererNames();
+
+/// `--renderer` when given (the path must name that renderer's scene, else
+/// Error(BadInput)); otherwise POV-Ray when the path names a .pov scene, else Blender when
+/// it names a .blend, else POV-Ray (whose setup then says the path names no scene).
+Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested);
 
 struct RenderCommandOptions {
     std::filesystem::path pathFile;
@@ -22,8 +34,10 @@ struct RenderCommandOptions {
     std::string size;                            ///< `--size WxH`; empty: the path's
     /// Progress style; unset: a bar when stdout is a terminal, else lines.
     std::optional<ProgressStyle> progress;
-    bool assemble = true;  ///< run `flypath assemble` at the end (`--no-assemble`)
-    RenderOptions render;  ///< jobs, threads, quality, force, fail-fast, timeout
+    bool assemble = true;              ///< run `flypath assemble` at the end (`--no-assemble`)
+    RenderOptions render;              ///< jobs, threads, quality, force, fail-fast, timeout
+    std::optional<Renderer> renderer;  ///< `--renderer`
+    BlenderRenderOptions blender;      ///< `--blender`, `--engine`, `--samples`
 };
 
 /// OUTDIR for a path file when none is given: `out/<stem>`.
@@ -45,6 +59,11 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
                              const std::optional<OrientationMode>& orientation,
                              const std::string& frames, const std::string& size,
                              RenderOptions render, std::ostream& err);
+
+/// Renders the prepared frames with Blender over the path's .blend (render/blender_backend.h):
+/// the runner's promises as for POV-Ray. -j 0 means one Blender process per core.
+RenderReport renderWithBlender(const PreparedFrames& prepared, const BlenderRenderOptions& blender,
+                               std::ostream& out, std::ostream& err);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`

@@ -77,6 +77,9 @@ struct CameraPath {
     /// Absolute and lexically normalized (resolved against the path file's
     /// folder at load); empty if the file names none.
     std::filesystem::path scene;
+    /// The Blender scene (`scene: X.blend`, or `scene: {blender: X.blend}`), the same way;
+    /// empty if none.
+    std::filesystem::path blenderScene;
     OrientationMode orientation = OrientationMode::Squad;
     PositionMode position = PositionMode::CatmullRom;
     SpeedMode speed = SpeedMode::Keyed;

@@ -20,6 +20,8 @@ namespace {
 
 const std::vector<std::string> kTopLevelFields{"fps",  "size",   "scene",       "interpolation",
                                                "keys", "closed", "closing_time"};
+/// `scene:` as a map: one scene per renderer.
+const std::vector<std::string> kSceneFields{"povray", "blender"};
 const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
                                                     "euler_order"};
 const std::vector<std::string> kKeyFields{"time", "frame",      "position",   "look_at",
@@ -198,13 +200,34 @@ class PathParser {
         }
     }
 
+    // `scene: FILE` (a .blend is Blender's, anything else POV-Ray's) or
+    // `scene: {povray: FILE, blender: FILE}`.
     void parseScene(const Field& f) {
+        if (!f.value.IsMap()) {
+            if (const std::optional<std::filesystem::path> scene = sceneFile(f)) {
+                (scene->extension() == ".blend" ? path_.blenderScene : path_.scene) = *scene;
+            }
+            return;
+        }
+        const Fields fields(f.value, "in 'scene'", kSceneFields, r_);
+        if (const Field* g = fields.find("povray")) {
+            if (const std::optional<std::filesystem::path> scene = sceneFile(*g))
+                path_.scene = *scene;
+        }
+        if (const Field* g = fields.find("blender")) {
+            if (const std::optional<std::filesystem::path> scene = sceneFile(*g))
+                path_.blenderScene = *scene;
+        }
+    }
+
+    std::optional<std::filesystem::path> sceneFile(const Field& f) {
         const std::optional<std::string> text = readText(f, "'scene'", r_);
         if (!text)
-            return;
+            return std::nullopt;
         if (text->empty()) {
-            r_.error(f.valueMark(), "'scene' is empty; name a .pov file or leave 'scene' out");
-            return;
+            r_.error(f.valueMark(),
+                     "'scene' is empty; name a .pov or .blend file or leave 'scene' out");
+            return std::nullopt;
         }
         std::filesystem::path base = fileName_.parent_path();
         std::error_code ec;
@@ -212,7 +235,6 @@ class PathParser {
             base = std::filesystem::absolute(base.empty() ? "." : base, ec);
         }
         const std::filesystem::path scene = (base / *text).lexically_normal();
-        path_.scene = scene;
         const auto status = std::filesystem::status(scene, ec);
         if (!std::filesystem::exists(status)) {
             r_.error(f.valueMark(), "scene file " + quote(*text) + " does not exist (looked for " +
@@ -222,6 +244,7 @@ class PathParser {
             r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" + scene.string() +
                                         "), not a .pov file");
         }
+        return scene;
     }
 
     void parseInterpolation(const Field& f) {

@@ -1,1 +1,1 @@
-target_sources(flypath_core PRIVATE png_check.cpp frame_spec.cpp content_hash.cpp manifest.cpp povray.cpp interrupt_signals.cpp progress.cpp output_layout.cpp frame_jobs.cpp closed_file_watch.cpp povray_backend.cpp chunk_size.cpp render_runner.cpp)
+target_sources(flypath_core PRIVATE png_check.cpp frame_spec.cpp content_hash.cpp manifest.cpp povray.cpp interrupt_signals.cpp progress.cpp output_layout.cpp frame_jobs.cpp closed_file_watch.cpp povray_backend.cpp blender_backend.cpp chunk_size.cpp render_runner.cpp)

@@ -39,30 +39,34 @@ RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
     return setup;
 }
 
-std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
-                                const RenderOptions& options) {
-    const RenderSetup setup = renderSetup(path, options);
-    const std::string include = setup.sceneFile.filename().string();
-    std::map<int, const Pose*> byFrame;
-    for (const Pose& pose : poses)
-        byFrame[pose.frame] = &pose;
-
+std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
+                                       const RenderOptions& options) {
     std::vector<const Pose*> selected;
     if (options.frames.empty()) {
         for (const Pose& pose : poses)
             selected.push_back(&pose);
-    } else {
-        for (const int frame : options.frames) {
-            const auto it = byFrame.find(frame);
-            if (it == byFrame.end()) {
-                throw Error(ExitCode::BadInput,
-                            "frame " + std::to_string(frame) + " is not a frame of the path");
-            }
-            selected.push_back(it->second);
-        }
+        return selected;
     }
+    std::map<int, const Pose*> byFrame;
+    for (const Pose& pose : poses)
+        byFrame[pose.frame] = &pose;
+    for (const int frame : options.frames) {
+        const auto it = byFrame.find(frame);
+        if (it == byFrame.end()) {
+            throw Error(ExitCode::BadInput,
+                        "frame " + std::to_string(frame) + " is not a frame of the path");
+        }
+        selected.push_back(it->second);
+    }
+    return selected;
+}
+
+std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
+                                const RenderOptions& options) {
+    const RenderSetup setup = renderSetup(path, options);
+    const std::string include = setup.sceneFile.filename().string();
     std::vector<FrameJob> jobs;
-    for (const Pose* pose : selected) {
+    for (const Pose* pose : selectedPoses(poses, options)) {
         jobs.push_back(
             {pose->frame, pose->time, frameSceneText(*pose, include, setup.width, setup.height)});
     }

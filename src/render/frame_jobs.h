@@ -26,6 +26,11 @@ struct RenderSetup {
     int height = 240;
 };
 
+/// The poses `options.frames` selects, in its order (every pose when empty); a frame
+/// that is not one of the poses' is Error(BadInput).
+std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
+                                       const RenderOptions& options);
+
 /// The jobs for sampled poses over `path`'s scene: frameSceneText per pose,
 /// filtered by `options.frames` (each must be one of the poses' frames, else
 /// Error(BadInput)), at the path's size unless `options` overrides it.

@@ -49,6 +49,14 @@ fs::path OutputLayout::chunkLog(int first, int last) const {
     return logsDir() / (chunkStem(first, last) + ".log");
 }
 
+fs::path OutputLayout::blenderPose(int frame) const {
+    return blenderDir() / (frameStem(frame) + ".py");
+}
+
+fs::path OutputLayout::blenderChunk(int first, int last) const {
+    return blenderDir() / (chunkStem(first, last) + ".txt");
+}
+
 fs::path OutputLayout::chunkImageTemporary(int first, int last) const {
     // The temporary mark before the frame index POV-Ray appends, so that the
     // writer's pid stays readable (isStaleTemporary).

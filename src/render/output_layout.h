@@ -48,6 +48,13 @@ class OutputLayout {
     /// (+O); it writes frame k of the chunk as `...tmp-PID_<k>.png`.
     std::filesystem::path chunkImageTemporary(int first, int last) const;
     std::filesystem::path manifest() const { return root_ / "manifest.json"; }
+    /// Blender renders (render/blender_backend.h): blender/frame_NNNN.py, each frame's
+    /// pose; blender/chunk_FFFF-LLLL.txt, a run's frames; blender/render_frames.py, the
+    /// driver script.
+    std::filesystem::path blenderDir() const { return root_ / "blender"; }
+    std::filesystem::path blenderPose(int frame) const;
+    std::filesystem::path blenderChunk(int first, int last) const;
+    std::filesystem::path blenderDriver() const { return blenderDir() / "render_frames.py"; }
     std::filesystem::path lock() const { return root_ / ".lock"; }
 
     /// Creates OUTDIR, pov/, frames/ and logs/, and checks that OUTDIR is

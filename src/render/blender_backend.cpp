@@ -1,0 +1,145 @@
+#include "render/blender_backend.h"
+
+#include <sys/stat.h>
+#include <set>
+#include <system_error>
+
+#include "blender/blender_tool.h"
+#include "blender/camera_export.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "render/content_hash.h"
+#include "render/frame_jobs.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+const EnumNames<BlenderEngine>& blenderEngineNames() {
+    static const EnumNames<BlenderEngine> names{{BlenderEngine::Workbench, "workbench"},
+                                                {BlenderEngine::Eevee, "eevee"},
+                                                {BlenderEngine::Cycles, "cycles"}};
+    return names;
+}
+
+std::vector<fs::path> blendDependencies(const fs::path& blend) {
+    std::vector<fs::path> files{blend};
+    const std::string bytes = readWholeFile(blend);
+    if (bytes.rfind("BLENDER", 0) != 0)
+        return files;  // compressed (zstd, gzip): nothing to scan
+    std::set<fs::path> seen{blend};
+    const fs::path folder = blend.parent_path();
+    // A path is stored as a NUL-terminated string: look at every run of printable
+    // bytes starting with '/' and ending at a NUL.
+    for (std::size_t at = bytes.find('/'); at != std::string::npos; at = bytes.find('/', at + 1)) {
+        if (at > 0 && bytes[at - 1] >= 0x20 && bytes[at - 1] < 0x7f)
+            continue;  // inside a longer string: its start is looked at instead
+        std::size_t end = at;
+        while (end < bytes.size() && bytes[end] >= 0x20 && bytes[end] < 0x7f)
+            ++end;
+        if (end >= bytes.size() || bytes[end] != '\0' || end - at < 4)
+            continue;
+        const std::string text = bytes.substr(at, end - at);
+        const fs::path file = text.rfind("//", 0) == 0
+                                  ? (folder / text.substr(2)).lexically_normal()
+                                  : fs::path(text);
+        std::error_code ec;
+        if (fs::is_regular_file(file, ec) && seen.insert(file).second)
+            files.push_back(file);
+    }
+    return files;
+}
+
+BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRenderOptions options)
+    : blend_(fs::absolute(std::move(blend))),
+      width_(width),
+      height_(height),
+      options_(std::move(options)),
+      blender_(blender::findBlender(options_.program)) {
+    ContentHash hash;
+    hash.addField("flypath-blender-1");
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(blender_, ec);
+    const fs::path identity = ec ? blender_ : canonical;
+    struct stat info {};
+    hash.addField(identity.string());
+    if (::stat(identity.c_str(), &info) == 0) {
+        hash.addField(std::to_string(info.st_size));
+        hash.addField(std::to_string(info.st_mtim.tv_sec) + "." +
+                      std::to_string(info.st_mtim.tv_nsec));
+    }
+    for (const fs::path& file : blendDependencies(blend_)) {
+        hash.addField(file.string());
+        hash.addField(readWholeFile(file));
+    }
+    invariantHash_ = hash.hex();
+}
+
+std::vector<std::string> BlenderBackend::imageOptions(const FrameJob&) const {
+    return {"engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
+            "samples=" + std::to_string(options_.samples),
+            "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
+}
+
+ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
+    const OutputLayout layout(fs::absolute(chunk.outDir));
+    writeFileAtomically(layout.blenderDriver(), blender::blenderRenderScript());
+    ChunkLaunch launch;
+    std::string list;
+    for (const ChunkFrame& frame : chunk.frames) {
+        const fs::path image = layout.imageTemporary(frame.frame);
+        list += std::to_string(frame.frame) + "\t" + layout.blenderPose(frame.frame).string() +
+                "\t" + image.string() + "\n";
+        launch.images.push_back(image);
+    }
+    const fs::path chunkFile =
+        layout.blenderChunk(chunk.frames.front().frame, chunk.frames.back().frame);
+    writeFileAtomically(chunkFile, list);
+    launch.process.argv = {blender_.string(),
+                           "-b",
+                           "--factory-startup",
+                           "-Y",
+                           blend_.string(),
+                           "--python",
+                           layout.blenderDriver().string(),
+                           "--",
+                           chunkFile.string(),
+                           std::string(blenderEngineNames().nameOf(options_.engine)),
+                           std::to_string(options_.samples),
+                           std::to_string(width_),
+                           std::to_string(height_)};
+    return launch;
+}
+
+FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path&) const {
+    FailureDiagnosis diagnosis;
+    std::size_t start = 0;
+    while (start < log.size() && diagnosis.errorLines.size() < 5) {
+        std::size_t end = log.find('\n', start);
+        if (end == std::string::npos)
+            end = log.size();
+        const std::string line = log.substr(start, end - start);
+        start = end + 1;
+        // Headless Blender reports EGL trouble and then renders: not the failure.
+        if (line.find("EGL") != std::string::npos)
+            continue;
+        if (line.find("Error") != std::string::npos || line.find("error:") != std::string::npos ||
+            line.find("Traceback") != std::string::npos)
+            diagnosis.errorLines.push_back(line);
+        if (line.find("Failed to read blend file") != std::string::npos ||
+            line.find("Cannot read file") != std::string::npos ||
+            line.find("not a blend file") != std::string::npos)
+            diagnosis.blamesScene = true;
+    }
+    return diagnosis;
+}
+
+std::vector<FrameJob> blenderFrameJobs(const std::vector<Pose>& poses,
+                                       const RenderOptions& options) {
+    std::vector<FrameJob> jobs;
+    for (const Pose* pose : selectedPoses(poses, options))
+        jobs.push_back({pose->frame, pose->time, blender::blenderFrameText(*pose)});
+    return jobs;
+}
+
+}  // namespace flypath

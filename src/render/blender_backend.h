@@ -1,0 +1,82 @@
+#pragma once
+/// Blender 3.4 behind the render backend seam (render/render_backend.h): a path whose
+/// scene is a .blend renders as `flypath render` renders any path (README, "Blender").
+///
+/// Each frame's "scene file" is its pose, OUTDIR/blender/frame_NNNN.py
+/// (blender/camera_export.h's blenderFrameText), which the runner writes and hashes. A
+/// chunk is any run of frames: one process `blender -b --factory-startup -Y SCENE.blend
+/// --python blender/render_frames.py -- blender/chunk_FFFF-LLLL.txt ENGINE SAMPLES W H`
+/// puts the camera `flypath_camera` at each pose in turn and writes each image to the
+/// temporary the chunk file names, closing it before the next frame starts.
+///
+/// The invariant hash covers Blender's identity (its canonical path, size and
+/// modification time: `blender --version` costs 2.5 s), the .blend's bytes and the files
+/// it references, found by scanning those bytes for Blender-relative paths (`//...`) and
+/// absolute ones that name existing files (an image, a linked library). A .blend saved
+/// compressed (zstd) cannot be scanned: only its own bytes count then. Re-saving a .blend
+/// changes its bytes (Blender stores the save time and UI state), so it re-renders every
+/// frame even when nothing visible changed. The per-frame options are the engine,
+/// samples and size.
+///
+/// Costs (processCosts): about 3.4 s of wall time and 1 CPU-s before the first frame,
+/// measured here, so the runner chunks by frames / processes from the start.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/enum_names.h"
+#include "render/render_backend.h"
+#include "render/render_options.h"
+
+namespace flypath {
+
+enum class BlenderEngine { Workbench, Eevee, Cycles };
+/// "workbench", "eevee", "cycles".
+const EnumNames<BlenderEngine>& blenderEngineNames();
+
+struct BlenderRenderOptions {
+    std::string program = "blender";
+    BlenderEngine engine = BlenderEngine::Workbench;
+    int samples = 16;  ///< EEVEE's and Cycles' render samples (Workbench keeps the scene's)
+};
+
+/// The files a .blend reads, as far as its bytes show them (see above): the .blend
+/// itself first, then each referenced existing file once, in order of appearance.
+std::vector<std::filesystem::path> blendDependencies(const std::filesystem::path& blend);
+
+class BlenderBackend : public RenderBackend {
+  public:
+    /// Finds Blender (Error(ToolMissing), exit 4, with the install command) and hashes
+    /// the .blend and its files once for the run.
+    BlenderBackend(std::filesystem::path blend, int width, int height,
+                   BlenderRenderOptions options);
+
+    std::string name() const override { return "blender"; }
+    std::string invariantHash() const override { return invariantHash_; }
+    std::vector<std::string> imageOptions(const FrameJob& job) const override;
+    std::filesystem::path sceneFile(const OutputLayout& layout, int frame) const override {
+        return layout.blenderPose(frame);
+    }
+    bool canExtendChunk(const std::vector<const FrameJob*>&, const FrameJob&) const override {
+        return true;  // the driver renders any frames in any order
+    }
+    ChunkLaunch launch(const ChunkRequest& chunk) const override;
+    FailureDiagnosis diagnose(const std::string& log,
+                              const std::filesystem::path& outDir) const override;
+    ProcessCosts processCosts() const override { return {1.0, 3.4}; }
+
+  private:
+    std::filesystem::path blend_;
+    int width_, height_;
+    BlenderRenderOptions options_;
+    std::filesystem::path blender_;
+    std::string invariantHash_;
+};
+
+/// The jobs of a Blender render: each frame's pose text (blenderFrameText), filtered
+/// by `options.frames` as frameJobs does.
+std::vector<FrameJob> blenderFrameJobs(const std::vector<Pose>& poses,
+                                       const RenderOptions& options);
+
+}  // namespace flypath

@@ -1,0 +1,132 @@
+// flypath render of a path whose scene is a .blend: Blender behind the render seam
+// (render/blender_backend.h), with the runner's promises: every frame, resume, and
+// re-rendering only what a moved key changes. One Blender run per render, few frames.
+
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <catch2/catch.hpp>
+
+#include "blender_test_support.h"
+#include "commands/render_command.h"
+#include "core/atomic_file.h"
+#include "path/path_file.h"
+#include "render/blender_backend.h"
+#include "render/png_check.h"
+#include "render_test_support.h"
+
+using namespace flypath;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Three keys, linear and slerp, so that moving the last key changes only the second
+// segment's frames (4 .. 8 of 9 at 4 fps).
+std::string pathText(const fs::path& blend, double lastX) {
+    return "fps: 4\nsize: [64, 48]\nscene: {blender: " + blend.string() +
+           "}\ninterpolation: {orientation: slerp, position: linear}\nkeys:\n"
+           "  - {time: 0, position: [0, 1.2, -8], look_at: [0, 1, 0]}\n"
+           "  - {time: 1, position: [2, 1.5, -7], look_at: [0, 1, 0], fov: 50}\n"
+           "  - {time: 2, position: [" +
+           std::to_string(lastX) + ", 2, -5], look_at: [0, 1, 0], fov: 40}\n";
+}
+
+int render(const fs::path& pathFile, const fs::path& outDir, std::string& summary) {
+    RenderCommandOptions options;
+    options.pathFile = pathFile;
+    options.outDir = outDir;
+    options.assemble = false;
+    options.progress = ProgressStyle::Quiet;
+    std::ostringstream out, err;
+    const int code = runRender(options, out, err);
+    summary = out.str();
+    INFO(err.str());
+    return code;
+}
+
+}  // namespace
+
+TEST_CASE("a .blend path renders with Blender, resumes, and re-renders only moved frames",
+          "[blender][blender-run][render]") {
+    FLYPATH_SKIP_WITHOUT_BLENDER();
+    const fs::path dir = test::freshOutputDir("blender_render");
+    const fs::path blend = test::markersBlend();
+    const fs::path pathFile = dir / "markers.yaml";
+    writeFileAtomically(pathFile, pathText(blend, 4));
+    std::string summary;
+
+    REQUIRE(render(pathFile, dir / "out", summary) == 0);
+    CHECK(summary == "rendered 9, skipped 0, failed 0\n");
+    for (int frame = 0; frame < 9; ++frame) {
+        const fs::path image = OutputLayout(dir / "out").image(frame);
+        INFO(image.string());
+        CHECK(pngIsWhole(image, 64, 48));
+    }
+
+    REQUIRE(render(pathFile, dir / "out", summary) == 0);
+    CHECK(summary == "rendered 0, skipped 9, failed 0\n");
+
+    writeFileAtomically(pathFile, pathText(blend, 5));  // the last key moves
+    REQUIRE(render(pathFile, dir / "out", summary) == 0);
+    CHECK(summary == "rendered 4, skipped 5, failed 0\n");
+}
+
+TEST_CASE("the renderer follows the path's scenes and --renderer", "[blender]") {
+    CameraPath both;
+    both.scene = "/s/room.pov";
+    both.blenderScene = "/s/room.blend";
+    CHECK(chooseRenderer(both, std::nullopt) == Renderer::Povray);
+    CHECK(chooseRenderer(both, Renderer::Blender) == Renderer::Blender);
+    CameraPath blendOnly;
+    blendOnly.blenderScene = "/s/room.blend";
+    CHECK(chooseRenderer(blendOnly, std::nullopt) == Renderer::Blender);
+    CHECK_THROWS_WITH(chooseRenderer(blendOnly, Renderer::Povray),
+                      Catch::Contains("names only a Blender scene"));
+    CameraPath povOnly;
+    povOnly.scene = "/s/room.pov";
+    CHECK_THROWS_WITH(chooseRenderer(povOnly, Renderer::Blender),
+                      Catch::Contains("names no Blender scene"));
+}
+
+TEST_CASE("scene: takes a .blend, a .pov, or a map of both", "[blender][yaml]") {
+    const fs::path dir = test::freshOutputDir("blender_scene_field");
+    writeFileAtomically(dir / "a.blend", "x");
+    writeFileAtomically(dir / "a.pov", "x");
+    const std::string keys =
+        "keys:\n  - {time: 0, position: [0, 0, 0], quaternion: [1, 0, 0, 0]}\n"
+        "  - {time: 1, position: [1, 0, 0], quaternion: [1, 0, 0, 0]}\n";
+    const PathLoadResult blend = parsePathText("scene: a.blend\n" + keys, dir / "p.yaml");
+    REQUIRE_FALSE(hasErrors(blend.diagnostics));
+    CHECK(blend.path.scene.empty());
+    CHECK(blend.path.blenderScene == dir / "a.blend");
+    const PathLoadResult map =
+        parsePathText("scene: {povray: a.pov, blender: a.blend}\n" + keys, dir / "p.yaml");
+    REQUIRE_FALSE(hasErrors(map.diagnostics));
+    CHECK(map.path.scene == dir / "a.pov");
+    CHECK(map.path.blenderScene == dir / "a.blend");
+    const PathLoadResult typo =
+        parsePathText("scene: {povray: a.pov, blendr: a.blend}\n" + keys, dir / "p.yaml");
+    CHECK(hasErrors(typo.diagnostics));
+}
+
+TEST_CASE("a .blend's dependencies are the files its bytes name", "[blender]") {
+    const fs::path dir = test::freshOutputDir("blender_dependencies");
+    writeFileAtomically(dir / "wood.png", "pixels");
+    writeFileAtomically(dir / "unused.png", "pixels");
+    std::string bytes = "BLENDER-v304REND";
+    bytes += std::string("\0\0//wood.png\0", 13);
+    bytes += std::string("\0//missing.png\0", 15);
+    bytes += std::string("\0") + (dir / "unused.png").string() + std::string("\0", 1);
+    bytes += std::string("x//wood.png\0", 12);  // inside another string: not a path
+    std::ofstream(dir / "scene.blend", std::ios::binary) << bytes;
+    const std::vector<fs::path> files = blendDependencies(dir / "scene.blend");
+    REQUIRE(files.size() == 3);
+    CHECK(files[0] == dir / "scene.blend");
+    CHECK(files[1] == dir / "wood.png");
+    CHECK(files[2] == dir / "unused.png");
+    // Compressed: only the file itself.
+    std::ofstream(dir / "zstd.blend", std::ios::binary)
+        << std::string("\x28\xb5\x2f\xfd", 4) + bytes;
+    CHECK(blendDependencies(dir / "zstd.blend").size() == 1);
+}
