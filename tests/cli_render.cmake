@@ -18,3 +18,9 @@ add_test(NAME cli_render_bad_frames_message
                  -o ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render/bad_frames --frames 5-2)
 set_tests_properties(cli_render_bad_frames_message PROPERTIES
     PASS_REGULAR_EXPRESSION "--frames '5-2': '5-2' ends before it starts")
+
+# A Blender render interrupted mid-run (issue 13), skipped without Blender.
+add_test(NAME cli_blender_render_interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_render_test.sh
+                 $<TARGET_FILE:flypath> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(cli_blender_render_interrupt PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")

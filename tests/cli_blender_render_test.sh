@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# `flypath render` of a .blend scene interrupted by SIGINT (ctest: cli_blender_render_interrupt):
+# exit 130, no temporaries left, the frames Blender finished kept and whole, and the next
+# run renders only the rest. Exits 77 (skipped) without Blender.
+# Usage: cli_blender_render_test.sh FLYPATH SOURCE_DIR OUTPUT_DIR
+set -uo pipefail
+flypath=$1
+source_dir=$2
+out=$3/cli_blender_render
+fail() { echo "FAIL: $*" >&2; exit 1; }
+command -v blender >/dev/null || { echo "SKIPPED: blender is not installed"; exit 77; }
+rm -rf "$out"
+mkdir -p "$out"
+blender -b --factory-startup --python "$source_dir/scenes/markers_blend.py" -- \
+  "$source_dir/scenes/markers.pov" "$out/markers.blend" >"$out/build.log" 2>&1 \
+  || fail "markers_blend.py failed: $(tail -5 "$out/build.log")"
+cat >"$out/path.yaml" <<YAML
+fps: 20
+size: [64, 48]
+scene: markers.blend
+keys:
+  - {time: 0, position: [0, 1.2, -8], look_at: [0, 1, 0]}
+  - {time: 2, position: [5, 2, -5], look_at: [0, 1, 0]}
+YAML
+# One Blender process renders all 41 frames in one run; stop it after its second frame.
+"$flypath" render "$out/path.yaml" -o "$out/r" -j 1 --no-assemble --progress lines \
+  >"$out/1.txt" 2>&1 &
+pid=$!
+for _ in $(seq 1 3000); do
+  [ "$(ls "$out/r/frames" 2>/dev/null | grep -c '^frame_[0-9]*\.png$')" -ge 2 ] && break
+  sleep 0.01
+done
+kept=$(ls "$out/r/frames" 2>/dev/null | grep -c '^frame_[0-9]*\.png$')
+[ "$kept" -ge 2 ] || fail "no frames after 30 s: $(cat "$out/1.txt")"
+kill -INT "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 130 ] || fail "interrupted render exited $status, expected 130: $(cat "$out/1.txt")"
+ls "$out/r/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/r/frames")"
+kept=$(ls "$out/r/frames" | grep -c '^frame_[0-9]*\.png$')
+[ "$kept" -lt 41 ] || fail "every frame finished before the interrupt: nothing was tested"
+tail -n 1 "$out/1.txt" | grep -qx "rendered $kept, skipped 0, failed 0" \
+  || fail "summary '$(tail -n 1 "$out/1.txt")' with $kept frames kept"
+grep -q "interrupted" "$out/1.txt" || fail "no word about the interruption"
+"$flypath" render "$out/path.yaml" -o "$out/r" --no-assemble >"$out/2.txt" 2>&1 \
+  || fail "resume exited $?: $(cat "$out/2.txt")"
+tail -n 1 "$out/2.txt" | grep -qx "rendered $((41 - kept)), skipped $kept, failed 0" \
+  || fail "resume summary '$(tail -n 1 "$out/2.txt")' after $kept kept frames"
+echo "interrupted after $kept of 41 frames; the resume rendered the other $((41 - kept))"
