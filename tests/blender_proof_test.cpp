@@ -219,7 +219,7 @@ blender::BlenderPose quaternionSignSlip(const Pose& pose) {
 
 }  // namespace
 
-TEST_CASE("POV-Ray and Blender put the markers on the same pixels; broken mappings do not",
+TEST_CASE("POV-Ray and Blender put the markers on the same pixels and broken mappings do not",
           "[blender][blender-run][povray]") {
     FLYPATH_SKIP_WITHOUT_POVRAY();
     FLYPATH_SKIP_WITHOUT_BLENDER();

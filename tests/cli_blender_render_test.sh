@@ -47,3 +47,17 @@ grep -q "interrupted" "$out/1.txt" || fail "no word about the interruption"
 tail -n 1 "$out/2.txt" | grep -qx "rendered $((41 - kept)), skipped $kept, failed 0" \
   || fail "resume summary '$(tail -n 1 "$out/2.txt")' after $kept kept frames"
 echo "interrupted after $kept of 41 frames; the resume rendered the other $((41 - kept))"
+
+# flypath emit of the same path: the camera script, the poses and a render.sh whose frames
+# are the render's, pixel for pixel.
+"$flypath" emit "$out/path.yaml" -o "$out/e" --frames 0-3 >"$out/emit.txt" 2>&1 \
+  || fail "emit exited $?: $(cat "$out/emit.txt")"
+[ -f "$out/e/camera.py" ] || fail "emit wrote no camera.py"
+[ -x "$out/e/render.sh" ] || fail "emit wrote no executable render.sh"
+"$out/e/render.sh" >"$out/e.log" 2>&1 || fail "render.sh exited $?: $(tail -5 "$out/e.log")"
+for f in 0000 0003; do
+  cmp -s "$out/e/frames/frame_$f.png" "$out/r/frames/frame_$f.png" \
+    || idiff -fail 0 "$out/e/frames/frame_$f.png" "$out/r/frames/frame_$f.png" >/dev/null \
+    || fail "emit's frame $f differs from render's"
+done
+echo "emit's render.sh drew frames 0 and 3 as render did"

@@ -33,6 +33,16 @@ void addEmitCommand(CLI::App& app, CommandRunner& run) {
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 
+    addChoiceOption(*cmd, "--renderer", options->renderer, rendererNames(),
+                    "povray or blender, for a path whose scene names both");
+    cmd->add_option("--blender", options->blender.program, "The Blender program render.sh runs")
+        ->capture_default_str();
+    addChoiceOption(*cmd, "--engine", options->blender.engine, blenderEngineNames(),
+                    "Blender's render engine");
+    cmd->add_option("--samples", options->blender.samples, "Render samples for eevee and cycles")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+
     cmd->callback([&run, options] {
         run = [options]() -> int { return runEmit(*options, std::cout, std::cerr); };
     });
