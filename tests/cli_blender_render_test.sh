@@ -61,3 +61,20 @@ for f in 0000 0003; do
     || fail "emit's frame $f differs from render's"
 done
 echo "emit's render.sh drew frames 0 and 3 as render did"
+
+# flypath compare renders each mode with Blender the same way; panels and report as ever.
+cat >"$out/short.yaml" <<YAML
+fps: 2
+size: [64, 48]
+scene: markers.blend
+keys:
+  - {time: 0, position: [0, 1.2, -8], euler: {order: YXZ, degrees: [0, 10, 0]}}
+  - {time: 1, position: [3, 2, -6], euler: {order: YXZ, degrees: [-60, 40, 30]}}
+YAML
+"$flypath" compare "$out/short.yaml" --modes squad,euler -o "$out/c" --no-mp4 >"$out/compare.txt" 2>&1 \
+  || fail "compare exited $?: $(tail -5 "$out/compare.txt")"
+for f in squad/frames/frame_0001.png euler/frames/frame_0001.png compare_sheet.png; do
+  [ -f "$out/c/$f" ] || fail "compare wrote no $f"
+done
+grep -q "^euler " "$out/compare.txt" || fail "no summary row for euler: $(cat "$out/compare.txt")"
+echo "compare rendered both modes with Blender"

@@ -53,9 +53,21 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
                     "preview (no antialiasing) or final");
     cmd->add_flag("--force", render->force, "Render every frame, changed or not");
 
-    cmd->callback([&run, options, render, size, modes] {
+    auto renderer = std::make_shared<std::optional<Renderer>>();
+    auto blender = std::make_shared<BlenderRenderOptions>();
+    addChoiceOption(*cmd, "--renderer", *renderer, rendererNames(),
+                    "povray or blender, for a path whose scene names both");
+    cmd->add_option("--blender", blender->program, "The Blender program, for a .blend scene")
+        ->capture_default_str();
+    addChoiceOption(*cmd, "--engine", blender->engine, blenderEngineNames(),
+                    "Blender's render engine");
+    cmd->add_option("--samples", blender->samples, "Render samples for eevee and cycles")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+
+    cmd->callback([&run, options, render, size, modes, renderer, blender] {
         options->modes = splitCommaSeparated(*modes);
-        run = [options, render, size]() -> int {
+        run = [options, render, size, renderer, blender]() -> int {
             if (!size->empty()) {
                 int width = 0, height = 0;
                 parseImageSize(*size, width, height);
@@ -63,8 +75,8 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
                 render->height = height;
             }
             render->progress = ::isatty(STDOUT_FILENO) ? ProgressStyle::Bar : ProgressStyle::Lines;
-            return imageModule().runCompare(*options, runnerRenderer(*render), std::cout,
-                                            std::cerr);
+            return imageModule().runCompare(*options, runnerRenderer(*render, *renderer, *blender),
+                                            std::cout, std::cerr);
         };
     });
 }

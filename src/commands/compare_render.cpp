@@ -2,14 +2,18 @@
 
 namespace flypath {
 
-ModeRenderer runnerRenderer(const RenderOptions& options) {
-    return [options](const ModeRenderRequest& request, std::ostream& out,
-                     std::ostream& err) -> ModeRenderOutcome {
+ModeRenderer runnerRenderer(const RenderOptions& options, const std::optional<Renderer>& renderer,
+                            const BlenderRenderOptions& blender) {
+    return [options, renderer, blender](const ModeRenderRequest& request, std::ostream& out,
+                                        std::ostream& err) -> ModeRenderOutcome {
         RenderOptions render = options;
         render.frames.clear();
         render.reuseFrom = request.reuseFrom;
         const RenderReport report =
-            renderPath(*request.path, *request.poses, request.outDir, render, out, err);
+            chooseRenderer(*request.path, renderer) == Renderer::Blender
+                ? renderPathWithBlender(*request.path, *request.poses, request.outDir, render,
+                                        blender, out, err)
+                : renderPath(*request.path, *request.poses, request.outDir, render, out, err);
         ModeRenderOutcome outcome;
         outcome.rendered = report.rendered;
         outcome.skipped = report.skipped;

@@ -75,17 +75,18 @@ Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& r
     return path.scene.empty() && !path.blenderScene.empty() ? Renderer::Blender : Renderer::Povray;
 }
 
-RenderReport renderWithBlender(const PreparedFrames& prepared, const BlenderRenderOptions& blender,
-                               std::ostream& out, std::ostream& err) {
-    RenderOptions render = prepared.render;
+RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
+                                   const fs::path& outDir, RenderOptions render,
+                                   const BlenderRenderOptions& blender, std::ostream& out,
+                                   std::ostream& err) {
     if (render.jobs == 0)
         render.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    const RenderSetup setup{prepared.path.blenderScene, render.width.value_or(prepared.path.width),
-                            render.height.value_or(prepared.path.height)};
+    const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
+                            render.height.value_or(path.height)};
     const auto backend =
         std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
     const RenderRunner runner(setup, render, backend);
-    return runner.run(blenderFrameJobs(prepared.poses, render), prepared.outDir, out, err);
+    return runner.run(blenderFrameJobs(poses, render), outDir, out, err);
 }
 
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
@@ -121,7 +122,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
 
     const RenderReport report =
         chooseRenderer(prepared.path, options.renderer) == Renderer::Blender
-            ? renderWithBlender(prepared, options.blender, out, err)
+            ? renderPathWithBlender(prepared.path, prepared.poses, outDir, prepared.render,
+                                    options.blender, out, err)
             : renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
         err << "flypath: interrupted: finished frames are kept in "

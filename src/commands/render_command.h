@@ -60,10 +60,13 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
                              const std::string& frames, const std::string& size,
                              RenderOptions render, std::ostream& err);
 
-/// Renders the prepared frames with Blender over the path's .blend (render/blender_backend.h):
-/// the runner's promises as for POV-Ray. -j 0 means one Blender process per core.
-RenderReport renderWithBlender(const PreparedFrames& prepared, const BlenderRenderOptions& blender,
-                               std::ostream& out, std::ostream& err);
+/// Renders `poses` of `path` with Blender over its .blend (render/blender_backend.h) into
+/// `outDir`: the runner's promises as for POV-Ray (renderPath's counterpart). -j 0 means one
+/// Blender process per core.
+RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
+                                   const std::filesystem::path& outDir, RenderOptions render,
+                                   const BlenderRenderOptions& blender, std::ostream& out,
+                                   std::ostream& err);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`
