@@ -130,3 +130,34 @@ TEST_CASE("a .blend's dependencies are the files its bytes name", "[blender]") {
         << std::string("\x28\xb5\x2f\xfd", 4) + bytes;
     CHECK(blendDependencies(dir / "zstd.blend").size() == 1);
 }
+
+TEST_CASE("a Blender frame's hash covers the engine, samples, size and the .blend's files",
+          "[blender]") {
+    FLYPATH_SKIP_WITHOUT_BLENDER();  // the backend finds Blender; nothing runs it here
+    const fs::path dir = test::freshOutputDir("blender_hash_inputs");
+    writeFileAtomically(dir / "wood.png", "pixels");
+    std::ofstream(dir / "scene.blend", std::ios::binary)
+        << std::string("BLENDER-v304\0//wood.png\0", 24);
+    const FrameJob job{0, 0.0, "POSE = (0, 0, 0, 1, 0, 0, 0, 50)\n"};
+    BlenderRenderOptions workbench;
+    BlenderRenderOptions cycles = workbench;
+    cycles.engine = BlenderEngine::Cycles;
+    BlenderRenderOptions moreSamples = cycles;
+    moreSamples.samples = 64;
+    BlenderRenderOptions workbenchSamples = workbench;
+    workbenchSamples.samples = 64;  // Workbench ignores --samples: the same pixels
+    const BlenderBackend a(dir / "scene.blend", 64, 48, workbench);
+    CHECK(a.imageOptions(job) !=
+          BlenderBackend(dir / "scene.blend", 64, 48, cycles).imageOptions(job));
+    CHECK(BlenderBackend(dir / "scene.blend", 64, 48, cycles).imageOptions(job) !=
+          BlenderBackend(dir / "scene.blend", 64, 48, moreSamples).imageOptions(job));
+    CHECK(a.imageOptions(job) ==
+          BlenderBackend(dir / "scene.blend", 64, 48, workbenchSamples).imageOptions(job));
+    CHECK(a.imageOptions(job) !=
+          BlenderBackend(dir / "scene.blend", 80, 48, workbench).imageOptions(job));
+    CHECK(a.invariantHash() ==
+          BlenderBackend(dir / "scene.blend", 64, 48, workbench).invariantHash());
+    writeFileAtomically(dir / "wood.png", "other pixels");  // a file the .blend names
+    CHECK(a.invariantHash() !=
+          BlenderBackend(dir / "scene.blend", 64, 48, workbench).invariantHash());
+}

@@ -76,9 +76,13 @@ BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRen
 }
 
 std::vector<std::string> BlenderBackend::imageOptions(const FrameJob&) const {
-    return {"engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
-            "samples=" + std::to_string(options_.samples),
-            "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
+    std::vector<std::string> options{
+        "engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
+        "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
+    // Workbench keeps the scene's own antialiasing: --samples does not change its pixels.
+    if (options_.engine != BlenderEngine::Workbench)
+        options.push_back("samples=" + std::to_string(options_.samples));
+    return options;
 }
 
 ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {

@@ -15,8 +15,8 @@
 /// absolute ones that name existing files (an image, a linked library). A .blend saved
 /// compressed (zstd) cannot be scanned: only its own bytes count then. Re-saving a .blend
 /// changes its bytes (Blender stores the save time and UI state), so it re-renders every
-/// frame even when nothing visible changed. The per-frame options are the engine,
-/// samples and size.
+/// frame even when nothing visible changed. The per-frame options are the engine, the
+/// size and (EEVEE, Cycles) the samples.
 ///
 /// Costs (processCosts): about 3.4 s of wall time and 1 CPU-s before the first frame,
 /// measured here, so the runner chunks by frames / processes from the start.
