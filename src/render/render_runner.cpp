@@ -336,7 +336,8 @@ class RenderRunner::Session {
             request.threads = std::max(request.threads, cores_);
         for (const size_t index : chunk) {
             const FrameJob& job = jobs_[index];
-            request.frames.push_back({job.frame, job.time, OutputLayout().scene(job.frame)});
+            request.frames.push_back(
+                {job.frame, job.time, backend_.sceneFile(OutputLayout(), job.frame)});
             std::error_code ec;
             // A log of an earlier run may be a hard link to its chunk's log:
             // unlink it, never truncate it.
@@ -387,7 +388,9 @@ class RenderRunner::Session {
         fds.push_back({signals_.fd(), POLLIN, 0});
         if (closedFiles_->fd() >= 0)
             fds.push_back({closedFiles_->fd(), POLLIN, 0});
-        bool pollable = closedFiles_->fd() >= 0;
+        // Without inotify, frames are accepted when their process exits
+        // (finishChunk); only a kernel without pidfds needs polling.
+        bool pollable = true;
         Clock::time_point wakeUp =
             Clock::now() +
             std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
