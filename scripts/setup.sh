@@ -18,6 +18,8 @@ packages=(
   povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
   # render farms (tests/slurm_test.sh starts a single-node cluster: scripts/slurm_cluster.sh)
   slurm-wlm munge
+  # Blender scenes, export round trips and import (issue 13)
+  blender
 )
 
 missing=()

@@ -21,6 +21,11 @@ add_executable(flypath_tests
     sampling_test.cpp
     pose_match_test.cpp
     scene_writer_test.cpp
+    camera_frames_test.cpp
+    blender_export_test.cpp
+    blender_proof_test.cpp
+    blender_import_test.cpp
+    blender_render_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     output_folder_test.cpp

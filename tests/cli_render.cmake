@@ -30,3 +30,8 @@ foreach(case stops keep-going)
     set_tests_properties(cli_render_scene_failure_${case} PROPERTIES
         SKIP_RETURN_CODE 77 LABELS "render")
 endforeach()
+# A Blender render interrupted mid-run (issue 13), skipped without Blender.
+add_test(NAME cli_blender_render_interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_render_test.sh
+                 $<TARGET_FILE:flypath> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(cli_blender_render_interrupt PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")

@@ -101,6 +101,8 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 
 void addSampleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addExportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
+void addImportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);
 void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity);

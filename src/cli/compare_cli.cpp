@@ -61,9 +61,21 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
     addPovrayOption(*cmd, render->povray);
     addKeepGoingFlag(*cmd, render->keepGoing);
 
-    cmd->callback([&run, &verbosity, options, render, size, modes, progress] {
+    auto renderer = std::make_shared<std::optional<Renderer>>();
+    auto blender = std::make_shared<BlenderRenderOptions>();
+    addChoiceOption(*cmd, "--renderer", *renderer, rendererNames(),
+                    "povray or blender, for a path whose scene names both");
+    cmd->add_option("--blender", blender->program, "The Blender program, for a .blend scene")
+        ->capture_default_str();
+    addChoiceOption(*cmd, "--engine", blender->engine, blenderEngineNames(),
+                    "Blender's render engine");
+    cmd->add_option("--samples", blender->samples, "Render samples for eevee and cycles")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+
+    cmd->callback([&run, &verbosity, options, render, size, modes, progress, renderer, blender] {
         options->modes = splitCommaSeparated(*modes);
-        run = [&verbosity, options, render, size, progress]() -> int {
+        run = [&verbosity, options, render, size, progress, renderer, blender]() -> int {
             options->quiet = verbosity == Verbosity::Quiet;
             if (!*progress && verbosity == Verbosity::Quiet)
                 *progress = ProgressStyle::Quiet;
@@ -77,8 +89,8 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
             }
             render->progress = progress->value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                           : ProgressStyle::Lines);
-            return imageModule().runCompare(*options, runnerRenderer(*render), std::cout,
-                                            std::cerr);
+            return imageModule().runCompare(*options, runnerRenderer(*render, *renderer, *blender),
+                                            std::cout, std::cerr);
         };
     });
 }

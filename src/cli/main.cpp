@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
     flypath::cli::CommandRunner run;
     flypath::cli::Verbosity verbosity = flypath::cli::Verbosity::Normal;
     flypath::cli::addSampleCommand(app, run, verbosity);
+    flypath::cli::addExportCommand(app, run, verbosity);
+    flypath::cli::addImportCommand(app, run, verbosity);
     flypath::cli::addCheckCommand(app, run, verbosity);
     flypath::cli::addRenderCommand(app, run, verbosity);
     flypath::cli::addEmitCommand(app, run, verbosity);

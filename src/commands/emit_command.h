@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "commands/render_command.h"
 #include "render/render_runner.h"
 #include "rotation/orientation_track.h"
 
@@ -22,6 +23,8 @@ struct EmitCommandOptions {
     /// `--bundle`: copy the scene and every file it reaches into OUTDIR, so
     /// that OUTDIR renders anywhere povray is installed.
     bool bundle = false;
+    std::optional<Renderer> renderer;  ///< `--renderer`, as for render
+    BlenderRenderOptions blender;      ///< engine and samples go into render.sh
 };
 
 /// Where `--bundle` puts the scene's folder (the scene and the files it
@@ -42,7 +45,10 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
 
 /// Writes OUTDIR/pov/frame_NNNN.pov for each frame (removing other frames'
 /// scenes an earlier emit left), the scene's copy with `bundle`, and an
-/// executable OUTDIR/render.sh; prints what it wrote. Returns 0; throws Error
+/// executable OUTDIR/render.sh; prints what it wrote. For a path rendered with Blender:
+/// OUTDIR/camera.py (`flypath export --format blender`), each frame's pose in OUTDIR/blender/,
+/// the driver script and a render.sh running one Blender process over all the frames. Returns
+/// 0; throws Error
 /// on bad input (2) or I/O trouble (5).
 int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& err);
 

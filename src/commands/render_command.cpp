@@ -9,7 +9,9 @@
 #include <system_error>
 
 #include "commands/assemble_command.h"
+#include "blender/blender_tool.h"
 #include "commands/image_module.h"
+#include "core/usable_cpus.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
@@ -80,6 +82,42 @@ RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOpt
     record.digits = naming.digits;
     record.startNumber = naming.startNumber;
     return record;
+}
+
+const EnumNames<Renderer>& rendererNames() {
+    static const EnumNames<Renderer> names{{Renderer::Povray, "povray"},
+                                           {Renderer::Blender, "blender"}};
+    return names;
+}
+
+Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested) {
+    if (requested == Renderer::Blender && path.blenderScene.empty()) {
+        throw Error(ExitCode::BadInput,
+                    "--renderer blender: the path names no Blender scene (scene: FILE.blend, or "
+                    "scene: {povray: FILE.pov, blender: FILE.blend})");
+    }
+    if (requested == Renderer::Povray && path.scene.empty() && !path.blenderScene.empty()) {
+        throw Error(ExitCode::BadInput,
+                    "--renderer povray: the path names only a Blender scene (scene: {povray: "
+                    "FILE.pov, blender: FILE.blend} names both)");
+    }
+    if (requested)
+        return *requested;
+    return path.scene.empty() && !path.blenderScene.empty() ? Renderer::Blender : Renderer::Povray;
+}
+
+RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
+                                   const fs::path& outDir, RenderOptions render,
+                                   const BlenderRenderOptions& blender, std::ostream& out,
+                                   std::ostream& err) {
+    if (render.jobs == 0)
+        render.jobs = usableCpuCount();
+    const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
+                            render.height.value_or(path.height)};
+    const auto backend =
+        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
+    const RenderRunner runner(setup, render, backend);
+    return runner.run(blenderFrameJobs(poses, render), outDir, out, err);
 }
 
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
@@ -178,12 +216,19 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         out << RenderReport().summaryLine() << '\n';
         return static_cast<int>(ExitCode::Ok);
     }
-    // A missing povray (exit 4) claims no folder.
-    findPovray(prepared.render.povray);
+    const Renderer renderer = chooseRenderer(prepared.path, options.renderer);
+    // A missing renderer (exit 4) claims no folder.
+    if (renderer == Renderer::Povray)
+        findPovray(prepared.render.povray);
+    else
+        blender::findBlender(options.blender.program);
     claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
     const RenderReport report =
-        renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
+        renderer == Renderer::Blender
+            ? renderPathWithBlender(prepared.path, prepared.poses, outDir, prepared.render,
+                                    options.blender, out, err)
+            : renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
         err << "flypath: interrupted: finished frames are kept in "
             << OutputLayout(outDir).framesDir().string()

@@ -11,10 +11,22 @@
 #include "path/camera_path.h"
 #include "render/manifest.h"
 
+#include "core/enum_names.h"
+#include "render/blender_backend.h"
 #include "render/render_runner.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath {
+
+/// Which renderer draws a path: POV-Ray over `scene` or Blender over `blenderScene`.
+enum class Renderer { Povray, Blender };
+/// "povray", "blender".
+const EnumNames<Renderer>& rendererNames();
+
+/// `--renderer` when given (the path must name that renderer's scene, else
+/// Error(BadInput)); otherwise POV-Ray when the path names a .pov scene, else Blender when
+/// it names a .blend, else POV-Ray (whose setup then says the path names no scene).
+Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested);
 
 struct RenderCommandOptions {
     std::filesystem::path pathFile;
@@ -31,6 +43,8 @@ struct RenderCommandOptions {
     std::optional<int> chunkSize;
     std::optional<int> chunkIndex;
     RenderOptions render;   ///< jobs, threads, quality, force, fail-fast, timeout
+    std::optional<Renderer> renderer;  ///< `--renderer`
+    BlenderRenderOptions blender;      ///< `--blender`, `--engine`, `--samples`
 };
 
 /// `--chunk-index`, or when it is not given, the SLURM_ARRAY_TASK_ID a Slurm
@@ -67,6 +81,14 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
 /// path file (absolute, links resolved), mode, fps, start time, size, quality, frame count,
 /// the selection and the frame naming.
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options);
+
+/// Renders `poses` of `path` with Blender over its .blend (render/blender_backend.h) into
+/// `outDir`: the runner's promises as for POV-Ray (renderPath's counterpart). -j 0 means one
+/// Blender process per core.
+RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
+                                   const std::filesystem::path& outDir, RenderOptions render,
+                                   const BlenderRenderOptions& blender, std::ostream& out,
+                                   std::ostream& err);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`
