@@ -45,6 +45,7 @@ foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTO
     endif()
 endforeach()
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Warnings live on an INTERFACE target that every flypath target links PRIVATE,

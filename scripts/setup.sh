@@ -9,9 +9,11 @@ packages=(
   # build
   cmake g++ make pkg-config
   # libraries
-  libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev
+  libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev nlohmann-json3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev
+  # the report page's browser tests (tests/report_page_browser.py: python3 drives chromium)
+  chromium python3
   # fuzzing (fuzz/run.sh: clang with libFuzzer and the sanitizer runtimes)
   clang libclang-rt-14-dev
   # rendering and assembly

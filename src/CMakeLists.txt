@@ -49,7 +49,7 @@ add_library(flypath_images SHARED)
 add_library(flypath::images ALIAS flypath_images)
 target_link_libraries(flypath_images
     PUBLIC flypath_core OpenImageIO::OpenImageIO
-    PRIVATE flypath_warnings)
+    PRIVATE flypath_warnings nlohmann_json::nlohmann_json)
 
 # Calls inside each library bind to its own definitions, so the compiler
 # inlines them as it would in a static library; no flypath symbol is meant to

@@ -36,9 +36,11 @@ add_executable(flypath_tests
     comparison_sequence_test.cpp
     path_motion_test.cpp
     compare_command_test.cpp
+    report_page_test.cpp
     exit_status_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings)
+target_link_libraries(flypath_tests PRIVATE
+    flypath::core flypath::images Catch2::Catch2 flypath_warnings nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -56,6 +58,7 @@ include(cli_render.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
 include(layers.cmake)
+include(report_page.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

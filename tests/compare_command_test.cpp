@@ -101,6 +101,14 @@ TEST_CASE("compare on a tiny path writes every output", "[compare]") {
     CHECK(gif.frameCount == 9);
     CHECK(gif.delayCentiseconds == 25);  // 4 fps
     CHECK(std::filesystem::exists(options.outDir / CompareFiles::sheet));
+    // The heat maps one by one, for the report page, which comes with its files.
+    CHECK(scanFrames(options.outDir / CompareFiles::heatmapsDir / "euler").size() == 9);
+    CHECK(scanFrames(options.outDir / CompareFiles::heatmapsDir / "slerp").size() == 9);
+    CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::heatmapsDir / "squad"));
+    for (const char* f : {"index.html", "report.js", "report.css", "report-data.js"})
+        CHECK(std::filesystem::exists(options.outDir / "report" / f));
+    CHECK_THAT(out.str(), Catch::Contains("wrote the report page " +
+                                          (options.outDir / "report" / "index.html").string()));
     // The MP4 needs ffmpeg: the next case.
     // The summary table is printed last: its last row is the last mode.
     const std::string text = out.str();
@@ -137,6 +145,7 @@ TEST_CASE("compare --no-render writes the same report and nothing else", "[compa
         CHECK(std::filesystem::exists(options.outDir / "report" / f));
     CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::sideBySideDir));
     CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::gif));
+    CHECK(std::filesystem::exists(options.outDir / "report" / "index.html"));
     // euler's peak speed is above squad's in the printed table.
     std::ifstream summary(options.outDir / "report" / ReportFiles::summaryCsv);
     std::string header, squad, euler;

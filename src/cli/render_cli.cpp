@@ -55,13 +55,17 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
     addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
                     "auto (a bar on a terminal, else one line per frame), bar, lines or none");
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
+    auto noReport = std::make_shared<bool>(false);
+    cmd->add_flag("--no-report", *noReport,
+                  "Do not write the report page OUTDIR/index.html (frames, motion, map)");
     cmd->add_option("--povray", options->render.povray,
                     "The povray program: a name on PATH or a path")
         ->capture_default_str();
 
-    cmd->callback([&run, options, noAssemble] {
-        run = [&out = std::cout, &err = std::cerr, options, noAssemble]() -> int {
+    cmd->callback([&run, options, noAssemble, noReport] {
+        run = [&out = std::cout, &err = std::cerr, options, noAssemble, noReport]() -> int {
             options->assemble = !*noAssemble;
+            options->report = !*noReport;
             return runRender(*options, out, err);
         };
     });

@@ -5,7 +5,8 @@
 target_sources(flypath_core PRIVATE
     sample_command.cpp check_command.cpp render_command.cpp emit_command.cpp compare_render.cpp
     image_module_loader.cpp)
-target_sources(flypath_images PRIVATE assemble_command.cpp compare_command.cpp image_module_entry.cpp)
+target_sources(flypath_images PRIVATE
+    assemble_command.cpp compare_command.cpp report_pages.cpp image_module_entry.cpp)
 # Where the loader looks for libflypath_images.so, relative to the executable's
 # folder: the same in the build tree and the installed tree (top CMakeLists.txt).
 set_source_files_properties(image_module_loader.cpp TARGET_DIRECTORY flypath_core PROPERTIES

@@ -3,6 +3,7 @@
 #include <set>
 #include <string>
 
+#include "commands/report_pages.h"
 #include "core/error.h"
 #include "image/comparison_sequence.h"
 #include "image/frame_sequence.h"
@@ -58,7 +59,12 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     const std::vector<ModeSummary> summary = writeMotionReport(report, reportDir);
     out << "wrote the motion report to " << reportDir.string() << '\n';
     const std::string table = formatSummaryTable(summary);
+    const auto writePage = [&](bool rendered) {
+        out << "wrote the report page "
+            << writeComparePage(path, report, summary, outDir, rendered).string() << '\n';
+    };
     if (options.noRender) {
+        writePage(false);
         out << '\n' << table;
         return static_cast<int>(ExitCode::Ok);
     }
@@ -84,6 +90,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         if (outcome.failed > 0) {
             err << "flypath: error: " << outcome.failed << " frame(s) of " << name
                 << " failed; the report is written, the side-by-side sequence is not\n";
+            writePage(false);
             out << '\n' << table;
             return static_cast<int>(ExitCode::FramesFailed);
         }
@@ -100,7 +107,8 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         outputs.mp4 = outDir / CompareFiles::mp4;
     outputs.sheetOptions = options.sheetOptions;
     const ComparisonResult result = writeComparisonSequence(
-        compared, report.frames, report.times, outDir / CompareFiles::sideBySideDir, outputs, err);
+        compared, report.frames, report.times, outDir / CompareFiles::sideBySideDir, outputs, err,
+        outDir / CompareFiles::heatmapsDir);
     writeDifferenceCsv(result, compared.front().name, reportDir / CompareFiles::imageDifferenceCsv);
 
     out << "wrote " << report.frames.size() << " side-by-side frames to "
@@ -111,6 +119,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         out << "wrote " << outputs.mp4->string() << '\n';
     if (result.sequence.sheetWritten)
         out << "wrote " << outputs.sheet->string() << '\n';
+    writePage(true);
     out << '\n' << table;
     if (!result.sequence.mp4Error.empty()) {
         err << "flypath: error: " << result.sequence.mp4Error << '\n';

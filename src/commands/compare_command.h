@@ -11,7 +11,9 @@
 ///   logs/,
 ///                                  manifest.json), so reruns resume and re-render only changes
 ///   side_by_side/frame_NNNN.png    a panel per mode, then a heat map per further mode
+///   heatmaps/<mode>/frame_NNNN.png the heat maps of the side-by-side frames, one by one
 ///   compare.gif, compare.mp4, compare_sheet.png
+///   report/index.html              the report page (commands/report_pages.h)
 /// `--no-render` writes report/ only (the same file names, from sampled poses).
 
 #include <filesystem>
@@ -33,6 +35,8 @@ struct CompareFiles {
     static constexpr const char* mp4 = "compare.mp4";
     static constexpr const char* sheet = "compare_sheet.png";
     static constexpr const char* imageDifferenceCsv = "image_difference.csv";
+    /// heatmaps/<mode>/frame_NNNN.png: each further mode against the first.
+    static constexpr const char* heatmapsDir = "heatmaps";
 };
 
 /// One mode's render: every pose of `path` into `outDir` (the runner's layout,

@@ -45,9 +45,12 @@ struct ImageModule {
     /// compare_command.h
     int (*runCompare)(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
                       std::ostream& err) = nullptr;
+    /// report_pages.h: `flypath render`'s report page
+    std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
+                                             const std::filesystem::path& outDir) = nullptr;
 };
 
-inline constexpr int kImageModuleVersion = 1;
+inline constexpr int kImageModuleVersion = 2;
 
 /// The name of the library's one exported C function, which returns its
 /// ImageModule.

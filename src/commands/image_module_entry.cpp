@@ -2,12 +2,13 @@
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
 #include "commands/image_module.h"
+#include "commands/report_pages.h"
 #include "image/frame_sequence.h"
 
 extern "C" const flypath::ImageModule* flypath_image_module() {
     static const flypath::ImageModule module = {
         flypath::kImageModuleVersion, &flypath::imageReadsBack, &flypath::assembleOutputs,
-        &flypath::runAssemble,        &flypath::runCompare,
+        &flypath::runAssemble,        &flypath::runCompare,     &flypath::writeRenderPage,
     };
     return &module;
 }

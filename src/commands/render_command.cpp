@@ -38,6 +38,20 @@ ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std
     }
 }
 
+// The report page (commands/report_pages.h), also when frames failed: it shows the
+// frames there are. A page that cannot be written turns into the exit code.
+ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, std::ostream& err) {
+    try {
+        const fs::path page = imageModule().writeRenderPage(
+            prepared.path, prepared.path.orientation, prepared.outDir);
+        out << "wrote the report page " << page.string() << '\n';
+        return ExitCode::Ok;
+    } catch (const Error& e) {
+        err << "flypath: report page: " << e.what() << " (the frames are kept)\n";
+        return e.code();
+    }
+}
+
 std::string frameList(const RenderReport& report) {
     std::string list;
     for (const FrameResult& r : report.frames) {
@@ -100,6 +114,10 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     ExitCode code = report.exitCode();
     if (options.assemble && code == ExitCode::Ok) {
         code = assembleAfterRender(prepared.path, outDir, out, err);
+    }
+    if (options.report && !report.interrupted) {
+        const ExitCode page = reportAfterRender(prepared, out, err);
+        code = code == ExitCode::Ok ? page : code;
     }
     err.flush();
     out << report.summaryLine() << '\n';

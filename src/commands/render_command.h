@@ -23,6 +23,7 @@ struct RenderCommandOptions {
     /// Progress style; unset: a bar when stdout is a terminal, else lines.
     std::optional<ProgressStyle> progress;
     bool assemble = true;  ///< run `flypath assemble` at the end (`--no-assemble`)
+    bool report = true;    ///< write OUTDIR/index.html at the end (`--no-report`)
     RenderOptions render;  ///< jobs, threads, quality, force, fail-fast, timeout
 };
 

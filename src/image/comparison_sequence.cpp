@@ -37,7 +37,8 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,
                                          const fs::path& sideBySideDir,
-                                         const SequenceOutputs& outputs, std::ostream& warnings) {
+                                         const SequenceOutputs& outputs, std::ostream& warnings,
+                                         const fs::path& heatmapsDir) {
     if (modes.size() < 2)
         throw Error(ExitCode::BadInput, "a comparison needs two modes or more");
     if (frames.empty() || frames.size() != times.size()) {
@@ -50,6 +51,17 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                     "cannot create " + sideBySideDir.string() + ": " + ec.message());
     }
     removeStaleFrames(sideBySideDir, frames);
+    if (!heatmapsDir.empty()) {
+        for (std::size_t m = 1; m < modes.size(); ++m) {
+            fs::create_directories(heatmapsDir / modes[m].name, ec);
+            if (ec) {
+                throw Error(ExitCode::IoError, "cannot create " +
+                                                   (heatmapsDir / modes[m].name).string() + ": " +
+                                                   ec.message());
+            }
+            removeStaleFrames(heatmapsDir / modes[m].name, frames);
+        }
+    }
 
     ComparisonResult result;
     SequenceAssembler assembler(outputs, static_cast<int>(frames.size()), warnings);
@@ -81,6 +93,10 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
             result.differences.push_back(
                 {frame, modes[m].name, compareImages(images[0], images[m])});
             images.push_back(differenceHeatmap(images[0], images[m]));
+            if (!heatmapsDir.empty()) {
+                writeImageAtomically(images.back(),
+                                     heatmapsDir / modes[m].name / frameFileName(frame));
+            }
         }
         for (std::size_t m = 1; m < modes.size(); ++m) {
             panels.push_back(

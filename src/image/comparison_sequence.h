@@ -38,12 +38,15 @@ std::string heatmapLabel(const std::string& mode, const std::string& reference);
 /// Composes frames `frames` (each must exist for every mode, all the same
 /// size) into `sideBySideDir/frame_NNNN.png` (stale frames with other numbers
 /// are removed) and feeds them to the outputs. `times[i]` is frames[i]'s time,
-/// shown in the caption. At least two modes.
+/// shown in the caption. At least two modes. With `heatmapsDir`, each heat map
+/// is also written on its own, as heatmapsDir/<mode>/frame_NNNN.png (for the
+/// report page).
 ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,
                                          const std::filesystem::path& sideBySideDir,
-                                         const SequenceOutputs& outputs, std::ostream& warnings);
+                                         const SequenceOutputs& outputs, std::ostream& warnings,
+                                         const std::filesystem::path& heatmapsDir = {});
 
 /// `frame,mode,reference,mean_abs_difference,max_abs_difference,fraction_pixels_differing`
 /// (channel values 0..1; a pixel differs when a channel is off by more than 1/255).

@@ -5,6 +5,7 @@
 ///   logs/frame_NNNN.log    povray's output for the frame; a failed first
 ///                          attempt's log is kept as frame_NNNN.attempt1.log
 ///   manifest.json          per-frame content hashes (render/manifest.h)
+///   index.html, report/    the report page and its data (report/report_page.h)
 ///   .lock                  flock for manifest updates
 /// and the temporary names frames are written under before the rename that
 /// puts them in place (core/atomic_file.h names them all).
@@ -37,6 +38,9 @@ class OutputLayout {
     /// povray runs again.
     std::filesystem::path firstAttemptLog(int frame) const;
     std::filesystem::path manifest() const { return root_ / "manifest.json"; }
+    /// index.html: `flypath render`'s report page; its data is in reportDir().
+    std::filesystem::path reportPage() const { return root_ / "index.html"; }
+    std::filesystem::path reportDir() const { return root_ / "report"; }
     std::filesystem::path lock() const { return root_ / ".lock"; }
 
     /// Creates OUTDIR, pov/, frames/ and logs/, and checks that OUTDIR is

@@ -1,0 +1,126 @@
+#include "commands/report_pages.h"
+
+#include <sstream>
+
+#include "commands/assemble_command.h"
+#include "commands/check_command.h"
+#include "commands/compare_command.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "image/comparison_sequence.h"
+#include "path/sampling.h"
+#include "render/output_layout.h"
+#include "report/path_motion.h"
+#include "report/report_page.h"
+
+namespace flypath {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// What both pages show: the path, its check, the frames and the motion.
+ReportPage commonPage(const CameraPath& path, const MotionReport& report,
+                      const std::vector<ModeSummary>& summary) {
+    ReportPage page;
+    page.pathFileName = path.file.filename().string();
+    page.pathText = readWholeFile(path.file);
+    std::ostringstream check;
+    runCheck({path.file}, check, check);
+    page.checkText = check.str();
+    page.fps = path.fps;
+    page.startTime = report.times.front();
+    page.width = path.width;
+    page.height = path.height;
+    page.frames = report.frames;
+    for (int frame : report.frames)
+        page.frameFiles.push_back(OutputLayout().image(frame).filename().string());
+    page.keyTimes = report.keyTimes;
+    for (const Keyframe& key : path.keys)
+        page.keyPositions.push_back(key.position);
+    for (const ModeMotion& motion : report.modes) {
+        const OrientationMode mode = *orientationModeNames().parse(motion.name);
+        ReportPageMode shown;
+        shown.name = motion.name;
+        const std::vector<Pose> poses = sampleTrack(path, mode);
+        for (const Pose& pose : poses)
+            shown.forward.push_back(rotate(pose.orientation, Vec3(0.0, 0.0, 1.0)));
+        if (page.positions.empty()) {
+            for (const Pose& pose : poses)
+                page.positions.push_back(pose.position);
+        }
+        page.modes.push_back(std::move(shown));
+    }
+    page.summary = summary;
+    return page;
+}
+
+/// A header link to `file` when it exists.
+void linkIfPresent(ReportPage& page, const fs::path& pageDir, const fs::path& file) {
+    if (fs::exists(file))
+        page.links.push_back({file.filename().string(), relativeUrl(pageDir, file, false)});
+}
+
+}  // namespace
+
+fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
+                          const std::vector<ModeSummary>& summary, const fs::path& outDir,
+                          bool rendered) {
+    const fs::path reportDir = outDir / CompareFiles::reportDir;
+    ReportPage page = commonPage(path, report, summary);
+    std::string names;
+    for (const ReportPageMode& m : page.modes)
+        names += (names.empty() ? "" : ", ") + m.name;
+    page.title = "flypath compare: " + page.pathFileName + " (" + names + ")";
+    page.motionCsv = readWholeFile(reportDir / ReportFiles::motionCsv);
+    page.rendered = rendered;
+    page.notRenderedNote =
+        "Frames not rendered (flypath compare --no-render, or frames failed): curves, map and "
+        "tables only.";
+    for (std::size_t i = 0; i < page.modes.size(); ++i) {
+        ReportPageMode& m = page.modes[i];
+        m.framesUrl = relativeUrl(reportDir, OutputLayout(outDir / m.name).framesDir(), true);
+        if (i > 0) {
+            m.heatmapUrl =
+                relativeUrl(reportDir, outDir / CompareFiles::heatmapsDir / m.name, true);
+            m.heatmapLabel = heatmapLabel(m.name, page.modes.front().name);
+        }
+    }
+    for (const char* file : {CompareFiles::mp4, CompareFiles::gif, CompareFiles::sheet})
+        linkIfPresent(page, reportDir, outDir / file);
+    for (const char* file :
+         {ReportFiles::motionCsv, ReportFiles::summaryCsv, CompareFiles::imageDifferenceCsv})
+        linkIfPresent(page, reportDir, reportDir / file);
+    const fs::path pageFile = reportDir / ReportPageFiles::page;
+    writeReportPage(page, pageFile, reportDir);
+    return pageFile;
+}
+
+fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const fs::path& outDir) {
+    const OutputLayout layout(outDir);
+    const MotionReport report = measurePathMotion(path, {mode});
+    std::error_code ec;
+    fs::create_directories(layout.reportDir(), ec);
+    if (ec) {
+        throw Error(ExitCode::IoError,
+                    "cannot create " + layout.reportDir().string() + ": " + ec.message());
+    }
+    writeMotionCsv(report, layout.reportDir() / ReportFiles::motionCsv);
+    ReportPage page = commonPage(path, report, summarize(report));
+    page.title = "flypath render: " + page.pathFileName + " (" + std::string(toString(mode)) + ")";
+    page.motionCsv = readWholeFile(layout.reportDir() / ReportFiles::motionCsv);
+    page.modes.front().framesUrl = relativeUrl(outDir, layout.framesDir(), true);
+    std::vector<int> onDisk;
+    for (int frame : page.frames) {
+        if (fs::exists(layout.image(frame)))
+            onDisk.push_back(frame);
+    }
+    page.renderedFrames = std::move(onDisk);
+    for (const char* file : {AssembleFiles::mp4, AssembleFiles::gif, AssembleFiles::sheet})
+        linkIfPresent(page, outDir, outDir / file);
+    linkIfPresent(page, outDir, layout.reportDir() / ReportFiles::motionCsv);
+    writeReportPage(page, layout.reportPage(), layout.reportDir());
+    return layout.reportPage();
+}
+
+}  // namespace flypath

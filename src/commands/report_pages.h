@@ -1,0 +1,28 @@
+#pragma once
+/// The HTML report pages (report/report_page.h) of `flypath compare` and
+/// `flypath render`: what each command's page shows, gathered from the path,
+/// its motion report and the files in OUTDIR.
+
+#include <filesystem>
+#include <vector>
+
+#include "path/camera_path.h"
+#include "report/motion_report.h"
+
+namespace flypath {
+
+/// `flypath compare`: OUTDIR/report/index.html, beside the motion report in
+/// OUTDIR/report. `rendered`: every mode's frames and the heat maps
+/// (CompareFiles::heatmapsDir) are in place; otherwise the page shows the
+/// curves, map and tables only. Returns the page's file.
+std::filesystem::path writeComparePage(const CameraPath& path, const MotionReport& report,
+                                       const std::vector<ModeSummary>& summary,
+                                       const std::filesystem::path& outDir, bool rendered);
+
+/// `flypath render`: OUTDIR/index.html, its data (motion.csv of `mode` among
+/// it) in OUTDIR/report/; shows the frames found in OUTDIR/frames. Returns
+/// the page's file.
+std::filesystem::path writeRenderPage(const CameraPath& path, OrientationMode mode,
+                                      const std::filesystem::path& outDir);
+
+}  // namespace flypath
