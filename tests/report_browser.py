@@ -157,7 +157,7 @@ class Browser:
             if time.monotonic() > deadline:
                 raise ProtocolError("the page was not ready within %.0f s: %s" %
                                     (self.timeout, ready_expression))
-            time.sleep(0.05)
+            time.sleep(0.01)
 
     def errors(self):
         """Console errors, uncaught exceptions and failed loads the page reported."""

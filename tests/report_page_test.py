@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 import urllib.parse
 import urllib.request
 
@@ -197,6 +198,16 @@ def case_compare(browser, flypath, data, out):
     check(state["frame"] == "2", "a click on the plot at %g s shows frame 2 (%s)" % (
         times[2], state["frame"]))
     check_cursor(state, times, 2)
+    # The space bar plays (the frame moves on by itself) and pauses (it stays,
+    # and the fragment names it).
+    browser.key(" ", "Space", 32)
+    browser.wait_until("document.documentElement.dataset.frame !== '2'")
+    browser.key(" ", "Space", 32)
+    paused = browser.evaluate("document.documentElement.dataset.frame")
+    time.sleep(0.6)  # more than two frames at 4 fps
+    state = browser.evaluate(PAGE_STATE)
+    check(state["frame"] == paused and state["hash"] == "#frame=%s&modes=squad,euler" % paused,
+          "play, then pause at frame %s (%s, %s)" % (paused, state["frame"], state["hash"]))
     check(browser.errors() == [], "still no console errors: %s" % browser.errors())
 
 

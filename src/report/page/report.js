@@ -115,7 +115,7 @@
     const x = (t) => left + ((t - tMin) / tSpan) * (W - left - right);
     const y = (v) => top + (1 - v / yMax) * (H - top - bottom);
 
-    figure.appendChild(el("figcaption", {}, title));
+    figure.appendChild(el("figcaption", {}, title + ", " + unit));
     const svg = svgEl("svg", {
       viewBox: `0 0 ${W} ${H}`, role: "img", "aria-label": title,
       "data-t-min": tMin, "data-t-max": tMax, "data-x-left": left, "data-x-right": W - right,
@@ -136,9 +136,6 @@
     const axisLabel = svgEl("text", { x: W - right, y: H - 4, "text-anchor": "end" });
     axisLabel.textContent = "time, s";
     grid.appendChild(axisLabel);
-    const unitLabel = svgEl("text", { x: 4, y: top + 4, "text-anchor": "start" });
-    unitLabel.textContent = unit;
-    grid.appendChild(unitLabel);
     svg.appendChild(grid);
 
     const keys = svgEl("g", { class: "keys" });
@@ -259,7 +256,7 @@
     figure.appendChild(svg);
     // The camera's view direction projected on the x-z plane: a full-length
     // arrow when level, shorter as it looks up or down.
-    const arrowLength = 0.12 * (Math.min(W, H) - 2 * pad);
+    const arrowLength = 0.2 * (Math.min(W, H) - 2 * pad);
     state.drawCameras = () => {
       cameras.textContent = "";
       const i = state.index;
@@ -278,29 +275,43 @@
   }
 
   function buildSummary(table) {
-    const head = el("tr");
-    for (const h of ["mode", "peak angular speed, deg/s", "at frame", "peak angular acceleration, deg/s\u00b2",
-                     "at frame", "total rotation, deg", "max deviation, deg", "at frame"]) {
-      head.appendChild(el("th", {}, h));
+    // Deviations need a second mode.
+    const columns = [
+      ["mode", (r) => r.mode],
+      ["peak angular speed, deg/s", (r) => r.peak_angular_speed_deg_s.toFixed(2)],
+      ["at frame", (r) => r.peak_speed_frame],
+      ["peak angular acceleration, deg/s\u00b2", (r) => r.peak_angular_acceleration_deg_s2.toFixed(2)],
+      ["at frame", (r) => r.peak_acceleration_frame],
+      ["total rotation, deg", (r) => r.total_rotation_deg.toFixed(2)],
+    ];
+    if (data.modes.length > 1) {
+      columns.push(["max deviation from " + data.modes[0].name + ", deg",
+                    (r) => r.max_deviation_deg.toFixed(3)]);
+      columns.push(["at frame", (r) => r.max_deviation_frame]);
     }
+    const head = el("tr");
+    for (const [title] of columns) head.appendChild(el("th", {}, title));
     table.appendChild(el("thead")).appendChild(head);
     const body = el("tbody");
-    const frameLink = (frame) => {
-      const cell = el("td");
-      const a = el("a", { href: "#frame=" + frame }, String(frame));
-      cell.appendChild(a);
-      return cell;
-    };
     for (const row of data.summary) {
       const tr = el("tr");
-      tr.appendChild(el("td", {}, row.mode));
-      tr.appendChild(el("td", { class: "number" }, row.peak_angular_speed_deg_s.toFixed(2)));
-      tr.appendChild(frameLink(row.peak_speed_frame));
-      tr.appendChild(el("td", { class: "number" }, row.peak_angular_acceleration_deg_s2.toFixed(2)));
-      tr.appendChild(frameLink(row.peak_acceleration_frame));
-      tr.appendChild(el("td", { class: "number" }, row.total_rotation_deg.toFixed(2)));
-      tr.appendChild(el("td", { class: "number" }, row.max_deviation_deg.toFixed(3)));
-      tr.appendChild(frameLink(row.max_deviation_frame));
+      columns.forEach(([title, value], i) => {
+        const v = value(row);
+        const cell = el("td", { class: i === 0 ? "" : "number" });
+        if (title === "at frame") {
+          // A link to the frame that keeps the modes shown.
+          const a = el("a", { href: "#frame=" + v }, String(v));
+          a.addEventListener("click", (event) => {
+            event.preventDefault();
+            pause();
+            show(nearestIndex(frameTime(v)));
+          });
+          cell.appendChild(a);
+        } else {
+          cell.textContent = String(v);
+        }
+        tr.appendChild(cell);
+      });
       body.appendChild(tr);
     }
     table.appendChild(body);
@@ -488,7 +499,12 @@
     document.addEventListener("keydown", (event) => {
       if (event.altKey || event.ctrlKey || event.metaKey) return;
       const target = event.target;
-      if (target instanceof HTMLInputElement && target.type !== "range") return;
+      // Text fields keep their keys; a focused button or box takes the space bar itself.
+      if (target instanceof HTMLInputElement && !["range", "checkbox"].includes(target.type)) return;
+      if (event.key === " " && (target instanceof HTMLButtonElement ||
+                                (target instanceof HTMLInputElement && target.type === "checkbox"))) {
+        return;
+      }
       const actions = {
         ArrowLeft: () => step(-1), ArrowRight: () => step(1), Home: () => step(-data.frames.length),
         End: () => step(data.frames.length), " ": () => (state.playing ? pause() : play()),
