@@ -129,7 +129,8 @@ def check_row(panels):
     tops = {round(p["rect"]["top"]) for p in panels}
     check(len(tops) == 1, "panels side by side (tops %s)" % sorted(tops))
     for a, b in zip(panels, panels[1:]):
-        check(a["rect"]["right"] <= b["rect"]["left"], "%s left of %s" % (a["mode"], b["mode"]))
+        check(a["rect"]["right"] <= b["rect"]["left"],
+              "%s %s left of %s %s" % (a["mode"], a["kind"], b["mode"], b["kind"]))
     check(all(p["rect"]["width"] >= 200 for p in panels), "panels at least 200 px wide")
 
 
@@ -237,6 +238,14 @@ def case_render(browser, flypath, data, out):
     check(state["panels"][0]["imageHidden"] and state["panels"][0]["missingShown"],
           "frame 7 (not rendered) shows 'not rendered'")
     check(browser.errors() == [], "no console errors: %s" % browser.errors())
+    # --no-report: no page.
+    quiet = os.path.join(out, "render-no-report")
+    shutil.rmtree(quiet, ignore_errors=True)
+    run([flypath, "render", path_file, "-o", quiet, "--frames", "0", "--no-assemble",
+         "--progress", "none", "--no-report"])
+    check(os.path.isfile(os.path.join(quiet, "frames", "frame_0000.png")) and
+          not os.path.exists(os.path.join(quiet, "index.html")) and
+          not os.path.exists(os.path.join(quiet, "report")), "--no-report writes no page")
 
 
 def case_no_render(browser, flypath, data, out):

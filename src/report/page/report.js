@@ -240,7 +240,8 @@
     const sx = (px) => W / 2 + (px - cx) * scale;
     const sz = (pz) => H / 2 - (pz - cz) * scale;
 
-    figure.appendChild(el("figcaption", {}, "Top-down map (x right, z up)"));
+    figure.appendChild(el("figcaption", {}, "Top-down map (x right, z up; ticks: where " +
+                                         map.modes[0].name + " looks)"));
     const svg = svgEl("svg", { viewBox: `0 0 ${W} ${H}`, role: "img", "aria-label": "top-down map" });
     const points = map.x.map((px, i) => `${sx(px).toFixed(2)},${sz(map.z[i]).toFixed(2)}`);
     svg.appendChild(svgEl("polyline", { class: "track", points: points.join(" ") }));
@@ -251,6 +252,17 @@
       label.textContent = String(i);
       svg.appendChild(label);
     });
+    // Where the first mode looks, every few frames (about 40 ticks along the track).
+    const reference = map.modes[0];
+    const every = Math.max(1, Math.round(map.x.length / 40));
+    const ticks = svgEl("g", { class: "ticks" });
+    for (let i = 0; i < map.x.length; i += every) {
+      const tx = sx(map.x[i]), tz = sz(map.z[i]);
+      ticks.appendChild(svgEl("line", {
+        x1: tx, y1: tz, x2: tx + reference.dx[i] * 14, y2: tz - reference.dz[i] * 14,
+      }));
+    }
+    svg.appendChild(ticks);
     const cameras = svgEl("g", { class: "cameras" });
     svg.appendChild(cameras);
     figure.appendChild(svg);
