@@ -37,6 +37,7 @@ add_executable(flypath_tests
     path_motion_test.cpp
     compare_command_test.cpp
     report_page_test.cpp
+    report_pages_test.cpp
     exit_status_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE

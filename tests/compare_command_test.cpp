@@ -168,6 +168,7 @@ TEST_CASE("compare stops before the sequence when frames fail, keeping the repor
           static_cast<int>(ExitCode::FramesFailed));
     CHECK_THAT(err.str(), Catch::Contains("failed"));
     CHECK(std::filesystem::exists(options.outDir / "report" / ReportFiles::motionCsv));
+    CHECK(std::filesystem::exists(options.outDir / "report" / "index.html"));
     CHECK_FALSE(std::filesystem::exists(options.outDir / CompareFiles::gif));
 }
 

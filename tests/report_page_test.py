@@ -145,6 +145,7 @@ def plot_point(plot, t, times):
 def case_compare(browser, flypath, data, out):
     path_file = os.path.join(data, "compare_tiny.yaml")
     outdir = os.path.join(out, "compare")
+    shutil.rmtree(outdir, ignore_errors=True)
     run([flypath, "compare", path_file, "--modes", "squad,euler,slerp", "-o", outdir, "--no-mp4"])
     times = frame_times(flypath, path_file)
     page = os.path.join(outdir, "report", "index.html")

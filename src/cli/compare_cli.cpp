@@ -19,7 +19,7 @@ void addCompareCommand(CLI::App& app, CommandRunner& run) {
         "compare",
         "Render one path under several orientation modes and compare them: side-by-side frames\n"
         "with difference heat maps, a GIF/MP4/contact sheet, and a motion report (CSV, plots,\n"
-        "summary table).\n"
+        "summary table), all on one page: OUTDIR/report/index.html.\n"
         "Example: flypath compare paths/gimbal.yaml --modes squad,euler,slerp -o "
         "out/gimbal-compare");
     auto options = std::make_shared<CompareOptions>();
