@@ -68,10 +68,27 @@ TEST_CASE("compare's page names each mode's frames and heat maps from report/", 
     const std::vector<OrientationMode> modes = {OrientationMode::Squad, OrientationMode::Euler};
     const MotionReport report = measurePathMotion(path, modes);
     const std::vector<ModeSummary> summary = writeMotionReport(report, dir / "report");
+    // Every frame of both modes and the heat maps, but euler's frame 2 and the
+    // heat map of frame 5.
+    for (int frame = 0; frame < 9; ++frame) {
+        for (const char* mode : {"squad", "euler"}) {
+            if (frame != 2 || mode != std::string("euler"))
+                writeFileAtomically(OutputLayout(dir / mode).image(frame), "a frame");
+        }
+        if (frame != 5) {
+            writeFileAtomically(dir / "heatmaps" / "euler" / OutputLayout().image(frame).filename(),
+                                "a map");
+        }
+    }
     CHECK(writeComparePage(path, report, summary, dir, true) == dir / "report" / "index.html");
-    const nlohmann::json data = pageData(dir / "report");
+    nlohmann::json data = pageData(dir / "report");
     CHECK(data["rendered"] == true);
-    CHECK_FALSE(data.contains("rendered_frames"));
+    CHECK(data["rendered_frames"] == nlohmann::json::array({0, 1, 3, 4, 6, 7, 8}));
+    writeFileAtomically(OutputLayout(dir / "euler").image(2), "a frame");
+    writeFileAtomically(dir / "heatmaps" / "euler" / OutputLayout().image(5).filename(), "a map");
+    writeComparePage(path, report, summary, dir, true);
+    data = pageData(dir / "report");
+    CHECK_FALSE(data.contains("rendered_frames"));  // all of them
     CHECK(data["modes"][0]["frames"] == "../squad/frames/");
     CHECK_FALSE(data["modes"][0].contains("heatmap"));
     CHECK(data["modes"][1]["frames"] == "../euler/frames/");

@@ -86,6 +86,24 @@ fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
             m.heatmapLabel = heatmapLabel(m.name, page.modes.front().name);
         }
     }
+    if (rendered) {
+        // A frame is shown when every mode's frame and heat map is there (a
+        // selection of frames renders only those).
+        std::vector<int> complete;
+        for (std::size_t i = 0; i < page.frames.size(); ++i) {
+            bool there = true;
+            for (std::size_t m = 0; m < page.modes.size() && there; ++m) {
+                const std::string& name = page.modes[m].name;
+                there = fs::exists(OutputLayout(outDir / name).framesDir() / page.frameFiles[i]) &&
+                        (m == 0 || fs::exists(outDir / CompareFiles::heatmapsDir / name /
+                                              page.frameFiles[i]));
+            }
+            if (there)
+                complete.push_back(page.frames[i]);
+        }
+        if (complete.size() < page.frames.size())
+            page.renderedFrames = std::move(complete);
+    }
     for (const char* file : {CompareFiles::mp4, CompareFiles::gif, CompareFiles::sheet})
         linkIfPresent(page, reportDir, outDir / file);
     for (const char* file :

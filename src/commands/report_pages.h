@@ -12,9 +12,10 @@
 namespace flypath {
 
 /// `flypath compare`: OUTDIR/report/index.html, beside the motion report in
-/// OUTDIR/report. `rendered`: every mode's frames and the heat maps
-/// (CompareFiles::heatmapsDir) are in place; otherwise the page shows the
-/// curves, map and tables only. Returns the page's file.
+/// OUTDIR/report. `rendered`: the modes' frames and heat maps
+/// (CompareFiles::heatmapsDir) were rendered, and the page shows the frames
+/// for which all are on disk; otherwise it shows the curves, map and tables
+/// only. Returns the page's file.
 std::filesystem::path writeComparePage(const CameraPath& path, const MotionReport& report,
                                        const std::vector<ModeSummary>& summary,
                                        const std::filesystem::path& outDir, bool rendered);
