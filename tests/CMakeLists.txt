@@ -49,14 +49,16 @@ add_executable(flypath_tests
     path_motion_test.cpp
     path_map_test.cpp
     compare_command_test.cpp
+    report_page_test.cpp
+    report_pages_test.cpp
     exit_status_test.cpp
     sample_command_test.cpp
     usable_cpus_test.cpp
     scene_name_test.cpp
     render_hardening_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
-    nlohmann_json::nlohmann_json)
+target_link_libraries(flypath_tests PRIVATE
+    flypath::core flypath::images Catch2::Catch2 flypath_warnings nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -77,6 +79,7 @@ include(cli_options.cmake)
 include(cli_compare.cmake)
 include(layers.cmake)
 include(cli_harden.cmake)
+include(report_page.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

@@ -75,10 +75,15 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
-    cmd->callback([&run, &verbosity, options, noAssemble, startNumber] {
-        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble,
+    auto noReport = std::make_shared<bool>(false);
+    cmd->add_flag("--no-report", *noReport,
+                  "Do not write the report page OUTDIR/index.html (frames, motion, map)");
+
+    cmd->callback([&run, &verbosity, options, noAssemble, noReport, startNumber] {
+        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble, noReport,
                startNumber]() -> int {
             options->assemble = !*noAssemble;
+            options->report = !*noReport;
             options->render.naming = FrameNaming{4, *startNumber};
             // --progress, when given, wins over --quiet and --verbose.
             if (!options->progress && verbosity == Verbosity::Quiet)

@@ -49,9 +49,12 @@ struct ImageModule {
     /// report/path_map.h: the top-down map (`flypath check --plot`)
     void (*writePathMap)(const CameraPath& path, const std::vector<OrientationMode>& modes,
                          const std::filesystem::path& file) = nullptr;
+    /// report_pages.h: `flypath render`'s report page
+    std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
+                                             const std::filesystem::path& outDir) = nullptr;
 };
 
-inline constexpr int kImageModuleVersion = 2;
+inline constexpr int kImageModuleVersion = 3;
 
 /// The name of the library's one exported C function, which returns its
 /// ImageModule.

@@ -2,6 +2,7 @@
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
 #include "commands/image_module.h"
+#include "commands/report_pages.h"
 #include "image/frame_sequence.h"
 #include "report/path_map.h"
 
@@ -9,6 +10,7 @@ extern "C" const flypath::ImageModule* flypath_image_module() {
     static const flypath::ImageModule module = {
         flypath::kImageModuleVersion, &flypath::imageReadsBack, &flypath::assembleOutputs,
         &flypath::runAssemble,        &flypath::runCompare,     &flypath::writePathMap,
+        &flypath::writeRenderPage,
     };
     return &module;
 }

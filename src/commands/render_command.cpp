@@ -48,6 +48,20 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
     }
 }
 
+// The report page (commands/report_pages.h), also when frames failed: it shows the
+// frames there are. A page that cannot be written turns into the exit code.
+ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, std::ostream& err) {
+    try {
+        const fs::path page = imageModule().writeRenderPage(
+            prepared.path, prepared.path.orientation, prepared.outDir);
+        out << "wrote the report page " << page.string() << '\n';
+        return ExitCode::Ok;
+    } catch (const Error& e) {
+        err << "flypath: report page: " << e.what() << " (the frames are kept)\n";
+        return e.code();
+    }
+}
+
 /// The frames of `report` with `outcome`, as ranges.
 std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outcome) {
     std::vector<int> frames;
@@ -248,6 +262,10 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     ExitCode code = report.exitCode();
     if (options.assemble && !options.chunkSize && code == ExitCode::Ok) {
         code = assembleAfterRender(outDir, options, out, err);
+    }
+    if (options.report && !options.chunkSize && !report.interrupted) {
+        const ExitCode page = reportAfterRender(prepared, out, err);
+        code = code == ExitCode::Ok ? page : code;
     }
     err.flush();
     out << report.summaryLine() << '\n';

@@ -56,11 +56,14 @@ constexpr float kHeatmapGain = 2.0f;
 /// its deviation from the first; each heat map has a colour bar. The contact
 /// sheet is composed again from panels kSheetPanelWidth wide, so that its
 /// captions read at the same size.
+/// With `heatmapsDir`, each heat map is also written on its own, as
+/// heatmapsDir/<mode>/frame_NNNN.png (for the report page).
 ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,
                                          const std::filesystem::path& sideBySideDir,
-                                         const SequenceOutputs& outputs, std::ostream& warnings);
+                                         const SequenceOutputs& outputs, std::ostream& warnings,
+                                         const std::filesystem::path& heatmapsDir = {});
 
 /// `frame,mode,reference,mean_abs_difference,max_abs_difference,fraction_pixels_differing`
 /// (channel values 0..1; a pixel differs when a channel is off by more than 1/255).

@@ -10,6 +10,7 @@
 ///                          logs/frame_NNNN.log is a hard link to it
 ///   manifest.json          per-frame content hashes and what the frames are
 ///                          of (render/manifest.h)
+///   index.html, report/    the report page and its data (report/report_page.h)
 ///   .lock                  flock for manifest updates
 ///   animation.gif, animation.mp4, contact_sheet.png   `flypath assemble`'s outputs
 /// NNNN is the frame's file number (FrameNaming: padded to the width of the
@@ -108,6 +109,9 @@ class OutputLayout {
     std::filesystem::path blenderPose(int frame) const;
     std::filesystem::path blenderChunk(int first, int last) const;
     std::filesystem::path blenderDriver() const { return blenderDir() / "render_frames.py"; }
+    /// index.html: `flypath render`'s report page; its data is in reportDir().
+    std::filesystem::path reportPage() const { return root_ / "index.html"; }
+    std::filesystem::path reportDir() const { return root_ / "report"; }
     std::filesystem::path lock() const { return root_ / ".lock"; }
 
     /// Creates OUTDIR, pov/, frames/ and logs/, and checks that OUTDIR is
