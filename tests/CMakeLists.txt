@@ -66,7 +66,9 @@ target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/output")
 # A case that needs a missing tool (povray, ffmpeg) exits with 77: ctest shows
 # it as skipped, never as passed (tests/test_skip.h).
-catch_discover_tests(flypath_tests PROPERTIES SKIP_RETURN_CODE 77)
+# --warn NoTests: a case whose name the filter cannot match (a `;` cut by
+# discovery) fails instead of passing with no test run.
+catch_discover_tests(flypath_tests EXTRA_ARGS --warn NoTests PROPERTIES SKIP_RETURN_CODE 77)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
 include(cli_path.cmake)
@@ -100,7 +102,7 @@ target_compile_definitions(flypath_golden_tests PRIVATE
 add_test(NAME golden.render COMMAND flypath_golden_tests "[golden-render]")
 set_tests_properties(golden.render PROPERTIES
     LABELS golden SKIP_RETURN_CODE 77 FIXTURES_SETUP golden_renders)
-catch_discover_tests(flypath_golden_tests TEST_PREFIX "golden."
+catch_discover_tests(flypath_golden_tests TEST_PREFIX "golden." EXTRA_ARGS --warn NoTests
     PROPERTIES LABELS golden SKIP_RETURN_CODE 77 FIXTURES_REQUIRED golden_renders)
 
 # The installed tree runs without the build tree (README, "Installing").
