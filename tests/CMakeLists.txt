@@ -19,11 +19,16 @@ add_executable(flypath_tests
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp
+    pose_match_test.cpp
     scene_writer_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    output_folder_test.cpp
     child_process_test.cpp
     render_runner_test.cpp
+    chunked_render_test.cpp
+    png_check_test.cpp
+    failure_policy_test.cpp
     povray_log_test.cpp
     frame_sequence_test.cpp
     contact_sheet_test.cpp
@@ -34,14 +39,20 @@ add_executable(flypath_tests
     plot_test.cpp
     motion_report_test.cpp
     comparison_sequence_test.cpp
+    side_by_side_test.cpp
     path_motion_test.cpp
+    path_map_test.cpp
     compare_command_test.cpp
     report_page_test.cpp
     report_pages_test.cpp
     exit_status_test.cpp
+    sample_command_test.cpp
+    usable_cpus_test.cpp
+    scene_name_test.cpp
+    render_hardening_test.cpp
 )
-target_link_libraries(flypath_tests PRIVATE
-    flypath::core flypath::images Catch2::Catch2 flypath_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(flypath_tests PRIVATE flypath::core flypath::images Catch2::Catch2 flypath_warnings
+    nlohmann_json::nlohmann_json)
 # Tests read data copied into the repository (tests/data), never ../shared.
 target_compile_definitions(flypath_tests PRIVATE
     FLYPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -58,8 +69,10 @@ include(cli_scenes.cmake)
 include(cli_render.cmake)
 include(cli_image.cmake)
 include(cli_options.cmake)
+include(cli_compare.cmake)
 include(layers.cmake)
 include(report_page.cmake)
+include(cli_harden.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

@@ -26,7 +26,7 @@ flypath_path_cli_test(cli.sample.csv
     STDOUT_LINES=170 STDERR_EMPTY=ON)
 flypath_path_cli_test(cli.sample.json
     "ARGS=sample|${_data}/example.yaml|--format|json|--fps|2" EXPECT_RC=0
-    "STDOUT_HAS=\"fps\": 2,|{\"frame\": 14, \"time\": 7, \"position\": [6, 3, 4]"
+    "STDOUT_HAS=\"fps\": 2.0,|{\"frame\":14,\"time\":7.0,\"position\":[6.0,3.0,4.0]"
     STDERR_EMPTY=ON)
 flypath_path_cli_test(cli.sample.orientation
     "ARGS=sample|${_data}/example.yaml|--orientation|slerp|--fps|1" EXPECT_RC=0
@@ -41,7 +41,7 @@ flypath_path_cli_test(cli.sample.bad-file
     "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode 'sqaud'|did you mean 'squad'? Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at|bad.yaml:10:5: error: unknown field 'postion' in key 1|did you mean 'position'?|bad.yaml:12:11: error: key 2: time 0.5 is not after key 1's time 1 (line 9)")
 flypath_path_cli_test(cli.sample.look-at-needs-targets
     "ARGS=sample|${_data}/example.yaml|--orientation|look-at" EXPECT_RC=2 STDOUT_EMPTY=ON
-    "STDERR_HAS=example.yaml:15:5: error: orientation: look-at needs a 'look_at' in every key")
+    "STDERR_HAS=example.yaml:15:5: error: --orientation look-at (given on the command line) needs a 'look_at' in every key")
 flypath_path_cli_test(cli.sample.missing-file
     "ARGS=sample|${_data}/no-such-path.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
     "STDERR_HAS=no-such-path.yaml: error: the path file does not exist")
@@ -64,3 +64,27 @@ flypath_path_cli_test(cli.check.errors
     "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode|bad.yaml: 4 errors, 0 warnings")
 flypath_path_cli_test(cli.check.help
     "ARGS=check|--help" EXPECT_RC=0 "STDOUT_HAS=Example: flypath check")
+# The table fits 100 columns (issue 15): the columns that do not fit are named,
+# --wide shows them all; euler_order only under orientation: euler.
+flypath_path_cli_test(cli.check.fits-100-columns
+    "ARGS=check|${_data}/orbit-look-at.yaml" EXPECT_RC=0 STDOUT_MAX_WIDTH=100
+    "STDOUT_HAS=look-at*|(not shown to fit 100 columns: spline, tcb, nlerp|--wide shows every mode)"
+    "STDOUT_LACKS=euler_order")
+flypath_path_cli_test(cli.check.wide
+    "ARGS=check|${_data}/orbit-look-at.yaml|--wide" EXPECT_RC=0
+    "STDOUT_HAS=      spline          tcb|        nlerp|duration s" "STDOUT_LACKS=not shown")
+flypath_path_cli_test(cli.check.euler-order-when-used
+    "ARGS=check|${_data}/wrap.yaml" EXPECT_RC=1 "STDOUT_HAS=orientation euler, position catmull-rom, speed keyed, euler_order YXZ")
+# Only rendering needs the scene (issue 15): sample and check warn, render refuses.
+flypath_path_cli_test(cli.sample.missing-scene
+    "ARGS=sample|${_data}/missing-scene.yaml" EXPECT_RC=0 STDOUT_LINES=4
+    "STDERR_HAS=missing-scene.yaml:3:8: warning: scene file 'no-such-scene.pov' does not exist")
+flypath_path_cli_test(cli.check.missing-scene
+    "ARGS=check|${_data}/missing-scene.yaml" EXPECT_RC=1
+    "STDOUT_HAS=missing-scene.yaml:3:8: warning: scene file 'no-such-scene.pov' does not exist|valid, 1 warning")
+flypath_path_cli_test(cli.render.missing-scene
+    "ARGS=render|${_data}/missing-scene.yaml|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_path/missing-scene" EXPECT_RC=2
+    "STDERR_HAS=flypath: error: scene file '")
+flypath_path_cli_test(cli.check.misspelt-orientation
+    "ARGS=check|${_data}/misspelt.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=misspelt.yaml:6:5: error: unknown field 'lookat' in key 0|misspelt.yaml:9:20: error: unknown Euler order 'ypr'. Allowed: |misspelt.yaml: 2 errors")

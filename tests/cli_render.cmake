@@ -1,6 +1,8 @@
 # Command-line tests of `flypath render` and `flypath emit`. The cases that run
 # povray exit 77 when it is missing: ctest reports them as skipped.
-foreach(case resume interrupt syntax-error emit bad-frames povray-missing assemble)
+foreach(case resume interrupt syntax-error emit bad-frames povray-missing assemble
+             folder-size stale-frames stride assemble-defaults start-number wide-names
+             assemble-interrupt render-assembly-interrupt progress full-disk)
     add_test(NAME cli_render_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh ${case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
@@ -18,3 +20,13 @@ add_test(NAME cli_render_bad_frames_message
                  -o ${CMAKE_CURRENT_BINARY_DIR}/output/cli_render/bad_frames --frames 5-2)
 set_tests_properties(cli_render_bad_frames_message PROPERTIES
     PASS_REGULAR_EXPRESSION "--frames '5-2': '5-2' ends before it starts")
+
+# A scene failing every frame alike stops the run (render/failure_policy.h).
+foreach(case stops keep-going)
+    add_test(NAME cli_render_scene_failure_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_failure_test.sh ${case}
+                     $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/cli_failure)
+    set_tests_properties(cli_render_scene_failure_${case} PROPERTIES
+        SKIP_RETURN_CODE 77 LABELS "render")
+endforeach()

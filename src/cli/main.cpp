@@ -3,8 +3,10 @@
 
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "cli/cli.h"
+#include "cli/parse_errors.h"
 #include "core/error.h"
 #include "core/exit_status.h"
 #include "core/version.h"
@@ -17,21 +19,33 @@ int main(int argc, char** argv) {
         "Example: flypath render paths/flythrough.yaml -o out/flythrough",
         "flypath"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", std::string("flypath ") + flypath::kVersion);
+    app.set_version_flag(
+        "--version", [] { return flypath::cli::versionText(); },
+        "Print flypath's version, its build, and the versions of POV-Ray, "
+        "OpenImageIO and yaml-cpp, and exit");
 
     flypath::cli::CommandRunner run;
-    flypath::cli::addSampleCommand(app, run);
-    flypath::cli::addCheckCommand(app, run);
-    flypath::cli::addRenderCommand(app, run);
-    flypath::cli::addEmitCommand(app, run);
-    flypath::cli::addAssembleCommand(app, run);
-    flypath::cli::addCompareCommand(app, run);
+    flypath::cli::Verbosity verbosity = flypath::cli::Verbosity::Normal;
+    flypath::cli::addSampleCommand(app, run, verbosity);
+    flypath::cli::addCheckCommand(app, run, verbosity);
+    flypath::cli::addRenderCommand(app, run, verbosity);
+    flypath::cli::addEmitCommand(app, run, verbosity);
+    flypath::cli::addAssembleCommand(app, run, verbosity);
+    flypath::cli::addCompareCommand(app, run, verbosity);
+    for (CLI::App* command : app.get_subcommands({}))
+        flypath::cli::addVerbosityFlags(*command, verbosity);
 
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        const int printed = app.exit(e);  // prints help, version or the parse error
-        return printed == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
+            return app.exit(e);  // --help, --version
+        // Usage errors read like every other error, with a did-you-mean.
+        std::cerr << "flypath: error: "
+                  << flypath::cli::describeParseError(
+                         app, e, std::vector<std::string>(argv + 1, argv + argc))
+                  << '\n';
+        return static_cast<int>(ExitCode::BadInput);
     }
 
     return flypath::runReportingErrors(run, std::cerr);

@@ -6,26 +6,15 @@
 #include "render/povray.h"
 
 namespace flypath::cli {
-namespace {
 
-/// `--progress`: no value (auto) lets runRender pick a bar on a terminal, else lines.
-const EnumNames<std::optional<ProgressStyle>>& progressNames() {
-    static const EnumNames<std::optional<ProgressStyle>> names{{std::nullopt, "auto"},
-                                                               {ProgressStyle::Bar, "bar"},
-                                                               {ProgressStyle::Lines, "lines"},
-                                                               {ProgressStyle::Quiet, "none"}};
-    return names;
-}
-
-}  // namespace
-
-void addRenderCommand(CLI::App& app, CommandRunner& run) {
+void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "render",
         "Render every frame of a path with POV-Ray, in parallel, resuming where it stopped.\n"
         "Example: flypath render paths/flythrough.yaml -o out/flythrough --quality final");
     auto options = std::make_shared<RenderCommandOptions>();
     auto noAssemble = std::make_shared<bool>(false);
+    auto startNumber = std::make_shared<int>(0);
 
     cmd->add_option("PATH.yaml", options->pathFile, "The path file")->required();
     cmd->add_option("-o,--output", options->outDir,
@@ -36,36 +25,47 @@ void addRenderCommand(CLI::App& app, CommandRunner& run) {
                     "idles while it polls);\none that has written its frame and only shuts down "
                     "does not count")
         ->check(wholeNumberFrom(0));
-    cmd->add_option("--threads", options->render.threadsPerProcess,
-                    "Render threads per povray process (+WT)")
-        ->check(wholeNumberFrom(1))
-        ->capture_default_str();
-    cmd->add_option("--frames", options->frames,
-                    "Frames to render, 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")
-        ->check(nonEmptyText());
+    addThreadsOption(*cmd, options->render.threadsPerProcess);
+    cmd->add_option("--chunk-frames", options->render.chunkFrames,
+                    "Frames one povray process renders in a run (default: chosen from the "
+                    "frame count, the cores and the measured frame time; 1: one process per "
+                    "frame)")
+        ->check(wholeNumberFrom(1));
+    addFramesOption(*cmd, options->frames, "Frames to render");
     cmd->add_option("--size", options->size, "Image size WxH, overriding the path's");
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_flag("--force", options->render.force, "Render every frame, changed or not");
     cmd->add_flag("--fail-fast", options->render.failFast, "Stop at the first failed frame");
-    cmd->add_option("--timeout", options->render.frameTimeoutSeconds,
-                    "Seconds one frame may take before it is stopped (0: no limit)")
-        ->check(secondsUpTo(1e6))
-        ->capture_default_str();
-    addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
-                    "auto (a bar on a terminal, else one line per frame), bar, lines or none");
+    addKeepGoingFlag(*cmd, options->render.keepGoing);
+    addTimeoutOption(*cmd, options->render.frameTimeoutSeconds);
+    addProgressOption(*cmd, options->progress);
     cmd->add_flag("--no-assemble", *noAssemble, "Do not run `flypath assemble` afterwards");
     auto noReport = std::make_shared<bool>(false);
     cmd->add_flag("--no-report", *noReport,
                   "Do not write the report page OUTDIR/index.html (frames, motion, map)");
-    cmd->add_option("--povray", options->render.povray,
-                    "The povray program: a name on PATH or a path")
+    cmd->add_option("--start-number", *startNumber,
+                    "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
+                    "that count from 1")
+        ->check(wholeNumberFrom(0))
         ->capture_default_str();
+    cmd->add_option("--crf", options->crf,
+                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
+        ->check(wholeNumberFrom(0, 51))
+        ->capture_default_str();
+    addPovrayOption(*cmd, options->render.povray);
 
-    cmd->callback([&run, options, noAssemble, noReport] {
-        run = [&out = std::cout, &err = std::cerr, options, noAssemble, noReport]() -> int {
+    cmd->callback([&run, &verbosity, options, noAssemble, noReport, startNumber] {
+        run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble, noReport,
+               startNumber]() -> int {
             options->assemble = !*noAssemble;
             options->report = !*noReport;
+            options->render.naming = FrameNaming{4, *startNumber};
+            // --progress, when given, wins over --quiet and --verbose.
+            if (!options->progress && verbosity == Verbosity::Quiet)
+                options->progress = ProgressStyle::Quiet;
+            if (!options->progress && verbosity == Verbosity::Verbose)
+                options->progress = ProgressStyle::Lines;
             return runRender(*options, out, err);
         };
     });

@@ -22,10 +22,12 @@
 
 #include <filesystem>
 #include <ostream>
+#include <vector>
 
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
 #include "render/frame_check.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -45,12 +47,15 @@ struct ImageModule {
     /// compare_command.h
     int (*runCompare)(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
                       std::ostream& err) = nullptr;
+    /// report/path_map.h: the top-down map (`flypath check --plot`)
+    void (*writePathMap)(const CameraPath& path, const std::vector<OrientationMode>& modes,
+                         const std::filesystem::path& file) = nullptr;
     /// report_pages.h: `flypath render`'s report page
     std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
-                                             const std::filesystem::path& outDir) = nullptr;
+                                             const OutputLayout& layout) = nullptr;
 };
 
-inline constexpr int kImageModuleVersion = 2;
+inline constexpr int kImageModuleVersion = 3;
 
 /// The name of the library's one exported C function, which returns its
 /// ImageModule.
@@ -64,11 +69,6 @@ std::filesystem::path imageModuleFile();
 /// The loaded library, loading it on first use (once, from any thread).
 /// Throws Error(ToolMissing) naming the file when it cannot be loaded.
 const ImageModule& imageModule();
-
-/// The frame check `render` and `compare` give the render runner: the
-/// library's imageReadsBack, the library loaded on the first call (which
-/// throws Error(ToolMissing) when it cannot be loaded).
-FrameCheck imageModuleFrameCheck();
 
 }  // namespace flypath
 

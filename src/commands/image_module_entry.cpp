@@ -4,11 +4,13 @@
 #include "commands/image_module.h"
 #include "commands/report_pages.h"
 #include "image/frame_sequence.h"
+#include "report/path_map.h"
 
 extern "C" const flypath::ImageModule* flypath_image_module() {
     static const flypath::ImageModule module = {
         flypath::kImageModuleVersion, &flypath::imageReadsBack, &flypath::assembleOutputs,
-        &flypath::runAssemble,        &flypath::runCompare,     &flypath::writeRenderPage,
+        &flypath::runAssemble,        &flypath::runCompare,     &flypath::writePathMap,
+        &flypath::writeRenderPage,
     };
     return &module;
 }

@@ -2,14 +2,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <ostream>
+#include <system_error>
 
 #include "commands/assemble_command.h"
 #include "commands/image_module.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/frame_spec.h"
+#include "render/output_folder.h"
 #include "render/output_layout.h"
+#include "render/povray.h"
 
 namespace flypath {
 
@@ -23,13 +27,15 @@ namespace {
 
 // The one place where `flypath render` hands its frames to `flypath assemble`. Runs only
 // when every selected frame is in place, and before the summary line so that the summary
-// stays last. A failed assembly keeps the frames and turns into the exit code.
-ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std::ostream& out,
-                             std::ostream& err) {
+// stays last. A failed assembly keeps the frames and turns into the exit code. Assemble
+// takes the frames, their rate and start time from the manifest's record.
+ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions& options,
+                             std::ostream& out, std::ostream& err) {
     AssembleOptions assemble;
     assemble.outDir = outDir;
-    assemble.fps = path.fps;
-    assemble.startTime = path.keys.front().time;
+    // A bar on a terminal as the render's; lines or nothing as the render's.
+    assemble.progress = options.progress;
+    assemble.crf = options.crf;
     try {
         return imageModule().assembleOutputs(assemble, out, err).code;
     } catch (const Error& e) {
@@ -43,7 +49,8 @@ ExitCode assembleAfterRender(const CameraPath& path, const fs::path& outDir, std
 ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, std::ostream& err) {
     try {
         const fs::path page = imageModule().writeRenderPage(
-            prepared.path, prepared.path.orientation, prepared.outDir);
+            prepared.path, prepared.path.orientation,
+            OutputLayout(prepared.outDir, prepared.render.naming.value_or(FrameNaming{})));
         out << "wrote the report page " << page.string() << '\n';
         return ExitCode::Ok;
     } catch (const Error& e) {
@@ -52,19 +59,41 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, st
     }
 }
 
-std::string frameList(const RenderReport& report) {
-    std::string list;
+/// The frames of `report` with `outcome`, as ranges.
+std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outcome) {
+    std::vector<int> frames;
     for (const FrameResult& r : report.frames) {
-        if (r.outcome != FrameOutcome::Failed)
-            continue;
-        if (!list.empty())
-            list += ",";
-        list += std::to_string(r.frame);
+        if (r.outcome == outcome)
+            frames.push_back(r.frame);
     }
-    return list;
+    std::sort(frames.begin(), frames.end());
+    return frameRanges(frames);
 }
 
 }  // namespace
+
+RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options) {
+    const RenderSetup setup = renderSetup(prepared.path, prepared.render);
+    RenderRecord record;
+    // Links resolved: two spellings of one file are one path.
+    std::error_code ec;
+    const fs::path canonical = fs::weakly_canonical(options.pathFile, ec);
+    record.pathFile = (ec ? fs::absolute(options.pathFile).lexically_normal() : canonical).string();
+    record.orientation =
+        orientationModeNames().nameOf(options.orientation.value_or(prepared.path.orientation));
+    record.fps = prepared.path.fps;
+    record.startTime = prepared.path.keys.front().time;
+    record.width = setup.width;
+    record.height = setup.height;
+    record.quality = renderQualityNames().nameOf(prepared.render.quality);
+    record.frameCount = static_cast<int>(prepared.poses.size());
+    record.selection = formatFrameSpec(prepared.render.frames.empty() ? allFrames(record.frameCount)
+                                                                      : prepared.render.frames);
+    const FrameNaming naming = prepared.render.naming.value_or(FrameNaming{});
+    record.digits = naming.digits;
+    record.startNumber = naming.startNumber;
+    return record;
+}
 
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
                              const std::optional<OrientationMode>& orientation,
@@ -84,20 +113,23 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
     std::vector<Pose> poses = sampleTrack(path, orientation.value_or(path.orientation));
     if (!frames.empty())
         render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()));
+    render.naming = FrameNaming::forFrames(static_cast<int>(poses.size()),
+                                           render.naming ? render.naming->startNumber : 0);
     return {std::move(path), std::move(poses), std::move(render),
             outDir.empty() ? defaultOutDir(pathFile) : outDir};
 }
 
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
     RenderOptions render = options.render;
-    if (!render.frameCheck)
-        render.frameCheck = imageModuleFrameCheck();
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
     const PreparedFrames prepared =
         prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
                       options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    // A missing povray (exit 4) claims no folder.
+    findPovray(prepared.render.povray);
+    claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
     const RenderReport report =
         renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
@@ -107,13 +139,19 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {
+        const std::vector<FrameRange> failed = framesWith(report, FrameOutcome::Failed);
         err << "flypath: " << report.failed << (report.failed == 1 ? " frame" : " frames")
-            << " failed: " << frameList(report) << " (rerun with --frames " << frameList(report)
-            << " after fixing)\n";
+            << " failed: " << describeFrameRanges(failed, 20) << " (rerun with --frames "
+            << frameSpecText(failed) << " after fixing)\n";
+        const std::vector<FrameRange> notRun = framesWith(report, FrameOutcome::NotRun);
+        if (!notRun.empty() && !report.interrupted) {
+            err << "flypath: " << countFrames(notRun)
+                << " not rendered: " << describeFrameRanges(notRun, 20) << '\n';
+        }
     }
     ExitCode code = report.exitCode();
     if (options.assemble && code == ExitCode::Ok) {
-        code = assembleAfterRender(prepared.path, outDir, out, err);
+        code = assembleAfterRender(outDir, options, out, err);
     }
     if (options.report && !report.interrupted) {
         const ExitCode page = reportAfterRender(prepared, out, err);

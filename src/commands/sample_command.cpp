@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <ostream>
-#include <sstream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "core/exact_number.h"
 #include "path/path_file.h"
@@ -20,33 +20,17 @@ std::string number(double v) {
     return exactNumber(v, "sample's output");
 }
 
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        switch (c) {
-            case '"':
-                out += "\\\"";
-                break;
-            case '\\':
-                out += "\\\\";
-                break;
-            case '\n':
-                out += "\\n";
-                break;
-            case '\t':
-                out += "\\t";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    char escaped[8];
-                    std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-                    out += escaped;
-                } else {
-                    out += c;
-                }
-        }
-    }
-    return out + "\"";
+/// A finite number as JSON: checked as the CSV's numbers are (NonFiniteOutput
+/// otherwise), and -0 written as 0.
+nlohmann::ordered_json jsonNumber(double v) {
+    exactNumber(v, "sample's output");
+    return v == 0.0 ? 0.0 : v;
+}
+
+/// nlohmann-json writes every string escaped as JSON requires; bytes that are not
+/// UTF-8 (a file name is any bytes) become U+FFFD instead of invalid JSON.
+std::string dumpJson(const nlohmann::ordered_json& value) {
+    return value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace
@@ -57,31 +41,56 @@ const EnumNames<SampleFormat>& sampleFormatNames() {
     return names;
 }
 
-void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
-    out << kSampleCsvHeader << '\n';
-    for (const Pose& p : poses) {
-        const Quat& q = p.orientation;
-        out << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
-            << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
-            << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
-            << '\n';
+SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const CameraPath& path)
+    : out_(out), format_(format) {
+    if (format_ == SampleFormat::Csv) {
+        out_ << kSampleCsvHeader << '\n';
+        return;
     }
+    // One frame per line: the document is nlohmann-json's, the line breaks are ours.
+    out_ << "{\n  \"path\": " << dumpJson(path.file.string())
+         << ",\n  \"orientation\": " << dumpJson(std::string(toString(path.orientation)))
+         << ",\n  \"fps\": " << dumpJson(jsonNumber(path.fps)) << ",\n  \"frames\": [";
+}
+
+void SampleWriter::row(const Pose& p) {
+    const Quat& q = p.orientation;
+    if (format_ == SampleFormat::Csv) {
+        out_ << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
+             << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
+             << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
+             << '\n';
+        ++rows_;
+        return;
+    }
+    nlohmann::ordered_json frame;
+    frame["frame"] = p.frame;
+    frame["time"] = jsonNumber(p.time);
+    frame["position"] = {jsonNumber(p.position.x), jsonNumber(p.position.y),
+                         jsonNumber(p.position.z)};
+    frame["quaternion"] = {jsonNumber(q.w), jsonNumber(q.x), jsonNumber(q.y), jsonNumber(q.z)};
+    frame["fov"] = jsonNumber(p.fov);
+    out_ << (rows_ == 0 ? "\n    " : ",\n    ") << dumpJson(frame);
+    ++rows_;
+}
+
+void SampleWriter::end() {
+    if (format_ == SampleFormat::Json)
+        out_ << "\n  ]\n}\n";
+}
+
+void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses) {
+    SampleWriter writer(out, SampleFormat::Csv, CameraPath());
+    for (const Pose& p : poses)
+        writer.row(p);
+    writer.end();
 }
 
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses) {
-    out << "{\n  \"path\": " << jsonString(path.file.string())
-        << ",\n  \"orientation\": " << jsonString(std::string(toString(path.orientation)))
-        << ",\n  \"fps\": " << number(path.fps) << ",\n  \"frames\": [";
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-        const Pose& p = poses[i];
-        const Quat& q = p.orientation;
-        out << (i == 0 ? "\n" : ",\n") << "    {\"frame\": " << p.frame
-            << ", \"time\": " << number(p.time) << ", \"position\": [" << number(p.position.x)
-            << ", " << number(p.position.y) << ", " << number(p.position.z)
-            << "], \"quaternion\": [" << number(q.w) << ", " << number(q.x) << ", " << number(q.y)
-            << ", " << number(q.z) << "], \"fov\": " << number(p.fov) << "}";
-    }
-    out << "\n  ]\n}\n";
+    SampleWriter writer(out, SampleFormat::Json, path);
+    for (const Pose& p : poses)
+        writer.row(p);
+    writer.end();
 }
 
 int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err) {
@@ -108,16 +117,17 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
             return static_cast<int>(ExitCode::BadInput);
         }
     }
-    const std::vector<Pose> poses = sampleTrack(path, path.orientation);
-    // Everything is computed before anything is written.
-    std::ostringstream text;
-    if (options.format == SampleFormat::Json) {
-        writeSamplesJson(text, path, poses);
-    } else {
-        writeSamplesCsv(text, poses);
+    // The path is valid: rows are written as they are sampled, one pose in
+    // memory at a time (a 100,000-key path has millions of frames).
+    if (options.warnings)
+        printDiagnostics(err, warnings);
+    SampleWriter writer(out, options.format, path);
+    forEachSample(path, path.orientation, [&](const Pose& pose) { writer.row(pose); });
+    writer.end();
+    if (options.describe) {
+        err << "flypath: sampled " << writer.rows() << " frames of " << path.file.string()
+            << " at " << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
     }
-    printDiagnostics(err, warnings);
-    out << text.str();
     out.flush();
     return static_cast<int>(ExitCode::Ok);
 }

@@ -1,6 +1,7 @@
 #pragma once
 /// `flypath sample`: the pose of every frame, as CSV or JSON.
 
+#include <cstddef>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -20,15 +21,36 @@ struct SampleOptions {
     std::optional<OrientationMode> orientation;  ///< overrides the file's mode
     std::optional<double> fps;                   ///< overrides the file's fps
     SampleFormat format = SampleFormat::Csv;
+    bool warnings = true;   ///< print the path's warnings (off with `--quiet`)
+    bool describe = false;  ///< `--verbose`: one line on stderr saying what was sampled
 };
 
 /// The CSV header, a contract read by scripts: keep it exactly as it is.
 inline constexpr const char* kSampleCsvHeader = "frame,time,px,py,pz,qw,qx,qy,qz,fov";
 
+/// Writes `sample`'s output a row at a time: the CSV header or the JSON
+/// opening on construction, then row() per pose, then end().
+class SampleWriter {
+  public:
+    SampleWriter(std::ostream& out, SampleFormat format, const CameraPath& path);
+    /// Throws NonFiniteOutput (core/exact_number.h) for a non-finite number.
+    void row(const Pose& pose);
+    void end();
+    /// Rows written so far.
+    std::size_t rows() const { return rows_; }
+
+  private:
+    std::ostream& out_;
+    SampleFormat format_;
+    std::size_t rows_ = 0;
+};
+
 /// One row per pose, numbers with 17 significant digits (%.17g, -0 written 0).
 void writeSamplesCsv(std::ostream& out, const std::vector<Pose>& poses);
 /// {"path", "orientation", "fps", "frames": [{"frame", "time", "position",
-/// "quaternion" [w, x, y, z], "fov"}, ...]}, same numbers as the CSV.
+/// "quaternion" [w, x, y, z], "fov"}, ...]}, the CSV's numbers (written by
+/// nlohmann-json as the shortest text that reads back the same double), one
+/// frame per line; bytes of the file name that are not UTF-8 become U+FFFD.
 void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vector<Pose>& poses);
 
 /// Loads, validates and samples; writes the table to `out` only when the path

@@ -1,5 +1,6 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -45,6 +46,18 @@ std::string readWholeFile(const fs::path& file) {
     return std::move(*text);
 }
 
+void syncFile(const fs::path& file) {
+    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0 || ::fsync(fd) != 0) {
+        const int saved = errno;
+        if (fd >= 0)
+            ::close(fd);
+        throw Error(ExitCode::IoError,
+                    "cannot write '" + file.string() + "': " + std::strerror(saved));
+    }
+    ::close(fd);
+}
+
 fs::path temporaryFileFor(const fs::path& file) {
     fs::path temporary = file;
     temporary += temporarySuffix();
@@ -67,6 +80,17 @@ bool isStaleTemporary(const fs::path& file) {
     return ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH;
 }
 
+bool isOwnTemporary(const fs::path& file) {
+    const std::string name = file.filename().string();
+    const size_t mark = name.find(kTemporaryMark);
+    if (mark == std::string::npos)
+        return false;
+    const char* digits = name.c_str() + mark + std::strlen(kTemporaryMark);
+    char* end = nullptr;
+    const long pid = std::strtol(digits, &end, 10);
+    return end != digits && pid == ::getpid();
+}
+
 void writeFileAtomically(const fs::path& file, const std::string& text) {
     std::error_code ec;
     if (fs::exists(file, ec) && tryReadWholeFile(file) == text)
@@ -84,9 +108,12 @@ void writeFileAtomically(const fs::path& file, const std::string& text) {
         out << text;
         out.flush();
         if (!out) {
+            const int reason = errno;  // the failed write's, e.g. ENOSPC
             out.close();
             fs::remove(temporary, ec);
-            throw Error(ExitCode::IoError, "cannot write '" + temporary.string() + "'");
+            errno = reason;
+            throw Error(ExitCode::IoError,
+                        "cannot write '" + temporary.string() + "': " + std::strerror(reason));
         }
     }
     fs::rename(temporary, file, ec);

@@ -5,7 +5,9 @@ target_sources(flypath_core PRIVATE
     position_curve.cpp
     arc_length.cpp
     path_report.cpp
+    pose_match.cpp
     sampling.cpp
+    scene_name.cpp
     suggest.cpp
     yaml_documents.cpp
     yaml_reader.cpp)

@@ -2,6 +2,7 @@
 /// Sampling a validated path into per-frame poses.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -46,7 +47,8 @@ class PathSampler {
     /// one-sided limit at a key (the track's, see OrientationTrack::Side).
     Vec3 angularVelocity(double time,
                          OrientationTrack::Side side = OrientationTrack::Side::Central) const;
-    Vec3 angularAcceleration(double time) const;
+    Vec3 angularAcceleration(double time,
+                             OrientationTrack::Side side = OrientationTrack::Side::Central) const;
 
     /// The keyed time whose curve value is shown at `time`: the identity for
     /// `speed: keyed`, the arc-length reparameterization for `constant`.
@@ -73,5 +75,10 @@ std::vector<Pose> sampleTrack(const CameraPath& path, OrientationMode mode);
 
 /// Applies sampleTrack's sign convention to a sequence of poses.
 void alignOutputSigns(std::vector<Pose>& poses);
+
+/// sampleTrack's poses one at a time, in frame order, to `each`: memory does
+/// not grow with the number of frames (`flypath sample` streams its rows).
+void forEachSample(const CameraPath& path, OrientationMode mode,
+                   const std::function<void(const Pose&)>& each);
 
 }  // namespace flypath

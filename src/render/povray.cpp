@@ -1,7 +1,10 @@
 #include "render/povray.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "core/child_process.h"
@@ -58,6 +61,23 @@ PovrayTool findPovray(const std::string& program) {
     return tool;
 }
 
+std::optional<std::string> povrayVersion(const std::string& program) {
+    const std::optional<fs::path> onPath = findOnPath(program);
+    if (!onPath)
+        return std::nullopt;
+    ChildProcess::Spec spec;
+    spec.argv = {onPath->string(), "--version"};
+    spec.captureStderr = true;  // POV-Ray 3.7 prints its banner there
+    ChildProcess child(spec);
+    child.wait();
+    std::istringstream lines(child.capturedStderr());
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("POV-Ray ", 0) == 0)
+            return trim(line.substr(8));
+    }
+    return std::nullopt;
+}
+
 std::vector<fs::path> povrayLibraryPaths() {
     std::vector<fs::path> paths;
     std::ifstream ini("/etc/povray/3.7/povray.ini");
@@ -81,7 +101,10 @@ std::vector<fs::path> povrayLibraryPaths() {
     return paths;
 }
 
-std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+namespace {
+
+/// povrayImageOptions without the include folder.
+std::vector<std::string> imageOptionsWithoutLibrary(const PovrayFrameCommand& c) {
     std::vector<std::string> options = {"+FN", "+W" + std::to_string(c.width),
                                         "+H" + std::to_string(c.height)};
     if (c.quality == RenderQuality::Final) {
@@ -91,6 +114,15 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
         options.emplace_back("-A");
     }
     options.push_back("+K" + number(c.time));
+    return options;
+}
+
+}  // namespace
+
+// The folder is hashed as `+L` wherever it is passed (so a manifest written
+// before the INI file existed stays valid).
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+    std::vector<std::string> options = imageOptionsWithoutLibrary(c);
     options.push_back("+L" + c.includeDir.string());
     return options;
 }
@@ -98,10 +130,26 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
 std::vector<std::string> povrayArguments(const PovrayFrameCommand& c) {
     std::vector<std::string> args = {"-D", "+I" + c.sceneFile.string(),
                                      "+O" + c.outputFile.string()};
-    for (std::string& option : povrayImageOptions(c))
+    for (std::string& option : imageOptionsWithoutLibrary(c))
         args.push_back(std::move(option));
+    args.push_back(c.libraryIni.empty() ? "+L" + c.includeDir.string() : c.libraryIni.string());
     args.push_back("+WT" + std::to_string(c.threads));
     return args;
+}
+
+bool povrayIniCanName(const fs::path& folder) {
+    const std::string& name = folder.native();
+    return std::all_of(name.begin(), name.end(),
+                       [](char c) { return c >= 0x20 && c < 0x7f && c != '"'; });
+}
+
+std::string povrayLibraryIniText(const fs::path& folder) {
+    if (!povrayIniCanName(folder))
+        throw std::logic_error("povrayLibraryIniText: an INI file cannot name '" + folder.string() +
+                               "'");
+    return "; Written by flypath for the povray processes of one run.\n"
+           "Library_Path=\"" +
+           folder.string() + "\"\n";
 }
 
 bool isHiddenPovrayWarning(const std::string& line) {

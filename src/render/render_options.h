@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/frame_check.h"
+#include "render/output_layout.h"
 #include "render/povray.h"
 
 namespace flypath {
@@ -36,21 +37,31 @@ struct RenderOptions {
     /// takes ~0.3 s) does not count, up to 2 * jobs processes alive.
     int jobs = 0;
     int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
+    /// Frames one process renders in a run (`--chunk-frames`); 0: chosen by
+    /// the runner (render_runner.h, "Chunk size"); 1: one process per frame.
+    int chunkFrames = 0;
     RenderQuality quality = RenderQuality::Preview;
     /// Overrides the path's width and height (`--size WxH`).
     std::optional<int> width;
     std::optional<int> height;
-    bool force = false;                  ///< render every selected frame, hashes or not
-    bool failFast = false;               ///< start no new frame after the first failure
+    bool force = false;     ///< render every selected frame, hashes or not
+    bool failFast = false;  ///< start no new frame after the first failure
+    /// Render every frame even when the first ones all fail with the same
+    /// scene error (`--keep-going`; render/failure_policy.h stops such runs).
+    bool keepGoing = false;
     double frameTimeoutSeconds = 600.0;  ///< per attempt; 0 = no limit
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;
+    /// How frame files are named; unset: 4 digits from 0. `render` and `emit`
+    /// set FrameNaming::forFrames of the path (prepareFrames); compare's
+    /// folders keep the default, which its side-by-side step reads.
+    std::optional<FrameNaming> naming;
     /// Other OUTDIRs to take identical frames from (same content hash).
     std::vector<std::filesystem::path> reuseFrom;
     ProgressStyle progress = ProgressStyle::Lines;
     std::string povray = "povray";  ///< program name or path
-    /// Tells a finished frame from a broken one (render/frame_check.h).
-    /// Required: the command layer passes imageModuleFrameCheck().
+    /// Tells a finished frame from a broken one (render/frame_check.h);
+    /// empty: render/png_check.h's pngIsWhole.
     FrameCheck frameCheck;
 };
 
