@@ -12,7 +12,7 @@ packages=(
   libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev libpng-dev nlohmann-json3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev
-  # the report page's browser tests (tests/report_page_browser.py: python3 drives chromium)
+  # the report page's browser tests (tests/report_page_test.py: python3 drives chromium)
   chromium python3
   # fuzzing (fuzz/run.sh: clang with libFuzzer and the sanitizer runtimes)
   clang libclang-rt-14-dev

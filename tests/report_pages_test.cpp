@@ -35,7 +35,7 @@ TEST_CASE("render's page shows the frames on disk, with motion.csv beside it", "
     const OutputLayout layout(dir);
     writeFileAtomically(layout.image(0), "a frame");
     writeFileAtomically(layout.image(3), "a frame");
-    CHECK(writeRenderPage(path, OrientationMode::Squad, dir) == dir / "index.html");
+    CHECK(writeRenderPage(path, OrientationMode::Squad, layout) == dir / "index.html");
     CHECK_THAT(readWholeFile(dir / "index.html"),
                Catch::Contains("<script src=\"report/report.js\">"));
     const nlohmann::json data = pageData(dir / "report");

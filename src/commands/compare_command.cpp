@@ -72,8 +72,8 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     info << "wrote the motion report to " << reportDir.string() << '\n';
     const std::string table = formatSummaryTable(summary);
     const auto writePage = [&](bool rendered) {
-        out << "wrote the report page "
-            << writeComparePage(path, report, summary, outDir, rendered).string() << '\n';
+        info << "wrote the report page "
+             << writeComparePage(path, report, summary, outDir, rendered).string() << '\n';
     };
     if (options.noRender) {
         writePage(false);

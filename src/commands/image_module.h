@@ -27,6 +27,7 @@
 #include "commands/assemble_command.h"
 #include "commands/compare_command.h"
 #include "render/frame_check.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -51,7 +52,7 @@ struct ImageModule {
                          const std::filesystem::path& file) = nullptr;
     /// report_pages.h: `flypath render`'s report page
     std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
-                                             const std::filesystem::path& outDir) = nullptr;
+                                             const OutputLayout& layout) = nullptr;
 };
 
 inline constexpr int kImageModuleVersion = 3;

@@ -53,7 +53,8 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
 ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, std::ostream& err) {
     try {
         const fs::path page = imageModule().writeRenderPage(
-            prepared.path, prepared.path.orientation, prepared.outDir);
+            prepared.path, prepared.path.orientation,
+            OutputLayout(prepared.outDir, prepared.render.naming.value_or(FrameNaming{})));
         out << "wrote the report page " << page.string() << '\n';
         return ExitCode::Ok;
     } catch (const Error& e) {

@@ -37,6 +37,7 @@ struct RenderCommandOptions {
     /// Progress style; unset: a bar when stdout is a terminal, else lines.
     std::optional<ProgressStyle> progress;
     bool assemble = true;   ///< run `flypath assemble` at the end (`--no-assemble`)
+    bool report = true;     ///< write OUTDIR/index.html at the end (`--no-report`)
     int crf = kDefaultCrf;  ///< the MP4's H.264 quality (`--crf`)
     /// `--chunk-size N --chunk-index K`: render only the K-th run of N frames
     /// of the selection (frameChunk); a chunked render never assembles.

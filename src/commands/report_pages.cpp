@@ -21,12 +21,16 @@ namespace {
 
 /// What both pages show: the path, its check, the frames and the motion.
 ReportPage commonPage(const CameraPath& path, const MotionReport& report,
-                      const std::vector<ModeSummary>& summary) {
+                      const std::vector<ModeSummary>& summary, const FrameNaming& naming) {
     ReportPage page;
     page.pathFileName = path.file.filename().string();
     page.pathText = readWholeFile(path.file);
+    // The page scrolls sideways: every mode's column.
+    CheckOptions checkOptions;
+    checkOptions.pathFile = path.file;
+    checkOptions.wide = true;
     std::ostringstream check;
-    runCheck({path.file}, check, check);
+    runCheck(checkOptions, check, check);
     page.checkText = check.str();
     page.fps = path.fps;
     page.startTime = report.times.front();
@@ -34,7 +38,7 @@ ReportPage commonPage(const CameraPath& path, const MotionReport& report,
     page.height = path.height;
     page.frames = report.frames;
     for (int frame : report.frames)
-        page.frameFiles.push_back(OutputLayout().image(frame).filename().string());
+        page.frameFiles.push_back(OutputLayout({}, naming).image(frame).filename().string());
     page.keyTimes = report.keyTimes;
     for (const Keyframe& key : path.keys)
         page.keyPositions.push_back(key.position);
@@ -67,7 +71,8 @@ fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
                           const std::vector<ModeSummary>& summary, const fs::path& outDir,
                           bool rendered) {
     const fs::path reportDir = outDir / CompareFiles::reportDir;
-    ReportPage page = commonPage(path, report, summary);
+    // Each mode's folder is a render with renderPath's default naming.
+    ReportPage page = commonPage(path, report, summary, FrameNaming{});
     std::string names;
     for (const ReportPageMode& m : page.modes)
         names += (names.empty() ? "" : ", ") + m.name;
@@ -106,16 +111,16 @@ fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
     }
     for (const char* file : {CompareFiles::mp4, CompareFiles::gif, CompareFiles::sheet})
         linkIfPresent(page, reportDir, outDir / file);
-    for (const char* file :
-         {ReportFiles::motionCsv, ReportFiles::summaryCsv, CompareFiles::imageDifferenceCsv})
+    for (const char* file : {ReportFiles::pathMap, ReportFiles::motionCsv, ReportFiles::summaryCsv,
+                             CompareFiles::imageDifferenceCsv})
         linkIfPresent(page, reportDir, reportDir / file);
     const fs::path pageFile = reportDir / ReportPageFiles::page;
     writeReportPage(page, pageFile, reportDir);
     return pageFile;
 }
 
-fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const fs::path& outDir) {
-    const OutputLayout layout(outDir);
+fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const OutputLayout& layout) {
+    const fs::path& outDir = layout.root();
     const MotionReport report = measurePathMotion(path, {mode});
     std::error_code ec;
     fs::create_directories(layout.reportDir(), ec);
@@ -124,7 +129,7 @@ fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const fs:
                     "cannot create " + layout.reportDir().string() + ": " + ec.message());
     }
     writeMotionCsv(report, layout.reportDir() / ReportFiles::motionCsv);
-    ReportPage page = commonPage(path, report, summarize(report));
+    ReportPage page = commonPage(path, report, summarize(report), layout.naming());
     page.title = "flypath render: " + page.pathFileName + " (" + std::string(toString(mode)) + ")";
     page.motionCsv = readWholeFile(layout.reportDir() / ReportFiles::motionCsv);
     page.modes.front().framesUrl = relativeUrl(outDir, layout.framesDir(), true);

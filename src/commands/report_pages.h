@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "path/camera_path.h"
+#include "render/output_layout.h"
 #include "report/motion_report.h"
 
 namespace flypath {
@@ -20,10 +21,10 @@ std::filesystem::path writeComparePage(const CameraPath& path, const MotionRepor
                                        const std::vector<ModeSummary>& summary,
                                        const std::filesystem::path& outDir, bool rendered);
 
-/// `flypath render`: OUTDIR/index.html, its data (motion.csv of `mode` among
-/// it) in OUTDIR/report/; shows the frames found in OUTDIR/frames. Returns
-/// the page's file.
+/// `flypath render`: OUTDIR/index.html (OUTDIR is layout's root), its data
+/// (motion.csv of `mode` among it) in OUTDIR/report/; shows the frames found in
+/// OUTDIR/frames under layout's naming. Returns the page's file.
 std::filesystem::path writeRenderPage(const CameraPath& path, OrientationMode mode,
-                                      const std::filesystem::path& outDir);
+                                      const OutputLayout& layout);
 
 }  // namespace flypath
