@@ -43,7 +43,6 @@ struct RenderCommandOptions {
     /// of the selection (frameChunk); a chunked render never assembles.
     std::optional<int> chunkSize;
     std::optional<int> chunkIndex;
-    bool report = true;     ///< write OUTDIR/index.html at the end (`--no-report`)
     RenderOptions render;   ///< jobs, threads, quality, force, fail-fast, timeout
     std::optional<Renderer> renderer;  ///< `--renderer`
     BlenderRenderOptions blender;      ///< `--blender`, `--engine`, `--samples`

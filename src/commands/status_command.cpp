@@ -6,11 +6,11 @@
 #include <system_error>
 
 #include "commands/farm_settings.h"
-#include "commands/image_module.h"
 #include "commands/render_command.h"
 #include "core/error.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
+#include "render/png_check.h"
 #include "render/output_layout.h"
 #include "render/render_runner.h"
 
@@ -86,7 +86,7 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     RenderOptions render;
     render.quality = farm->quality;
     render.povray = farm->povray;
-    render.frameCheck = imageModuleFrameCheck();
+    render.frameCheck = pngIsWhole;  // a frame is done when its PNG is whole
     const PreparedFrames prepared = prepareFrames(farm->pathFile, options.outDir, farm->orientation,
                                                   farm->frames, farm->size, render, err);
     const RenderRunner runner(renderSetup(prepared.path, prepared.render), prepared.render);

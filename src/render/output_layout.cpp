@@ -130,11 +130,11 @@ fs::path OutputLayout::chunkLog(int first, int last) const {
 }
 
 fs::path OutputLayout::blenderPose(int frame) const {
-    return blenderDir() / (frameStem(frame) + ".py");
+    return blenderDir() / (naming_.stem(frame) + ".py");
 }
 
 fs::path OutputLayout::blenderChunk(int first, int last) const {
-    return blenderDir() / (chunkStem(first, last) + ".txt");
+    return blenderDir() / (chunkStem(naming_, first, last) + ".txt");
 }
 
 fs::path OutputLayout::chunkImageTemporary(int first, int last) const {
