@@ -45,13 +45,16 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
 }
 
 // The report page (commands/report_pages.h), also when frames failed: it shows the
-// frames there are. A page that cannot be written turns into the exit code.
-ExitCode reportAfterRender(const PreparedFrames& prepared, std::ostream& out, std::ostream& err) {
+// frames there are; said on `out` unless the run is quiet. A page that cannot be
+// written turns into the exit code.
+ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostream& out,
+                           std::ostream& err) {
     try {
         const fs::path page = imageModule().writeRenderPage(
             prepared.path, prepared.path.orientation,
             OutputLayout(prepared.outDir, prepared.render.naming.value_or(FrameNaming{})));
-        out << "wrote the report page " << page.string() << '\n';
+        if (!quiet)
+            out << "wrote the report page " << page.string() << '\n';
         return ExitCode::Ok;
     } catch (const Error& e) {
         err << "flypath: report page: " << e.what() << " (the frames are kept)\n";
@@ -154,7 +157,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         code = assembleAfterRender(outDir, options, out, err);
     }
     if (options.report && !report.interrupted) {
-        const ExitCode page = reportAfterRender(prepared, out, err);
+        const ExitCode page =
+            reportAfterRender(prepared, options.progress == ProgressStyle::Quiet, out, err);
         code = code == ExitCode::Ok ? page : code;
     }
     err.flush();
