@@ -123,8 +123,9 @@ TEST_CASE("povray chunks are arithmetic progressions of frame times", "[render][
         return arg.rfind("+K", 0) == 0 && arg.size() > 2 && (std::isdigit(arg[2]) || arg[2] == '-');
     }));
     REQUIRE(launch.images.size() == 3);
-    CHECK(launch.images[2].filename().string() ==
-          "chunk_0010-0014.tmp-" + std::to_string(::getpid()) + "_2.png");
+    CHECK(launch.images[2].filename().string() == "chunk_0010-0014.tmp-" +
+                                                      std::to_string(::getpid()) + "-" +
+                                                      processMachineId() + "_2.png");
     const std::string driver = readWholeFile(request.outDir / "pov" / "chunk_0010-0014.pov");
     CHECK_THAT(driver, Catch::Contains("#case (1) #include \"pov/frame_0012.pov\" #break"));
 }

@@ -7,8 +7,8 @@ set(_tiny ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml)
 # A selection outside the path's 9 frames is bad input: nothing is written.
 add_test(NAME cli.compare.frames_out_of_range
     COMMAND ${CMAKE_COMMAND} -DCLEAN=${_out}/bad_frames
-            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--frames;0-9;-o;${_out}/bad_frames"
-            -DEXIT=2 "-DOUTPUT=--frames '0-9': '0-9' is out of range: the path has 9 frames"
+            "-DCOMMAND=$<TARGET_FILE:flypath>;compare;${_tiny};--frames;12;-o;${_out}/bad_frames"
+            -DEXIT=2 "-DOUTPUT=--frames '12': '12' is out of range: the path has 9 frames"
             "-DABSENT=${_out}/bad_frames/squad;${_out}/bad_frames/side_by_side" -P ${_check})
 # --povray reaches the runner: a program that does not exist is exit 4, after
 # the report (which needs no POV-Ray) is written.

@@ -58,7 +58,7 @@ flypath_cli_run_test(cli.usage.unknown-command "cli"
     "STDERR_HAS=flypath: error: unknown command 'rendr'\; did you mean 'render'? Commands: sample, check")
 flypath_cli_run_test(cli.usage.no-command "cli"
     "ARGS=" EXPECT_RC=2 STDOUT_EMPTY=ON
-    "STDERR_HAS=flypath: error: a command is required: sample, check, render")
+    "STDERR_HAS=flypath: error: a command is required: sample, export, import, check, render")
 flypath_cli_run_test(cli.usage.extra-argument "cli"
     "ARGS=check|${_data}/example.yaml|more.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
     "STDERR_HAS=flypath: error: unexpected argument 'more.yaml' for flypath check")

@@ -259,7 +259,7 @@ wide-names)
     || fail "emit exited $? ($(cat "$out/1.txt"))"
   [ -f "$out/e/pov/frame_00000.pov" ] && [ -f "$out/e/pov/frame_10000.pov" ] \
     || fail "scenes: $(ls "$out/e/pov")"
-  grep -q "+Oframes/frame_10000.png" "$out/e/render.sh" || fail "render.sh: $(cat "$out/e/render.sh")"
+  grep -q "^name_format='frame_%05d'$" "$out/e/render.sh" || fail "render.sh: $(cat "$out/e/render.sh")"
   ;;
 assemble-interrupt|render-assembly-interrupt)
   # issue 15: Ctrl-C during assemble (alone, or at the end of render) killed

@@ -265,8 +265,9 @@ TEST_CASE("compare --frames renders and composes only the selected frames", "[co
         ++rows;
     CHECK(rows == 9 * 2);
 
-    // A selection outside the path is bad input before anything renders.
-    options.frames = "0-9";
+    // A selection outside the path is bad input before anything renders (a
+    // range that only ends past the last frame is cut there: frame_spec.h).
+    options.frames = "12";
     FakeRenderer none;
     CHECK_THROWS_WITH(runCompare(options, std::ref(none), out, err),
                       Catch::Contains("out of range"));

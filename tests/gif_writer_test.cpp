@@ -46,7 +46,7 @@ TEST_CASE("an animated GIF reads back with every frame, its timing and looping",
     CHECK(files == 1);
 }
 
-TEST_CASE("an unfinished GIF leaves nothing behind; a wrong frame size is refused", "[image]") {
+TEST_CASE("an unfinished GIF leaves nothing behind, a wrong frame size is refused", "[image]") {
     const auto dir = test::freshOutputDir("gif_unfinished");
     {
         GifWriter writer(dir / "anim.gif", 40, 30, 10);

@@ -480,8 +480,9 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
             std::cout << "golden: updated " << reference.string() << "\n";
             continue;
         }
-        INFO("reference " << reference.string()
-                          << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
+        INFO(
+            "reference " << reference.string()
+                         << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
         REQUIRE(fs::is_regular_file(reference));
         checkSameImage(batch.image(f), reference, name);
     }
@@ -516,8 +517,9 @@ TEST_CASE("spline and tcb frames match their references and differ from squad's"
             test::writeReferencePng(batch.image(f), reference);
             std::cout << "golden: updated " << reference.string() << "\n";
         } else {
-            INFO("reference " << reference.string()
-                              << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
+            INFO("reference "
+                 << reference.string()
+                 << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
             REQUIRE(fs::is_regular_file(reference));
             checkSameImage(batch.image(f), reference, name);
         }

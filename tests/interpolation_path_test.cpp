@@ -61,7 +61,7 @@ TEST_CASE("tcb key fields: range, and only under a tcb mode", "[yaml][tcb]") {
         CHECK(glm::distance(a.position(t), b.position(t)) < 1e-12);
 }
 
-TEST_CASE("closed: true needs matching ends; append adds the closing segment", "[yaml][closed]") {
+TEST_CASE("closed: true needs matching ends, append adds the closing segment", "[yaml][closed]") {
     const char* keys[] = {
         "keys:",
         "  - {time: 0, position: [0, 0, 0], euler: {order: YXZ, degrees: [0, 0, 0]}}",

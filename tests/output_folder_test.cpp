@@ -88,7 +88,7 @@ TEST_CASE("formatFrameSpec writes a selection that parseFrameSpec reads back", "
     CHECK(frameRanges({1, 2, 3, 7, 9, 10}) == std::vector<FrameRange>{{1, 3}, {7, 7}, {9, 10}});
 }
 
-TEST_CASE("the manifest records the render; a name that is not UTF-8 stays valid JSON",
+TEST_CASE("the manifest records the render, a name that is not UTF-8 stays valid JSON",
           "[render]") {
     RenderManifest manifest;
     RenderRecord record = tinyRecord("0-9x3");

@@ -307,7 +307,7 @@ TEST_CASE("non-finite numbers are errors wherever they are", "[yaml]") {
     REQUIRE_ERROR_AT(r, 9, 44, "'degrees' must be a finite number, got nan");
 }
 
-TEST_CASE("key times must strictly increase; every offender is reported", "[yaml]") {
+TEST_CASE("key times must strictly increase, every offender is reported", "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
         "keys:",                         // 1
         "  - time: 1",                   // 2
@@ -522,8 +522,8 @@ TEST_CASE("scene: resolved against the path file's folder, and must exist", "[ya
             parsePathText(withTwoKeys({"scene: ../scenes/nowhere.pov"}), pathFile);
         CHECK_FALSE(hasErrors(r.diagnostics));
         REQUIRE_WARNING_AT(r, 1, 8,
-                         "scene file '../scenes/nowhere.pov' does not exist (looked for " +
-                             (root / "scenes" / "nowhere.pov").lexically_normal().string());
+                           "scene file '../scenes/nowhere.pov' does not exist (looked for " +
+                               (root / "scenes" / "nowhere.pov").lexically_normal().string());
         CHECK(r.diagnostics.front().where.file == pathFile.string());
     }
     SECTION("a directory is not a scene") {
@@ -830,15 +830,15 @@ TEST_CASE("every shipped path in paths/ loads without errors", "[yaml][paths]") 
 TEST_CASE("a misspelt orientation field is reported as that, not first as a key without one",
           "[yaml]") {
     const PathLoadResult r = parse(yamlLines({
-        "keys:",                       // 1
-        "  - time: 0",                 // 2
-        "    position: [0, 0, 0]",     // 3
-        "    lookat: [0, 0, 1]",       // 4
-        "  - time: 1",                 // 5
-        "    position: [0, 0, 1]",     // 6
+        "keys:",                                        // 1
+        "  - time: 0",                                  // 2
+        "    position: [0, 0, 0]",                      // 3
+        "    lookat: [0, 0, 1]",                        // 4
+        "  - time: 1",                                  // 5
+        "    position: [0, 0, 1]",                      // 6
         "    euler: {order: ypr, degrees: [0, 0, 0]}",  // 7
-        "  - time: 2",                 // 8
-        "    position: [0, 0, 2]",     // 9
+        "  - time: 2",                                  // 8
+        "    position: [0, 0, 2]",                      // 9
     }));
     REQUIRE_ERROR_AT(r, 4, 5, "unknown field 'lookat' in key 0; did you mean 'look_at'?");
     for (const Diagnostic& d : r.diagnostics)

@@ -42,7 +42,7 @@ TEST_CASE("an I/O restriction refusal becomes a message naming the file", "[rend
     CHECK(povrayBlamesScene(log));
 }
 
-TEST_CASE("a failure with no parse error is not the scene's; the log's end is quoted", "[render]") {
+TEST_CASE("a failure with no parse error is not the scene's, the log's end is quoted", "[render]") {
     CHECK(povrayBlamesScene("File 'pov/frame_0000.pov' line 5: Parse Error: Expected 'object'\n"));
     // vfeSession::Initialize's message when its worker thread is slow to start.
     const std::string log =

@@ -72,7 +72,7 @@ TEST_CASE("povray gets the scene folder from an INI file instead of +L", "[rende
     CHECK_FALSE(povrayIniCanName("/a\nb"));
 }
 
-TEST_CASE("a scene folder of any name renders: spaces, quotes, $(, ;, #, non-ASCII",
+TEST_CASE("a scene folder of any name renders: spaces, quotes, $(, semicolons, #, non-ASCII",
           "[render][povray]") {
     FLYPATH_SKIP_WITHOUT_POVRAY();
     const fs::path dir = test::freshOutputDir("render_hardening_test/folders");

@@ -121,7 +121,7 @@ TEST_CASE("catmull-rom with even keys is the uniform Catmull-Rom spline", "[samp
     CHECK(sampler.poseAt(1.5).fov == Approx((-40 + 9 * 50 + 9 * 80 - 60) / 16.0));
 }
 
-TEST_CASE("catmull-rom and centripetal are C1 in time with uneven keys; linear is not",
+TEST_CASE("catmull-rom and centripetal are C1 in time with uneven keys, linear is not",
           "[sampling]") {
     const double h = 1e-6;
     const auto velocityJump = [&](PositionMode mode, double t) {

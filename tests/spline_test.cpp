@@ -100,7 +100,7 @@ TEST_CASE("spline is C2 at keys: angular velocity and acceleration agree from bo
     CHECK(largestTimedJump > 0.05);
 }
 
-TEST_CASE("spline with two keys is slerp; negated keys change nothing", "[spline]") {
+TEST_CASE("spline with two keys is slerp, negated keys change nothing", "[spline]") {
     OrientationKeys keys;
     keys.times = {0.5, 2.0};
     keys.rotations = {quatFromAxisAngle(Vec3(1, 2, 3), 0.3),

@@ -6,7 +6,8 @@
 
 namespace flypath::cli {
 
-void addExportCommand(CLI::App& app, CommandRunner& run, [[maybe_unused]] const Verbosity& verbosity) {
+void addExportCommand(CLI::App& app, CommandRunner& run,
+                      [[maybe_unused]] const Verbosity& verbosity) {
     struct Flags {
         ExportOptions options;
         double fps = 0.0;

@@ -9,7 +9,8 @@
 
 namespace flypath::cli {
 
-void addFarmCommand(CLI::App& app, CommandRunner& run, [[maybe_unused]] const Verbosity& verbosity) {
+void addFarmCommand(CLI::App& app, CommandRunner& run,
+                    [[maybe_unused]] const Verbosity& verbosity) {
     CLI::App* farm = app.add_subcommand(
         "farm", "Write the job files that render a path on a render farm (Slurm).");
     farm->require_subcommand(1);

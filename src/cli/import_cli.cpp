@@ -6,7 +6,8 @@
 
 namespace flypath::cli {
 
-void addImportCommand(CLI::App& app, CommandRunner& run, [[maybe_unused]] const Verbosity& verbosity) {
+void addImportCommand(CLI::App& app, CommandRunner& run,
+                      [[maybe_unused]] const Verbosity& verbosity) {
     auto options = std::make_shared<ImportOptions>();
     CLI::App* cmd = app.add_subcommand(
         "import", "Read an animated Blender camera into a path file (runs Blender headless).");

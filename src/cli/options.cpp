@@ -158,7 +158,9 @@ CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& prog
 }
 
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
-    return cmd.add_option("--threads", threads, "Render threads per povray process (+WT); at most the CPUs flypath may use")
+    return cmd
+        .add_option("--threads", threads,
+                    "Render threads per povray process (+WT); at most the CPUs flypath may use")
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 }

@@ -6,7 +6,8 @@
 
 namespace flypath::cli {
 
-void addStatusCommand(CLI::App& app, CommandRunner& run, [[maybe_unused]] const Verbosity& verbosity) {
+void addStatusCommand(CLI::App& app, CommandRunner& run,
+                      [[maybe_unused]] const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "status",
         "Which frames of an OUTDIR are done, missing or stale (rendered from inputs that have "

@@ -8,12 +8,14 @@
 #include <ostream>
 #include <system_error>
 
-#include "commands/assemble_command.h"
 #include "blender/blender_tool.h"
+#include "commands/assemble_command.h"
 #include "commands/image_module.h"
+#include "core/atomic_file.h"
 #include "core/usable_cpus.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
+#include "render/content_hash.h"
 #include "render/frame_spec.h"
 #include "render/output_folder.h"
 #include "render/output_layout.h"
@@ -80,18 +82,21 @@ std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outc
 }  // namespace
 
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options) {
-    const RenderSetup setup = renderSetup(prepared.path, prepared.render);
     RenderRecord record;
     // Links resolved: two spellings of one file are one path.
     std::error_code ec;
     const fs::path canonical = fs::weakly_canonical(options.pathFile, ec);
     record.pathFile = (ec ? fs::absolute(options.pathFile).lexically_normal() : canonical).string();
+    ContentHash pathHash;
+    pathHash.addBytes(readWholeFile(options.pathFile));
+    record.pathHash = pathHash.hex();
     record.orientation =
         orientationModeNames().nameOf(options.orientation.value_or(prepared.path.orientation));
     record.fps = prepared.path.fps;
     record.startTime = prepared.path.keys.front().time;
-    record.width = setup.width;
-    record.height = setup.height;
+    // The path's size unless --size (renderSetup's rule, which also needs a .pov scene).
+    record.width = prepared.render.width.value_or(prepared.path.width);
+    record.height = prepared.render.height.value_or(prepared.path.height);
     record.quality = renderQualityNames().nameOf(prepared.render.quality);
     record.frameCount = static_cast<int>(prepared.poses.size());
     record.selection = formatFrameSpec(prepared.render.frames.empty() ? allFrames(record.frameCount)
@@ -240,7 +245,11 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         findPovray(prepared.render.povray);
     else
         blender::findBlender(options.blender.program);
-    claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
+    // The folder's record lives in manifest.json, written under the folder's
+    // lock; a lock-free run (NFS without working locks, README "Render farms")
+    // writes only its own fragment, so it neither checks nor records it.
+    if (!prepared.render.lockFreeManifest)
+        claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
     const RenderReport report =
         renderer == Renderer::Blender

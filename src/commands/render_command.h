@@ -43,7 +43,7 @@ struct RenderCommandOptions {
     /// of the selection (frameChunk); a chunked render never assembles.
     std::optional<int> chunkSize;
     std::optional<int> chunkIndex;
-    RenderOptions render;   ///< jobs, threads, quality, force, fail-fast, timeout
+    RenderOptions render;              ///< jobs, threads, quality, force, fail-fast, timeout
     std::optional<Renderer> renderer;  ///< `--renderer`
     BlenderRenderOptions blender;      ///< `--blender`, `--engine`, `--samples`
 };

@@ -122,8 +122,8 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
     forEachSample(path, path.orientation, [&](const Pose& pose) { writer.row(pose); });
     writer.end();
     if (options.describe) {
-        err << "flypath: sampled " << writer.rows() << " frames of " << path.file.string()
-            << " at " << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
+        err << "flypath: sampled " << writer.rows() << " frames of " << path.file.string() << " at "
+            << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
     }
     out.flush();
     return static_cast<int>(ExitCode::Ok);

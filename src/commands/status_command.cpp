@@ -10,8 +10,8 @@
 #include "core/error.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
-#include "render/png_check.h"
 #include "render/output_layout.h"
+#include "render/png_check.h"
 #include "render/render_runner.h"
 
 namespace flypath {

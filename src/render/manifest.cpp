@@ -121,6 +121,8 @@ std::optional<RenderRecord> readRecord(const Json& value, std::string& problem) 
             field = it->get<int>();
     };
     text("path", record.pathFile);
+    if (const auto hash = value.find("path_hash"); hash != value.end() && hash->is_string())
+        record.pathHash = hash->get<std::string>();
     text("orientation", record.orientation);
     number("fps", record.fps);
     number("start_time", record.startTime);
@@ -149,6 +151,7 @@ std::optional<RenderRecord> readRecord(const Json& value, std::string& problem) 
 
 Json recordJson(const RenderRecord& record) {
     return Json{{"path", jsonText(record.pathFile)},
+                {"path_hash", record.pathHash},
                 {"orientation", jsonText(record.orientation)},
                 {"fps", record.fps},
                 {"start_time", record.startTime},

@@ -35,7 +35,11 @@ class UnknownManifestVersion : public Error {
 /// OUTDIR holds frames of one path, size and quality (render/output_folder.h);
 /// `flypath assemble` takes its defaults from this.
 struct RenderRecord {
-    std::string pathFile;     ///< the path file, absolute (as UTF-8: see jsonText)
+    std::string pathFile;  ///< the path file, absolute (as UTF-8: see jsonText)
+    /// A content hash of the path file (render/content_hash.h), so that the
+    /// same path file at another mount point (a farm node) is the same path;
+    /// empty in records of older flypaths.
+    std::string pathHash;
     std::string orientation;  ///< the orientation mode rendered
     double fps = 24.0;        ///< the path's frames per second
     double startTime = 0.0;   ///< time of frame 0 in seconds

@@ -60,7 +60,10 @@ std::string differences(const RenderRecord& old, const RenderRecord& now, std::s
         was += (was.empty() ? "" : ", ") + before;
         is += (is.empty() ? "" : ", ") + after;
     };
-    if (old.pathFile != jsonText(now.pathFile))
+    // The same file, or a file with the same bytes elsewhere (another node's mount).
+    const bool samePath = old.pathFile == jsonText(now.pathFile) ||
+                          (!old.pathHash.empty() && old.pathHash == now.pathHash);
+    if (!samePath)
         add("of " + old.pathFile, "of " + jsonText(now.pathFile));
     if (old.width != now.width || old.height != now.height)
         add("at " + sizeText(old.width, old.height), "at " + sizeText(now.width, now.height));

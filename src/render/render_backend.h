@@ -73,10 +73,10 @@ struct ChunkFrame {
 
 /// A run of frames for one process.
 struct ChunkRequest {
-    std::vector<ChunkFrame> frames;  ///< at least one, in the order they render
-    std::filesystem::path outDir;    ///< the working directory, absolute or as given
-    FrameNaming naming;              ///< how OUTDIR's files are named (OutputLayout)
-    int threads = 1;                 ///< render threads (never changes pixels)
+    std::vector<ChunkFrame> frames;   ///< at least one, in the order they render
+    std::filesystem::path outDir;     ///< the working directory, absolute or as given
+    FrameNaming naming;               ///< how OUTDIR's files are named (OutputLayout)
+    int threads = 1;                  ///< render threads (never changes pixels)
     const BackendRun* run = nullptr;  ///< beginRun()'s object for this run
 };
 

@@ -378,7 +378,8 @@ class RenderRunner::Session {
         for (const size_t index : chunk) {
             const FrameJob& job = jobs_[index];
             request.frames.push_back(
-                {job.frame, job.time, backend_.sceneFile(OutputLayout({}, layout_.naming()), job.frame)});
+                {job.frame, job.time,
+                 backend_.sceneFile(OutputLayout({}, layout_.naming()), job.frame)});
             std::error_code ec;
             // A log of an earlier run may be a hard link to its chunk's log:
             // unlink it, never truncate it.
@@ -568,7 +569,8 @@ class RenderRunner::Session {
     /// log does not blame the scene is tried once more, alone.
     void failOrRetry(RunningChunk& chunk, size_t k, const std::string& why) {
         FrameResult& result = report_.frames[chunk.jobs[k]];
-        const std::string log = backendRun_->userFacingLog(tryReadWholeFile(result.log).value_or(""));
+        const std::string log =
+            backendRun_->userFacingLog(tryReadWholeFile(result.log).value_or(""));
         const FailureDiagnosis diagnosis = backend_.diagnose(log, outDir_);
         if (chunk.attempt == 1 && !diagnosis.blamesScene) {
             // Not the scene's fault: a crash by signal, or a failure with no
