@@ -89,7 +89,8 @@ TEST_CASE("a whole PNG of the right size passes the frame check", "[render][png]
     const std::string png = validPng(dir);
     CHECK(check(dir, png));
     INFO("an ancillary chunk with a correct CRC is fine");
-    const Chunk& iend = chunkOfType(chunksOf(png), "IEND");
+    const std::vector<Chunk> chunks = chunksOf(png);  // iend refers into it
+    const Chunk& iend = chunkOfType(chunks, "IEND");
     CHECK(check(dir, png.substr(0, iend.offset) + pngChunk("tEXt", std::string("a\0b", 3)) +
                          png.substr(iend.offset)));
 }

@@ -37,6 +37,10 @@ void drawText(OIIO::ImageBuf& image, int x, int y, std::string_view text, int fo
 }
 
 std::array<int, 2> textExtent(std::string_view text, int fontSize) {
+    // OpenImageIO measures "" as the empty box [INT_MAX, INT_MIN), whose
+    // width() overflows: nothing to draw takes no room.
+    if (text.empty())
+        return {0, 0};
     const OIIO::ROI roi = IBA::text_size(text, fontSize, kLabelFont);
     if (!roi.defined()) {
         throw Error(ExitCode::IoError, "cannot measure text with font " + std::string(kLabelFont) +
