@@ -3,16 +3,8 @@
 # the first frames, reports the error once and lists frames as ranges;
 # `--keep-going` renders every frame and still prints the error once.
 # Usage: cli_failure_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR. Exits 77 without povray.
-set -uo pipefail
-case_name=$1
-flypath=$2
-data=$3
-out=$4/$case_name
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-command -v povray >/dev/null || { echo "SKIPPED: povray is not installed"; exit 77; }
-rm -rf "$out"
-mkdir -p "$out"
+. "$(dirname "$0")/cli_test_lib.sh"
+need_povray
 cp "$data/broken_long.yaml" "$data/broken.pov" "$out/"
 
 case "$case_name" in

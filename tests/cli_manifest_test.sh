@@ -2,16 +2,8 @@
 # `flypath render` over a damaged or foreign manifest.json (ctest: cli_manifest_*).
 # Usage: cli_manifest_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 # Exits 77 (ctest: skipped) when povray is not installed.
-set -uo pipefail
-case_name=$1
-flypath=$2
-data=$3
-out=$4/$case_name
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-command -v povray >/dev/null || { echo "SKIPPED: povray is not installed"; exit 77; }
-rm -rf "$out"
-mkdir -p "$out"
+. "$(dirname "$0")/cli_test_lib.sh"
+need_povray
 cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
 render() {  # LOG: renders tiny.yaml into $out/r
   "$flypath" render "$out/tiny.yaml" -o "$out/r" --no-assemble --progress lines >"$out/$1" 2>&1

@@ -2,21 +2,12 @@
 # End-to-end tests of `flypath render` and `flypath emit` (ctest: cli_render_*).
 # Usage: cli_render_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 # Exits 77 (ctest: skipped) when povray is not installed.
-set -uo pipefail
-case_name=$1
-flypath=$2
-data=$3
-out=$4/$case_name
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "$0")/cli_test_lib.sh"
 last_line() { tail -n 1 "$1"; }
 expect_last() {  # FILE TEXT
   [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
 }
 
-need_povray() { command -v povray >/dev/null || { echo "SKIPPED: povray is not installed"; exit 77; }; }
-rm -rf "$out"
-mkdir -p "$out"
 # The path and its scene in a scratch folder, so that the test may edit them.
 cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$data/broken.yaml" \
    "$data/broken.pov" "$out/"

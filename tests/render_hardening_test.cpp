@@ -25,14 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-RenderOptions quietOptions() {
-    RenderOptions options;
-    options.progress = ProgressStyle::Quiet;
-    options.jobs = 2;
-    options.frameCheck = imageReadsBack;
-    return options;
-}
-
 /// Every file in `dir` and below whose name contains `part`.
 std::vector<std::string> filesNamed(const fs::path& dir, const std::string& part) {
     std::vector<std::string> found;
@@ -87,7 +79,7 @@ TEST_CASE("a scene folder of any name renders: spaces, quotes, $(, semicolons, #
         const fs::path outDir = dir / "out";
         std::ostringstream out;
         std::ostringstream err;
-        RenderOptions options = quietOptions();
+        RenderOptions options = test::quietOptions();
         options.force = true;
         const RenderReport report =
             renderPath(test::tinyPath(scene), test::tinyPoses(1), outDir, options, out, err);
@@ -110,7 +102,7 @@ TEST_CASE("an error in a scene reached through the link names the real folder",
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out",
-                                           quietOptions(), out, err);
+                                           test::quietOptions(), out, err);
     REQUIRE(report.failed == 1);
     const FrameResult& frame = report.frames.front();
     REQUIRE_FALSE(frame.errorLines.empty());
@@ -129,7 +121,7 @@ RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
     ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
     ::setenv("FAKE_POVRAY_IMAGE", "/dev/null", 1);
     ::setenv("FAKE_POVRAY_MARKER", (dir / "marker").c_str(), 1);
-    RenderOptions options = quietOptions();
+    RenderOptions options = test::quietOptions();
     options.povray = fakePovray().string();
     return options;
 }

@@ -27,14 +27,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-RenderOptions quietOptions() {
-    RenderOptions options;
-    options.progress = ProgressStyle::Quiet;
-    options.jobs = 2;
-    options.frameCheck = imageReadsBack;
-    return options;
-}
-
 RenderReport render(const CameraPath& path, const std::vector<Pose>& poses, const fs::path& dir,
                     const RenderOptions& options, std::string* errors = nullptr) {
     std::ostringstream out;
@@ -85,7 +77,7 @@ RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
     ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
     ::setenv("FAKE_POVRAY_IMAGE", fakeImage(dir).c_str(), 1);
     ::setenv("FAKE_POVRAY_MARKER", (dir / "crashed-once").c_str(), 1);
-    RenderOptions options = quietOptions();
+    RenderOptions options = test::quietOptions();
     options.povray = fakePovray().string();
     return options;
 }
@@ -102,7 +94,7 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
     const CameraPath path = test::tinyPath(scene);
     std::vector<Pose> poses = test::tinyPoses(3);
 
-    RenderReport first = render(path, poses, out, quietOptions());
+    RenderReport first = render(path, poses, out, test::quietOptions());
     CHECK(first.summaryLine() == "rendered 3, skipped 0, failed 0");
     CHECK(first.exitCode() == ExitCode::Ok);
     for (int frame = 0; frame < 3; ++frame) {
@@ -115,24 +107,24 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
 
     // Steps in sequence (each povray start costs about half a second).
     INFO("a second run renders nothing");
-    CHECK(render(path, poses, out, quietOptions()).summaryLine() ==
+    CHECK(render(path, poses, out, test::quietOptions()).summaryLine() ==
           "rendered 0, skipped 3, failed 0");
 
     INFO("a changed pose re-renders only its frame");
     poses[1].fov = 50.0;
-    RenderReport again = render(path, poses, out, quietOptions());
+    RenderReport again = render(path, poses, out, test::quietOptions());
     CHECK(again.summaryLine() == "rendered 1, skipped 2, failed 0");
     CHECK(again.frames[1].outcome == FrameOutcome::Rendered);
 
     INFO("a missing or damaged frame is rendered again");
     fs::remove(out / "frames" / "frame_0002.png");
     fs::resize_file(out / "frames" / "frame_0000.png", 40);
-    again = render(path, poses, out, quietOptions());
+    again = render(path, poses, out, test::quietOptions());
     CHECK(again.summaryLine() == "rendered 2, skipped 1, failed 0");
     CHECK(again.frames[1].outcome == FrameOutcome::Skipped);
 
     INFO("another OUTDIR reuses identical frames instead of rendering them");
-    RenderOptions reuse = quietOptions();
+    RenderOptions reuse = test::quietOptions();
     reuse.reuseFrom = {out};
     const RenderReport reused = render(path, poses, dir / "other", reuse);
     CHECK(reused.reused == 3);
@@ -141,7 +133,7 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
     CHECK(RenderManifest::load(manifestFile(dir / "other")).frames().size() == 3);
 
     INFO("editing an included file changes every frame's hash");
-    RenderOptions frame0 = quietOptions();
+    RenderOptions frame0 = test::quietOptions();
     frame0.frames = {0};
     const std::string before = render(path, poses, out, frame0).frames[0].hash;
     std::ofstream(dir / "tiny_parts.inc", std::ios::app) << "// edited\n";
@@ -150,7 +142,7 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
     CHECK(again.frames[0].hash != before);
 
     INFO("--force renders the selected frames again");
-    RenderOptions forced = quietOptions();
+    RenderOptions forced = test::quietOptions();
     forced.force = true;
     forced.frames = {0};
     again = render(path, poses, out, forced);
@@ -173,7 +165,7 @@ TEST_CASE("flypath's matrix camera renders like POV-Ray's own look_at camera", "
            << ", " << pose.position.z << "> right x*64/48 up y angle 60 look_at <0, 0, 0> }\n";
     FrameJob theirs{1, 0.0, lookAt.str()};
 
-    const RenderRunner runner({scene, 64, 48}, quietOptions());
+    const RenderRunner runner({scene, 64, 48}, test::quietOptions());
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = runner.run({ours, theirs}, dir, out, err);
@@ -193,7 +185,7 @@ TEST_CASE("a scene with a syntax error reports POV-Ray's message, the log and ex
     const fs::path dir = test::freshOutputDir("runner_syntax_error");
     const CameraPath path =
         test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "broken.pov");
-    RenderOptions options = quietOptions();
+    RenderOptions options = test::quietOptions();
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = renderPath(path, test::tinyPoses(1), dir, options, out, err);

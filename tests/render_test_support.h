@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "core/child_process.h"
+#include "image/frame_sequence.h"
 #include "path/camera_path.h"
+#include "render/render_options.h"
 #include "rotation/quaternion.h"
 #include "test_skip.h"
 
@@ -39,6 +41,16 @@ inline std::filesystem::path copyRenderData(const std::string& file,
     std::filesystem::copy_file(std::filesystem::path(FLYPATH_TEST_DATA_DIR) / "render" / file,
                                target, std::filesystem::copy_options::overwrite_existing);
     return target;
+}
+
+/// Render options for tests: no progress output, two processes, and
+/// OpenImageIO's read-back as the frame check.
+inline RenderOptions quietOptions() {
+    RenderOptions options;
+    options.progress = ProgressStyle::Quiet;
+    options.jobs = 2;
+    options.frameCheck = imageReadsBack;
+    return options;
 }
 
 /// A path over `scene` at 64x48 with `count` frames at 24 fps, the camera
