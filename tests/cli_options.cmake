@@ -86,6 +86,25 @@ flypath_cli_run_test(cli.quiet.compare "cli"
     EXPECT_RC=0 "STDOUT_HAS=max deviation from squad" "STDOUT_LACKS=wrote the motion report"
     STDERR_EMPTY=ON)
 
+# --quiet and --verbose of export and import (issue 14): quiet prints errors only (not
+# the "wrote" line, notes or warnings), verbose says what is read and written. Import runs
+# a Blender that fails (/bin/false), so that no Blender is needed.
+set(_verbosity_out "${CMAKE_CURRENT_BINARY_DIR}/output/cli_options")
+flypath_cli_run_test(cli.quiet.export "cli"
+    "ARGS=export|${_data}/wrap.yaml|--format|chan|-o|${_verbosity_out}/quiet.chan|-q"
+    EXPECT_RC=0 STDOUT_EMPTY=ON STDERR_EMPTY=ON)
+flypath_cli_run_test(cli.verbose.export "cli"
+    "ARGS=export|${_data}/wrap.yaml|--format|chan|-o|${_verbosity_out}/verbose.chan|-v"
+    EXPECT_RC=0 "STDOUT_HAS=wrote ${_verbosity_out}/verbose.chan: 11 frames"
+    "STDERR_HAS=flypath: export: 11 frames of ${_data}/wrap.yaml (orientation euler, |warning: orientation: euler sweeps|flypath: note: import with a")
+flypath_cli_run_test(cli.quiet.import "cli"
+    "ARGS=import|${CMAKE_CURRENT_SOURCE_DIR}/data/blender/placeholder.blend|-o|${_verbosity_out}/quiet_import.yaml|--blender|/bin/false|-q"
+    EXPECT_RC=5 STDOUT_EMPTY=ON "STDERR_HAS=flypath: error: Blender could not read")
+flypath_cli_run_test(cli.verbose.import "cli"
+    "ARGS=import|${CMAKE_CURRENT_SOURCE_DIR}/data/blender/placeholder.blend|-o|${_verbosity_out}/verbose_import.yaml|--blender|/bin/false|--camera|Cam|-v"
+    EXPECT_RC=5 STDOUT_EMPTY=ON
+    "STDERR_HAS=flypath: import: running /bin/false -b on |placeholder.blend to read camera 'Cam'|flypath: error: Blender could not read")
+
 # flypath export (issue 13): --format's choices; -o and --format are required; a frame
 # offset outside Blender's frames is a usage error.
 flypath_choice_test(export --format "{blender,chan,gltf}" fbx "${_data}/example.yaml" -o unused.py)

@@ -6,8 +6,7 @@
 
 namespace flypath::cli {
 
-void addExportCommand(CLI::App& app, CommandRunner& run,
-                      [[maybe_unused]] const Verbosity& verbosity) {
+void addExportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     struct Flags {
         ExportOptions options;
         double fps = 0.0;
@@ -33,10 +32,17 @@ void addExportCommand(CLI::App& app, CommandRunner& run,
     cmd->add_option("--frame-offset", flags->options.frameOffset,
                     "flypath frame i becomes frame i + K (default 0, so file names match)")
         ->check(wholeNumberFrom(0, 1048574));
-    cmd->callback([&run, flags, cmd] {
+    cmd->callback([&run, &verbosity, flags, cmd] {
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;
-        run = [flags] { return runExport(flags->options, std::cout, std::cerr); };
+        run = [&verbosity, flags] {
+            flags->options.verbose = verbosity == Verbosity::Verbose;
+            // Quiet: errors only (they reach main as exceptions), no notes or warnings.
+            std::ostream discarded(nullptr);  // no buffer: writes nothing
+            const bool quiet = verbosity == Verbosity::Quiet;
+            return runExport(flags->options, quiet ? discarded : std::cout,
+                             quiet ? discarded : std::cerr);
+        };
     });
 }
 

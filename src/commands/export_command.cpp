@@ -54,6 +54,12 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             break;
     }
     printDiagnostics(err, warnings);
+    if (options.verbose) {
+        err << "flypath: export: " << camera.poses.size() << " frames of "
+            << options.pathFile.string() << " (orientation " << camera.orientationName << ", "
+            << path.fps << " fps, " << path.width << "x" << path.height << ") as "
+            << exportFormatNames().nameOf(options.format) << ", " << text.size() << " bytes\n";
+    }
     writeFileAtomically(options.output, text);
 
     const std::string frames = std::to_string(camera.poses.size()) + " frames (frames " +

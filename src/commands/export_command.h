@@ -22,6 +22,7 @@ struct ExportOptions {
     std::optional<OrientationMode> orientation;  ///< overrides the file's mode
     std::optional<double> fps;                   ///< overrides the file's fps
     int frameOffset = 0;                         ///< flypath frame i is frame i + offset
+    bool verbose = false;  ///< `--verbose`: say on `err` what is sampled and written
 };
 
 /// Loads, validates and samples the path and writes the file atomically; prints what it

@@ -38,6 +38,8 @@ class ScratchDir {
 // The last lines of Blender's log, for an error message.
 std::string logTail(const fs::path& log, int lines = 8) {
     const std::string text = tryReadWholeFile(log).value_or("");
+    if (text.empty())  // a Blender that printed nothing (or is not Blender)
+        return "(empty)";
     std::size_t start = text.size();
     while (lines-- >= 0 && start > 0) {
         const std::size_t newline = text.rfind('\n', start - 1);
@@ -66,6 +68,11 @@ int runImport(const ImportOptions& options, std::ostream& out, std::ostream& err
                                      "--",           dump.string(), scene.string()};
     if (!options.camera.empty())
         args.push_back(options.camera);
+    if (options.verbose) {
+        err << "flypath: import: running " << blender.string() << " -b on " << scene.string()
+            << " to read camera "
+            << (options.camera.empty() ? "(the scene's)" : "'" + options.camera + "'") << '\n';
+    }
     const ExitStatus status = blender::runBlender(blender, args, log);
     const std::optional<std::string> text = tryReadWholeFile(dump);
     if (!status.ok() || !text) {
@@ -77,6 +84,10 @@ int runImport(const ImportOptions& options, std::ostream& out, std::ostream& err
     if (!camera.error.empty())
         throw Error(ExitCode::BadInput, options.scene.string() + ": " + camera.error);
 
+    if (options.verbose) {
+        err << "flypath: import: read " << camera.frames.size() << " frames of camera '"
+            << camera.camera << "'" << (options.everyFrame ? ", one key per frame" : "") << '\n';
+    }
     const blender::ImportedPath path =
         blender::importedPath(camera, options.everyFrame, options.scene.filename().string());
     writeFileAtomically(options.output, path.yaml);

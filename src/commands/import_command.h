@@ -14,6 +14,7 @@ struct ImportOptions {
     std::string camera;            ///< empty: the scene's camera (or its only one)
     bool everyFrame = false;       ///< one key per frame
     std::string blender = "blender";
+    bool verbose = false;  ///< `--verbose`: say on `err` what Blender is run on and read
 };
 
 /// Runs Blender headless to read the camera, writes the path file atomically, prints what it
