@@ -56,6 +56,7 @@ add_executable(flypath_tests
     usable_cpus_test.cpp
     scene_name_test.cpp
     render_hardening_test.cpp
+    farm_settings_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE
     flypath::core flypath::images Catch2::Catch2 flypath_warnings nlohmann_json::nlohmann_json)

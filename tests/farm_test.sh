@@ -18,6 +18,15 @@ expect_last() {  # FILE TEXT
   [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
 }
 need_povray() { command -v povray >/dev/null || skip "povray is not installed"; }
+# json_field FILE EXPRESSION EXPECTED: python's str() of EXPRESSION over the
+# JSON document `d` in FILE is EXPECTED.
+json_field() {
+  command -v python3 >/dev/null || skip "python3 is not installed (the JSON check)"
+  local got
+  got=$(python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); v = eval(sys.argv[2]); print(" ".join(map(str, v)) if isinstance(v, tuple) else v)' "$1" "$2") \
+    || fail "$1 is not JSON: $(cat "$1")"
+  [ "$got" = "$3" ] || fail "$2 in $1 is '$got', expected '$3'"
+}
 
 rm -rf "$out"
 mkdir -p "$out"
@@ -104,24 +113,130 @@ status)
   grep -q "6 of 10 frames done, 4 missing, 0 stale" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
   grep -qx "chunk 1 (frames 4 to 7) incomplete: 4-7" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
   [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 1 ] || fail "--incomplete-chunks is not 1"
+  "$flypath" status "$out/o" --json >"$out/1.json" 2>"$out/1.err"
+  [ $? -eq 1 ] || fail "status --json did not exit 1"
+  json_field "$out/1.json" 'd["complete"], d["selected"], d["done"], d["missing_frames"], d["chunk_size"], d["chunks"]' \
+    'False 10 6 [4, 5, 6, 7] 4 3'
+  json_field "$out/1.json" 'd["incomplete_chunks"]' \
+    "[{'chunk': 1, 'first': 4, 'last': 7, 'missing_frames': [4, 5, 6, 7], 'stale_frames': []}]"
   # An edited include makes the rendered frames stale.
   echo "// edited" >>"$out/tiny_parts.inc"
   "$flypath" status "$out/o" --json >"$out/2.json" 2>&1
   [ $? -eq 1 ] || fail "status --json did not exit 1"
-  grep -q '"stale_frames": \[0, 1, 2, 3, 8, 9\]' "$out/2.json" || fail "json: $(cat "$out/2.json")"
+  json_field "$out/2.json" 'd["stale_frames"]' '[0, 1, 2, 3, 8, 9]'
   [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0,1,2 ] || fail "not every chunk incomplete"
   "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >/dev/null 2>&1 || fail "full render exited $?"
   "$flypath" status "$out/o" >"$out/3.txt" 2>&1 || fail "status of a complete OUTDIR exited $? ($(cat "$out/3.txt"))"
   grep -q "10 of 10 frames done, 0 missing, 0 stale" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
   grep -q "chunks of 4: 3 of 3 complete" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
-  # An OUTDIR farm did not make needs its path file.
-  "$flypath" render "$out/tiny.yaml" -o "$out/plain" --frames 0-4 --no-assemble >/dev/null 2>&1 || fail "render exited $?"
-  "$flypath" status "$out/plain" >"$out/4.txt" 2>&1
-  [ $? -eq 2 ] || fail "status without a path file did not exit 2"
-  grep -q "give the path file it renders with --path" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
-  "$flypath" status "$out/plain" --path "$out/tiny.yaml" >"$out/5.txt" 2>&1
-  [ $? -eq 1 ] || fail "status --path of a half-rendered OUTDIR did not exit 1"
-  grep -qx "missing: 5-9" "$out/5.txt" || fail "status: $(cat "$out/5.txt")"
+  ;;
+status-record)
+  # `flypath status OUTDIR` of an OUTDIR plain `render` made: the manifest's
+  # record says which path, orientation, size, quality, selection and naming;
+  # were any of them not read, every frame would be missing or stale.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/plain" --frames 0-4 --size 24x18 --quality final \
+    --orientation slerp --start-number 1 --no-assemble >"$out/0.txt" 2>&1 || fail "render exited $? ($(cat "$out/0.txt"))"
+  "$flypath" status "$out/plain" >"$out/1.txt" 2>&1 || fail "status exited $? ($(cat "$out/1.txt"))"
+  grep -qx "$out/plain: 5 of 5 frames done, 0 missing, 0 stale" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  rm "$out/plain/frames/frame_0004.png"  # frame 3, at start number 1
+  "$flypath" status "$out/plain" >"$out/2.txt" 2>&1
+  [ $? -eq 1 ] || fail "status of an OUTDIR missing a frame did not exit 1 ($(cat "$out/2.txt"))"
+  grep -qx "missing: 3" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
+  # --path still overrides the record's path file: another path's poses are stale.
+  sed 's/position: \[6, 2, 1\]/position: [6, 3, 1]/' "$out/tiny.yaml" >"$out/moved.yaml"
+  cmp -s "$out/tiny.yaml" "$out/moved.yaml" && fail "moved.yaml is tiny.yaml: the sed matched nothing"
+  "$flypath" status "$out/plain" --path "$out/moved.yaml" >"$out/3.txt" 2>&1
+  [ $? -eq 1 ] || fail "status --path of another path did not exit 1"
+  grep -q "stale (the path would render them differently now): " "$out/3.txt" || fail "status --path: $(cat "$out/3.txt")"
+  # A record whose path file is gone says how to go on.
+  mkdir -p "$out/gone"
+  cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$out/gone/"
+  "$flypath" render "$out/gone/tiny.yaml" -o "$out/gone/o" --frames 0 --no-assemble >/dev/null 2>&1 || fail "render exited $?"
+  rm "$out/gone/tiny.yaml"
+  "$flypath" status "$out/gone/o" >"$out/4.txt" 2>&1
+  [ $? -eq 2 ] || fail "status with the record's path file gone did not exit 2"
+  grep -q "is not there (moved, or on another mount): give it with --path" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
+  "$flypath" status "$out/gone/o" --path "$out/tiny.yaml" >"$out/5.txt" 2>&1 || fail "status --path exited $? ($(cat "$out/5.txt"))"
+  grep -q "1 of 1 frames done" "$out/5.txt" || fail "status --path: $(cat "$out/5.txt")"
+  ;;
+status-json)
+  # status --json through nlohmann-json: an OUTDIR whose name has a non-ASCII
+  # letter and a byte that is not UTF-8 (written as U+FFFD) reads back.
+  need_povray
+  command -v python3 >/dev/null || skip "python3 is not installed (the JSON check)"
+  name=$(printf 'r\303\251sum\303\251-\377-"q"\\')
+  "$flypath" render "$out/tiny.yaml" -o "$out/$name" --frames 0-1 --no-assemble --no-report \
+    >"$out/0.txt" 2>&1 || fail "render exited $? ($(cat "$out/0.txt"))"
+  "$flypath" status "$out/$name" --json >"$out/1.json" 2>"$out/1.err" || fail "status exited $? ($(cat "$out/1.err"))"
+  OUTDIR="$out/$name" python3 - "$out/1.json" <<'PY' || fail "status --json: $(cat "$out/1.json")"
+import json, os, sys
+d = json.load(open(sys.argv[1], encoding="utf-8"))
+want = os.environb[b"OUTDIR"].decode("utf-8", errors="replace")
+assert d["outdir"] == want, (d["outdir"], want)
+assert "\ufffd" in d["outdir"] and "\u00e9" in d["outdir"]
+assert list(d) == ["outdir", "complete", "selected", "done", "missing_frames", "stale_frames"], list(d)
+assert (d["complete"], d["selected"], d["done"], d["missing_frames"], d["stale_frames"]) == (True, 2, 2, [], []), d
+PY
+  ;;
+status-verbosity)
+  # status --quiet prints the status alone (no warnings); --verbose also says
+  # what it checks against.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --frames 0-1 --no-assemble >/dev/null 2>&1 || fail "render exited $?"
+  "$flypath" status "$out/o" -v >"$out/1.txt" 2>"$out/1.err" || fail "status -v exited $?"
+  grep -q "^flypath: status: 2 frames of .*tiny.yaml (from the render record in $out/o/manifest.json), rendered with povray over .*tiny.pov at 64x48$" "$out/1.err" \
+    || fail "status -v: $(cat "$out/1.err")"
+  grep -qx "$out/o: 2 of 2 frames done, 0 missing, 0 stale" "$out/1.txt" || fail "status -v: $(cat "$out/1.txt")"
+  # A damaged manifest: a warning, which --quiet leaves out.
+  printf '{"flypath_manifest": 1, "frames": {' >"$out/o/manifest.json"
+  "$flypath" status "$out/o" --path "$out/tiny.yaml" >"$out/2.txt" 2>"$out/2.err"
+  [ $? -eq 1 ] || fail "status with a damaged manifest did not exit 1"
+  grep -q "flypath: warning: .*counting every frame as not done" "$out/2.err" || fail "no warning: $(cat "$out/2.err")"
+  "$flypath" status "$out/o" --path "$out/tiny.yaml" -q >"$out/3.txt" 2>"$out/3.err"
+  [ $? -eq 1 ] || fail "status -q with a damaged manifest did not exit 1"
+  [ -s "$out/3.err" ] && fail "status -q printed on stderr: $(cat "$out/3.err")"
+  grep -qx "$out/o: 0 of 10 frames done, 8 missing, 2 stale" "$out/3.txt" \
+    || fail "status -q: $(cat "$out/3.txt")"
+  ;;
+blender)
+  # A Blender path through the farm commands, without Slurm: render.sbatch
+  # carries the Blender options, a chunk renders with them, status hashes with
+  # Blender's identity (a Blender whose file changed makes every frame stale),
+  # and emit --bundle refuses a .blend (exit 2, nothing written).
+  command -v blender >/dev/null || skip "blender is not installed"
+  source "$(dirname "$0")/farm_blender_path.sh"
+  write_blender_path "$out" "$data/../../.."
+  mkdir -p "$out/bin"
+  wrapper=$out/bin/blender
+  printf '#!/bin/sh\nexec blender "$@"\n' >"$wrapper"
+  chmod +x "$wrapper"
+  touch -d '2001-02-03 04:05:06' "$wrapper"
+  "$flypath" farm slurm "$out/eight.yaml" -o "$out/o" --chunk-size 4 --blender "$wrapper" \
+    --engine workbench >"$out/farm.txt" 2>&1 || fail "farm slurm exited $? ($(cat "$out/farm.txt"))"
+  grep -q "8 frames in 2 chunks of 4" "$out/farm.txt" || fail "farm: $(cat "$out/farm.txt")"
+  grep -q "^exec .* render .* --blender $wrapper --engine workbench --samples 16 -j \"\$((cpus \* 1))\"$" \
+    "$out/o/farm/render.sbatch" || fail "render.sbatch: $(tail -n 1 "$out/o/farm/render.sbatch")"
+  grep -q -- "--povray" "$out/o/farm/render.sbatch" && fail "render.sbatch passes --povray for a Blender path"
+  "$flypath" render "$out/eight.yaml" -o "$out/o" --chunk-size 4 --chunk-index 1 --blender "$wrapper" \
+    --engine workbench >"$out/1.txt" 2>&1 || fail "chunk 1 exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 4, skipped 0, failed 0"
+  "$flypath" status "$out/o" >"$out/2.txt" 2>&1
+  [ $? -eq 1 ] || fail "status of a half-rendered OUTDIR did not exit 1 ($(cat "$out/2.txt"))"
+  grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
+  grep -qx "chunk 0 (frames 0 to 3) incomplete: 0-3" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
+  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0 ] || fail "--incomplete-chunks is not 0"
+  touch -d '2002-03-04 05:06:07' "$wrapper"
+  "$flypath" status "$out/o" >"$out/3.txt" 2>&1
+  grep -qx "$out/o: 0 of 8 frames done, 4 missing, 4 stale" "$out/3.txt" || fail "status after Blender changed: $(cat "$out/3.txt")"
+  touch -d '2001-02-03 04:05:06' "$wrapper"
+  "$flypath" status "$out/o" >"$out/4.txt" 2>&1
+  grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/4.txt" || fail "status: $(cat "$out/4.txt")"
+  "$flypath" emit "$out/eight.yaml" -o "$out/bundle" --bundle >"$out/5.txt" 2>&1
+  [ $? -eq 2 ] || fail "emit --bundle of a Blender path did not exit 2 ($(cat "$out/5.txt"))"
+  grep -q "flypath: error: --bundle copies POV-Ray scenes; a Blender scene (.*markers.blend) cannot be bundled" "$out/5.txt" \
+    || fail "emit --bundle: $(cat "$out/5.txt")"
+  [ -e "$out/bundle" ] && fail "a refused emit --bundle wrote $(ls -R "$out/bundle")"
   ;;
 bundle)
   # emit --bundle in a folder named with a space, a quote and $( ; moved to
@@ -205,6 +320,11 @@ lock-free)
   [ "$(ls "$out/o/manifest.d" | grep -c '\.json$')" -eq 2 ] || fail "fragments: $(ls "$out/o/manifest.d")"
   "$flypath" status "$out/o" --path "$out/tiny.yaml" >"$out/s.txt" 2>&1 || fail "status: $(cat "$out/s.txt")"
   grep -q "10 of 10 frames done" "$out/s.txt" || fail "status: $(cat "$out/s.txt")"
+  # Lock-free runs write no record: status needs the path file.
+  "$flypath" status "$out/o" >"$out/s2.txt" 2>&1
+  [ $? -eq 2 ] || fail "status of a lock-free OUTDIR without --path did not exit 2"
+  grep -q "holds no record of what it renders .*: give the path file it renders with --path" "$out/s2.txt" \
+    || fail "message: $(cat "$out/s2.txt")"
   "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >"$out/c.txt" 2>&1 || fail "rerun exited $?"
   expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
   ;;

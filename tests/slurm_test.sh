@@ -1,27 +1,41 @@
 #!/usr/bin/env bash
-# `flypath farm slurm` on a real single-node Slurm cluster (ctest: farm_slurm),
-# started by scripts/slurm_cluster.sh and stopped at the end, whatever happens.
-# A 40-frame path in chunks of 10, with a povray wrapper that fails frame 17 on
-# every attempt: its task FAILS, the assemble job waits for ever
+# `flypath farm slurm` on a real single-node Slurm cluster (ctest: farm_slurm,
+# farm_slurm_blender), started by scripts/slurm_cluster.sh and stopped at the
+# end, whatever happens.
+# povray: a 40-frame path in chunks of 10, with a povray wrapper that fails
+# frame 17 on every attempt: its task FAILS, the assemble job waits for ever
 # (DependencyNeverSatisfied), `flypath status` names frame 17 and chunk 1;
 # with the fault removed resubmit.sh renders chunk 1 alone and assembles, then
 # status exits 0, a verify render does nothing, and the frames equal a local
 # render's pixel for pixel.
-# Usage: slurm_test.sh FLYPATH SOURCE_DIR OUTPUT_DIR
-# Exits 77 (skipped) without Slurm, munge, povray or root.
+# blender: the same walk for an 8-frame .blend path in chunks of 4 (Workbench,
+# 32x24), with a Blender wrapper that fails in array task 1 while the fault is
+# there.
+# Usage: slurm_test.sh CASE FLYPATH SOURCE_DIR OUTPUT_DIR
+# Exits 77 (skipped) without Slurm, munge, the renderer or root.
 set -uo pipefail
-flypath=$1
-source_dir=$2
-out=$3/slurm
+case_name=$1
+flypath=$2
+source_dir=$3
+out=$4/slurm-$case_name
 data=$source_dir/tests/data/render
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 skip() { echo "SKIPPED: $*"; exit 77; }
-command -v povray >/dev/null || skip "povray is not installed"
+case "$case_name" in
+povray)
+  command -v povray >/dev/null || skip "povray is not installed"
+  command -v ffmpeg >/dev/null || skip "ffmpeg is not installed (the pixel comparison)"
+  port=16817 ;;
+blender)
+  command -v blender >/dev/null || skip "blender is not installed"
+  port=16819 ;;
+*) fail "unknown case '$case_name'" ;;
+esac
+command -v python3 >/dev/null || skip "python3 is not installed (the JSON check)"
 for program in sbatch slurmctld slurmd munged; do
   command -v "$program" >/dev/null || skip "$program is not installed (scripts/setup.sh installs slurm-wlm and munge)"
 done
-command -v ffmpeg >/dev/null || skip "ffmpeg is not installed (the pixel comparison)"
 [ "$(id -u)" -eq 0 ] || skip "slurmd needs root"
 
 rm -rf "$out"
@@ -30,12 +44,102 @@ cluster=$out/cluster
 cleanup() { "$source_dir/scripts/slurm_cluster.sh" stop "$cluster"; }
 trap cleanup EXIT
 trap 'exit 143' TERM INT  # a ctest timeout: still stop the daemons (EXIT trap)
-FLYPATH_SLURM_PORT=${FLYPATH_SLURM_PORT:-16817} \
+FLYPATH_SLURM_PORT=${FLYPATH_SLURM_PORT:-$port} \
   "$source_dir/scripts/slurm_cluster.sh" start "$cluster" >"$out/cluster.txt" 2>&1
 status=$?
 [ $status -eq 77 ] && skip "$(cat "$out/cluster.txt")"
 [ $status -eq 0 ] || fail "the cluster did not start: $(cat "$out/cluster.txt")"
 export SLURM_CONF=$cluster/slurm.conf
+
+# Waits until JOB has left the queue (every array task ended), up to 90 s.
+wait_gone() {  # JOB
+  for _ in $(seq 1 900); do
+    [ -z "$(squeue -h -j "$1" -t PD,CF,R,CG,S 2>/dev/null)" ] && return 0
+    sleep 0.1
+  done
+  fail "job $1 still queued after 90 s: $(squeue -j "$1")"
+}
+# Waits until JOB is pending with REASON, up to 30 s.
+wait_reason() {  # JOB REASON
+  for _ in $(seq 1 300); do
+    [ "$(squeue -h -j "$1" -o %r 2>/dev/null)" = "$2" ] && return 0
+    sleep 0.1
+  done
+  fail "job $1 is not pending with $2: $(squeue -j "$1" -o '%i %T %r')"
+}
+job_of() { sed -n "s/^$1 job \([0-9][0-9]*\).*/\1/p" "$2"; }
+# After a submit that printed SUBMIT_OUTPUT: every render task ends, task TASK
+# FAILED and COMPLETED others completed, and the assemble job waits for ever.
+# Sets render and assemble (the job ids).
+expect_one_failed_task() {  # SUBMIT_OUTPUT TASK COMPLETED
+  render=$(job_of render "$1")
+  assemble=$(job_of assemble "$1")
+  [ -n "$render" ] && [ -n "$assemble" ] || fail "no job ids in: $(cat "$1")"
+  wait_gone "$render"
+  scontrol -o show job "$render" >"$out/render-job.txt"  # one line per task
+  local states
+  states=$(grep -o 'ArrayTaskId=[0-9]* \|JobState=[A-Z]*' "$out/render-job.txt" | paste -sd ' ')
+  grep "ArrayTaskId=$2 " "$out/render-job.txt" | grep -q "JobState=FAILED" \
+    || fail "task $2 did not fail: $states"
+  [ "$(grep -c 'JobState=COMPLETED' "$out/render-job.txt")" -eq "$3" ] || fail "tasks: $states"
+  wait_reason "$assemble" DependencyNeverSatisfied
+}
+# resubmit.sh of OUTDIR renders CHUNKS alone; then a new assemble job
+# completes, the old one is gone, and there is an animation.
+expect_resubmit() {  # OUTDIR CHUNKS
+  "$1/farm/resubmit.sh" >"$out/resubmit.txt" 2>&1 || fail "resubmit.sh exited $? ($(cat "$out/resubmit.txt"))"
+  grep -q "(chunks $2)" "$out/resubmit.txt" || fail "resubmit.sh: $(cat "$out/resubmit.txt")"
+  local render2 assemble2
+  render2=$(job_of render "$out/resubmit.txt")
+  assemble2=$(job_of assemble "$out/resubmit.txt")
+  [ -n "$render2" ] && [ -n "$assemble2" ] || fail "no job ids in: $(cat "$out/resubmit.txt")"
+  wait_gone "$assemble2"
+  scontrol show job "$assemble2" | grep -q "JobState=COMPLETED" \
+    || fail "the new assemble job: $(scontrol show job "$assemble2" | grep JobState) ($(cat "$1"/farm/logs/assemble-"$assemble2".log))"
+  [ -z "$(squeue -h -j "$assemble" 2>/dev/null)" ] || fail "the old assemble job $assemble is still queued"
+  [ -s "$1/animation.gif" ] || fail "no animation.gif"
+}
+
+start=$(date +%s)
+if [ "$case_name" = blender ]; then
+  source "$source_dir/tests/farm_blender_path.sh"
+  write_blender_path "$out/job" "$source_dir"
+  fault=$out/fault
+  : >"$fault"
+  wrapper=$out/bin/blender
+  cat >"$wrapper" <<WRAPPER
+#!/bin/sh
+# Blender, except in array task 1 while $fault exists.
+if [ "\${SLURM_ARRAY_TASK_ID:-}" = 1 ] && [ -e '$fault' ]; then echo "injected fault" >&2; exit 1; fi
+exec '$(command -v blender)' "\$@"
+WRAPPER
+  chmod +x "$wrapper"
+  o=$out/o
+  blend=(--blender "$wrapper" --engine workbench)
+  "$flypath" farm slurm "$out/job/eight.yaml" -o "$o" --chunk-size 4 "${blend[@]}" --submit \
+    >"$out/submit.txt" 2>&1 || fail "farm slurm --submit exited $? ($(cat "$out/submit.txt"))"
+  expect_one_failed_task "$out/submit.txt" 1 1
+  "$flypath" status "$o" >"$out/status1.txt" 2>&1
+  status=$?
+  [ $status -eq 1 ] || fail "status exited $status on an incomplete OUTDIR ($(cat "$out/status1.txt"))"
+  grep -qx "$o: 4 of 8 frames done, 4 missing, 0 stale" "$out/status1.txt" \
+    || fail "status: $(cat "$out/status1.txt")"
+  grep -qx "chunk 1 (frames 4 to 7) incomplete: 4-7" "$out/status1.txt" \
+    || fail "status: $(cat "$out/status1.txt")"
+  grep -q "injected fault" "$o/logs/frame_0004.log" || fail "frame 4's log does not show the fault"
+  rm "$fault"
+  expect_resubmit "$o" 1
+  "$flypath" status "$o" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
+  grep -qx "$o: 8 of 8 frames done, 0 missing, 0 stale" "$out/status2.txt" \
+    || fail "status: $(cat "$out/status2.txt")"
+  "$flypath" render "$out/job/eight.yaml" -o "$o" --no-assemble "${blend[@]}" >"$out/verify.txt" 2>&1 \
+    || fail "verify render exited $? ($(cat "$out/verify.txt"))"
+  [ "$(tail -n 1 "$out/verify.txt")" = "rendered 0, skipped 8, failed 0" ] \
+    || fail "verify render: $(tail -n 1 "$out/verify.txt")"
+  [ "$(ls "$o/frames" | grep -c '^frame_....\.png$')" -eq 8 ] || fail "farm frames: $(ls "$o/frames" | tr '\n' ' ')"
+  echo "PASS: a Blender path on Slurm, submit to verified in $(( $(date +%s) - start )) s"
+  exit 0
+fi
 
 # 40 frames (0-39) of the tiny scene at 32x24.
 cp "$data/tiny.pov" "$data/tiny_parts.inc" "$out/job/"
@@ -61,39 +165,10 @@ exec '$(command -v povray)' "\$@"
 WRAPPER
 chmod +x "$wrapper"
 
-# Waits until JOB has left the queue (every array task ended), up to 90 s.
-wait_gone() {  # JOB
-  for _ in $(seq 1 900); do
-    [ -z "$(squeue -h -j "$1" -t PD,CF,R,CG,S 2>/dev/null)" ] && return 0
-    sleep 0.1
-  done
-  fail "job $1 still queued after 90 s: $(squeue -j "$1")"
-}
-# Waits until JOB is pending with REASON, up to 30 s.
-wait_reason() {  # JOB REASON
-  for _ in $(seq 1 300); do
-    [ "$(squeue -h -j "$1" -o %r 2>/dev/null)" = "$2" ] && return 0
-    sleep 0.1
-  done
-  fail "job $1 is not pending with $2: $(squeue -j "$1" -o '%i %T %r')"
-}
-job_of() { sed -n "s/^$1 job \([0-9][0-9]*\).*/\1/p" "$2"; }
-
-start=$(date +%s)
 o=$out/o
 "$flypath" farm slurm "$out/job/forty.yaml" -o "$o" --chunk-size 10 --max-running 2 \
   --povray "$wrapper" --submit >"$out/submit.txt" 2>&1 || fail "farm slurm --submit exited $? ($(cat "$out/submit.txt"))"
-render=$(job_of render "$out/submit.txt")
-assemble=$(job_of assemble "$out/submit.txt")
-[ -n "$render" ] && [ -n "$assemble" ] || fail "no job ids in: $(cat "$out/submit.txt")"
-wait_gone "$render"
-scontrol -o show job "$render" >"$out/render-job.txt"  # one line per task
-states=$(grep -o 'ArrayTaskId=[0-9]* \|JobState=[A-Z]*' "$out/render-job.txt" | paste -sd ' ')
-# One record per task: chunk 1 (frames 10-19, with frame 17) FAILED, the others COMPLETED.
-grep "ArrayTaskId=1 " "$out/render-job.txt" | grep -q "JobState=FAILED" \
-  || fail "task 1 did not fail: $states"
-[ "$(grep -c 'JobState=COMPLETED' "$out/render-job.txt")" -eq 3 ] || fail "tasks: $states"
-wait_reason "$assemble" DependencyNeverSatisfied
+expect_one_failed_task "$out/submit.txt" 1 3
 
 "$flypath" status "$o" >"$out/status1.txt" 2>&1
 status=$?
@@ -102,22 +177,16 @@ grep -qx "missing: 17" "$out/status1.txt" || fail "status: $(cat "$out/status1.t
 grep -qx "chunk 1 (frames 10 to 19) incomplete: 17" "$out/status1.txt" \
   || fail "status: $(cat "$out/status1.txt")"
 "$flypath" status "$o" --json >"$out/status1.json" 2>&1
-grep -q '"chunk": 1, "first": 10, "last": 19, "missing_frames": \[17\]' "$out/status1.json" \
-  || fail "status --json: $(cat "$out/status1.json")"
+python3 - "$out/status1.json" <<'PY' || fail "status --json: $(cat "$out/status1.json")"
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["incomplete_chunks"] == [{"chunk": 1, "first": 10, "last": 19, "missing_frames": [17], "stale_frames": []}], d
+PY
 grep -q "injected fault" "$o"/farm/logs/render-"${render}"_1.log "$o/logs/frame_0017.log" \
   || fail "task 1's log does not show the fault"
 
 rm "$fault"
-"$o/farm/resubmit.sh" >"$out/resubmit.txt" 2>&1 || fail "resubmit.sh exited $? ($(cat "$out/resubmit.txt"))"
-grep -q "(chunks 1)" "$out/resubmit.txt" || fail "resubmit.sh: $(cat "$out/resubmit.txt")"
-render2=$(job_of render "$out/resubmit.txt")
-assemble2=$(job_of assemble "$out/resubmit.txt")
-[ -n "$render2" ] && [ -n "$assemble2" ] || fail "no job ids in: $(cat "$out/resubmit.txt")"
-wait_gone "$assemble2"
-scontrol show job "$assemble2" | grep -q "JobState=COMPLETED" \
-  || fail "the new assemble job: $(scontrol show job "$assemble2" | grep JobState) ($(cat "$o"/farm/logs/assemble-"$assemble2".log))"
-[ -z "$(squeue -h -j "$assemble" 2>/dev/null)" ] || fail "the old assemble job $assemble is still queued"
-[ -s "$o/animation.gif" ] || fail "no animation.gif"
+expect_resubmit "$o" 1
 
 "$flypath" status "$o" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
 grep -q "40 of 40 frames done, 0 missing, 0 stale" "$out/status2.txt" || fail "status: $(cat "$out/status2.txt")"

@@ -13,7 +13,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "commands/render_command.h"
 #include "core/enum_names.h"
+#include "render/blender_backend.h"
 #include "render/render_options.h"
 #include "rotation/orientation_track.h"
 
@@ -97,6 +99,10 @@ CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds);
 CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program);
 /// `--keep-going`: render every frame even when the first ones fail alike in the scene.
 CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
+/// `--renderer`, `--blender`, `--engine` and `--samples`, as `render` takes them: which
+/// renderer draws the path, and Blender's program and settings.
+void addRendererOptions(CLI::App& cmd, std::optional<Renderer>& renderer,
+                        BlenderRenderOptions& blender);
 /// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 

@@ -31,9 +31,11 @@ void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosit
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
-    cmd->add_flag("--bundle", options->bundle,
-                  "Copy the scene and every file it reaches into OUTDIR (scene/, library/), so "
-                  "that OUTDIR renders on any machine with povray");
+    cmd->add_flag(
+        "--bundle", options->bundle,
+        "Copy the scene and every file it reaches into OUTDIR (scene/, library/), so "
+        "that OUTDIR renders on any machine with povray (POV-Ray scenes only: a .blend is "
+        "refused, exit 2)");
     cmd->add_option("--povray", options->render.povray, "The povray program render.sh runs")
         ->capture_default_str();
 

@@ -9,8 +9,7 @@
 
 namespace flypath::cli {
 
-void addFarmCommand(CLI::App& app, CommandRunner& run,
-                    [[maybe_unused]] const Verbosity& verbosity) {
+void addFarmCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* farm = app.add_subcommand(
         "farm", "Write the job files that render a path on a render farm (Slurm).");
     farm->require_subcommand(1);
@@ -63,9 +62,12 @@ void addFarmCommand(CLI::App& app, CommandRunner& run,
     cmd->add_option("--povray", settings.povray,
                     "The povray program on the nodes: a name on PATH or a path")
         ->capture_default_str();
+    addRendererOptions(*cmd, settings.renderer, settings.blender);
 
-    cmd->callback([&run, options] {
-        run = [options]() -> int {
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options]() -> int {
+            options->quiet = verbosity == Verbosity::Quiet;
+            options->verbose = verbosity == Verbosity::Verbose;
             std::error_code ec;
             options->flypath = std::filesystem::read_symlink("/proc/self/exe", ec);
             if (ec)

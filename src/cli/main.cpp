@@ -36,8 +36,11 @@ int main(int argc, char** argv) {
     flypath::cli::addCompareCommand(app, run, verbosity);
     flypath::cli::addStatusCommand(app, run, verbosity);
     flypath::cli::addFarmCommand(app, run, verbosity);
-    for (CLI::App* command : app.get_subcommands({}))
+    for (CLI::App* command : app.get_subcommands({})) {
         flypath::cli::addVerbosityFlags(*command, verbosity);
+        for (CLI::App* subcommand : command->get_subcommands({}))  // `farm slurm`
+            flypath::cli::addVerbosityFlags(*subcommand, verbosity);
+    }
 
     try {
         app.parse(argc, argv);

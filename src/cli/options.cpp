@@ -184,6 +184,20 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing) {
                         "in the scene (by default the run stops after 3 and reports it once)");
 }
 
+void addRendererOptions(CLI::App& cmd, std::optional<Renderer>& renderer,
+                        BlenderRenderOptions& blender) {
+    addChoiceOption(cmd, "--renderer", renderer, rendererNames(),
+                    "povray or blender, for a path whose scene names both (default: the one it "
+                    "names, POV-Ray when both)");
+    cmd.add_option("--blender", blender.program, "The Blender program, for a .blend scene")
+        ->capture_default_str();
+    addChoiceOption(cmd, "--engine", blender.engine, blenderEngineNames(),
+                    "Blender's render engine");
+    cmd.add_option("--samples", blender.samples, "Render samples for eevee and cycles")
+        ->check(wholeNumberFrom(1))
+        ->capture_default_str();
+}
+
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what) {
     return cmd
         .add_option("--frames", spec, what + ", 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")

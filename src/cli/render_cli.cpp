@@ -63,17 +63,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
         ->capture_default_str();
     addPovrayOption(*cmd, options->render.povray);
 
-    addChoiceOption(*cmd, "--renderer", options->renderer, rendererNames(),
-                    "povray or blender, for a path whose scene names both (default: the one it "
-                    "names, POV-Ray when both)");
-    cmd->add_option("--blender", options->blender.program,
-                    "The Blender program, for a .blend scene")
-        ->capture_default_str();
-    addChoiceOption(*cmd, "--engine", options->blender.engine, blenderEngineNames(),
-                    "Blender's render engine");
-    cmd->add_option("--samples", options->blender.samples, "Render samples for eevee and cycles")
-        ->check(wholeNumberFrom(1))
-        ->capture_default_str();
+    addRendererOptions(*cmd, options->renderer, options->blender);
 
     auto noReport = std::make_shared<bool>(false);
     cmd->add_flag("--no-report", *noReport,

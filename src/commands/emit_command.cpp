@@ -227,8 +227,21 @@ int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& 
     const PreparedFrames prepared =
         prepareFrames(options.pathFile, options.outDir, options.orientation, options.frames,
                       options.size, options.render, err);
-    if (chooseRenderer(prepared.path, options.renderer) == Renderer::Blender)
+    if (chooseRenderer(prepared.path, options.renderer) == Renderer::Blender) {
+        // A .blend names the files it reads (images, linked libraries) by absolute paths or
+        // relative to itself, and only Blender can rewrite them: a copy would still read the
+        // originals, or nothing, on another machine.
+        if (options.bundle) {
+            throw Error(ExitCode::BadInput,
+                        "--bundle copies POV-Ray scenes; a Blender scene (" +
+                            prepared.path.blenderScene.string() +
+                            ") cannot be bundled, since the files it reads are named inside the "
+                            ".blend: emit without --bundle (render.sh reads the .blend where it "
+                            "is), or render with `flypath farm slurm` on nodes that share its "
+                            "folder");
+        }
         return emitForBlender(options, prepared, out);
+    }
     const RenderOptions& render = prepared.render;
     const RenderSetup setup = renderSetup(prepared.path, render);
     const std::vector<FrameJob> jobs = frameJobs(prepared.path, prepared.poses, render);

@@ -21,7 +21,8 @@ struct EmitCommandOptions {
     std::string size;      ///< `--size WxH`; empty: the path's
     RenderOptions render;  ///< quality and threads go into render.sh
     /// `--bundle`: copy the scene and every file it reaches into OUTDIR, so
-    /// that OUTDIR renders anywhere povray is installed.
+    /// that OUTDIR renders anywhere povray is installed. Refused for a path
+    /// rendered with Blender (Error(BadInput), exit 2, nothing written).
     bool bundle = false;
     std::optional<Renderer> renderer;  ///< `--renderer`, as for render
     BlenderRenderOptions blender;      ///< engine and samples go into render.sh

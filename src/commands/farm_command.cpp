@@ -35,8 +35,10 @@ void writeScript(const fs::path& file, const std::string& text) {
         throw Error(ExitCode::IoError, "cannot make '" + file.string() + "' executable");
 }
 
-/// `flypath render`'s arguments for one task, after the chunk options.
-std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir) {
+/// `flypath render`'s arguments for one task, after the chunk options: those that change
+/// pixels, the renderer's among them.
+std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir,
+                            Renderer renderer) {
     const FarmSettings& s = o.settings;
     std::string args = shellQuote(s.pathFile.string()) + " -o " + shellQuote(outDir.string()) +
                        " --chunk-size " + std::to_string(s.chunkSize) +
@@ -50,13 +52,34 @@ std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir)
     args += " --quality " + std::string(renderQualityNames().nameOf(s.quality));
     args += " --threads " + std::to_string(o.threadsPerProcess);
     args += " --timeout " + exactNumber(o.frameTimeoutSeconds, "a Slurm script");
-    args += " --povray " + shellQuote(s.povray);
+    if (s.renderer)
+        args += " --renderer " + std::string(rendererNames().nameOf(*s.renderer));
+    if (renderer == Renderer::Blender) {
+        args += " --blender " + shellQuote(s.blender.program);
+        args += " --engine " + std::string(blenderEngineNames().nameOf(s.blender.engine));
+        args += " --samples " + std::to_string(s.blender.samples);
+    } else {
+        args += " --povray " + shellQuote(s.povray);
+    }
     if (o.lockFreeManifest)
         args += " --lock-free-manifest";
     return args;
 }
 
-std::string renderSbatch(const FarmCommandOptions& o, const fs::path& outDir, int chunks) {
+// -j as flypath render chooses it per core: POV-Ray idles while it polls, Blender keeps
+// its CPU busy (render/blender_backend.h).
+int processesPerCpu(Renderer renderer) {
+    return renderer == Renderer::Blender ? 1 : kDefaultProcessesPerCore;
+}
+
+/// What each array task runs, `$cpus` being the CPUs Slurm gave it.
+std::string taskCommand(const FarmCommandOptions& o, const fs::path& outDir, Renderer renderer) {
+    return shellQuote(o.flypath.string()) + " render " + renderArguments(o, outDir, renderer) +
+           " -j \"$((cpus * " + std::to_string(processesPerCpu(renderer)) + "))\"";
+}
+
+std::string renderSbatch(const FarmCommandOptions& o, const fs::path& outDir, int chunks,
+                         Renderer renderer) {
     std::string text =
         "#!/bin/bash\n"
         "# Written by flypath farm slurm: one array task per chunk of " +
@@ -79,12 +102,13 @@ std::string renderSbatch(const FarmCommandOptions& o, const fs::path& outDir, in
     text +=
         "set -u\n"
         "# -j from the CPUs Slurm gave the task: " +
-        std::to_string(kDefaultProcessesPerCore) +
-        " povray processes per CPU, as flypath render does per core.\n"
+        std::to_string(processesPerCpu(renderer)) + " " +
+        std::string(renderer == Renderer::Blender ? "Blender" : "povray") +
+        (processesPerCpu(renderer) == 1 ? " process" : " processes") +
+        " per CPU, as flypath render does per core.\n"
         "cpus=${SLURM_CPUS_PER_TASK:-1}\n"
         "exec " +
-        shellQuote(o.flypath.string()) + " render " + renderArguments(o, outDir) +
-        " -j \"$((cpus * " + std::to_string(kDefaultProcessesPerCore) + "))\"\n";
+        taskCommand(o, outDir, renderer) + "\n";
     return text;
 }
 
@@ -172,14 +196,21 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
         requireSbatchWord("--time", options.time);
     FarmCommandOptions o = options;
     o.settings.pathFile = fs::absolute(o.settings.pathFile).lexically_normal();
-    if (o.settings.povray.find('/') != std::string::npos)  // a path, not a name on PATH
-        o.settings.povray = fs::absolute(o.settings.povray).lexically_normal().string();
+    for (std::string* program : {&o.settings.povray, &o.settings.blender.program}) {
+        if (program->find('/') != std::string::npos)  // a path, not a name on PATH
+            *program = fs::absolute(*program).lexically_normal().string();
+    }
     RenderOptions render;
     render.quality = o.settings.quality;
+    std::ostream discarded(nullptr);  // no buffer: writes nothing
+    std::ostream& notes = o.quiet ? discarded : err;
     const PreparedFrames prepared =
         prepareFrames(o.settings.pathFile, o.outDir, o.settings.orientation, o.settings.frames,
-                      o.settings.size, render, err);
-    renderSetup(prepared.path, prepared.render);  // a path without a scene is refused here
+                      o.settings.size, render, notes);
+    // A path without the chosen renderer's scene is refused here.
+    const Renderer renderer = chooseRenderer(prepared.path, o.settings.renderer);
+    if (renderer == Renderer::Povray)
+        renderSetup(prepared.path, prepared.render);
     const fs::path outDir = fs::absolute(prepared.outDir).lexically_normal();
     const std::size_t selected =
         prepared.render.frames.empty() ? prepared.poses.size() : prepared.render.frames.size();
@@ -192,17 +223,41 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
         throw Error(ExitCode::IoError,
                     "cannot create '" + (dir / "logs").string() + "': " + ec.message());
     }
+    if (o.verbose) {
+        err << "flypath: farm: " << selected << " frames of " << o.settings.pathFile.string()
+            << " rendered with " << rendererNames().nameOf(renderer) << " over "
+            << (renderer == Renderer::Blender ? prepared.path.blenderScene : prepared.path.scene)
+                   .string()
+            << ", chunks 0-" << chunks - 1 << " of " << o.settings.chunkSize << '\n';
+    }
+    const auto write = [&](const std::string& name, const std::string& text,
+                           const std::string& what) {
+        writeScript(dir / name, text);
+        if (o.verbose)
+            err << "flypath: farm: wrote " << (dir / name).string() << ": " << what << '\n';
+    };
     writeFarmSettings(outDir, o.settings);
-    writeScript(dir / "render.sbatch", renderSbatch(o, outDir, chunks));
-    writeScript(dir / "assemble.sbatch",
-                assembleSbatch(o, outDir, prepared.path.fps, prepared.path.keys.front().time));
-    writeScript(dir / "submit.sh", submitScript(chunks));
-    writeScript(dir / "resubmit.sh", resubmitScript(o, outDir));
-    out << "wrote " << dir.string() << ": " << selected << " frames in " << chunks
-        << (chunks == 1 ? " chunk" : " chunks") << " of " << o.settings.chunkSize
-        << " (render.sbatch, assemble.sbatch, submit.sh, resubmit.sh)\n";
+    if (o.verbose) {
+        err << "flypath: farm: wrote " << farmSettingsFile(outDir).string()
+            << ": the settings flypath status checks the frames against\n";
+    }
+    write("render.sbatch", renderSbatch(o, outDir, chunks, renderer),
+          "the job array, whose tasks run " + taskCommand(o, outDir, renderer));
+    write("assemble.sbatch",
+          assembleSbatch(o, outDir, prepared.path.fps, prepared.path.keys.front().time),
+          "status, then assemble at " + exactNumber(prepared.path.fps, "a message") + " fps");
+    write("submit.sh", submitScript(chunks), "submits the array, then assemble after it");
+    write("resubmit.sh", resubmitScript(o, outDir),
+          "submits the chunks status finds incomplete, then assemble");
+    if (!o.quiet) {
+        out << "wrote " << dir.string() << ": " << selected << " frames in " << chunks
+            << (chunks == 1 ? " chunk" : " chunks") << " of " << o.settings.chunkSize
+            << " (render.sbatch, assemble.sbatch, submit.sh, resubmit.sh)\n";
+    }
     if (!o.submit)
         return 0;
+    if (o.verbose)
+        err << "flypath: farm: running " << (dir / "submit.sh").string() << '\n';
 
     ChildProcess::Spec spec;
     spec.argv = {"/bin/sh", (dir / "submit.sh").string()};

@@ -23,6 +23,8 @@ struct FarmCommandOptions {
     std::optional<int> cpusPerTask;  ///< `--cpus-per-task`; unset: Slurm's default (1)
     bool lockFreeManifest = false;   ///< tasks render with --lock-free-manifest
     bool submit = false;             ///< run submit.sh and print the job ids
+    bool quiet = false;              ///< `--quiet`: print only the job ids (and errors)
+    bool verbose = false;            ///< `--verbose`: say on `err` what each file written does
     std::filesystem::path flypath;   ///< the flypath the jobs run (this one, absolute)
 };
 

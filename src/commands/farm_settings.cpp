@@ -34,6 +34,14 @@ void writeFarmSettings(const fs::path& outDir, const FarmSettings& settings) {
     yaml << YAML::Key << "quality" << YAML::Value
          << std::string(renderQualityNames().nameOf(settings.quality));
     yaml << YAML::Key << "povray" << YAML::Value << YAML::DoubleQuoted << settings.povray;
+    if (settings.renderer) {
+        yaml << YAML::Key << "renderer" << YAML::Value
+             << std::string(rendererNames().nameOf(*settings.renderer));
+    }
+    yaml << YAML::Key << "blender" << YAML::Value << YAML::DoubleQuoted << settings.blender.program;
+    yaml << YAML::Key << "engine" << YAML::Value
+         << std::string(blenderEngineNames().nameOf(settings.blender.engine));
+    yaml << YAML::Key << "samples" << YAML::Value << settings.blender.samples;
     yaml << YAML::Key << "chunk_size" << YAML::Value << settings.chunkSize;
     yaml << YAML::EndMap;
     writeFileAtomically(farmSettingsFile(outDir), std::string(yaml.c_str()) + "\n");
@@ -68,6 +76,23 @@ std::optional<FarmSettings> readFarmSettings(const fs::path& outDir) {
             settings.quality = *quality;
         }
         settings.povray = root["povray"] ? root["povray"].as<std::string>() : "povray";
+        if (root["renderer"]) {
+            settings.renderer = rendererNames().parse(root["renderer"].as<std::string>());
+            if (!settings.renderer)
+                throw Error(ExitCode::IoError, what + ": unknown renderer");
+        }
+        if (root["blender"])
+            settings.blender.program = root["blender"].as<std::string>();
+        if (root["engine"]) {
+            const auto engine = blenderEngineNames().parse(root["engine"].as<std::string>());
+            if (!engine)
+                throw Error(ExitCode::IoError, what + ": unknown engine");
+            settings.blender.engine = *engine;
+        }
+        if (root["samples"])
+            settings.blender.samples = root["samples"].as<int>();
+        if (settings.blender.samples < 1)
+            throw Error(ExitCode::IoError, what + ": samples must be 1 or more");
         settings.chunkSize = root["chunk_size"] ? root["chunk_size"].as<int>() : 1;
         if (settings.chunkSize < 1)
             throw Error(ExitCode::IoError, what + ": chunk_size must be 1 or more");

@@ -8,6 +8,8 @@
 #include <optional>
 #include <string>
 
+#include "commands/render_command.h"
+#include "render/blender_backend.h"
 #include "render/povray.h"
 #include "rotation/orientation_track.h"
 
@@ -20,6 +22,9 @@ struct FarmSettings {
     std::string size;    ///< `--size WxH`; empty: the path's
     RenderQuality quality = RenderQuality::Preview;
     std::string povray = "povray";
+    /// `--renderer`; unset: the one the path names (chooseRenderer), as the tasks choose.
+    std::optional<Renderer> renderer;
+    BlenderRenderOptions blender;  ///< `--blender`, `--engine`, `--samples` (Blender paths)
     int chunkSize = 1;
 };
 

@@ -129,18 +129,23 @@ Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& r
     return path.scene.empty() && !path.blenderScene.empty() ? Renderer::Blender : Renderer::Povray;
 }
 
+RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
+                           const BlenderRenderOptions& blender) {
+    const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
+                            render.height.value_or(path.height)};
+    const auto backend =
+        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
+    return RenderRunner(setup, render, backend);
+}
+
 RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
                                    const fs::path& outDir, RenderOptions render,
                                    const BlenderRenderOptions& blender, std::ostream& out,
                                    std::ostream& err) {
     if (render.jobs == 0)
         render.jobs = usableCpuCount();
-    const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
-                            render.height.value_or(path.height)};
-    const auto backend =
-        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
-    const RenderRunner runner(setup, render, backend);
-    return runner.run(blenderFrameJobs(poses, render), outDir, out, err);
+    return blenderRunner(path, render, blender)
+        .run(blenderFrameJobs(poses, render), outDir, out, err);
 }
 
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,

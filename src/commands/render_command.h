@@ -83,6 +83,12 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
 /// the selection and the frame naming.
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options);
 
+/// The runner that renders `path` with Blender over its .blend (render/blender_backend.h),
+/// at `render`'s size: what renderPathWithBlender renders with and what `flypath status`
+/// hashes a Blender path's frames with. Finds Blender (Error(ToolMissing), exit 4).
+RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
+                           const BlenderRenderOptions& blender);
+
 /// Renders `poses` of `path` with Blender over its .blend (render/blender_backend.h) into
 /// `outDir`: the runner's promises as for POV-Ray (renderPath's counterpart). -j 0 means one
 /// Blender process per core.

@@ -1,9 +1,10 @@
 #include "commands/status_command.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <ostream>
 #include <system_error>
+
+#include <nlohmann/json.hpp>
 
 #include "commands/farm_settings.h"
 #include "commands/render_command.h"
@@ -37,70 +38,126 @@ std::string describe(const std::vector<int>& frames) {
     return describeFrameRanges(rangesOf(frames), 20);
 }
 
-std::string jsonList(const std::vector<int>& values) {
-    std::string json = "[";
-    for (std::size_t i = 0; i < values.size(); ++i)
-        json += (i ? ", " : "") + std::to_string(values[i]);
-    return json + "]";
-}
+using Json = nlohmann::ordered_json;
 
-/// `text` as a JSON string (quotes, backslashes and control characters escaped).
-std::string jsonString(const std::string& text) {
-    std::string json = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            json += '\\';
-            json += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-            json += escaped;
-        } else {
-            json += c;
-        }
-    }
-    return json + "\"";
+/// One JSON value on one line; bytes of a file name that are not UTF-8 become U+FFFD.
+std::string dumpJson(const Json& value) {
+    return value.dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
 bool contains(const std::vector<int>& sorted, int frame) {
     return std::binary_search(sorted.begin(), sorted.end(), frame);
 }
 
+/// What an OUTDIR is checked against, and where that was read (for --verbose).
+struct CheckedSettings {
+    FarmSettings settings;
+    int startNumber = 0;
+    bool farm = false;
+    std::string source;
+};
+
+/// The settings `flypath render` recorded in the manifest.
+FarmSettings settingsOfRecord(const RenderRecord& record, const fs::path& manifest) {
+    const std::string what = "the render record in '" + manifest.string() + "'";
+    FarmSettings settings;
+    settings.pathFile = record.pathFile;
+    settings.orientation = orientationModeNames().parse(record.orientation);
+    if (!settings.orientation)
+        throw Error(ExitCode::IoError, what + " names an unknown orientation mode");
+    const std::optional<RenderQuality> quality = renderQualityNames().parse(record.quality);
+    if (!quality)
+        throw Error(ExitCode::IoError, what + " names an unknown quality");
+    settings.quality = *quality;
+    if (record.width > 0 && record.height > 0)
+        settings.size = std::to_string(record.width) + "x" + std::to_string(record.height);
+    settings.frames = record.selection;
+    return settings;
+}
+
+CheckedSettings checkedSettings(const StatusCommandOptions& options,
+                                const RenderManifest& manifest) {
+    CheckedSettings checked;
+    if (std::optional<FarmSettings> farm = readFarmSettings(options.outDir)) {
+        checked.settings = std::move(*farm);
+        checked.farm = true;
+        checked.source = farmSettingsFile(options.outDir).string();
+        return checked;
+    }
+    const fs::path manifestPath = manifestFile(options.outDir);
+    if (manifest.record()) {
+        checked.settings = settingsOfRecord(*manifest.record(), manifestPath);
+        checked.startNumber = manifest.record()->startNumber;
+        checked.source = "the render record in " + manifestPath.string();
+        std::error_code ec;
+        if (options.pathFile.empty() && !fs::exists(checked.settings.pathFile, ec)) {
+            throw Error(ExitCode::BadInput,
+                        "'" + checked.settings.pathFile.string() + "', the path file " +
+                            manifestPath.string() +
+                            " records, is not there (moved, or on another mount): give it with "
+                            "--path");
+        }
+    } else if (options.pathFile.empty()) {
+        throw Error(ExitCode::BadInput,
+                    "'" + options.outDir.string() +
+                        "' holds no record of what it renders (no farm/render.yaml, no render "
+                        "record in manifest.json: lock-free runs write none): give the path "
+                        "file it renders with --path");
+    } else {
+        checked.source = "--path";
+    }
+    if (!options.pathFile.empty())
+        checked.settings.pathFile = options.pathFile;
+    checked.settings.povray = options.povray;
+    checked.settings.renderer = options.renderer;
+    checked.settings.blender = options.blender;
+    return checked;
+}
+
 }  // namespace
 
 OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err) {
-    std::optional<FarmSettings> farm = readFarmSettings(options.outDir);
-    OutputStatus status;
-    if (!farm) {
-        if (options.pathFile.empty()) {
-            throw Error(ExitCode::BadInput,
-                        "'" + options.outDir.string() +
-                            "' was not made by `flypath farm` (no farm/render.yaml): give the "
-                            "path file it renders with --path");
-        }
-        farm = FarmSettings{};
-        farm->pathFile = options.pathFile;
-    } else {
-        status.chunkSize = farm->chunkSize;
-    }
-    RenderOptions render;
-    render.quality = farm->quality;
-    render.povray = farm->povray;
-    render.frameCheck = pngIsWhole;  // a frame is done when its PNG is whole
-    const PreparedFrames prepared = prepareFrames(farm->pathFile, options.outDir, farm->orientation,
-                                                  farm->frames, farm->size, render, err);
-    const RenderRunner runner(renderSetup(prepared.path, prepared.render), prepared.render);
-    const std::vector<FrameJob> jobs = frameJobs(prepared.path, prepared.poses, prepared.render);
-
+    std::ostream discarded(nullptr);  // no buffer: writes nothing
+    std::ostream& notes = options.quiet ? discarded : err;
     RenderManifest manifest;
     try {
         manifest = loadOutputManifest(options.outDir);
     } catch (const UnknownManifestVersion&) {
         throw;
     } catch (const Error& e) {
-        err << "flypath: warning: " << e.what() << "; counting every frame as not done\n";
+        notes << "flypath: warning: " << e.what() << "; counting every frame as not done\n";
     }
-    const OutputLayout layout(options.outDir);
+    const CheckedSettings checked = checkedSettings(options, manifest);
+    const FarmSettings& settings = checked.settings;
+    OutputStatus status;
+    if (checked.farm)
+        status.chunkSize = settings.chunkSize;
+
+    RenderOptions render;
+    render.quality = settings.quality;
+    render.povray = settings.povray;
+    render.naming = FrameNaming{4, checked.startNumber};
+    render.frameCheck = pngIsWhole;  // a frame is done when its PNG is whole
+    const PreparedFrames prepared =
+        prepareFrames(settings.pathFile, options.outDir, settings.orientation, settings.frames,
+                      settings.size, render, notes);
+    // The runner and jobs the render used: the same hashes.
+    const Renderer renderer = chooseRenderer(prepared.path, settings.renderer);
+    const RenderRunner runner =
+        renderer == Renderer::Blender
+            ? blenderRunner(prepared.path, prepared.render, settings.blender)
+            : RenderRunner(renderSetup(prepared.path, prepared.render), prepared.render);
+    const std::vector<FrameJob> jobs =
+        renderer == Renderer::Blender ? blenderFrameJobs(prepared.poses, prepared.render)
+                                      : frameJobs(prepared.path, prepared.poses, prepared.render);
+    if (options.verbose) {
+        err << "flypath: status: " << jobs.size() << " frames of " << settings.pathFile.string()
+            << " (from " << checked.source << "), rendered with "
+            << rendererNames().nameOf(renderer) << " over " << runner.setup().sceneFile.string()
+            << " at " << runner.setup().width << "x" << runner.setup().height << '\n';
+    }
+
+    const OutputLayout layout(options.outDir, prepared.render.naming.value_or(FrameNaming{}));
     const RenderSetup& setup = runner.setup();
     for (const FrameJob& job : jobs) {
         status.selection.push_back(job.frame);
@@ -129,6 +186,62 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     return status;
 }
 
+namespace {
+
+/// The status as JSON: outdir, complete, selected, done, missing_frames,
+/// stale_frames and, for a farm OUTDIR, chunk_size, chunks and
+/// incomplete_chunks ({chunk, first, last, missing_frames, stale_frames}).
+Json statusJson(const fs::path& outDir, const OutputStatus& status) {
+    Json json = {{"outdir", outDir.string()},           {"complete", status.complete()},
+                 {"selected", status.selection.size()}, {"done", status.done.size()},
+                 {"missing_frames", status.missing},    {"stale_frames", status.stale}};
+    if (status.chunkSize > 0) {
+        json["chunk_size"] = status.chunkSize;
+        json["chunks"] = chunkCount(status.selection.size(), status.chunkSize);
+        Json chunks = Json::array();
+        for (const int k : status.incompleteChunks) {
+            const std::vector<int> chunk = frameChunk(status.selection, status.chunkSize, k);
+            std::vector<int> missing;
+            std::vector<int> stale;
+            for (const int frame : chunk) {
+                if (contains(status.missing, frame))
+                    missing.push_back(frame);
+                if (contains(status.stale, frame))
+                    stale.push_back(frame);
+            }
+            chunks.push_back({{"chunk", k},
+                              {"first", chunk.front()},
+                              {"last", chunk.back()},
+                              {"missing_frames", missing},
+                              {"stale_frames", stale}});
+        }
+        json["incomplete_chunks"] = std::move(chunks);
+    }
+    return json;
+}
+
+/// One field per line, and one incomplete chunk per line.
+void printStatusJson(const Json& json, std::ostream& out) {
+    const char* separator = "{\n  ";
+    for (const auto& [key, value] : json.items()) {
+        out << separator << dumpJson(key) << ": ";
+        separator = ",\n  ";
+        if (key != "incomplete_chunks" || value.empty()) {
+            out << dumpJson(value);
+            continue;
+        }
+        const char* item = "[\n    ";
+        for (const Json& chunk : value) {
+            out << item << dumpJson(chunk);
+            item = ",\n    ";
+        }
+        out << "\n  ]";
+    }
+    out << "\n}\n";
+}
+
+}  // namespace
+
 int runStatus(const StatusCommandOptions& options, std::ostream& out, std::ostream& err) {
     const OutputStatus status = outputStatus(options, err);
     const int code = status.complete() ? 0 : 1;
@@ -140,35 +253,7 @@ int runStatus(const StatusCommandOptions& options, std::ostream& out, std::ostre
         return code;
     }
     if (options.json) {
-        out << "{\n  \"outdir\": " << jsonString(options.outDir.string())
-            << ",\n  \"complete\": " << (status.complete() ? "true" : "false")
-            << ",\n  \"selected\": " << status.selection.size()
-            << ",\n  \"done\": " << status.done.size()
-            << ",\n  \"missing_frames\": " << jsonList(status.missing)
-            << ",\n  \"stale_frames\": " << jsonList(status.stale);
-        if (status.chunkSize > 0) {
-            out << ",\n  \"chunk_size\": " << status.chunkSize
-                << ",\n  \"chunks\": " << chunkCount(status.selection.size(), status.chunkSize)
-                << ",\n  \"incomplete_chunks\": [";
-            for (std::size_t i = 0; i < status.incompleteChunks.size(); ++i) {
-                const int k = status.incompleteChunks[i];
-                const std::vector<int> chunk = frameChunk(status.selection, status.chunkSize, k);
-                std::vector<int> missing;
-                std::vector<int> stale;
-                for (const int frame : chunk) {
-                    if (contains(status.missing, frame))
-                        missing.push_back(frame);
-                    if (contains(status.stale, frame))
-                        stale.push_back(frame);
-                }
-                out << (i ? ",\n" : "\n") << "    {\"chunk\": " << k
-                    << ", \"first\": " << chunk.front() << ", \"last\": " << chunk.back()
-                    << ", \"missing_frames\": " << jsonList(missing)
-                    << ", \"stale_frames\": " << jsonList(stale) << "}";
-            }
-            out << (status.incompleteChunks.empty() ? "]" : "\n  ]");
-        }
-        out << "\n}\n";
+        printStatusJson(statusJson(options.outDir, status), out);
         return code;
     }
     out << options.outDir.string() << ": " << status.done.size() << " of "

@@ -5,19 +5,36 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
+#include <string>
 #include <vector>
+
+#include "commands/render_command.h"
+#include "render/blender_backend.h"
 
 namespace flypath {
 
 struct StatusCommandOptions {
     std::filesystem::path outDir;
-    /// The path file, for an OUTDIR `flypath farm` did not make (whole path,
-    /// the path's size, preview quality); a farm OUTDIR's own settings win.
+    /// The path file. An OUTDIR `flypath farm` made is checked against its own
+    /// settings (farm/render.yaml), which win; one `flypath render` made,
+    /// against the manifest's record (path, orientation, size, quality,
+    /// selection, naming), its path file replaced by this one when given. An
+    /// OUTDIR with neither (lock-free runs only, an older flypath's) needs it:
+    /// the whole path at its own size, preview quality.
     std::filesystem::path pathFile;
+    /// The render options no record holds, for an OUTDIR `flypath farm` did
+    /// not make: the programs (their identity is in every hash), the renderer
+    /// and Blender's engine and samples.
+    std::string povray = "povray";
+    std::optional<Renderer> renderer;
+    BlenderRenderOptions blender;
     bool json = false;
     /// Print only the incomplete chunks' indices, comma-separated (for
     /// `sbatch --array`), an empty line when none.
     bool incompleteChunks = false;
+    bool quiet = false;    ///< `--quiet`: no warnings or notes, only the status
+    bool verbose = false;  ///< `--verbose`: say on `err` what is checked against what
 };
 
 /// The state of one OUTDIR against what its path would render now.
@@ -31,9 +48,9 @@ struct OutputStatus {
     bool complete() const { return missing.empty() && stale.empty(); }
 };
 
-/// Computes the status. Throws Error: BadInput when OUTDIR was not made by
-/// `flypath farm` and no path file is given, or the path is invalid;
-/// ToolMissing without povray (its identity is part of every hash).
+/// Computes the status. Throws Error: BadInput when OUTDIR has neither farm
+/// settings nor a record and no path file is given, or the path is invalid;
+/// ToolMissing without the renderer (its identity is part of every hash).
 OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err);
 
 /// Prints the status (text, JSON or the chunk list); returns 0 when every
