@@ -6,6 +6,7 @@
 
 #include "commands/compare_command.h"
 #include "commands/compare_render.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
@@ -37,12 +38,14 @@ struct FakeRenderer {
     std::vector<std::vector<std::filesystem::path>> reuseSeen;
     std::vector<std::vector<Pose>> posesSeen;
     std::vector<std::vector<int>> framesSeen;
+    std::vector<FrameNaming> namingSeen;
 
     ModeRenderOutcome operator()(const ModeRenderRequest& request, std::ostream&, std::ostream&) {
         ++calls;
         reuseSeen.push_back(request.reuseFrom);
         posesSeen.push_back(*request.poses);
         framesSeen.push_back(request.frames);
+        namingSeen.push_back(request.naming);
         ModeRenderOutcome outcome;
         std::filesystem::create_directories(request.outDir / "frames");
         for (const Pose& pose : *request.poses) {
@@ -61,12 +64,32 @@ struct FakeRenderer {
                                      static_cast<float>(0.5 + 0.5 * f.y),
                                      static_cast<float>(0.5 + 0.5 * f.z)};
             OIIO::ImageBufAlgo::fill(frame, colour);
-            writeImageAtomically(frame, request.outDir / "frames" / frameFileName(pose.frame));
+            // Named as the request says, as the runner names them.
+            writeImageAtomically(frame,
+                                 OutputLayout(request.outDir, request.naming).image(pose.frame));
             ++outcome.rendered;
         }
         return outcome;
     }
 };
+
+/// compare_tiny.yaml with `edits` (each a text and its replacement) as
+/// DIR/variant.yaml, its scene named by an absolute path.
+std::filesystem::path tinyVariant(const std::filesystem::path& dir,
+                                  const std::vector<std::pair<std::string, std::string>>& edits) {
+    const std::filesystem::path data(FLYPATH_TEST_DATA_DIR);
+    std::string text = readWholeFile(data / "compare_tiny.yaml");
+    std::vector<std::pair<std::string, std::string>> all = edits;
+    all.emplace_back("scene: compare_tiny.pov", "scene: " + (data / "compare_tiny.pov").string());
+    for (const auto& [from, to] : all) {
+        const std::size_t at = text.find(from);
+        REQUIRE(at != std::string::npos);
+        text.replace(at, from.size(), to);
+    }
+    const std::filesystem::path file = dir / "variant.yaml";
+    std::ofstream(file) << text;
+    return file;
+}
 
 const char* const kReportFiles[] = {ReportFiles::motionCsv,        ReportFiles::summaryCsv,
                                     ReportFiles::summaryText,      ReportFiles::speedPlot,
@@ -257,7 +280,12 @@ TEST_CASE("compare --frames renders and composes only the selected frames", "[co
     REQUIRE(sideBySide.size() == 3);
     CHECK(sideBySide[0].number == 2);
     CHECK(sideBySide[2].number == 6);
-    CHECK(inspectGif(options.outDir / CompareFiles::gif).frameCount == 3);
+    const GifInfo gif = inspectGif(options.outDir / CompareFiles::gif);
+    CHECK(gif.frameCount == 3);
+    // Every 2nd frame of a 4 fps path plays at 2 fps (50/100 s a frame), as
+    // assemble plays a stride render.
+    CHECK(gif.delayCentiseconds == 50);
+    CHECK(gif.totalDelayCentiseconds == 150);
     // The motion report still covers all 9 frames (one row per frame and mode).
     std::ifstream motion(options.outDir / "report" / ReportFiles::motionCsv);
     int rows = -1;
@@ -272,6 +300,58 @@ TEST_CASE("compare --frames renders and composes only the selected frames", "[co
     CHECK_THROWS_WITH(runCompare(options, std::ref(none), out, err),
                       Catch::Contains("out of range"));
     CHECK(none.calls == 0);
+}
+
+TEST_CASE("compare's GIF and MP4 of a stride selection are assemble's, at fps / stride",
+          "[compare]") {
+    FLYPATH_SKIP_WITHOUT_FFMPEG();
+    FLYPATH_SKIP_UNLESS(findExecutable("ffprobe", std::getenv("PATH")).has_value(), "ffprobe",
+                        "apt-get install ffmpeg");
+    const auto dir = test::freshOutputDir("compare_stride_mp4");
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
+    options.pathFile = tinyVariant(dir, {{"fps: 4", "fps: 6"}});  // 13 frames
+    options.frames = "0-12x2";                                    // 7 frames at 6 / 2 = 3 fps
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+    const std::filesystem::path mp4 = options.outDir / CompareFiles::mp4;
+    REQUIRE(std::filesystem::exists(mp4));
+    CHECK(test::captureOutput("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                              "stream=r_frame_rate,nb_read_frames -of csv=p=0 '" +
+                              mp4.string() + "'") == "3/1,7");
+    // ffmpeg's GIF, as assemble writes it: frame i from round(100 i / 3)
+    // hundredths, so delays of 33 and 34 that add up to 7 frames at 3 fps
+    // (OpenImageIO's writer gives every frame 33).
+    const GifInfo gif = inspectGif(options.outDir / CompareFiles::gif);
+    CHECK(gif.frameCount == 7);
+    CHECK(gif.minDelayCentiseconds == 33);
+    CHECK(gif.maxDelayCentiseconds == 34);
+    CHECK(gif.totalDelayCentiseconds == 233);
+}
+
+TEST_CASE("compare names every frame file as render names the path's frames", "[compare]") {
+    // 10001 frames (0-10000): five digits in each mode's frames/, side_by_side/
+    // and heatmaps/, so that they sort in frame order; two frames are composed.
+    const auto dir = test::freshOutputDir("compare_naming");
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
+    options.pathFile = tinyVariant(dir, {{"fps: 4", "fps: 1000"}, {"time: 2", "time: 10"}});
+    options.frames = "0,10000";
+    options.noMp4 = true;
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+    REQUIRE(fake.namingSeen.size() == 2);
+    CHECK(fake.namingSeen[0] == FrameNaming{5, 0});
+    CHECK(fake.namingSeen[1] == FrameNaming{5, 0});
+    for (const char* file : {"side_by_side/frame_00000.png", "side_by_side/frame_10000.png",
+                             "heatmaps/euler/frame_10000.png", "euler/frames/frame_10000.png"}) {
+        INFO(file);
+        CHECK(std::filesystem::exists(options.outDir / file));
+    }
+    CHECK_FALSE(std::filesystem::exists(options.outDir / "side_by_side" / "frame_0000.png"));
+    // The report page shows the frames by those names.
+    CHECK_THAT(readWholeFile(options.outDir / "report" / "report-data.js"),
+               Catch::Contains("frame_10000.png"));
 }
 
 TEST_CASE("compare gives a camera that an earlier mode shares that mode's pose exactly",

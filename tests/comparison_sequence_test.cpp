@@ -7,6 +7,7 @@
 #include "image/comparison_sequence.h"
 #include "image/gif_writer.h"
 #include "image/side_by_side.h"
+#include "image/video_writer.h"
 #include "image_test_support.h"
 
 using namespace flypath;
@@ -33,10 +34,10 @@ TEST_CASE("the comparison sequence has a panel per mode and a heat map per furth
     std::ostringstream warnings;
     const std::vector<int> frames{0, 1, 2, 3, 4, 5};
     const std::vector<double> times{0.0, 0.2, 0.4, 0.6, 0.8, 1.0};
-    const ComparisonResult result =
-        writeComparisonSequence({{"squad", dir / "a" / "frames", {0, 0, 0, 0, 0, 0}},
-                                 {"euler", dir / "b" / "frames", {0, 1, 2, 3, 4, 5}}},
-                                frames, times, dir / "side_by_side", outputs, warnings);
+    const ComparisonResult result = writeComparisonSequence(
+        {{"squad", dir / "a" / "frames", {0, 0, 0, 0, 0, 0}},
+         {"euler", dir / "b" / "frames", {0, 1, 2, 3, 4, 5}}},
+        frames, times, dir / "side_by_side", FrameNaming{}, outputs, warnings);
 
     const auto sideBySide = scanFrames(dir / "side_by_side");
     REQUIRE(sideBySide.size() == 6);
@@ -66,6 +67,8 @@ TEST_CASE("the comparison sequence has a panel per mode and a heat map per furth
     CHECK(heatSum(readRgbImage(sideBySide[2].file)) > 0.5f * 40 * 30);
 
     REQUIRE(result.sequence.gif);
+    // assemble's GIF: ffmpeg's from the side-by-side files when it is installed.
+    CHECK(result.sequence.gif->writtenByFfmpeg == findFfmpeg().has_value());
     CHECK(inspectGif(dir / "compare.gif").frameCount == 6);
     CHECK(inspectGif(dir / "compare.gif").delayCentiseconds == 20);
     CHECK(std::filesystem::exists(dir / "compare_sheet.png"));
@@ -90,7 +93,7 @@ TEST_CASE("a missing frame of one mode is an error naming it", "[compare]") {
     std::ostringstream warnings;
     CHECK_THROWS_WITH(
         writeComparisonSequence({{"squad", dir / "a", {}}, {"euler", dir / "b", {}}}, {0, 1, 2},
-                                {0.0, 0.1, 0.2}, dir / "sbs", outputs, warnings),
+                                {0.0, 0.1, 0.2}, dir / "sbs", FrameNaming{}, outputs, warnings),
         Catch::Contains("frame 2 of euler is missing"));
     CHECK_FALSE(std::filesystem::exists(dir / "compare.gif"));
 }
@@ -107,7 +110,7 @@ TEST_CASE("compare_sheet.png keeps 160 px per panel, so its captions read as in 
     std::ostringstream warnings;
     writeComparisonSequence(
         {{"squad", dir / "a", {0, 0}}, {"euler", dir / "b", {0, 10}}, {"slerp", dir / "c", {0, 0}}},
-        {0, 1}, {0.0, 0.25}, dir / "sbs", outputs, warnings);
+        {0, 1}, {0.0, 0.25}, dir / "sbs", FrameNaming{}, outputs, warnings);
     const OIIO::ImageBuf sheet = readRgbImage(dir / "compare_sheet.png");
     const int composedWidth = 5 * kSheetPanelWidth + 4 * kPanelGap;
     // Each thumbnail is a whole frame composed at 160 px per panel (not scaled down).
@@ -115,4 +118,33 @@ TEST_CASE("compare_sheet.png keeps 160 px per panel, so its captions read as in 
     CHECK(sheet.spec().width < 3 * composedWidth);
     const OIIO::ImageBuf frame = readRgbImage(dir / "sbs" / "frame_0000.png");
     CHECK(frame.spec().width == 5 * 320 + 4 * kPanelGap);
+}
+
+TEST_CASE("side-by-side frames and heat maps are named as render names a path's frames",
+          "[compare]") {
+    // A path of 10001 frames (0-10000): five digits for every name, so that
+    // they sort in frame order; the modes' frames are read by the same names.
+    const auto dir = test::freshOutputDir("comparison_naming");
+    const FrameNaming naming = FrameNaming::forFrames(10001);
+    REQUIRE(naming.digits == 5);
+    for (const char* mode : {"a", "b"}) {
+        std::filesystem::create_directories(dir / mode);
+        for (int frame : {0, 10000}) {
+            test::syntheticFrame(frame == 0 ? 0 : 1, 16, 12)
+                .write((dir / mode / (naming.stem(frame) + ".png")).string());
+        }
+    }
+    SequenceOutputs outputs;
+    outputs.fps = 4;
+    outputs.gif = dir / "compare.gif";
+    std::ostringstream warnings;
+    writeComparisonSequence({{"squad", dir / "a", {}}, {"euler", dir / "b", {}}}, {0, 10000},
+                            {0.0, 10.0}, dir / "sbs", naming, outputs, warnings, dir / "heat");
+    for (const char* file : {"sbs/frame_00000.png", "sbs/frame_10000.png",
+                             "heat/euler/frame_00000.png", "heat/euler/frame_10000.png"}) {
+        INFO(file);
+        CHECK(std::filesystem::exists(dir / file));
+    }
+    CHECK_FALSE(std::filesystem::exists(dir / "sbs" / "frame_0000.png"));
+    CHECK(inspectGif(dir / "compare.gif").frameCount == 2);
 }

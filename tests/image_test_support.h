@@ -1,6 +1,7 @@
 #pragma once
 // Synthetic frames for the image tests, written into the build tree.
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -39,6 +40,21 @@ inline void writeSyntheticFrames(const std::filesystem::path& dir, int count, in
         std::snprintf(name, sizeof name, "frame_%04d.png", i);
         syntheticFrame(i, width, height).write((dir / name).string());
     }
+}
+
+/// Runs a shell command and returns its standard output, trailing newlines
+/// and spaces cut (for ffprobe's answers).
+inline std::string captureOutput(const std::string& command) {
+    std::string text;
+    if (std::FILE* p = ::popen(command.c_str(), "r")) {
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, p))
+            text += buffer;
+        ::pclose(p);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+        text.pop_back();
+    return text;
 }
 
 /// Sets an environment variable for the life of the object.

@@ -14,19 +14,7 @@ using namespace flypath;
 
 namespace {
 
-/// Runs a shell command and returns its standard output.
-std::string capture(const std::string& command) {
-    std::string text;
-    if (std::FILE* p = ::popen(command.c_str(), "r")) {
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, p))
-            text += buffer;
-        ::pclose(p);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-        text.pop_back();
-    return text;
-}
+using test::captureOutput;
 
 void writeScript(const std::filesystem::path& file, const std::string& body) {
     std::ofstream(file) << "#!/bin/sh\n" << body << "\n";
@@ -75,7 +63,7 @@ TEST_CASE("an MP4 of odd-sized frames is padded to even and has every frame", "[
     REQUIRE(std::filesystem::exists(file));
     CHECK(std::filesystem::file_size(file) > 0);
     if (findExecutable("ffprobe", std::getenv("PATH"))) {
-        const std::string probe = capture(
+        const std::string probe = captureOutput(
             "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
             "stream=codec_name,width,height,pix_fmt,nb_read_frames,r_frame_rate "
             "-of csv=p=0 '" +
@@ -120,10 +108,10 @@ TEST_CASE("the MP4 has BT.709 tags, its index first, and --crf's quality", "[ima
             writer.append(test::syntheticFrame(i, 64, 48));
         writer.finish();
         sizes[k] = std::filesystem::file_size(file);
-        CHECK(
-            capture("ffprobe -v error -select_streams v:0 -show_entries "
-                    "stream=color_space,color_transfer,color_primaries,color_range -of csv=p=0 '" +
-                    file.string() + "'") == "tv,bt709,bt709,bt709");
+        CHECK(captureOutput(
+                  "ffprobe -v error -select_streams v:0 -show_entries "
+                  "stream=color_space,color_transfer,color_primaries,color_range -of csv=p=0 '" +
+                  file.string() + "'") == "tv,bt709,bt709,bt709");
         // +faststart: the index (moov) before the data (mdat).
         CHECK(mp4IsComplete(file));
         std::ifstream in(file, std::ios::binary);

@@ -12,6 +12,7 @@
 #include "path/sampling.h"
 #include "path/suggest.h"
 #include "render/frame_spec.h"
+#include "render/output_folder.h"
 #include "render/output_layout.h"
 #include "report/motion_report.h"
 #include "report/path_map.h"
@@ -81,6 +82,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         return static_cast<int>(ExitCode::Ok);
     }
 
+    const FrameNaming naming = compareFrameNaming(static_cast<int>(report.frames.size()));
     std::vector<ComparedMode> compared;
     std::vector<fs::path> earlier;
     std::vector<std::vector<Pose>> earlierPoses;
@@ -99,6 +101,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         request.reuseFrom = earlier;
         if (!options.frames.empty())
             request.frames = selected;
+        request.naming = naming;
         info << "== " << name << " -> " << request.outDir.string() << '\n';
         const ModeRenderOutcome outcome = render(request, info, err);
         info << name << ": rendered " << outcome.rendered << ", reused from an earlier mode "
@@ -117,7 +120,8 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         const std::vector<double>& all = report.modes[compared.size()].deviation;
         for (int frame : selected)
             deviation.push_back(all[static_cast<std::size_t>(frame)]);
-        compared.push_back({name, OutputLayout(request.outDir).framesDir(), std::move(deviation)});
+        compared.push_back(
+            {name, OutputLayout(request.outDir, naming).framesDir(), std::move(deviation)});
         earlier.push_back(request.outDir);
         earlierPoses.push_back(std::move(poses));
     }
@@ -126,7 +130,9 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     for (int frame : selected)
         selectedTimes.push_back(report.times[static_cast<std::size_t>(frame)]);
     SequenceOutputs outputs;
-    outputs.fps = path.fps;
+    // A stride selection (0-96x4) plays at fps / 4, as assemble plays a render's.
+    outputs.fps = path.fps / selectionStep(selected);
+    outputs.labelFps = path.fps;
     outputs.startTime = report.times.front();
     outputs.gif = outDir / CompareFiles::gif;
     outputs.sheet = outDir / CompareFiles::sheet;
@@ -134,8 +140,8 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         outputs.mp4 = outDir / CompareFiles::mp4;
     outputs.sheetOptions = options.sheetOptions;
     const ComparisonResult result = writeComparisonSequence(
-        compared, selected, selectedTimes, outDir / CompareFiles::sideBySideDir, outputs, err,
-        outDir / CompareFiles::heatmapsDir);
+        compared, selected, selectedTimes, outDir / CompareFiles::sideBySideDir, naming, outputs,
+        err, outDir / CompareFiles::heatmapsDir);
     writeDifferenceCsv(result, compared.front().name, reportDir / CompareFiles::imageDifferenceCsv);
 
     info << "wrote " << selected.size() << " side-by-side frames to "

@@ -6,14 +6,16 @@
 ///   report/motion.csv              per frame and mode: speed, acceleration, deviation
 ///   report/summary.csv, summary.txt  the summary table
 ///   report/angular_speed.png, angular_acceleration.png, deviation.png
-///   report/image_difference.csv    per frame, each mode's frame against the first's (rendered
-///   only) <mode>/                        the render runner's OUTDIR for that mode (frames/, pov/,
-///   logs/,
-///                                  manifest.json), so reruns resume and re-render only changes
+///   report/image_difference.csv    per frame, each mode's frame against the first's
+///                                  (rendered only)
+///   <mode>/                        the render runner's OUTDIR for that mode (frames/, pov/,
+///                                  logs/, manifest.json), so reruns resume and re-render only
+///                                  changes; one folder per mode, so that no folder mixes modes
 ///   side_by_side/frame_NNNN.png    a panel per mode, then a heat map per further mode
 ///   heatmaps/<mode>/frame_NNNN.png the heat maps of the side-by-side frames, one by one
-///   compare.gif, compare.mp4, compare_sheet.png
+///   compare.gif, compare.mp4, compare_sheet.png (a stride selection plays at fps / stride)
 ///   report/index.html              the report page (commands/report_pages.h)
+/// NNNN is named as `render` names a path's frames (compareFrameNaming).
 /// `--no-render` writes report/ only (the same file names, from sampled poses).
 
 #include <filesystem>
@@ -24,6 +26,7 @@
 
 #include "image/sequence_types.h"
 #include "path/camera_path.h"
+#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -50,6 +53,9 @@ struct ModeRenderRequest {
     std::vector<std::filesystem::path> reuseFrom;
     /// The frames to render, by Pose::frame, sorted; empty: every pose.
     std::vector<int> frames;
+    /// How the frame files are named: as `render` names a path's frames
+    /// (compareFrameNaming), which the side-by-side step reads.
+    FrameNaming naming;
 };
 
 struct ModeRenderOutcome {
@@ -91,6 +97,13 @@ struct CompareOptions {
 /// Parses mode names ("squad", "euler", ...); Error(BadInput) listing the
 /// allowed names for an unknown one, and for duplicates or fewer than two.
 std::vector<OrientationMode> parseCompareModes(const std::vector<std::string>& names);
+
+/// The naming of every frame file compare writes or reads (each mode's
+/// frames, side_by_side/, heatmaps/) for a path of `frameCount` frames:
+/// render's rule, the width of the last frame number and at least 4 digits.
+inline FrameNaming compareFrameNaming(int frameCount) {
+    return FrameNaming::forFrames(frameCount);
+}
 
 /// OUTDIR for `options` (the default when options.outDir is empty).
 std::filesystem::path compareOutDir(const CompareOptions& options);

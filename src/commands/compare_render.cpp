@@ -9,6 +9,7 @@ ModeRenderer runnerRenderer(const RenderOptions& options, const std::optional<Re
         RenderOptions render = options;
         render.frames = request.frames;
         render.reuseFrom = request.reuseFrom;
+        render.naming = request.naming;
         const RenderReport report =
             chooseRenderer(*request.path, renderer) == Renderer::Blender
                 ? renderPathWithBlender(*request.path, *request.poses, request.outDir, render,

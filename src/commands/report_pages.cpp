@@ -71,8 +71,9 @@ fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
                           const std::vector<ModeSummary>& summary, const fs::path& outDir,
                           bool rendered) {
     const fs::path reportDir = outDir / CompareFiles::reportDir;
-    // Each mode's folder is a render with renderPath's default naming.
-    ReportPage page = commonPage(path, report, summary, FrameNaming{});
+    // Each mode's folder, side_by_side/ and heatmaps/ are named alike.
+    const FrameNaming naming = compareFrameNaming(static_cast<int>(report.frames.size()));
+    ReportPage page = commonPage(path, report, summary, naming);
     std::string names;
     for (const ReportPageMode& m : page.modes)
         names += (names.empty() ? "" : ", ") + m.name;

@@ -92,7 +92,7 @@ void removeStaleFrames(const fs::path& dir, const std::vector<int>& frames) {
 ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,
-                                         const fs::path& sideBySideDir,
+                                         const fs::path& sideBySideDir, const FrameNaming& naming,
                                          const SequenceOutputs& outputs, std::ostream& warnings,
                                          const fs::path& heatmapsDir) {
     if (modes.size() < 2)
@@ -119,6 +119,7 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
         }
     }
 
+    const auto fileName = [&naming](int frame) { return naming.stem(frame) + ".png"; };
     ComparisonResult result;
     // The sheet is composed apart, from panels at kSheetPanelWidth.
     SequenceOutputs sequenceOutputs = outputs;
@@ -130,7 +131,7 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
         std::vector<OIIO::ImageBuf> images;
         images.reserve(modes.size() * 2);
         for (const ComparedMode& m : modes) {
-            const fs::path file = m.framesDir / frameFileName(frame);
+            const fs::path file = m.framesDir / fileName(frame);
             if (!fs::exists(file)) {
                 throw Error(ExitCode::IoError, "frame " + std::to_string(frame) + " of " + m.name +
                                                    " is missing: " + file.string());
@@ -151,15 +152,16 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                 {frame, modes[m].name, compareImages(images[0], images[m])});
             images.push_back(differenceHeatmap(images[0], images[m], kHeatmapGain));
             if (!heatmapsDir.empty()) {
-                writeImageAtomically(images.back(),
-                                     heatmapsDir / modes[m].name / frameFileName(frame));
+                writeImageAtomically(images.back(), heatmapsDir / modes[m].name / fileName(frame));
             }
         }
         char caption[64];
         std::snprintf(caption, sizeof caption, "frame %d  %.3f s", frame, times[i]);
         const OIIO::ImageBuf composed = composeSideBySide(framePanels(modes, images, i), caption);
-        writeImageAtomically(composed, sideBySideDir / frameFileName(frame));
-        assembler.add(composed, frame);
+        const fs::path composedFile = sideBySideDir / fileName(frame);
+        writeImageAtomically(composed, composedFile);
+        // With its file, ffmpeg writes the GIF (assemble's way) when it is installed.
+        assembler.add(composed, frame, composedFile);
 
         if (!outputs.sheet)
             continue;

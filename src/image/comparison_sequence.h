@@ -50,8 +50,11 @@ std::string deviationCaption(double degrees, const std::string& reference, bool 
 constexpr float kHeatmapGain = 2.0f;
 
 /// Composes frames `frames` (each must exist for every mode, all the same
-/// size) into `sideBySideDir/frame_NNNN.png` (stale frames with other numbers
-/// are removed) and feeds them to the outputs. `times[i]` is frames[i]'s time,
+/// size, named by `naming` in each mode's folder) into
+/// `sideBySideDir/frame_NNNN.png`, named by `naming` (stale frames with other
+/// numbers are removed), and feeds them to the outputs: the GIF through
+/// ffmpeg from those files when it is installed, as assemble's (else
+/// OpenImageIO's writer). `times[i]` is frames[i]'s time,
 /// shown in the caption. At least two modes. Each mode's caption names it and
 /// its deviation from the first; each heat map has a colour bar. The contact
 /// sheet is composed again from panels kSheetPanelWidth wide, so that its
@@ -62,7 +65,8 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                                          const std::vector<int>& frames,
                                          const std::vector<double>& times,
                                          const std::filesystem::path& sideBySideDir,
-                                         const SequenceOutputs& outputs, std::ostream& warnings,
+                                         const FrameNaming& naming, const SequenceOutputs& outputs,
+                                         std::ostream& warnings,
                                          const std::filesystem::path& heatmapsDir = {});
 
 /// `frame,mode,reference,mean_abs_difference,max_abs_difference,fraction_pixels_differing`

@@ -53,8 +53,8 @@ struct RenderOptions {
     /// Frames to render, by Pose::frame (renderPath); empty: every pose given.
     std::vector<int> frames;
     /// How frame files are named; unset: 4 digits from 0. `render` and `emit`
-    /// set FrameNaming::forFrames of the path (prepareFrames); compare's
-    /// folders keep the default, which its side-by-side step reads.
+    /// set FrameNaming::forFrames of the path (prepareFrames), `compare` the
+    /// same rule for each mode's folder (compareFrameNaming).
     std::optional<FrameNaming> naming;
     /// Other OUTDIRs to take identical frames from (same content hash).
     std::vector<std::filesystem::path> reuseFrom;
