@@ -242,6 +242,31 @@ start-number)
   grep -q "named frame_0001.png for frame 0; this render is named frame_0000.png for frame 0" "$out/2.txt" \
     || fail "message: $(cat "$out/2.txt")"
   ;;
+emit-start-number)
+  # issue 15: render had --start-number, emit did not; the scenes and render.sh's
+  # frames are named as render names them, and render.sh's FRAMES count from 0.
+  need_povray
+  "$flypath" emit "$out/tiny.yaml" -o "$out/e" --frames 0-1 --start-number 1 >"$out/1.txt" 2>&1 \
+    || fail "emit exited $? ($(cat "$out/1.txt"))"
+  [ -f "$out/e/pov/frame_0001.pov" ] && [ -f "$out/e/pov/frame_0002.pov" ] \
+    || fail "scenes: $(ls "$out/e/pov")"
+  [ -e "$out/e/pov/frame_0000.pov" ] && fail "frame_0000.pov written with --start-number 1"
+  "$out/e/render.sh" >"$out/2.txt" 2>&1 || fail "render.sh exited $? ($(cat "$out/2.txt"))"
+  expect_last "$out/2.txt" "rendered 2, skipped 0, failed 0"
+  [ "$(ls "$out/e/frames")" = "$(printf 'frame_0001.png\nframe_0002.png')" ] \
+    || fail "render.sh wrote $(ls "$out/e/frames" | tr '\n' ' ')"
+  [ -f "$out/e/logs/frame_0002.log" ] || fail "logs: $(ls "$out/e/logs")"
+  # Frame 1 is frame_0002 (rendered); frame 2 was not emitted.
+  "$out/e/render.sh" 1 >"$out/3.txt" 2>&1 || fail "render.sh 1 exited $? ($(cat "$out/3.txt"))"
+  expect_last "$out/3.txt" "rendered 0, skipped 1, failed 0"
+  "$out/e/render.sh" 2 >"$out/4.txt" 2>&1
+  [ $? -eq 2 ] || fail "render.sh 2 did not exit 2 ($(cat "$out/4.txt"))"
+  grep -q "frame 2 was not emitted (no pov/frame_0003.pov)" "$out/4.txt" || fail "message: $(cat "$out/4.txt")"
+  # The same frames as render --start-number 1 draws, by the same names.
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-1 --start-number 1 --no-assemble \
+    --no-report --progress none >"$out/5.txt" 2>&1 || fail "render exited $? ($(cat "$out/5.txt"))"
+  [ "$(ls "$out/r/frames")" = "$(ls "$out/e/frames")" ] || fail "render wrote $(ls "$out/r/frames" | tr '\n' ' ')"
+  ;;
 wide-names)
   # 10001 frames (0-10000): every name has 5 digits, so they sort in frame order.
   sed -i 's/^fps: 24/fps: 1000/; s/frame: 9$/frame: 10/' "$out/tiny.yaml"

@@ -97,6 +97,8 @@ CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds);
 CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program);
 /// `--keep-going`: render every frame even when the first ones fail alike in the scene.
 CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
+/// `--start-number K`: the number in the file name of frame 0 (render and emit).
+CLI::Option* addStartNumberOption(CLI::App& cmd, int& startNumber);
 /// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 

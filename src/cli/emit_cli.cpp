@@ -31,6 +31,9 @@ void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosit
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
+    auto startNumber = std::make_shared<int>(0);
+    addStartNumberOption(*cmd, *startNumber);
+
     cmd->add_flag("--bundle", options->bundle,
                   "Copy the scene and every file it reaches into OUTDIR (scene/, library/), so "
                   "that OUTDIR renders on any machine with povray");
@@ -47,8 +50,10 @@ void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosit
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 
-    cmd->callback([&run, &verbosity, options] {
-        run = [&verbosity, options]() -> int {
+    cmd->callback([&run, &verbosity, options, startNumber] {
+        run = [&verbosity, options, startNumber]() -> int {
+            // Render's naming, counted from --start-number (prepareFrames sets the width).
+            options->render.naming = FrameNaming{4, *startNumber};
             std::ostream discarded(nullptr);  // no buffer: writes nothing
             return runEmit(*options, verbosity == Verbosity::Quiet ? discarded : std::cout,
                            std::cerr);

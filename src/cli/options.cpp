@@ -184,6 +184,15 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing) {
                         "in the scene (by default the run stops after 3 and reports it once)");
 }
 
+CLI::Option* addStartNumberOption(CLI::App& cmd, int& startNumber) {
+    return cmd
+        .add_option("--start-number", startNumber,
+                    "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
+                    "that count from 1; --frames still counts from 0")
+        ->check(wholeNumberFrom(0))
+        ->capture_default_str();
+}
+
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what) {
     return cmd
         .add_option("--frames", spec, what + ", 0-based and inclusive: 0-99, 0-99x2, 5,9,20-30")

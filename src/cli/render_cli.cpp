@@ -52,11 +52,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
     cmd->add_flag("--lock-free-manifest", options->render.lockFreeManifest,
                   "Record finished frames in this run's own OUTDIR/manifest.d fragment, without "
                   "flock (NFS mounted with nolock or local_lock)");
-    cmd->add_option("--start-number", *startNumber,
-                    "The number in the file name of frame 0 (frame_0001.png with 1), for tools "
-                    "that count from 1")
-        ->check(wholeNumberFrom(0))
-        ->capture_default_str();
+    addStartNumberOption(*cmd, *startNumber);
     cmd->add_option("--crf", options->crf,
                     "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
         ->check(wholeNumberFrom(0, 51))

@@ -28,7 +28,7 @@ namespace {
 constexpr const char* kScriptBody = R"SH(
 # One frame: povray writes frames/NAME.tmp-sh-PID.png, renamed once it exits 0.
 render_one() {
-  name=$(printf "$name_format" "$1")
+  name=$(name_of "$1")
   clock_of "$1"
   tmp="frames/$name.tmp-sh-$$.png"
   # $common and $library hold plain words (no spaces, no quotes).
@@ -91,14 +91,14 @@ else
   frames=$(for f in pov/frame_*.pov; do
     [ -e "$f" ] || continue
     f=${f#pov/frame_}
-    expr "${f%.pov}" + 0
+    expr "${f%.pov}" - "$start_number"
   done)
 fi
 mkdir -p frames logs || exit 1
 todo=""
 skipped=0
 for frame in $frames; do
-  name=$(printf "$name_format" "$frame")
+  name=$(name_of "$frame")
   [ -f "pov/$name.pov" ] || { echo "render.sh: frame $frame was not emitted (no pov/$name.pov)" >&2; exit 2; }
   if [ -s "frames/$name.png" ]; then skipped=$((skipped + 1)); else todo="$todo $frame"; fi
 done
@@ -141,6 +141,11 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
     // Frame files are named as `flypath render` names them (OutputLayout).
     const FrameNaming naming = options.naming.value_or(FrameNaming{});
     script += "name_format='frame_%0" + std::to_string(naming.digits) + "d'\n";
+    // Frame N is file number N + start_number (`--start-number`); FRAMES count from 0.
+    script += "start_number=" + std::to_string(naming.startNumber) + "\n";
+    script +=
+        "# A frame's file name without its extension.\n"
+        "name_of() { printf \"$name_format\" \"$(expr \"$1\" + \"$start_number\")\"; }\n";
     script += "common=" + shellQuote(common) + "\n";
     script += "library=" + shellQuote(library) + "\n";
     script += "# POV-Ray's clock for each frame.\nclock_of() {\n  case $1 in\n";
@@ -168,8 +173,10 @@ void makeExecutable(const fs::path& script) {
 int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prepared,
                    std::ostream& out) {
     const fs::path& outDir = prepared.outDir;
-    const OutputLayout relative;
-    const OutputLayout layout(outDir);
+    // Named as `render` names the frames (--start-number included).
+    const FrameNaming naming = prepared.render.naming.value_or(FrameNaming{});
+    const OutputLayout relative({}, naming);
+    const OutputLayout layout(outDir, naming);
     const int width = prepared.render.width.value_or(prepared.path.width);
     const int height = prepared.render.height.value_or(prepared.path.height);
     const std::vector<FrameJob> jobs = blenderFrameJobs(prepared.poses, prepared.render);
