@@ -267,6 +267,38 @@ emit-start-number)
     --no-report --progress none >"$out/5.txt" 2>&1 || fail "render exited $? ($(cat "$out/5.txt"))"
   [ "$(ls "$out/r/frames")" = "$(ls "$out/e/frames")" ] || fail "render wrote $(ls "$out/r/frames" | tr '\n' ' ')"
   ;;
+folder-orientation)
+  # issue 15: the record stored the orientation mode without enforcing it: a
+  # render with another --orientation, or of the path with its mode edited,
+  # mixed its frames with the folder's.
+  need_povray
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-3 --progress none >"$out/1.txt" 2>&1 \
+    || fail "first render exited $? ($(cat "$out/1.txt"))"
+  cp "$out/r/animation.gif" "$out/old.gif"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-1 --orientation euler --progress none \
+    >"$out/2.txt" 2>&1
+  status=$?
+  [ "$status" -eq 2 ] || fail "--orientation euler: exit $status, expected 2 ($(cat "$out/2.txt"))"
+  grep -q "holds frames in squad orientation; this render is in euler orientation" "$out/2.txt" \
+    || fail "message: $(cat "$out/2.txt")"
+  grep -q -- "-o $out/r-euler" "$out/2.txt" || fail "no -o suggested: $(cat "$out/2.txt")"
+  grep -q -- "--force to replace its frames" "$out/2.txt" || fail "no --force suggested"
+  grep -q "^rendered" "$out/2.txt" && fail "it rendered: $(cat "$out/2.txt")"
+  cmp -s "$out/old.gif" "$out/r/animation.gif" || fail "the GIF was changed"
+  # The path file's own mode edited: the same refusal.
+  printf 'interpolation:\n  orientation: slerp\n' >>"$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-1 --progress none >"$out/3.txt" 2>&1
+  status=$?
+  [ "$status" -eq 2 ] || fail "the edited mode: exit $status, expected 2 ($(cat "$out/3.txt"))"
+  grep -q "holds frames in squad orientation; this render is in slerp orientation" "$out/3.txt" \
+    || fail "message: $(cat "$out/3.txt")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0-1 --force --progress none >"$out/4.txt" 2>&1 \
+    || fail "--force exited $? ($(cat "$out/4.txt"))"
+  grep -q "removed the frames in squad orientation" "$out/4.txt" || fail "no word about the removal: $(cat "$out/4.txt")"
+  expect_last "$out/4.txt" "rendered 2, skipped 0, failed 0"
+  [ "$(ls "$out/r/frames" | grep -c '\.png$')" -eq 2 ] || fail "frames: $(ls "$out/r/frames")"
+  grep -q '"orientation": "slerp"' "$out/r/manifest.json" || fail "record: $(cat "$out/r/manifest.json")"
+  ;;
 wide-names)
   # 10001 frames (0-10000): every name has 5 digits, so they sort in frame order.
   sed -i 's/^fps: 24/fps: 1000/; s/frame: 9$/frame: 10/' "$out/tiny.yaml"

@@ -161,6 +161,48 @@ TEST_CASE("an output folder refuses a render of another size, --force replaces i
     CHECK(RenderManifest::load(manifestFile(dir)).record()->width == 20);
 }
 
+TEST_CASE("an output folder refuses a render in another orientation mode, --force replaces",
+          "[render]") {
+    // The record stored the mode but let a render of another mode add its
+    // frames: a `--frames 0-2 --orientation euler` run left squad's frames 3-9.
+    const fs::path dir = test::freshOutputDir("folder_orientation");
+    std::ostringstream err;
+    claimOutputFolder(dir, tinyRecord(), false, err);
+    writeFrames(dir, {0, 1, 2, 3}, 40, 30);
+
+    RenderRecord euler = tinyRecord("0-2");
+    euler.orientation = "euler";
+    try {
+        claimOutputFolder(dir, euler, false, err);
+        FAIL("a euler render was let into a folder of squad frames");
+    } catch (const Error& e) {
+        CHECK(e.code() == ExitCode::BadInput);
+        CHECK_THAT(e.what(),
+                   Catch::Contains("holds frames in squad orientation; this render is in euler "
+                                   "orientation") &&
+                       Catch::Contains("-o " +
+                                       (dir.parent_path() / "folder_orientation-euler").string()) &&
+                       Catch::Contains("--force"));
+    }
+    CHECK(numbersIn(dir / "frames") == std::vector<int>{0, 1, 2, 3});  // nothing changed
+    CHECK(RenderManifest::load(manifestFile(dir)).record()->orientation == "squad");
+
+    const FolderClaim claim = claimOutputFolder(dir, euler, true, err);
+    CHECK(claim.cleared);
+    CHECK(numbersIn(dir / "frames").empty());
+    CHECK_THAT(err.str(), Catch::Contains("removed the frames in squad orientation"));
+    CHECK(RenderManifest::load(manifestFile(dir)).record()->orientation == "euler");
+    CHECK(claim.record.selection == "0-2");
+
+    // A record without a mode (an older flypath's) takes any.
+    const fs::path old = test::freshOutputDir("folder_orientation_unrecorded");
+    RenderRecord unrecorded = tinyRecord();
+    unrecorded.orientation.clear();
+    claimOutputFolder(old, unrecorded, false, err);
+    writeFrames(old, {0}, 40, 30);
+    CHECK_NOTHROW(claimOutputFolder(old, euler, false, err));
+}
+
 TEST_CASE("a folder without a record is judged by its frames' sizes", "[render]") {
     const fs::path dir = test::freshOutputDir("folder_legacy");
     writeFrames(dir, {0, 1}, 40, 30);

@@ -32,8 +32,8 @@ class UnknownManifestVersion : public Error {
 /// What `flypath render` records about the frames of an OUTDIR (the
 /// `"render"` object of manifest.json): which path, at which size and quality,
 /// their timing, which frames were selected and how the files are named. An
-/// OUTDIR holds frames of one path, size and quality (render/output_folder.h);
-/// `flypath assemble` takes its defaults from this.
+/// OUTDIR holds frames of one path, size, quality and orientation mode
+/// (render/output_folder.h); `flypath assemble` takes its defaults from this.
 struct RenderRecord {
     std::string pathFile;  ///< the path file, absolute (as UTF-8: see jsonText)
     /// A content hash of the path file (render/content_hash.h), so that the

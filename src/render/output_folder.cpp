@@ -69,6 +69,9 @@ std::string differences(const RenderRecord& old, const RenderRecord& now, std::s
         add("at " + sizeText(old.width, old.height), "at " + sizeText(now.width, now.height));
     if (old.quality != now.quality)
         add(old.quality + " quality", now.quality + " quality");
+    // A record without a mode (an older flypath's) says nothing about it.
+    if (!old.orientation.empty() && old.orientation != now.orientation)
+        add("in " + old.orientation + " orientation", "in " + now.orientation + " orientation");
     if (namingOf(old) != namingOf(now))
         add("named " + namingText(namingOf(old)), "named " + namingText(namingOf(now)));
     return is;
@@ -83,6 +86,8 @@ fs::path otherFolder(const fs::path& outDir, const RenderRecord& old, const Rend
         name += "-" + sizeText(now.width, now.height);
     if (old.quality != now.quality)
         name += "-" + now.quality;
+    if (!old.orientation.empty() && old.orientation != now.orientation)
+        name += "-" + now.orientation;
     if (name == outDir.filename().string())
         name += "-2";
     return outDir.parent_path() / name;
@@ -162,8 +167,8 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
     if (conflict && !force) {
         throw Error(ExitCode::BadInput,
                     outDir.string() + " holds frames " + was + "; this render is " + is +
-                        ". An output folder holds the frames of one path at one size and "
-                        "quality: render into another folder (e.g. -o " +
+                        ". An output folder holds the frames of one path at one size, "
+                        "quality and orientation mode: render into another folder (e.g. -o " +
                         otherFolder(outDir, previous, record).string() +
                         "), or add --force to replace its frames");
     }

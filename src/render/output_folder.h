@@ -5,7 +5,8 @@
 /// take and at which rate.
 ///
 /// The claim is the manifest's RenderRecord (render/manifest.h). A render whose
-/// path file, size, quality or frame naming differs from the record is refused
+/// path file, size, quality, orientation mode (`--orientation`, or the path's
+/// own mode edited) or frame naming differs from the record is refused
 /// (exit 2, nothing rendered) with the two ways out: another folder (`-o`), or
 /// `--force`, which removes the old frames first. So a folder never mixes
 /// frames of two sizes. Renders with the same settings add their selections
@@ -34,7 +35,7 @@ struct FolderClaim {
 /// Claims `outDir` for a render described by `record`, whose `selection` is
 /// this run's (formatFrameSpec). Under the folder's lock: reads the manifest,
 /// refuses (Error(BadInput), nothing changed) when the folder holds frames of
-/// another path, size, quality or naming, unless `force`, which removes them
+/// another path, size, quality, orientation mode or naming, unless `force`, which removes them
 /// (frames, scenes, logs, their manifest entries and assemble's outputs);
 /// then writes the record with the selection merged. Frames in frames/ that
 /// the path does not have are reported on `err` (removed when `force`). A
