@@ -18,21 +18,20 @@ using flypath::test::yamlLines;
 
 namespace {
 
-/// Two valid keys, appended to files that test something else (lines 1-7 of
-/// the block, starting with `keys:`).
-const char* kTwoKeys[] = {"keys:",
-                          "  - time: 0",
-                          "    position: [0, 0, 0]",
-                          "    quaternion: [1, 0, 0, 0]",
-                          "  - time: 1",
-                          "    position: [1, 0, 0]",
-                          "    quaternion: [1, 0, 0, 0]"};
+/// `keys:` and two keys at times 0 and 1, at [0, 0, 0] and [1, 0, 0], oriented
+/// by the lines `first` and `second` (written with their indent, so that a
+/// column reads off them): `keys:` is line 1, the keys start on lines 2 and 5,
+/// their orientations are lines 4 and 7.
+std::string twoKeysOrientedBy(const char* first, const char* second) {
+    return yamlLines({"keys:", "  - time: 0", "    position: [0, 0, 0]", first, "  - time: 1",
+                      "    position: [1, 0, 0]", second});
+}
 
+/// Two valid keys (twoKeysOrientedBy, identity quaternions), appended to
+/// files that test something else.
 std::string withTwoKeys(std::initializer_list<const char*> head) {
-    std::string text = yamlLines(head);
-    for (const char* line : kTwoKeys)
-        text += std::string(line) + "\n";
-    return text;
+    const char* identity = "    quaternion: [1, 0, 0, 0]";
+    return yamlLines(head) + twoKeysOrientedBy(identity, identity);
 }
 
 }  // namespace
@@ -231,15 +230,8 @@ TEST_CASE("enum values list the allowed ones", "[yaml]") {
 }
 
 TEST_CASE("an Euler order that is none of the 24 lists them", "[yaml]") {
-    const PathLoadResult r = parse(yamlLines({
-        "keys:",
-        "  - time: 0",
-        "    position: [0, 0, 0]",
-        "    euler: {order: XYY, degrees: [0, 0, 0]}",
-        "  - time: 1",
-        "    position: [1, 0, 0]",
-        "    euler: {order: YXZ, degrees: [0, 0]}",
-    }));
+    const PathLoadResult r = parse(twoKeysOrientedBy("    euler: {order: XYY, degrees: [0, 0, 0]}",
+                                                     "    euler: {order: YXZ, degrees: [0, 0]}"));
     // "    euler: {order: " is 19 characters.
     REQUIRE_ERROR_AT(r, 4, 20, "unknown Euler order 'XYY'");
     REQUIRE_ERROR_AT(r, 4, 20, "XYZ, XZY, YXZ, YZX, ZXY, ZYX, XYX, XZX, YXY, YZY, ZXZ, ZYZ, xyz");
@@ -395,29 +387,15 @@ TEST_CASE("each key has exactly one orientation form", "[yaml]") {
 }
 
 TEST_CASE("a zero or non-finite quaternion is an error", "[yaml]") {
-    const PathLoadResult r = parse(yamlLines({
-        "keys:",
-        "  - time: 0",
-        "    position: [0, 0, 0]",
-        "    quaternion: [0, 0, 0, 0]",
-        "  - time: 1",
-        "    position: [1, 0, 0]",
-        "    quaternion: [1, nan, 0, 0]",
-    }));
+    const PathLoadResult r =
+        parse(twoKeysOrientedBy("    quaternion: [0, 0, 0, 0]", "    quaternion: [1, nan, 0, 0]"));
     REQUIRE_ERROR_AT(r, 4, 17, "'quaternion' has zero length");
     REQUIRE_ERROR_AT(r, 7, 21, "x of 'quaternion' must be a finite number, got nan");
 }
 
 TEST_CASE("axis_angle needs a non-zero axis", "[yaml]") {
-    const PathLoadResult r = parse(yamlLines({
-        "keys:",
-        "  - time: 0",
-        "    position: [0, 0, 0]",
-        "    axis_angle: {axis: [0, 0, 0], degrees: 10}",
-        "  - time: 1",
-        "    position: [1, 0, 0]",
-        "    axis_angle: {degrees: 10}",
-    }));
+    const PathLoadResult r = parse(twoKeysOrientedBy(
+        "    axis_angle: {axis: [0, 0, 0], degrees: 10}", "    axis_angle: {degrees: 10}"));
     // "    axis_angle: {axis: " is 23 characters.
     REQUIRE_ERROR_AT(r, 4, 24, "'axis' has zero length");
     REQUIRE_ERROR_AT(r, 7, 5, "'axis_angle' has no 'axis'");
@@ -590,15 +568,8 @@ TEST_CASE("look-at mode needs look_at in every key", "[yaml]") {
                      "orientation: look-at needs a 'look_at' in every key; key 1 (line 7) is "
                      "oriented by 'quaternion' instead");
     // The same check runs for a mode chosen on the command line.
-    const PathLoadResult squad = parse(yamlLines({
-        "keys:",
-        "  - time: 0",
-        "    position: [0, 0, 0]",
-        "    look_at: [0, 0, 1]",
-        "  - time: 1",
-        "    position: [1, 0, 0]",
-        "    axis_angle: {axis: [0, 1, 0], degrees: 10}",
-    }));
+    const PathLoadResult squad = parse(twoKeysOrientedBy(
+        "    look_at: [0, 0, 1]", "    axis_angle: {axis: [0, 1, 0], degrees: 10}"));
     REQUIRE(squad.diagnostics.empty());
     const std::vector<Diagnostic> lookAt = checkPathForMode(squad.path, OrientationMode::LookAt);
     REQUIRE(lookAt.size() == 1);
@@ -626,15 +597,9 @@ TEST_CASE("look-at: a target the camera flies through is an error between keys",
 
 TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
     SECTION("Euler keys 0 -> 270 degrees of yaw: squad turns 90 to the left") {
-        const PathLoadResult r = parse(yamlLines({
-            "keys:",                                          // 1
-            "  - time: 0",                                    // 2
-            "    position: [0, 0, 0]",                        // 3
-            "    euler: {order: YXZ, degrees: [0, 0, 0]}",    // 4
-            "  - time: 1",                                    // 5
-            "    position: [1, 0, 0]",                        // 6
-            "    euler: {order: YXZ, degrees: [270, 0, 0]}",  // 7
-        }));
+        const PathLoadResult r =
+            parse(twoKeysOrientedBy("    euler: {order: YXZ, degrees: [0, 0, 0]}",
+                                    "    euler: {order: YXZ, degrees: [270, 0, 0]}"));
         REQUIRE(!hasErrors(r.diagnostics));
         REQUIRE(r.diagnostics.size() == 1);
         REQUIRE_WARNING_AT(r, 5, 5,
@@ -663,15 +628,9 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
     }
     SECTION("a quaternion written in the far hemisphere") {
         // 20 degrees of pitch written with a negated second key: 340 degrees as written.
-        const PathLoadResult r = parse(yamlLines({
-            "keys:",
-            "  - time: 0",
-            "    position: [0, 0, 0]",
-            "    quaternion: [1, 0, 0, 0]",
-            "  - time: 1",
-            "    position: [1, 0, 0]",
-            "    quaternion: [-0.984807753012208, 0.17364817766693, 0, 0]",
-        }));
+        const PathLoadResult r = parse(
+            twoKeysOrientedBy("    quaternion: [1, 0, 0, 0]",
+                              "    quaternion: [-0.984807753012208, 0.17364817766693, 0, 0]"));
         REQUIRE_WARNING_AT(r, 5, 5, "is written 340.0 degrees round");
         REQUIRE_WARNING_AT(
             r, 5, 5, "20.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
@@ -679,28 +638,16 @@ TEST_CASE("warning: a turn written as 180 degrees or more", "[yaml]") {
     SECTION("keys of different forms: only the rotation between them counts") {
         // yaw -175 as an axis-angle, then yaw 115 as Euler: 290 degrees apart as
         // numbers, but each form's sign is its own; the turn is 70 degrees.
-        const PathLoadResult r = parse(yamlLines({
-            "keys:",
-            "  - time: 0",
-            "    position: [0, 0, 0]",
-            "    axis_angle: {axis: [0, -1, 0], degrees: 175}",
-            "  - time: 1",
-            "    position: [1, 0, 0]",
-            "    euler: {order: YXZ, degrees: [115, 0, 0]}",
-        }));
+        const PathLoadResult r =
+            parse(twoKeysOrientedBy("    axis_angle: {axis: [0, -1, 0], degrees: 175}",
+                                    "    euler: {order: YXZ, degrees: [115, 0, 0]}"));
         INFO(dump(r.diagnostics));
         CHECK(r.diagnostics.empty());
     }
     SECTION("axis-angle keys 0 -> 270 degrees about one axis") {
-        const PathLoadResult r = parse(yamlLines({
-            "keys:",
-            "  - time: 0",
-            "    position: [0, 0, 0]",
-            "    axis_angle: {axis: [1, 0, 0], degrees: 0}",
-            "  - time: 1",
-            "    position: [1, 0, 0]",
-            "    axis_angle: {axis: [1, 0, 0], degrees: 270}",
-        }));
+        const PathLoadResult r =
+            parse(twoKeysOrientedBy("    axis_angle: {axis: [1, 0, 0], degrees: 0}",
+                                    "    axis_angle: {axis: [1, 0, 0], degrees: 270}"));
         REQUIRE_WARNING_AT(r, 5, 5, "is written 270.0 degrees round");
         REQUIRE_WARNING_AT(
             r, 5, 5, "90.0 degrees about the world axis [-1.000, 0.000, 0.000] (pitching up)");
