@@ -42,6 +42,26 @@ if(FLYPATH_OIIOTOOL)
                 -P ${_check})
     set_tests_properties(cli.assemble.mp4 PROPERTIES
         SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
+    # --quiet and --verbose (issue 15): quiet prints nothing at all (no "wrote"
+    # lines, no progress on stderr); verbose shows the progress as lines (on
+    # stderr, which the check prints after stdout).
+    add_test(NAME cli.quiet.assemble
+        COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/quiet_assemble
+                "-DFRAMES=${_out}/quiet_assemble/frames;3"
+                "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/quiet_assemble;--no-mp4;-q"
+                -DEXIT=0 "-DOUTPUT=^$" "-DFILES=${_out}/quiet_assemble/animation.gif" -P ${_check})
+    add_test(NAME cli.verbose.assemble
+        COMMAND ${CMAKE_COMMAND} -DOIIOTOOL=${FLYPATH_OIIOTOOL} -DCLEAN=${_out}/verbose_assemble
+                "-DFRAMES=${_out}/verbose_assemble/frames;3"
+                "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/verbose_assemble;--no-mp4;--verbose"
+                -DEXIT=0
+                "-DOUTPUT=wrote .*animation.gif.*assembling 3 frames into animation.gif, contact_sheet.png\n"
+                -P ${_check})
+    # --crf reaches the MP4 (issue 15): the same frames at 10 and at 45.
+    add_test(NAME cli.assemble.crf
+        COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_crf_test.sh $<TARGET_FILE:flypath>
+                ${FLYPATH_OIIOTOOL} ${_out}/crf)
+    set_tests_properties(cli.assemble.crf PROPERTIES SKIP_RETURN_CODE 77)
     # PATH without ffmpeg: asking for the MP4 by name is exit 4 with the
     # install command, and the GIF and sheet are still written.
     add_test(NAME cli.assemble.no_ffmpeg
@@ -53,6 +73,18 @@ if(FLYPATH_OIIOTOOL)
                 "-DABSENT=${_out}/no_ffmpeg/x.mp4"
                 -P ${_check})
 endif()
+
+# --crf outside 0..51 is a usage error (exit 2) for assemble and render alike.
+foreach(_command assemble render)
+    if(_command STREQUAL "assemble")
+        set(_input ${_out}/nothing-here)
+    else()
+        set(_input ${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml)
+    endif()
+    add_test(NAME cli.${_command}.crf_range
+        COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:flypath>;${_command};${_input};--crf;52"
+                -DEXIT=2 "-DOUTPUT=flypath: error: --crf" "-DABSENT=${_out}/nothing-here" -P ${_check})
+endforeach()
 
 add_test(NAME cli.compare.help COMMAND flypath compare --help)
 set_tests_properties(cli.compare.help PROPERTIES

@@ -61,6 +61,11 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verb
                 options->mp4 = *mp4;
             if (!sheet->empty())
                 options->sheet = *sheet;
+            // --progress, when given, wins over --quiet and --verbose (as render's).
+            if (!options->progress && verbosity == Verbosity::Quiet)
+                options->progress = ProgressStyle::Quiet;
+            if (!options->progress && verbosity == Verbosity::Verbose)
+                options->progress = ProgressStyle::Lines;
             std::ostream discarded(nullptr);  // no buffer: writes nothing
             std::ostream& out = verbosity == Verbosity::Quiet ? discarded : std::cout;
             return imageModule().runAssemble(*options, out, std::cerr);

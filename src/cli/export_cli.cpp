@@ -6,8 +6,7 @@
 
 namespace flypath::cli {
 
-void addExportCommand(CLI::App& app, CommandRunner& run,
-                      [[maybe_unused]] const Verbosity& verbosity) {
+void addExportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     struct Flags {
         ExportOptions options;
         double fps = 0.0;
@@ -33,10 +32,14 @@ void addExportCommand(CLI::App& app, CommandRunner& run,
     cmd->add_option("--frame-offset", flags->options.frameOffset,
                     "flypath frame i becomes frame i + K (default 0, so file names match)")
         ->check(wholeNumberFrom(0, 1048574));
-    cmd->callback([&run, flags, cmd] {
+    cmd->callback([&run, &verbosity, flags, cmd] {
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;
-        run = [flags] { return runExport(flags->options, std::cout, std::cerr); };
+        run = [&verbosity, flags] {
+            std::ostream discarded(nullptr);  // --quiet: no "wrote" line or hints
+            return runExport(flags->options, verbosity == Verbosity::Quiet ? discarded : std::cout,
+                             std::cerr);
+        };
     });
 }
 

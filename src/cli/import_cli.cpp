@@ -6,8 +6,7 @@
 
 namespace flypath::cli {
 
-void addImportCommand(CLI::App& app, CommandRunner& run,
-                      [[maybe_unused]] const Verbosity& verbosity) {
+void addImportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     auto options = std::make_shared<ImportOptions>();
     CLI::App* cmd = app.add_subcommand(
         "import", "Read an animated Blender camera into a path file (runs Blender headless).");
@@ -25,8 +24,13 @@ void addImportCommand(CLI::App& app, CommandRunner& run,
     cmd->add_flag("--every-frame", options->everyFrame,
                   "One key per frame (exact under slerp and linear)");
     cmd->add_option("--blender", options->blender, "The Blender program")->capture_default_str();
-    cmd->callback(
-        [&run, options] { run = [options] { return runImport(*options, std::cout, std::cerr); }; });
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options] {
+            std::ostream discarded(nullptr);  // --quiet: no "wrote" line
+            return runImport(*options, verbosity == Verbosity::Quiet ? discarded : std::cout,
+                             std::cerr);
+        };
+    });
 }
 
 }  // namespace flypath::cli

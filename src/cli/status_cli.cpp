@@ -6,8 +6,7 @@
 
 namespace flypath::cli {
 
-void addStatusCommand(CLI::App& app, CommandRunner& run,
-                      [[maybe_unused]] const Verbosity& verbosity) {
+void addStatusCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosity) {
     CLI::App* cmd = app.add_subcommand(
         "status",
         "Which frames of an OUTDIR are done, missing or stale (rendered from inputs that have "
@@ -22,8 +21,12 @@ void addStatusCommand(CLI::App& app, CommandRunner& run,
     cmd->add_flag("--incomplete-chunks", options->incompleteChunks,
                   "Print only the incomplete chunks' indices, comma-separated, as `sbatch "
                   "--array` takes them (resubmit.sh)");
-    cmd->callback([&run, options] {
-        run = [options]() -> int { return runStatus(*options, std::cout, std::cerr); };
+    cmd->callback([&run, &verbosity, options] {
+        run = [&verbosity, options]() -> int {
+            std::ostream discarded(nullptr);  // --quiet: the exit code alone says it
+            return runStatus(*options, verbosity == Verbosity::Quiet ? discarded : std::cout,
+                             std::cerr);
+        };
     });
 }
 
