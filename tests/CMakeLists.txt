@@ -53,6 +53,7 @@ add_executable(flypath_tests
     report_pages_test.cpp
     exit_status_test.cpp
     sample_command_test.cpp
+    status_command_test.cpp
     usable_cpus_test.cpp
     scene_name_test.cpp
     render_hardening_test.cpp

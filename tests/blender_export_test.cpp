@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "blender/camera_export.h"
 #include "blender/camera_frames.h"
@@ -78,6 +79,21 @@ TEST_CASE("export writes one row per frame, offset, in each format", "[blender]"
     const std::string gltf = readWholeFile(dir / "cam.gltf");
     CHECK(gltf.find("\"interpolation\": \"LINEAR\"") != std::string::npos);
     CHECK(gltf.find("\"count\": 25") != std::string::npos);
+}
+
+TEST_CASE("the glTF is valid JSON whatever bytes the path file's name has", "[blender][json]") {
+    // issue 15: the name went into the JSON as a Python literal, a \xff byte raw.
+    CameraPath path = loadPathFileOrThrow(kRoundTripPath);
+    // A quote, a backslash, a control character and a byte that is not UTF-8.
+    path.file = std::string("paths/a \"b\" \\c\td\xff.yaml");
+    blender::CameraExport camera;
+    camera.path = &path;
+    camera.poses = sampleTrack(path, path.orientation);
+    camera.orientationName = "squad";
+    const nlohmann::json doc =
+        nlohmann::json::parse(blender::gltfText(camera));  // throws on invalid JSON
+    CHECK(doc["extras"]["flypath"]["path"] == "paths/a \"b\" \\c\td\xEF\xBF\xBD.yaml");
+    CHECK(doc["extras"]["flypath"]["orientation"] == "squad");
 }
 
 TEST_CASE("export warns that glTF cannot animate the field of view", "[blender]") {

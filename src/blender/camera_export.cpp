@@ -8,6 +8,7 @@
 
 #include "blender/camera_frames.h"
 #include "core/exact_number.h"
+#include "core/json_text.h"
 #include "rotation/euler.h"
 
 namespace flypath::blender {
@@ -359,7 +360,8 @@ std::string gltfText(const CameraExport& camera) {
 
     std::string json = "{\n";
     json += "  \"asset\": {\"version\": \"2.0\", \"generator\": \"flypath export\"},\n";
-    json += "  \"extras\": {\"flypath\": {\"path\": " + pythonString(path.file.string()) +
+    // The file name through nlohmann-json: any bytes, valid JSON (U+FFFD for non-UTF-8).
+    json += "  \"extras\": {\"flypath\": {\"path\": " + dumpJson(path.file.string()) +
             ", \"orientation\": \"" + camera.orientationName + "\", \"fps\": " + number(path.fps) +
             ", \"frameOffset\": " + std::to_string(camera.frameOffset) +
             ", \"width\": " + std::to_string(path.width) +

@@ -5,9 +5,8 @@
 #include <ostream>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "core/exact_number.h"
+#include "core/json_text.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 
@@ -25,12 +24,6 @@ std::string number(double v) {
 nlohmann::ordered_json jsonNumber(double v) {
     exactNumber(v, "sample's output");
     return v == 0.0 ? 0.0 : v;
-}
-
-/// nlohmann-json writes every string escaped as JSON requires; bytes that are not
-/// UTF-8 (a file name is any bytes) become U+FFFD instead of invalid JSON.
-std::string dumpJson(const nlohmann::ordered_json& value) {
-    return value.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
 }  // namespace

@@ -1,13 +1,13 @@
 #include "commands/status_command.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <ostream>
 #include <system_error>
 
 #include "commands/farm_settings.h"
 #include "commands/render_command.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
@@ -42,24 +42,6 @@ std::string jsonList(const std::vector<int>& values) {
     for (std::size_t i = 0; i < values.size(); ++i)
         json += (i ? ", " : "") + std::to_string(values[i]);
     return json + "]";
-}
-
-/// `text` as a JSON string (quotes, backslashes and control characters escaped).
-std::string jsonString(const std::string& text) {
-    std::string json = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            json += '\\';
-            json += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-            json += escaped;
-        } else {
-            json += c;
-        }
-    }
-    return json + "\"";
 }
 
 bool contains(const std::vector<int>& sorted, int frame) {
@@ -140,7 +122,9 @@ int runStatus(const StatusCommandOptions& options, std::ostream& out, std::ostre
         return code;
     }
     if (options.json) {
-        out << "{\n  \"outdir\": " << jsonString(options.outDir.string())
+        // The layout by hand, as sample's; the string through nlohmann-json, so that a
+        // folder name that is not UTF-8 is still valid JSON.
+        out << "{\n  \"outdir\": " << dumpJson(options.outDir.string())
             << ",\n  \"complete\": " << (status.complete() ? "true" : "false")
             << ",\n  \"selected\": " << status.selection.size()
             << ",\n  \"done\": " << status.done.size()
