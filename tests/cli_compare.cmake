@@ -67,3 +67,14 @@ add_test(NAME cli.quiet.emit
             -DEXIT=0 "-DOUTPUT=^$" "-DFILES=${_out}/quiet_emit/render.sh" -P ${_check})
 set_tests_properties(cli.quiet.render cli.verbose.render PROPERTIES
     SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
+
+# The runner options compare passes through, seen by a fake povray (no POV-Ray needed).
+find_program(FLYPATH_OIIOTOOL oiiotool)
+if(FLYPATH_OIIOTOOL)
+    foreach(case threads-progress timeout)
+        add_test(NAME cli.compare.passes_${case}
+                 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare_test.sh ${case}
+                         $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data ${_out}/passes)
+        set_tests_properties(cli.compare.passes_${case} PROPERTIES SKIP_RETURN_CODE 77)
+    endforeach()
+endif()
