@@ -103,6 +103,8 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
 /// renderer draws the path, and Blender's program and settings.
 void addRendererOptions(CLI::App& cmd, std::optional<Renderer>& renderer,
                         BlenderRenderOptions& blender);
+/// `--start-number K`: the number in the file name of frame 0 (render and emit).
+CLI::Option* addStartNumberOption(CLI::App& cmd, int& startNumber);
 /// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 

@@ -9,6 +9,7 @@
 #include "commands/farm_settings.h"
 #include "commands/render_command.h"
 #include "core/error.h"
+#include "core/json_text.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
