@@ -41,11 +41,6 @@ std::string describe(const std::vector<int>& frames) {
 
 using Json = nlohmann::ordered_json;
 
-/// One JSON value on one line; bytes of a file name that are not UTF-8 become U+FFFD.
-std::string dumpJson(const Json& value) {
-    return value.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
-
 bool contains(const std::vector<int>& sorted, int frame) {
     return std::binary_search(sorted.begin(), sorted.end(), frame);
 }
