@@ -26,6 +26,7 @@ add_executable(flypath_tests
     blender_proof_test.cpp
     blender_import_test.cpp
     blender_render_test.cpp
+    blender_gallery_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     output_folder_test.cpp

@@ -2,6 +2,8 @@
 // (render/blender_backend.h), with the runner's promises: every frame, resume, and
 // re-rendering only what a moved key changes. One Blender run per render, few frames.
 
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -131,33 +133,107 @@ TEST_CASE("a .blend's dependencies are the files its bytes name", "[blender]") {
     CHECK(blendDependencies(dir / "zstd.blend").size() == 1);
 }
 
+namespace {
+
+void makeExecutable(const fs::path& program) {
+    fs::permissions(program, fs::perms::owner_exec, fs::perm_options::add);
+}
+
+// A stand-in for Blender that prints a version line and counts its runs in runs.txt
+// beside it (the backend runs Blender only for --version until a chunk launches).
+fs::path fakeBlender(const fs::path& dir, const std::string& name = "blender") {
+    const fs::path program = dir / name;
+    writeFileAtomically(program, "#!/bin/sh\necho run >>'" + (dir / "runs.txt").string() +
+                                     "'\necho 'Blender 9.9.9'\n");
+    makeExecutable(program);
+    return program;
+}
+
+int runs(const fs::path& dir) {
+    const std::string text = tryReadWholeFile(dir / "runs.txt").value_or("");
+    return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
 TEST_CASE("a Blender frame's hash covers the engine, samples, size and the .blend's files",
           "[blender]") {
-    FLYPATH_SKIP_WITHOUT_BLENDER();  // the backend finds Blender; nothing runs it here
     const fs::path dir = test::freshOutputDir("blender_hash_inputs");
     writeFileAtomically(dir / "wood.png", "pixels");
     std::ofstream(dir / "scene.blend", std::ios::binary)
         << std::string("BLENDER-v304\0//wood.png\0", 24);
     const FrameJob job{0, 0.0, "POSE = (0, 0, 0, 1, 0, 0, 0, 50)\n"};
     BlenderRenderOptions workbench;
+    workbench.program = fakeBlender(dir).string();
     BlenderRenderOptions cycles = workbench;
     cycles.engine = BlenderEngine::Cycles;
     BlenderRenderOptions moreSamples = cycles;
     moreSamples.samples = 64;
     BlenderRenderOptions workbenchSamples = workbench;
     workbenchSamples.samples = 64;  // Workbench ignores --samples: the same pixels
-    const BlenderBackend a(dir / "scene.blend", 64, 48, workbench);
-    CHECK(a.imageOptions(job) !=
-          BlenderBackend(dir / "scene.blend", 64, 48, cycles).imageOptions(job));
-    CHECK(BlenderBackend(dir / "scene.blend", 64, 48, cycles).imageOptions(job) !=
-          BlenderBackend(dir / "scene.blend", 64, 48, moreSamples).imageOptions(job));
-    CHECK(a.imageOptions(job) ==
-          BlenderBackend(dir / "scene.blend", 64, 48, workbenchSamples).imageOptions(job));
-    CHECK(a.imageOptions(job) !=
-          BlenderBackend(dir / "scene.blend", 80, 48, workbench).imageOptions(job));
-    CHECK(a.invariantHash() ==
-          BlenderBackend(dir / "scene.blend", 64, 48, workbench).invariantHash());
+    const fs::path cache = dir / "identity.txt";
+    const auto backend = [&](int width, const BlenderRenderOptions& options) {
+        return BlenderBackend(dir / "scene.blend", width, 48, options, cache);
+    };
+    const BlenderBackend a = backend(64, workbench);
+    CHECK(a.imageOptions(job) != backend(64, cycles).imageOptions(job));
+    CHECK(backend(64, cycles).imageOptions(job) != backend(64, moreSamples).imageOptions(job));
+    CHECK(a.imageOptions(job) == backend(64, workbenchSamples).imageOptions(job));
+    CHECK(a.imageOptions(job) != backend(80, workbench).imageOptions(job));
+    CHECK(a.invariantHash() == backend(64, workbench).invariantHash());
     writeFileAtomically(dir / "wood.png", "other pixels");  // a file the .blend names
-    CHECK(a.invariantHash() !=
-          BlenderBackend(dir / "scene.blend", 64, 48, workbench).invariantHash());
+    CHECK(a.invariantHash() != backend(64, workbench).invariantHash());
+}
+
+TEST_CASE("Blender's identity is its version line and content, cached by path, size and mtime",
+          "[blender]") {
+    const fs::path dir = test::freshOutputDir("blender_identity");
+    const fs::path blender = fakeBlender(dir);
+    const fs::path cache = dir / "out" / "blender" / "identity.txt";
+    const std::string identity = blenderIdentity(blender, cache);
+    CHECK_THAT(identity, Catch::StartsWith("Blender 9.9.9\ncontent "));
+    CHECK(runs(dir) == 1);
+    CHECK(blenderIdentity(blender, cache) == identity);
+    CHECK(runs(dir) == 1);  // cached: Blender's --version costs 2.4 s
+
+    // The same program at another path, another mtime: asked again, the same identity.
+    fs::create_directories(dir / "elsewhere");
+    const fs::path copy = dir / "elsewhere" / "blender-copy";
+    fs::copy_file(blender, copy);
+    fs::last_write_time(copy, fs::last_write_time(blender) - std::chrono::hours(24 * 365));
+    CHECK(blenderIdentity(copy, cache) == identity);
+    CHECK(runs(dir) == 2);
+    CHECK(blenderIdentity(copy, cache) == identity);
+    CHECK(runs(dir) == 2);
+
+    // Other bytes (another build of the same version) are another Blender.
+    writeFileAtomically(copy, readWholeFile(blender) + "# rebuilt\n");
+    makeExecutable(copy);
+    const std::string rebuilt = blenderIdentity(copy, cache);
+    CHECK_THAT(rebuilt, Catch::StartsWith("Blender 9.9.9\ncontent "));
+    CHECK(rebuilt != identity);
+    CHECK(runs(dir) == 3);
+}
+
+TEST_CASE("--threads reaches Blender as -t before its other options", "[blender]") {
+    const fs::path dir = test::freshOutputDir("blender_threads_argv");
+    std::ofstream(dir / "scene.blend", std::ios::binary) << "BLENDER-v304";
+    BlenderRenderOptions options;
+    options.program = fakeBlender(dir).string();
+    const BlenderBackend backend(dir / "scene.blend", 64, 48, options, dir / "identity.txt");
+    ChunkRequest chunk;
+    chunk.outDir = dir / "out";
+    chunk.frames = {{0, 0.0, "blender/frame_0000.py"}, {1, 0.5, "blender/frame_0001.py"}};
+    OutputLayout(chunk.outDir).create();
+    fs::create_directories(OutputLayout(chunk.outDir).blenderDir());
+    for (const int threads : {1, 3}) {
+        chunk.threads = threads;
+        const std::vector<std::string> argv = backend.launch(chunk).process.argv;
+        const auto t = std::find(argv.begin(), argv.end(), "-t");
+        const auto separator = std::find(argv.begin(), argv.end(), "--");
+        REQUIRE(t != argv.end());
+        REQUIRE(t + 1 != argv.end());
+        CHECK(*(t + 1) == std::to_string(threads));
+        CHECK(t < separator);  // Blender ignores its own options after `--`
+    }
 }

@@ -46,29 +46,46 @@ inline ExitStatus runBlender(const std::vector<std::string>& args,
     return child.status();
 }
 
-/// build/.../tests/output/blender/markers.blend: scenes/markers.pov's balls as a Blender
-/// scene, built by scenes/markers_blend.py when missing or older than either file (one
-/// Blender run, ~3.5 s). Written under a temporary name and renamed, so concurrent tests
-/// never read half a file. Throws when Blender fails.
-inline std::filesystem::path markersBlend() {
+/// build/.../tests/output/blender/NAME: a .blend built by scenes/SCRIPT, run as
+/// `blender -b --factory-startup --python scenes/SCRIPT -- INPUTS... OUT.blend`, when missing
+/// or older than the script or an input (one Blender run, ~3.5 s). Written under a
+/// temporary name and renamed, so concurrent tests never read half a file. Throws when
+/// Blender fails.
+inline std::filesystem::path blendFromScript(const std::string& name, const std::string& script,
+                                             const std::vector<std::filesystem::path>& inputs) {
     namespace fs = std::filesystem;
-    const fs::path source = fs::path(FLYPATH_SOURCE_DIR) / "scenes";
-    const fs::path pov = source / "markers.pov", script = source / "markers_blend.py";
+    const fs::path source = fs::path(FLYPATH_SOURCE_DIR) / "scenes" / script;
     const fs::path dir = fs::path(FLYPATH_TEST_OUTPUT_DIR) / "blender";
-    const fs::path blend = dir / "markers.blend";
+    const fs::path blend = dir / name;
+    const fs::path log = dir / (blend.stem().string() + "_blend.log");
     fs::create_directories(dir);
-    if (fs::exists(blend) && fs::last_write_time(blend) > fs::last_write_time(pov) &&
-        fs::last_write_time(blend) > fs::last_write_time(script))
+    bool fresh = fs::exists(blend) && fs::last_write_time(blend) > fs::last_write_time(source);
+    for (const fs::path& input : inputs)
+        fresh = fresh && fs::last_write_time(blend) > fs::last_write_time(input);
+    if (fresh)
         return blend;
     const fs::path temporary = temporaryFileKeepingExtension(blend);
-    const ExitStatus status =
-        runBlender({"--python", script.string(), "--", pov.string(), temporary.string()},
-                   dir / "markers_blend.log");
+    std::vector<std::string> args{"--python", source.string(), "--"};
+    for (const fs::path& input : inputs)
+        args.push_back(input.string());
+    args.push_back(temporary.string());
+    const ExitStatus status = runBlender(args, log);
     if (!status.ok() || !fs::exists(temporary))
-        throw std::runtime_error("scenes/markers_blend.py failed: " + status.describe() + ", see " +
-                                 (dir / "markers_blend.log").string());
+        throw std::runtime_error("scenes/" + script + " failed: " + status.describe() + ", see " +
+                                 log.string());
     fs::rename(temporary, blend);
     return blend;
+}
+
+/// scenes/markers.pov's balls as a Blender scene (scenes/markers_blend.py).
+inline std::filesystem::path markersBlend() {
+    return blendFromScript("markers.blend", "markers_blend.py",
+                           {std::filesystem::path(FLYPATH_SOURCE_DIR) / "scenes" / "markers.pov"});
+}
+
+/// The gallery as a Blender scene (scenes/gallery_blend.py).
+inline std::filesystem::path galleryBlend() {
+    return blendFromScript("gallery.blend", "gallery_blend.py", {});
 }
 
 /// The diagonal of the box around the poses' positions: the "path size" tolerances scale with.

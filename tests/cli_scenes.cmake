@@ -22,6 +22,20 @@ flypath_scenes_cli_test(scenes.sample.flythrough
     "ARGS=sample|${_paths}/flythrough.yaml" EXPECT_RC=0 STDOUT_LINES=242 STDERR_EMPTY=ON)
 flypath_scenes_cli_test(scenes.sample.orbit
     "ARGS=sample|${_paths}/orbit.yaml" EXPECT_RC=0 STDOUT_LINES=193 STDERR_EMPTY=ON)
+# markers_orbit.yaml names ../out/gallery.blend, which scenes/gallery_blend.py builds (the
+# repository holds no .blend): checked in a copy of the tree where a stand-in exists, so
+# that the result does not depend on whether out/gallery.blend was built (check and sample
+# only look for the file).
+set(_tree "${CMAKE_CURRENT_BINARY_DIR}/output/scenes_tree")
+configure_file("${_paths}/markers_orbit.yaml" "${_tree}/paths/markers_orbit.yaml" COPYONLY)
+file(MAKE_DIRECTORY "${_tree}/out")
+file(TOUCH "${_tree}/out/gallery.blend")
+file(CREATE_LINK "${PROJECT_SOURCE_DIR}/scenes" "${_tree}/scenes" SYMBOLIC)
+flypath_scenes_cli_test(scenes.check.markers_orbit
+    "ARGS=check|${_tree}/paths/markers_orbit.yaml" EXPECT_RC=0 STDERR_EMPTY=ON
+    "STDOUT_HAS=96 frames at 24 fps|valid, no warnings")
+flypath_scenes_cli_test(scenes.sample.markers_orbit
+    "ARGS=sample|${_tree}/paths/markers_orbit.yaml" EXPECT_RC=0 STDOUT_LINES=97 STDERR_EMPTY=ON)
 flypath_scenes_cli_test(scenes.sample.gimbal-euler
     "ARGS=sample|${_paths}/gimbal.yaml|--orientation|euler" EXPECT_RC=0 STDOUT_LINES=50
     "STDERR_HAS=gimbal.yaml:26:5: warning: --orientation euler (given on the command line) sweeps the YXZ angles")

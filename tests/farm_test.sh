@@ -18,6 +18,7 @@ expect_last() {  # FILE TEXT
   [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
 }
 need_povray() { command -v povray >/dev/null || skip "povray is not installed"; }
+need_blender() { command -v blender >/dev/null || skip "blender is not installed"; }
 
 rm -rf "$out"
 mkdir -p "$out"
@@ -83,6 +84,41 @@ portable-hashes)
   "$flypath" render "$out/node-b/job/tiny.yaml" -o "$out/node-b/out" --no-assemble \
     --povray "$out/bin/povray-copy" >"$out/3.txt" 2>&1 || fail "third render exited $?"
   expect_last "$out/3.txt" "rendered 10, skipped 0, failed 0"
+  ;;
+blender-portable-hashes)
+  # The same for Blender: an OUTDIR rendered over a .blend with Blender at one path is
+  # unchanged with the files copied to another folder and the same Blender copied
+  # elsewhere with another mtime (its identity is its version line and content, not
+  # where it is); another Blender (other bytes) renders again.
+  need_blender
+  scenes=$(cd "$data/../../../scenes" && pwd)
+  mkdir -p "$out/node-a/job" "$out/bin"
+  blender -b --factory-startup --python "$scenes/markers_blend.py" -- \
+    "$scenes/markers.pov" "$out/node-a/job/markers.blend" >"$out/build.log" 2>&1 \
+    || fail "markers_blend.py failed: $(tail -5 "$out/build.log")"
+  cat >"$out/node-a/job/path.yaml" <<YAML
+fps: 2
+size: [32, 24]
+scene: markers.blend
+keys:
+  - {time: 0, position: [0, 1.2, -8], look_at: [0, 1, 0]}
+  - {time: 1.5, position: [5, 2, -5], look_at: [0, 1, 0]}
+YAML
+  "$flypath" render "$out/node-a/job/path.yaml" -o "$out/node-a/out" --no-assemble -j 1 \
+    >"$out/1.txt" 2>&1 || fail "first render exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 4, skipped 0, failed 0"
+  cp -r "$out/node-a" "$out/node-b"
+  cp "$(command -v blender)" "$out/bin/blender-copy"
+  touch -d '2001-02-03 04:05:06' "$out/bin/blender-copy"
+  "$flypath" render "$out/node-b/job/path.yaml" -o "$out/node-b/out" --no-assemble -j 1 \
+    --blender "$out/bin/blender-copy" >"$out/2.txt" 2>&1 || fail "second render exited $?"
+  expect_last "$out/2.txt" "rendered 0, skipped 4, failed 0"
+  # One byte more is another Blender: every frame renders again.
+  printf '\0' >>"$out/bin/blender-copy"
+  "$flypath" render "$out/node-b/job/path.yaml" -o "$out/node-b/out" --no-assemble -j 1 \
+    --blender "$out/bin/blender-copy" >"$out/3.txt" 2>&1 || fail "third render exited $? ($(cat "$out/3.txt"))"
+  expect_last "$out/3.txt" "rendered 4, skipped 0, failed 0"
+  rm -f "$out/bin/blender-copy"  # 90 MB
   ;;
 status)
   # `flypath status` of a farm OUTDIR: frames done, missing and stale, per

@@ -1,7 +1,10 @@
 #include "blender/blender_tool.h"
 
 #include <optional>
+#include <sstream>
+#include <system_error>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace flypath::blender {
@@ -15,6 +18,29 @@ std::filesystem::path findBlender(const std::string& program) {
                                                kBlenderInstallHint);
     }
     return *found;
+}
+
+std::string blenderVersionLine(const std::filesystem::path& blender,
+                               const std::filesystem::path& scratch) {
+    ChildProcess::Spec spec;
+    spec.argv = {blender.string(), "--version"};
+    spec.outputFile = scratch;
+    std::string output;
+    try {
+        ChildProcess child(spec);
+        child.wait();
+        output = tryReadWholeFile(scratch).value_or("");
+    } catch (const Error&) {
+        // Cannot run: the render will say so; the content hash still identifies it.
+    }
+    std::error_code ec;
+    std::filesystem::remove(scratch, ec);
+    std::istringstream lines(output);
+    for (std::string line; std::getline(lines, line);) {
+        if (line.rfind("Blender ", 0) == 0)
+            return line;
+    }
+    return "Blender version unknown";
 }
 
 ExitStatus runBlender(const std::filesystem::path& blender, const std::vector<std::string>& args,

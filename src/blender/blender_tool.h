@@ -15,6 +15,12 @@ inline constexpr const char* kBlenderInstallHint = "apt-get install blender";
 /// the install command when it is not there.
 std::filesystem::path findBlender(const std::string& program);
 
+/// The first line of `BLENDER --version` that names Blender ("Blender 3.4.1"), or "Blender
+/// version unknown" when it prints none or cannot run. Its output goes to `scratch`, removed
+/// afterwards. Costs about 2.4 s (Blender loads all its libraries even for --version).
+std::string blenderVersionLine(const std::filesystem::path& blender,
+                               const std::filesystem::path& scratch);
+
 /// Runs `BLENDER -b --factory-startup -Y ARGS...` (no user preferences, no Python embedded in
 /// a .blend) to the end, stdout and stderr into `log`. Blender prints EGL errors on stderr when
 /// headless and then works: only the exit status counts.

@@ -160,7 +160,8 @@ CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& prog
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
     return cmd
         .add_option("--threads", threads,
-                    "Render threads per povray process (+WT); at most the CPUs flypath may use")
+                    "Render threads per renderer process (povray +WT, blender -t); at most the "
+                    "CPUs flypath may use")
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 }

@@ -138,7 +138,8 @@ RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pos
     const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
                             render.height.value_or(path.height)};
     const auto backend =
-        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
+        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender,
+                                         OutputLayout(outDir).blenderIdentityCache());
     const RenderRunner runner(setup, render, backend);
     return runner.run(blenderFrameJobs(poses, render), outDir, out, err);
 }

@@ -1,6 +1,7 @@
 #include "render/blender_backend.h"
 
 #include <sys/stat.h>
+#include <algorithm>
 #include <set>
 #include <system_error>
 
@@ -8,6 +9,7 @@
 #include "blender/camera_export.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
 #include "render/frame_jobs.h"
 
@@ -50,26 +52,60 @@ std::vector<fs::path> blendDependencies(const fs::path& blend) {
     return files;
 }
 
-BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRenderOptions options)
+namespace {
+
+/// The cache's key: what identifies an executable cheaply on this machine.
+std::string executableKey(const fs::path& executable) {
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(executable, ec);
+    const fs::path file = ec ? executable : canonical;
+    struct stat info {};
+    if (::stat(file.c_str(), &info) != 0)
+        return {};
+    return "path " + file.string() + "\nsize " + std::to_string(info.st_size) + "\nmtime " +
+           std::to_string(info.st_mtim.tv_sec) + "." + std::to_string(info.st_mtim.tv_nsec) + "\n";
+}
+
+}  // namespace
+
+std::string blenderIdentity(const fs::path& blender, const fs::path& cache) {
+    const std::string key = executableKey(blender);
+    // The cache holds the key's lines, then the identity's.
+    if (!key.empty()) {
+        const std::string cached = tryReadWholeFile(cache).value_or("");
+        if (cached.size() > key.size() && cached.compare(0, key.size(), key) == 0)
+            return cached.substr(key.size());
+    }
+    std::error_code ec;
+    fs::create_directories(cache.parent_path(), ec);
+    const std::string identity = blender::blenderVersionLine(blender, temporaryFileFor(cache)) +
+                                 "\ncontent " +
+                                 fileContentHash(blender).value_or(ContentHash().hex());
+    if (!key.empty()) {
+        try {
+            writeFileAtomically(cache, key + identity);
+        } catch (const Error&) {
+            // Not cached: the next run computes it again; this run's frames fail or not
+            // on their own.
+        }
+    }
+    return identity;
+}
+
+BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRenderOptions options,
+                               const fs::path& identityCache)
     : blend_(fs::absolute(std::move(blend))),
       width_(width),
       height_(height),
       options_(std::move(options)),
       blender_(blender::findBlender(options_.program)) {
     ContentHash hash;
-    hash.addField("flypath-blender-1");
-    std::error_code ec;
-    const fs::path canonical = fs::canonical(blender_, ec);
-    const fs::path identity = ec ? blender_ : canonical;
-    struct stat info {};
-    hash.addField(identity.string());
-    if (::stat(identity.c_str(), &info) == 0) {
-        hash.addField(std::to_string(info.st_size));
-        hash.addField(std::to_string(info.st_mtim.tv_sec) + "." +
-                      std::to_string(info.st_mtim.tv_nsec));
-    }
+    hash.addField("flypath-blender-2");
+    hash.addField(blenderIdentity(blender_, identityCache));
+    // By content and portable name (as POV-Ray's scenes): the same files at another mount
+    // point hash alike.
     for (const fs::path& file : blendDependencies(blend_)) {
-        hash.addField(file.string());
+        hash.addField(portableDependencyName(file, blend_, {}));
         hash.addField(readWholeFile(file));
     }
     invariantHash_ = hash.hex();
@@ -99,8 +135,11 @@ ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
     const fs::path chunkFile =
         layout.blenderChunk(chunk.frames.front().frame, chunk.frames.back().frame);
     writeFileAtomically(chunkFile, list);
+    // -t: Blender's render threads (--threads; 0, its default, would take every core).
     launch.process.argv = {blender_.string(),
                            "-b",
+                           "-t",
+                           std::to_string(std::max(1, chunk.threads)),
                            "--factory-startup",
                            "-Y",
                            blend_.string(),

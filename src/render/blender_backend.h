@@ -4,19 +4,20 @@
 ///
 /// Each frame's "scene file" is its pose, OUTDIR/blender/frame_NNNN.py
 /// (blender/camera_export.h's blenderFrameText), which the runner writes and hashes. A
-/// chunk is any run of frames: one process `blender -b --factory-startup -Y SCENE.blend
-/// --python blender/render_frames.py -- blender/chunk_FFFF-LLLL.txt ENGINE SAMPLES W H`
-/// puts the camera `flypath_camera` at each pose in turn and writes each image to the
-/// temporary the chunk file names, closing it before the next frame starts.
+/// chunk is any run of frames: one process `blender -b -t THREADS --factory-startup -Y
+/// SCENE.blend --python blender/render_frames.py -- blender/chunk_FFFF-LLLL.txt ENGINE
+/// SAMPLES W H` puts the camera `flypath_camera` at each pose in turn and writes each image
+/// to the temporary the chunk file names, closing it before the next frame starts.
 ///
-/// The invariant hash covers Blender's identity (its canonical path, size and
-/// modification time: `blender --version` costs 2.5 s), the .blend's bytes and the files
-/// it references, found by scanning those bytes for Blender-relative paths (`//...`) and
-/// absolute ones that name existing files (an image, a linked library). A .blend saved
-/// compressed (zstd) cannot be scanned: only its own bytes count then. Re-saving a .blend
-/// changes its bytes (Blender stores the save time and UI state), so it re-renders every
-/// frame even when nothing visible changed. The per-frame options are the engine, the
-/// size and (EEVEE, Cycles) the samples.
+/// The invariant hash covers Blender's identity (blenderIdentity: its version line and its
+/// executable's content, as POV-Ray's), the .blend's bytes and the files it references
+/// (by content and portableDependencyName, so that a copy at another mount hashes alike),
+/// found by scanning those bytes for Blender-relative paths (`//...`) and absolute ones that
+/// name existing files (an image, a linked library). A .blend saved compressed (zstd)
+/// cannot be scanned: only its own bytes count then. Re-saving a .blend changes its bytes
+/// (Blender stores the save time and UI state), so it re-renders every frame even when
+/// nothing visible changed. The per-frame options are the engine, the size and (EEVEE,
+/// Cycles) the samples.
 ///
 /// Costs (processCosts): about 3.4 s of wall time and 1 CPU-s before the first frame,
 /// measured here, so the runner chunks by frames / processes from the start.
@@ -41,6 +42,17 @@ struct BlenderRenderOptions {
     int samples = 16;  ///< EEVEE's and Cycles' render samples (Workbench keeps the scene's)
 };
 
+/// Blender's identity in the frame hash, portable as POV-Ray's (render/povray.h): the
+/// line `BLENDER --version` prints and the content hash of the executable BLENDER resolves
+/// to, so that the same Blender at another path or with another mtime renders nothing
+/// again. Measured here: --version takes about 2.4 s of wall time and hashing Debian's
+/// 89 MB executable about 0.2 s, so the result is cached in `cache` (OUTDIR's
+/// blender/identity.txt), keyed by the executable's canonical path, size and modification
+/// time. (A wrapper script as the executable is
+/// identified by its own bytes and the version it reports.)
+std::string blenderIdentity(const std::filesystem::path& blender,
+                            const std::filesystem::path& cache);
+
 /// The files a .blend reads, as far as its bytes show them (see above): the .blend
 /// itself first, then each referenced existing file once, in order of appearance.
 std::vector<std::filesystem::path> blendDependencies(const std::filesystem::path& blend);
@@ -48,9 +60,10 @@ std::vector<std::filesystem::path> blendDependencies(const std::filesystem::path
 class BlenderBackend : public RenderBackend {
   public:
     /// Finds Blender (Error(ToolMissing), exit 4, with the install command) and hashes
-    /// the .blend and its files once for the run.
-    BlenderBackend(std::filesystem::path blend, int width, int height,
-                   BlenderRenderOptions options);
+    /// its identity (cached in `identityCache`, see blenderIdentity), the .blend and its
+    /// files once for the run.
+    BlenderBackend(std::filesystem::path blend, int width, int height, BlenderRenderOptions options,
+                   const std::filesystem::path& identityCache);
 
     std::string name() const override { return "blender"; }
     std::string invariantHash() const override { return invariantHash_; }

@@ -1,6 +1,8 @@
 #include "render/content_hash.h"
 
 #include <cstdio>
+#include <fstream>
+#include <vector>
 
 namespace flypath {
 
@@ -21,6 +23,21 @@ std::string ContentHash::hex() const {
     char buffer[17];
     std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(state_));
     return buffer;
+}
+
+std::optional<std::string> fileContentHash(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+        return std::nullopt;
+    ContentHash hash;
+    std::vector<char> buffer(1 << 20);
+    while (in) {
+        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+        hash.addBytes(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
+    }
+    if (in.bad())
+        return std::nullopt;
+    return hash.hex();
 }
 
 }  // namespace flypath

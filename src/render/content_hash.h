@@ -2,6 +2,8 @@
 /// The content hash the render manifest records per frame.
 
 #include <cstdint>
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -22,5 +24,9 @@ class ContentHash {
   private:
     std::uint64_t state_ = 0xcbf29ce484222325ull;
 };
+
+/// ContentHash::addBytes of a whole file, read in pieces (a renderer's executable is
+/// 90 MB), as hex; nullopt when it cannot be read.
+std::optional<std::string> fileContentHash(const std::filesystem::path& file);
 
 }  // namespace flypath

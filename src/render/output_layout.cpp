@@ -222,7 +222,7 @@ bool isFrameTemporaryName(const std::string& name) {
 }  // namespace
 
 void OutputLayout::removeStaleTemporaries() const {
-    for (const fs::path& dir : {root_, povDir(), framesDir()}) {
+    for (const fs::path& dir : {root_, povDir(), framesDir(), blenderDir()}) {
         const bool frames = dir == framesDir();
         std::error_code ec;
         for (const auto& entry : fs::directory_iterator(dir, ec)) {

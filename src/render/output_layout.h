@@ -104,11 +104,12 @@ class OutputLayout {
     std::filesystem::path manifest() const { return root_ / "manifest.json"; }
     /// Blender renders (render/blender_backend.h): blender/frame_NNNN.py, each frame's
     /// pose; blender/chunk_FFFF-LLLL.txt, a run's frames; blender/render_frames.py, the
-    /// driver script.
+    /// driver script; blender/identity.txt, Blender's identity (blenderIdentity's cache).
     std::filesystem::path blenderDir() const { return root_ / "blender"; }
     std::filesystem::path blenderPose(int frame) const;
     std::filesystem::path blenderChunk(int first, int last) const;
     std::filesystem::path blenderDriver() const { return blenderDir() / "render_frames.py"; }
+    std::filesystem::path blenderIdentityCache() const { return blenderDir() / "identity.txt"; }
     /// index.html: `flypath render`'s report page; its data is in reportDir().
     std::filesystem::path reportPage() const { return root_ / "index.html"; }
     std::filesystem::path reportDir() const { return root_ / "report"; }
@@ -117,7 +118,7 @@ class OutputLayout {
     /// Creates OUTDIR, pov/, frames/ and logs/, and checks that OUTDIR is
     /// writable. Throws Error(IoError) naming the folder.
     void create() const;
-    /// Removes the temporaries in OUTDIR, pov/ and frames/ that runs which no
+    /// Removes the temporaries in OUTDIR, pov/, frames/ and blender/ that runs which no
     /// longer exist left behind (killed with SIGKILL, or a crash), their
     /// povray's render-state files among them; a live run's temporaries are
     /// kept. In frames/ only names flypath gives (`frame_N.tmp-PID.png`,

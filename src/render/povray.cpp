@@ -42,12 +42,6 @@ std::vector<std::string> splitLines(const std::string& text) {
     return lines;
 }
 
-std::string contentHashOf(const std::string& bytes) {
-    ContentHash hash;
-    hash.addBytes(bytes);
-    return hash.hex();
-}
-
 std::string number(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.17g", value);
@@ -67,7 +61,7 @@ PovrayTool findPovray(const std::string& program) {
     PovrayTool tool;
     tool.executable = *onPath;
     tool.identity = povrayVersionLine(tool.executable) + "\ncontent " +
-                    contentHashOf(tryReadWholeFile(tool.executable).value_or(""));
+                    fileContentHash(tool.executable).value_or(ContentHash().hex());
     return tool;
 }
 
