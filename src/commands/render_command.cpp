@@ -130,11 +130,12 @@ Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& r
 }
 
 RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
-                           const BlenderRenderOptions& blender) {
+                           const BlenderRenderOptions& blender, const fs::path& outDir) {
     const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
                             render.height.value_or(path.height)};
     const auto backend =
-        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender);
+        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender,
+                                         OutputLayout(outDir).blenderIdentityCache());
     return RenderRunner(setup, render, backend);
 }
 
@@ -144,7 +145,7 @@ RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pos
                                    std::ostream& err) {
     if (render.jobs == 0)
         render.jobs = usableCpuCount();
-    return blenderRunner(path, render, blender)
+    return blenderRunner(path, render, blender, outDir)
         .run(blenderFrameJobs(poses, render), outDir, out, err);
 }
 

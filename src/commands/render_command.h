@@ -85,9 +85,11 @@ RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOpt
 
 /// The runner that renders `path` with Blender over its .blend (render/blender_backend.h),
 /// at `render`'s size: what renderPathWithBlender renders with and what `flypath status`
-/// hashes a Blender path's frames with. Finds Blender (Error(ToolMissing), exit 4).
+/// hashes a Blender path's frames with. Finds Blender (Error(ToolMissing), exit 4);
+/// Blender's identity is cached in `outDir` (OutputLayout::blenderIdentityCache).
 RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
-                           const BlenderRenderOptions& blender);
+                           const BlenderRenderOptions& blender,
+                           const std::filesystem::path& outDir);
 
 /// Renders `poses` of `path` with Blender over its .blend (render/blender_backend.h) into
 /// `outDir`: the runner's promises as for POV-Ray (renderPath's counterpart). -j 0 means one

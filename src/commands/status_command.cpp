@@ -141,7 +141,7 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     const Renderer renderer = chooseRenderer(prepared.path, settings.renderer);
     const RenderRunner runner =
         renderer == Renderer::Blender
-            ? blenderRunner(prepared.path, prepared.render, settings.blender)
+            ? blenderRunner(prepared.path, prepared.render, settings.blender, options.outDir)
             : RenderRunner(renderSetup(prepared.path, prepared.render), prepared.render);
     const std::vector<FrameJob> jobs =
         renderer == Renderer::Blender ? blenderFrameJobs(prepared.poses, prepared.render)
