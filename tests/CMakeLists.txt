@@ -15,6 +15,7 @@ add_executable(flypath_tests
     interpolation_path_test.cpp
     path_file_test.cpp
     yaml_documents_test.cpp
+    yaml_tree_test.cpp
     exact_number_test.cpp
     path_limits_test.cpp
     input_file_test.cpp

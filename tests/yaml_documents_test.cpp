@@ -50,9 +50,12 @@ TEST_CASE("documents load as YAML::LoadAll loads them", "[yaml]") {
     const YamlDocuments documents = loadYamlDocuments(text);
     const std::vector<YAML::Node> reference = YAML::LoadAll(text);
     REQUIRE(reference.size() == 3);
-    REQUIRE(documents.first.IsMap());
-    CHECK(documents.first["a"].as<int>() == 1);
-    CHECK(documents.first.Mark().line == reference[0].Mark().line);
+    const YamlNode root = documents.first.root();
+    REQUIRE(root.isMap());
+    REQUIRE(root.size() == 1);
+    CHECK(root.key(0).scalar() == "a");
+    CHECK(root.value(0).scalar() == "1");
+    CHECK(root.mark().line == reference[0].Mark().line);
     REQUIRE(documents.others.size() == 2);
     CHECK(documents.others[0].line == reference[1].Mark().line);
     CHECK(documents.others[1].line == reference[2].Mark().line);
@@ -60,12 +63,12 @@ TEST_CASE("documents load as YAML::LoadAll loads them", "[yaml]") {
 }
 
 TEST_CASE("an empty text has no document, an empty document its '---'", "[yaml]") {
-    CHECK(loadYamlDocuments("").first.IsNull());
+    CHECK(loadYamlDocuments("").first.root().isNull());
     CHECK(loadYamlDocuments("").others.empty());
     CHECK(loadYamlDocuments("# only a comment\n").others.empty());
 
     const YamlDocuments documents = loadYamlDocuments("---\n---\n");
-    CHECK(documents.first.IsNull());
+    CHECK(documents.first.root().isNull());
     REQUIRE(documents.others.size() == 1);
     CHECK(documents.others[0].line == 1);
     CHECK(documents.others[0].column == 0);

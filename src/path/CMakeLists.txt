@@ -10,4 +10,5 @@ target_sources(flypath_core PRIVATE
     scene_name.cpp
     suggest.cpp
     yaml_documents.cpp
-    yaml_reader.cpp)
+    yaml_reader.cpp
+    yaml_tree.cpp)

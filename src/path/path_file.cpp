@@ -1,7 +1,5 @@
 #include "path/path_file.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -109,13 +107,13 @@ class PathParser {
         path_.file = fileName;
     }
 
-    void parse(const YAML::Node& root) {
-        if (!root.IsDefined() || root.IsNull()) {
+    void parse(const YamlNode& root) {
+        if (root.isNull()) {
             r_.error(YAML::Mark(), "the path file is empty; it needs 'keys' (at least 2)");
             return;
         }
-        if (!root.IsMap()) {
-            r_.error(root.Mark(), "a path file must be a map of fields (" +
+        if (!root.isMap()) {
+            r_.error(root.mark(), "a path file must be a map of fields (" +
                                       joinNames(kTopLevelFields) + "), got " + kindOf(root));
             return;
         }
@@ -131,7 +129,7 @@ class PathParser {
         if (const Field* f = fields.find("keys")) {
             parseKeys(*f);
         } else {
-            r_.error(root.Mark(), "the path has no 'keys' (a list of at least 2 keys)");
+            r_.error(root.mark(), "the path has no 'keys' (a list of at least 2 keys)");
         }
         checkTcbFieldsHaveAMode();
         parseClosed(fields.find("closed"), fields.find("closing_time"));
@@ -159,7 +157,7 @@ class PathParser {
         if (!fps)
             return;
         if (*fps <= 0.0) {
-            r_.error(f.valueMark(), "'fps' must be positive, got " + f.value.Scalar());
+            r_.error(f.valueMark(), "'fps' must be positive, got " + f.value.scalar());
             return;
         }
         path_.fps = *fps;
@@ -174,13 +172,13 @@ class PathParser {
         int values[2] = {path_.width, path_.height};
         bool ok = true;
         for (std::size_t i = 0; i < 2; ++i) {
-            const YAML::Node element = f.value[i];
+            const YamlNode element = f.value[i];
             const double v = (*wh)[i];
             if (v <= 0.0 || std::floor(v) != v || v > 100000.0) {
                 r_.error(markOf(element, f.valueMark()),
                          std::string("the ") + names[i] +
                              " in 'size' must be a positive whole number of pixels, got " +
-                             element.Scalar());
+                             element.scalar());
                 ok = false;
             } else {
                 values[i] = static_cast<int>(v);
@@ -204,7 +202,7 @@ class PathParser {
     // `scene: FILE` (a .blend is Blender's, anything else POV-Ray's) or
     // `scene: {povray: FILE, blender: FILE}`.
     void parseScene(const Field& f) {
-        if (!f.value.IsMap()) {
+        if (!f.value.isMap()) {
             if (const std::optional<std::filesystem::path> scene = sceneFile(f)) {
                 (scene->extension() == ".blend" ? path_.blenderScene : path_.scene) = *scene;
             }
@@ -284,12 +282,14 @@ class PathParser {
     }
 
     void parseKeys(const Field& f) {
-        if (!f.value.IsSequence()) {
+        if (!f.value.isSequence()) {
             r_.error(f.valueMark(), "'keys' must be a list of keys (each starting with '-'), got " +
                                         kindOf(f.value));
             return;
         }
         KeyState state;
+        path_.keys.reserve(f.value.size());
+        keyHasForm_.reserve(f.value.size());
         for (std::size_t i = 0; i < f.value.size(); ++i) {
             parseKey(f.value[i], i, f.valueMark(), state);
         }
@@ -323,7 +323,7 @@ class PathParser {
         for (int i = 0; i < 3; ++i) {
             if (std::abs((*v)[i]) > PathLimits::maxCoordinate) {
                 r_.error(markOf(f.value[static_cast<std::size_t>(i)], f.valueMark()),
-                         what + ": " + f.value[static_cast<std::size_t>(i)].Scalar() +
+                         what + ": " + f.value[static_cast<std::size_t>(i)].scalar() +
                              " is beyond the largest coordinate a path may use (+-" +
                              formatNumber(PathLimits::maxCoordinate) + ")");
                 return std::nullopt;
@@ -332,13 +332,13 @@ class PathParser {
         return v;
     }
 
-    void parseKey(const YAML::Node& node, std::size_t index, const YAML::Mark& listMark,
+    void parseKey(const YamlNode& node, std::size_t index, const YAML::Mark& listMark,
                   KeyState& state) {
         const std::string name = "key " + std::to_string(index);
         const YAML::Mark mark = markOf(node, listMark);
         Keyframe key;
         key.where = r_.at(mark);
-        if (!node.IsMap()) {
+        if (!node.isMap()) {
             r_.error(mark,
                      name + " must be a map of fields (time, position, an orientation, ...), got " +
                          kindOf(node));
@@ -366,7 +366,7 @@ class PathParser {
                 if (*fov <= 0.0 || *fov >= 180.0) {
                     r_.error(f->valueMark(),
                              "'fov' must be between 0 and 180 degrees (both excluded), got " +
-                                 f->value.Scalar());
+                                 f->value.scalar());
                 } else {
                     key.fov = *fov;
                 }
@@ -432,7 +432,7 @@ class PathParser {
                 continue;
             if (!(*v >= -1.0 && *v <= 1.0)) {
                 r_.error(f->valueMark(),
-                         quote(f->name) + " must be between -1 and 1, got " + f->value.Scalar());
+                         quote(f->name) + " must be between -1 and 1, got " + f->value.scalar());
                 continue;
             }
             *targets[j] = *v;
@@ -480,12 +480,12 @@ class PathParser {
             }
             if (closing && !(*closing > 0.0)) {
                 r_.error(closingTime->valueMark(),
-                         "'closing_time' must be positive, got " + closingTime->value.Scalar());
+                         "'closing_time' must be positive, got " + closingTime->value.scalar());
                 return;
             }
             // The same bounds as any other key interval (PathLimits).
             if (closing && *closing < PathLimits::minKeySpacing) {
-                r_.error(closingTime->valueMark(), "'closing_time' " + closingTime->value.Scalar() +
+                r_.error(closingTime->valueMark(), "'closing_time' " + closingTime->value.scalar() +
                                                        " is too short: keys must be at least " +
                                                        formatNumber(PathLimits::minKeySpacing) +
                                                        " s apart");
@@ -579,15 +579,15 @@ class PathParser {
         if (time) {
             t = readNumber(f.value, f.valueMark(), "'time'", r_);
             if (t)
-                written = "time " + f.value.Scalar();
+                written = "time " + f.value.scalar();
         } else {
             const std::optional<double> n = readNumber(f.value, f.valueMark(), "'frame'", r_);
             if (n && (std::floor(*n) != *n || *n < 0.0)) {
                 r_.error(f.valueMark(), "'frame' must be a whole frame number (0 or more), got " +
-                                            f.value.Scalar() + "; use 'time' for seconds");
+                                            f.value.scalar() + "; use 'time' for seconds");
             } else if (n) {
                 t = *n / path_.fps;
-                written = "frame " + f.value.Scalar() + " (" + formatNumber(*t) + " s)";
+                written = "frame " + f.value.scalar() + " (" + formatNumber(*t) + " s)";
             }
         }
         if (t && std::abs(*t) > PathLimits::maxTime) {
@@ -770,7 +770,7 @@ PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem:
                        "a path file holds one YAML document; this is another one (after '---')");
     }
     PathParser parser(reporter, fileName);
-    parser.parse(documents.first);
+    parser.parse(documents.first.root());
     CameraPath& path = parser.path();
 
     std::vector<Diagnostic> modeChecks =

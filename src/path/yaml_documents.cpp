@@ -2,16 +2,20 @@
 
 #include <yaml-cpp/eventhandler.h>
 
+#include <istream>
 #include <optional>
-#include <sstream>
+#include <streambuf>
 
 namespace flypath {
 namespace {
 
 /// Notes where each document starts (its first node, or its `---` when it
-/// holds nothing) and nothing else: the documents are not built.
+/// holds nothing), and hands the events of the first document to `builder`
+/// (the later ones are not built).
 class DocumentStarts : public YAML::EventHandler {
   public:
+    explicit DocumentStarts(YamlTree::Builder& builder) : builder_(&builder) {}
+
     /// Where the document last handled starts.
     const YAML::Mark& start() const { return nodeSeen_ ? firstNode_ : documentStart_; }
 
@@ -19,23 +23,42 @@ class DocumentStarts : public YAML::EventHandler {
         documentStart_ = mark;
         nodeSeen_ = false;
     }
-    void OnDocumentEnd() override {}
-    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
-    void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                  const std::string&) override {
-        node(mark);
+    void OnDocumentEnd() override { builder_ = nullptr; }
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+        if (builder_)
+            builder_->OnNull(mark, anchor);
     }
-    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                         YAML::EmitterStyle::value) override {
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
         node(mark);
+        if (builder_)
+            builder_->OnAlias(mark, anchor);
     }
-    void OnSequenceEnd() override {}
-    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                    YAML::EmitterStyle::value) override {
+    void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                  const std::string& value) override {
         node(mark);
+        if (builder_)
+            builder_->OnScalar(mark, tag, anchor, value);
     }
-    void OnMapEnd() override {}
+    void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                         YAML::EmitterStyle::value style) override {
+        node(mark);
+        if (builder_)
+            builder_->OnSequenceStart(mark, tag, anchor, style);
+    }
+    void OnSequenceEnd() override {
+        if (builder_)
+            builder_->OnSequenceEnd();
+    }
+    void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                    YAML::EmitterStyle::value style) override {
+        node(mark);
+        if (builder_)
+            builder_->OnMapStart(mark, tag, anchor, style);
+    }
+    void OnMapEnd() override {
+        if (builder_)
+            builder_->OnMapEnd();
+    }
 
   private:
     void node(const YAML::Mark& mark) {
@@ -44,9 +67,20 @@ class DocumentStarts : public YAML::EventHandler {
         nodeSeen_ = true;
     }
 
+    YamlTree::Builder* builder_;  ///< null after the first document
     YAML::Mark documentStart_;
     YAML::Mark firstNode_;
     bool nodeSeen_ = false;
+};
+
+/// Reads a string in place (std::istringstream would copy it: 12 MB for a
+/// 100,000-key path). yaml-cpp only reads and puts back what it read.
+class StringReader : public std::streambuf {
+  public:
+    explicit StringReader(const std::string& text) {
+        char* begin = const_cast<char*>(text.data());  // the get area is never written
+        setg(begin, begin, begin + text.size());
+    }
 };
 
 std::string unexpectedText(const std::string& text, const YAML::Mark& mark) {
@@ -59,9 +93,12 @@ std::string unexpectedText(const std::string& text, const YAML::Mark& mark) {
 }  // namespace
 
 YamlDocuments loadYamlDocuments(const std::string& text) {
-    std::istringstream stream(text);
+    StringReader reader(text);
+    std::istream stream(&reader);
     YAML::Parser parser(stream);
-    DocumentStarts starts;
+    YamlDocuments documents;
+    YamlTree::Builder builder(documents.first);
+    DocumentStarts starts(builder);
     std::vector<YAML::Mark> documentMarks;
     std::optional<int> previousDocumentPos;
     while (parser.HandleNextDocument(starts)) {
@@ -73,12 +110,8 @@ YamlDocuments loadYamlDocuments(const std::string& text) {
         previousDocumentPos = start.pos;
         documentMarks.push_back(start);
     }
-    YamlDocuments documents;
-    if (!documentMarks.empty()) {
-        // The text is known to parse and to end; build its first document.
-        documents.first = YAML::Load(text);
+    if (!documentMarks.empty())
         documents.others.assign(documentMarks.begin() + 1, documentMarks.end());
-    }
     return documents;
 }
 

@@ -13,16 +13,19 @@
 #include <string>
 #include <vector>
 
+#include "path/yaml_tree.h"
+
 namespace flypath {
 
 struct YamlDocuments {
-    YAML::Node first;                ///< the first document; null when the text holds none
+    YamlTree first;                  ///< the first document; empty when the text holds none
     std::vector<YAML::Mark> others;  ///< where each document after the first starts
 };
 
 /// What YAML::LoadAll reads from `text`, but bounded: a document that
 /// consumes no input (so that the next one would start at the same place) is a
-/// syntax error at that place. Throws YAML::Exception, as LoadAll does.
+/// syntax error at that place. Throws YAML::Exception, as LoadAll does. The
+/// text is parsed once: the first document's tree is built as it is read.
 YamlDocuments loadYamlDocuments(const std::string& text);
 
 }  // namespace flypath

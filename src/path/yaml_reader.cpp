@@ -29,34 +29,34 @@ std::string quote(const std::string& s) {
     return "'" + s + "'";
 }
 
-std::string kindOf(const YAML::Node& node) {
-    if (!node.IsDefined() || node.IsNull())
+std::string kindOf(const YamlNode& node) {
+    if (node.isNull())
         return "nothing";
-    if (node.IsSequence())
+    if (node.isSequence())
         return "a list";
-    if (node.IsMap())
+    if (node.isMap())
         return "a map";
-    if (node.Tag() == "!")
-        return "the quoted text \"" + node.Scalar() + "\"";
-    return quote(node.Scalar());
+    if (node.isQuoted())
+        return "the quoted text \"" + node.scalar() + "\"";
+    return quote(node.scalar());
 }
 
-YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback) {
-    if (!value.IsDefined() || value.IsNull() || value.Mark().line < 0)
+YAML::Mark markOf(const YamlNode& value, const YAML::Mark& fallback) {
+    if (value.isNull() || value.mark().line < 0)
         return fallback;
-    return value.Mark();
+    return value.mark();
 }
 
-Fields::Fields(const YAML::Node& map, const std::string& context,
+Fields::Fields(const YamlNode& map, const std::string& context,
                const std::vector<std::string>& allowed, Reporter& reporter) {
-    for (auto it = map.begin(); it != map.end(); ++it) {
-        const YAML::Node key = it->first;
-        if (!key.IsScalar()) {
-            reporter.error(key.Mark(),
+    for (std::size_t i = 0; i < map.size(); ++i) {
+        const YamlNode key = map.key(i);
+        if (!key.isScalar()) {
+            reporter.error(key.mark(),
                            "a field name must be a plain word, got " + kindOf(key) + " " + context);
             continue;
         }
-        const std::string name = key.Scalar();
+        const std::string& name = key.scalar();
         if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
             std::string message = "unknown field " + quote(name) + " " + context;
             const std::string suggestion = closestMatch(name, allowed);
@@ -65,16 +65,16 @@ Fields::Fields(const YAML::Node& map, const std::string& context,
                 suggested_.push_back(suggestion);
             }
             message += " (allowed: " + joinNames(allowed) + ")";
-            reporter.error(key.Mark(), message);
+            reporter.error(key.mark(), message);
             continue;
         }
         if (const Field* first = find(name)) {
-            reporter.error(key.Mark(), "duplicate field " + quote(name) + " " + context +
+            reporter.error(key.mark(), "duplicate field " + quote(name) + " " + context +
                                            " (first given at line " +
                                            std::to_string(first->keyMark().line + 1) + ")");
             continue;
         }
-        fields_.push_back({name, key, it->second});
+        fields_.push_back({name, key, map.value(i)});
     }
 }
 
@@ -98,17 +98,17 @@ bool isNonFiniteSpelling(std::string text) {
 
 }  // namespace
 
-std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
+std::optional<double> readNumber(const YamlNode& node, const YAML::Mark& mark,
                                  const std::string& what, Reporter& r) {
-    if (!node.IsDefined() || node.IsNull()) {
+    if (node.isNull()) {
         r.error(mark, what + " has no value; expected a number");
         return std::nullopt;
     }
-    if (!node.IsScalar() || node.Tag() == "!") {
+    if (!node.isScalar() || node.isQuoted()) {
         r.error(mark, what + " must be a number, got " + kindOf(node));
         return std::nullopt;
     }
-    const std::string& text = node.Scalar();
+    const std::string& text = node.scalar();
     if (isNonFiniteSpelling(text)) {
         r.error(mark, what + " must be a finite number, got " + text);
         return std::nullopt;
@@ -126,15 +126,15 @@ std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
     return value;
 }
 
-std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAML::Mark& mark,
+std::optional<std::vector<double>> readNumbers(const YamlNode& node, const YAML::Mark& mark,
                                                const std::string& what,
                                                const std::vector<std::string>& names,
                                                const std::string& shape, Reporter& r) {
-    if (!node.IsDefined() || node.IsNull()) {
+    if (node.isNull()) {
         r.error(mark, what + " has no value; expected " + shape);
         return std::nullopt;
     }
-    if (!node.IsSequence()) {
+    if (!node.isSequence()) {
         r.error(mark, what + " must be " + shape + ", got " + kindOf(node));
         return std::nullopt;
     }
@@ -146,7 +146,7 @@ std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAM
     std::vector<double> values;
     bool ok = true;
     for (std::size_t i = 0; i < names.size(); ++i) {
-        const YAML::Node element = node[i];
+        const YamlNode element = node[i];
         const std::optional<double> v =
             readNumber(element, markOf(element, mark), names[i] + " of " + what, r);
         ok = ok && v.has_value();
@@ -165,19 +165,19 @@ std::optional<Vec3> readVec3(const Field& f, const std::string& what, Reporter& 
 }
 
 std::optional<std::string> readText(const Field& f, const std::string& what, Reporter& r) {
-    if (!f.value.IsDefined() || f.value.IsNull()) {
+    if (f.value.isNull()) {
         r.error(f.keyMark(), what + " has no value");
         return std::nullopt;
     }
-    if (!f.value.IsScalar()) {
+    if (!f.value.isScalar()) {
         r.error(f.valueMark(), what + " must be a single word or name, got " + kindOf(f.value));
         return std::nullopt;
     }
-    return f.value.Scalar();
+    return f.value.scalar();
 }
 
 bool expectMap(const Field& f, const std::string& what, const std::string& contents, Reporter& r) {
-    if (f.value.IsMap())
+    if (f.value.isMap())
         return true;
     r.error(f.valueMark(), what + " must be a map {" + contents + "}, got " + kindOf(f.value));
     return false;

@@ -4,7 +4,7 @@
 /// 1-based location. They know nothing of a path file's schema (path_file.cpp
 /// holds that), so any other YAML input can reuse them.
 
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/mark.h>
 
 #include <optional>
 #include <string>
@@ -13,6 +13,7 @@
 #include "core/enum_names.h"
 #include "core/error.h"
 #include "path/suggest.h"
+#include "path/yaml_tree.h"
 #include "rotation/quaternion.h"
 
 namespace flypath {
@@ -38,27 +39,27 @@ class Reporter {
 std::string quote(const std::string& s);
 
 /// What a node is, for "expected X, got Y" messages.
-std::string kindOf(const YAML::Node& node);
+std::string kindOf(const YamlNode& node);
 
 /// A null node's mark points past it (at the next token), so messages about a
 /// missing value go to `fallback` (its field name) instead.
-YAML::Mark markOf(const YAML::Node& value, const YAML::Mark& fallback);
+YAML::Mark markOf(const YamlNode& value, const YAML::Mark& fallback);
 
 /// One field of a YAML map.
 struct Field {
     std::string name;
-    YAML::Node key;
-    YAML::Node value;
-    YAML::Mark keyMark() const { return key.Mark(); }
-    YAML::Mark valueMark() const { return markOf(value, key.Mark()); }
+    YamlNode key;
+    YamlNode value;
+    YAML::Mark keyMark() const { return key.mark(); }
+    YAML::Mark valueMark() const { return markOf(value, key.mark()); }
 };
 
 /// The fields of a map, with unknown names (and a did-you-mean) and
 /// duplicates reported. `context` ends the messages ("in key 3").
 class Fields {
   public:
-    Fields(const YAML::Node& map, const std::string& context,
-           const std::vector<std::string>& allowed, Reporter& reporter);
+    Fields(const YamlNode& map, const std::string& context, const std::vector<std::string>& allowed,
+           Reporter& reporter);
 
     const Field* find(const std::string& name) const;
     const std::vector<Field>& all() const { return fields_; }
@@ -72,11 +73,11 @@ class Fields {
 };
 
 /// A finite number, or an error naming `what` at `mark`.
-std::optional<double> readNumber(const YAML::Node& node, const YAML::Mark& mark,
+std::optional<double> readNumber(const YamlNode& node, const YAML::Mark& mark,
                                  const std::string& what, Reporter& r);
 
 /// A list of exactly `names.size()` finite numbers, `shape` describing it.
-std::optional<std::vector<double>> readNumbers(const YAML::Node& node, const YAML::Mark& mark,
+std::optional<std::vector<double>> readNumbers(const YamlNode& node, const YAML::Mark& mark,
                                                const std::string& what,
                                                const std::vector<std::string>& names,
                                                const std::string& shape, Reporter& r);
