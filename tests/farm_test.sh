@@ -238,7 +238,7 @@ status-verbosity)
 blender)
   # A Blender path through the farm commands, without Slurm: render.sbatch
   # carries the Blender options, a chunk renders with them, status hashes with
-  # Blender's identity (a Blender whose file changed makes every frame stale),
+  # Blender's identity (another Blender program makes every frame stale),
   # and emit --bundle refuses a .blend (exit 2, nothing written).
   command -v blender >/dev/null || skip "blender is not installed"
   source "$(dirname "$0")/farm_blender_path.sh"
@@ -262,10 +262,12 @@ blender)
   grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
   grep -qx "chunk 0 (frames 0 to 3) incomplete: 0-3" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
   [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0 ] || fail "--incomplete-chunks is not 0"
-  touch -d '2002-03-04 05:06:07' "$wrapper"
+  # Blender is known by its version line and its program's bytes: another
+  # program (here the wrapper with one more line) makes every frame stale.
+  printf '#!/bin/sh\n# another build\nexec blender "$@"\n' >"$wrapper"
   "$flypath" status "$out/o" >"$out/3.txt" 2>&1
   grep -qx "$out/o: 0 of 8 frames done, 4 missing, 4 stale" "$out/3.txt" || fail "status after Blender changed: $(cat "$out/3.txt")"
-  touch -d '2001-02-03 04:05:06' "$wrapper"
+  printf '#!/bin/sh\nexec blender "$@"\n' >"$wrapper"
   "$flypath" status "$out/o" >"$out/4.txt" 2>&1
   grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/4.txt" || fail "status: $(cat "$out/4.txt")"
   "$flypath" emit "$out/eight.yaml" -o "$out/bundle" --bundle >"$out/5.txt" 2>&1
