@@ -85,16 +85,8 @@ flypath_cli_run_test(cli.quiet.compare "cli"
     "ARGS=compare|${CMAKE_CURRENT_SOURCE_DIR}/data/compare_tiny.yaml|--no-render|--quiet|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/quiet_compare"
     EXPECT_RC=0 "STDOUT_HAS=max deviation from squad" "STDOUT_LACKS=wrote the motion report"
     STDERR_EMPTY=ON)
-flypath_cli_run_test(cli.quiet.export "cli"
-    "ARGS=export|${_data}/example.yaml|--format|chan|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/quiet.chan|-q"
-    EXPECT_RC=0 STDOUT_EMPTY=ON)
-flypath_cli_run_test(cli.verbose.export "cli"
-    "ARGS=export|${_data}/example.yaml|--format|chan|-o|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/verbose.chan|-v"
-    EXPECT_RC=0 "STDOUT_HAS=verbose.chan: 169 frames")
-# status --quiet: the exit code alone (1: frames missing).
-flypath_cli_run_test(cli.quiet.status "cli"
-    "ARGS=status|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/no_status|--path|${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml|--quiet"
-    EXPECT_RC=1 STDOUT_EMPTY=ON STDERR_EMPTY=ON)
+# status --verbose says what it checks (farm_status-verbosity tests -q and -v on a
+# rendered OUTDIR; export and import's below).
 flypath_cli_run_test(cli.verbose.status "cli"
     "ARGS=status|${CMAKE_CURRENT_BINARY_DIR}/output/cli_options/no_status|--path|${CMAKE_CURRENT_SOURCE_DIR}/data/render/tiny.yaml|--verbose"
     EXPECT_RC=1 "STDOUT_HAS=0 of 10 frames done, 10 missing")
