@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -10,6 +11,7 @@
 #include "core/error.h"
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
+#include "image/side_by_side.h"
 #include "image/video_writer.h"
 #include "image_test_support.h"
 #include "pov/scene_writer.h"
@@ -327,6 +329,63 @@ TEST_CASE("compare's GIF and MP4 of a stride selection are assemble's, at fps / 
     CHECK(gif.minDelayCentiseconds == 33);
     CHECK(gif.maxDelayCentiseconds == 34);
     CHECK(gif.totalDelayCentiseconds == 233);
+}
+
+TEST_CASE("compare.gif and compare.mp4 keep every caption at 160 px per panel",
+          "[compare][captions]") {
+    // issue 15: at 160 px per panel the frame number and time were dropped,
+    // also in the GIF and MP4. Two modes and a heat map, each 160 px wide.
+    const auto dir = test::freshOutputDir("compare_captions");
+    CompareOptions options = tinyOptions(dir, {"squad", "euler"});
+    options.pathFile = tinyVariant(dir, {{"size: [32, 24]", "size: [160, 120]"}});
+    options.frames = "0-8x4";
+    FakeRenderer fake;
+    std::ostringstream out, err;
+    REQUIRE(runCompare(options, std::ref(fake), out, err) == 0);
+
+    // Text is bright on the strips' dark ground: count such pixels in a rectangle.
+    const auto textPixels = [](const OIIO::ImageBuf& image, int x0, int x1, int y0, int y1) {
+        int count = 0;
+        float p[3];
+        for (int y = y0; y < y1; ++y) {
+            for (int x = x0; x < x1; ++x) {
+                image.getpixel(x, y, p);
+                count += p[0] > 0.5f && p[1] > 0.5f && p[2] > 0.5f;
+            }
+        }
+        return count;
+    };
+    const auto checkCaptions = [&](const OIIO::ImageBuf& frame, int minimum) {
+        // The MP4 pads an odd size to even at the right and bottom (VideoWriter).
+        const int width = 3 * 160 + 2 * kPanelGap;
+        const int height = kPanelLabelHeight + 120 + kFrameCaptionHeight;
+        REQUIRE(frame.spec().width - width >= 0);
+        REQUIRE(frame.spec().width - width <= 1);
+        REQUIRE(frame.spec().height - height >= 0);
+        REQUIRE(frame.spec().height - height <= 1);
+        for (int panel = 0; panel < 3; ++panel) {
+            INFO("panel " << panel);
+            const int x0 = panel * (160 + kPanelGap);
+            CHECK(textPixels(frame, x0, x0 + 160, 0, kCaptionLineHeight) > minimum);
+            CHECK(textPixels(frame, x0, x0 + 160, kCaptionLineHeight, kPanelLabelHeight) >
+                  minimum / 2);
+        }
+        // "frame 0  0.000 s" under the panels.
+        CHECK(textPixels(frame, 0, width, height - kFrameCaptionHeight, height) > 2 * minimum);
+    };
+    {
+        INFO("compare.gif, first frame");
+        checkCaptions(readRgbImage(options.outDir / CompareFiles::gif), 20);
+    }
+    if (findFfmpeg()) {
+        INFO("compare.mp4, first frame");
+        const std::filesystem::path still = dir / "mp4_frame0.png";
+        REQUIRE(
+            std::system(("ffmpeg -v error -y -i '" + (options.outDir / CompareFiles::mp4).string() +
+                         "' -frames:v 1 '" + still.string() + "'")
+                            .c_str()) == 0);
+        checkCaptions(readRgbImage(still), 10);
+    }
 }
 
 TEST_CASE("compare names every frame file as render names the path's frames", "[compare]") {
