@@ -2,7 +2,7 @@
 # Render time per engine: `flypath render` of one 25-frame path over scenes/markers.pov
 # with POV-Ray (preview) and over the same balls as a .blend (scenes/markers_blend.py) with
 # Blender's Workbench, EEVEE and Cycles (16 samples), each forced to render every frame,
-# no assembly. The engines alternate within each run, so that the machine's drift falls
+# no assembly, after one untimed frame per engine. The engines alternate within each run, so that the machine's drift falls
 # on all of them. Wall and CPU seconds (user + system of flypath and every child it
 # waited for) per engine, min / median / max over the runs, as a Markdown table for the
 # README's "Blender" section; each run's figures and the load average go to stderr.
@@ -80,6 +80,16 @@ stats() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{ v[NR] = $1 } END {
   m = (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
   printf "%.2f / %.2f / %.2f", v[1], m, v[NR] }'; }
 
+# Untimed, one frame per engine: the OUTDIRs' first run pays for Blender's identity
+# (`blender --version`, 1.4-2.4 s, cached in OUTDIR/blender/identity.txt) and reads the
+# programs and scenes into the page cache; the timed runs then all start alike.
+for engine in $engines; do
+  # shellcheck disable=SC2046  # the options are words
+  "$flypath" render "$work/path.yaml" -o "$work/out-$engine" --size "$size" --frames 0 --force \
+    --no-assemble --progress none $(options "$engine") >"$work/$engine.log" 2>&1 \
+    || { echo "render_engines: $engine failed (see $work/$engine.log)" >&2; exit 1; }
+done
+
 declare -A walls cpus summary
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 for ((run = 1; run <= runs; run++)); do
@@ -103,7 +113,7 @@ for ((run = 1; run <= runs; run++)); do
   done
 done
 
-echo "$frames frames at $size over the markers, --force, no assembly; $runs runs, min / median / max;"
+echo "$frames frames at $size over the markers, --force, no assembly; $runs run(s), min / median / max;"
 echo "$(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'),"
 echo "$(povray --version 2>&1 | grep -m1 '^POV-Ray'), $(blender --version 2>/dev/null | grep -m1 '^Blender');"
 echo "load average at the start $load_start, at the end $(cut -d' ' -f1-3 /proc/loadavg)."
