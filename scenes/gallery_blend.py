@@ -253,5 +253,6 @@ scene.render.image_settings.color_mode = 'RGB'
 scene.render.resolution_x = 320
 scene.render.resolution_y = 240
 scene.render.resolution_percentage = 100
+os.makedirs(os.path.dirname(os.path.abspath(out_file)), exist_ok=True)
 bpy.ops.wm.save_as_mainfile(filepath=os.path.abspath(out_file))
 print("gallery_blend.py: %d objects into %s" % (len(scene.objects), out_file))
