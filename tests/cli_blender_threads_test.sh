@@ -3,19 +3,12 @@
 # cli_blender_threads): a wrapper given with --blender logs its arguments and execs
 # Blender. -j 2 --threads 1 over 8 frames starts two processes of 4 frames: the first
 # with one thread, the second (the last wave, render_runner.cpp) with a thread per CPU
-# flypath may use (nproc, or fewer under a cgroup CPU quota). Exits 77 (skipped) without Blender.
-# Usage: cli_blender_threads_test.sh FLYPATH SOURCE_DIR OUTPUT_DIR
-set -uo pipefail
-flypath=$1
-source_dir=$2
-out=$3/cli_blender_threads
-fail() { echo "FAIL: $*" >&2; exit 1; }
-command -v blender >/dev/null || { echo "SKIPPED: blender is not installed"; exit 77; }
-rm -rf "$out"
-mkdir -p "$out"
-blender -b --factory-startup --python "$source_dir/scenes/markers_blend.py" -- \
-  "$source_dir/scenes/markers.pov" "$out/markers.blend" >"$out/build.log" 2>&1 \
-  || fail "markers_blend.py failed: $(tail -5 "$out/build.log")"
+# flypath may use (nproc, or fewer under a cgroup CPU quota). Exits 77 (skipped) without
+# Blender.
+# Usage: cli_blender_threads_test.sh threads FLYPATH DATA_DIR OUTPUT_DIR
+. "$(dirname "$0")/cli_test_lib.sh"
+need_blender
+markers_blend "$out/markers.blend"
 cat >"$out/blender-logging" <<SH
 #!/bin/sh
 echo "\$*" >>"$out/argv.txt"

@@ -37,6 +37,7 @@ add_test(NAME cli_blender_render_interrupt
 set_tests_properties(cli_blender_render_interrupt PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")
 # --threads reaches Blender as -t (issue 13), skipped without Blender.
 add_test(NAME cli_blender_threads
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_threads_test.sh
-                 $<TARGET_FILE:flypath> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/output)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_threads_test.sh threads
+                 $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                 ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(cli_blender_threads PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")
