@@ -81,7 +81,7 @@ stats() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{ v[NR] = $1 } END {
   printf "%.2f / %.2f / %.2f", v[1], m, v[NR] }'; }
 
 # Untimed, one frame per engine: the OUTDIRs' first run pays for Blender's identity
-# (`blender --version`, 1.4-2.4 s, cached in OUTDIR/blender/identity.txt) and reads the
+# (`blender --version`, 1.3-2.4 s, cached in OUTDIR/blender/identity.txt) and reads the
 # programs and scenes into the page cache; the timed runs then all start alike.
 for engine in $engines; do
   # shellcheck disable=SC2046  # the options are words

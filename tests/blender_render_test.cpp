@@ -194,7 +194,7 @@ TEST_CASE("Blender's identity is its version line and content, cached by path, s
     CHECK_THAT(identity, Catch::StartsWith("Blender 9.9.9\ncontent "));
     CHECK(runs(dir) == 1);
     CHECK(blenderIdentity(blender, cache) == identity);
-    CHECK(runs(dir) == 1);  // cached: Blender's --version costs 2.4 s
+    CHECK(runs(dir) == 1);  // cached: Blender's --version costs 1.3-2.4 s
 
     // The same program at another path, another mtime: asked again, the same identity.
     fs::create_directories(dir / "elsewhere");
@@ -215,7 +215,7 @@ TEST_CASE("Blender's identity is its version line and content, cached by path, s
     CHECK(runs(dir) == 3);
 }
 
-TEST_CASE("--threads reaches Blender as -t before its other options", "[blender]") {
+TEST_CASE("Blender gets --threads as -t before its other options", "[blender]") {
     const fs::path dir = test::freshOutputDir("blender_threads_argv");
     std::ofstream(dir / "scene.blend", std::ios::binary) << "BLENDER-v304";
     BlenderRenderOptions options;

@@ -17,7 +17,7 @@ std::filesystem::path findBlender(const std::string& program);
 
 /// The first line of `BLENDER --version` that names Blender ("Blender 3.4.1"), or "Blender
 /// version unknown" when it prints none or cannot run. Its output goes to `scratch`, removed
-/// afterwards. Costs about 2.4 s (Blender loads all its libraries even for --version).
+/// afterwards. Costs 1.3-2.4 s (Blender loads all its libraries even for --version).
 std::string blenderVersionLine(const std::filesystem::path& blender,
                                const std::filesystem::path& scratch);
 

@@ -45,11 +45,11 @@ struct BlenderRenderOptions {
 /// Blender's identity in the frame hash, portable as POV-Ray's (render/povray.h): the
 /// line `BLENDER --version` prints and the content hash of the executable BLENDER resolves
 /// to, so that the same Blender at another path or with another mtime renders nothing
-/// again. Measured here: --version takes about 2.4 s of wall time and hashing Debian's
+/// again. Measured here: --version takes 1.3-2.4 s of wall time and hashing Debian's
 /// 89 MB executable about 0.2 s, so the result is cached in `cache` (OUTDIR's
 /// blender/identity.txt), keyed by the executable's canonical path, size and modification
-/// time. (A wrapper script as the executable is
-/// identified by its own bytes and the version it reports.)
+/// time. A wrapper script as the executable is identified by its own bytes and the version
+/// it reports (while the script is unchanged, the cache keeps that version).
 std::string blenderIdentity(const std::filesystem::path& blender,
                             const std::filesystem::path& cache);
 
