@@ -214,11 +214,38 @@ TEST_CASE(
           "rendered 0, skipped 12, failed 0");
 }
 
+TEST_CASE("a first render is chunked by default: each process slot gets an equal share",
+          "[render][chunk][povray]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const fs::path dir = test::freshOutputDir("chunk_first_render");
+    RenderOptions options = chunkOptions(0);
+    options.jobs = 2;
+    const RenderRunner runner({tinyScene(), 64, 48}, options);
+    std::ostringstream out;
+    std::ostringstream err;
+    // No manifest, nothing measured: 5 frames over 2 slots, chunks of 3.
+    const std::vector<FrameJob> jobs = tinyJobs(5);
+    const RenderReport report = runner.run(jobs, dir, out, err);
+    CHECK(report.summaryLine() == "rendered 5, skipped 0, failed 0");
+    // Hashed after the frames started (povray's identity came meanwhile), as ever.
+    for (size_t i = 0; i < jobs.size(); ++i)
+        CHECK(report.frames[i].hash == runner.contentHash(jobs[i]));
+    CHECK(fs::equivalent(dir / "logs" / "frame_0000.log", dir / "logs" / "chunk_0000-0002.log"));
+    CHECK(fs::equivalent(dir / "logs" / "frame_0004.log", dir / "logs" / "chunk_0003-0004.log"));
+    CHECK(RenderManifest::load(manifestFile(dir)).frames().size() == 5);
+    CHECK(temporaries(dir).empty());
+}
+
 TEST_CASE("the automatic chunk size fills every process slot and stops where start-up is cheap",
           "[render][chunk]") {
     const ProcessCosts povray{0.065, 0.3};
-    INFO("nothing measured yet: one frame per process");
-    CHECK(automaticChunkFrames(100, 16, povray, 0.0) == 1);
+    INFO("nothing measured yet: as many as give each slot one chunk, at most 4");
+    CHECK(automaticChunkFrames(25, 16, povray, 0.0) == 2);
+    CHECK(automaticChunkFrames(64, 16, povray, 0.0) == 4);
+    CHECK(automaticChunkFrames(100, 16, povray, 0.0) == kUnmeasuredChunkFrames);
+    INFO("the end of a run: fewer frames unfinished than slots, one frame per process");
+    CHECK(automaticChunkFrames(16, 16, povray, 0.0) == 1);
+    CHECK(automaticChunkFrames(9, 16, povray, 0.06) == 1);
     INFO("cheap frames: as many as give each of the 16 slots one chunk");
     CHECK(automaticChunkFrames(25, 16, povray, 0.06) == 2);
     CHECK(automaticChunkFrames(16, 16, povray, 0.06) == 1);

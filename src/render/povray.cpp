@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -56,7 +57,7 @@ std::string number(double value) {
 
 }  // namespace
 
-PovrayTool findPovray(const std::string& program) {
+fs::path requirePovray(const std::string& program) {
     const std::optional<fs::path> onPath = findOnPath(program);
     if (!onPath) {
         throw Error(ExitCode::ToolMissing, "'" + program +
@@ -64,10 +65,59 @@ PovrayTool findPovray(const std::string& program) {
                                                "PATH; install it with: " +
                                                kPovrayInstallHint);
     }
+    return *onPath;
+}
+
+namespace {
+
+ChildProcess::Spec versionCommand(const fs::path& executable) {
+    ChildProcess::Spec spec;
+    spec.argv = {executable.string(), "--version"};
+    spec.captureStderr = true;  // povray 3.7 prints its version on stderr
+    return spec;
+}
+
+/// The `POV-Ray ...` line of a finished `povray --version`.
+std::string versionLineOf(const ChildProcess& child) {
+    // Only the version line: the rest names the user's home folder
+    // ("cannot open the user configuration file /root/...").
+    for (const std::string& line : splitLines(child.capturedStderr())) {
+        if (line.rfind("POV-Ray ", 0) == 0)
+            return line;
+    }
+    return "POV-Ray version unknown";
+}
+
+}  // namespace
+
+PovrayIdentity::PovrayIdentity(fs::path executable) : executable_(std::move(executable)) {
+    try {
+        versionRun_.emplace(versionCommand(executable_));
+    } catch (const Error&) {
+        // Cannot run: the render will say so; the content hash still identifies it.
+    }
+}
+
+const std::string& PovrayIdentity::get() const {
+    std::call_once(once_, [this] {
+        std::string line = "POV-Ray version unknown";
+        if (versionRun_) {
+            versionRun_->wait();
+            line =
+                versionRun_->status().signaled
+                    ? povrayVersionLine(executable_)  // killed, e.g. with the thread that made it
+                    : versionLineOf(*versionRun_);
+            versionRun_.reset();
+        }
+        identity_ = line + "\ncontent " + contentHashOf(tryReadWholeFile(executable_).value_or(""));
+    });
+    return identity_;
+}
+
+PovrayTool findPovray(const std::string& program) {
     PovrayTool tool;
-    tool.executable = *onPath;
-    tool.identity = povrayVersionLine(tool.executable) + "\ncontent " +
-                    contentHashOf(tryReadWholeFile(tool.executable).value_or(""));
+    tool.executable = requirePovray(program);
+    tool.identity = PovrayIdentity(tool.executable).get();
     return tool;
 }
 
@@ -82,18 +132,10 @@ std::optional<std::string> povrayVersion(const std::string& program) {
 }
 
 std::string povrayVersionLine(const fs::path& executable) {
-    ChildProcess::Spec spec;
-    spec.argv = {executable.string(), "--version"};
-    spec.captureStderr = true;  // povray 3.7 prints its version on stderr
     try {
-        ChildProcess child(spec);
+        ChildProcess child(versionCommand(executable));
         child.wait();
-        // Only the version line: the rest names the user's home folder
-        // ("cannot open the user configuration file /root/...").
-        for (const std::string& line : splitLines(child.capturedStderr())) {
-            if (line.rfind("POV-Ray ", 0) == 0)
-                return line;
-        }
+        return versionLineOf(child);
     } catch (const Error&) {
         // Cannot run: the render will say so; the content hash still identifies it.
     }

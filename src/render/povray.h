@@ -4,10 +4,12 @@
 /// its log.
 
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/child_process.h"
 #include "core/enum_names.h"
 
 namespace flypath {
@@ -29,11 +31,30 @@ struct PovrayTool {
     std::string identity;
 };
 
+/// PovrayTool::identity, worked out while flypath does other things: the
+/// constructor starts `povray --version` (0.2 s of wall time, nearly no CPU)
+/// and returns; get() waits for it on first use (from any thread; the
+/// object must live on the thread that made it, as ChildProcess says).
+class PovrayIdentity {
+  public:
+    explicit PovrayIdentity(std::filesystem::path executable);
+    const std::string& get() const;
+
+  private:
+    std::filesystem::path executable_;
+    mutable std::optional<ChildProcess> versionRun_;  ///< until get() has read it
+    mutable std::once_flag once_;
+    mutable std::string identity_;
+};
+
 /// The install command printed when povray is missing.
 inline constexpr const char* kPovrayInstallHint = "apt-get install povray povray-includes";
 
 /// Finds `program` (a name looked up on PATH, or a path containing '/').
 /// Throws Error(ToolMissing) with the install command when it is not there.
+std::filesystem::path requirePovray(const std::string& program = "povray");
+
+/// requirePovray, and the program's identity (runs `povray --version`).
 PovrayTool findPovray(const std::string& program = "povray");
 
 /// The version `program --version` reports ("3.7.0.10.unofficial"), or

@@ -1,7 +1,10 @@
 #include "render/povray_backend.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <fstream>
 
 #include "core/atomic_file.h"
 #include "pov/scene_dependencies.h"
@@ -54,17 +57,35 @@ class PovrayRun : public BackendRun {
 }  // namespace
 
 PovrayBackend::PovrayBackend(RenderSetup setup, RenderOptions options)
-    : setup_(std::move(setup)), options_(std::move(options)), povray_(findPovray(options_.povray)) {
-    ContentHash hash;
-    hash.addField("flypath-render-2");
-    hash.addField(povray_.identity);
-    // By content and portable name: the same inputs at another mount point hash alike.
+    : setup_(std::move(setup)),
+      options_(std::move(options)),
+      executable_(requirePovray(options_.povray)),
+      identity_(executable_) {
     const std::vector<fs::path> library = povrayLibraryPaths();
     for (const fs::path& file : sceneDependencies(setup_.sceneFile, library)) {
-        hash.addField(portableDependencyName(file, setup_.sceneFile, library));
-        hash.addField(readWholeFile(file));
+        // Read when the hash is first asked for; a file that cannot be read
+        // is an error now, before anything renders.
+        if (!std::ifstream(file, std::ios::binary)) {
+            throw Error(ExitCode::IoError,
+                        "cannot read '" + file.string() + "': " + std::strerror(errno));
+        }
+        dependencies_.push_back({file, portableDependencyName(file, setup_.sceneFile, library)});
     }
-    invariantHash_ = hash.hex();
+}
+
+std::string PovrayBackend::invariantHash() const {
+    std::call_once(invariantOnce_, [this] {
+        ContentHash hash;
+        hash.addField("flypath-render-2");
+        hash.addField(identity_.get());
+        // By content and portable name: the same inputs at another mount point hash alike.
+        for (const auto& [file, name] : dependencies_) {
+            hash.addField(name);
+            hash.addField(readWholeFile(file));
+        }
+        invariantHash_ = hash.hex();
+    });
+    return invariantHash_;
 }
 
 std::vector<std::string> PovrayBackend::imageOptions(const FrameJob& job) const {
@@ -107,7 +128,7 @@ ChunkLaunch PovrayBackend::launch(const ChunkRequest& chunk) const {
     if (chunk.run)  // without one (a test), +L names the folder
         command.libraryIni = static_cast<const PovrayRun*>(chunk.run)->library().iniFile();
     ChunkLaunch launch;
-    launch.process.argv.push_back(povray_.executable.string());
+    launch.process.argv.push_back(executable_.string());
     if (chunk.frames.size() == 1) {
         command.outputFile = relative.imageTemporary(first.frame);
         for (std::string& arg : povrayArguments(command))

@@ -24,6 +24,7 @@
 /// down after the last image.
 
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,16 @@ namespace flypath {
 
 class PovrayBackend : public RenderBackend {
   public:
-    /// Finds povray (Error(ToolMissing) with the install command) and hashes
-    /// the scene's files (pov/scene_dependencies.h) once for the whole run.
+    /// Finds povray (Error(ToolMissing) with the install command), starts
+    /// `povray --version` for its identity, and finds the scene's files
+    /// (pov/scene_dependencies.h; Error(IoError) when one cannot be read).
     PovrayBackend(RenderSetup setup, RenderOptions options);
 
     std::string name() const override { return "povray"; }
-    std::string invariantHash() const override { return invariantHash_; }
+    /// Worked out once, on first use: povray's identity (waiting for its
+    /// `--version`, which runs meanwhile: 0.2 s of wall time a first render
+    /// spends starting frames instead) and the scene's files by content.
+    std::string invariantHash() const override;
     std::vector<std::string> imageOptions(const FrameJob& job) const override;
     bool canExtendChunk(const std::vector<const FrameJob*>& run,
                         const FrameJob& next) const override;
@@ -52,13 +57,18 @@ class PovrayBackend : public RenderBackend {
                               const std::filesystem::path& outDir) const override;
     ProcessCosts processCosts() const override { return {0.065, 0.3}; }
 
-    const PovrayTool& tool() const { return povray_; }
-
   private:
+    struct Dependency {
+        std::filesystem::path file;
+        std::string portableName;  ///< what the hash names it by
+    };
     RenderSetup setup_;
     RenderOptions options_;
-    PovrayTool povray_;
-    std::string invariantHash_;
+    std::filesystem::path executable_;
+    PovrayIdentity identity_;
+    std::vector<Dependency> dependencies_;
+    mutable std::once_flag invariantOnce_;
+    mutable std::string invariantHash_;
 };
 
 /// The driver scene of a chunk: `#switch (frame_number)` over the frames'

@@ -76,12 +76,11 @@ RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options,
         options_.frameCheck = pngIsWhole;
     if (!backend_)
         backend_ = std::make_shared<PovrayBackend>(setup_, options_);
-    invariantHash_ = backend_->invariantHash();
 }
 
 std::string RenderRunner::contentHash(const FrameJob& job) const {
     ContentHash hash;
-    hash.addField(invariantHash_);
+    hash.addField(backend_->invariantHash());
     hash.addField(job.sceneText);
     for (const std::string& option : backend_->imageOptions(job))
         hash.addField(option);
@@ -188,7 +187,6 @@ class RenderRunner::Session {
                 break;
             const FrameJob& job = jobs_[i];
             FrameResult& result = report_.frames[i];
-            result.hash = runner_.contentHash(job);
             try {
                 writeFileAtomically(backend_.sceneFile(layout_, job.frame), job.sceneText);
             } catch (const Error& e) {
@@ -200,11 +198,14 @@ class RenderRunner::Session {
                 continue;
             }
 
+            // A frame's hash is worked out when something is compared with it:
+            // a first render starts its frames without waiting for povray's
+            // identity (PovrayBackend::invariantHash).
             const ManifestEntry* entry = manifest.find(job.frame);
-            if (!options_.force && entry && entry->hash == result.hash && readsBack(result.image)) {
+            if (!options_.force && entry && entry->hash == hashOf(i) && readsBack(result.image)) {
                 result.outcome = FrameOutcome::Skipped;
                 ++unchanged;
-            } else if (reuseFrame(reuse, result)) {
+            } else if (reuseFrame(reuse, i)) {
                 reusedEntries[job.frame] = {result.hash, 0.0};
                 result.outcome = FrameOutcome::Reused;
             } else {
@@ -243,20 +244,30 @@ class RenderRunner::Session {
     }
 
     /// Frames for the next chunk: --chunk-frames, else chunk_size.h's rule,
-    /// fixed for the run once a frame's cost is known.
-    int chunkFrames() {
+    /// asked again for every chunk.
+    int chunkFrames() const {
         if (options_.chunkFrames > 0)
             return options_.chunkFrames;
-        if (chunkFrames_ > 0)
-            return chunkFrames_;
         const double frameCpu =
             measuredFrames_ > 0 ? measuredCpuTotal_ / measuredFrames_ : measuredFrameCpu_;
-        const ProcessCosts costs = backend_.processCosts();
-        const int size =
-            automaticChunkFrames(static_cast<int>(queue_.size()), maxJobs_, costs, frameCpu);
-        if (frameCpu > 0.0 || costs.startWallSeconds >= 1.0)
-            chunkFrames_ = size;
-        return size;
+        return automaticChunkFrames(unfinishedFrames(), maxJobs_, backend_.processCosts(),
+                                    frameCpu);
+    }
+
+    /// Frames queued, and those of running chunks not yet in place.
+    int unfinishedFrames() const {
+        size_t frames = queue_.size();
+        for (const RunningChunk& chunk : running_)
+            frames += chunk.jobs.size() - chunk.done;
+        return static_cast<int>(frames);
+    }
+
+    /// Job `i`'s content hash, worked out on first use.
+    const std::string& hashOf(size_t i) {
+        std::string& hash = report_.frames[i].hash;
+        if (hash.empty())
+            hash = runner_.contentHash(jobs_[i]);
+        return hash;
     }
 
     /// The injected frame check at this run's size.
@@ -266,12 +277,13 @@ class RenderRunner::Session {
 
     /// Links (or copies) the frame from a `reuseFrom` OUTDIR whose manifest
     /// has the same hash and whose image reads back.
-    bool reuseFrame(const std::vector<ReuseSource>& sources, const FrameResult& result) const {
+    bool reuseFrame(const std::vector<ReuseSource>& sources, size_t i) {
+        const FrameResult& result = report_.frames[i];
         for (const ReuseSource& source : sources) {
             const ManifestEntry* there = source.manifest.find(result.frame);
             const fs::path image =
                 OutputLayout(source.outDir, layout_.naming()).image(result.frame);
-            if (!there || there->hash != result.hash || !readsBack(image))
+            if (!there || there->hash != hashOf(i) || !readsBack(image))
                 continue;
             const fs::path temporary = temporaryFileFor(result.image);
             std::error_code ec;
@@ -497,7 +509,7 @@ class RenderRunner::Session {
                  false);
             return true;
         }
-        pending_[result.frame] = {result.hash, frameCpu};
+        pending_[result.frame] = {hashOf(chunk.jobs[k]), frameCpu};
         measuredCpuTotal_ += frameCpu;
         ++measuredFrames_;
         result.outcome = FrameOutcome::Rendered;
@@ -729,6 +741,8 @@ class RenderRunner::Session {
     }
 
     RenderReport report() {
+        for (size_t i = 0; i < report_.frames.size(); ++i)
+            hashOf(i);  // every frame's, rendered or not, for the caller
         for (const FrameResult& r : report_.frames) {
             switch (r.outcome) {
                 case FrameOutcome::Rendered:
@@ -767,7 +781,6 @@ class RenderRunner::Session {
     const UsableCpus cpus_;
     const int cores_;  ///< CPUs flypath may use (core/usable_cpus.h)
     const int maxJobs_;
-    int chunkFrames_ = 0;            ///< the rule's size, once decided
     double measuredFrameCpu_ = 0.0;  ///< from the manifest of an earlier run
     double measuredCpuTotal_ = 0.0;  ///< CPU of the frames this run finished
     int measuredFrames_ = 0;

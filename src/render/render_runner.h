@@ -139,7 +139,6 @@ class RenderRunner {
     RenderSetup setup_;
     RenderOptions options_;
     std::shared_ptr<const RenderBackend> backend_;
-    std::string invariantHash_;  ///< the backend's, computed once per runner
 };
 
 /// frameJobs + RenderRunner::run: renders `poses` of `path` into `outDir`.

@@ -20,13 +20,18 @@
 #   linger      like povray, stay alive after writing the image: frame_0000
 #               waits (up to 10 s) until frame_0001 has started, and says
 #               in its log whether it saw that
-# Success copies $FAKE_POVRAY_IMAGE to the +O file.
+# Success copies $FAKE_POVRAY_IMAGE to the +O file. A chunk (+KFI0 +KFF<n-1>,
+# +I a driver scene that #includes each frame's scene, as the runner writes
+# it) is POV-Ray's animation loop: the n frames in order, each frame's image
+# +O's name with the frame's index before the extension (padded to the digits
+# of n-1); the modes act per process, and hang-after-first per frame.
 # `--version`, as flypath asks to identify povray: answer, render nothing.
 if [ "$1" = --version ]; then echo "POV-Ray 3.7 stand-in (tests/data/render/fake_povray.sh)" >&2; exit 0; fi
 out=""
 scene=""
+last=""
 for arg in "$@"; do
-  case "$arg" in +O*) out="${arg#+O}" ;; +I*) scene="${arg#+I}" ;; esac
+  case "$arg" in +O*) out="${arg#+O}" ;; +I*) scene="${arg#+I}" ;; +KFF*) last="${arg#+KFF}" ;; esac
 done
 echo "fake povray $*"
 : > "$FAKE_POVRAY_MARKER.started-$(basename "$scene" .pov)"
@@ -57,8 +62,22 @@ case "$FAKE_POVRAY_MODE" in
     cat "$FAKE_POVRAY_IMAGE" >&3
     exit 0 ;;
   hang-after-first)
-    case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
+    [ -n "$last" ] || case "$scene" in *frame_0000.pov) ;; *) printf 'partial' > "$out"; exec sleep 30 ;; esac ;;
 esac
+if [ -n "$last" ]; then
+  k=0
+  for frame in $(grep -o 'pov/[^"]*\.pov' "$scene"); do
+    image="${out%.png}$(printf "%0${#last}d" "$k").png"
+    : > "$FAKE_POVRAY_MARKER.started-$(basename "$frame" .pov)"
+    case "$FAKE_POVRAY_MODE:$frame" in
+      hang-after-first:*frame_0000.pov) cp "$FAKE_POVRAY_IMAGE" "$image" ;;
+      hang-after-first:*) printf 'partial' > "$image"; exec sleep 30 ;;
+      *) cp "$FAKE_POVRAY_IMAGE" "$image" ;;
+    esac
+    k=$((k + 1))
+  done
+  exit 0
+fi
 cp "$FAKE_POVRAY_IMAGE" "$out"
 if [ "$FAKE_POVRAY_MODE" = linger ]; then
   case "$scene" in *frame_0000.pov)
