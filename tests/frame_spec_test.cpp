@@ -1,3 +1,4 @@
+#include <random>
 #include <string>
 #include <vector>
 
@@ -125,12 +126,32 @@ TEST_CASE("parseImageSize allows at most 2147483647 pixels, POV-Ray's int", "[re
     CHECK(height == 46340);
 }
 
-TEST_CASE("frame lists become ranges and a --frames spec that selects them again", "[render]") {
+TEST_CASE("frame lists become ranges", "[render]") {
     const std::vector<int> frames{0, 1, 2, 5, 7, 8, 96};
-    const std::vector<FrameRange> ranges = frameRanges(frames);
-    CHECK(ranges == std::vector<FrameRange>{{0, 2}, {5, 5}, {7, 8}, {96, 96}});
-    CHECK(frameSpecText(ranges) == "0-2,5,7-8,96");
-    CHECK(parseFrameSpec(frameSpecText(ranges), 97) == frames);
-    CHECK(frameSpecText(frameRanges(allFrames(97))) == "0-96");
+    CHECK(frameRanges(frames) == std::vector<FrameRange>{{0, 2}, {5, 5}, {7, 8}, {96, 96}});
+    CHECK(frameRanges({1, 2, 3, 7, 9, 10}) == std::vector<FrameRange>{{1, 3}, {7, 7}, {9, 10}});
     CHECK(frameRanges({}).empty());
+}
+
+TEST_CASE("formatFrameSpec writes a selection that parseFrameSpec reads back", "[render]") {
+    CHECK(formatFrameSpec({0, 1, 2, 5, 7, 8, 96}) == "0-2,5,7-8,96");
+    CHECK(formatFrameSpec(allFrames(97)) == "0-96");
+    CHECK(formatFrameSpec({0, 4, 8, 12}) == "0-12x4");
+    CHECK(formatFrameSpec({0, 1, 2, 3}) == "0-3");
+    CHECK(formatFrameSpec({3, 7}) == "3,7");
+    CHECK(formatFrameSpec({0, 1, 3, 6, 9}) == "0-1,3-9x3");
+    CHECK(formatFrameSpec({5}) == "5");
+    CHECK(formatFrameSpec({}).empty());
+    std::mt19937 random(15);
+    for (int round = 0; round < 200; ++round) {
+        std::vector<int> frames;
+        for (int f = 0; f < 60; ++f) {
+            if (random() % 3 == 0)
+                frames.push_back(f);
+        }
+        if (frames.empty())
+            continue;
+        INFO(formatFrameSpec(frames));
+        CHECK(parseFrameSpec(formatFrameSpec(frames), 60) == frames);
+    }
 }

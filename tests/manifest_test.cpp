@@ -1,3 +1,7 @@
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <exception>
 #include <filesystem>
@@ -12,6 +16,7 @@
 #include "core/error.h"
 #include "render/content_hash.h"
 #include "render/manifest.h"
+#include "render/output_layout.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -170,4 +175,23 @@ TEST_CASE("lock-free mode: each run writes its own fragment, readers merge them"
     CHECK(merged.frames().size() == 3);
     REQUIRE(merged.dropped().size() == 1);
     CHECK_THAT(merged.dropped().front(), Catch::Contains("broken.json"));
+}
+
+TEST_CASE("OutputDirLock holds OUTDIR/.lock while it lives and releases it when it goes",
+          "[render]") {
+    const auto dir = test::freshOutputDir("manifest_lock");
+    // flock locks an open file description: another open of the same file
+    // stands for another process.
+    const auto lockedElsewhere = [&] {
+        const int fd = ::open(OutputLayout(dir).lock().c_str(), O_RDWR | O_CLOEXEC);
+        REQUIRE(fd >= 0);
+        const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+        ::close(fd);
+        return locked;
+    };
+    {
+        const OutputDirLock lock(dir);
+        CHECK(lockedElsewhere());
+    }
+    CHECK_FALSE(lockedElsewhere());
 }

@@ -1,6 +1,5 @@
 #include <algorithm>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -65,27 +64,10 @@ TEST_CASE("frame file names pad to the path's last number, at least 4 digits", "
     CHECK(OutputLayout("out", naming).image(3) == fs::path("out/frames/frame_00003.png"));
 }
 
-TEST_CASE("formatFrameSpec writes a selection that parseFrameSpec reads back", "[render]") {
-    CHECK(formatFrameSpec({0, 4, 8, 12}) == "0-12x4");
-    CHECK(formatFrameSpec({0, 1, 2, 3}) == "0-3");
-    CHECK(formatFrameSpec({3, 7}) == "3,7");
-    CHECK(formatFrameSpec({0, 1, 3, 6, 9}) == "0-1,3-9x3");
-    CHECK(formatFrameSpec({}).empty());
-    std::mt19937 random(15);
-    for (int round = 0; round < 200; ++round) {
-        std::vector<int> frames;
-        for (int f = 0; f < 60; ++f) {
-            if (random() % 3 == 0)
-                frames.push_back(f);
-        }
-        if (frames.empty())
-            continue;
-        CHECK(parseFrameSpec(formatFrameSpec(frames), 60) == frames);
-    }
+TEST_CASE("selectionStep is the step of an evenly spaced selection", "[render]") {
     CHECK(selectionStep(parseFrameSpec("0-96x4", 97)) == 4);
     CHECK(selectionStep({0, 2, 5}) == 1);
     CHECK(selectionStep({7}) == 1);
-    CHECK(frameRanges({1, 2, 3, 7, 9, 10}) == std::vector<FrameRange>{{1, 3}, {7, 7}, {9, 10}});
 }
 
 TEST_CASE("the manifest records the render, a name that is not UTF-8 stays valid JSON",

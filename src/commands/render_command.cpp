@@ -68,15 +68,15 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostr
     }
 }
 
-/// The frames of `report` with `outcome`, as ranges.
-std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outcome) {
+/// The frames of `report` with `outcome`, sorted.
+std::vector<int> framesWith(const RenderReport& report, FrameOutcome outcome) {
     std::vector<int> frames;
     for (const FrameResult& r : report.frames) {
         if (r.outcome == outcome)
             frames.push_back(r.frame);
     }
     std::sort(frames.begin(), frames.end());
-    return frameRanges(frames);
+    return frames;
 }
 
 }  // namespace
@@ -240,9 +240,10 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         return static_cast<int>(ExitCode::Ok);
     }
     const Renderer renderer = chooseRenderer(prepared.path, options.renderer);
-    // A missing renderer (exit 4) claims no folder.
+    // A missing renderer (exit 4) claims no folder. (Only looked up: the
+    // runner asks povray for its version, which takes 0.2 s.)
     if (renderer == Renderer::Povray)
-        findPovray(prepared.render.povray);
+        requirePovray(prepared.render.povray);
     else
         blender::findBlender(options.blender.program);
     // The folder's record lives in manifest.json, written under the folder's
@@ -262,11 +263,12 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {
-        const std::vector<FrameRange> failed = framesWith(report, FrameOutcome::Failed);
+        const std::vector<int> failed = framesWith(report, FrameOutcome::Failed);
         err << "flypath: " << report.failed << (report.failed == 1 ? " frame" : " frames")
-            << " failed: " << describeFrameRanges(failed, 20) << " (rerun with --frames "
-            << frameSpecText(failed) << " after fixing)\n";
-        const std::vector<FrameRange> notRun = framesWith(report, FrameOutcome::NotRun);
+            << " failed: " << describeFrameRanges(frameRanges(failed), 20)
+            << " (rerun with --frames " << formatFrameSpec(failed) << " after fixing)\n";
+        const std::vector<FrameRange> notRun =
+            frameRanges(framesWith(report, FrameOutcome::NotRun));
         if (!notRun.empty() && !report.interrupted) {
             err << "flypath: " << countFrames(notRun)
                 << " not rendered: " << describeFrameRanges(notRun, 20) << '\n';

@@ -80,17 +80,6 @@ std::vector<FrameRange> frameRanges(const std::vector<int>& frames) {
     return ranges;
 }
 
-std::string frameSpecText(const std::vector<FrameRange>& ranges) {
-    std::string text;
-    for (const FrameRange& r : ranges) {
-        text += text.empty() ? "" : ",";
-        text += std::to_string(r.first);
-        if (r.last != r.first)
-            text += "-" + std::to_string(r.last);
-    }
-    return text;
-}
-
 std::string formatFrameSpec(const std::vector<int>& frames) {
     std::string spec;
     for (std::size_t i = 0; i < frames.size();) {

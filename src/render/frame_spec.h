@@ -50,12 +50,11 @@ std::string describeFrameRanges(const std::vector<FrameRange>& ranges, std::size
 /// 0-2, 5.
 std::vector<FrameRange> frameRanges(const std::vector<int>& frames);
 
-/// `0-2,5`: the ranges as a `--frames` spec that selects exactly them.
-std::string frameSpecText(const std::vector<FrameRange>& ranges);
-
 /// A frame spec that parseFrameSpec reads back as `frames` (sorted, distinct):
 /// runs with one step as `A-BxS` (`A-B` for step 1), the rest as single
-/// frames, e.g. `0-96x4`, `0-9,20-29`, `3,7`. Empty for no frames.
+/// frames, e.g. `0-96x4`, `0-9,20-29`, `3,7`. Empty for no frames. The one
+/// writer of `--frames` specs: the manifest's selection and the rerun hint
+/// after failed frames.
 std::string formatFrameSpec(const std::vector<int>& frames);
 
 /// Every frame 0 .. frameCount-1.

@@ -273,24 +273,18 @@ OutputDirLock::OutputDirLock(const fs::path& outDir) {
     std::error_code ec;
     fs::create_directories(outDir, ec);
     const fs::path file = OutputLayout(outDir).lock();
-    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) {
+    fd_.reset(::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+    if (!fd_.valid()) {
         throw Error(ExitCode::IoError,
                     "cannot open lock file '" + file.string() + "': " + std::strerror(errno));
     }
-    while (::flock(fd_, LOCK_EX) != 0) {
+    // Closing the descriptor (fd_'s destructor) releases the flock.
+    while (::flock(fd_.get(), LOCK_EX) != 0) {
         if (errno == EINTR)
             continue;
-        const int saved = errno;
-        ::close(fd_);
         throw Error(ExitCode::IoError,
-                    "cannot lock '" + file.string() + "': " + std::strerror(saved));
+                    "cannot lock '" + file.string() + "': " + std::strerror(errno));
     }
-}
-
-OutputDirLock::~OutputDirLock() {
-    if (fd_ >= 0)
-        ::close(fd_);  // closing releases the flock
 }
 
 RenderManifest loadManifestForUpdate(const fs::path& outDir, std::string& problem) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/unique_fd.h"
 
 namespace flypath {
 
@@ -119,12 +120,9 @@ std::string describeDroppedEntries(const RenderManifest& manifest,
 class OutputDirLock {
   public:
     explicit OutputDirLock(const std::filesystem::path& outDir);
-    ~OutputDirLock();
-    OutputDirLock(const OutputDirLock&) = delete;
-    OutputDirLock& operator=(const OutputDirLock&) = delete;
 
   private:
-    int fd_ = -1;
+    UniqueFd fd_;  ///< the lock file, locked; closing it unlocks
 };
 
 /// `OUTDIR/manifest.json`.
