@@ -8,9 +8,8 @@
 /// image is needed. OpenImageIO brings about 260 shared libraries, bound at
 /// load time (BIND_NOW), and loading them takes about 0.35 s of CPU on the
 /// machines in the README. So `sample`, `check` and `emit` start in
-/// milliseconds, and `render` loads the library when a core falls idle
-/// (render_runner.cpp: finished frames wait for their first check, at most
-/// 2 s).
+/// milliseconds, and `render` loads the library on a thread once its cores
+/// fall idle (RenderOptions::whenCoresFallIdle), for its report page.
 ///
 /// The table lives in the commands layer, the highest stage it serves, and
 /// names no OpenImageIO type: the option and result structs it passes carry

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
+#include <future>
 #include <ostream>
 #include <system_error>
 
@@ -235,6 +236,19 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     PreparedFrames prepared = prepareFrames(options.pathFile, options.outDir, options.orientation,
                                             options.frames, options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    // The report page and the assembly load the image module (0.35 CPU-s):
+    // on a thread of its own once the render's cores fall idle, in the
+    // shadow of the last frames and povray's shut-down, rather than after
+    // them. (The thread only loads libraries; children are started from
+    // this one, whose end their parent-death signal is tied to. The
+    // future's destructor waits for the load on every way out.)
+    std::future<void> imageModuleLoad;
+    if ((options.report || options.assemble) && !options.chunkSize) {
+        prepared.render.whenCoresFallIdle = [&imageModuleLoad] {
+            // A load that fails is tried again, and reported, where it is used.
+            imageModuleLoad = std::async(std::launch::async, [] { imageModule(); });
+        };
+    }
     if (!selectChunk(options, prepared, err)) {
         out << RenderReport().summaryLine() << '\n';
         return static_cast<int>(ExitCode::Ok);

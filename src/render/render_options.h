@@ -3,6 +3,7 @@
 /// frames, reuse, progress, and how frames are checked.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,12 @@ struct RenderOptions {
     /// Tells a finished frame from a broken one (render/frame_check.h);
     /// empty: render/png_check.h's pngIsWhole.
     FrameCheck frameCheck;
+    /// Called once, on the runner's thread, when every frame left has a
+    /// process and fewer processes render than there are cores: from then on
+    /// cores fall idle until the run ends. `flypath render` starts loading the
+    /// image module then (0.35 CPU-s), for its report page and assembly, so
+    /// that it is loaded by the time the frames are done. Empty: nothing.
+    std::function<void()> whenCoresFallIdle;
 };
 
 }  // namespace flypath

@@ -102,6 +102,9 @@ struct RunningChunk {
     Clock::time_point frameStarted;  ///< the process start, then each frame's close
     double cpuAtFrameStart = 0.0;    ///< the process's CPU seconds then
     Clock::time_point exited;        ///< when flypath saw the process exit
+    /// poll() reported the process's exit descriptor readable: worth a
+    /// wait4. A process without one (no pidfds) is always asked.
+    bool exitReported = false;
 
     /// Every image is written: the process only shuts down from here on.
     bool allWritten() const { return done == jobs.size(); }
@@ -317,6 +320,7 @@ class RenderRunner::Session {
             startWhileRoom();
             handleExited();
             stopTimedOut();
+            noteCoresFallingIdle();
             // --fail-fast, or a scene that fails every frame: frames still
             // rendering are stopped, not awaited.
             if (stopStarting_ && (options_.failFast || failurePolicy_.stopped()))
@@ -325,6 +329,16 @@ class RenderRunner::Session {
             progress_.tick();
         }
         keepFinishedAndStop();
+    }
+
+    /// RenderOptions::whenCoresFallIdle, once: nothing left to start and
+    /// fewer processes rendering than cores.
+    void noteCoresFallingIdle() {
+        if (coresFallingIdle_ || !options_.whenCoresFallIdle || !queue_.empty() ||
+            rendering() >= cores_)
+            return;
+        coresFallingIdle_ = true;
+        options_.whenCoresFallIdle();
     }
 
     /// Processes still rendering: one that has written all its images and
@@ -418,7 +432,8 @@ class RenderRunner::Session {
                                  Clock::now(),
                                  Clock::now(),
                                  0.0,
-                                 Clock::time_point{}};
+                                 Clock::time_point{},
+                                 false};
             if (chunk.size() > 1) {
                 for (const size_t index : chunk) {
                     std::error_code ec;
@@ -448,6 +463,7 @@ class RenderRunner::Session {
         Clock::time_point wakeUp =
             Clock::now() +
             std::chrono::milliseconds(options_.progress == ProgressStyle::Bar ? 250 : 1000);
+        const size_t firstChild = fds.size();
         for (const RunningChunk& chunk : running_) {
             if (chunk.child.exitFd() >= 0) {
                 fds.push_back({chunk.child.exitFd(), POLLIN, 0});
@@ -464,6 +480,13 @@ class RenderRunner::Session {
         const int waitMs = static_cast<int>(std::max<long long>(0, wait.count() + 1));
         if (::poll(fds.data(), static_cast<nfds_t>(fds.size()), waitMs) < 0 && errno != EINTR) {
             throw Error(ExitCode::IoError, "poll failed while waiting for the renderer");
+        }
+        size_t next = firstChild;
+        for (RunningChunk& chunk : running_) {
+            if (chunk.child.exitFd() < 0)
+                chunk.exitReported = true;
+            else if (fds[next++].revents != 0)
+                chunk.exitReported = true;
         }
         if (signals_.take() != 0)
             report_.interrupted = true;
@@ -518,10 +541,11 @@ class RenderRunner::Session {
         return true;
     }
 
-    /// Handles the chunks whose process has exited.
-    void handleExited() {
+    /// Handles the chunks whose process has exited: those poll() said so of
+    /// (one wait4 each, not one per process and wake-up), or every one.
+    void handleExited(bool onlyReported = true) {
         for (size_t i = 0; i < running_.size();) {
-            if (!running_[i].child.tryWait()) {
+            if ((onlyReported && !running_[i].exitReported) || !running_[i].child.tryWait()) {
                 ++i;
                 continue;
             }
@@ -733,7 +757,7 @@ class RenderRunner::Session {
         }
         waitForChildren(shuttingDown, Clock::now() + kStopGrace);
         if (!report_.interrupted)
-            handleExited();
+            handleExited(false);
         stopAll();
         layout_.removeOwnTemporaries();  // anything a renderer wrote under another name
         commitPending(true);
@@ -781,6 +805,7 @@ class RenderRunner::Session {
     const UsableCpus cpus_;
     const int cores_;  ///< CPUs flypath may use (core/usable_cpus.h)
     const int maxJobs_;
+    bool coresFallingIdle_ = false;  ///< whenCoresFallIdle was called
     double measuredFrameCpu_ = 0.0;  ///< from the manifest of an earlier run
     double measuredCpuTotal_ = 0.0;  ///< CPU of the frames this run finished
     int measuredFrames_ = 0;
