@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdlib>
+#include <future>
 #include <ostream>
 #include <system_error>
 
@@ -68,15 +69,15 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostr
     }
 }
 
-/// The frames of `report` with `outcome`, as ranges.
-std::vector<FrameRange> framesWith(const RenderReport& report, FrameOutcome outcome) {
+/// The frames of `report` with `outcome`, sorted.
+std::vector<int> framesWith(const RenderReport& report, FrameOutcome outcome) {
     std::vector<int> frames;
     for (const FrameResult& r : report.frames) {
         if (r.outcome == outcome)
             frames.push_back(r.frame);
     }
     std::sort(frames.begin(), frames.end());
-    return frameRanges(frames);
+    return frames;
 }
 
 }  // namespace
@@ -241,14 +242,28 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     PreparedFrames prepared = prepareFrames(options.pathFile, options.outDir, options.orientation,
                                             options.frames, options.size, render, err);
     const fs::path& outDir = prepared.outDir;
+    // The report page and the assembly load the image module (0.35 CPU-s):
+    // on a thread of its own once the render's cores fall idle, in the
+    // shadow of the last frames and povray's shut-down, rather than after
+    // them. (The thread only loads libraries; children are started from
+    // this one, whose end their parent-death signal is tied to. The
+    // future's destructor waits for the load on every way out.)
+    std::future<void> imageModuleLoad;
+    if ((options.report || options.assemble) && !options.chunkSize) {
+        prepared.render.whenCoresFallIdle = [&imageModuleLoad] {
+            // A load that fails is tried again, and reported, where it is used.
+            imageModuleLoad = std::async(std::launch::async, [] { imageModule(); });
+        };
+    }
     if (!selectChunk(options, prepared, err)) {
         out << RenderReport().summaryLine() << '\n';
         return static_cast<int>(ExitCode::Ok);
     }
     const Renderer renderer = chooseRenderer(prepared.path, options.renderer);
-    // A missing renderer (exit 4) claims no folder.
+    // A missing renderer (exit 4) claims no folder. (Only looked up: the
+    // runner asks povray for its version, which takes 0.2 s.)
     if (renderer == Renderer::Povray)
-        findPovray(prepared.render.povray);
+        requirePovray(prepared.render.povray);
     else
         blender::findBlender(options.blender.program);
     // The folder's record lives in manifest.json, written under the folder's
@@ -268,11 +283,12 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
             << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {
-        const std::vector<FrameRange> failed = framesWith(report, FrameOutcome::Failed);
+        const std::vector<int> failed = framesWith(report, FrameOutcome::Failed);
         err << "flypath: " << report.failed << (report.failed == 1 ? " frame" : " frames")
-            << " failed: " << describeFrameRanges(failed, 20) << " (rerun with --frames "
-            << frameSpecText(failed) << " after fixing)\n";
-        const std::vector<FrameRange> notRun = framesWith(report, FrameOutcome::NotRun);
+            << " failed: " << describeFrameRanges(frameRanges(failed), 20)
+            << " (rerun with --frames " << formatFrameSpec(failed) << " after fixing)\n";
+        const std::vector<FrameRange> notRun =
+            frameRanges(framesWith(report, FrameOutcome::NotRun));
         if (!notRun.empty() && !report.interrupted) {
             err << "flypath: " << countFrames(notRun)
                 << " not rendered: " << describeFrameRanges(notRun, 20) << '\n';
