@@ -278,6 +278,9 @@ TEST_CASE("a povray that has written its image and only shuts down frees its slo
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
     RenderOptions options = fakeOptions(dir, "linger");
     options.jobs = 1;
+    // Two processes, one frame each: the slot the first frees is what is
+    // tested (by default both frames would render in one chunk).
+    options.chunkFrames = 1;
     const RenderReport report = render(path, test::tinyPoses(2), dir / "out", options);
     CHECK(report.summaryLine() == "rendered 2, skipped 0, failed 0");
     CHECK_THAT(readWholeFile(dir / "out" / "logs" / "frame_0000.log"),

@@ -53,10 +53,16 @@ fault=$out/fault
 wrapper=$out/bin/povray
 cat >"$wrapper" <<WRAPPER
 #!/bin/sh
-# povray, except that frame 17 fails while $fault exists.
+# povray, except that frame 17 fails while $fault exists: alone, or in a
+# chunk (POV-Ray's loop over a driver scene that includes each frame's scene).
+hit=
 for arg in "\$@"; do
-  if [ "\$arg" = +Ipov/frame_0017.pov ] && [ -e '$fault' ]; then echo "injected fault" >&2; exit 1; fi
+  case "\$arg" in
+    +Ipov/frame_0017.pov) hit=1 ;;
+    +Ipov/chunk_*) grep -q 'pov/frame_0017.pov' "\${arg#+I}" && hit=1 ;;
+  esac
 done
+if [ -n "\$hit" ] && [ -e '$fault' ]; then echo "injected fault" >&2; exit 1; fi
 exec '$(command -v povray)' "\$@"
 WRAPPER
 chmod +x "$wrapper"

@@ -69,7 +69,7 @@ struct RenderOptions {
     /// empty: render/png_check.h's pngIsWhole.
     FrameCheck frameCheck;
     /// Called once, on the runner's thread, when every frame left has a
-    /// process and fewer processes render than there are cores: from then on
+    /// process and no more processes render than there are cores: from then on
     /// cores fall idle until the run ends. `flypath render` starts loading the
     /// image module then (0.35 CPU-s), for its report page and assembly, so
     /// that it is loaded by the time the frames are done. Empty: nothing.

@@ -331,11 +331,12 @@ class RenderRunner::Session {
         keepFinishedAndStop();
     }
 
-    /// RenderOptions::whenCoresFallIdle, once: nothing left to start and
-    /// fewer processes rendering than cores.
+    /// RenderOptions::whenCoresFallIdle, once: nothing left to start and no
+    /// more processes rendering than cores (POV-Ray's polling leaves a core
+    /// half idle under one process).
     void noteCoresFallingIdle() {
         if (coresFallingIdle_ || !options_.whenCoresFallIdle || !queue_.empty() ||
-            rendering() >= cores_)
+            rendering() > cores_)
             return;
         coresFallingIdle_ = true;
         options_.whenCoresFallIdle();
