@@ -55,21 +55,6 @@ std::string number(double value) {
     return buffer;
 }
 
-}  // namespace
-
-fs::path requirePovray(const std::string& program) {
-    const std::optional<fs::path> onPath = findOnPath(program);
-    if (!onPath) {
-        throw Error(ExitCode::ToolMissing, "'" + program +
-                                               "' (POV-Ray 3.7) is not installed or not on "
-                                               "PATH; install it with: " +
-                                               kPovrayInstallHint);
-    }
-    return *onPath;
-}
-
-namespace {
-
 ChildProcess::Spec versionCommand(const fs::path& executable) {
     ChildProcess::Spec spec;
     spec.argv = {executable.string(), "--version"};
@@ -89,6 +74,17 @@ std::string versionLineOf(const ChildProcess& child) {
 }
 
 }  // namespace
+
+fs::path requirePovray(const std::string& program) {
+    const std::optional<fs::path> onPath = findOnPath(program);
+    if (!onPath) {
+        throw Error(ExitCode::ToolMissing, "'" + program +
+                                               "' (POV-Ray 3.7) is not installed or not on "
+                                               "PATH; install it with: " +
+                                               kPovrayInstallHint);
+    }
+    return *onPath;
+}
 
 PovrayIdentity::PovrayIdentity(fs::path executable) : executable_(std::move(executable)) {
     try {
