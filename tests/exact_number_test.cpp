@@ -4,7 +4,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -32,6 +37,43 @@ std::vector<Pose> nonFinitePoses() {
 }
 
 }  // namespace
+
+TEST_CASE("exactNumber writes what printf's %.17g writes", "[core]") {
+    std::vector<double> values = {0.0,
+                                  -0.0,
+                                  1.0,
+                                  0.1,
+                                  -2.5,
+                                  1e-300,
+                                  5e-324,
+                                  1e16,
+                                  1e17,
+                                  1e21,
+                                  -1e-5,
+                                  1e-4,
+                                  123456789012345678.0,
+                                  1.0 / 24,
+                                  1.0 / 3,
+                                  std::numeric_limits<double>::max()};
+    std::mt19937_64 random(20261216);
+    for (int i = 0; i < 20000; ++i) {
+        const std::uint64_t bits = random();
+        double any = 0.0;
+        std::memcpy(&any, &bits, sizeof any);
+        if (std::isfinite(any))
+            values.push_back(any);
+        values.push_back(
+            std::ldexp(static_cast<double>(random() >> 11), static_cast<int>(random() % 100) - 70));
+        values.push_back(
+            static_cast<double>(static_cast<std::int64_t>(random() % 2000001) - 1000000) / 1000.0);
+    }
+    for (double v : values) {
+        char expected[40];
+        std::snprintf(expected, sizeof expected, "%.17g", v);
+        INFO("value " << expected);
+        REQUIRE(exactNumber(v, "x") == expected);
+    }
+}
 
 TEST_CASE("exactNumber reads back exactly and refuses nan and infinity", "[core]") {
     CHECK(exactNumber(0.1, "x") == "0.10000000000000001");

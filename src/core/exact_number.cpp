@@ -1,5 +1,6 @@
 #include "core/exact_number.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -7,13 +8,18 @@ namespace flypath {
 
 std::string exactNumber(double value, const char* destination) {
     char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
     if (!std::isfinite(value)) {
+        std::snprintf(buffer, sizeof buffer, "%.17g", value);
         throw NonFiniteOutput(std::string("a non-finite number (") + buffer +
                               ") was about to be written into " + destination +
                               "; the path's checks should have refused its input");
     }
-    return buffer;
+    // C++17 defines this to_chars as printf's "%.17g"; it is several times
+    // faster than glibc's snprintf, which led `sample`'s profile (ten numbers a
+    // frame). tests/exact_number_test.cpp compares the two.
+    const std::to_chars_result end =
+        std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
+    return std::string(buffer, end.ptr);
 }
 
 }  // namespace flypath
