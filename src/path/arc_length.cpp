@@ -13,20 +13,43 @@ constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.568888
                                 0.4786286704993665, 0.2369268850561891};
 }  // namespace
 
-ArcLengthTable::ArcLengthTable(const PathCurves& curves, int subdivisions)
-    : curves_(&curves), subdivisions_(subdivisions) {
-    const std::vector<double>& keys = curves.times();
-    times_.push_back(keys.front());
+ArcLengthTable::ArcLengthTable(const PathCurves& curves, int subdivisions, Detail detail)
+    : curves_(&curves), subdivisions_(subdivisions), detail_(detail) {
+    const std::size_t segments = curves.times().size() - 1;
+    const auto perSegment = static_cast<std::size_t>(subdivisions);
+    lengths_.reserve((detail == Detail::Pieces ? segments * perSegment : segments) + 1);
     lengths_.push_back(0.0);
-    for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-        for (int j = 1; j <= subdivisions; ++j) {
-            const double t = j == subdivisions
-                                 ? keys[i + 1]
-                                 : keys[i] + (keys[i + 1] - keys[i]) * j / subdivisions;
-            lengths_.push_back(lengths_.back() + integrate(times_.back(), t));
-            times_.push_back(t);
+    double length = 0.0;
+    for (std::size_t k = 0; k < segments * perSegment; ++k) {
+        length += integrate(boundaryTime(k), boundaryTime(k + 1));
+        if (detail == Detail::Pieces || (k + 1) % perSegment == 0)
+            lengths_.push_back(length);
+    }
+}
+
+double ArcLengthTable::boundaryTime(std::size_t k) const {
+    const std::vector<double>& keys = curves_->times();
+    const std::size_t i = k / static_cast<std::size_t>(subdivisions_);
+    const int j = static_cast<int>(k % static_cast<std::size_t>(subdivisions_));
+    if (j == 0)
+        return keys[i];
+    return keys[i] + (keys[i + 1] - keys[i]) * j / subdivisions_;
+}
+
+std::size_t ArcLengthTable::pieceAt(double t) const {
+    // upper_bound over the boundaries, less one.
+    std::size_t lo = 0;
+    std::size_t hi = lengths_.size();
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (boundaryTime(mid) <= t) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
         }
     }
+    const std::size_t k = lo == 0 ? 0 : lo - 1;
+    return std::min(k, lengths_.size() - 2);
 }
 
 double ArcLengthTable::integrate(double a, double b) const {
@@ -39,23 +62,22 @@ double ArcLengthTable::integrate(double a, double b) const {
 }
 
 double ArcLengthTable::lengthAt(double t) const {
-    t = std::clamp(t, times_.front(), times_.back());
-    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
-    std::size_t k = it == times_.begin() ? 0 : static_cast<std::size_t>(it - times_.begin()) - 1;
-    k = std::min(k, times_.size() - 2);
-    return lengths_[k] + integrate(times_[k], t);
+    t = std::clamp(t, curves_->times().front(), curves_->times().back());
+    const std::size_t k = pieceAt(t);
+    return lengths_[k] + integrate(boundaryTime(k), t);
 }
 
 double ArcLengthTable::timeAtLength(double s) const {
     if (s <= 0.0)
-        return times_.front();
+        return curves_->times().front();
     if (s >= lengths_.back())
-        return times_.back();
+        return curves_->times().back();
     const auto it = std::upper_bound(lengths_.begin(), lengths_.end(), s);
     std::size_t k = static_cast<std::size_t>(it - lengths_.begin()) - 1;
-    k = std::min(k, times_.size() - 2);
-    double lo = times_[k];
-    double hi = times_[k + 1];
+    k = std::min(k, lengths_.size() - 2);
+    const double pieceStart = boundaryTime(k);
+    double lo = pieceStart;
+    double hi = boundaryTime(k + 1);
     const double pieceLength = lengths_[k + 1] - lengths_[k];
     if (pieceLength <= 0.0)
         return lo;
@@ -63,7 +85,7 @@ double ArcLengthTable::timeAtLength(double s) const {
     // f(t) = s(t) - s with bisection whenever a step leaves the bracket.
     double t = lo + (hi - lo) * (s - lengths_[k]) / pieceLength;
     for (int iteration = 0; iteration < 50; ++iteration) {
-        const double f = lengths_[k] + integrate(times_[k], t) - s;
+        const double f = lengths_[k] + integrate(pieceStart, t) - s;
         if (std::fabs(f) <= 1e-13 * lengths_.back())
             break;
         if (f > 0.0) {
@@ -83,8 +105,9 @@ double ArcLengthTable::timeAtLength(double s) const {
 }
 
 double ArcLengthTable::segmentLength(std::size_t i) const {
-    const std::size_t begin = i * static_cast<std::size_t>(subdivisions_);
-    return lengths_[begin + static_cast<std::size_t>(subdivisions_)] - lengths_[begin];
+    const std::size_t step =
+        detail_ == Detail::Pieces ? static_cast<std::size_t>(subdivisions_) : 1;
+    return lengths_[(i + 1) * step] - lengths_[i * step];
 }
 
 }  // namespace flypath

@@ -15,23 +15,34 @@ namespace flypath {
 /// 0.1% of the path length `speed: constant` promises (tested).
 class ArcLengthTable {
   public:
-    ArcLengthTable(const PathCurves& curves, int subdivisions = 64);
+    /// What the table keeps: the length at every piece boundary (for lengthAt and
+    /// timeAtLength, 0.5 KB a segment at 64 pieces), or at the keys only (for
+    /// totalLength and segmentLength, the same numbers bit for bit).
+    enum class Detail { Pieces, Keys };
+
+    ArcLengthTable(const PathCurves& curves, int subdivisions = 64, Detail detail = Detail::Pieces);
 
     double totalLength() const { return lengths_.back(); }
-    /// Arc length from the first key to time t.
+    /// Arc length from the first key to time t. Needs Detail::Pieces.
     double lengthAt(double t) const;
     /// The time at which the arc length from the first key is s (clamped).
+    /// Needs Detail::Pieces.
     double timeAtLength(double s) const;
     /// Length of key segment i (between key i and key i + 1).
     double segmentLength(std::size_t i) const;
 
   private:
     double integrate(double a, double b) const;
+    /// The time of piece boundary k (k / subdivisions_ keys in), computed
+    /// again rather than stored: the table is 8 bytes a piece, not 16.
+    double boundaryTime(std::size_t k) const;
+    /// The piece that holds t: the last boundary at or before it (clamped).
+    std::size_t pieceAt(double t) const;
 
     const PathCurves* curves_;
     int subdivisions_;
-    std::vector<double> times_;    ///< piece boundaries
-    std::vector<double> lengths_;  ///< s at each boundary
+    Detail detail_;
+    std::vector<double> lengths_;  ///< s at each piece boundary, or at each key
 };
 
 }  // namespace flypath

@@ -259,7 +259,7 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
 /// `speed: constant` spends no time where the camera does not move.
 void checkConstantSpeed(const CameraPath& path, std::vector<Diagnostic>& out) {
     const PathCurves curves(path);
-    const ArcLengthTable lengths(curves);
+    const ArcLengthTable lengths(curves, 64, ArcLengthTable::Detail::Keys);
     const double total = lengths.totalLength();
     if (!(total > 0.0)) {
         out.push_back(warningAt(path.keys.front(),

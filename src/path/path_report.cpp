@@ -1,7 +1,9 @@
 #include "path/path_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -9,43 +11,127 @@
 
 namespace flypath {
 
+namespace {
+
+/// Parabolic steps after the even samples. Three bring the peaks of every
+/// shipped path and of a generated 2,000-key one within 1e-4 deg/s of 8,193
+/// even samples (bench/check_peak_accuracy.cpp; docs/benchmarks.md).
+constexpr int kParabolicSteps = 3;
+
+/// Three times x0 < x1 < x2 around a maximum (f1 >= f0, f2) and their speeds.
+struct Bracket {
+    double x0, x1, x2;
+    double f0, f1, f2;
+
+    /// The next time to try: the vertex of the parabola through the three
+    /// points, or the middle of the wider half when it falls outside.
+    double next() const {
+        const double a = (x1 - x0) * (f1 - f2);
+        const double b = (x1 - x2) * (f1 - f0);
+        double x = a != b ? x1 - 0.5 * ((x1 - x0) * a - (x1 - x2) * b) / (a - b) : x1;
+        if (!(x > x0 && x < x2) || x == x1)
+            x = x1 - x0 > x2 - x1 ? 0.5 * (x0 + x1) : 0.5 * (x1 + x2);
+        return x;
+    }
+
+    /// Keeps the three points around the larger of f1 and f at x.
+    void take(double x, double f) {
+        if (x < x1) {
+            if (f > f1) {
+                x2 = x1, f2 = f1, x1 = x, f1 = f;
+            } else {
+                x0 = x, f0 = f;
+            }
+        } else if (f > f1) {
+            x0 = x1, f0 = f1, x1 = x, f1 = f;
+        } else {
+            x2 = x, f2 = f;
+        }
+    }
+};
+
+/// The fastest angular speed (rad/s) of `sampler` between `start` and `end`:
+/// `samples` + 1 evenly spaced times, the key ends one-sided from inside the
+/// segment, then parabolic steps around the fastest sample. Every value taken
+/// is the speed at some time of the segment, so the peak is never overstated;
+/// a second maximum narrower than a sample spacing, away from the fastest
+/// sample, can be missed (as 257 even samples missed narrower ones).
+double peakAngularSpeed(const PathSampler& sampler, double start, double end, int samples) {
+    const auto timeOf = [&](int j) {
+        return j == samples ? end : start + (end - start) * j / samples;
+    };
+    std::vector<double> speeds;
+    speeds.reserve(static_cast<std::size_t>(samples) + 1);
+    for (int j = 0; j <= samples; ++j) {
+        const OrientationTrack::Side side = j == 0         ? OrientationTrack::Side::After
+                                            : j == samples ? OrientationTrack::Side::Before
+                                                           : OrientationTrack::Side::Central;
+        speeds.push_back(glm::length(sampler.angularVelocity(timeOf(j), side)));
+    }
+    const auto fastest =
+        static_cast<int>(std::max_element(speeds.begin(), speeds.end()) - speeds.begin());
+    double peak = speeds[static_cast<std::size_t>(fastest)];
+    const auto speedAt = [&](double t) {
+        const double speed = glm::length(sampler.angularVelocity(t));
+        peak = std::max(peak, speed);
+        return speed;
+    };
+    const auto at = [&](int j) { return speeds[static_cast<std::size_t>(j)]; };
+    Bracket bracket{};
+    if (fastest == 0 || fastest == samples) {
+        // At a key end: a maximum inside the end interval shows as a middle
+        // that rises above both of its ends.
+        const int lo = fastest == 0 ? 0 : samples - 1;
+        const double middle = 0.5 * (timeOf(lo) + timeOf(lo + 1));
+        bracket = {timeOf(lo), middle, timeOf(lo + 1), at(lo), speedAt(middle), at(lo + 1)};
+        if (bracket.f1 < bracket.f0 || bracket.f1 < bracket.f2)
+            return peak;
+    } else {
+        bracket = {timeOf(fastest - 1), timeOf(fastest), timeOf(fastest + 1),
+                   at(fastest - 1),     at(fastest),     at(fastest + 1)};
+    }
+    for (int step = 0; step < kParabolicSteps; ++step) {
+        const double x = bracket.next();
+        bracket.take(x, speedAt(x));
+    }
+    return peak;
+}
+
+}  // namespace
+
 PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
     PathReport report;
     for (OrientationMode mode : allOrientationModes()) {
         if (mode != OrientationMode::LookAt || allKeysHaveLookAt(path))
             report.modes.push_back(mode);
     }
-    std::vector<PathSampler> samplers;
-    for (OrientationMode mode : report.modes)
-        samplers.emplace_back(path, mode);
-    const PathSampler& first = samplers.front();
+    const PathSampler first(path, report.modes.front());
     const std::vector<double> keyTimes = first.keyTimes();
     report.duration = keyTimes.back() - keyTimes.front();
     report.length = first.pathLength();
     report.frames = frameCount(path);
-    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
-        SegmentReport segment;
+    report.segments.resize(path.keys.size() - 1);
+    for (std::size_t i = 0; i < report.segments.size(); ++i) {
+        SegmentReport& segment = report.segments[i];
         segment.fromKey = i;
         segment.start = keyTimes[i];
         segment.duration = keyTimes[i + 1] - keyTimes[i];
         segment.length = first.segmentLength(i);
         segment.rotationDegrees =
             degrees(angleBetween(path.keys[i].orientation, path.keys[i + 1].orientation));
-        for (const PathSampler& sampler : samplers) {
-            // Both key ends (one-sided, from inside the segment) and evenly spaced interior
-            // points: a peak at a key edge reads in full.
-            double peak = 0.0;
-            for (int j = 0; j <= samplesPerSegment; ++j) {
-                const double t = segment.start + segment.duration * j / samplesPerSegment;
-                const OrientationTrack::Side side = j == 0 ? OrientationTrack::Side::After
-                                                    : j == samplesPerSegment
-                                                        ? OrientationTrack::Side::Before
-                                                        : OrientationTrack::Side::Central;
-                peak = std::max(peak, glm::length(sampler.angularVelocity(t, side)));
-            }
-            segment.peakDegreesPerSecond.push_back(degrees(peak));
+        segment.peakDegreesPerSecond.reserve(report.modes.size());
+    }
+    // One mode at a time, each sharing the first one's curves: a track is as
+    // large as the path, and six at once were most of check's memory.
+    for (std::size_t m = 0; m < report.modes.size(); ++m) {
+        std::optional<PathSampler> other;
+        if (m > 0)
+            other.emplace(first, report.modes[m]);
+        const PathSampler& sampler = m > 0 ? *other : first;
+        for (std::size_t i = 0; i < report.segments.size(); ++i) {
+            report.segments[i].peakDegreesPerSecond.push_back(degrees(
+                peakAngularSpeed(sampler, keyTimes[i], keyTimes[i + 1], samplesPerSegment)));
         }
-        report.segments.push_back(std::move(segment));
     }
     return report;
 }

@@ -29,9 +29,10 @@ struct PathReport {
 };
 
 /// Samples each segment at `samplesPerSegment` + 1 evenly spaced times under every
-/// mode, its two key ends included (one-sided, from inside the segment). The path
-/// must be valid.
-PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 256);
+/// mode, its two key ends included (one-sided, from inside the segment), then
+/// takes a few parabolic steps around the fastest (docs/benchmarks.md, "Path
+/// scale", compares it with dense sampling). The path must be valid.
+PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 8);
 
 /// The widest line of check's default table.
 constexpr std::size_t kCheckTableColumns = 100;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -88,9 +89,44 @@ class LookAtTrack final : public OrientationTrack {
 }  // namespace
 
 struct PathSampler::Impl {
-    Impl(const CameraPath& p, OrientationMode m) : path(p), mode(m), curves(path) {
+    /// What the modes of one path share: `check` samples it under six at once.
+    struct Geometry {
+        explicit Geometry(const CameraPath& p) : path(p), curves(path) {}
+
+        /// Built on first use: only `speed: constant` needs it. It takes 320
+        /// velocities a segment (a fifth of `sample`'s time on a long path of keyed
+        /// speed) and 0.5 KB a segment.
+        const ArcLengthTable& arcLength() const {
+            std::call_once(arcLengthBuilt_, [this] { arcLength_.emplace(curves); });
+            return *arcLength_;
+        }
+        /// The lengths of the segments, for reports: the same numbers as
+        /// arcLength()'s, without its table when the speed is keyed.
+        const ArcLengthTable& segmentLengths() const {
+            if (path.speed == SpeedMode::Constant)
+                return arcLength();
+            std::call_once(segmentLengthsBuilt_, [this] {
+                segmentLengths_.emplace(curves, 64, ArcLengthTable::Detail::Keys);
+            });
+            return *segmentLengths_;
+        }
+
+        CameraPath path;
+        PathCurves curves;
+
+      private:
+        mutable std::once_flag arcLengthBuilt_;
+        mutable std::optional<ArcLengthTable> arcLength_;
+        mutable std::once_flag segmentLengthsBuilt_;
+        mutable std::optional<ArcLengthTable> segmentLengths_;
+    };
+
+    Impl(std::shared_ptr<const Geometry> g, OrientationMode m)
+        : geometry(std::move(g)), path(geometry->path), mode(m), curves(geometry->curves) {
         std::vector<double> times;
         std::vector<Quat> rotations;
+        times.reserve(path.keys.size());
+        rotations.reserve(path.keys.size());
         for (const Keyframe& k : path.keys) {
             times.push_back(k.time);
             rotations.push_back(k.orientation);
@@ -109,9 +145,8 @@ struct PathSampler::Impl {
                 track = makeOrientationTrack(mode, {times, rotations}, trackEnds(path));
                 break;
         }
-        arcLength.emplace(curves);
         // A camera that never moves has no arc length to spread evenly: keyed.
-        constantSpeed = path.speed == SpeedMode::Constant && arcLength->totalLength() > 0.0;
+        constantSpeed = path.speed == SpeedMode::Constant && arcLength().totalLength() > 0.0;
         t0 = times.front();
         t1 = times.back();
     }
@@ -120,16 +155,17 @@ struct PathSampler::Impl {
         time = std::clamp(time, t0, t1);
         if (!constantSpeed)
             return time;
-        return arcLength->timeAtLength(arcLength->totalLength() * (time - t0) / (t1 - t0));
+        return arcLength().timeAtLength(arcLength().totalLength() * (time - t0) / (t1 - t0));
     }
 
     Quat orientationAt(double time) const { return track->at(curveTime(time)); }
+    const ArcLengthTable& arcLength() const { return geometry->arcLength(); }
 
-    CameraPath path;
+    std::shared_ptr<const Geometry> geometry;
+    const CameraPath& path;
     OrientationMode mode;
-    PathCurves curves;
+    const PathCurves& curves;
     std::unique_ptr<OrientationTrack> track;
-    std::optional<ArcLengthTable> arcLength;  ///< always built (lengths for reports)
     bool constantSpeed = false;
     double t0 = 0.0;
     double t1 = 0.0;
@@ -153,7 +189,12 @@ void requireSamplable(const CameraPath& path, OrientationMode mode) {
 
 PathSampler::PathSampler(const CameraPath& path, OrientationMode mode) {
     requireSamplable(path, mode);
-    impl_ = std::make_unique<Impl>(path, mode);
+    impl_ = std::make_unique<Impl>(std::make_shared<const Impl::Geometry>(path), mode);
+}
+
+PathSampler::PathSampler(const PathSampler& samePath, OrientationMode mode) {
+    requireSamplable(samePath.path(), mode);
+    impl_ = std::make_unique<Impl>(samePath.impl_->geometry, mode);
 }
 
 PathSampler::~PathSampler() = default;
@@ -198,7 +239,7 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
     if (!m.constantSpeed)
         return m.track->angularVelocity(u, side);
     // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
-    const double pace = m.arcLength->totalLength() / (m.t1 - m.t0);
+    const double pace = m.arcLength().totalLength() / (m.t1 - m.t0);
     const double speed = glm::length(m.curves.velocity(u));
     if (speed > 1e-9 * pace)
         return m.track->angularVelocity(u, side) * (pace / speed);
@@ -230,19 +271,19 @@ std::vector<double> PathSampler::keyTimes() const {
     const Impl& m = *impl_;
     std::vector<double> times;
     for (const Keyframe& k : m.path.keys) {
-        times.push_back(m.constantSpeed ? m.t0 + (m.t1 - m.t0) * m.arcLength->lengthAt(k.time) /
-                                                     m.arcLength->totalLength()
+        times.push_back(m.constantSpeed ? m.t0 + (m.t1 - m.t0) * m.arcLength().lengthAt(k.time) /
+                                                     m.arcLength().totalLength()
                                         : k.time);
     }
     return times;
 }
 
 double PathSampler::pathLength() const {
-    return impl_->arcLength->totalLength();
+    return impl_->geometry->segmentLengths().totalLength();
 }
 
 double PathSampler::segmentLength(std::size_t segment) const {
-    return impl_->arcLength->segmentLength(segment);
+    return impl_->geometry->segmentLengths().segmentLength(segment);
 }
 
 namespace {

@@ -29,6 +29,9 @@ double frameTime(const CameraPath& path, int frame);
 class PathSampler {
   public:
     PathSampler(const CameraPath& path, OrientationMode mode);
+    /// `samePath`'s path under `mode`, sharing its copy of the path, its curves
+    /// and its arc-length table (each as large as the path).
+    PathSampler(const PathSampler& samePath, OrientationMode mode);
     ~PathSampler();
     PathSampler(PathSampler&&) noexcept;
     PathSampler& operator=(PathSampler&&) noexcept;

@@ -132,6 +132,8 @@ class SquadTrack final : public SegmentTrack<SquadTrack> {
     SquadTrack(std::vector<double> times, const std::vector<Quat>& keys,
                const std::vector<Quat>& outgoing, const std::vector<Quat>& incoming)
         : SegmentTrack(std::move(times)) {
+        keyArcs_.reserve(keys.size());
+        controlArcs_.reserve(keys.size());
         for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
             keyArcs_.emplace_back(keys[i], keys[i + 1]);
             controlArcs_.emplace_back(outgoing[i], incoming[i + 1]);
