@@ -2,7 +2,7 @@
 // segment, then a few parabolic steps) comes to a dense reference (8,193 even
 // samples), beside the 257 even samples check took before (issue 12).
 // Usage: check_peak_accuracy [--samples N] PATH.yaml... (N: buildPathReport's
-// even samples a segment, 8 by default as check uses).
+// even samples a segment; by default check's own choice).
 // Prints, per file, how many segment-and-mode figures differ from the old ones
 // as check prints them (%.1f), how many of those are farther from the reference
 // than the old figure, and the largest errors of each.
@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 
 #include "path/path_file.h"
 #include "path/path_report.h"
@@ -43,13 +44,13 @@ std::string printed(double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int samples = 8;
+    std::optional<int> samples;
     int first = 1;
     if (argc > 2 && std::strcmp(argv[1], "--samples") == 0) {
         samples = std::atoi(argv[2]);
         first = 3;
     }
-    if (argc <= first || samples < 1) {
+    if (argc <= first || (samples && *samples < 1)) {
         std::fprintf(stderr, "usage: check_peak_accuracy [--samples N] PATH.yaml...\n");
         return 2;
     }

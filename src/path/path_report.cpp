@@ -13,6 +13,12 @@ namespace flypath {
 
 namespace {
 
+/// Even samples a segment. Under `speed: constant` the pace along the curve
+/// makes peaks too narrow for 8 (bench/check_peak_accuracy.cpp found errors
+/// of 27 deg/s on a generated path), so it keeps the 256 check always took.
+constexpr int kKeyedSpeedSamples = 8;
+constexpr int kConstantSpeedSamples = 256;
+
 /// Parabolic steps after the even samples. Three bring the peaks of every
 /// shipped path and of a generated 2,000-key one within 1e-4 deg/s of 8,193
 /// even samples (bench/check_peak_accuracy.cpp; docs/benchmarks.md).
@@ -99,7 +105,9 @@ double peakAngularSpeed(const PathSampler& sampler, double start, double end, in
 
 }  // namespace
 
-PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
+PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPerSegment) {
+    const int samples = samplesPerSegment.value_or(
+        path.speed == SpeedMode::Constant ? kConstantSpeedSamples : kKeyedSpeedSamples);
     PathReport report;
     for (OrientationMode mode : allOrientationModes()) {
         if (mode != OrientationMode::LookAt || allKeysHaveLookAt(path))
@@ -129,8 +137,8 @@ PathReport buildPathReport(const CameraPath& path, int samplesPerSegment) {
             other.emplace(first, report.modes[m]);
         const PathSampler& sampler = m > 0 ? *other : first;
         for (std::size_t i = 0; i < report.segments.size(); ++i) {
-            report.segments[i].peakDegreesPerSecond.push_back(degrees(
-                peakAngularSpeed(sampler, keyTimes[i], keyTimes[i + 1], samplesPerSegment)));
+            report.segments[i].peakDegreesPerSecond.push_back(
+                degrees(peakAngularSpeed(sampler, keyTimes[i], keyTimes[i + 1], samples)));
         }
     }
     return report;

@@ -3,6 +3,7 @@
 /// `flypath check` prints.
 
 #include <iosfwd>
+#include <optional>
 #include <vector>
 
 #include "path/camera_path.h"
@@ -30,9 +31,12 @@ struct PathReport {
 
 /// Samples each segment at `samplesPerSegment` + 1 evenly spaced times under every
 /// mode, its two key ends included (one-sided, from inside the segment), then
-/// takes a few parabolic steps around the fastest (docs/benchmarks.md, "Path
-/// scale", compares it with dense sampling). The path must be valid.
-PathReport buildPathReport(const CameraPath& path, int samplesPerSegment = 8);
+/// takes a few parabolic steps around the fastest. By default 8 samples, or 256
+/// under `speed: constant`, whose arc-length pacing makes narrow peaks
+/// (docs/benchmarks.md, "Path scale", compares both with dense sampling). The
+/// path must be valid.
+PathReport buildPathReport(const CameraPath& path,
+                           std::optional<int> samplesPerSegment = std::nullopt);
 
 /// The widest line of check's default table.
 constexpr std::size_t kCheckTableColumns = 100;
