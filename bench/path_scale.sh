@@ -2,7 +2,7 @@
 # Path scale (issue 12): `flypath check` and `sample` on a path of many keys,
 # `sample` of a one-hour path at 240 fps (memory must not grow with the
 # frames), and `render` planning of a million-frame path with --frames
-# selecting three. Prints wall time, CPU time (user + system: on a shared
+# selecting three (without, then with the report page). Prints wall time, CPU time (user + system: on a shared
 # machine the wall time grows with the load, the CPU time much less) and peak
 # RSS of each (GNU time -v), and the time yaml-cpp's parser alone takes over
 # the long path (bench/yaml_scan_time.cpp, when built): the floor under check's
@@ -70,6 +70,11 @@ measure "sample, $keys keys" "$flypath" sample "$work/long.yaml"
 measure "sample, 1 h at 240 fps (864,001 frames)" "$flypath" sample "$work/hour.yaml"
 measure "sample, the same at 24 fps (86,401 frames)" "$flypath" sample "$work/hour.yaml" --fps 24
 rm -rf "$work/m"
-measure "render, 1,000,000 frames, --frames 0,500000,999999" "$flypath" render \
+measure "render, 1,000,000 frames, --frames 0,500000,999999, --no-report" "$flypath" render \
+  "$work/million.yaml" -o "$work/m" --frames 0,500000,999999 --no-assemble --no-report \
+  --progress none
+# The report page (index.html, its motion plots and tables) covers every frame of the path.
+rm -rf "$work/m"
+measure "the same with the report page" "$flypath" render \
   "$work/million.yaml" -o "$work/m" --frames 0,500000,999999 --no-assemble --progress none
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)"

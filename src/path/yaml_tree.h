@@ -5,7 +5,7 @@
 /// the scalar text, whether a scalar was quoted, the mark, sequence elements
 /// and map pairs in file order (duplicate keys kept), an alias sharing its
 /// anchor's node. YAML::Load's node tree costs about 7 KB per path key
-/// (valgrind massif, issue 12); this tree about 0.4 KB, in three flat arrays.
+/// (valgrind massif, issue 12); this tree about 0.8 KB, in three flat arrays.
 
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/mark.h>
