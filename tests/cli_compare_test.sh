@@ -13,19 +13,20 @@ oiiotool --pattern constant:color=0.2,0.4,0.6 32x24 3 -d uint8 -o "$FAKE_POVRAY_
 
 case "$case_name" in
 threads-progress)
-  # One povray at a time (-j 1), so that frame 2 is not in the last wave, whose
-  # processes get a thread per core whatever --threads says (render_runner.cpp).
+  # One povray at a time (-j 1) over 7 frames, so that frame 2's chunk (the
+  # first 4) is not in the last wave, whose processes get a thread per core
+  # whatever --threads says (render_runner.cpp).
   [ "$(nproc)" -ge 2 ] || { echo "SKIPPED: --threads 2 needs 2 usable CPUs"; exit 77; }
-  "$flypath" compare "$tiny" --modes squad,euler --frames 2-5 -j 1 --threads 2 --povray "$fake" \
+  "$flypath" compare "$tiny" --modes squad,euler --frames 2-8 -j 1 --threads 2 --povray "$fake" \
     --progress none --no-mp4 -o "$out/none" >"$out/none.txt" 2>&1 \
     || fail "compare exited $? ($(cat "$out/none.txt"))"
   grep -q -- "+WT2$" "$out/none/squad/logs/frame_0002.log" \
     || fail "--threads 2 did not reach povray: $(cat "$out/none/squad/logs/frame_0002.log")"
   grep -q "frame_0002 rendered" "$out/none.txt" && fail "--progress none printed frames: $(cat "$out/none.txt")"
-  grep -q "wrote 4 side-by-side frames" "$out/none.txt" || fail "output: $(cat "$out/none.txt")"
+  grep -q "wrote 7 side-by-side frames" "$out/none.txt" || fail "output: $(cat "$out/none.txt")"
   # Without --threads povray gets the default, 1, and --progress lines names each
   # frame (so that the checks above can fail).
-  "$flypath" compare "$tiny" --modes squad,euler --frames 2-5 -j 1 --povray "$fake" \
+  "$flypath" compare "$tiny" --modes squad,euler --frames 2-8 -j 1 --povray "$fake" \
     --progress lines --no-mp4 -o "$out/lines" >"$out/lines.txt" 2>&1 \
     || fail "compare --progress lines exited $? ($(cat "$out/lines.txt"))"
   grep -q "frame_0002 rendered" "$out/lines.txt" || fail "--progress lines: $(cat "$out/lines.txt")"

@@ -217,18 +217,35 @@ Json statusJson(const fs::path& outDir, const OutputStatus& status) {
 }
 
 /// One field per line, and one incomplete chunk per line.
+/// `value` on one line with a space after each `,` and `:` (`[0, 1, 2]`,
+/// `{"chunk": 1, "first": 10}`): the layout status --json has always had.
+std::string oneLine(const Json& value) {
+    if (!value.is_array() && !value.is_object())
+        return dumpJson(value);
+    std::string text = value.is_array() ? "[" : "{";
+    const char* separator = "";
+    for (const auto& [key, item] : value.items()) {
+        text += separator;
+        if (value.is_object())
+            text += dumpJson(key) + ": ";
+        text += oneLine(item);
+        separator = ", ";
+    }
+    return text + (value.is_array() ? "]" : "}");
+}
+
 void printStatusJson(const Json& json, std::ostream& out) {
     const char* separator = "{\n  ";
     for (const auto& [key, value] : json.items()) {
         out << separator << dumpJson(key) << ": ";
         separator = ",\n  ";
         if (key != "incomplete_chunks" || value.empty()) {
-            out << dumpJson(value);
+            out << oneLine(value);
             continue;
         }
         const char* item = "[\n    ";
         for (const Json& chunk : value) {
-            out << item << dumpJson(chunk);
+            out << item << oneLine(chunk);
             item = ",\n    ";
         }
         out << "\n  ]";
