@@ -2,7 +2,7 @@
 # povray exit 77 when it is missing: ctest reports them as skipped.
 foreach(case resume interrupt syntax-error emit bad-frames chunks povray-missing assemble
              folder-size stale-frames stride assemble-defaults start-number emit-start-number
-             folder-orientation wide-names
+             folder-orientation wide-names report-cap
              assemble-interrupt render-assembly-interrupt progress full-disk)
     add_test(NAME cli_render_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_render_test.sh ${case}

@@ -309,6 +309,25 @@ wide-names)
     || fail "scenes: $(ls "$out/e/pov")"
   grep -q "^name_format='frame_%05d'$" "$out/e/render.sh" || fail "render.sh: $(cat "$out/e/render.sh")"
   ;;
+report-cap)
+  # A path of more frames than the report page holds (100,001 here: 0-100000)
+  # renders the selected frames and says why there is no page; 100,000 frames
+  # still get one.
+  need_povray
+  sed -i 's/^fps: 24/fps: 10000/; s/frame: 9$/frame: 10/' "$out/tiny.yaml"
+  sed -i 's/- frame: \([0-9]*\)$/- time: \1/' "$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0,100000 --size 16x12 --no-assemble \
+    --progress lines >"$out/1.txt" 2>&1 || fail "render exited $? ($(cat "$out/1.txt"))"
+  expect_last "$out/1.txt" "rendered 2, skipped 0, failed 0"
+  grep -qx "flypath: note: no report page: the path has 100001 frames, the page shows at most 100000" \
+    "$out/1.txt" || fail "no note: $(cat "$out/1.txt")"
+  [ -e "$out/r/index.html" ] && fail "a report page was written for 100001 frames"
+  sed -i 's/^fps: 10000/fps: 9999.9/' "$out/tiny.yaml"
+  "$flypath" render "$out/tiny.yaml" -o "$out/r2" --frames 0 --size 16x12 --no-assemble \
+    --progress lines >"$out/2.txt" 2>&1 || fail "render exited $? ($(cat "$out/2.txt"))"
+  grep -q "no report page" "$out/2.txt" && fail "a note for $(grep -o 'has [0-9]* frames' "$out/2.txt")"
+  [ -f "$out/r2/index.html" ] || fail "no report page for 100000 frames: $(cat "$out/2.txt")"
+  ;;
 assemble-interrupt|render-assembly-interrupt)
   # issue 15: Ctrl-C during assemble (alone, or at the end of render) killed
   # flypath by the signal, with no message, and left .animation.tmp-PID.* behind.

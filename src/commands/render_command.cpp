@@ -56,6 +56,17 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
 // written turns into the exit code.
 ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostream& out,
                            std::ostream& err) {
+    // The page carries every frame of the path (names, motion samples): 21.5 MB of
+    // data and 2.2 s to open at 50,000 frames (docs/benchmarks.md), and for a million
+    // frames 243 MB and half a minute to write, whatever --frames selects.
+    const int frames = frameCount(prepared.path);
+    if (frames > kReportPageMaxFrames) {
+        if (!quiet) {
+            err << "flypath: note: no report page: the path has " << frames
+                << " frames, the page shows at most " << kReportPageMaxFrames << '\n';
+        }
+        return ExitCode::Ok;
+    }
     try {
         const fs::path page = imageModule().writeRenderPage(
             prepared.path, prepared.path.orientation,

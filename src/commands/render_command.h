@@ -62,6 +62,10 @@ std::filesystem::path defaultOutDir(const std::filesystem::path& pathFile);
 /// What `render` and `emit` both start from: the path loaded (its warnings, for the
 /// chosen mode, printed on `err`), every frame's pose, the render options with `--size`
 /// and `--frames` applied, and the output directory.
+/// The longest path (in frames) whose render writes a report page: above it a
+/// note says there is none (the page holds every frame of the path).
+constexpr int kReportPageMaxFrames = 100000;
+
 struct PreparedFrames {
     CameraPath path;
     std::vector<Pose> poses;
