@@ -1,6 +1,7 @@
 #include "commands/sample_command.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -12,12 +13,6 @@
 
 namespace flypath {
 namespace {
-
-std::string number(double v) {
-    if (v == 0.0)
-        v = 0.0;  // no "-0"
-    return exactNumber(v, "sample's output");
-}
 
 /// A finite number as JSON: checked as the CSV's numbers are (NonFiniteOutput
 /// otherwise), and -0 written as 0.
@@ -49,10 +44,17 @@ SampleWriter::SampleWriter(std::ostream& out, SampleFormat format, const CameraP
 void SampleWriter::row(const Pose& p) {
     const Quat& q = p.orientation;
     if (format_ == SampleFormat::Csv) {
-        out_ << p.frame << ',' << number(p.time) << ',' << number(p.position.x) << ','
-             << number(p.position.y) << ',' << number(p.position.z) << ',' << number(q.w) << ','
-             << number(q.x) << ',' << number(q.y) << ',' << number(q.z) << ',' << number(p.fov)
-             << '\n';
+        // The row is built in one reused string and written at once: streaming
+        // each field cost a quarter of a long path's `sample`.
+        char frame[16];
+        line_.assign(frame, std::to_chars(frame, frame + sizeof frame, p.frame).ptr);
+        for (const double v :
+             {p.time, p.position.x, p.position.y, p.position.z, q.w, q.x, q.y, q.z, p.fov}) {
+            line_ += ',';
+            appendExactNumber(line_, v == 0.0 ? 0.0 : v, "sample's output");  // no "-0"
+        }
+        line_ += '\n';
+        out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
         ++rows_;
         return;
     }

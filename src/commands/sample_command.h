@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/enum_names.h"
@@ -43,6 +44,7 @@ class SampleWriter {
     std::ostream& out_;
     SampleFormat format_;
     std::size_t rows_ = 0;
+    std::string line_;  ///< the CSV row being built, reused
 };
 
 /// One row per pose, numbers with 17 significant digits (%.17g, -0 written 0).

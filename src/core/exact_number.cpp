@@ -6,7 +6,7 @@
 
 namespace flypath {
 
-std::string exactNumber(double value, const char* destination) {
+void appendExactNumber(std::string& text, double value, const char* destination) {
     char buffer[32];
     if (!std::isfinite(value)) {
         std::snprintf(buffer, sizeof buffer, "%.17g", value);
@@ -19,7 +19,13 @@ std::string exactNumber(double value, const char* destination) {
     // frame). tests/exact_number_test.cpp compares the two.
     const std::to_chars_result end =
         std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
-    return std::string(buffer, end.ptr);
+    text.append(buffer, end.ptr);
+}
+
+std::string exactNumber(double value, const char* destination) {
+    std::string text;
+    appendExactNumber(text, value, destination);
+    return text;
 }
 
 }  // namespace flypath

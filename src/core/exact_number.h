@@ -20,4 +20,8 @@ class NonFiniteOutput : public std::logic_error {
 /// `destination` ("a POV-Ray scene") when `value` is not finite.
 std::string exactNumber(double value, const char* destination);
 
+/// exactNumber's text appended to `text` (no temporary string: `sample` writes
+/// ten numbers a frame, millions of frames).
+void appendExactNumber(std::string& text, double value, const char* destination);
+
 }  // namespace flypath
