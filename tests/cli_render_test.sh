@@ -316,17 +316,24 @@ report-cap)
   need_povray
   sed -i 's/^fps: 24/fps: 10000/; s/frame: 9$/frame: 10/' "$out/tiny.yaml"
   sed -i 's/- frame: \([0-9]*\)$/- time: \1/' "$out/tiny.yaml"
-  "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0,100000 --size 16x12 --no-assemble \
+  # Nor does it load the image module for the page (0.35 CPU-s): glibc's
+  # LD_DEBUG=files logs every library the run loads, dlopen included.
+  mkdir -p "$out/ld1" "$out/ld2"
+  LD_DEBUG=files LD_DEBUG_OUTPUT="$out/ld1/ld" \
+    "$flypath" render "$out/tiny.yaml" -o "$out/r" --frames 0,100000 --size 16x12 --no-assemble \
     --progress lines >"$out/1.txt" 2>&1 || fail "render exited $? ($(cat "$out/1.txt"))"
   expect_last "$out/1.txt" "rendered 2, skipped 0, failed 0"
   grep -qx "flypath: note: no report page: the path has 100001 frames, the page shows at most 100000" \
     "$out/1.txt" || fail "no note: $(cat "$out/1.txt")"
   [ -e "$out/r/index.html" ] && fail "a report page was written for 100001 frames"
+  grep -lq 'libflypath_images' "$out"/ld1/ld.* && fail "the image module was loaded for no page"
   sed -i 's/^fps: 10000/fps: 9999.9/' "$out/tiny.yaml"
-  "$flypath" render "$out/tiny.yaml" -o "$out/r2" --frames 0 --size 16x12 --no-assemble \
+  LD_DEBUG=files LD_DEBUG_OUTPUT="$out/ld2/ld" \
+    "$flypath" render "$out/tiny.yaml" -o "$out/r2" --frames 0 --size 16x12 --no-assemble \
     --progress lines >"$out/2.txt" 2>&1 || fail "render exited $? ($(cat "$out/2.txt"))"
   grep -q "no report page" "$out/2.txt" && fail "a note for $(grep -o 'has [0-9]* frames' "$out/2.txt")"
   [ -f "$out/r2/index.html" ] || fail "no report page for 100000 frames: $(cat "$out/2.txt")"
+  grep -lq 'libflypath_images' "$out"/ld2/ld.* || fail "LD_DEBUG did not show the image module loading"
   ;;
 assemble-interrupt|render-assembly-interrupt)
   # issue 15: Ctrl-C during assemble (alone, or at the end of render) killed

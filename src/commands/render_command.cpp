@@ -51,18 +51,21 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
     }
 }
 
+// The page carries every frame of the path (names, motion samples): 21.5 MB of
+// data and 2.2 s to open at 50,000 frames (docs/benchmarks.md), and for a million
+// frames 243 MB and half a minute to write, whatever --frames selects.
+bool pathFitsReportPage(const PreparedFrames& prepared) {
+    return frameCount(prepared.path) <= kReportPageMaxFrames;
+}
+
 // The report page (commands/report_pages.h), also when frames failed: it shows the
 // frames there are; said on `out` unless the run is quiet. A page that cannot be
 // written turns into the exit code.
 ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostream& out,
                            std::ostream& err) {
-    // The page carries every frame of the path (names, motion samples): 21.5 MB of
-    // data and 2.2 s to open at 50,000 frames (docs/benchmarks.md), and for a million
-    // frames 243 MB and half a minute to write, whatever --frames selects.
-    const int frames = frameCount(prepared.path);
-    if (frames > kReportPageMaxFrames) {
+    if (!pathFitsReportPage(prepared)) {
         if (!quiet) {
-            err << "flypath: note: no report page: the path has " << frames
+            err << "flypath: note: no report page: the path has " << frameCount(prepared.path)
                 << " frames, the page shows at most " << kReportPageMaxFrames << '\n';
         }
         return ExitCode::Ok;
@@ -260,7 +263,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     // this one, whose end their parent-death signal is tied to. The
     // future's destructor waits for the load on every way out.)
     std::future<void> imageModuleLoad;
-    if ((options.report || options.assemble) && !options.chunkSize) {
+    const bool writesPage = options.report && pathFitsReportPage(prepared);
+    if ((writesPage || options.assemble) && !options.chunkSize) {
         prepared.render.whenCoresFallIdle = [&imageModuleLoad] {
             // A load that fails is tried again, and reported, where it is used.
             imageModuleLoad = std::async(std::launch::async, [] { imageModule(); });
