@@ -42,3 +42,9 @@ add_test(NAME cli_blender_threads
                  $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
                  ${CMAKE_CURRENT_BINARY_DIR}/output)
 set_tests_properties(cli_blender_threads PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")
+# emit's render.sh passes --threads to Blender as -t, as render does (issue 13).
+add_test(NAME cli_blender_emit_threads
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_threads_test.sh emit
+                 $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
+                 ${CMAKE_CURRENT_BINARY_DIR}/output)
+set_tests_properties(cli_blender_emit_threads PROPERTIES SKIP_RETURN_CODE 77 LABELS "render;blender")

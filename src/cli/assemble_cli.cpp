@@ -34,10 +34,7 @@ void addAssembleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verb
     cmd->add_option("--start-time", options->startTime,
                     "Time of frame 0 in seconds, for the contact sheet's labels (default: the "
                     "manifest's, else 0)");
-    cmd->add_option("--crf", options->crf,
-                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
-        ->check(wholeNumberFrom(0, 51))
-        ->capture_default_str();
+    addCrfOption(*cmd, options->crf);
     addChoiceOption(*cmd, "--progress", options->progress, progressNames(),
                     "Progress on stderr: auto (a bar on a terminal, else a line per step), bar, "
                     "lines or none");

@@ -93,6 +93,8 @@ CLI::Option* addOrientationOption(CLI::App& cmd, std::optional<OrientationMode>&
 CLI::Option* addProgressOption(CLI::App& cmd, std::optional<ProgressStyle>& progress);
 /// `--threads N`: render threads per povray process.
 CLI::Option* addThreadsOption(CLI::App& cmd, int& threads);
+/// `--crf N`: the MP4's H.264 quality, 0 to 51 (render, assemble and compare).
+CLI::Option* addCrfOption(CLI::App& cmd, int& crf);
 /// `--timeout S`: seconds one attempt of a frame may take (0: no limit).
 CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds);
 /// `--povray PROGRAM`: a name on PATH or a path.

@@ -42,6 +42,7 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
     cmd->add_flag("--no-render", options->noRender,
                   "Only the motion report, from the sampled poses (no POV-Ray)");
     cmd->add_flag("--no-mp4", options->noMp4, "Do not write compare.mp4");
+    addCrfOption(*cmd, options->crf);
     cmd->add_option("--thumbnails", options->sheetOptions.maxThumbnails,
                     "Most thumbnails on the contact sheet")
         ->check(wholeNumberFrom(1))

@@ -27,7 +27,7 @@ void addEmitCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosit
     addChoiceOption(*cmd, "--quality", options->render.quality, renderQualityNames(),
                     "preview (no antialiasing) or final");
     cmd->add_option("--threads", options->render.threadsPerProcess,
-                    "Render threads per povray process (+WT)")
+                    "Render threads per renderer process (povray +WT, blender -t)")
         ->check(wholeNumberFrom(1))
         ->capture_default_str();
 

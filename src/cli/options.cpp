@@ -166,6 +166,14 @@ CLI::Option* addThreadsOption(CLI::App& cmd, int& threads) {
         ->capture_default_str();
 }
 
+CLI::Option* addCrfOption(CLI::App& cmd, int& crf) {
+    return cmd
+        .add_option("--crf", crf,
+                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
+        ->check(wholeNumberFrom(0, 51))
+        ->capture_default_str();
+}
+
 CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds) {
     return cmd
         .add_option("--timeout", seconds,

@@ -53,10 +53,7 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
                   "Record finished frames in this run's own OUTDIR/manifest.d fragment, without "
                   "flock (NFS mounted with nolock or local_lock)");
     addStartNumberOption(*cmd, *startNumber);
-    cmd->add_option("--crf", options->crf,
-                    "The MP4's H.264 quality, 0 (lossless) to 51 (worst); ffmpeg's -crf")
-        ->check(wholeNumberFrom(0, 51))
-        ->capture_default_str();
+    addCrfOption(*cmd, options->crf);
     addPovrayOption(*cmd, options->render.povray);
 
     addRendererOptions(*cmd, options->renderer, options->blender);

@@ -138,6 +138,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     outputs.sheet = outDir / CompareFiles::sheet;
     if (!options.noMp4)
         outputs.mp4 = outDir / CompareFiles::mp4;
+    outputs.crf = options.crf;
     outputs.sheetOptions = options.sheetOptions;
     const ComparisonResult result = writeComparisonSequence(
         compared, selected, selectedTimes, outDir / CompareFiles::sideBySideDir, naming, outputs,

@@ -82,6 +82,7 @@ struct CompareOptions {
     /// `--quiet`: only errors and the summary table on `out` (no per-mode lines).
     bool quiet = false;
     bool noMp4 = false;
+    int crf = kDefaultCrf;  ///< compare.mp4's H.264 quality (`--crf`, as assemble's)
     /// Side-by-side frames are wide: fewer thumbnails than `assemble`'s, each
     /// composed at kSheetPanelWidth per panel (image/comparison_sequence.h
     /// sets the width and columns).

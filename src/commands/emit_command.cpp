@@ -13,6 +13,7 @@
 #include "path/sampling.h"
 #include "pov/scene_dependencies.h"
 #include "pov/scene_writer.h"
+#include "render/blender_backend.h"
 #include "render/frame_spec.h"
 #include "render/output_layout.h"
 
@@ -195,23 +196,19 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     camera.orientationName = std::string(toString(prepared.path.orientation));
     writeFileAtomically(outDir / "camera.py", blender::blenderCameraScript(camera));
 
-    const std::vector<std::string> command = {
-        options.blender.program,
-        "-b",
-        "--factory-startup",
-        "-Y",
-        fs::absolute(prepared.path.blenderScene).string(),
-        "--python",
-        relative.blenderDriver().string(),
-        "--",
-        chunkFile.string(),
-        std::string(blenderEngineNames().nameOf(options.blender.engine)),
-        std::to_string(options.blender.samples),
-        std::to_string(width),
-        std::to_string(height)};
-    std::string line;
-    for (const std::string& word : command)
-        line += (line.empty() ? "" : " ") + shellQuote(word);
+    // The command line `render` runs, with the program as given and paths relative to OUTDIR.
+    BlenderChunkCommand command;
+    command.threads = prepared.render.threadsPerProcess;
+    command.blend = fs::absolute(prepared.path.blenderScene);
+    command.driver = relative.blenderDriver();
+    command.chunkFile = chunkFile;
+    command.engine = options.blender.engine;
+    command.samples = options.blender.samples;
+    command.width = width;
+    command.height = height;
+    std::string line = shellQuote(options.blender.program);
+    for (const std::string& word : blenderChunkArguments(command))
+        line += " " + shellQuote(word);
     const fs::path script = outDir / "render.sh";
     writeFileAtomically(script,
                         "#!/bin/sh\n"

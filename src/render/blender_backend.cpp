@@ -92,6 +92,23 @@ std::string blenderIdentity(const fs::path& blender, const fs::path& cache) {
     return identity;
 }
 
+std::vector<std::string> blenderChunkArguments(const BlenderChunkCommand& command) {
+    return {"-b",
+            "-t",
+            std::to_string(std::max(1, command.threads)),
+            "--factory-startup",
+            "-Y",
+            command.blend.string(),
+            "--python",
+            command.driver.string(),
+            "--",
+            command.chunkFile.string(),
+            std::string(blenderEngineNames().nameOf(command.engine)),
+            std::to_string(command.samples),
+            std::to_string(command.width),
+            std::to_string(command.height)};
+}
+
 BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRenderOptions options,
                                const fs::path& identityCache)
     : blend_(fs::absolute(std::move(blend))),
@@ -135,22 +152,18 @@ ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
     const fs::path chunkFile =
         layout.blenderChunk(chunk.frames.front().frame, chunk.frames.back().frame);
     writeFileAtomically(chunkFile, list);
-    // -t: Blender's render threads (--threads; 0, its default, would take every core).
-    launch.process.argv = {blender_.string(),
-                           "-b",
-                           "-t",
-                           std::to_string(std::max(1, chunk.threads)),
-                           "--factory-startup",
-                           "-Y",
-                           blend_.string(),
-                           "--python",
-                           layout.blenderDriver().string(),
-                           "--",
-                           chunkFile.string(),
-                           std::string(blenderEngineNames().nameOf(options_.engine)),
-                           std::to_string(options_.samples),
-                           std::to_string(width_),
-                           std::to_string(height_)};
+    BlenderChunkCommand command;
+    command.threads = chunk.threads;
+    command.blend = blend_;
+    command.driver = layout.blenderDriver();
+    command.chunkFile = chunkFile;
+    command.engine = options_.engine;
+    command.samples = options_.samples;
+    command.width = width_;
+    command.height = height_;
+    launch.process.argv = {blender_.string()};
+    for (std::string& argument : blenderChunkArguments(command))
+        launch.process.argv.push_back(std::move(argument));
     return launch;
 }
 

@@ -57,6 +57,23 @@ std::string blenderIdentity(const std::filesystem::path& blender,
 /// itself first, then each referenced existing file once, in order of appearance.
 std::vector<std::filesystem::path> blendDependencies(const std::filesystem::path& blend);
 
+/// What determines the command line of one Blender process rendering a run of frames.
+struct BlenderChunkCommand {
+    int threads = 1;                  ///< -t; below 1 is 1 (Blender's 0 takes every core)
+    std::filesystem::path blend;      ///< the scene
+    std::filesystem::path driver;     ///< OutputLayout::blenderDriver
+    std::filesystem::path chunkFile;  ///< OutputLayout::blenderChunk: the frames to render
+    BlenderEngine engine = BlenderEngine::Workbench;
+    int samples = 16;
+    int width = 320;
+    int height = 240;
+};
+
+/// The argument list after the program name, as `render` runs Blender and `emit`'s
+/// render.sh writes it: `-b -t THREADS --factory-startup -Y SCENE.blend --python DRIVER --
+/// CHUNK ENGINE SAMPLES W H` (`-Y`: Python embedded in the .blend does not run).
+std::vector<std::string> blenderChunkArguments(const BlenderChunkCommand& command);
+
 class BlenderBackend : public RenderBackend {
   public:
     /// Finds Blender (Error(ToolMissing), exit 4, with the install command) and hashes
