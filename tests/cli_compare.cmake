@@ -68,10 +68,11 @@ add_test(NAME cli.quiet.emit
 set_tests_properties(cli.quiet.render cli.verbose.render PROPERTIES
     SKIP_REGULAR_EXPRESSION "SKIPPED: [^ ]+ is not installed")
 
-# The runner options compare passes through, seen by a fake povray (no POV-Ray needed).
+# The runner options compare passes through, and --crf, seen by a fake povray (no POV-Ray
+# needed).
 find_program(FLYPATH_OIIOTOOL oiiotool)
 if(FLYPATH_OIIOTOOL)
-    foreach(case threads-progress timeout)
+    foreach(case threads-progress timeout crf)
         add_test(NAME cli.compare.passes_${case}
                  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_compare_test.sh ${case}
                          $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data ${_out}/passes)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `flypath compare` passes --threads, --timeout and --progress to the render
-# runner (issue 15), seen through tests/data/render/fake_povray.sh, which logs
-# its arguments and can hang: no POV-Ray needed.
+# runner (issue 15), and --crf to compare.mp4's encoder, seen through
+# tests/data/render/fake_povray.sh, which logs its arguments and can hang: no
+# POV-Ray needed.
 # Usage: cli_compare_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR (DATA_DIR: tests/data)
 . "$(dirname "$0")/cli_test_lib.sh"
 fake="$data/render/fake_povray.sh"
@@ -41,6 +42,22 @@ timeout)
   grep -q "timed out after 0.5 s (--timeout)" "$out/1.txt" || fail "no timeout: $(cat "$out/1.txt")"
   grep -q "the report is written, the side-by-side sequence is not" "$out/1.txt" \
     || fail "output: $(cat "$out/1.txt")"
+  ;;
+crf)
+  # --crf reaches compare.mp4's encoder as assemble's does: libx264 writes its settings
+  # into the stream ("... crf=12.0 ..."), read back here; without --crf, assemble's default.
+  command -v ffmpeg >/dev/null 2>&1 || { echo "SKIPPED: ffmpeg is not installed"; exit 77; }
+  for crf in 12 default; do
+    opt=(--crf "$crf") expect=$crf.0
+    [ "$crf" = default ] && opt=() expect=23.0
+    "$flypath" compare "$tiny" --modes squad,euler --frames 2-4 --povray "$fake" --progress none \
+      "${opt[@]}" -o "$out/$crf" >"$out/$crf.txt" 2>&1 \
+      || fail "compare ${opt[*]} exited $? ($(cat "$out/$crf.txt"))"
+    settings=$(grep -a -o 'crf=[0-9.]*' "$out/$crf/compare.mp4") \
+      || fail "compare ${opt[*]}: no x264 settings in compare.mp4 ($(cat "$out/$crf.txt"))"
+    [ "$settings" = "crf=$expect" ] || fail "compare ${opt[*]}: compare.mp4 has $settings, expected crf=$expect"
+    echo "compare ${opt[*]:-without --crf}: compare.mp4 encoded with $settings"
+  done
   ;;
 *) fail "unknown case $case_name" ;;
 esac

@@ -74,8 +74,8 @@ if(FLYPATH_OIIOTOOL)
                 -P ${_check})
 endif()
 
-# --crf outside 0..51 is a usage error (exit 2) for assemble and render alike.
-foreach(_command assemble render)
+# --crf outside 0..51 is a usage error (exit 2) for assemble, render and compare alike.
+foreach(_command assemble render compare)
     if(_command STREQUAL "assemble")
         set(_input ${_out}/nothing-here)
     else()
