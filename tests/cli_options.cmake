@@ -105,6 +105,13 @@ flypath_cli_run_test(cli.verbose.export "cli"
 flypath_cli_run_test(cli.quiet.import "cli"
     "ARGS=import|${CMAKE_CURRENT_SOURCE_DIR}/data/blender/placeholder.blend|-o|${_verbosity_out}/quiet_import.yaml|--blender|/bin/false|-q"
     EXPECT_RC=5 STDOUT_EMPTY=ON "STDERR_HAS=flypath: error: Blender could not read")
+# The same on success, with real Blender: -q prints nothing and writes the same file
+# (skipped without Blender).
+add_test(NAME cli_blender_import_quiet
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_blender_import_test.sh quiet
+                 $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data
+                 ${CMAKE_CURRENT_BINARY_DIR}/output/cli_blender_import)
+set_tests_properties(cli_blender_import_quiet PROPERTIES SKIP_RETURN_CODE 77 LABELS "cli;blender")
 flypath_cli_run_test(cli.verbose.import "cli"
     "ARGS=import|${CMAKE_CURRENT_SOURCE_DIR}/data/blender/placeholder.blend|-o|${_verbosity_out}/verbose_import.yaml|--blender|/bin/false|--camera|Cam|-v"
     EXPECT_RC=5 STDOUT_EMPTY=ON
