@@ -82,6 +82,19 @@ emit)
   [ "$(grep -c -- '^    [01]) clock=' "$out/e/render.sh")" -eq 2 ] || fail "render.sh has not one clock per frame"
   "$out/e/render.sh" || fail "render.sh exited $?"
   [ -f "$out/e/frames/frame_0001.png" ] || fail "render.sh wrote no frame"
+  # --threads is povray's +WT, as render's (POV-Ray's log names the trace threads, the
+  # last "using N thread(s)"); THREADS in the environment overrides it.
+  "$flypath" emit "$out/tiny.yaml" -o "$out/t" --frames 0 --threads 2 >"$out/2.txt" 2>&1 \
+    || fail "emit --threads 2 exited $?"
+  "$out/t/render.sh" >/dev/null || fail "render.sh of emit --threads 2 exited $?"
+  used=$(grep -o 'using [0-9]* thread' "$out/t/logs/frame_0000.log" | tail -n 1)
+  [ "$used" = "using 2 thread" ] || fail "emit --threads 2: povray traced $used(s)"
+  rm -f "$out/t/frames/frame_0000.png"
+  THREADS=1 "$out/t/render.sh" >/dev/null || fail "THREADS=1 render.sh exited $?"
+  used=$(grep -o 'using [0-9]* thread' "$out/t/logs/frame_0000.log" | tail -n 1)
+  [ "$used" = "using 1 thread" ] || fail "THREADS=1: povray traced $used(s)"
+  used=$(grep -o 'using [0-9]* thread' "$out/e/logs/frame_0000.log" | tail -n 1)
+  [ "$used" = "using 1 thread" ] || fail "emit without --threads: povray traced $used(s)"
   ;;
 bad-frames)
   "$flypath" render "$out/tiny.yaml" -o "$out/f" --frames 10-99 >"$out/1.txt" 2>&1

@@ -1,5 +1,6 @@
 #include "commands/emit_command.h"
 
+#include <algorithm>
 #include <ostream>
 #include <set>
 #include <system_error>
@@ -72,7 +73,7 @@ expand() {
 cd "$(dirname "$0")" || exit 1
 self="./$(basename "$0")"
 povray=${POVRAY:-$default_povray}
-threads=${THREADS:-1}
+threads=${THREADS:-$default_threads}
 if [ "${1:-}" = --one ]; then render_one "$2"; exit $?; fi
 
 jobs=$(( $(nproc 2>/dev/null || echo 1) * 8 ))
@@ -127,10 +128,13 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         "# Run it from anywhere: frames go to frames/, logs to logs/ beside it. Frames already in\n"
         "# frames/ are skipped; a frame is written under a temporary name and renamed once povray\n"
         "# exits 0. JOBS: povray processes at once (default 8 per CPU). POVRAY names the program,\n"
-        "# THREADS its render threads. Exits 0, 2 (bad arguments) or 3 (some frames failed).\n"
+        "# THREADS its render threads (default: emit's --threads). Exits 0, 2 (bad arguments)\n"
+        "# or 3 (some frames failed).\n"
         "set -u\n"
         "default_povray=" +
         shellQuote(povray) + "\n";
+    // +WT: the threads `render` gives a process, before its last wave (render_runner.cpp).
+    script += "default_threads=" + std::to_string(std::max(1, options.threadsPerProcess)) + "\n";
     std::string common;
     const std::vector<std::string> image =
         jobs.empty() ? std::vector<std::string>{}
