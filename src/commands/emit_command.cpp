@@ -1,5 +1,6 @@
 #include "commands/emit_command.h"
 
+#include <algorithm>
 #include <ostream>
 #include <set>
 #include <system_error>
@@ -13,6 +14,7 @@
 #include "path/sampling.h"
 #include "pov/scene_dependencies.h"
 #include "pov/scene_writer.h"
+#include "render/blender_backend.h"
 #include "render/frame_spec.h"
 #include "render/output_layout.h"
 
@@ -71,7 +73,7 @@ expand() {
 cd "$(dirname "$0")" || exit 1
 self="./$(basename "$0")"
 povray=${POVRAY:-$default_povray}
-threads=${THREADS:-1}
+threads=${THREADS:-$default_threads}
 if [ "${1:-}" = --one ]; then render_one "$2"; exit $?; fi
 
 jobs=$(( $(nproc 2>/dev/null || echo 1) * 8 ))
@@ -126,10 +128,13 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         "# Run it from anywhere: frames go to frames/, logs to logs/ beside it. Frames already in\n"
         "# frames/ are skipped; a frame is written under a temporary name and renamed once povray\n"
         "# exits 0. JOBS: povray processes at once (default 8 per CPU). POVRAY names the program,\n"
-        "# THREADS its render threads. Exits 0, 2 (bad arguments) or 3 (some frames failed).\n"
+        "# THREADS its render threads (default: emit's --threads). Exits 0, 2 (bad arguments)\n"
+        "# or 3 (some frames failed).\n"
         "set -u\n"
         "default_povray=" +
         shellQuote(povray) + "\n";
+    // +WT: the threads `render` gives a process, before its last wave (render_runner.cpp).
+    script += "default_threads=" + std::to_string(std::max(1, options.threadsPerProcess)) + "\n";
     std::string common;
     const std::vector<std::string> image =
         jobs.empty() ? std::vector<std::string>{}
@@ -195,23 +200,19 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     camera.orientationName = std::string(toString(prepared.path.orientation));
     writeFileAtomically(outDir / "camera.py", blender::blenderCameraScript(camera));
 
-    const std::vector<std::string> command = {
-        options.blender.program,
-        "-b",
-        "--factory-startup",
-        "-Y",
-        fs::absolute(prepared.path.blenderScene).string(),
-        "--python",
-        relative.blenderDriver().string(),
-        "--",
-        chunkFile.string(),
-        std::string(blenderEngineNames().nameOf(options.blender.engine)),
-        std::to_string(options.blender.samples),
-        std::to_string(width),
-        std::to_string(height)};
-    std::string line;
-    for (const std::string& word : command)
-        line += (line.empty() ? "" : " ") + shellQuote(word);
+    // The command line `render` runs, with the program as given and paths relative to OUTDIR.
+    BlenderChunkCommand command;
+    command.threads = prepared.render.threadsPerProcess;
+    command.blend = fs::absolute(prepared.path.blenderScene);
+    command.driver = relative.blenderDriver();
+    command.chunkFile = chunkFile;
+    command.engine = options.blender.engine;
+    command.samples = options.blender.samples;
+    command.width = width;
+    command.height = height;
+    std::string line = shellQuote(options.blender.program);
+    for (const std::string& word : blenderChunkArguments(command))
+        line += " " + shellQuote(word);
     const fs::path script = outDir / "render.sh";
     writeFileAtomically(script,
                         "#!/bin/sh\n"
