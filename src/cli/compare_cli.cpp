@@ -64,15 +64,7 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
 
     auto renderer = std::make_shared<std::optional<Renderer>>();
     auto blender = std::make_shared<BlenderRenderOptions>();
-    addChoiceOption(*cmd, "--renderer", *renderer, rendererNames(),
-                    "povray or blender, for a path whose scene names both");
-    cmd->add_option("--blender", blender->program, "The Blender program, for a .blend scene")
-        ->capture_default_str();
-    addChoiceOption(*cmd, "--engine", blender->engine, blenderEngineNames(),
-                    "Blender's render engine");
-    cmd->add_option("--samples", blender->samples, "Render samples for eevee and cycles")
-        ->check(wholeNumberFrom(1))
-        ->capture_default_str();
+    addRendererOptions(*cmd, *renderer, *blender);
 
     cmd->callback([&run, &verbosity, options, render, size, modes, progress, renderer, blender] {
         options->modes = splitCommaSeparated(*modes);
