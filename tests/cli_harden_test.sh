@@ -2,17 +2,8 @@
 # End-to-end tests of flypath's reliability promises (ctest: cli_harden_*).
 # Usage: cli_harden_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 # Exits 77 (ctest: skipped) when a program or privilege the case needs is missing.
-set -uo pipefail
-case_name=$1
-flypath=$2
-data=$3
-out=$4/$case_name
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-skip() { echo "SKIPPED: $*"; exit 77; }
+. "$(dirname "$0")/cli_test_lib.sh"
 need() { command -v "$1" >/dev/null || skip "$1 is not installed"; }
-rm -rf "$out"
-mkdir -p "$out"
 cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
 
 case "$case_name" in

@@ -3,10 +3,6 @@
 # Usage: cli_render_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 # Exits 77 (ctest: skipped) when povray is not installed.
 . "$(dirname "$0")/cli_test_lib.sh"
-last_line() { tail -n 1 "$1"; }
-expect_last() {  # FILE TEXT
-  [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
-}
 
 # The path and its scene in a scratch folder, so that the test may edit them.
 cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$data/broken.yaml" \

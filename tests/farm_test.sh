@@ -5,19 +5,7 @@
 # `flypath emit --bundle`.
 # Usage: farm_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 # Exits 77 (ctest: skipped) when a program the case needs is missing.
-set -uo pipefail
-case_name=$1
-flypath=$2
-data=$3
-out=$4/$case_name
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-skip() { echo "SKIPPED: $*"; exit 77; }
-last_line() { tail -n 1 "$1"; }
-expect_last() {  # FILE TEXT
-  [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
-}
-need_povray() { command -v povray >/dev/null || skip "povray is not installed"; }
+. "$(dirname "$0")/cli_test_lib.sh"
 # json_field FILE EXPRESSION EXPECTED: python's str() of EXPRESSION over the
 # JSON document `d` in FILE is EXPECTED.
 json_field() {
@@ -27,10 +15,7 @@ json_field() {
     || fail "$1 is not JSON: $(cat "$1")"
   [ "$got" = "$3" ] || fail "$2 in $1 is '$got', expected '$3'"
 }
-need_blender() { command -v blender >/dev/null || skip "blender is not installed"; }
 
-rm -rf "$out"
-mkdir -p "$out"
 cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
 
 case "$case_name" in
@@ -100,11 +85,8 @@ blender-portable-hashes)
   # elsewhere with another mtime (its identity is its version line and content, not
   # where it is); another Blender (other bytes) renders again.
   need_blender
-  scenes=$(cd "$data/../../../scenes" && pwd)
   mkdir -p "$out/node-a/job" "$out/bin"
-  blender -b --factory-startup --python "$scenes/markers_blend.py" -- \
-    "$scenes/markers.pov" "$out/node-a/job/markers.blend" >"$out/build.log" 2>&1 \
-    || fail "markers_blend.py failed: $(tail -5 "$out/build.log")"
+  markers_blend "$out/node-a/job/markers.blend"
   cat >"$out/node-a/job/path.yaml" <<YAML
 fps: 2
 size: [32, 24]
