@@ -86,6 +86,7 @@ include(cli_compare.cmake)
 include(layers.cmake)
 include(cli_harden.cmake)
 include(report_page.cmake)
+include(doc_links.cmake)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden
