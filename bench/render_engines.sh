@@ -4,13 +4,14 @@
 # Blender's Workbench, EEVEE and Cycles (16 samples), each forced to render every frame,
 # no assembly, after one untimed frame per engine. The engines alternate within each run, so that the machine's drift falls
 # on all of them. Wall and CPU seconds (user + system of flypath and every child it
-# waited for) per engine, min / median / max over the runs, as a Markdown table for the
-# README's "Blender" section; each run's figures and the load average go to stderr.
+# waited for) per engine, min / median / max over the runs, as the Markdown table of
+# docs/blender.md, "Rendering `.blend` scenes"; each run's figures and the load average
+# go to stderr.
 #
 # Usage: bench/render_engines.sh [--flypath BIN] [--runs N] [--size WxH]
 #                                [--engines "povray workbench eevee cycles"] [--work DIR]
 #   --runs N  runs per engine (default 3)
-#   --size    frame size (default 320x240, the README's figures)
+#   --size    frame size (default 320x240, docs/blender.md's figures)
 # Run it on a quiet machine: other processes distort every number.
 set -euo pipefail
 cd "$(dirname "$0")/.."

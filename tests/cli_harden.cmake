@@ -1,5 +1,5 @@
 # Command-line tests of what flypath guarantees under hostile conditions
-# (README, "Reliability"): CPU limits, SIGKILL of flypath, a full disk.
+# (docs/rendering.md, "Reliability"): CPU limits, SIGKILL of flypath, a full disk.
 # Cases that need povray, taskset or a tmpfs mount
 # exit 77: ctest reports them as skipped.
 foreach(case threads-capped orphans full-disk)

@@ -20,7 +20,7 @@ struct ImageThresholds {
 
 /// The thresholds of every golden comparison, calibrated on 96x72 preview
 /// frames of the gallery (the "[.golden-calibration]" case in golden_test.cpp
-/// and README, "Golden-image tests"). Without antialiasing a pixel takes the
+/// and docs/golden-tests.md). Without antialiasing a pixel takes the
 /// colour of whatever its one ray hits, so a camera error shows as edges
 /// moving by whole pixels, never as small drifts in value:
 ///   fail 0.1 (25/255): a pixel is different when a channel moves by a tenth of

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Browser tests of the report page (README, "The report page"), in headless Chromium.
+"""Browser tests of the report page (docs/report-page.md), in headless Chromium.
 
   report_page_test.py CASE FLYPATH DATA_DIR OUTPUT_DIR
 

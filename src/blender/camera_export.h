@@ -1,5 +1,5 @@
 #pragma once
-/// A sampled camera path as files other tools read (README, "Blender"): a Python
+/// A sampled camera path as files other tools read (docs/blender.md, "`flypath export`"): a Python
 /// script for Blender, Nuke's .chan, and glTF 2.0. Every pose changes frame through
 /// camera_frames.h. flypath frame i becomes frame i + frameOffset.
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The one place where flypath's poses change frame (README, "Blender"):
+/// The one place where flypath's poses change frame (docs/blender.md, "The mapping"):
 /// POV-Ray's frame (left-handed, +x right, +y up, +z forward; the camera looks
 /// along local +z with local +y up) to and from
 /// - Blender's (right-handed, Z up; a camera looks along local -Z, local +Y up), and

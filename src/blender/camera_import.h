@@ -1,6 +1,6 @@
 #pragma once
-/// Reading an animated Blender camera into a flypath path (`flypath import`; README,
-/// "Blender"). Blender itself reads the .blend: cameraReaderScript() runs inside
+/// Reading an animated Blender camera into a flypath path (`flypath import`; docs/blender.md,
+/// "`flypath import`"). Blender itself reads the .blend: cameraReaderScript() runs inside
 /// `blender -b SCENE.blend --python` and writes a plain-text dump (one record per line)
 /// that parseCameraDump() reads; importedPath() turns it into a path file in POV-Ray's
 /// frame, with the keys at the camera's keyframes, and measures how far flypath's

@@ -1,7 +1,7 @@
 #pragma once
 /// `flypath farm slurm PATH.yaml -o OUTDIR --chunk-size N ...`: the files that
 /// render a path on a Slurm cluster as a job array, one task per chunk of N
-/// frames, then assemble it (OUTDIR/farm/, README "Render farms").
+/// frames, then assemble it (OUTDIR/farm/, docs/farms.md).
 
 #include <filesystem>
 #include <iosfwd>

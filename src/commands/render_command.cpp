@@ -282,7 +282,7 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     else
         blender::findBlender(options.blender.program);
     // The folder's record lives in manifest.json, written under the folder's
-    // lock; a lock-free run (NFS without working locks, README "Render farms")
+    // lock; a lock-free run (NFS without working locks, docs/farms.md)
     // writes only its own fragment, so it neither checks nor records it.
     if (!prepared.render.lockFreeManifest)
         claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);

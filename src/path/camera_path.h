@@ -54,7 +54,7 @@ struct Keyframe {
 };
 
 /// The limits a path file is held to, so that every frame count fits memory
-/// and every sampled number is finite (README, "Path files"). An input beyond
+/// and every sampled number is finite (docs/path-files.md, "Errors and warnings"). An input beyond
 /// one is an error at its field.
 struct PathLimits {
     /// Frames of a whole path, floor(duration * fps) + 1.

@@ -24,7 +24,7 @@ struct PathLoadResult {
 /// of checkPathForMode for the file's own orientation mode. `fileName` is used in messages and to
 /// resolve `scene:` relative to the file's folder.
 PathLoadResult parsePathText(const std::string& yamlText, const std::filesystem::path& fileName);
-/// The largest path file flypath reads: 64 MiB (README, "Path files").
+/// The largest path file flypath reads: 64 MiB (docs/path-files.md, "Errors and warnings").
 constexpr std::uintmax_t kMaxPathFileBytes = 64u * 1024 * 1024;
 
 /// Reads and parses a path file. A file that is missing, unreadable, not a

@@ -1,6 +1,7 @@
 #pragma once
 /// Blender 3.4 behind the render backend seam (render/render_backend.h): a path whose
-/// scene is a .blend renders as `flypath render` renders any path (README, "Blender").
+/// scene is a .blend renders as `flypath render` renders any path (docs/blender.md, "Rendering
+/// `.blend` scenes").
 ///
 /// Each frame's "scene file" is its pose, OUTDIR/blender/frame_NNNN.py
 /// (blender/camera_export.h's blenderFrameText), which the runner writes and hashes. A

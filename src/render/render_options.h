@@ -21,7 +21,7 @@ enum class ProgressStyle {
     Quiet,  ///< nothing but failures (on the error stream)
 };
 
-/// Measured defaults (README, "Rendering"; bench/render_throughput.sh
+/// Measured defaults (docs/rendering.md, options; bench/render_throughput.sh
 /// --splits): POV-Ray's front end sleeps while it polls its back end, so one
 /// povray process keeps a core idle much of the time. On 2 cores, 25 frames at
 /// 320x240: 2 processes x 1 thread took 11.2 s, 1 x 2 took 20.7 s, 4 x 1
