@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `flypath import -q` with real Blender (issue 15's --quiet; ctest cli_blender_import_quiet):
-# on success it prints nothing at all, stdout or stderr (errors only: README, "Options every
-# command takes"), and writes the same path file as without -q. The camera is
+# on success it prints nothing at all, stdout or stderr (errors only: docs/path-files.md, "Options
+# every command takes"), and writes the same path file as without -q. The camera is
 # tests/blender/make_cameras.py's bezier_cam, whose import warns, so that the run without
 # -q shows what -q must suppress (the "wrote" line and the warnings). Exits 77 (skipped)
 # without Blender.
