@@ -21,7 +21,7 @@ ArcLengthTable::ArcLengthTable(const PathCurves& curves, int subdivisions, Detai
     lengths_.push_back(0.0);
     double length = 0.0;
     for (std::size_t k = 0; k < segments * perSegment; ++k) {
-        length += integrate(boundaryTime(k), boundaryTime(k + 1));
+        length += integrate(boundaryTime(k), boundaryTime(k + 1), k / perSegment);
         if (detail == Detail::Pieces || (k + 1) % perSegment == 0)
             lengths_.push_back(length);
     }
@@ -34,6 +34,10 @@ double ArcLengthTable::boundaryTime(std::size_t k) const {
     if (j == 0)
         return keys[i];
     return keys[i] + (keys[i + 1] - keys[i]) * j / subdivisions_;
+}
+
+std::size_t ArcLengthTable::segmentOf(std::size_t piece) const {
+    return piece / static_cast<std::size_t>(subdivisions_);
 }
 
 std::size_t ArcLengthTable::pieceAt(double t) const {
@@ -52,19 +56,19 @@ std::size_t ArcLengthTable::pieceAt(double t) const {
     return std::min(k, lengths_.size() - 2);
 }
 
-double ArcLengthTable::integrate(double a, double b) const {
+double ArcLengthTable::integrate(double a, double b, std::size_t segment) const {
     const double half = 0.5 * (b - a);
     const double mid = 0.5 * (a + b);
     double sum = 0.0;
     for (int k = 0; k < 5; ++k)
-        sum += kWeights[k] * glm::length(curves_->velocity(mid + half * kNodes[k]));
+        sum += kWeights[k] * glm::length(curves_->velocity(mid + half * kNodes[k], segment));
     return sum * half;
 }
 
 double ArcLengthTable::lengthAt(double t) const {
     t = std::clamp(t, curves_->times().front(), curves_->times().back());
     const std::size_t k = pieceAt(t);
-    return lengths_[k] + integrate(boundaryTime(k), t);
+    return lengths_[k] + integrate(boundaryTime(k), t, segmentOf(k));
 }
 
 double ArcLengthTable::timeAtLength(double s) const {
@@ -85,7 +89,7 @@ double ArcLengthTable::timeAtLength(double s) const {
     // f(t) = s(t) - s with bisection whenever a step leaves the bracket.
     double t = lo + (hi - lo) * (s - lengths_[k]) / pieceLength;
     for (int iteration = 0; iteration < 50; ++iteration) {
-        const double f = lengths_[k] + integrate(pieceStart, t) - s;
+        const double f = lengths_[k] + integrate(pieceStart, t, segmentOf(k)) - s;
         if (std::fabs(f) <= 1e-13 * lengths_.back())
             break;
         if (f > 0.0) {
@@ -93,7 +97,7 @@ double ArcLengthTable::timeAtLength(double s) const {
         } else {
             lo = t;
         }
-        const double speed = glm::length(curves_->velocity(t));
+        const double speed = glm::length(curves_->velocity(t, segmentOf(k)));
         double next = speed > 0.0 ? t - f / speed : 0.5 * (lo + hi);
         if (!(next > lo && next < hi))
             next = 0.5 * (lo + hi);

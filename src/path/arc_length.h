@@ -32,7 +32,11 @@ class ArcLengthTable {
     double segmentLength(std::size_t i) const;
 
   private:
-    double integrate(double a, double b) const;
+    /// The length from a to b, both in key segment `segment` (a hint: the
+    /// result is the same for any).
+    double integrate(double a, double b, std::size_t segment) const;
+    /// The key segment of piece boundary or piece k (Detail::Pieces).
+    std::size_t segmentOf(std::size_t piece) const;
     /// The time of piece boundary k (k / subdivisions_ keys in), computed
     /// again rather than stored: the table is 8 bytes a piece, not 16.
     double boundaryTime(std::size_t k) const;

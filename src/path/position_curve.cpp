@@ -17,6 +17,16 @@ std::size_t HermiteCurve<T>::segmentAt(double u) const {
 }
 
 template <class T>
+std::size_t HermiteCurve<T>::segmentAt(double u, std::size_t hint) const {
+    // The segment segmentAt(u) would find: the last one starting at or before u
+    // (the first for any u before it, the last for any u after it).
+    const std::size_t last = knots_.size() < 2 ? 0 : knots_.size() - 2;
+    if (hint <= last && (hint == 0 || knots_[hint] <= u) && (hint == last || u < knots_[hint + 1]))
+        return hint;
+    return segmentAt(u);
+}
+
+template <class T>
 T HermiteCurve<T>::value(double u) const {
     if (knots_.size() == 1)
         return values_.front();
@@ -36,7 +46,19 @@ T HermiteCurve<T>::derivative(double u) const {
     if (knots_.size() == 1)
         return T(0.0);
     u = std::clamp(u, knots_.front(), knots_.back());
-    const std::size_t i = segmentAt(u);
+    return derivativeIn(segmentAt(u), u);
+}
+
+template <class T>
+T HermiteCurve<T>::derivative(double u, std::size_t hint) const {
+    if (knots_.size() == 1)
+        return T(0.0);
+    u = std::clamp(u, knots_.front(), knots_.back());
+    return derivativeIn(segmentAt(u, hint), u);
+}
+
+template <class T>
+T HermiteCurve<T>::derivativeIn(std::size_t i, double u) const {
     const double h = knots_[i + 1] - knots_[i];
     const double s = (u - knots_[i]) / h;
     const double s2 = s * s;
@@ -206,14 +228,17 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
     }
 }
 
-double PathCurves::parameter(double t, double* rate) const {
+/// `segment` is a hint for the lookup of the rate: timeToParameter_ has the key
+/// times for knots, and the curves the keys' parameters, so key segment i is
+/// segment i of each.
+double PathCurves::parameter(double t, double* rate, std::size_t segment) const {
     if (mode_ != PositionMode::Centripetal) {
         if (rate)
             *rate = 1.0;
         return t;
     }
     if (rate)
-        *rate = timeToParameter_.derivative(t);
+        *rate = timeToParameter_.derivative(t, segment);
     return timeToParameter_.value(t);
 }
 
@@ -222,11 +247,15 @@ Vec3 PathCurves::position(double t) const {
 }
 
 Vec3 PathCurves::velocity(double t) const {
+    return velocity(t, kNoSegment);
+}
+
+Vec3 PathCurves::velocity(double t, std::size_t segment) const {
     double rate = 1.0;
-    const double u = parameter(t, &rate);
+    const double u = parameter(t, &rate, segment);
     if (t < times_.front() || t > times_.back())
         return Vec3(0.0);
-    return position_.derivative(u) * rate;
+    return position_.derivative(u, segment) * rate;
 }
 
 double PathCurves::fov(double t) const {

@@ -53,10 +53,16 @@ class HermiteCurve {
     T value(double u) const;
     /// Derivative d/du at u (one-sided at knots: that of the segment containing u).
     T derivative(double u) const;
+    /// The same as derivative(u), found faster when u lies in segment `hint`.
+    T derivative(double u, std::size_t hint) const;
     const std::vector<double>& knots() const { return knots_; }
     std::size_t segmentAt(double u) const;
+    /// segmentAt(u), without the binary search when u lies in segment `hint`.
+    std::size_t segmentAt(double u, std::size_t hint) const;
 
   private:
+    T derivativeIn(std::size_t segment, double u) const;
+
     std::vector<double> knots_;
     std::vector<T> values_;
     std::vector<T> out_;  ///< out_[i]: tangent leaving key i (segment i's start)
@@ -72,6 +78,9 @@ class PathCurves {
     Vec3 position(double t) const;
     /// d position / dt.
     Vec3 velocity(double t) const;
+    /// velocity(t), bit for bit, found faster when t lies in key segment `segment`
+    /// (from key `segment` to the next): what integrating along a segment calls.
+    Vec3 velocity(double t, std::size_t segment) const;
     double fov(double t) const;
     /// Only when every key has look_at.
     bool hasTargets() const { return hasTargets_; }
@@ -82,7 +91,9 @@ class PathCurves {
     const std::vector<double>& times() const { return times_; }
 
   private:
-    double parameter(double t, double* rate) const;
+    /// A segment hint that matches none: every lookup searches.
+    static constexpr std::size_t kNoSegment = static_cast<std::size_t>(-1);
+    double parameter(double t, double* rate, std::size_t segment = kNoSegment) const;
 
     PositionMode mode_;
     std::vector<double> times_;
