@@ -505,6 +505,21 @@ TimedControlPoints controlPointsForRates(const std::vector<Quat>& q,
     // them within the same limit across each segment, shrinking the tangents at its keys.
     const auto segmentStaysWithin = [&](std::size_t i) {
         const Arc keyArc(q[i], q[i + 1]), controlArc(c.outgoing[i], c.incoming[i + 1]);
+        // The probes need not run when the two arcs' points at the same h cannot be that
+        // far apart. The angle on the unit sphere is a metric, so at h they are at most
+        // h (theta_k + theta_c) + |q_i s_i+| apart (through the segment's start) and
+        // (1 - h) (theta_k + theta_c) + |q_i+1 s_i+1-| (through its end): never more than
+        // the mean of the two. Arcs near a half turn are left to the probes (their points
+        // are the least exact). On a long path of close keys this skips almost every
+        // segment, with the probes' own answer: the probes were most of the time to build
+        // squad-timed's and tcb's tracks, a tenth of `check`'s.
+        if (keyArc.theta < 0.5 * kPi && controlArc.theta < 0.5 * kPi) {
+            const double bound =
+                0.5 * (arcAngle(q[i], c.outgoing[i]) + arcAngle(q[i + 1], c.incoming[i + 1]) +
+                       keyArc.theta + controlArc.theta);
+            if (bound < kSquadTimedControlLimit - 1e-6)
+                return true;
+        }
         constexpr int kProbes = 64;
         for (int j = 1; j < kProbes; ++j) {
             const double h = static_cast<double>(j) / kProbes;
