@@ -75,6 +75,45 @@ TEST_CASE("exactNumber writes what printf's %.17g writes", "[core]") {
     }
 }
 
+TEST_CASE("appendFixedNumber writes what printf's %.*f writes", "[core]") {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    // Ties exactly representable (0.25 to 1 decimal, 0.0625 to 3), the signs of
+    // zero and of small negatives, the largest doubles, nan and infinity.
+    std::vector<double> values = {0.0,    -0.0,     0.25,
+                                  -0.25,  0.35,     2.5,
+                                  0.05,   0.0625,   -0.0625,
+                                  1e-30,  -1e-7,    1e22,
+                                  1e300,  -1e300,   5e-324,
+                                  nan,    -nan,     inf,
+                                  -inf,   1.0 / 3,  123456.789,
+                                  0.0005, 0.9995,   9.95,
+                                  99.95,  1.0 / 24, std::numeric_limits<double>::max()};
+    std::mt19937_64 random(20261216);
+    for (int i = 0; i < 20000; ++i) {
+        const std::uint64_t bits = random();
+        double any = 0.0;
+        std::memcpy(&any, &bits, sizeof any);
+        values.push_back(any);
+        values.push_back(
+            std::ldexp(static_cast<double>(random() >> 11), static_cast<int>(random() % 80) - 60));
+        // Numbers check's tables hold: times, lengths, degrees, on and near the last digit.
+        values.push_back(
+            static_cast<double>(static_cast<std::int64_t>(random() % 20000001) - 10000000) /
+            2000.0);
+    }
+    for (double v : values) {
+        for (int decimals : {0, 1, 3, 17}) {
+            char expected[400];
+            std::snprintf(expected, sizeof expected, "%.*f", decimals, v);
+            std::string text = "row ";
+            appendFixedNumber(text, v, decimals);
+            INFO("value " << expected << ", " << decimals << " decimals");
+            REQUIRE(text == std::string("row ") + expected);
+        }
+    }
+}
+
 TEST_CASE("exactNumber reads back exactly and refuses nan and infinity", "[core]") {
     CHECK(exactNumber(0.1, "x") == "0.10000000000000001");
     CHECK(exactNumber(-2.5, "x") == "-2.5");

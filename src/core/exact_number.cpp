@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <system_error>
+#include <vector>
 
 namespace flypath {
 
@@ -20,6 +22,24 @@ void appendExactNumber(std::string& text, double value, const char* destination)
     const std::to_chars_result end =
         std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
     text.append(buffer, end.ptr);
+}
+
+void appendFixedNumber(std::string& text, double value, int decimals) {
+    // C++17 defines this to_chars as printf's "%.*f" too (tests/exact_number_test.cpp
+    // compares the two); printf is left the numbers to_chars will not write here: nan
+    // and infinity (whose sign printf shows its own way), and the longest ones.
+    char buffer[64];
+    if (std::isfinite(value)) {
+        const std::to_chars_result end = std::to_chars(buffer, buffer + sizeof buffer, value,
+                                                       std::chars_format::fixed, decimals);
+        if (end.ec == std::errc()) {
+            text.append(buffer, end.ptr);
+            return;
+        }
+    }
+    std::vector<char> wide(400);
+    std::snprintf(wide.data(), wide.size(), "%.*f", decimals, value);
+    text.append(wide.data());
 }
 
 std::string exactNumber(double value, const char* destination) {

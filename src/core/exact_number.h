@@ -24,4 +24,9 @@ std::string exactNumber(double value, const char* destination);
 /// ten numbers a frame, millions of frames).
 void appendExactNumber(std::string& text, double value, const char* destination);
 
+/// `value` as printf's "%.*f" with `decimals` (0 to 17) appended to `text`, nan
+/// and infinity included: for tables people read (`check` writes six numbers a
+/// segment, hundreds of thousands of segments).
+void appendFixedNumber(std::string& text, double value, int decimals);
+
 }  // namespace flypath

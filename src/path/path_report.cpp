@@ -1,12 +1,20 @@
 #include "path/path_report.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <optional>
 #include <ostream>
 #include <string>
+#include <system_error>
+#include <thread>
 
+#include "core/exact_number.h"
+#include "core/usable_cpus.h"
 #include "path/sampling.h"
 
 namespace flypath {
@@ -23,6 +31,10 @@ constexpr int kConstantSpeedSamples = 256;
 /// shipped path and of a generated 2,000-key one within 1e-4 deg/s of 8,193
 /// even samples (bench/check_peak_accuracy.cpp; docs/benchmarks.md).
 constexpr int kParabolicSteps = 3;
+
+/// Segments a thread takes at a time: small enough for two threads to share a
+/// short path's work evenly, large enough for the hand-out to cost nothing.
+constexpr std::size_t kChunkSegments = 256;
 
 /// Three times x0 < x1 < x2 around a maximum (f1 >= f0, f2) and their speeds.
 struct Bracket {
@@ -61,13 +73,14 @@ struct Bracket {
 /// segment, then parabolic steps around the fastest sample. Every value taken
 /// is the speed at some time of the segment, so the peak is never overstated;
 /// a second maximum narrower than a sample spacing, away from the fastest
-/// sample, can be missed (as 257 even samples missed narrower ones).
-double peakAngularSpeed(const PathSampler& sampler, double start, double end, int samples) {
+/// sample, can be missed (as 257 even samples missed narrower ones). `speeds`
+/// is room for the samples, reused from call to call.
+double peakAngularSpeed(const PathSampler& sampler, double start, double end, int samples,
+                        std::vector<double>& speeds) {
     const auto timeOf = [&](int j) {
         return j == samples ? end : start + (end - start) * j / samples;
     };
-    std::vector<double> speeds;
-    speeds.reserve(static_cast<std::size_t>(samples) + 1);
+    speeds.clear();
     for (int j = 0; j <= samples; ++j) {
         const OrientationTrack::Side side = j == 0         ? OrientationTrack::Side::After
                                             : j == samples ? OrientationTrack::Side::Before
@@ -103,6 +116,40 @@ double peakAngularSpeed(const PathSampler& sampler, double start, double end, in
     return peak;
 }
 
+/// Runs task(0) .. task(count - 1) on up to `threads` threads (this one among
+/// them), each task once, taken in order as threads come free. The first
+/// exception a task throws is rethrown here once every thread has finished.
+void runTasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failureMutex;
+    const auto work = [&] {
+        for (std::size_t i = next++; i < count; i = next++) {
+            try {
+                task(i);
+            } catch (...) {
+                const std::lock_guard<std::mutex> lock(failureMutex);
+                if (!failure)
+                    failure = std::current_exception();
+            }
+        }
+    };
+    const std::size_t threadCount = std::min(count, static_cast<std::size_t>(std::max(threads, 1)));
+    std::vector<std::thread> helpers;
+    for (std::size_t i = 1; i < threadCount; ++i) {
+        try {
+            helpers.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;  // no more threads to be had: fewer do the same tasks
+        }
+    }
+    work();
+    for (std::thread& helper : helpers)
+        helper.join();
+    if (failure)
+        std::rethrow_exception(failure);
+}
+
 }  // namespace
 
 PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPerSegment) {
@@ -116,7 +163,6 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
     const PathSampler first(path, report.modes.front());
     const std::vector<double> keyTimes = first.keyTimes();
     report.duration = keyTimes.back() - keyTimes.front();
-    report.length = first.pathLength();
     report.frames = frameCount(path);
     report.segments.resize(path.keys.size() - 1);
     for (std::size_t i = 0; i < report.segments.size(); ++i) {
@@ -124,35 +170,67 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
         segment.fromKey = i;
         segment.start = keyTimes[i];
         segment.duration = keyTimes[i + 1] - keyTimes[i];
-        segment.length = first.segmentLength(i);
         segment.rotationDegrees =
             degrees(angleBetween(path.keys[i].orientation, path.keys[i + 1].orientation));
-        segment.peakDegreesPerSecond.reserve(report.modes.size());
+        segment.peakDegreesPerSecond.resize(report.modes.size());
     }
     // One mode at a time, each sharing the first one's curves: a track is as
-    // large as the path, and six at once were most of check's memory.
+    // large as the path, and six at once were most of check's memory. Its
+    // segments are shared out among the threads in chunks; with the first mode
+    // one more task measures the segments. Each task writes only its own
+    // segments' fields, so the report is the same whatever the threads.
+    const int threads = usableCpuCount();
+    const std::size_t chunks = (report.segments.size() + kChunkSegments - 1) / kChunkSegments;
     for (std::size_t m = 0; m < report.modes.size(); ++m) {
         std::optional<PathSampler> other;
         if (m > 0)
             other.emplace(first, report.modes[m]);
         const PathSampler& sampler = m > 0 ? *other : first;
-        for (std::size_t i = 0; i < report.segments.size(); ++i) {
-            report.segments[i].peakDegreesPerSecond.push_back(
-                degrees(peakAngularSpeed(sampler, keyTimes[i], keyTimes[i + 1], samples)));
-        }
+        const std::size_t measure = m == 0 ? 1 : 0;
+        runTasks(chunks + measure, threads, [&](std::size_t task) {
+            if (task < measure) {
+                report.length = first.pathLength();
+                for (std::size_t i = 0; i < report.segments.size(); ++i)
+                    report.segments[i].length = first.segmentLength(i);
+                return;
+            }
+            const std::size_t begin = (task - measure) * kChunkSegments;
+            const std::size_t end = std::min(begin + kChunkSegments, report.segments.size());
+            std::vector<double> speeds;
+            for (std::size_t i = begin; i < end; ++i) {
+                report.segments[i].peakDegreesPerSecond[m] = degrees(
+                    peakAngularSpeed(sampler, keyTimes[i], keyTimes[i + 1], samples, speeds));
+            }
+        });
     }
     return report;
 }
 
 namespace {
 
-std::string cell(const char* format, double value, int width) {
-    char text[64];
-    std::snprintf(text, sizeof text, format, value);
-    std::string s(text);
-    if (static_cast<int>(s.size()) < width)
-        s.insert(0, static_cast<std::size_t>(width) - s.size(), ' ');
-    return s;
+std::string fixed(double value, int decimals) {
+    std::string text;
+    appendFixedNumber(text, value, decimals);
+    return text;
+}
+
+/// `value` with `decimals` ("%.*f") appended to `row`, right-aligned in `width`.
+/// Rows are built in place: a long path's table has hundreds of thousands.
+void appendCell(std::string& row, double value, int decimals, std::size_t width) {
+    const std::size_t start = row.size();
+    appendFixedNumber(row, value, decimals);
+    if (row.size() - start < width)
+        row.insert(start, width - (row.size() - start), ' ');
+}
+
+/// "i -> i+1" appended to `row`, left-aligned in `width`.
+void appendKeys(std::string& row, std::size_t fromKey, std::size_t width) {
+    const std::size_t start = row.size();
+    row += std::to_string(fromKey);
+    row += " -> ";
+    row += std::to_string(fromKey + 1);
+    if (row.size() - start < width)
+        row.append(width - (row.size() - start), ' ');
 }
 
 std::string padRight(std::string s, std::size_t width) {
@@ -192,9 +270,11 @@ int columnPriority(OrientationMode mode, OrientationMode fileMode) {
 
 void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report,
                      bool wide) {
-    out << path.file.string() << ": " << path.keys.size() << " keys, "
-        << cell("%.3f", report.duration, 0) << " s, " << report.frames << " frames at "
-        << cell("%g", path.fps, 0) << " fps, " << path.width << "x" << path.height << "\n";
+    char fps[32];
+    std::snprintf(fps, sizeof fps, "%g", path.fps);
+    out << path.file.string() << ": " << path.keys.size() << " keys, " << fixed(report.duration, 3)
+        << " s, " << report.frames << " frames at " << fps << " fps, " << path.width << "x"
+        << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed);
     // euler_order only matters to the file's own mode when that is euler.
@@ -203,7 +283,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     out << (path.closed ? ", closed" : "") << "\n";
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
-    out << "path length: " << cell("%.3f", report.length, 0) << "\n\n";
+    out << "path length: " << fixed(report.length, 3) << "\n\n";
 
     std::vector<std::string> modeNames;
     for (OrientationMode mode : report.modes) {
@@ -222,15 +302,18 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         out << std::string(header.size(), ' ')
             << "  peak angular speed, deg/s (* = the file's mode)\n";
         out << header << speedHeader << "\n";
+        std::string row;
         for (const SegmentReport& s : report.segments) {
-            std::string row =
-                padRight(std::to_string(s.fromKey), 9) +
-                padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 10) +
-                cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 12) +
-                cell("%.3f", s.length, 10) + cell("%.1f", s.rotationDegrees, 10);
+            row = padRight(std::to_string(s.fromKey), 9);
+            appendKeys(row, s.fromKey, 10);
+            appendCell(row, s.start, 3, 9);
+            appendCell(row, s.duration, 3, 12);
+            appendCell(row, s.length, 3, 10);
+            appendCell(row, s.rotationDegrees, 1, 10);
             for (double peak : s.peakDegreesPerSecond)
-                row += cell("%.1f", peak, 13);
-            out << row << "\n";
+                appendCell(row, peak, 1, 13);
+            row += '\n';
+            out << row;
         }
         return;
     }
@@ -265,17 +348,21 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     }
     out << std::string(header.size(), ' ') << "  peak angular speed, deg/s (* = the file's mode)\n";
     out << header << speedHeader << "\n";
+    std::string row;
     for (const SegmentReport& s : report.segments) {
-        std::string row =
-            padRight(std::to_string(s.fromKey) + " -> " + std::to_string(s.fromKey + 1), 9) +
-            cell("%.3f", s.start, 9) + cell("%.3f", s.duration, 9) + cell("%.3f", s.length, 10) +
-            cell("%.1f", s.rotationDegrees, 9);
+        row.clear();
+        appendKeys(row, s.fromKey, 9);
+        appendCell(row, s.start, 3, 9);
+        appendCell(row, s.duration, 3, 9);
+        appendCell(row, s.length, 3, 10);
+        appendCell(row, s.rotationDegrees, 1, 9);
         for (std::size_t i = 0; i < s.peakDegreesPerSecond.size(); ++i) {
             if (shown[i])
-                row += cell("%.1f", s.peakDegreesPerSecond[i],
-                            static_cast<int>(std::max<std::size_t>(modeNames[i].size() + 2, 8)));
+                appendCell(row, s.peakDegreesPerSecond[i], 1,
+                           std::max<std::size_t>(modeNames[i].size() + 2, 8));
         }
-        out << row << "\n";
+        row += '\n';
+        out << row;
     }
     if (!hidden.empty()) {
         std::string names;
