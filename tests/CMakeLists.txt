@@ -57,6 +57,7 @@ add_executable(flypath_tests
     sample_command_test.cpp
     status_command_test.cpp
     usable_cpus_test.cpp
+    parallel_tasks_test.cpp
     scene_name_test.cpp
     render_hardening_test.cpp
     farm_settings_test.cpp

@@ -1,6 +1,6 @@
 target_sources(flypath_core PRIVATE
     error.cpp atomic_file.cpp exit_status.cpp child_process.cpp input_file.cpp exact_number.cpp
-    usable_cpus.cpp disk_space.cpp json_text.cpp)
+    usable_cpus.cpp disk_space.cpp json_text.cpp parallel_tasks.cpp)
 
 # core/version.h, from project()'s VERSION.
 configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/core/version.h @ONLY)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/parallel_tasks.h"
+#include "core/usable_cpus.h"
 #include "path/arc_length.h"
 #include "path/path_file.h"
 #include "path/position_curve.h"
@@ -17,6 +19,8 @@ constexpr double kGimbalWarningDegrees = 5.0;
 /// quarter turn per second. Near `up` the roll rate grows without bound, and it is the rate,
 /// not the angle to `up`, that shows on screen.
 constexpr double kRollRateWarningDegreesPerSecond = 90.0;
+/// Segments a thread takes at a time in the checks that sample every segment.
+constexpr std::size_t kCheckChunkSegments = 256;
 
 std::string fixed(double v, int decimals = 1) {
     std::ostringstream s;
@@ -174,27 +178,37 @@ void checkLookAtRollRate(const CameraPath& path, std::vector<Diagnostic>& out) {
     const PathSampler sampler(path, OrientationMode::LookAt);
     const std::vector<double> keyTimes = sampler.keyTimes();
     constexpr int kSamples = 256;
-    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
-        double fastest = 0.0;
-        double fastestAt = keyTimes[i];
-        for (int j = 0; j <= kSamples; ++j) {
-            const double t = keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * j / kSamples;
-            const OrientationTrack::Side side = j == 0          ? OrientationTrack::Side::After
-                                                : j == kSamples ? OrientationTrack::Side::Before
-                                                                : OrientationTrack::Side::Central;
-            const Vec3 forward = rotate(sampler.poseAt(t).orientation, Vec3(0, 0, 1));
-            const double roll =
-                std::fabs(degrees(glm::dot(sampler.angularVelocity(t, side), forward)));
-            if (roll > fastest) {
-                fastest = roll;
-                fastestAt = t;
+    // 257 poses and velocities a segment were most of a long look-at path's load
+    // time: the segments are shared among the threads, each writing only its own.
+    const std::size_t segments = path.keys.size() - 1;
+    std::vector<double> fastest(segments, 0.0);
+    std::vector<double> fastestAt(keyTimes.begin(), keyTimes.end() - 1);
+    const std::size_t chunks = (segments + kCheckChunkSegments - 1) / kCheckChunkSegments;
+    runTasks(chunks, usableCpuCount(), [&](std::size_t chunk) {
+        const std::size_t end = std::min(segments, (chunk + 1) * kCheckChunkSegments);
+        for (std::size_t i = chunk * kCheckChunkSegments; i < end; ++i) {
+            for (int j = 0; j <= kSamples; ++j) {
+                const double t = keyTimes[i] + (keyTimes[i + 1] - keyTimes[i]) * j / kSamples;
+                const OrientationTrack::Side side = j == 0 ? OrientationTrack::Side::After
+                                                    : j == kSamples
+                                                        ? OrientationTrack::Side::Before
+                                                        : OrientationTrack::Side::Central;
+                const Vec3 forward = rotate(sampler.poseAt(t).orientation, Vec3(0, 0, 1));
+                const double roll =
+                    std::fabs(degrees(glm::dot(sampler.angularVelocity(t, side), forward)));
+                if (roll > fastest[i]) {
+                    fastest[i] = roll;
+                    fastestAt[i] = t;
+                }
             }
         }
-        if (fastest > kRollRateWarningDegreesPerSecond) {
+    });
+    for (std::size_t i = 0; i < segments; ++i) {
+        if (fastest[i] > kRollRateWarningDegreesPerSecond) {
             out.push_back(warningAt(
                 path.keys[i], "orientation: look-at: between " + describeKey(path, i) + " and " +
                                   describeKey(path, i + 1) + " the camera rolls at up to " +
-                                  fixed(fastest) + " deg/s (near t = " + fixed(fastestAt, 3) +
+                                  fixed(fastest[i]) + " deg/s (near t = " + fixed(fastestAt[i], 3) +
                                   " s; the warning starts at " +
                                   fixed(kRollRateWarningDegreesPerSecond, 0) +
                                   " deg/s): the view passes close to the interpolated up there"));

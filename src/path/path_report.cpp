@@ -1,19 +1,14 @@
 #include "path/path_report.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <exception>
-#include <functional>
-#include <mutex>
 #include <optional>
 #include <ostream>
 #include <string>
-#include <system_error>
-#include <thread>
 
 #include "core/exact_number.h"
+#include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
 #include "path/sampling.h"
 
@@ -114,40 +109,6 @@ double peakAngularSpeed(const PathSampler& sampler, double start, double end, in
         bracket.take(x, speedAt(x));
     }
     return peak;
-}
-
-/// Runs task(0) .. task(count - 1) on up to `threads` threads (this one among
-/// them), each task once, taken in order as threads come free. The first
-/// exception a task throws is rethrown here once every thread has finished.
-void runTasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::mutex failureMutex;
-    const auto work = [&] {
-        for (std::size_t i = next++; i < count; i = next++) {
-            try {
-                task(i);
-            } catch (...) {
-                const std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure)
-                    failure = std::current_exception();
-            }
-        }
-    };
-    const std::size_t threadCount = std::min(count, static_cast<std::size_t>(std::max(threads, 1)));
-    std::vector<std::thread> helpers;
-    for (std::size_t i = 1; i < threadCount; ++i) {
-        try {
-            helpers.emplace_back(work);
-        } catch (const std::system_error&) {
-            break;  // no more threads to be had: fewer do the same tasks
-        }
-    }
-    work();
-    for (std::thread& helper : helpers)
-        helper.join();
-    if (failure)
-        std::rethrow_exception(failure);
 }
 
 }  // namespace
