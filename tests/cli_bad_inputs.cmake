@@ -74,3 +74,17 @@ foreach(_modes "," "squad,,euler" "squad,")
         "ARGS=compare|${_orbit}|--modes|${_modes}|--no-render|-o|${_nowhere}" EXPECT_RC=2
         "STDERR_HAS=--modes: expected names separated by single commas, got '${_modes}'")
 endforeach()
+
+# Keys on which the spline has no solution (its angular rates diverge, as in scipy): a
+# located error for the mode, never NaN in the output (exit 70); check's table leaves the
+# column out and says so.
+flypath_path_cli_test(cli.sample.spline-diverges
+    "ARGS=sample|${_data}/spline-diverges.yaml|--orientation|spline" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=spline-diverges.yaml:31:5: error: --orientation spline (given on the command line) has no solution for these keys|key 7 (line 31) to key 8 (line 34), turns 131.8 degrees in 0.050 s")
+flypath_path_cli_test(cli.check.spline-diverges
+    "ARGS=check|${_data}/spline-diverges.yaml" EXPECT_RC=1
+    "STDOUT_HAS=(no spline column: it has no solution for these keys"
+    "STDOUT_LACKS=nan")
+flypath_path_cli_test(cli.check.spline-diverges-own
+    "ARGS=check|${_data}/spline-diverges-own.yaml" EXPECT_RC=2
+    "STDERR_HAS=spline-diverges-own.yaml:31:5: error: orientation: spline has no solution for these keys")

@@ -5,6 +5,7 @@
 #include <map>
 #include <random>
 
+#include "path/path_file.h"
 #include "rotation/orientation_track.h"
 #include "test_support.h"
 
@@ -121,4 +122,22 @@ TEST_CASE("spline with two keys is slerp, negated keys change nothing", "[spline
     const auto flipped = makeSplineTrack(more);
     for (double t = 0.0; t <= 3.0; t += 0.01)
         CHECK(rotationDistanceDegrees(reference->at(t), flipped->at(t)) < 1e-9);
+}
+
+TEST_CASE("spline has no solution where scipy's iteration for its rates diverges", "[spline]") {
+    // Every scipy reference case has one.
+    for (const auto& [id, c] : readSplineReference()) {
+        INFO("case " << id);
+        CHECK(splineSolvable(c.keys));
+    }
+    // Turns of 100-160 degrees in 0.05 s beside 1 s segments: scipy 1.10's rates reach
+    // 1e170 rad/s, and the track's would give NaN.
+    const CameraPath path = loadPathFileOrThrow(FLYPATH_TEST_DATA_DIR "/path/spline-diverges.yaml");
+    const OrientationKeys keys = orientationKeys(path);
+    CHECK_FALSE(splineSolvable(keys, trackEnds(path)));
+    // The same turns a second apart each have one.
+    OrientationKeys even = keys;
+    for (std::size_t i = 0; i < even.times.size(); ++i)
+        even.times[i] = static_cast<double>(i);
+    CHECK(splineSolvable(even, trackEnds(path)));
 }

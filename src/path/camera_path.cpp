@@ -47,6 +47,17 @@ TrackEnds trackEnds(const CameraPath& path) {
     return path.closed && path.keys.size() >= 3 ? TrackEnds::Closed : TrackEnds::Open;
 }
 
+OrientationKeys orientationKeys(const CameraPath& path) {
+    OrientationKeys keys;
+    keys.times.reserve(path.keys.size());
+    keys.rotations.reserve(path.keys.size());
+    for (const Keyframe& k : path.keys) {
+        keys.times.push_back(k.time);
+        keys.rotations.push_back(k.orientation);
+    }
+    return keys;
+}
+
 std::vector<TcbParameters> tcbParameters(const CameraPath& path) {
     std::vector<TcbParameters> parameters;
     parameters.reserve(path.keys.size());

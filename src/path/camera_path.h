@@ -95,6 +95,8 @@ struct CameraPath {
 
 /// TrackEnds::Closed for a closed path with 3 or more keys, else Open.
 TrackEnds trackEnds(const CameraPath& path);
+/// The keys' times and orientations, as the quaternion tracks take them.
+OrientationKeys orientationKeys(const CameraPath& path);
 /// Every key's tension, continuity and bias, in key order.
 std::vector<TcbParameters> tcbParameters(const CameraPath& path);
 

@@ -98,11 +98,7 @@ void checkHalfTurns(const CameraPath& path, OrientationMode mode, std::vector<Di
 /// the seam is checked once, at the first key.
 void checkControlPointLimits(const CameraPath& path, OrientationMode mode,
                              std::vector<Diagnostic>& out) {
-    OrientationKeys keys;
-    for (const Keyframe& k : path.keys) {
-        keys.times.push_back(k.time);
-        keys.rotations.push_back(k.orientation);
-    }
+    const OrientationKeys keys = orientationKeys(path);
     const TimedControlPoints c = mode == OrientationMode::Tcb
                                      ? tcbControlPoints(keys, tcbParameters(path), trackEnds(path))
                                      : squadTimedControlPoints(keys, trackEnds(path));
@@ -127,6 +123,31 @@ void checkControlPointLimits(const CameraPath& path, OrientationMode mode,
                 " deg/s instead, the same way. Even out the key times or add a key to get the "
                 "full rate"));
     }
+}
+
+/// The spline has no solution for some keys (splineSolvable): an error at the
+/// segment that turns fastest on average, the likeliest cause.
+void checkSplineRates(const CameraPath& path, std::vector<Diagnostic>& out) {
+    if (splineSolvable(orientationKeys(path), trackEnds(path)))
+        return;
+    std::size_t fastest = 0;
+    double fastestRate = -1.0;
+    for (std::size_t i = 0; i + 1 < path.keys.size(); ++i) {
+        const double turn = angleBetween(path.keys[i].orientation, path.keys[i + 1].orientation);
+        const double rate = turn / (path.keys[i + 1].time - path.keys[i].time);
+        if (rate > fastestRate) {
+            fastest = i;
+            fastestRate = rate;
+        }
+    }
+    const double seconds = path.keys[fastest + 1].time - path.keys[fastest].time;
+    out.push_back(errorAt(
+        path.keys[fastest],
+        "orientation: spline has no solution for these keys: the iteration for its angular "
+        "rates diverges, as scipy's RotationSpline does on them. Its fastest segment, " +
+            describeKey(path, fastest) + " to " + describeKey(path, fastest + 1) + ", turns " +
+            fixed(degrees(fastestRate * seconds)) + " degrees in " + fixed(seconds, 3) +
+            " s. Space such keys further apart in time, or use squad-timed or squad"));
 }
 
 /// Euler sweeps of 180 degrees or more per channel, and keys near gimbal lock.
@@ -370,6 +391,8 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
         checkHalfTurns(path, mode, out);
         if (mode == OrientationMode::SquadTimed || mode == OrientationMode::Tcb)
             checkControlPointLimits(path, mode, out);
+        if (mode == OrientationMode::Spline)
+            checkSplineRates(path, out);
     }
     if (path.speed == SpeedMode::Constant)
         checkConstantSpeed(path, out);

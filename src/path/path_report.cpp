@@ -118,8 +118,14 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
         path.speed == SpeedMode::Constant ? kConstantSpeedSamples : kKeyedSpeedSamples);
     PathReport report;
     for (OrientationMode mode : allOrientationModes()) {
-        if (mode != OrientationMode::LookAt || allKeysHaveLookAt(path))
-            report.modes.push_back(mode);
+        if (mode == OrientationMode::LookAt && !allKeysHaveLookAt(path))
+            continue;
+        if (mode == OrientationMode::Spline &&
+            !splineSolvable(orientationKeys(path), trackEnds(path))) {
+            report.unsolvable.push_back(mode);
+            continue;
+        }
+        report.modes.push_back(mode);
     }
     const PathSampler first(path, report.modes.front());
     const std::vector<double> keyTimes = first.keyTimes();
@@ -331,6 +337,10 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
             names += (names.empty() ? "" : ", ") + name;
         out << "(not shown to fit " << kCheckTableColumns << " columns: " << names
             << "; --wide shows every mode)\n";
+    }
+    for (const OrientationMode mode : report.unsolvable) {
+        out << "(no " << toString(mode) << " column: it has no solution for these keys; `flypath "
+            << "sample --orientation " << toString(mode) << "` says why)\n";
     }
 }
 

@@ -21,8 +21,11 @@ struct SegmentReport {
 };
 
 struct PathReport {
-    /// Every mode of allOrientationModes(), look-at only when every key has look_at.
+    /// Every mode of allOrientationModes(), look-at only when every key has look_at,
+    /// spline only when it has a solution for the keys (splineSolvable).
     std::vector<OrientationMode> modes;
+    /// The modes left out for want of a solution (spline), said under the table.
+    std::vector<OrientationMode> unsolvable;
     std::vector<SegmentReport> segments;
     double duration = 0.0;
     double length = 0.0;

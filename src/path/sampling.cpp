@@ -123,32 +123,25 @@ struct PathSampler::Impl {
 
     Impl(std::shared_ptr<const Geometry> g, OrientationMode m)
         : geometry(std::move(g)), path(geometry->path), mode(m), curves(geometry->curves) {
-        std::vector<double> times;
-        std::vector<Quat> rotations;
-        times.reserve(path.keys.size());
-        rotations.reserve(path.keys.size());
-        for (const Keyframe& k : path.keys) {
-            times.push_back(k.time);
-            rotations.push_back(k.orientation);
-        }
+        const OrientationKeys keys = orientationKeys(path);
         switch (mode) {
             case OrientationMode::Euler:
-                track = makeEulerTrack({path.eulerOrder, times, eulerKeyAngles(path)});
+                track = makeEulerTrack({path.eulerOrder, keys.times, eulerKeyAngles(path)});
                 break;
             case OrientationMode::LookAt:
                 track = std::make_unique<LookAtTrack>(path, curves);
                 break;
             case OrientationMode::Tcb:
-                track = makeTcbTrack({times, rotations}, tcbParameters(path), trackEnds(path));
+                track = makeTcbTrack(keys, tcbParameters(path), trackEnds(path));
                 break;
             default:
-                track = makeOrientationTrack(mode, {times, rotations}, trackEnds(path));
+                track = makeOrientationTrack(mode, keys, trackEnds(path));
                 break;
         }
         // A camera that never moves has no arc length to spread evenly: keyed.
         constantSpeed = path.speed == SpeedMode::Constant && arcLength().totalLength() > 0.0;
-        t0 = times.front();
-        t1 = times.back();
+        t0 = keys.times.front();
+        t1 = keys.times.back();
     }
 
     double curveTime(double time) const {

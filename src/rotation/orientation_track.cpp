@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 
 #include "rotation/trig.h"
@@ -213,10 +214,12 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rates[k] = rotvecs[k] / dt[k];
         }
         rotvecsDot = rates;
+        double lastChange = 0.0;  // of the rates in the iteration's last step, relative
         if (periodic)
-            solvePeriodic(dt, rotvecs, rates, rotvecsDot);
+            lastChange = solvePeriodic(dt, rotvecs, rates, rotvecsDot);
         else if (segments >= 2)
-            solveForAngularRates(dt, rotvecs, rates, rotvecsDot);
+            lastChange = solveForAngularRates(dt, rotvecs, rates, rotvecsDot);
+        settled_ = lastChange < kSettledChange;
         for (std::size_t k = 0; k < segments; ++k) {
             const double d = dt[k];
             cubic_.push_back((-2.0 * rotvecs[k] + d * rates[k] + d * rotvecsDot[k]) / (d * d * d));
@@ -231,6 +234,21 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
         const double tau = h * durations_[k];
         const Vec3 r = ((cubic_[k] * tau + quadratic_[k]) * tau + linear_[k]) * tau;
         return keys_[k] * exp(pure(0.5 * r));
+    }
+
+    /// False when the iteration for the angular rates diverged (see splineSolvable):
+    /// its last step still moved them (scipy's keys of p009: by a factor of 1e17 a
+    /// step, to 1e170 rad/s), or they overflowed.
+    bool settled() const {
+        if (!settled_)
+            return false;
+        for (const std::vector<Vec3>* coefficients : {&cubic_, &quadratic_, &linear_}) {
+            for (const Vec3& c : *coefficients) {
+                if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)))
+                    return false;
+            }
+        }
+        return true;
     }
 
   private:
@@ -286,9 +304,9 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
     /// derivative of r_k at the end of segment k. Row j of the system (unknown: the rate at
     /// interior key j + 1) is L_j w_j + D_j w_{j+1} + U_j w_{j+2} = b_j; solved by block
     /// elimination (the blocks are diagonally dominant: D = 4 (1/dt_j + 1/dt_{j+1}) I).
-    static void solveForAngularRates(const std::vector<double>& dt,
-                                     const std::vector<Vec3>& rotvecs, std::vector<Vec3>& rates,
-                                     std::vector<Vec3>& rotvecsDot) {
+    static double solveForAngularRates(const std::vector<double>& dt,
+                                       const std::vector<Vec3>& rotvecs, std::vector<Vec3>& rates,
+                                       std::vector<Vec3>& rotvecsDot) {
         const std::size_t segments = dt.size();
         const std::size_t m = segments - 1;  // interior keys
         std::vector<Mat3> a(segments), aInv(segments);
@@ -314,15 +332,19 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
         std::vector<Vec3> b(m);
         constexpr int kMaxIterations = 10;
         constexpr double kTolerance = 1e-9;
+        double lastChange = 0.0;
         for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
             for (std::size_t j = 0; j < m; ++j)
                 b[j] = b0[j] - nonlinearTerm(rotvecs[j], a[j] * rates[j]);
             const std::vector<Vec3> solution = system.solve(b);
             bool converged = true;
+            lastChange = 0.0;
             for (std::size_t j = 0; j < m; ++j) {
                 for (int e = 0; e < 3; ++e) {
-                    converged = converged && std::abs(solution[j][e] - rates[j][e]) <
-                                                 kTolerance * (1.0 + std::abs(solution[j][e]));
+                    const double step = std::abs(solution[j][e] - rates[j][e]);
+                    const double scale = 1.0 + std::abs(solution[j][e]);
+                    converged = converged && step < kTolerance * scale;
+                    lastChange = std::max(lastChange, step / scale);
                 }
                 rates[j] = solution[j];
             }
@@ -333,6 +355,7 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rotvecsDot[k] = a[k] * rates[k];
         rates.insert(rates.begin(), first);
         rates.pop_back();
+        return lastChange;
     }
 
     /// A closed spline: the interior equations at every key, the seam included (key
@@ -340,8 +363,8 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
     /// are block-tridiagonal in x_1 .. x_{m-1} with x_0 on the right (x_k = P_k - Q_k x_0),
     /// and row 0 then gives x_0. Same iteration, initial guess (the mean rate of the segment
     /// arriving at each key) and stopping rule as the open spline.
-    static void solvePeriodic(const std::vector<double>& dt, const std::vector<Vec3>& rotvecs,
-                              std::vector<Vec3>& rates, std::vector<Vec3>& rotvecsDot) {
+    static double solvePeriodic(const std::vector<double>& dt, const std::vector<Vec3>& rotvecs,
+                                std::vector<Vec3>& rates, std::vector<Vec3>& rotvecsDot) {
         const std::size_t m = dt.size();  // unknowns: the rates at keys 0 .. m-1
         std::vector<Mat3> a(m), aInv(m), lower(m), upper(m);
         std::vector<double> diagonal(m);
@@ -377,6 +400,7 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
         std::vector<Vec3> b(m), bInner(m - 1), solution(m);
         constexpr int kMaxIterations = 10;
         constexpr double kTolerance = 1e-9;
+        double lastChange = 0.0;
         for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
             for (std::size_t k = 0; k < m; ++k) {
                 const std::size_t p = (k + m - 1) % m;
@@ -389,10 +413,13 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             for (std::size_t k = 1; k < m; ++k)
                 solution[k] = particular[k - 1] - qBlock(k) * solution[0];
             bool converged = true;
+            lastChange = 0.0;
             for (std::size_t k = 0; k < m; ++k) {
                 for (int e = 0; e < 3; ++e) {
-                    converged = converged && std::abs(solution[k][e] - omega[k][e]) <
-                                                 kTolerance * (1.0 + std::abs(solution[k][e]));
+                    const double step = std::abs(solution[k][e] - omega[k][e]);
+                    const double scale = 1.0 + std::abs(solution[k][e]);
+                    converged = converged && step < kTolerance * scale;
+                    lastChange = std::max(lastChange, step / scale);
                 }
             }
             omega = solution;
@@ -403,11 +430,18 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rates[k] = omega[k];
             rotvecsDot[k] = a[k] * omega[(k + 1) % m];
         }
+        return lastChange;
     }
+
+    /// The iteration stops after 10 steps, converged (a last step below 1e-9 relative) or
+    /// not, as scipy's does. When it diverges, each step multiplies the rates (a relative
+    /// step of about 1); a slowly converging one moves them by far less than this.
+    static constexpr double kSettledChange = 1e-3;
 
     std::vector<Quat> keys_;
     std::vector<double> durations_;
     std::vector<Vec3> cubic_, quadratic_, linear_;
+    bool settled_ = true;
 };
 
 /// The largest alpha in [0, 1] with |alpha a - b| <= cap, given |b| < cap (so alpha = 0
@@ -748,6 +782,13 @@ std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys, T
     validateKeys(keys.times, keys.rotations.size());
     return std::make_unique<SplineTrack>(keys.times, alignedKeys(keys.rotations),
                                          ends == TrackEnds::Closed && keys.times.size() >= 3);
+}
+
+bool splineSolvable(const OrientationKeys& keys, TrackEnds ends) {
+    validateKeys(keys.times, keys.rotations.size());
+    return SplineTrack(keys.times, alignedKeys(keys.rotations),
+                       ends == TrackEnds::Closed && keys.times.size() >= 3)
+        .settled();
 }
 
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys) {

@@ -100,6 +100,11 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
 /// one scipy offers).
 std::unique_ptr<OrientationTrack> makeSplineTrack(const OrientationKeys& keys,
                                                   TrackEnds ends = TrackEnds::Open);
+/// Whether that spline exists: the iteration for its angular rates can diverge (keys close
+/// in time with large turns between them beside long segments), and its rates then
+/// overflow to inf and NaN. scipy's RotationSpline fails on such keys too ("Found zero norm
+/// quaternions"). The path checks refuse the mode for them.
+bool splineSolvable(const OrientationKeys& keys, TrackEnds ends = TrackEnds::Open);
 /// Builds the per-channel Euler track.
 std::unique_ptr<OrientationTrack> makeEulerTrack(const EulerKeys& keys);
 
