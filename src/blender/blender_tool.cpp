@@ -10,14 +10,7 @@
 namespace flypath::blender {
 
 std::filesystem::path findBlender(const std::string& program) {
-    const std::optional<std::filesystem::path> found = findOnPath(program);
-    if (!found) {
-        throw Error(ExitCode::ToolMissing, "'" + program +
-                                               "' (Blender 3.4) is not installed or not on PATH; "
-                                               "install it with: " +
-                                               kBlenderInstallHint);
-    }
-    return *found;
+    return requireOnPath(program, "Blender 3.4", kBlenderInstallHint);
 }
 
 std::string blenderVersionLine(const std::filesystem::path& blender,

@@ -63,6 +63,18 @@ std::optional<fs::path> findOnPath(const std::string& program) {
     return findExecutable(program, path ? path : "/usr/local/bin:/usr/bin:/bin");
 }
 
+fs::path requireOnPath(const std::string& program, const std::string& what,
+                       const std::string& installHint) {
+    const std::optional<fs::path> found = findOnPath(program);
+    if (!found) {
+        throw Error(ExitCode::ToolMissing, "'" + program + "' (" + what +
+                                               ") is not installed or not on PATH; install it "
+                                               "with: " +
+                                               installHint);
+    }
+    return *found;
+}
+
 double ChildProcess::cpuSecondsSoFar() const {
     if (finished_)
         return status_.cpuSeconds;

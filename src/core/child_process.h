@@ -32,6 +32,10 @@ std::optional<std::filesystem::path> findExecutable(const std::string& name,
 /// executable file); any other name is looked up on $PATH (unset:
 /// /usr/local/bin:/usr/bin:/bin).
 std::optional<std::filesystem::path> findOnPath(const std::string& program);
+/// findOnPath, or Error(ExitCode::ToolMissing): "'PROGRAM' (WHAT) is not installed or
+/// not on PATH; install it with: INSTALL_HINT".
+std::filesystem::path requireOnPath(const std::string& program, const std::string& what,
+                                    const std::string& installHint);
 
 /// How a child ended.
 struct ExitStatus {

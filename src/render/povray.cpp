@@ -70,14 +70,7 @@ std::string versionLineOf(const ChildProcess& child) {
 }  // namespace
 
 fs::path requirePovray(const std::string& program) {
-    const std::optional<fs::path> onPath = findOnPath(program);
-    if (!onPath) {
-        throw Error(ExitCode::ToolMissing, "'" + program +
-                                               "' (POV-Ray 3.7) is not installed or not on "
-                                               "PATH; install it with: " +
-                                               kPovrayInstallHint);
-    }
-    return *onPath;
+    return requireOnPath(program, "POV-Ray 3.7", kPovrayInstallHint);
 }
 
 PovrayIdentity::PovrayIdentity(fs::path executable) : executable_(std::move(executable)) {
