@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   # build
-  cmake g++ make pkg-config
+  cmake ninja-build g++ pkg-config
   # libraries
   libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev libpng-dev nlohmann-json3-dev
   # tests and benchmarks

@@ -68,6 +68,9 @@ add_subdirectory(cli)
 target_link_libraries(flypath PRIVATE flypath::core CLI11::CLI11 flypath_warnings)
 # The executable, like flypath_core, never sees OpenImageIO's headers.
 target_include_directories(flypath BEFORE PRIVATE ${FLYPATH_NO_OIIO_DIR})
+# flypath dlopens libflypath_images.so at run time, so building flypath alone
+# (`cmake --build --preset release`) must build the image module too.
+add_dependencies(flypath flypath_images)
 
 # Installed: bin/flypath finds its libraries in lib/flypath/ through an
 # $ORIGIN-relative RUNPATH (and libflypath_images.so finds libflypath_core.so
