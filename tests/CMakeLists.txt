@@ -17,6 +17,8 @@ add_executable(flypath_tests
     yaml_documents_test.cpp
     yaml_tree_test.cpp
     exact_number_test.cpp
+    number_format_test.cpp
+    messages_test.cpp
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp

@@ -1,5 +1,6 @@
 target_sources(flypath_core PRIVATE
-    error.cpp atomic_file.cpp exit_status.cpp child_process.cpp input_file.cpp exact_number.cpp
+    error.cpp check.cpp messages.cpp atomic_file.cpp exit_status.cpp child_process.cpp input_file.cpp
+    number_format.cpp
     usable_cpus.cpp disk_space.cpp json_text.cpp parallel_tasks.cpp)
 
 # core/version.h, from project()'s VERSION.

@@ -46,6 +46,19 @@ void printDiagnostics(std::ostream& out, const std::vector<Diagnostic>& diagnost
 /// True when any diagnostic is an error.
 bool hasErrors(const std::vector<Diagnostic>& diagnostics);
 
+// Error kinds. Three mean something, and flypath throws only these:
+// - Error: the input, a file, a program or a signal stopped the command; it
+//   carries the exit code it ends the process with (BadInput, IoError, ...).
+// - InputError: an Error(BadInput) with every located Diagnostic found.
+// - InternalError: a bug in flypath (a broken invariant, a caller that broke
+//   a precondition), never the user's fault: exit 70 with a "please report"
+//   message. FLYPATH_CHECK (core/check.h) throws it. It is a std::logic_error,
+//   as are std::invalid_argument (what the rotation math throws for keys its
+//   caller should have refused) and every other logic_error: main reports each
+//   as an internal error.
+// A bool return answers a question ("is this frame whole?"); a failure that
+// needs a message is one of the above.
+
 /// An error that carries the exit code it should end the process with.
 class Error : public std::runtime_error {
   public:
@@ -54,6 +67,12 @@ class Error : public std::runtime_error {
 
   private:
     ExitCode code_;
+};
+
+/// A bug in flypath: reported as "flypath: internal error: MESSAGE", exit 70.
+class InternalError : public std::logic_error {
+  public:
+    using std::logic_error::logic_error;
 };
 
 /// Thrown by loaders when an input has errors; carries every diagnostic found.
