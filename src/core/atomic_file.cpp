@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/unique_fd.h"
 
 namespace flypath {
 
@@ -74,15 +75,11 @@ std::string readWholeFile(const fs::path& file) {
 }
 
 void syncFile(const fs::path& file) {
-    const int fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0 || ::fsync(fd) != 0) {
-        const int saved = errno;
-        if (fd >= 0)
-            ::close(fd);
+    const UniqueFd fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC));
+    if (!fd.valid() || ::fsync(fd.get()) != 0) {
         throw Error(ExitCode::IoError,
-                    "cannot write '" + file.string() + "': " + std::strerror(saved));
+                    "cannot write '" + file.string() + "': " + std::strerror(errno));
     }
-    ::close(fd);
 }
 
 const std::string& processMachineId() {

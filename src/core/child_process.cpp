@@ -82,12 +82,11 @@ double ChildProcess::cpuSecondsSoFar() const {
         return 0.0;
     char file[64];
     std::snprintf(file, sizeof file, "/proc/%d/stat", static_cast<int>(pid_));
-    const int fd = ::open(file, O_RDONLY | O_CLOEXEC);
-    if (fd < 0)
+    const UniqueFd fd(::open(file, O_RDONLY | O_CLOEXEC));
+    if (!fd.valid())
         return 0.0;
     char text[1024];
-    const ssize_t got = ::read(fd, text, sizeof text - 1);
-    ::close(fd);
+    const ssize_t got = ::read(fd.get(), text, sizeof text - 1);
     if (got <= 0)
         return 0.0;
     text[got] = '\0';

@@ -32,16 +32,17 @@ InterruptSignals::InterruptSignals() {
     // Two runs at once in one process would steal each other's signals: a
     // bug in flypath, not in its input.
     if (gSignalPipe >= 0) {
-        throw Error(ExitCode::InternalError,
-                    "a second render started while one was running (InterruptSignals is "
-                    "already active)");
+        throw InternalError(
+            "a second render started while one was running (InterruptSignals is "
+            "already active)");
     }
     int fds[2];
     if (::pipe2(fds, O_CLOEXEC | O_NONBLOCK) != 0) {
         throw Error(ExitCode::IoError,
                     std::string("cannot create the signal pipe: ") + std::strerror(errno));
     }
-    readFd_ = fds[0];
+    readFd_.reset(fds[0]);
+    writeFd_.reset(fds[1]);
     gSignalPipe = fds[1];
     struct sigaction action {};
     action.sa_handler = onInterrupt;
@@ -54,16 +55,14 @@ InterruptSignals::InterruptSignals() {
 InterruptSignals::~InterruptSignals() {
     ::sigaction(SIGINT, &previousInt_, nullptr);
     ::sigaction(SIGTERM, &previousTerm_, nullptr);
-    const int writeFd = gSignalPipe;
+    // The handler lets go of the write end before the members close it.
     gSignalPipe = -1;
-    ::close(writeFd);
-    ::close(readFd_);
 }
 
 int InterruptSignals::take() {
     int last = 0;
     unsigned char byte;
-    while (::read(readFd_, &byte, 1) == 1)
+    while (::read(readFd_.get(), &byte, 1) == 1)
         last = byte;
     return last;
 }

@@ -8,11 +8,14 @@
 
 #include <csignal>
 
+#include "core/unique_fd.h"
+
 namespace flypath {
 
 /// While alive, SIGINT and SIGTERM are caught (the previous handlers are
 /// restored on destruction). At most one instance at a time: a second one
-/// throws Error (a bug in flypath), as does a failure to make the pipe.
+/// throws InternalError (a bug in flypath); a failure to make the pipe throws
+/// Error(IoError).
 class InterruptSignals {
   public:
     InterruptSignals();
@@ -21,12 +24,13 @@ class InterruptSignals {
     InterruptSignals& operator=(const InterruptSignals&) = delete;
 
     /// Readable once a signal has arrived.
-    int fd() const { return readFd_; }
+    int fd() const { return readFd_.get(); }
     /// Drains the pipe; returns the last signal received, or 0 if none.
     int take();
 
   private:
-    int readFd_ = -1;
+    UniqueFd readFd_;
+    UniqueFd writeFd_;  ///< gSignalPipe's descriptor, owned here
     struct sigaction previousInt_ {};
     struct sigaction previousTerm_ {};
 };
