@@ -9,6 +9,7 @@
 #include "cli/parse_errors.h"
 #include "core/error.h"
 #include "core/exit_status.h"
+#include "core/messages.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
@@ -48,10 +49,9 @@ int main(int argc, char** argv) {
         if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success))
             return app.exit(e);  // --help, --version
         // Usage errors read like every other error, with a did-you-mean.
-        std::cerr << "flypath: error: "
-                  << flypath::cli::describeParseError(
-                         app, e, std::vector<std::string>(argv + 1, argv + argc))
-                  << '\n';
+        flypath::sayError(std::cerr) << flypath::cli::describeParseError(
+                                            app, e, std::vector<std::string>(argv + 1, argv + argc))
+                                     << '\n';
         return static_cast<int>(ExitCode::BadInput);
     }
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <optional>
-#include <sstream>
 #include <string>
 
+#include "core/number_format.h"
 #include "path/suggest.h"
 
 namespace flypath::cli {
@@ -31,9 +31,7 @@ std::string shown(const std::string& text) {
 }
 
 std::string formatSeconds(double seconds) {
-    std::ostringstream out;
-    out << seconds;
-    return out.str();
+    return shortNumber(seconds, 6);  // as iostream writes it by default
 }
 
 }  // namespace

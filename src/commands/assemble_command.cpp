@@ -5,9 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "core/messages.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 #include "image/gif_writer.h"
 #include "image/sequence_assembler.h"
@@ -159,26 +160,25 @@ FrameChoice chooseAll(std::vector<FrameFile> files, const AssembleOptions& optio
 
 void warnAboutChoice(const FrameChoice& choice, const fs::path& framesDir, std::ostream& err) {
     if (!choice.beyondPath.empty()) {
-        err << "flypath: note: left out "
-            << frameCount(countFrames(choice.beyondPath), "frame file") << " of "
-            << framesDir.string() << " that the path no longer has ("
-            << describeFrameRanges(choice.beyondPath, 10) << "; it has "
-            << frameCount(choice.frameCount) << ")\n";
+        note(err) << "left out " << frameCount(countFrames(choice.beyondPath), "frame file")
+                  << " of " << framesDir.string() << " that the path no longer has ("
+                  << describeFrameRanges(choice.beyondPath, 10) << "; it has "
+                  << frameCount(choice.frameCount) << ")\n";
     }
     if (!choice.notSelected.empty()) {
-        err << "flypath: note: left out "
-            << frameCount(countFrames(choice.notSelected), "frame file") << " of "
-            << framesDir.string() << " that no render selected ("
-            << describeFrameRanges(choice.notSelected, 10) << "; the selection is "
-            << choice.selection << ")\n";
+        note(err) << "left out " << frameCount(countFrames(choice.notSelected), "frame file")
+                  << " of " << framesDir.string() << " that no render selected ("
+                  << describeFrameRanges(choice.notSelected, 10) << "; the selection is "
+                  << choice.selection << ")\n";
     }
     if (!choice.missing.empty()) {
         const long long missing = countFrames(choice.missing);
-        err << "flypath: warning: frames missing from " << framesDir.string() << ": "
-            << describeFrameRanges(choice.missing, 10) << " (" << frameCount(missing) << " in "
-            << choice.missing.size() << (choice.missing.size() == 1 ? " gap" : " gaps")
-            << (choice.selection.empty() ? "" : " of the selection " + choice.selection)
-            << "); assembling the " << choice.frames.size() << " that are there\n";
+        warn(err) << "frames missing from " << framesDir.string() << ": "
+                  << describeFrameRanges(choice.missing, 10) << " (" << frameCount(missing)
+                  << " in " << choice.missing.size()
+                  << (choice.missing.size() == 1 ? " gap" : " gaps")
+                  << (choice.selection.empty() ? "" : " of the selection " + choice.selection)
+                  << "); assembling the " << choice.frames.size() << " that are there\n";
     }
 }
 
@@ -210,16 +210,16 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
     try {
         record = RenderManifest::load(manifestFile(options.outDir)).record();
     } catch (const Error& e) {
-        err << "flypath: warning: " << e.what() << "; assembling every frame file\n";
+        warn(err) << e.what() << "; assembling every frame file\n";
     }
     FrameChoice choice;
     if (record) {
         try {
             choice = chooseRecorded(files, *record, options);
         } catch (const Error& e) {
-            err << "flypath: warning: " << manifestFile(options.outDir).string()
-                << ": the render's selection '" << record->selection
-                << "' does not read: " << e.what() << "; assembling every frame file\n";
+            warn(err) << manifestFile(options.outDir).string() << ": the render's selection '"
+                      << record->selection << "' does not read: " << e.what()
+                      << "; assembling every frame file\n";
             record.reset();
         }
     }
@@ -311,32 +311,32 @@ void printAssembleResult(const AssembleResult& result, std::ostream& out, std::o
     const double fps = result.fps;
     if (s.gif) {
         const GifInfo& gif = *s.gif;
-        char line[240];
+        const std::string frames = " (" + std::to_string(gif.frameCount) + " frames, ";
+        std::string line;
         if (gif.writtenByFfmpeg && gif.minDelayCentiseconds != gif.maxDelayCentiseconds) {
-            std::snprintf(line, sizeof line,
-                          " (%d frames, %d or %d/100 s each, %.4g fps on average; %.4g fps asked)",
-                          gif.frameCount, gif.minDelayCentiseconds, gif.maxDelayCentiseconds,
-                          100.0 * gif.frameCount / static_cast<double>(gif.totalDelayCentiseconds),
-                          fps);
+            const double average =
+                100.0 * gif.frameCount / static_cast<double>(gif.totalDelayCentiseconds);
+            line = frames + std::to_string(gif.minDelayCentiseconds) + " or " +
+                   std::to_string(gif.maxDelayCentiseconds) + "/100 s each, " +
+                   shortNumber(average, 4) + " fps on average; " + shortNumber(fps, 4) +
+                   " fps asked)";
         } else {
             const int delay = gif.minDelayCentiseconds;
             const double plays = 100.0 / delay;
+            line =
+                frames + std::to_string(delay) + "/100 s each = " + shortNumber(plays, 4) + " fps";
             if (std::abs(plays - fps) > 1e-9) {
-                std::snprintf(line, sizeof line,
-                              " (%d frames, %d/100 s each = %.4g fps; %.4g fps asked, and GIF "
-                              "delays are whole hundredths of a second)",
-                              gif.frameCount, delay, plays, fps);
-            } else {
-                std::snprintf(line, sizeof line, " (%d frames, %d/100 s each = %.4g fps)",
-                              gif.frameCount, delay, plays);
+                line += "; " + shortNumber(fps, 4) +
+                        " fps asked, and GIF delays are whole hundredths of a second";
             }
+            line += ")";
         }
         out << "wrote " << result.gif.string() << line << '\n';
     }
     if (s.mp4Written)
         out << "wrote " << result.mp4.string() << " (" << s.frames << " frames)\n";
     if (!s.mp4Error.empty())
-        err << "flypath: error: " << s.mp4Error << '\n';
+        sayError(err) << s.mp4Error << '\n';
     if (s.sheetWritten)
         out << "wrote " << result.sheet.string() << '\n';
 }

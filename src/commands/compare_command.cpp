@@ -5,6 +5,7 @@
 
 #include "commands/report_pages.h"
 #include "core/error.h"
+#include "core/messages.h"
 #include "image/comparison_sequence.h"
 #include "image/frame_sequence.h"
 #include "path/path_file.h"
@@ -110,8 +111,8 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         if (outcome.interrupted)
             return static_cast<int>(ExitCode::Interrupted);
         if (outcome.failed > 0) {
-            err << "flypath: error: " << outcome.failed << " frame(s) of " << name
-                << " failed; the report is written, the side-by-side sequence is not\n";
+            sayError(err) << outcome.failed << " frame(s) of " << name
+                          << " failed; the report is written, the side-by-side sequence is not\n";
             writePage(false);
             out << '\n' << table;
             return static_cast<int>(ExitCode::FramesFailed);
@@ -156,7 +157,7 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     writePage(true);
     out << '\n' << table;
     if (!result.sequence.mp4Error.empty()) {
-        err << "flypath: error: " << result.sequence.mp4Error << '\n';
+        sayError(err) << result.sequence.mp4Error << '\n';
         return static_cast<int>(ExitCode::IoError);
     }
     return static_cast<int>(ExitCode::Ok);

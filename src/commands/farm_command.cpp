@@ -8,7 +8,8 @@
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
-#include "core/exact_number.h"
+#include "core/messages.h"
+#include "core/number_format.h"
 #include "render/frame_spec.h"
 #include "render/render_options.h"
 
@@ -224,22 +225,23 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
                     "cannot create '" + (dir / "logs").string() + "': " + ec.message());
     }
     if (o.verbose) {
-        err << "flypath: farm: " << selected << " frames of " << o.settings.pathFile.string()
-            << " rendered with " << rendererNames().nameOf(renderer) << " over "
-            << (renderer == Renderer::Blender ? prepared.path.blenderScene : prepared.path.scene)
-                   .string()
-            << ", chunks 0-" << chunks - 1 << " of " << o.settings.chunkSize << '\n';
+        say(err) << "farm: " << selected << " frames of " << o.settings.pathFile.string()
+                 << " rendered with " << rendererNames().nameOf(renderer) << " over "
+                 << (renderer == Renderer::Blender ? prepared.path.blenderScene
+                                                   : prepared.path.scene)
+                        .string()
+                 << ", chunks 0-" << chunks - 1 << " of " << o.settings.chunkSize << '\n';
     }
     const auto write = [&](const std::string& name, const std::string& text,
                            const std::string& what) {
         writeScript(dir / name, text);
         if (o.verbose)
-            err << "flypath: farm: wrote " << (dir / name).string() << ": " << what << '\n';
+            say(err) << "farm: wrote " << (dir / name).string() << ": " << what << '\n';
     };
     writeFarmSettings(outDir, o.settings);
     if (o.verbose) {
-        err << "flypath: farm: wrote " << farmSettingsFile(outDir).string()
-            << ": the settings flypath status checks the frames against\n";
+        say(err) << "farm: wrote " << farmSettingsFile(outDir).string()
+                 << ": the settings flypath status checks the frames against\n";
     }
     write("render.sbatch", renderSbatch(o, outDir, chunks, renderer),
           "the job array, whose tasks run " + taskCommand(o, outDir, renderer));
@@ -257,7 +259,7 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
     if (!o.submit)
         return 0;
     if (o.verbose)
-        err << "flypath: farm: running " << (dir / "submit.sh").string() << '\n';
+        say(err) << "farm: running " << (dir / "submit.sh").string() << '\n';
 
     ChildProcess::Spec spec;
     spec.argv = {"/bin/sh", (dir / "submit.sh").string()};
@@ -267,8 +269,8 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
     const std::string log = tryReadWholeFile(spec.outputFile).value_or("");
     out << log;
     if (!submit.status().ok()) {
-        err << "flypath: submit.sh " << submit.status().describe()
-            << " (its output: " << spec.outputFile.string() << ")\n";
+        say(err) << "submit.sh " << submit.status().describe()
+                 << " (its output: " << spec.outputFile.string() << ")\n";
         return static_cast<int>(ExitCode::IoError);
     }
     return 0;

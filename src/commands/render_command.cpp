@@ -13,6 +13,7 @@
 #include "commands/assemble_command.h"
 #include "commands/image_module.h"
 #include "core/atomic_file.h"
+#include "core/messages.h"
 #include "core/usable_cpus.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
@@ -46,7 +47,7 @@ ExitCode assembleAfterRender(const fs::path& outDir, const RenderCommandOptions&
     try {
         return imageModule().assembleOutputs(assemble, out, err).code;
     } catch (const Error& e) {
-        err << "flypath: assemble: " << e.what() << " (the frames are kept)\n";
+        say(err) << "assemble: " << e.what() << " (the frames are kept)\n";
         return e.code();
     }
 }
@@ -65,8 +66,8 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostr
                            std::ostream& err) {
     if (!pathFitsReportPage(prepared)) {
         if (!quiet) {
-            err << "flypath: note: no report page: the path has " << frameCount(prepared.path)
-                << " frames, the page shows at most " << kReportPageMaxFrames << '\n';
+            note(err) << "no report page: the path has " << frameCount(prepared.path)
+                      << " frames, the page shows at most " << kReportPageMaxFrames << '\n';
         }
         return ExitCode::Ok;
     }
@@ -78,7 +79,7 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostr
             out << "wrote the report page " << page.string() << '\n';
         return ExitCode::Ok;
     } catch (const Error& e) {
-        err << "flypath: report page: " << e.what() << " (the frames are kept)\n";
+        say(err) << "report page: " << e.what() << " (the frames are kept)\n";
         return e.code();
     }
 }
@@ -184,7 +185,7 @@ PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
         std::string cut;
         render.frames = parseFrameSpec(frames, static_cast<int>(poses.size()), &cut);
         if (!cut.empty())
-            err << "flypath: note: " << cut << '\n';
+            note(err) << cut << '\n';
     }
     render.naming = FrameNaming::forFrames(static_cast<int>(poses.size()),
                                            render.naming ? render.naming->startNumber : 0);
@@ -233,16 +234,16 @@ bool selectChunk(const RenderCommandOptions& options, PreparedFrames& prepared, 
     const int chunks = chunkCount(frames.size(), size);
     std::vector<int> chunk = frameChunk(frames, size, *index);
     if (chunk.empty()) {
-        err << "flypath: chunk " << *index << " is past the end: the selection's " << frames.size()
-            << (frames.size() == 1 ? " frame make " : " frames make ") << chunks
-            << (chunks == 1 ? " chunk" : " chunks") << " of " << size
-            << (chunks > 0 ? " (0-" + std::to_string(chunks - 1) + ")" : std::string())
-            << "; nothing to render\n";
+        say(err) << "chunk " << *index << " is past the end: the selection's " << frames.size()
+                 << (frames.size() == 1 ? " frame make " : " frames make ") << chunks
+                 << (chunks == 1 ? " chunk" : " chunks") << " of " << size
+                 << (chunks > 0 ? " (0-" + std::to_string(chunks - 1) + ")" : std::string())
+                 << "; nothing to render\n";
         return false;
     }
-    err << "flypath: chunk " << *index << " of chunks 0-" << chunks - 1 << ": frames "
-        << chunk.front() << " to " << chunk.back() << " (" << chunk.size()
-        << (chunk.size() == 1 ? " frame)\n" : " frames)\n");
+    say(err) << "chunk " << *index << " of chunks 0-" << chunks - 1 << ": frames " << chunk.front()
+             << " to " << chunk.back() << " (" << chunk.size()
+             << (chunk.size() == 1 ? " frame)\n" : " frames)\n");
     frames = std::move(chunk);
     return true;
 }
@@ -293,20 +294,20 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
                                     options.blender, out, err)
             : renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
-        err << "flypath: interrupted: finished frames are kept in "
-            << OutputLayout(outDir).framesDir().string()
-            << "; run the same command again to resume\n";
+        say(err) << "interrupted: finished frames are kept in "
+                 << OutputLayout(outDir).framesDir().string()
+                 << "; run the same command again to resume\n";
     }
     if (report.failed > 0) {
         const std::vector<int> failed = framesWith(report, FrameOutcome::Failed);
-        err << "flypath: " << report.failed << (report.failed == 1 ? " frame" : " frames")
-            << " failed: " << describeFrameRanges(frameRanges(failed), 20)
-            << " (rerun with --frames " << formatFrameSpec(failed) << " after fixing)\n";
+        say(err) << report.failed << (report.failed == 1 ? " frame" : " frames")
+                 << " failed: " << describeFrameRanges(frameRanges(failed), 20)
+                 << " (rerun with --frames " << formatFrameSpec(failed) << " after fixing)\n";
         const std::vector<FrameRange> notRun =
             frameRanges(framesWith(report, FrameOutcome::NotRun));
         if (!notRun.empty() && !report.interrupted) {
-            err << "flypath: " << countFrames(notRun)
-                << " not rendered: " << describeFrameRanges(notRun, 20) << '\n';
+            say(err) << countFrames(notRun) << " not rendered: " << describeFrameRanges(notRun, 20)
+                     << '\n';
         }
     }
     ExitCode code = report.exitCode();

@@ -6,8 +6,9 @@
 #include <ostream>
 #include <string>
 
-#include "core/exact_number.h"
 #include "core/json_text.h"
+#include "core/messages.h"
+#include "core/number_format.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 
@@ -51,7 +52,7 @@ void SampleWriter::row(const Pose& p) {
         for (const double v :
              {p.time, p.position.x, p.position.y, p.position.z, q.w, q.x, q.y, q.z, p.fov}) {
             line_ += ',';
-            appendExactNumber(line_, v == 0.0 ? 0.0 : v, "sample's output");  // no "-0"
+            appendExactNumber(line_, v, "sample's output", NegativeZero::AsZero);
         }
         line_ += '\n';
         out_.write(line_.data(), static_cast<std::streamsize>(line_.size()));
@@ -90,7 +91,7 @@ void writeSamplesJson(std::ostream& out, const CameraPath& path, const std::vect
 
 int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err) {
     if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0.0)) {
-        err << "flypath: error: --fps must be a positive number\n";
+        sayError(err) << "--fps must be a positive number\n";
         return static_cast<int>(ExitCode::BadInput);
     }
     std::vector<Diagnostic> warnings;
@@ -105,7 +106,7 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
         try {
             setFrameRate(path, *options.fps);
         } catch (const Error& e) {
-            err << "flypath: error: " << e.what() << '\n';
+            sayError(err) << e.what() << '\n';
             return static_cast<int>(e.code());
         }
     }
@@ -117,8 +118,8 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
     forEachSample(path, path.orientation, [&](const Pose& pose) { writer.row(pose); });
     writer.end();
     if (options.describe) {
-        err << "flypath: sampled " << writer.rows() << " frames of " << path.file.string() << " at "
-            << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
+        say(err) << "sampled " << writer.rows() << " frames of " << path.file.string() << " at "
+                 << path.fps << " fps, orientation " << toString(path.orientation) << "\n";
     }
     out.flush();
     return static_cast<int>(ExitCode::Ok);

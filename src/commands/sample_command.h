@@ -34,7 +34,7 @@ inline constexpr const char* kSampleCsvHeader = "frame,time,px,py,pz,qw,qx,qy,qz
 class SampleWriter {
   public:
     SampleWriter(std::ostream& out, SampleFormat format, const CameraPath& path);
-    /// Throws NonFiniteOutput (core/exact_number.h) for a non-finite number.
+    /// Throws NonFiniteOutput (core/number_format.h) for a non-finite number.
     void row(const Pose& pose);
     void end();
     /// Rows written so far.

@@ -10,6 +10,7 @@
 #include "commands/render_command.h"
 #include "core/error.h"
 #include "core/json_text.h"
+#include "core/messages.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
@@ -121,7 +122,7 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     } catch (const UnknownManifestVersion&) {
         throw;
     } catch (const Error& e) {
-        notes << "flypath: warning: " << e.what() << "; counting every frame as not done\n";
+        warn(notes) << e.what() << "; counting every frame as not done\n";
     }
     const CheckedSettings checked = checkedSettings(options, manifest);
     const FarmSettings& settings = checked.settings;
@@ -147,10 +148,11 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
         renderer == Renderer::Blender ? blenderFrameJobs(prepared.poses, prepared.render)
                                       : frameJobs(prepared.path, prepared.poses, prepared.render);
     if (options.verbose) {
-        err << "flypath: status: " << jobs.size() << " frames of " << settings.pathFile.string()
-            << " (from " << checked.source << "), rendered with "
-            << rendererNames().nameOf(renderer) << " over " << runner.setup().sceneFile.string()
-            << " at " << runner.setup().width << "x" << runner.setup().height << '\n';
+        say(err) << "status: " << jobs.size() << " frames of " << settings.pathFile.string()
+                 << " (from " << checked.source << "), rendered with "
+                 << rendererNames().nameOf(renderer) << " over "
+                 << runner.setup().sceneFile.string() << " at " << runner.setup().width << "x"
+                 << runner.setup().height << '\n';
     }
 
     const OutputLayout layout(options.outDir, prepared.render.naming.value_or(FrameNaming{}));

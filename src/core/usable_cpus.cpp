@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "core/messages.h"
 
 namespace flypath {
 
@@ -251,10 +252,12 @@ int usableCpuCount() {
 std::string capNote(const std::string& option, int requested, const UsableCpus& cpus) {
     if (requested <= cpus.count)
         return {};
-    return "flypath: note: " + option + " " + std::to_string(requested) + " is more than the " +
-           std::to_string(cpus.count) + (cpus.count == 1 ? " CPU" : " CPUs") +
-           " flypath may use (limited by " + cpus.limitedBy + "); using " +
-           std::to_string(cpus.count) + "\n";
+    return messageLine(MessageKind::Note, option + " " + std::to_string(requested) +
+                                              " is more than the " + std::to_string(cpus.count) +
+                                              (cpus.count == 1 ? " CPU" : " CPUs") +
+                                              " flypath may use (limited by " + cpus.limitedBy +
+                                              "); using " + std::to_string(cpus.count)) +
+           "\n";
 }
 
 }  // namespace flypath

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <iomanip>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -12,6 +10,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/contact_sheet.h"
 #include "image/frame_sequence.h"
 #include "image/heatmap.h"
@@ -28,9 +27,7 @@ std::string heatmapLabel(const std::string& mode, const std::string& reference) 
 std::string deviationCaption(double degrees, const std::string& reference, bool isReference) {
     if (isReference)
         return "reference";
-    char text[96];
-    std::snprintf(text, sizeof text, "%.2f deg from %s", degrees, reference.c_str());
-    return text;
+    return fixedNumber(degrees, 2) + " deg from " + reference;
 }
 
 namespace {
@@ -155,8 +152,8 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
                 writeImageAtomically(images.back(), heatmapsDir / modes[m].name / fileName(frame));
             }
         }
-        char caption[64];
-        std::snprintf(caption, sizeof caption, "frame %d  %.3f s", frame, times[i]);
+        const std::string caption =
+            "frame " + std::to_string(frame) + "  " + fixedNumber(times[i], 3) + " s";
         const OIIO::ImageBuf composed = composeSideBySide(framePanels(modes, images, i), caption);
         const fs::path composedFile = sideBySideDir / fileName(frame);
         writeImageAtomically(composed, composedFile);
@@ -190,12 +187,12 @@ ComparisonResult writeComparisonSequence(const std::vector<ComparedMode>& modes,
 void writeDifferenceCsv(const ComparisonResult& result, const std::string& reference,
                         const fs::path& file) {
     std::ostringstream csv;
-    csv << std::setprecision(17);
     csv << "frame,mode,reference,mean_abs_difference,max_abs_difference,"
            "fraction_pixels_differing\n";
     for (const FrameComparison& c : result.differences) {
-        csv << c.frame << ',' << c.mode << ',' << reference << ',' << c.difference.meanError << ','
-            << c.difference.maxError << ',' << c.difference.fractionDiffering << '\n';
+        csv << c.frame << ',' << c.mode << ',' << reference << ','
+            << exactText(c.difference.meanError) << ',' << exactText(c.difference.maxError) << ','
+            << exactText(c.difference.fractionDiffering) << '\n';
     }
     writeTextAtomically(file, csv.str());
 }

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 #include "image/text.h"
 
@@ -91,19 +91,15 @@ void ContactSheet::add(int index, const OIIO::ImageBuf& frame, int frameNumber, 
 }
 
 std::string ContactSheet::label(int frameNumber, double time, LabelForm form) {
-    char text[64];
     switch (form) {
         case LabelForm::Full:
-            std::snprintf(text, sizeof text, "frame %d  %.3f s", frameNumber, time);
-            break;
+            return "frame " + std::to_string(frameNumber) + "  " + fixedNumber(time, 3) + " s";
         case LabelForm::Short:
-            std::snprintf(text, sizeof text, "%d  %.2f s", frameNumber, time);
-            break;
+            return std::to_string(frameNumber) + "  " + fixedNumber(time, 2) + " s";
         case LabelForm::Number:
-            std::snprintf(text, sizeof text, "%d", frameNumber);
             break;
     }
-    return text;
+    return std::to_string(frameNumber);
 }
 
 ContactSheet::LabelForm ContactSheet::labelForm() const {

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <system_error>
 
@@ -10,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 #include "image/video_writer.h"
 
@@ -183,13 +183,6 @@ std::string concatQuoted(const std::string& name) {
     return quoted + "'";
 }
 
-/// The frame rate as ffmpeg reads it: 17 significant digits.
-std::string rateText(double fps) {
-    char text[40];
-    std::snprintf(text, sizeof text, "%.17g", fps);
-    return text;
-}
-
 }  // namespace
 
 FfmpegGifWriter::FfmpegGifWriter(fs::path file, int width, int height, double fps)
@@ -248,7 +241,7 @@ GifInfo FfmpegGifWriter::finish(const std::function<bool()>& interrupted) {
     std::vector<std::string> palette = {"-vf", "palettegen", "-f", "image2", palette_.string()};
     // Frame i at i / fps exactly (settb, setpts): the GIF muxer rounds each
     // time to hundredths, so the delays average the rate.
-    const std::string rate = rateText(fps_);
+    const std::string rate = exactText(fps_);  // as ffmpeg reads it: 17 digits
     // The last frame's delay brings the total to round(100 N / fps) too
     // (ffmpeg would round its duration on its own).
     const auto shownAt = [this](int frame) { return std::lround(100.0 * frame / fps_); };

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 
 namespace flypath {
@@ -88,9 +88,7 @@ std::string tickLabel(double value, double step) {
     const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
     if (std::abs(value) < step * 1e-6)
         value = 0.0;  // no "-0"
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
+    return fixedNumber(value, decimals);
 }
 
 double tickStep(const std::vector<double>& ticks, const Range& r) {

@@ -3,6 +3,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "core/messages.h"
 #include "image/video_writer.h"
 
 namespace flypath {
@@ -41,7 +42,7 @@ void SequenceAssembler::open(int width, int height, bool haveFile) {
             if (e.code() != ExitCode::ToolMissing)
                 throw;
             result_.ffmpegMissing = true;
-            warnings_ << "flypath: warning: " << e.what() << '\n';
+            warn(warnings_) << e.what() << '\n';
         }
     }
 }
@@ -71,7 +72,7 @@ void SequenceAssembler::add(const OIIO::ImageBuf& frame, int frameNumber,
         gif_->append(frame);
     if (ffmpegGif_) {
         if (file.empty())
-            throw Error(ExitCode::InternalError, "ffmpeg's GIF needs every frame's file");
+            throw InternalError("ffmpeg's GIF needs every frame's file");
         ffmpegGif_->append(file);
     }
     if (sheet_) {

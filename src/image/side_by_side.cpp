@@ -1,10 +1,9 @@
 #include "image/side_by_side.h"
 
-#include <cstdio>
-
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/heatmap.h"
 #include "image/text.h"
 
@@ -29,9 +28,7 @@ int fittingFont(const std::string& text, int width) {
 }
 
 std::string scaleLabel(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
-    return text;
+    return shortNumber(value, 6);  // "%g"
 }
 
 }  // namespace

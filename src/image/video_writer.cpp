@@ -2,11 +2,11 @@
 
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 
 namespace flypath {
@@ -28,13 +28,6 @@ std::string describeStatus(const ExitStatus& status) {
     if (status.signaled)
         return "was killed by signal " + std::to_string(status.signal);
     return "exited with code " + std::to_string(status.code);
-}
-
-std::string formatRate(double fps) {
-    std::ostringstream text;
-    text.precision(12);
-    text << fps;
-    return text.str();
 }
 
 // How long ffmpeg gets to exit on SIGTERM before SIGKILL when a writer is
@@ -138,7 +131,7 @@ VideoWriter::VideoWriter(fs::path file, int width, int height, double fps, int c
                  "-s",
                  size,
                  "-r",
-                 formatRate(fps),
+                 shortNumber(fps, 12),
                  "-i",
                  "-",
                  "-c:v",

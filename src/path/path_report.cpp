@@ -7,7 +7,7 @@
 #include <ostream>
 #include <string>
 
-#include "core/exact_number.h"
+#include "core/number_format.h"
 #include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
 #include "path/sampling.h"
@@ -175,12 +175,6 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
 
 namespace {
 
-std::string fixed(double value, int decimals) {
-    std::string text;
-    appendFixedNumber(text, value, decimals);
-    return text;
-}
-
 /// `value` with `decimals` ("%.*f") appended to `row`, right-aligned in `width`.
 /// Rows are built in place: a long path's table has hundreds of thousands.
 void appendCell(std::string& row, double value, int decimals, std::size_t width) {
@@ -239,9 +233,9 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
                      bool wide) {
     char fps[32];
     std::snprintf(fps, sizeof fps, "%g", path.fps);
-    out << path.file.string() << ": " << path.keys.size() << " keys, " << fixed(report.duration, 3)
-        << " s, " << report.frames << " frames at " << fps << " fps, " << path.width << "x"
-        << path.height << "\n";
+    out << path.file.string() << ": " << path.keys.size() << " keys, "
+        << fixedNumber(report.duration, 3) << " s, " << report.frames << " frames at " << fps
+        << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed);
     // euler_order only matters to the file's own mode when that is euler.
@@ -250,7 +244,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     out << (path.closed ? ", closed" : "") << "\n";
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
-    out << "path length: " << fixed(report.length, 3) << "\n\n";
+    out << "path length: " << fixedNumber(report.length, 3) << "\n\n";
 
     std::vector<std::string> modeNames;
     for (OrientationMode mode : report.modes) {

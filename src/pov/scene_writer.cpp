@@ -4,7 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "core/exact_number.h"
+#include "core/number_format.h"
 #include "path/scene_name.h"
 #include "rotation/quaternion.h"
 
@@ -12,11 +12,10 @@ namespace flypath {
 
 namespace {
 
-// Reads back as the same double: the emitted camera is the pose exactly.
-// Never nan: a scene is not written rather than written wrong.
-std::string number(double value) {
-    return exactNumber(value, "a POV-Ray scene");
-}
+// Where exactNumber's numbers go: each reads back as the same double, so the
+// emitted camera is the pose exactly, and never nan (a scene is not written
+// rather than written wrong).
+constexpr const char* kScene = "a POV-Ray scene";
 
 }  // namespace
 
@@ -46,14 +45,15 @@ std::string cameraText(const Pose& pose, int width, int height) {
     std::string text = "camera {\n  perspective\n  location <0, 0, 0>\n";
     text += "  right x*" + std::to_string(width) + "/" + std::to_string(height) + "\n";
     text += "  up y\n";
-    text += "  angle " + number(pose.fov) + "\n";
+    text += "  angle " + exactNumber(pose.fov, kScene) + "\n";
     text += "  matrix <";
     for (int axis = 0; axis < 3; ++axis) {
-        text += number(m[axis][0]) + ", " + number(m[axis][1]) + ", " + number(m[axis][2]) + ",\n";
+        text += exactNumber(m[axis][0], kScene) + ", " + exactNumber(m[axis][1], kScene) + ", " +
+                exactNumber(m[axis][2], kScene) + ",\n";
         text += "          ";
     }
-    text += number(pose.position.x) + ", " + number(pose.position.y) + ", " +
-            number(pose.position.z) + ">\n}\n";
+    text += exactNumber(pose.position.x, kScene) + ", " + exactNumber(pose.position.y, kScene) +
+            ", " + exactNumber(pose.position.z, kScene) + ">\n}\n";
     return text;
 }
 
@@ -63,7 +63,7 @@ std::string frameSceneText(const Pose& pose, const std::string& sceneInclude, in
                        ". Edit the path file, not this file.\n";
     text += "#version 3.7;\n";
     text += "#declare flypath_frame = " + std::to_string(pose.frame) + ";\n";
-    text += "#declare flypath_time = " + number(pose.time) + ";\n";
+    text += "#declare flypath_time = " + exactNumber(pose.time, kScene) + ";\n";
     text += "#include " + sdlIncludeName(sceneInclude) + "\n";
     text += cameraText(pose, width, height);
     return text;

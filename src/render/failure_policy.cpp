@@ -1,5 +1,7 @@
 #include "render/failure_policy.h"
 
+#include "core/messages.h"
+
 #include <algorithm>
 
 namespace flypath {
@@ -37,9 +39,10 @@ FailureVerdict FailurePolicy::frameFailed(int frame, bool sceneError,
 }
 
 std::string failurePolicyStopMessage(const FailurePolicy& policy) {
-    return "flypath: stopped: the first " + std::to_string(policy.framesToStop()) +
-           " frames failed with the same error in the scene (shown above); fix the scene, or "
-           "pass --keep-going to render every frame anyway";
+    return messageLine(MessageKind::Plain,
+                       "stopped: the first " + std::to_string(policy.framesToStop()) +
+                           " frames failed with the same error in the scene (shown above); fix "
+                           "the scene, or pass --keep-going to render every frame anyway");
 }
 
 }  // namespace flypath

@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/messages.h"
 
 namespace flypath {
 
@@ -145,10 +146,10 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
     std::string problem;
     RenderManifest manifest = loadManifestForUpdate(outDir, problem);
     if (!problem.empty())
-        err << "flypath: warning: " << problem << "; rendering every frame again\n";
+        warn(err) << problem << "; rendering every frame again\n";
     const std::string dropped = describeDroppedEntries(manifest, manifestFile(outDir));
     if (!dropped.empty())
-        err << "flypath: warning: " << dropped << "\n";
+        warn(err) << dropped << "\n";
 
     std::vector<FrameFile> frames = framesIn(layout);
     const std::optional<RenderRecord>& old = manifest.record();
@@ -177,8 +178,7 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
         manifest.clearFrames();
         frames.clear();
         claim.cleared = true;
-        err << "flypath: --force: removed the frames " << was << " from " << outDir.string()
-            << "\n";
+        say(err) << "--force: removed the frames " << was << " from " << outDir.string() << "\n";
     }
 
     // Renders with these settings add up their selections, while the path
@@ -211,13 +211,13 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
                     fs::remove(f.file, ec);
                 }
             }
-            err << "flypath: --force: removed " << count << " the path no longer has (" << ranges
-                << ") from " << layout.framesDir().string() << "\n";
+            say(err) << "--force: removed " << count << " the path no longer has (" << ranges
+                     << ") from " << layout.framesDir().string() << "\n";
         } else {
-            err << "flypath: warning: " << layout.framesDir().string() << " holds " << count
-                << " the path no longer has (" << ranges << "; it has " << record.frameCount
-                << (record.frameCount == 1 ? " frame" : " frames")
-                << "): assemble leaves them out; --force removes them\n";
+            warn(err) << layout.framesDir().string() << " holds " << count
+                      << " the path no longer has (" << ranges << "; it has " << record.frameCount
+                      << (record.frameCount == 1 ? " frame" : " frames")
+                      << "): assemble leaves them out; --force removes them\n";
         }
     }
     for (auto it = manifest.frames().begin(); it != manifest.frames().end();) {

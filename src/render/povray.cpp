@@ -1,7 +1,6 @@
 #include "render/povray.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
+#include "core/number_format.h"
 #include "render/content_hash.h"
 
 namespace flypath {
@@ -41,12 +41,6 @@ std::vector<std::string> splitLines(const std::string& text) {
         start = end + 1;
     }
     return lines;
-}
-
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    return buffer;
 }
 
 ChildProcess::Spec versionCommand(const fs::path& executable) {
@@ -158,7 +152,7 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
     } else {
         options.emplace_back("-A");
     }
-    options.push_back("+K" + number(c.time));
+    options.push_back("+K" + exactText(c.time));
     return options;
 }
 
@@ -180,8 +174,8 @@ bool povrayIniCanName(const fs::path& folder) {
 
 std::string povrayLibraryIniText(const fs::path& folder) {
     if (!povrayIniCanName(folder))
-        throw std::logic_error("povrayLibraryIniText: an INI file cannot name '" + folder.string() +
-                               "'");
+        throw InternalError("povrayLibraryIniText: an INI file cannot name '" + folder.string() +
+                            "'");
     return "; Written by flypath for the povray processes of one run.\n"
            "Library_Path=\"" +
            folder.string() + "\"\n";

@@ -106,7 +106,7 @@ std::vector<std::string> povrayArguments(const PovrayFrameCommand& command);
 bool povrayIniCanName(const std::filesystem::path& folder);
 
 /// The INI text that adds `folder` to POV-Ray's include search path:
-/// `Library_Path="FOLDER"`. Throws std::logic_error when !povrayIniCanName.
+/// `Library_Path="FOLDER"`. Throws InternalError when !povrayIniCanName.
 std::string povrayLibraryIniText(const std::filesystem::path& folder);
 
 /// The first error messages of a POV-Ray log (continuation lines joined),

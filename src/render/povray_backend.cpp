@@ -2,11 +2,11 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 
 #include "core/atomic_file.h"
+#include "core/number_format.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
 #include "render/povray_library.h"
@@ -16,12 +16,6 @@ namespace flypath {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string number(double value) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.17g", value);
-    return buffer;
-}
 
 /// POV-Ray names files relative to its working directory (OUTDIR): make
 /// them usable from where the user is.
@@ -147,8 +141,8 @@ ChunkLaunch PovrayBackend::launch(const ChunkRequest& chunk) const {
             arg = "+KFI0";
             launch.process.argv.push_back(std::move(arg));
             launch.process.argv.push_back("+KFF" + std::to_string(count - 1));
-            launch.process.argv.push_back("+KI" + number(first.time));
-            launch.process.argv.push_back("+KF" + number(last.time));
+            launch.process.argv.push_back("+KI" + exactText(first.time));
+            launch.process.argv.push_back("+KF" + exactText(last.time));
             continue;
         }
         launch.process.argv.push_back(std::move(arg));

@@ -1,8 +1,9 @@
 #include "render/progress.h"
 
-#include <cstdio>
 #include <ostream>
 
+#include "core/messages.h"
+#include "core/number_format.h"
 #include "pov/scene_writer.h"
 
 namespace flypath {
@@ -11,7 +12,8 @@ RenderProgress::RenderProgress(ProgressStyle style, std::ostream& out, std::ostr
     : style_(style), out_(out), err_(err) {}
 
 std::string describeFailure(const FrameResult& r) {
-    std::string text = "flypath: frame " + std::to_string(r.frame) + " failed: " + r.failure;
+    std::string text = messageLine(MessageKind::Plain,
+                                   "frame " + std::to_string(r.frame) + " failed: " + r.failure);
     if (r.sameErrorAsFrame >= 0) {
         // One block per distinct error: a broken scene fails every frame alike.
         return text + " (log: " + r.log.string() + "), the same error as frame " +
@@ -49,13 +51,11 @@ void RenderProgress::frameDone(const FrameResult& r) {
         err_.flush();
     }
     if (style_ == ProgressStyle::Lines) {
-        char seconds[32];
-        std::snprintf(seconds, sizeof seconds, "%.2f", r.wallSeconds);
         // The frame's file name (FrameNaming), as the user finds it in frames/.
         out_ << (r.image.empty() ? frameStem(r.frame) : r.image.stem().string()) << ' ';
         switch (r.outcome) {
             case FrameOutcome::Rendered:
-                out_ << "rendered in " << seconds << " s";
+                out_ << "rendered in " << fixedNumber(r.wallSeconds, 2) << " s";
                 break;
             case FrameOutcome::Reused:
                 out_ << "reused (identical frame in another output)";
@@ -76,8 +76,8 @@ void RenderProgress::frameRetried(const FrameResult& r) {
         return;
     clearBar();
     out_.flush();
-    err_ << "flypath: frame " << r.frame << ": " << r.firstAttemptFailure
-         << " with no error in the scene; rendering it once more";
+    say(err_) << "frame " << r.frame << ": " << r.firstAttemptFailure
+              << " with no error in the scene; rendering it once more";
     if (!r.firstAttemptLog.empty())
         err_ << " (log of that attempt: " << r.firstAttemptLog.string() << ")";
     err_ << "\n";
@@ -116,15 +116,11 @@ void RenderProgress::drawBar(bool force) {
     const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
     std::string bar(static_cast<size_t>(filled), '#');
     bar.resize(kWidth, '-');
-    char text[160];
-    if (fps > 0.0 && done_ < total_) {
-        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f frames/s  ETA %.0f s\033[K",
-                      bar.c_str(), done_, total_, fps, (total_ - done_) / fps);
-    } else {
-        std::snprintf(text, sizeof text, "\r[%s] %d/%d frames  %.2f frames/s\033[K", bar.c_str(),
-                      done_, total_, fps);
-    }
-    out_ << text;
+    std::string text = "\r[" + bar + "] " + std::to_string(done_) + "/" + std::to_string(total_) +
+                       " frames  " + fixedNumber(fps, 2) + " frames/s";
+    if (fps > 0.0 && done_ < total_)
+        text += "  ETA " + fixedNumber((total_ - done_) / fps, 0) + " s";
+    out_ << text << "\033[K";
     out_.flush();
     barShown_ = true;
 }

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "image/frame_sequence.h"
 #include "report/motion_plots.h"
 
@@ -69,12 +70,6 @@ std::pair<double, std::size_t> peak(const std::vector<double>& values) {
     return {*it, static_cast<std::size_t>(it - values.begin())};
 }
 
-std::string number(double value) {
-    std::ostringstream text;
-    text << std::setprecision(17) << value;
-    return text.str();
-}
-
 }  // namespace
 
 std::vector<ModeSummary> summarize(const MotionReport& report) {
@@ -103,9 +98,9 @@ void writeMotionCsv(const MotionReport& report, const fs::path& file) {
     csv << "frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg\n";
     for (std::size_t i = 0; i < report.frames.size(); ++i) {
         for (const ModeMotion& mode : report.modes) {
-            csv << report.frames[i] << ',' << number(report.times[i]) << ',' << mode.name << ','
-                << number(mode.angularSpeed[i]) << ',' << number(mode.angularAcceleration[i]) << ','
-                << number(mode.deviation[i]) << '\n';
+            csv << report.frames[i] << ',' << exactText(report.times[i]) << ',' << mode.name << ','
+                << exactText(mode.angularSpeed[i]) << ',' << exactText(mode.angularAcceleration[i])
+                << ',' << exactText(mode.deviation[i]) << '\n';
         }
     }
     writeTextAtomically(file, csv.str());
@@ -116,9 +111,9 @@ void writeSummaryCsv(const std::vector<ModeSummary>& summary, const fs::path& fi
     csv << "mode,peak_angular_speed_deg_s,peak_speed_frame,peak_angular_acceleration_deg_s2,"
            "peak_acceleration_frame,total_rotation_deg,max_deviation_deg,max_deviation_frame\n";
     for (const ModeSummary& s : summary) {
-        csv << s.name << ',' << number(s.peakSpeed) << ',' << s.peakSpeedFrame << ','
-            << number(s.peakAcceleration) << ',' << s.peakAccelerationFrame << ','
-            << number(s.totalRotation) << ',' << number(s.maxDeviation) << ','
+        csv << s.name << ',' << exactText(s.peakSpeed) << ',' << s.peakSpeedFrame << ','
+            << exactText(s.peakAcceleration) << ',' << s.peakAccelerationFrame << ','
+            << exactText(s.totalRotation) << ',' << exactText(s.maxDeviation) << ','
             << s.maxDeviationFrame << '\n';
     }
     writeTextAtomically(file, csv.str());
@@ -129,8 +124,9 @@ void writeVelocityJumpsCsv(const std::vector<ModeSummary>& summary, const fs::pa
     csv << "mode,key,time,speed_before_deg_s,speed_after_deg_s,jump_deg_s\n";
     for (const ModeSummary& s : summary) {
         for (const VelocityJump& j : s.velocityJumps) {
-            csv << s.name << ',' << j.key << ',' << number(j.time) << ',' << number(j.speedBefore)
-                << ',' << number(j.speedAfter) << ',' << number(j.jump) << '\n';
+            csv << s.name << ',' << j.key << ',' << exactText(j.time) << ','
+                << exactText(j.speedBefore) << ',' << exactText(j.speedAfter) << ','
+                << exactText(j.jump) << '\n';
         }
     }
     writeTextAtomically(file, csv.str());
@@ -163,9 +159,7 @@ std::string formatSummaryTable(const std::vector<ModeSummary>& summary) {
             s.velocityJumps.begin(), s.velocityJumps.end(),
             [](const VelocityJump& a, const VelocityJump& b) { return a.jump < b.jump; });
         if (largest != s.velocityJumps.end()) {
-            char text[64];
-            std::snprintf(text, sizeof text, "%.2f at key %d", largest->jump, largest->key);
-            jump = text;
+            jump = fixedNumber(largest->jump, 2) + " at key " + std::to_string(largest->key);
         }
         std::snprintf(line, sizeof line, "%-*s  %10.2f  %12.2f  %14.2f  %-*s  %s\n",
                       static_cast<int>(nameWidth), s.name.c_str(), s.peakSpeed, s.peakAcceleration,
