@@ -84,6 +84,14 @@ TEST_CASE("the -0 rule drops the sign of a number that reads as zero, only then"
     CHECK(text == "x=00.00");
 }
 
+TEST_CASE("wholeNumber writes a count's digits while they are exact", "[core]") {
+    CHECK(wholeNumber(0.0) == "0");
+    CHECK(wholeNumber(24000001.0) == "24000001");
+    CHECK(wholeNumber(999999999999999.0) == "999999999999999");
+    CHECK(wholeNumber(1e15) == "1e+15");
+    CHECK(wholeNumber(2.4e20) == "2.4e+20");
+}
+
 TEST_CASE("vectorText writes three components in brackets", "[core]") {
     struct V {
         double x, y, z;

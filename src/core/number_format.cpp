@@ -90,4 +90,8 @@ std::string shortNumber(double value, int digits) {
     return text;
 }
 
+std::string wholeNumber(double count) {
+    return count < 1e15 ? std::to_string(static_cast<long long>(count)) : shortNumber(count);
+}
+
 }  // namespace flypath

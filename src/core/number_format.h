@@ -67,6 +67,10 @@ void appendFixedNumber(std::string& text, double value, int decimals,
 /// "0.5", "1e+06", "0.3333333333" at 10, and a rate handed to ffmpeg at 12.
 std::string shortNumber(double value, int digits = 10);
 
+/// A count of any size (frames a path would have): its digits while they are
+/// exact (below 1e15), "24000000", else shortNumber's "2.4e+20".
+std::string wholeNumber(double count);
+
 /// "[x, y, z]" with each component written by `write` (a function of a double
 /// that returns its text): `vectorText(v, [](double c) { return shortNumber(c); })`.
 template <class Vector, class Write>

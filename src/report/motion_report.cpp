@@ -6,6 +6,7 @@
 #include <sstream>
 #include <system_error>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/number_format.h"
 #include "image/frame_sequence.h"
@@ -96,7 +97,15 @@ std::vector<ModeSummary> summarize(const MotionReport& report) {
 void writeMotionCsv(const MotionReport& report, const fs::path& file) {
     std::ostringstream csv;
     csv << "frame,time,mode,angular_speed_deg_s,angular_acceleration_deg_s2,deviation_deg\n";
-    for (std::size_t i = 0; i < report.frames.size(); ++i) {
+    // The motion's builder promises one value per frame in every column.
+    const std::size_t n = report.frames.size();
+    FLYPATH_CHECK(report.times.size() == n, "one time per frame");
+    for (const ModeMotion& mode : report.modes) {
+        FLYPATH_CHECK(mode.angularSpeed.size() == n && mode.angularAcceleration.size() == n &&
+                          mode.deviation.size() == n,
+                      "mode " + mode.name + ": one value per frame");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
         for (const ModeMotion& mode : report.modes) {
             csv << report.frames[i] << ',' << exactText(report.times[i]) << ',' << mode.name << ','
                 << exactText(mode.angularSpeed[i]) << ',' << exactText(mode.angularAcceleration[i])
