@@ -15,7 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # lib/flypath/, not in lib/ where other programs would find unversioned .so
 # files. The build tree has the installed tree's layout (bin/ and
 # lib/flypath/), because flypath finds libflypath_images.so by a path
-# relative to itself (src/image/image_module.h).
+# relative to itself (src/image_module/image_module.h).
 include(GNUInstallDirs)
 set(FLYPATH_PRIVATE_LIBDIR ${CMAKE_INSTALL_LIBDIR}/flypath)
 file(RELATIVE_PATH FLYPATH_BIN_TO_PRIVATE_LIBDIR

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Checks that no stage of src/ includes a later stage's headers (CONTRIBUTING.md,
 # "Layout"). The order of the data flow:
-#   core < rotation < path < pov = blender < render < image = report < commands < cli
+#   core < rotation < path < pov = blender < render < image = report
+#     < commands = image_commands = image_module < cli
+# (commands/ and image_commands/ are the subcommands in flypath_core and in
+# flypath_images; image_module/ is the table and loader between them.)
 # Prints every include that points up and exits 1, or prints
 # "no include from a lower layer to a higher one" and exits 0.
 # Usage: scripts/check_layers.sh [SRC_DIR]   (default: src beside this script)
@@ -9,7 +12,7 @@ set -euo pipefail
 src=${1:-"$(dirname "$0")/../src"}
 
 declare -A rank=([core]=0 [rotation]=1 [path]=2 [pov]=3 [blender]=3 [render]=4 [image]=5 [report]=5
-                 [commands]=6 [cli]=7)
+                 [commands]=6 [image_commands]=6 [image_module]=6 [cli]=7)
 violations=0
 checked=0
 while IFS= read -r file; do

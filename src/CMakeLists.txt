@@ -8,13 +8,16 @@
 #   render/    frame ranges, manifest, child processes, the parallel runner
 #   image/     OpenImageIO: sequences, contact sheets, GIF/MP4, comparison, plots
 #   report/    motion metrics and reports
-#   commands/  one function per subcommand, called by the CLI
+#   commands/  one file per subcommand that needs no images, called by the CLI
+#   image_commands/  the subcommands that read and write images (assemble,
+#              compare), their report pages, the image module's entry point
+#   image_module/    the image module's table and its loader, in core
 #
-# flypath_core: everything that does not touch images. flypath_images: image/,
-# report/ and the `assemble` and `compare` commands, the only code linked with
-# OpenImageIO. The executable links flypath_core alone and loads
+# Each folder is in one library. flypath_images: image/, report/ and
+# image_commands/, the only code linked with OpenImageIO; flypath_core: every
+# other folder. The executable links flypath_core alone and loads
 # flypath_images with dlopen when it first needs an image, because loading
-# OpenImageIO's ~260 libraries costs ~0.35 s (commands/image_module.h).
+# OpenImageIO's ~260 libraries costs ~0.35 s (image_module/image_module.h).
 add_library(flypath_core SHARED)
 add_library(flypath::core ALIAS flypath_core)
 target_include_directories(flypath_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -58,7 +61,8 @@ target_link_libraries(flypath_images
 target_compile_options(flypath_core PRIVATE -fno-semantic-interposition)
 target_compile_options(flypath_images PRIVATE -fno-semantic-interposition)
 
-foreach(stage core rotation path pov blender render image report commands)
+foreach(stage core rotation path pov blender render image report commands image_commands
+              image_module)
     add_subdirectory(${stage})
 endforeach()
 

@@ -11,7 +11,7 @@ add_test(NAME cli.assemble.no_frames
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:flypath>;assemble;${_out}/nothing-here"
             -DEXIT=2 "-DOUTPUT=no frames directory: .*nothing-here/frames" -P ${_check})
 
-# The image library (commands/image_module.h) is loaded on demand: a missing one
+# The image library (image_module/image_module.h) is loaded on demand: a missing one
 # is exit 4 naming the file, and commands without images never need it.
 add_test(NAME cli.assemble.no_image_module
     COMMAND ${CMAKE_COMMAND} -E env FLYPATH_IMAGE_MODULE=${_out}/missing/libflypath_images.so

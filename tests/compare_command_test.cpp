@@ -5,7 +5,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "commands/compare_command.h"
 #include "commands/compare_render.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -13,6 +12,7 @@
 #include "image/gif_writer.h"
 #include "image/side_by_side.h"
 #include "image/video_writer.h"
+#include "image_commands/compare_command.h"
 #include "image_test_support.h"
 #include "pov/scene_writer.h"
 #include "report/motion_report.h"

@@ -5,6 +5,11 @@ add_test(NAME layers.no_upward_includes
     COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layers.sh ${PROJECT_SOURCE_DIR}/src)
 set_tests_properties(layers.no_upward_includes PROPERTIES LABELS layers)
 
+# Each folder of src/ adds its sources to one library (or, cli/, the executable).
+add_test(NAME layers.one_library_per_folder
+    COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_folder_libraries.sh ${PROJECT_SOURCE_DIR}/src)
+set_tests_properties(layers.one_library_per_folder PROPERTIES LABELS layers)
+
 # flypath_core is compiled with a poisoned copy of OpenImageIO's headers first
 # on its include path (src/CMakeLists.txt), so that building core fails when
 # it includes one. This checks that the trap springs: a file including an

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/report_pages.h"
 #include "core/atomic_file.h"
+#include "image_commands/report_pages.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/output_layout.h"

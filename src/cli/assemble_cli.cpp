@@ -2,8 +2,8 @@
 #include <memory>
 
 #include "cli/cli.h"
-#include "commands/assemble_command.h"
-#include "commands/image_module.h"
+#include "image_commands/assemble_command.h"
+#include "image_module/image_module.h"
 
 namespace flypath::cli {
 

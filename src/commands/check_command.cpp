@@ -3,7 +3,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "commands/image_module.h"
+#include "image_module/image_module.h"
 #include "path/path_file.h"
 #include "path/path_report.h"
 

@@ -2,7 +2,7 @@
 /// The renderer `flypath compare` uses for each mode: the render runner.
 
 #include <optional>
-#include "commands/compare_command.h"
+#include "image_commands/compare_command.h"
 
 #include "commands/render_command.h"
 #include "render/render_runner.h"

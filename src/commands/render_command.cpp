@@ -10,11 +10,11 @@
 #include <system_error>
 
 #include "blender/blender_tool.h"
-#include "commands/assemble_command.h"
-#include "commands/image_module.h"
 #include "core/atomic_file.h"
 #include "core/messages.h"
 #include "core/usable_cpus.h"
+#include "image_commands/assemble_command.h"
+#include "image_module/image_module.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render/content_hash.h"
@@ -59,7 +59,7 @@ bool pathFitsReportPage(const PreparedFrames& prepared) {
     return frameCount(prepared.path) <= kReportPageMaxFrames;
 }
 
-// The report page (commands/report_pages.h), also when frames failed: it shows the
+// The report page (image_commands/report_pages.h), also when frames failed: it shows the
 // frames there are; said on `out` unless the run is quiet. A page that cannot be
 // written turns into the exit code.
 ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostream& out,

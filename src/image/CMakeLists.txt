@@ -1,5 +1,5 @@
 # Sources of this stage: the OpenImageIO code (flypath_images only; the rest
-# of flypath reaches it through commands/image_module.h).
+# of flypath reaches it through image_module/image_module.h).
 target_sources(flypath_images PRIVATE
     frame_sequence.cpp
     text.cpp

@@ -1,6 +1,6 @@
 #pragma once
 /// The image stage's plain values that code outside libflypath_images sees:
-/// the options and results passed through commands/image_module.h. No
+/// the options and results passed through image_module/image_module.h. No
 /// OpenImageIO type here, so flypath_core can include this header.
 
 #include <optional>

@@ -6,8 +6,8 @@
 #include <mutex>
 #include <string>
 
-#include "commands/image_module.h"
 #include "core/error.h"
+#include "image_module/image_module.h"
 
 namespace flypath {
 

@@ -14,7 +14,7 @@
 ///   side_by_side/frame_NNNN.png    a panel per mode, then a heat map per further mode
 ///   heatmaps/<mode>/frame_NNNN.png the heat maps of the side-by-side frames, one by one
 ///   compare.gif, compare.mp4, compare_sheet.png (a stride selection plays at fps / stride)
-///   report/index.html              the report page (commands/report_pages.h)
+///   report/index.html              the report page (image_commands/report_pages.h)
 /// NNNN is named as `render` names a path's frames (compareFrameNaming).
 /// `--no-render` writes report/ only (the same file names, from sampled poses).
 

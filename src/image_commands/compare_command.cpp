@@ -1,13 +1,13 @@
-#include "commands/compare_command.h"
+#include "image_commands/compare_command.h"
 
 #include <set>
 #include <string>
 
-#include "commands/report_pages.h"
 #include "core/error.h"
 #include "core/messages.h"
 #include "image/comparison_sequence.h"
 #include "image/frame_sequence.h"
+#include "image_commands/report_pages.h"
 #include "path/path_file.h"
 #include "path/pose_match.h"
 #include "path/sampling.h"

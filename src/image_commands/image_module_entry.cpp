@@ -1,9 +1,9 @@
 // The entry point of libflypath_images.so. See image_module.h.
-#include "commands/assemble_command.h"
-#include "commands/compare_command.h"
-#include "commands/image_module.h"
-#include "commands/report_pages.h"
 #include "image/frame_sequence.h"
+#include "image_commands/assemble_command.h"
+#include "image_commands/compare_command.h"
+#include "image_commands/report_pages.h"
+#include "image_module/image_module.h"
 #include "report/path_map.h"
 
 extern "C" const flypath::ImageModule* flypath_image_module() {

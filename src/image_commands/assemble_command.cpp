@@ -1,4 +1,4 @@
-#include "commands/assemble_command.h"
+#include "image_commands/assemble_command.h"
 
 #include <unistd.h>
 

@@ -1,13 +1,13 @@
-#include "commands/report_pages.h"
+#include "image_commands/report_pages.h"
 
 #include <sstream>
 
-#include "commands/assemble_command.h"
 #include "commands/check_command.h"
-#include "commands/compare_command.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/comparison_sequence.h"
+#include "image_commands/assemble_command.h"
+#include "image_commands/compare_command.h"
 #include "path/sampling.h"
 #include "render/output_layout.h"
 #include "report/path_motion.h"

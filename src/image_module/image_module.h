@@ -1,8 +1,9 @@
 #pragma once
 /// The OpenImageIO half of flypath, as the rest of flypath sees it.
 ///
-/// Everything that reads or writes images (src/image, src/report and the
-/// `assemble` and `compare` commands) is built into libflypath_images.so,
+/// Everything that reads or writes images (src/image, src/report and
+/// src/image_commands: the `assemble` and `compare` commands, their report
+/// pages and this module's entry point) is built into libflypath_images.so,
 /// the only part of flypath linked with OpenImageIO. The `flypath`
 /// executable does not link it: it loads it with dlopen the first time an
 /// image is needed. OpenImageIO brings about 260 shared libraries, bound at
@@ -11,10 +12,12 @@
 /// milliseconds, and `render` loads the library on a thread once its cores
 /// fall idle (RenderOptions::whenCoresFallIdle), for its report page.
 ///
-/// The table lives in the commands layer, the highest stage it serves, and
-/// names no OpenImageIO type: the option and result structs it passes carry
-/// plain values (image/sequence_types.h), so flypath_core includes it without
-/// OpenImageIO's headers.
+/// This folder is flypath_core's side of the module: the table, and the
+/// loader (image_module_loader.cpp); image_commands/image_module_entry.cpp
+/// fills the table in. It is of the commands' rank, the highest stage it
+/// serves, and names no OpenImageIO type: the option and result structs it
+/// passes carry plain values (image/sequence_types.h), so flypath_core
+/// includes it without OpenImageIO's headers.
 ///
 /// Tests link libflypath_images.so directly; imageModule() then finds it
 /// already loaded.
@@ -23,8 +26,8 @@
 #include <ostream>
 #include <vector>
 
-#include "commands/assemble_command.h"
-#include "commands/compare_command.h"
+#include "image_commands/assemble_command.h"
+#include "image_commands/compare_command.h"
 #include "render/frame_check.h"
 #include "render/output_layout.h"
 
@@ -71,5 +74,5 @@ const ImageModule& imageModule();
 
 }  // namespace flypath
 
-/// Defined by libflypath_images.so (image_module_entry.cpp).
+/// Defined by libflypath_images.so (image_commands/image_module_entry.cpp).
 extern "C" const flypath::ImageModule* flypath_image_module();
