@@ -1,6 +1,7 @@
 #include "image/plot.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -125,11 +126,48 @@ std::vector<double> niceTicks(double lo, double hi, int target) {
     return ticks;
 }
 
-OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
-    if (spec.width < 200 || spec.height < 150) {
-        throw Error(ExitCode::BadInput, "plots must be at least 200x150 pixels");
-    }
-    // Data ranges.
+namespace {
+
+/// Every measure a plot is laid out by, in pixels.
+struct PlotMeasures {
+    int minWidth = 200, minHeight = 150;        ///< the smallest plot image
+    int minAreaWidth = 60, minAreaHeight = 40;  ///< the smallest plot area
+    int titleBaseline = 22;                     ///< below the image's top
+    int areaTop = 44;                           ///< room for the title and the y label
+    int areaBottomMargin = 46;                  ///< room for the x tick labels and the x label
+    /// The y label's baseline above the area, the x label's above the image's bottom.
+    int axisLabelRise = 8;
+    int yTickLabelMargin = 14;  ///< the area's left edge beyond the widest y tick label
+    /// The data span ends this far inside the area's right and bottom edges,
+    /// so that a line of the default thickness at the range's end stays inside.
+    int lineRoom = 2;
+    int xTickTarget = 8, yTickTarget = 6;  ///< about how many ticks niceTicks gives
+    int tickLength = 4;                    ///< outward from the axes
+    int xTickLabelGap = 7;                 ///< the x tick labels' tops below the axis
+    int yTickLabelGap = 8;                 ///< the y tick labels' right ends left of the area
+    int pointHalfSize = 3;                 ///< a point is a 7x7 square
+    int pointLabelGap = 3;                 ///< from the square to its label's left end
+    int pointLabelRise = 5;                ///< the label's baseline above the point
+    int markerDash = 4;
+    // The legend, right of the plot area.
+    int legendGap = 12;         ///< between the area's right edge and the legend
+    int imageRightMargin = 12;  ///< right of the legend
+    int legendPadding = 4;      ///< above the first row and below the last
+    int legendRowHeight = 18;
+    int swatchInset = 6;  ///< the swatches' left end inside the box
+    int swatchLength = 22;
+    int legendTextX = 34;        ///< the names' left end inside the box
+    int legendTextPadding = 10;  ///< right of the longest name
+    int swatchMinThickness = 3;
+    int swatchMaxDash = 5;
+};
+
+constexpr PlotMeasures kMeasures{};
+
+/// The ranges of the data (every finite point of the curves, segments and
+/// points): x padded by kPlotXPadding, y rounded out to whole ticks (or, with
+/// equalAspect, padded as x is).
+std::array<Range, 2> dataRanges(const PlotSpec& spec) {
     Range xr{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     Range yr = xr;
     auto include = [&](double x, double y) {
@@ -177,8 +215,12 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
         yr.lo = std::floor(yr.lo / step + 1e-9) * step;
         yr.hi = std::ceil(yr.hi / step - 1e-9) * step;
     }
+    return {xr, yr};
+}
 
-    // Layout: y tick labels set the left margin; the legend sits right of the plot.
+/// The legend box's width and height: a row per curve, segment set, and the
+/// markers and points when there are any.
+std::array<int, 2> legendSize(const PlotSpec& spec) {
     int widestName = textExtent(spec.markerName, kTickSize)[0];
     for (const PlotCurve& c : spec.curves)
         widestName = std::max(widestName, textExtent(c.name, kTickSize)[0]);
@@ -186,163 +228,225 @@ OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
         widestName = std::max(widestName, textExtent(set.name, kTickSize)[0]);
     if (!spec.points.empty())
         widestName = std::max(widestName, textExtent(spec.pointName, kTickSize)[0]);
-    const int legendRows = static_cast<int>(spec.curves.size() + spec.segmentSets.size()) +
-                           (spec.markers.empty() ? 0 : 1) + (spec.points.empty() ? 0 : 1);
-    const int legendWidth = 24 + 8 + widestName + 12;
-    const int legendHeight = 8 + 18 * legendRows;
-    const int top = 44;
-    const int bottom = spec.height - 46;
-    const int right = spec.width - legendWidth - 24;
-    auto widestTickOf = [](const std::vector<double>& ticks, double step) {
-        int widest = 0;
-        for (double t : ticks)
-            widest = std::max(widest, textExtent(tickLabel(t, step), kTickSize)[0]);
-        return widest;
-    };
-    int left =
-        widestTickOf(niceTicks(yr.lo, yr.hi, 6), tickStep(niceTicks(yr.lo, yr.hi, 6), yr)) + 14;
-    if (spec.equalAspect && right - left > 2 && bottom - top > 2) {
-        // One unit is as long across as up: widen the range that is short for its side.
-        const double unitsPerPixelX = (xr.hi - xr.lo) / (right - left - 2);
-        const double unitsPerPixelY = (yr.hi - yr.lo) / (bottom - top - 2);
+    const int rows = static_cast<int>(spec.curves.size() + spec.segmentSets.size()) +
+                     (spec.markers.empty() ? 0 : 1) + (spec.points.empty() ? 0 : 1);
+    return {kMeasures.legendTextX + widestName + kMeasures.legendTextPadding,
+            2 * kMeasures.legendPadding + kMeasures.legendRowHeight * rows};
+}
+
+/// The width of the widest y tick label of range `r`.
+int widestYTick(const Range& r) {
+    const std::vector<double> ticks = niceTicks(r.lo, r.hi, kMeasures.yTickTarget);
+    const double step = tickStep(ticks, r);
+    int widest = 0;
+    for (double t : ticks)
+        widest = std::max(widest, textExtent(tickLabel(t, step), kTickSize)[0]);
+    return widest;
+}
+
+/// Where a plot's parts go, and its data's place in pixels.
+struct PlotFrame {
+    int left = 0, right = 0, top = 0, bottom = 0;  ///< the plot area [left, right) x [top, bottom)
+    Range x, y;                                    ///< the data shown
+    std::vector<double> xTicks, yTicks;
+    double xStep = 1.0, yStep = 1.0;  ///< between ticks, for their labels
+    OIIO::ROI area, legend;
+
+    int px(double value) const {
+        return left + static_cast<int>(std::lround((value - x.lo) / (x.hi - x.lo) *
+                                                   (right - left - kMeasures.lineRoom)));
+    }
+    int py(double value) const {
+        return bottom - kMeasures.lineRoom -
+               static_cast<int>(std::lround((value - y.lo) / (y.hi - y.lo) *
+                                            (bottom - top - kMeasures.lineRoom)));
+    }
+};
+
+/// The frame of `spec`'s plot: the y tick labels set the left margin, the
+/// legend sits right of the area; with equalAspect the range that is short
+/// for its side widens, so that one unit is as long across as up.
+PlotFrame frameFor(const PlotSpec& spec) {
+    const auto [xRange, yRange] = dataRanges(spec);
+    const auto [legendWidth, legendHeight] = legendSize(spec);
+    PlotFrame f;
+    f.x = xRange;
+    f.y = yRange;
+    f.top = kMeasures.areaTop;
+    f.bottom = spec.height - kMeasures.areaBottomMargin;
+    f.right = spec.width - legendWidth - (kMeasures.legendGap + kMeasures.imageRightMargin);
+    f.left = widestYTick(f.y) + kMeasures.yTickLabelMargin;
+    const int room = kMeasures.lineRoom;
+    if (spec.equalAspect && f.right - f.left > room && f.bottom - f.top > room) {
+        const double unitsPerPixelX = (f.x.hi - f.x.lo) / (f.right - f.left - room);
+        const double unitsPerPixelY = (f.y.hi - f.y.lo) / (f.bottom - f.top - room);
         if (unitsPerPixelX > unitsPerPixelY) {
-            const double grow = unitsPerPixelX * (bottom - top - 2) - (yr.hi - yr.lo);
-            yr = {yr.lo - grow / 2, yr.hi + grow / 2};
+            const double grow = unitsPerPixelX * (f.bottom - f.top - room) - (f.y.hi - f.y.lo);
+            f.y = {f.y.lo - grow / 2, f.y.hi + grow / 2};
         } else {
-            const double grow = unitsPerPixelY * (right - left - 2) - (xr.hi - xr.lo);
-            xr = {xr.lo - grow / 2, xr.hi + grow / 2};
+            const double grow = unitsPerPixelY * (f.right - f.left - room) - (f.x.hi - f.x.lo);
+            f.x = {f.x.lo - grow / 2, f.x.hi + grow / 2};
         }
         // The new y ticks may be wider; keep the margin that fits the widest.
-        left = std::max(left, widestTickOf(niceTicks(yr.lo, yr.hi, 6),
-                                           tickStep(niceTicks(yr.lo, yr.hi, 6), yr)) +
-                                  14);
+        f.left = std::max(f.left, widestYTick(f.y) + kMeasures.yTickLabelMargin);
     }
-    const std::vector<double> xTicks = niceTicks(xr.lo, xr.hi, 8);
-    const std::vector<double> yTicks = niceTicks(yr.lo, yr.hi, 6);
-    const double xStep = tickStep(xTicks, xr);
-    const double yStep = tickStep(yTicks, yr);
-    if (right - left < 60 || bottom - top < 40) {
+    f.xTicks = niceTicks(f.x.lo, f.x.hi, kMeasures.xTickTarget);
+    f.yTicks = niceTicks(f.y.lo, f.y.hi, kMeasures.yTickTarget);
+    f.xStep = tickStep(f.xTicks, f.x);
+    f.yStep = tickStep(f.yTicks, f.y);
+    if (f.right - f.left < kMeasures.minAreaWidth || f.bottom - f.top < kMeasures.minAreaHeight) {
         throw Error(ExitCode::BadInput, "plot too small for its labels and legend");
     }
-    const OIIO::ROI area(left, right, top, bottom, 0, 1, 0, 3);
-    const OIIO::ROI legend(right + 12, right + 12 + legendWidth, top, top + legendHeight, 0, 1, 0,
-                           3);
-    if (layout)
-        *layout = {area, legend};
+    f.area = OIIO::ROI(f.left, f.right, f.top, f.bottom, 0, 1, 0, 3);
+    const int legendLeft = f.right + kMeasures.legendGap;
+    f.legend =
+        OIIO::ROI(legendLeft, legendLeft + legendWidth, f.top, f.top + legendHeight, 0, 1, 0, 3);
+    return f;
+}
 
-    OIIO::ImageBuf image(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::UINT8));
-    IBA::fill(image, kWhite);
-    Canvas inside(image, area);
-    Canvas everywhere(image, image.roi());
+/// A point's mark: a filled square of 2 * pointHalfSize + 1 pixels.
+void drawPointMark(Canvas& canvas, int x, int y) {
+    const int half = kMeasures.pointHalfSize;
+    for (int dy = -half; dy <= half; ++dy)
+        canvas.line(x - half, y + dy, x + half, y + dy, kBlack, 1);
+}
 
-    auto px = [&](double x) {
-        return left +
-               static_cast<int>(std::lround((x - xr.lo) / (xr.hi - xr.lo) * (right - left - 2)));
-    };
-    auto py = [&](double y) {
-        return bottom - 2 -
-               static_cast<int>(std::lround((y - yr.lo) / (yr.hi - yr.lo) * (bottom - top - 2)));
-    };
+/// A curve as a polyline; a non-finite point breaks it.
+void drawCurve(Canvas& inside, const PlotFrame& f, const PlotCurve& c) {
+    bool havePrevious = false;
+    int x0 = 0, y0 = 0;
+    int phase = 0;
+    for (std::size_t i = 0; i < std::min(c.x.size(), c.y.size()); ++i) {
+        if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) {
+            havePrevious = false;
+            continue;
+        }
+        const int x1 = f.px(c.x[i]), y1 = f.py(c.y[i]);
+        if (havePrevious) {
+            inside.line(x0, y0, x1, y1, c.colour, c.thickness, c.dash, phase);
+        } else {
+            inside.line(x1, y1, x1, y1, c.colour, c.thickness, c.dash, phase);
+        }
+        x0 = x1;
+        y0 = y1;
+        havePrevious = true;
+    }
+}
 
-    // Grid, markers, then the curves on top.
-    for (double t : xTicks)
-        inside.line(px(t), top, px(t), bottom - 1, kGrid, 1);
-    for (double t : yTicks)
-        inside.line(left, py(t), right - 1, py(t), kGrid, 1);
+/// Inside the plot area: the grid, the markers, then the curves, segments
+/// and points on top.
+void drawData(OIIO::ImageBuf& image, const PlotFrame& f, const PlotSpec& spec) {
+    Canvas inside(image, f.area);
+    for (double t : f.xTicks)
+        inside.line(f.px(t), f.top, f.px(t), f.bottom - 1, kGrid, 1);
+    for (double t : f.yTicks)
+        inside.line(f.left, f.py(t), f.right - 1, f.py(t), kGrid, 1);
     for (double m : spec.markers) {
-        if (m >= xr.lo - 1e-12 && m <= xr.hi + 1e-12) {
-            inside.line(px(m), top, px(m), bottom - 1, kMarker, 1, 4);
+        if (m >= f.x.lo - 1e-12 && m <= f.x.hi + 1e-12) {
+            inside.line(f.px(m), f.top, f.px(m), f.bottom - 1, kMarker, 1, kMeasures.markerDash);
         }
     }
-    for (const PlotCurve& c : spec.curves) {
-        bool havePrevious = false;
-        int x0 = 0, y0 = 0;
-        int phase = 0;
-        for (std::size_t i = 0; i < std::min(c.x.size(), c.y.size()); ++i) {
-            if (!std::isfinite(c.x[i]) || !std::isfinite(c.y[i])) {
-                havePrevious = false;
-                continue;
-            }
-            const int x1 = px(c.x[i]), y1 = py(c.y[i]);
-            if (havePrevious) {
-                inside.line(x0, y0, x1, y1, c.colour, c.thickness, c.dash, phase);
-            } else {
-                inside.line(x1, y1, x1, y1, c.colour, c.thickness, c.dash, phase);
-            }
-            x0 = x1;
-            y0 = y1;
-            havePrevious = true;
-        }
-    }
-
+    for (const PlotCurve& c : spec.curves)
+        drawCurve(inside, f, c);
     for (const PlotSegments& set : spec.segmentSets) {
         for (const PlotSegment& seg : set.segments) {
-            inside.line(px(seg.x0), py(seg.y0), px(seg.x1), py(seg.y1), set.colour, set.thickness);
+            inside.line(f.px(seg.x0), f.py(seg.y0), f.px(seg.x1), f.py(seg.y1), set.colour,
+                        set.thickness);
         }
     }
     for (const PlotPoint& p : spec.points) {
-        const int x = px(p.x), y = py(p.y);
-        for (int dy = -3; dy <= 3; ++dy)
-            inside.line(x - 3, y + dy, x + 3, y + dy, kBlack, 1);
+        const int x = f.px(p.x), y = f.py(p.y);
+        drawPointMark(inside, x, y);
         // Above right of the point, or below it at the top of the plot.
-        const int baseline = y - 5 - kTickSize < top ? y + 5 + kTickSize : y - 5;
-        drawText(image, x + 6, baseline, p.label, kTickSize, kBlack, IBA::TextAlignX::Left,
-                 IBA::TextAlignY::Baseline, area);
+        const int rise = kMeasures.pointLabelRise;
+        const int baseline = y - rise - kTickSize < f.top ? y + rise + kTickSize : y - rise;
+        drawText(image, x + kMeasures.pointHalfSize + kMeasures.pointLabelGap, baseline, p.label,
+                 kTickSize, kBlack, IBA::TextAlignX::Left, IBA::TextAlignY::Baseline, f.area);
     }
+}
 
-    // Axes box, ticks and their labels.
-    everywhere.line(left - 1, top - 1, right, top - 1, kBlack, 1);
-    everywhere.line(left - 1, bottom, right, bottom, kBlack, 1);
-    everywhere.line(left - 1, top - 1, left - 1, bottom, kBlack, 1);
-    everywhere.line(right, top - 1, right, bottom, kBlack, 1);
-    for (double t : xTicks) {
-        everywhere.line(px(t), bottom, px(t), bottom + 4, kBlack, 1);
-        drawText(image, px(t), bottom + 7, tickLabel(t, xStep), kTickSize, kBlack,
-                 IBA::TextAlignX::Center, IBA::TextAlignY::Top);
+/// The outline of the rectangle from (x0, y0) to (x1, y1), both corners included.
+void drawBox(Canvas& canvas, int x0, int y0, int x1, int y1) {
+    canvas.line(x0, y0, x1, y0, kBlack, 1);
+    canvas.line(x0, y1, x1, y1, kBlack, 1);
+    canvas.line(x0, y0, x0, y1, kBlack, 1);
+    canvas.line(x1, y0, x1, y1, kBlack, 1);
+}
+
+/// Around the plot area: the axes box, the ticks and their labels, the title
+/// and the axis labels.
+void drawAxes(OIIO::ImageBuf& image, const PlotFrame& f, const PlotSpec& spec) {
+    Canvas everywhere(image, image.roi());
+    drawBox(everywhere, f.left - 1, f.top - 1, f.right, f.bottom);
+    const int tick = kMeasures.tickLength;
+    for (double t : f.xTicks) {
+        everywhere.line(f.px(t), f.bottom, f.px(t), f.bottom + tick, kBlack, 1);
+        drawText(image, f.px(t), f.bottom + kMeasures.xTickLabelGap, tickLabel(t, f.xStep),
+                 kTickSize, kBlack, IBA::TextAlignX::Center, IBA::TextAlignY::Top);
     }
-    for (double t : yTicks) {
-        everywhere.line(left - 5, py(t), left - 1, py(t), kBlack, 1);
-        drawText(image, left - 8, py(t), tickLabel(t, yStep), kTickSize, kBlack,
-                 IBA::TextAlignX::Right, IBA::TextAlignY::Center);
+    for (double t : f.yTicks) {
+        everywhere.line(f.left - 1 - tick, f.py(t), f.left - 1, f.py(t), kBlack, 1);
+        drawText(image, f.left - kMeasures.yTickLabelGap, f.py(t), tickLabel(t, f.yStep), kTickSize,
+                 kBlack, IBA::TextAlignX::Right, IBA::TextAlignY::Center);
     }
-    drawText(image, spec.width / 2, 22, spec.title, kTitleSize, kBlack, IBA::TextAlignX::Center);
-    drawText(image, left, top - 8, spec.yLabel, kLabelSize, kBlack);
-    drawText(image, (left + right) / 2, spec.height - 8, spec.xLabel, kLabelSize, kBlack,
+    drawText(image, spec.width / 2, kMeasures.titleBaseline, spec.title, kTitleSize, kBlack,
              IBA::TextAlignX::Center);
+    drawText(image, f.left, f.top - kMeasures.axisLabelRise, spec.yLabel, kLabelSize, kBlack);
+    drawText(image, (f.left + f.right) / 2, spec.height - kMeasures.axisLabelRise, spec.xLabel,
+             kLabelSize, kBlack, IBA::TextAlignX::Center);
+}
 
-    // Legend: a swatch of each curve's line, and the markers' dashes.
-    everywhere.line(legend.xbegin, legend.ybegin, legend.xend - 1, legend.ybegin, kBlack, 1);
-    everywhere.line(legend.xbegin, legend.yend - 1, legend.xend - 1, legend.yend - 1, kBlack, 1);
-    everywhere.line(legend.xbegin, legend.ybegin, legend.xbegin, legend.yend - 1, kBlack, 1);
-    everywhere.line(legend.xend - 1, legend.ybegin, legend.xend - 1, legend.yend - 1, kBlack, 1);
-    int rowY = legend.ybegin + 4 + 9;
-    for (const PlotCurve& c : spec.curves) {
-        everywhere.line(legend.xbegin + 6, rowY - 1, legend.xbegin + 6 + 22, rowY - 1, c.colour,
-                        std::max(3, c.thickness), c.dash > 0 ? std::min(c.dash, 5) : 0);
-        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, c.name, kTickSize, kBlack,
+/// The legend: a swatch of each curve's and segment set's line, the
+/// markers' dashes and the points' mark, each beside its name.
+void drawLegend(OIIO::ImageBuf& image, const PlotFrame& f, const PlotSpec& spec) {
+    Canvas everywhere(image, image.roi());
+    const OIIO::ROI& box = f.legend;
+    drawBox(everywhere, box.xbegin, box.ybegin, box.xend - 1, box.yend - 1);
+    const int swatchBegin = box.xbegin + kMeasures.swatchInset;
+    const int swatchEnd = swatchBegin + kMeasures.swatchLength;
+    int rowY = box.ybegin + kMeasures.legendPadding + kMeasures.legendRowHeight / 2;
+    const auto name = [&](const std::string& text) {
+        drawText(image, box.xbegin + kMeasures.legendTextX, rowY, text, kTickSize, kBlack,
                  IBA::TextAlignX::Left, IBA::TextAlignY::Center);
-        rowY += 18;
+    };
+    for (const PlotCurve& c : spec.curves) {
+        everywhere.line(swatchBegin, rowY - 1, swatchEnd, rowY - 1, c.colour,
+                        std::max(kMeasures.swatchMinThickness, c.thickness),
+                        c.dash > 0 ? std::min(c.dash, kMeasures.swatchMaxDash) : 0);
+        name(c.name);
+        rowY += kMeasures.legendRowHeight;
     }
     for (const PlotSegments& set : spec.segmentSets) {
-        everywhere.line(legend.xbegin + 6, rowY - 1, legend.xbegin + 6 + 22, rowY - 1, set.colour,
-                        std::max(3, set.thickness));
-        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, set.name, kTickSize, kBlack,
-                 IBA::TextAlignX::Left, IBA::TextAlignY::Center);
-        rowY += 18;
+        everywhere.line(swatchBegin, rowY - 1, swatchEnd, rowY - 1, set.colour,
+                        std::max(kMeasures.swatchMinThickness, set.thickness));
+        name(set.name);
+        rowY += kMeasures.legendRowHeight;
     }
     if (!spec.markers.empty()) {
-        everywhere.line(legend.xbegin + 6, rowY, legend.xbegin + 6 + 22, rowY, kMarker, 1, 4);
-        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, spec.markerName, kTickSize, kBlack,
-                 IBA::TextAlignX::Left, IBA::TextAlignY::Center);
-        rowY += 18;
+        everywhere.line(swatchBegin, rowY, swatchEnd, rowY, kMarker, 1, kMeasures.markerDash);
+        name(spec.markerName);
+        rowY += kMeasures.legendRowHeight;
     }
     if (!spec.points.empty()) {
-        for (int dy = -3; dy <= 3; ++dy)
-            everywhere.line(legend.xbegin + 14, rowY + dy, legend.xbegin + 20, rowY + dy, kBlack,
-                            1);
-        drawText(image, legend.xbegin + 6 + 24 + 4, rowY, spec.pointName, kTickSize, kBlack,
-                 IBA::TextAlignX::Left, IBA::TextAlignY::Center);
+        drawPointMark(everywhere, swatchBegin + kMeasures.swatchLength / 2, rowY);
+        name(spec.pointName);
     }
+}
+
+}  // namespace
+
+OIIO::ImageBuf renderPlot(const PlotSpec& spec, PlotLayout* layout) {
+    if (spec.width < kMeasures.minWidth || spec.height < kMeasures.minHeight) {
+        throw Error(ExitCode::BadInput, "plots must be at least 200x150 pixels");
+    }
+    const PlotFrame frame = frameFor(spec);
+    if (layout)
+        *layout = {frame.area, frame.legend};
+    OIIO::ImageBuf image(OIIO::ImageSpec(spec.width, spec.height, 3, OIIO::TypeDesc::UINT8));
+    IBA::fill(image, kWhite);
+    drawData(image, frame, spec);
+    drawAxes(image, frame, spec);
+    drawLegend(image, frame, spec);
     return image;
 }
 

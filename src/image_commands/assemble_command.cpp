@@ -196,16 +196,11 @@ ProgressStyle progressStyle(const AssembleOptions& options) {
                                                              : ProgressStyle::Lines);
 }
 
-}  // namespace
-
-AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out,
-                               std::ostream& err) {
-    // Caught from here on: a Ctrl-C stops the assembly between frames or while
-    // ffmpeg runs, and the writers remove their temporaries as they unwind.
-    InterruptSignals signals;
-    const fs::path framesDir = OutputLayout(options.outDir).framesDir();
-    const std::vector<FrameFile> files = scanFrames(framesDir);
-
+/// The frames to assemble: those of the manifest's record, or every frame
+/// file when there is no record or it does not read (said on `err`). Throws
+/// Error(BadInput) when that leaves none.
+FrameChoice chooseFrames(const std::vector<FrameFile>& files, const fs::path& framesDir,
+                         const AssembleOptions& options, std::ostream& err) {
     std::optional<RenderRecord> record;
     try {
         record = RenderManifest::load(manifestFile(options.outDir)).record();
@@ -230,8 +225,12 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
                                             (files.empty() ? " (expected frame_NNNN.png files)"
                                                            : " of the render's selection"));
     }
-    warnAboutChoice(choice, framesDir, err);
+    return choice;
+}
 
+/// The result before any frame is read: the files (written or not), the
+/// rate, and the frames left out or missing.
+AssembleResult plannedResult(const FrameChoice& choice, const AssembleOptions& options) {
     AssembleResult result;
     result.missingFrames = choice.missing;
     result.leftOut = choice.beyondPath;
@@ -241,6 +240,65 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
     result.gif = options.gif.value_or(options.outDir / AssembleFiles::gif);
     result.mp4 = options.mp4.value_or(options.outDir / AssembleFiles::mp4);
     result.sheet = options.sheet.value_or(options.outDir / AssembleFiles::sheet);
+    return result;
+}
+
+/// Creates the folders of the outputs that are written.
+void createOutputFolders(const SequenceOutputs& outputs) {
+    for (const auto& file : {outputs.gif, outputs.mp4, outputs.sheet}) {
+        if (file && !file->parent_path().empty()) {
+            std::error_code ec;
+            fs::create_directories(file->parent_path(), ec);
+            if (ec) {
+                throw Error(ExitCode::IoError,
+                            "cannot create " + file->parent_path().string() + ": " + ec.message());
+            }
+        }
+    }
+}
+
+/// Reads the chosen frames, in order, one at a time, into `outputs` and
+/// finishes them. Throws Error(Interrupted) when outputs.interrupted() says
+/// so, between frames or while an output is finished.
+SequenceResult assembleFrames(const FrameChoice& choice, const SequenceOutputs& outputs,
+                              AssembleProgress& progress, std::ostream& err) {
+    const auto stopped = [&progress] {
+        progress.endLine();
+        return Error(ExitCode::Interrupted,
+                     "interrupted: assembly stopped, its temporaries removed; the outputs of "
+                     "earlier runs are kept");
+    };
+    try {
+        SequenceAssembler assembler(outputs, static_cast<int>(choice.frames.size()), err);
+        progress.begin(static_cast<int>(choice.frames.size()), outputList(outputs));
+        int done = 0;
+        for (const FrameFile& f : choice.frames) {
+            if (outputs.interrupted())
+                throw stopped();
+            assembler.add(readRgbImage(f.file), f.number, f.file);
+            progress.frameAdded(++done);
+        }
+        if (outputs.interrupted())
+            throw stopped();
+        return assembler.finish();
+    } catch (const Error& e) {
+        if (e.code() == ExitCode::Interrupted || outputs.interrupted())
+            throw stopped();
+        throw;
+    }
+}
+
+}  // namespace
+
+AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out,
+                               std::ostream& err) {
+    // Caught from here on: a Ctrl-C stops the assembly between frames or while
+    // ffmpeg runs, and the writers remove their temporaries as they unwind.
+    InterruptSignals signals;
+    const fs::path framesDir = OutputLayout(options.outDir).framesDir();
+    const FrameChoice choice = chooseFrames(scanFrames(framesDir), framesDir, options, err);
+    warnAboutChoice(choice, framesDir, err);
+    AssembleResult result = plannedResult(choice, options);
 
     AssembleProgress progress(progressStyle(options), err);
     SequenceOutputs outputs;
@@ -261,41 +319,9 @@ AssembleResult assembleOutputs(const AssembleOptions& options, std::ostream& out
         outputs.mp4 = result.mp4;
     if (!options.noSheet)
         outputs.sheet = result.sheet;
-    for (const auto& file : {outputs.gif, outputs.mp4, outputs.sheet}) {
-        if (file && !file->parent_path().empty()) {
-            std::error_code ec;
-            fs::create_directories(file->parent_path(), ec);
-            if (ec) {
-                throw Error(ExitCode::IoError,
-                            "cannot create " + file->parent_path().string() + ": " + ec.message());
-            }
-        }
-    }
+    createOutputFolders(outputs);
 
-    const auto stopped = [&progress] {
-        progress.endLine();
-        return Error(ExitCode::Interrupted,
-                     "interrupted: assembly stopped, its temporaries removed; the outputs of "
-                     "earlier runs are kept");
-    };
-    try {
-        SequenceAssembler assembler(outputs, static_cast<int>(choice.frames.size()), err);
-        progress.begin(static_cast<int>(choice.frames.size()), outputList(outputs));
-        int done = 0;
-        for (const FrameFile& f : choice.frames) {
-            if (outputs.interrupted())
-                throw stopped();
-            assembler.add(readRgbImage(f.file), f.number, f.file);
-            progress.frameAdded(++done);
-        }
-        if (outputs.interrupted())
-            throw stopped();
-        result.sequence = assembler.finish();
-    } catch (const Error& e) {
-        if (e.code() == ExitCode::Interrupted || outputs.interrupted())
-            throw stopped();
-        throw;
-    }
+    result.sequence = assembleFrames(choice, outputs, progress, err);
     progress.endLine();
     if (!result.sequence.mp4Error.empty()) {
         result.code = ExitCode::IoError;
