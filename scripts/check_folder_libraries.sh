@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Checks that each folder of src/ adds its sources to exactly one target
-# (CONTRIBUTING.md, "Layout"): flypath_core, flypath_images, or the flypath
-# executable for cli/. Reads the `target_sources(TARGET ...)` calls in each
-# folder's CMakeLists.txt; a folder with .cpp files and none is an error too.
-# Prints each folder with its target and exits 0, or names what is wrong and
+# Checks that each folder of src/ (a stage, with any folders inside it) adds
+# its sources to exactly one target (CONTRIBUTING.md, "Layout"):
+# flypath_core, flypath_images, or the flypath executable for cli/. Reads the
+# `target_sources(TARGET ...)` calls in every CMakeLists.txt of the stage; a
+# stage with .cpp files and none is an error too.
+# Prints each stage with its target and exits 0, or names what is wrong and
 # exits 1.
 # Usage: scripts/check_folder_libraries.sh [SRC_DIR]   (default: src beside this script)
 set -euo pipefail
@@ -12,11 +13,12 @@ src=${1:-"$(dirname "$0")/../src"}
 wrong=0
 for dir in "$src"/*/; do
   folder=$(basename "$dir")
-  if ! compgen -G "$dir*.cpp" >/dev/null; then
-    continue  # no sources of its own (report/page/ holds the embedded page)
+  if [ -z "$(find "$dir" -name '*.cpp' -print -quit)" ]; then
+    continue  # no sources of its own
   fi
-  targets=$(sed -n -E 's/^[[:space:]]*target_sources[[:space:]]*\([[:space:]]*([A-Za-z0-9_:]+).*/\1/p' \
-              "$dir/CMakeLists.txt" 2>/dev/null | sort -u)
+  targets=$(find "$dir" -name CMakeLists.txt -exec sed -n -E \
+              's/^[[:space:]]*target_sources[[:space:]]*\([[:space:]]*([A-Za-z0-9_:]+).*/\1/p' {} + |
+            sort -u)
   count=$(printf '%s' "$targets" | grep -c . || true)
   if [ "$count" -ne 1 ]; then
     echo "check_folder_libraries: src/$folder/ adds sources to $count targets:" \
