@@ -25,6 +25,7 @@
 #include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -240,7 +241,8 @@ TEST_CASE("POV-Ray and Blender put the markers on the same pixels and broken map
     options.jobs = 2;
     options.frameCheck = imageReadsBack;
     std::ostringstream out, err;
-    const RenderReport report = renderPath(path, poses, dir / "povray", options, out, err);
+    const RenderReport report =
+        renderPath({Renderer::Povray}, path, poses, dir / "povray", options, out, err);
     INFO(err.str());
     REQUIRE(report.rendered == static_cast<int>(poses.size()));
 

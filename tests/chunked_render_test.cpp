@@ -17,12 +17,14 @@
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.h"
+#include "fake_povray_support.h"
 #include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
 #include "render/chunk_size.h"
 #include "render/manifest.h"
 #include "render/povray_backend.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -57,15 +59,10 @@ bool samePixels(const fs::path& a, const fs::path& b) {
     return !comparison.error && comparison.maxerror == 0.0;
 }
 
-std::vector<std::string> temporaries(const fs::path& dir) {
-    std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(dir / "frames")) {
-        const std::string name = entry.path().filename().string();
-        if (name.find(".tmp-") != std::string::npos)
-            found.push_back(name);
-    }
-    return found;
-}
+/// A chunk's frames of the tiny scene come fast: look often for the moment
+/// between its second and its last frame (up to 10 s).
+constexpr std::chrono::milliseconds kChunkPollStep{5};
+constexpr int kChunkPollTries = 2000;
 
 /// The pid of this process's child named `povray`, or -1.
 pid_t childPovray() {
@@ -136,7 +133,7 @@ TEST_CASE("a failed frame in a chunk keeps the frames before it and renders thos
     const fs::path dir = test::freshOutputDir("chunk_failed_frame");
     std::vector<FrameJob> jobs = tinyJobs(6);
     jobs[3].sceneText += "this_is_not_sdl\n";  // a parse error in frame 3 only
-    const RenderRunner runner({tinyScene(), 64, 48}, chunkOptions(6));
+    const RenderRunner runner = povrayRunner({tinyScene(), 64, 48}, chunkOptions(6));
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = runner.run(jobs, dir, out, err);
@@ -153,7 +150,7 @@ TEST_CASE("a failed frame in a chunk keeps the frames before it and renders thos
     CHECK_FALSE(
         fs::equivalent(dir / "logs" / "frame_0004.log", dir / "logs" / "chunk_0000-0005.log"));
     CHECK(RenderManifest::load(manifestFile(dir)).frames().size() == 5);
-    CHECK(temporaries(dir).empty());
+    CHECK(test::frameTemporaries(dir).empty());
 }
 
 TEST_CASE(
@@ -166,27 +163,29 @@ TEST_CASE(
     const std::vector<FrameJob> jobs = tinyJobs(kFrames);
 
     // The reference: one frame per process.
-    const RenderRunner single({tinyScene(), 64, 48}, chunkOptions(1));
+    const RenderRunner single = povrayRunner({tinyScene(), 64, 48}, chunkOptions(1));
     std::ostringstream out;
     std::ostringstream err;
     REQUIRE(single.run(jobs, dir / "single", out, err).rendered == kFrames);
 
     // One process for all twelve, killed with SIGKILL once two frames are in place.
-    const RenderRunner chunked({tinyScene(), 64, 48}, chunkOptions(kFrames));
+    const RenderRunner chunked = povrayRunner({tinyScene(), 64, 48}, chunkOptions(kFrames));
     const fs::path outDir = dir / "chunked";
     RenderReport report;
     std::thread renderer([&] { report = chunked.run(jobs, outDir, out, err); });
     pid_t killed = -1;
-    for (int i = 0; i < 2000 && killed < 0; ++i) {
-        std::error_code ec;
-        if (fs::exists(outDir / "frames" / "frame_0001.png", ec) &&
-            !fs::exists(outDir / "frames" / "frame_0011.png", ec)) {
-            killed = childPovray();
-            if (killed > 0)
-                ::kill(killed, SIGKILL);
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    test::pollUntil(
+        [&] {
+            std::error_code ec;
+            if (fs::exists(outDir / "frames" / "frame_0001.png", ec) &&
+                !fs::exists(outDir / "frames" / "frame_0011.png", ec)) {
+                killed = childPovray();
+                if (killed > 0)
+                    ::kill(killed, SIGKILL);
+            }
+            return killed > 0;
+        },
+        kChunkPollStep, kChunkPollTries);
     renderer.join();
     REQUIRE(killed > 0);  // else the chunk ended before the kill: nothing was tested
     CHECK(report.summaryLine() == "rendered 12, skipped 0, failed 0");
@@ -207,7 +206,7 @@ TEST_CASE(
         CHECK(samePixels(outDir / "frames" / name, dir / "single" / "frames" / name));
     }
     CHECK(RenderManifest::load(manifestFile(outDir)).frames().size() == kFrames);
-    CHECK(temporaries(outDir).empty());
+    CHECK(test::frameTemporaries(outDir).empty());
 
     INFO("the hashes do not depend on the chunking: a rerun in chunks renders nothing");
     CHECK(chunked.run(jobs, dir / "single", out, err).summaryLine() ==
@@ -220,7 +219,7 @@ TEST_CASE("a first render is chunked by default: each process slot gets an equal
     const fs::path dir = test::freshOutputDir("chunk_first_render");
     RenderOptions options = chunkOptions(0);
     options.jobs = 2;
-    const RenderRunner runner({tinyScene(), 64, 48}, options);
+    const RenderRunner runner = povrayRunner({tinyScene(), 64, 48}, options);
     std::ostringstream out;
     std::ostringstream err;
     // No manifest, nothing measured: 5 frames over 2 slots, chunks of 3.
@@ -233,7 +232,7 @@ TEST_CASE("a first render is chunked by default: each process slot gets an equal
     CHECK(fs::equivalent(dir / "logs" / "frame_0000.log", dir / "logs" / "chunk_0000-0002.log"));
     CHECK(fs::equivalent(dir / "logs" / "frame_0004.log", dir / "logs" / "chunk_0003-0004.log"));
     CHECK(RenderManifest::load(manifestFile(dir)).frames().size() == 5);
-    CHECK(temporaries(dir).empty());
+    CHECK(test::frameTemporaries(dir).empty());
 }
 
 TEST_CASE("the automatic chunk size fills every process slot and stops where start-up is cheap",
@@ -264,23 +263,24 @@ TEST_CASE("SIGTERM in the middle of a chunk keeps its finished frames, and the r
     const fs::path dir = test::freshOutputDir("chunk_interrupted");
     constexpr int kFrames = 12;
     const std::vector<FrameJob> jobs = tinyJobs(kFrames);
-    const RenderRunner chunked({tinyScene(), 64, 48}, chunkOptions(kFrames));
+    const RenderRunner chunked = povrayRunner({tinyScene(), 64, 48}, chunkOptions(kFrames));
     std::ostringstream out;
     std::ostringstream err;
     RenderReport report;
     // The signal goes to this process, as a user's kill would (see
     // render_runner_test.cpp on why the render runs on a thread).
     std::thread renderer([&] { report = chunked.run(jobs, dir, out, err); });
-    bool sent = false;
-    for (int i = 0; i < 2000 && !sent; ++i) {
-        std::error_code ec;
-        if (fs::exists(dir / "frames" / "frame_0001.png", ec) &&
-            !fs::exists(dir / "frames" / "frame_0011.png", ec)) {
-            ::kill(::getpid(), SIGTERM);
-            sent = true;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    const bool sent = test::pollUntil(
+        [&] {
+            std::error_code ec;
+            if (fs::exists(dir / "frames" / "frame_0001.png", ec) &&
+                !fs::exists(dir / "frames" / "frame_0011.png", ec)) {
+                ::kill(::getpid(), SIGTERM);
+                return true;
+            }
+            return false;
+        },
+        kChunkPollStep, kChunkPollTries);
     renderer.join();
     REQUIRE(sent);
     CHECK(report.interrupted);
@@ -294,7 +294,7 @@ TEST_CASE("SIGTERM in the middle of a chunk keeps its finished frames, and the r
         CHECK(fs::exists(dir / "frames" / (frameStem(frame) + ".png")) == done);
     }
     CHECK(RenderManifest::load(manifestFile(dir)).frames().size() == static_cast<size_t>(kept));
-    CHECK(temporaries(dir).empty());
+    CHECK(test::frameTemporaries(dir).empty());
 
     const RenderReport resumed = chunked.run(jobs, dir, out, err);
     CHECK(resumed.summaryLine() == "rendered " + std::to_string(kFrames - kept) + ", skipped " +

@@ -38,6 +38,7 @@
 #include "path/sampling.h"
 #include "pov/scene_writer.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 #include "rotation/quaternion.h"
 
@@ -340,14 +341,14 @@ class GoldenBatch {
         const ShotList shots = goldenShots();
         RenderOptions options = batchOptions();
         options.force = force;
-        const RenderRunner runner({galleryScene(), kWidth, kHeight}, options);
+        const RenderRunner runner = povrayRunner({galleryScene(), kWidth, kHeight}, options);
         main_ = run(runner, shots.jobs(), kOutput / "renders");
         for (const auto& [name, id] : shots.index())
             images_[name] = main_.frames.at(static_cast<std::size_t>(id)).image;
 
         RenderOptions twoThreads = options;
         twoThreads.threadsPerProcess = 2;
-        const RenderRunner second({galleryScene(), kWidth, kHeight}, twoThreads);
+        const RenderRunner second = povrayRunner({galleryScene(), kWidth, kHeight}, twoThreads);
         FrameJob job = shots.jobs().at(shots.index().at(frameName(kRepeated)));
         job.frame = 0;
         twoThreads_ = run(second, {job}, kOutput / "renders-2-threads");
@@ -719,7 +720,7 @@ TEST_CASE("calibration of the golden thresholds", "[.golden-calibration]") {
             }
         }
     }
-    const RenderRunner runner({galleryScene(), kWidth, kHeight}, batchOptions());
+    const RenderRunner runner = povrayRunner({galleryScene(), kWidth, kHeight}, batchOptions());
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = runner.run(shots.jobs(), kOutput / "calibration", out, err);

@@ -10,6 +10,7 @@
 
 #include "image/video_writer.h"
 #include "render_test_support.h"  // freshOutputDir, test_skip.h
+#include "scoped_env.h"
 
 /// Ends the running case as skipped when ffmpeg is not on PATH (test_skip.h).
 #define FLYPATH_SKIP_WITHOUT_FFMPEG() \
@@ -56,31 +57,5 @@ inline std::string captureOutput(const std::string& command) {
         text.pop_back();
     return text;
 }
-
-/// Sets an environment variable for the life of the object.
-class ScopedEnv {
-  public:
-    ScopedEnv(const char* name, const std::string& value) : name_(name) {
-        if (const char* old = std::getenv(name)) {
-            had_ = true;
-            old_ = old;
-        }
-        ::setenv(name, value.c_str(), 1);
-    }
-    ~ScopedEnv() {
-        if (had_) {
-            ::setenv(name_, old_.c_str(), 1);
-        } else {
-            ::unsetenv(name_);
-        }
-    }
-    ScopedEnv(const ScopedEnv&) = delete;
-    ScopedEnv& operator=(const ScopedEnv&) = delete;
-
-  private:
-    const char* name_;
-    bool had_ = false;
-    std::string old_;
-};
 
 }  // namespace flypath::test

@@ -15,9 +15,11 @@
 #include <vector>
 
 #include "core/atomic_file.h"
+#include "fake_povray_support.h"
 #include "image/frame_sequence.h"
 #include "render/povray.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -81,8 +83,8 @@ TEST_CASE("a scene folder of any name renders: spaces, quotes, $(, semicolons, #
         std::ostringstream err;
         RenderOptions options = test::quietOptions();
         options.force = true;
-        const RenderReport report =
-            renderPath(test::tinyPath(scene), test::tinyPoses(1), outDir, options, out, err);
+        const RenderReport report = renderPath({Renderer::Povray}, test::tinyPath(scene),
+                                               test::tinyPoses(1), outDir, options, out, err);
         INFO(err.str());
         INFO(tryReadWholeFile(outDir / "logs" / "frame_0000.log").value_or(""));
         CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
@@ -101,8 +103,9 @@ TEST_CASE("an error in a scene reached through the link names the real folder",
     const fs::path scene = test::copyRenderData("broken.pov", scenes);
     std::ostringstream out;
     std::ostringstream err;
-    const RenderReport report = renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out",
-                                           test::quietOptions(), out, err);
+    const RenderReport report =
+        renderPath({Renderer::Povray}, test::tinyPath(scene), test::tinyPoses(1), dir / "out",
+                   test::quietOptions(), out, err);
     REQUIRE(report.failed == 1);
     const FrameResult& frame = report.frames.front();
     REQUIRE_FALSE(frame.errorLines.empty());
@@ -113,17 +116,9 @@ TEST_CASE("an error in a scene reached through the link names the real folder",
 
 namespace {
 
-fs::path fakePovray() {
-    return fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "fake_povray.sh";
-}
-
-RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
-    ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
-    ::setenv("FAKE_POVRAY_IMAGE", "/dev/null", 1);
-    ::setenv("FAKE_POVRAY_MARKER", (dir / "marker").c_str(), 1);
-    RenderOptions options = test::quietOptions();
-    options.povray = fakePovray().string();
-    return options;
+/// The fake povray in `mode` while the object lives (its images are empty).
+test::FakePovray fakePovray(const fs::path& dir, const std::string& mode) {
+    return test::FakePovray(mode, "/dev/null", dir / "marker");
 }
 
 /// A pid that no process has: a child that has exited and been reaped.
@@ -145,16 +140,17 @@ TEST_CASE("POV-Ray's .pov-state files go with a frame's other temporaries", "[re
     std::ostringstream err;
 
     SECTION("on --timeout") {
-        RenderOptions options = fakeOptions(dir, "hang-with-state");
+        const test::FakePovray fake = fakePovray(dir, "hang-with-state");
+        RenderOptions options = fake.options();
         options.frameTimeoutSeconds = 0.3;
-        const RenderReport report =
-            renderPath(test::tinyPath(scene), test::tinyPoses(2), dir / "out", options, out, err);
+        const RenderReport report = renderPath({Renderer::Povray}, test::tinyPath(scene),
+                                               test::tinyPoses(2), dir / "out", options, out, err);
         CHECK(report.failed == 2);
     }
     SECTION("on a failure (after the second attempt)") {
         const RenderReport report =
-            renderPath(test::tinyPath(scene), test::tinyPoses(2), dir / "out",
-                       fakeOptions(dir, "fail-with-state"), out, err);
+            renderPath({Renderer::Povray}, test::tinyPath(scene), test::tinyPoses(2), dir / "out",
+                       fakePovray(dir, "fail-with-state").options(), out, err);
         CHECK(report.failed == 2);
     }
     INFO(err.str());
@@ -181,8 +177,8 @@ TEST_CASE("stale .pov-state files of a run that no longer exists are removed at 
         std::ofstream(file) << "state";
     std::ostringstream out;
     std::ostringstream err;
-    renderPath(test::tinyPath(scene), test::tinyPoses(1), dir / "out", fakeOptions(dir, "fail"),
-               out, err);
+    renderPath({Renderer::Povray}, test::tinyPath(scene), test::tinyPoses(1), dir / "out",
+               fakePovray(dir, "fail").options(), out, err);
     CHECK_FALSE(fs::exists(stale));
     CHECK_FALSE(fs::exists(staleImage));
     CHECK(fs::exists(live));  // another live process's (the test's parent)

@@ -16,10 +16,12 @@
 #include <catch2/catch.hpp>
 
 #include "core/atomic_file.h"
+#include "fake_povray_support.h"
 #include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
 #include "render/manifest.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -31,7 +33,7 @@ RenderReport render(const CameraPath& path, const std::vector<Pose>& poses, cons
                     const RenderOptions& options, std::string* errors = nullptr) {
     std::ostringstream out;
     std::ostringstream err;
-    RenderReport report = renderPath(path, poses, dir, options, out, err);
+    RenderReport report = renderPath({Renderer::Povray}, path, poses, dir, options, out, err);
     if (errors)
         *errors = err.str();
     return report;
@@ -48,21 +50,6 @@ bool readsAs(const fs::path& png, int width, int height) {
     return sizeOk;
 }
 
-// Files in OUTDIR/frames that are not finished frames.
-std::vector<std::string> temporaries(const fs::path& dir) {
-    std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(dir / "frames")) {
-        const std::string name = entry.path().filename().string();
-        if (name.find(".tmp-") != std::string::npos)
-            found.push_back(name);
-    }
-    return found;
-}
-
-fs::path fakePovray() {
-    return fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "fake_povray.sh";
-}
-
 // A valid 64x48 PNG for the fake povray to hand out.
 fs::path fakeImage(const fs::path& dir) {
     const fs::path file = dir / "fake.png";
@@ -73,13 +60,9 @@ fs::path fakeImage(const fs::path& dir) {
     return file;
 }
 
-RenderOptions fakeOptions(const fs::path& dir, const std::string& mode) {
-    ::setenv("FAKE_POVRAY_MODE", mode.c_str(), 1);
-    ::setenv("FAKE_POVRAY_IMAGE", fakeImage(dir).c_str(), 1);
-    ::setenv("FAKE_POVRAY_MARKER", (dir / "crashed-once").c_str(), 1);
-    RenderOptions options = test::quietOptions();
-    options.povray = fakePovray().string();
-    return options;
+/// The fake povray in `mode` while the object lives, handing out fakeImage.
+test::FakePovray fakePovray(const fs::path& dir, const std::string& mode) {
+    return test::FakePovray(mode, fakeImage(dir), dir / "crashed-once");
 }
 
 }  // namespace
@@ -103,7 +86,7 @@ TEST_CASE("a tiny path renders, resumes with nothing to do, and re-renders what 
         CHECK(fs::exists(out / "pov" / (frameStem(frame) + ".pov")));
     }
     CHECK(RenderManifest::load(manifestFile(out)).frames().size() == 3);
-    CHECK(temporaries(out).empty());
+    CHECK(test::frameTemporaries(out).empty());
 
     // Steps in sequence (each povray start costs about half a second).
     INFO("a second run renders nothing");
@@ -165,7 +148,7 @@ TEST_CASE("flypath's matrix camera renders like POV-Ray's own look_at camera", "
            << ", " << pose.position.z << "> right x*64/48 up y angle 60 look_at <0, 0, 0> }\n";
     FrameJob theirs{1, 0.0, lookAt.str()};
 
-    const RenderRunner runner({scene, 64, 48}, test::quietOptions());
+    const RenderRunner runner = povrayRunner({scene, 64, 48}, test::quietOptions());
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report = runner.run({ours, theirs}, dir, out, err);
@@ -188,7 +171,8 @@ TEST_CASE("a scene with a syntax error reports POV-Ray's message, the log and ex
     RenderOptions options = test::quietOptions();
     std::ostringstream out;
     std::ostringstream err;
-    const RenderReport report = renderPath(path, test::tinyPoses(1), dir, options, out, err);
+    const RenderReport report =
+        renderPath({Renderer::Povray}, path, test::tinyPoses(1), dir, options, out, err);
     CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
     CHECK(report.exitCode() == ExitCode::FramesFailed);
     REQUIRE(report.frames.size() == 1);
@@ -205,7 +189,7 @@ TEST_CASE("a scene with a syntax error reports POV-Ray's message, the log and ex
     CHECK_THAT(err.str(), Catch::Contains("frame_0000.log"));
     CHECK_THAT(err.str(), Catch::Contains("line 5"));
     CHECK_FALSE(fs::exists(dir / "frames" / "frame_0000.png"));
-    CHECK(temporaries(dir).empty());
+    CHECK(test::frameTemporaries(dir).empty());
 }
 
 TEST_CASE("a crash by signal is retried once", "[render]") {
@@ -214,19 +198,19 @@ TEST_CASE("a crash by signal is retried once", "[render]") {
 
     SECTION("a crash once: the retry renders the frame") {
         const RenderReport report =
-            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "crash-once"));
+            render(path, test::tinyPoses(1), dir / "out", fakePovray(dir, "crash-once").options());
         CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
         CHECK(report.frames[0].attempts == 2);
     }
     SECTION("a crash every time: the frame fails after two attempts") {
         std::string errors;
-        const RenderReport report =
-            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "crash"), &errors);
+        const RenderReport report = render(path, test::tinyPoses(1), dir / "out",
+                                           fakePovray(dir, "crash").options(), &errors);
         CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
         CHECK(report.frames[0].attempts == 2);
         CHECK(report.frames[0].exit.signaled);
         CHECK_THAT(errors, Catch::Contains("killed by signal 11"));
-        CHECK(temporaries(dir / "out").empty());
+        CHECK(test::frameTemporaries(dir / "out").empty());
     }
 }
 
@@ -236,7 +220,8 @@ TEST_CASE("a povray failure that does not blame the scene is tried once more", "
     const fs::path logs = dir / "out" / "logs";
 
     SECTION("exit code 1 once: the second attempt renders the frame, both logs kept") {
-        RenderOptions options = fakeOptions(dir, "fail-once");
+        const test::FakePovray fake = fakePovray(dir, "fail-once");
+        RenderOptions options = fake.options();
         options.progress = ProgressStyle::Lines;
         std::string errors;
         const RenderReport report = render(path, test::tinyPoses(1), dir / "out", options, &errors);
@@ -253,15 +238,16 @@ TEST_CASE("a povray failure that does not blame the scene is tried once more", "
                    Catch::Contains("fake povray gives up"));
 
         // A later run that needs one attempt drops the stale attempt's log.
-        RenderOptions again = fakeOptions(dir, "fail-once");
+        const test::FakePovray fakeAgain = fakePovray(dir, "fail-once");
+        RenderOptions again = fakeAgain.options();
         again.force = true;
         CHECK(render(path, test::tinyPoses(1), dir / "out", again).frames[0].attempts == 1);
         CHECK_FALSE(fs::exists(logs / "frame_0000.attempt1.log"));
     }
     SECTION("exit code 1 every time: fails after two attempts, quoting the log's end") {
         std::string errors;
-        const RenderReport report =
-            render(path, test::tinyPoses(1), dir / "out", fakeOptions(dir, "fail"), &errors);
+        const RenderReport report = render(path, test::tinyPoses(1), dir / "out",
+                                           fakePovray(dir, "fail").options(), &errors);
         CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 1");
         const FrameResult& frame = report.frames[0];
         CHECK(frame.attempts == 2);
@@ -269,14 +255,15 @@ TEST_CASE("a povray failure that does not blame the scene is tried once more", "
         REQUIRE_FALSE(frame.errorLines.empty());
         CHECK(frame.errorLines.back() == "log ends: fake povray gives up");
         CHECK_THAT(errors, Catch::Contains("log ends: fake povray gives up"));
-        CHECK(temporaries(dir / "out").empty());
+        CHECK(test::frameTemporaries(dir / "out").empty());
     }
 }
 
 TEST_CASE("a povray that has written its image and only shuts down frees its slot", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_linger");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
-    RenderOptions options = fakeOptions(dir, "linger");
+    const test::FakePovray fake = fakePovray(dir, "linger");
+    RenderOptions options = fake.options();
     options.jobs = 1;
     // Two processes, one frame each: the slot the first frees is what is
     // tested (by default both frames would render in one chunk).
@@ -290,20 +277,22 @@ TEST_CASE("a povray that has written its image and only shuts down frees its slo
 TEST_CASE("a frame over its timeout is stopped and fails", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_timeout");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
-    RenderOptions options = fakeOptions(dir, "hang");
+    const test::FakePovray fake = fakePovray(dir, "hang");
+    RenderOptions options = fake.options();
     options.frameTimeoutSeconds = 0.3;
     std::string errors;
     const RenderReport report = render(path, test::tinyPoses(2), dir / "out", options, &errors);
     CHECK(report.summaryLine() == "rendered 0, skipped 0, failed 2");
     CHECK_THAT(errors, Catch::Contains("timed out after 0.3 s"));
     CHECK_FALSE(fs::exists(dir / "out" / "frames" / "frame_0000.png"));
-    CHECK(temporaries(dir / "out").empty());
+    CHECK(test::frameTemporaries(dir / "out").empty());
 }
 
 TEST_CASE("fail-fast stops at the first failure", "[render]") {
     const fs::path dir = test::freshOutputDir("runner_fail_fast");
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
-    RenderOptions options = fakeOptions(dir, "crash");
+    const test::FakePovray fake = fakePovray(dir, "crash");
+    RenderOptions options = fake.options();
     options.failFast = true;
     options.jobs = 1;
     const RenderReport report = render(path, test::tinyPoses(4), dir / "out", options);
@@ -319,7 +308,8 @@ TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resu
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
     const std::vector<Pose> poses = test::tinyPoses(3);
     // Frame 0 finishes at once; frames 1 and 2 hang with half a frame written.
-    RenderOptions options = fakeOptions(dir, "hang-after-first");
+    const test::FakePovray fake = fakePovray(dir, "hang-after-first");
+    RenderOptions options = fake.options();
     options.jobs = 3;
     options.frameTimeoutSeconds = 30;  // ends the run even if the signal is never sent
 
@@ -330,28 +320,26 @@ TEST_CASE("SIGTERM stops the children, leaves no partial frame, and the run resu
     ExitCode code = ExitCode::Ok;
     std::thread renderer([&] { code = render(path, poses, out, options).exitCode(); });
     // Wait until both hanging frames have written their partial temporaries.
-    for (int i = 0; i < 1000; ++i) {
+    test::pollUntil([&] {
         std::error_code ec;
-        if (fs::exists(out / "frames", ec) && temporaries(out).size() == 2 &&
-            fs::exists(out / "frames" / "frame_0000.png", ec)) {
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+        return fs::exists(out / "frames", ec) && test::frameTemporaries(out).size() == 2 &&
+               fs::exists(out / "frames" / "frame_0000.png", ec);
+    });
     std::error_code ec;
-    const std::size_t partial = fs::exists(out / "frames", ec) ? temporaries(out).size() : 0;
+    const std::size_t partial =
+        fs::exists(out / "frames", ec) ? test::frameTemporaries(out).size() : 0;
     if (partial == 2)
         ::kill(::getpid(), SIGTERM);
     renderer.join();
     REQUIRE(partial == 2);
     CHECK(code == ExitCode::Interrupted);
-    CHECK(temporaries(out).empty());
+    CHECK(test::frameTemporaries(out).empty());
     CHECK(fs::exists(out / "frames" / "frame_0000.png"));
     CHECK_FALSE(fs::exists(out / "frames" / "frame_0001.png"));
     CHECK_FALSE(fs::exists(out / "frames" / "frame_0002.png"));
     CHECK(RenderManifest::load(manifestFile(out)).frames().size() == 1);
 
-    const RenderReport resumed = render(path, poses, out, fakeOptions(dir, "ok"));
+    const RenderReport resumed = render(path, poses, out, fakePovray(dir, "ok").options());
     CHECK(resumed.summaryLine() == "rendered 2, skipped 1, failed 0");
 }
 
@@ -360,7 +348,8 @@ TEST_CASE("an interrupt stops 16 children that each take 1 s to exit within 3 s"
     const fs::path out = dir / "out";
     const CameraPath path = test::tinyPath(fs::path(FLYPATH_TEST_DATA_DIR) / "render" / "tiny.pov");
     constexpr int kChildren = 16;
-    RenderOptions options = fakeOptions(dir, "slow-stop");
+    const test::FakePovray fake = fakePovray(dir, "slow-stop");
+    RenderOptions options = fake.options();
     options.jobs = kChildren;
     options.frameTimeoutSeconds = 20;  // ends the run even if the signal is never sent
 
@@ -376,8 +365,7 @@ TEST_CASE("an interrupt stops 16 children that each take 1 s to exit within 3 s"
         }
         return count;
     };
-    for (int i = 0; i < 1000 && ready() < kChildren; ++i)
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    test::pollUntil([&] { return ready() >= kChildren; });
     const int started = ready();
     const auto interrupted = std::chrono::steady_clock::now();
     if (started == kChildren)
@@ -392,5 +380,5 @@ TEST_CASE("an interrupt stops 16 children that each take 1 s to exit within 3 s"
     // benchmark.)
     INFO("the run returned " << seconds << " s after SIGTERM");
     CHECK(seconds < 3.0);
-    CHECK(temporaries(out).empty());
+    CHECK(test::frameTemporaries(out).empty());
 }

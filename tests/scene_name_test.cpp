@@ -16,6 +16,7 @@
 #include "path_test_support.h"
 #include "pov/scene_writer.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "render_test_support.h"
 
 using namespace flypath;
@@ -116,7 +117,7 @@ TEST_CASE("a scene whose name holds quotes and SDL directives renders and runs n
     std::ostringstream out;
     std::ostringstream err;
     const RenderReport report =
-        renderPath(path, test::tinyPoses(1), dir / "out", options, out, err);
+        renderPath({Renderer::Povray}, path, test::tinyPoses(1), dir / "out", options, out, err);
     INFO(err.str());
     CHECK(report.summaryLine() == "rendered 1, skipped 0, failed 0");
     CHECK_FALSE(fs::exists(dir / "out" / "owned.txt"));

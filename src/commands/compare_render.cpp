@@ -11,10 +11,8 @@ ModeRenderer runnerRenderer(const RenderOptions& options, const std::optional<Re
         render.reuseFrom = request.reuseFrom;
         render.naming = request.naming;
         const RenderReport report =
-            chooseRenderer(*request.path, renderer) == Renderer::Blender
-                ? renderPathWithBlender(*request.path, *request.poses, request.outDir, render,
-                                        blender, out, err)
-                : renderPath(*request.path, *request.poses, request.outDir, render, out, err);
+            renderPath({chooseRenderer(*request.path, renderer), blender}, *request.path,
+                       *request.poses, request.outDir, render, out, err);
         ModeRenderOutcome outcome;
         outcome.rendered = report.rendered;
         outcome.skipped = report.skipped;

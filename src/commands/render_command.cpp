@@ -123,48 +123,6 @@ RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOpt
     return record;
 }
 
-const EnumNames<Renderer>& rendererNames() {
-    static const EnumNames<Renderer> names{{Renderer::Povray, "povray"},
-                                           {Renderer::Blender, "blender"}};
-    return names;
-}
-
-Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested) {
-    if (requested == Renderer::Blender && path.blenderScene.empty()) {
-        throw Error(ExitCode::BadInput,
-                    "--renderer blender: the path names no Blender scene (scene: FILE.blend, or "
-                    "scene: {povray: FILE.pov, blender: FILE.blend})");
-    }
-    if (requested == Renderer::Povray && path.scene.empty() && !path.blenderScene.empty()) {
-        throw Error(ExitCode::BadInput,
-                    "--renderer povray: the path names only a Blender scene (scene: {povray: "
-                    "FILE.pov, blender: FILE.blend} names both)");
-    }
-    if (requested)
-        return *requested;
-    return path.scene.empty() && !path.blenderScene.empty() ? Renderer::Blender : Renderer::Povray;
-}
-
-RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
-                           const BlenderRenderOptions& blender, const fs::path& outDir) {
-    const RenderSetup setup{path.blenderScene, render.width.value_or(path.width),
-                            render.height.value_or(path.height)};
-    const auto backend =
-        std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height, blender,
-                                         OutputLayout(outDir).blenderIdentityCache());
-    return RenderRunner(setup, render, backend);
-}
-
-RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
-                                   const fs::path& outDir, RenderOptions render,
-                                   const BlenderRenderOptions& blender, std::ostream& out,
-                                   std::ostream& err) {
-    if (render.jobs == 0)
-        render.jobs = usableCpuCount();
-    return blenderRunner(path, render, blender, outDir)
-        .run(blenderFrameJobs(poses, render), outDir, out, err);
-}
-
 PreparedFrames prepareFrames(const fs::path& pathFile, const fs::path& outDir,
                              const std::optional<OrientationMode>& orientation,
                              const std::string& frames, const std::string& size,
@@ -288,11 +246,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     if (!prepared.render.lockFreeManifest)
         claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
 
-    const RenderReport report =
-        renderer == Renderer::Blender
-            ? renderPathWithBlender(prepared.path, prepared.poses, outDir, prepared.render,
-                                    options.blender, out, err)
-            : renderPath(prepared.path, prepared.poses, outDir, prepared.render, out, err);
+    const RenderReport report = renderPath({renderer, options.blender}, prepared.path,
+                                           prepared.poses, outDir, prepared.render, out, err);
     if (report.interrupted) {
         say(err) << "interrupted: finished frames are kept in "
                  << OutputLayout(outDir).framesDir().string()

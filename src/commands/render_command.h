@@ -14,19 +14,10 @@
 #include "core/enum_names.h"
 #include "render/blender_backend.h"
 #include "render/render_runner.h"
+#include "render/renderer.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath {
-
-/// Which renderer draws a path: POV-Ray over `scene` or Blender over `blenderScene`.
-enum class Renderer { Povray, Blender };
-/// "povray", "blender".
-const EnumNames<Renderer>& rendererNames();
-
-/// `--renderer` when given (the path must name that renderer's scene, else
-/// Error(BadInput)); otherwise POV-Ray when the path names a .pov scene, else Blender when
-/// it names a .blend, else POV-Ray (whose setup then says the path names no scene).
-Renderer chooseRenderer(const CameraPath& path, const std::optional<Renderer>& requested);
 
 struct RenderCommandOptions {
     std::filesystem::path pathFile;
@@ -86,22 +77,6 @@ PreparedFrames prepareFrames(const std::filesystem::path& pathFile,
 /// path file (absolute, links resolved), mode, fps, start time, size, quality, frame count,
 /// the selection and the frame naming.
 RenderRecord renderRecord(const PreparedFrames& prepared, const RenderCommandOptions& options);
-
-/// The runner that renders `path` with Blender over its .blend (render/blender_backend.h),
-/// at `render`'s size: what renderPathWithBlender renders with and what `flypath status`
-/// hashes a Blender path's frames with. Finds Blender (Error(ToolMissing), exit 4);
-/// Blender's identity is cached in `outDir` (OutputLayout::blenderIdentityCache).
-RenderRunner blenderRunner(const CameraPath& path, const RenderOptions& render,
-                           const BlenderRenderOptions& blender,
-                           const std::filesystem::path& outDir);
-
-/// Renders `poses` of `path` with Blender over its .blend (render/blender_backend.h) into
-/// `outDir`: the runner's promises as for POV-Ray (renderPath's counterpart). -j 0 means one
-/// Blender process per core.
-RenderReport renderPathWithBlender(const CameraPath& path, const std::vector<Pose>& poses,
-                                   const std::filesystem::path& outDir, RenderOptions render,
-                                   const BlenderRenderOptions& blender, std::ostream& out,
-                                   std::ostream& err);
 
 /// Runs the command. The last line on `out` is always `rendered N, skipped M,
 /// failed K` once rendering has begun; failed frames are listed on `err`

@@ -141,12 +141,9 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     // The runner and jobs the render used: the same hashes.
     const Renderer renderer = chooseRenderer(prepared.path, settings.renderer);
     const RenderRunner runner =
-        renderer == Renderer::Blender
-            ? blenderRunner(prepared.path, prepared.render, settings.blender, options.outDir)
-            : RenderRunner(renderSetup(prepared.path, prepared.render), prepared.render);
+        makeRunner({renderer, settings.blender}, prepared.path, prepared.render, options.outDir);
     const std::vector<FrameJob> jobs =
-        renderer == Renderer::Blender ? blenderFrameJobs(prepared.poses, prepared.render)
-                                      : frameJobs(prepared.path, prepared.poses, prepared.render);
+        rendererFrameJobs(renderer, prepared.path, prepared.poses, prepared.render);
     if (options.verbose) {
         say(err) << "status: " << jobs.size() << " frames of " << settings.pathFile.string()
                  << " (from " << checked.source << "), rendered with "

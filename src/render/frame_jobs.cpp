@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <system_error>
 
 #include "core/error.h"
 #include "pov/scene_writer.h"
@@ -10,6 +11,17 @@
 namespace flypath {
 
 namespace fs = std::filesystem;
+
+void checkRenderSetup(const RenderSetup& setup) {
+    std::error_code ec;
+    if (!fs::is_regular_file(setup.sceneFile, ec)) {
+        throw Error(ExitCode::BadInput,
+                    "scene file '" + setup.sceneFile.string() + "' does not exist");
+    }
+    if (setup.width <= 0 || setup.height <= 0) {
+        throw Error(ExitCode::BadInput, "image size must be positive");
+    }
+}
 
 fs::path sceneFolder(const RenderSetup& setup) {
     return fs::absolute(setup.sceneFile).lexically_normal().parent_path();

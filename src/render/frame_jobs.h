@@ -26,6 +26,9 @@ struct RenderSetup {
     int height = 240;
 };
 
+/// Error(BadInput) unless the setup's scene is a file and its size positive.
+void checkRenderSetup(const RenderSetup& setup);
+
 /// The poses `options.frames` selects, in its order (every pose when empty); a frame
 /// that is not one of the poses' is Error(BadInput).
 std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,

@@ -370,4 +370,22 @@ void ManifestWriter::commit(const std::map<int, ManifestEntry>& entries) {
     writeFileAtomically(fragment, written_.toJson());
 }
 
+BatchedManifestWriter::BatchedManifestWriter(fs::path outDir, bool lockFree)
+    : writer_(std::move(outDir), lockFree) {}
+
+void BatchedManifestWriter::commitNow(const std::map<int, ManifestEntry>& entries) {
+    writer_.commit(entries);
+}
+
+void BatchedManifestWriter::flush(ManifestFlush when) {
+    if (pending_.empty())
+        return;
+    const auto now = std::chrono::steady_clock::now();
+    if (when == ManifestFlush::IfDue && now - lastWrite_ < kManifestBatchInterval)
+        return;
+    lastWrite_ = now;
+    writer_.commit(pending_);
+    pending_.clear();
+}
+
 }  // namespace flypath

@@ -8,6 +8,7 @@
 /// `OUTDIR/.lock` by re-reading the file, merging, and replacing it through a
 /// temporary name and a rename. Readers never see a half-written file.
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -173,6 +174,36 @@ class ManifestWriter {
     std::filesystem::path outDir_;
     bool lockFree_ = false;
     RenderManifest written_;  ///< lock-free: everything this run recorded
+};
+
+/// When BatchedManifestWriter::flush writes what is pending.
+enum class ManifestFlush {
+    IfDue,  ///< only once the batch interval has passed since the last write
+    Now,    ///< whatever is pending, now (the end of a run)
+};
+
+/// A ManifestWriter that records finished frames in batches. Rewriting the
+/// manifest after every frame would cost O(frames^2) on long paths, so
+/// frames reach it at most kManifestBatchInterval late: a frame whose entry
+/// is lost (SIGKILL within that interval) is only rendered again.
+class BatchedManifestWriter {
+  public:
+    static constexpr std::chrono::milliseconds kManifestBatchInterval{1000};
+
+    BatchedManifestWriter(std::filesystem::path outDir, bool lockFree);
+    /// Records `entries` at once (frames reused before anything renders).
+    void commitNow(const std::map<int, ManifestEntry>& entries);
+    /// Queues a finished frame's entry for the next flush.
+    void add(int frame, ManifestEntry entry) { pending_[frame] = std::move(entry); }
+    /// Writes the pending entries (see ManifestFlush). Throws Error(IoError)
+    /// when the file cannot be written; the entries stay pending and the
+    /// next flush (after another interval) tries again.
+    void flush(ManifestFlush when);
+
+  private:
+    ManifestWriter writer_;
+    std::map<int, ManifestEntry> pending_;  ///< finished, not yet in the manifest
+    std::chrono::steady_clock::time_point lastWrite_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace flypath

@@ -52,7 +52,6 @@
 #include "core/error.h"
 #include "path/camera_path.h"
 #include "render/frame_jobs.h"
-#include "render/povray.h"
 #include "render/render_backend.h"
 #include "render/render_options.h"
 
@@ -105,13 +104,12 @@ struct RenderReport {
 };
 
 /// Renders a list of jobs through a backend. Construction checks the scene
-/// and size (Error(BadInput)); the POV-Ray backend finds povray (throws
-/// Error(ToolMissing) with the install command) and hashes the scene's files.
+/// and size (Error(BadInput)). The backend comes from render/renderer.h's
+/// makeBackend (the POV-Ray backend finds povray, Error(ToolMissing) with the
+/// install command, and hashes the scene's files).
 class RenderRunner {
   public:
-    /// With the POV-Ray backend.
-    RenderRunner(RenderSetup setup, RenderOptions options);
-    /// With any backend (render/render_backend.h).
+    /// With `backend` (render/render_backend.h), which must not be null.
     RenderRunner(RenderSetup setup, RenderOptions options,
                  std::shared_ptr<const RenderBackend> backend);
 
@@ -135,15 +133,10 @@ class RenderRunner {
     const RenderBackend& backend() const { return *backend_; }
 
   private:
-    class Session;  ///< one call of run(), in render_runner.cpp
+    class Session;  ///< one call of run(), in runner_session_pvt.h
     RenderSetup setup_;
     RenderOptions options_;
     std::shared_ptr<const RenderBackend> backend_;
 };
-
-/// frameJobs + RenderRunner::run: renders `poses` of `path` into `outDir`.
-RenderReport renderPath(const CameraPath& path, const std::vector<Pose>& poses,
-                        const std::filesystem::path& outDir, const RenderOptions& options,
-                        std::ostream& out, std::ostream& err);
 
 }  // namespace flypath
