@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Render throughput: the same scene, poses, size, options and frame count,
+# Render throughput: for each scene, the same poses, size, options and frame count,
 # rendered (a) by `flypath render` into a fresh OUTDIR (as a first render is)
 # and by POV-Ray's own animation loop (+KFI/+KFF, the camera taken from a
 # #switch on frame_number built from the very camera blocks flypath emits),
@@ -11,11 +11,16 @@
 #   CPU (a)/(b), wall (a)/(b), wall (a)/CPU-bound limit (a's CPU / cores),
 #   CPU (a)/(c), wall (a)/(c),
 # the raw medians, and an incremental re-render after editing one key.
+# Scenes: bench/scenes/bench.pov (reflections and an area light, about
+# 0.14 CPU-s a frame at 320x240) and bench/scenes/cheap.pov (a few primitives,
+# about 0.05 CPU-s a frame: a povray start-up weighs as much as a frame).
 #
 # Usage: bench/render_throughput.sh [--flypath BIN] [--sizes "320x240 640x480"]
-#                                   [--runs N] [--work DIR] [--splits]
+#                                   [--scenes "bench cheap"] [--runs N]
+#                                   [--work DIR] [--splits]
 #                                   [-- EXTRA FLYPATH RENDER OPTIONS]
-#   --runs N  runs per size (default 3)
+#   --scenes  which of bench/scenes/*.pov (default both)
+#   --runs N  runs per scene and size (default 5)
 #   --splits  also time `flypath render` for several -j x --threads splits
 #             (how the defaults in src/render/render_options.h were chosen)
 # Run it on a quiet machine: other processes distort every number.
@@ -24,19 +29,21 @@ cd "$(dirname "$0")/.."
 
 flypath=build/release/bin/flypath
 sizes="320x240 640x480"
+scenes="bench cheap"
 work=build/bench/render_throughput
 splits=0
-runs=3
+runs=5
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --flypath) flypath=$2; shift 2 ;;
     --sizes) sizes=$2; shift 2 ;;
+    --scenes) scenes=$2; shift 2 ;;
     --work) work=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --splits) splits=1; shift ;;
     --) shift; extra=("$@"); break ;;
-    -h|--help) sed -n '2,23p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
     *) echo "render_throughput: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -45,7 +52,9 @@ command -v povray >/dev/null || { echo "render_throughput: povray is missing (ap
 [ -x "$flypath" ] || { echo "render_throughput: $flypath is not built (cmake --build --preset release)" >&2; exit 2; }
 
 flypath=$(realpath "$flypath")
-scene=$(realpath bench/scenes/bench.pov)
+for name in $scenes; do
+  [ -f "bench/scenes/$name.pov" ] || { echo "render_throughput: no scene bench/scenes/$name.pov" >&2; exit 2; }
+done
 cores=$(nproc)
 frames=25
 mkdir -p "$work"
@@ -92,19 +101,21 @@ EOF
   echo
   echo "Machine: $cores cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'),"
   echo "$(povray --version 2>&1 | grep -m1 '^POV-Ray'); load average at start: $(cut -d' ' -f1-3 /proc/loadavg)."
-  echo "Scene bench/scenes/bench.pov, $frames frames, preview quality (no antialiasing), $runs runs;"
+  echo "Scenes $(for name in $scenes; do printf 'bench/scenes/%s.pov ' "$name"; done)- $frames frames each, preview quality (no antialiasing), $runs runs;"
   echo "(a) flypath render ${extra[*]:-(defaults)}, (b) POV-Ray's loop +WT1, (c) POV-Ray's loop +WT$cores."
   echo
-  echo "| size | ratio | min / median / max | goal |"
-  echo "| --- | --- | --- | --- |"
+  echo "| scene | size | ratio | min / median / max | goal |"
+  echo "| --- | --- | --- | --- | --- |"
 } >"$results"
 raw="$work/raw.md"
 : >"$raw"
 
+for name in $scenes; do
+scene=$(realpath "bench/scenes/$name.pov")
 for size in $sizes; do
   width=${size%x*}
   height=${size#*x}
-  dir="$work/$size"
+  dir="$work/$name/$size"
   rm -rf "$dir"
   mkdir -p "$dir"
   write_path "$dir/path.yaml" 3
@@ -154,26 +165,31 @@ for size in $sizes; do
     r_cpu_b+=("$(ratio "$a_cpu" "$b_cpu")"); r_wall_b+=("$(ratio "$a_wall" "$b_wall")")
     r_limit+=("$(ratio "$a_wall" "$limit")"); r_cpu_c+=("$(ratio "$a_cpu" "$c_cpu")")
     r_wall_c+=("$(ratio "$a_wall" "$c_wall")")
-    echo "$size run $run: (a) $a_wall s $a_cpu CPU-s ($chunks chunk logs), (b) $b_wall s $b_cpu CPU-s, (c) $c_wall s $c_cpu CPU-s, load $(cut -d' ' -f1 /proc/loadavg)" >&2
-    echo "- $size run $run: (a) $a_wall s, $a_cpu CPU-s, $chunks chunks of several frames; (b) $b_wall s, $b_cpu CPU-s; (c) $c_wall s, $c_cpu CPU-s; load $(cut -d' ' -f1 /proc/loadavg)" >>"$raw"
+    echo "$name $size run $run: (a) $a_wall s $a_cpu CPU-s ($chunks chunk logs), (b) $b_wall s $b_cpu CPU-s, (c) $c_wall s $c_cpu CPU-s, load $(cut -d' ' -f1 /proc/loadavg)" >&2
+    echo "- $name $size run $run: (a) $a_wall s, $a_cpu CPU-s, $chunks chunks of several frames; (b) $b_wall s, $b_cpu CPU-s; (c) $c_wall s, $c_cpu CPU-s; load $(cut -d' ' -f1 /proc/loadavg)" >>"$raw"
   done
-  if [ "$width" -le 320 ]; then goals=("<= 1.3" "<= 0.4" "<= 1.15"); else goals=("<= 1.1" "<= 0.45" "<= 1.1"); fi
+  # Issue 12's goals for the heavier scene, issue 22's for cheap frames (whose
+  # loop's wall time is no goal: POV-Ray's front end idles between frames).
+  if [ "$name" = cheap ]; then
+    if [ "$width" -le 320 ]; then goals=("<= 1.2" "" "<= 1.15"); else goals=("<= 1.1" "" "<= 1.1"); fi
+  elif [ "$width" -le 320 ]; then goals=("<= 1.3" "<= 0.4" "<= 1.15"); else goals=("<= 1.1" "<= 0.45" "<= 1.1"); fi
   {
-    echo "| $size | CPU (a) / (b) | $(stats "${r_cpu_b[*]}") | ${goals[0]} |"
-    echo "| $size | wall (a) / (b) | $(stats "${r_wall_b[*]}") | ${goals[1]} |"
-    echo "| $size | wall (a) / CPU-bound limit | $(stats "${r_limit[*]}") | ${goals[2]} |"
-    echo "| $size | CPU (a) / (c) | $(stats "${r_cpu_c[*]}") | |"
-    echo "| $size | wall (a) / (c) | $(stats "${r_wall_c[*]}") | |"
+    echo "| $name | $size | CPU (a) / (b) | $(stats "${r_cpu_b[*]}") | ${goals[0]} |"
+    echo "| $name | $size | wall (a) / (b) | $(stats "${r_wall_b[*]}") | ${goals[1]} |"
+    echo "| $name | $size | wall (a) / CPU-bound limit | $(stats "${r_limit[*]}") | ${goals[2]} |"
+    echo "| $name | $size | CPU (a) / (c) | $(stats "${r_cpu_c[*]}") | |"
+    echo "| $name | $size | wall (a) / (c) | $(stats "${r_wall_c[*]}") | |"
   } >>"$results"
-  echo "- $size medians: (a) $(median "$a_walls") s, $(median "$a_cpus") CPU-s; (b) $(median "$b_walls") s, $(median "$b_cpus") CPU-s; (c) $(median "$c_walls") s, $(median "$c_cpus") CPU-s" >>"$raw"
+  echo "- $name $size medians: (a) $(median "$a_walls") s, $(median "$a_cpus") CPU-s; (b) $(median "$b_walls") s, $(median "$b_cpus") CPU-s; (c) $(median "$c_walls") s, $(median "$c_cpus") CPU-s" >>"$raw"
 
   # Incremental: move the last key, render again.
   write_path "$dir/path.yaml" 4
   timed "$dir/incremental.log" "$flypath" render "$dir/path.yaml" -o "$dir/a" --size "$size" \
     --no-assemble --progress lines "${extra[@]}"
   incremental=$(tail -n 1 "$dir/incremental.log")
-  echo "- $size re-render after moving one key: ${incremental%%,*} of $frames in $wall s ($cpu CPU-s)" >>"$raw"
+  echo "- $name $size re-render after moving one key: ${incremental%%,*} of $frames in $wall s ($cpu CPU-s)" >>"$raw"
   write_path "$dir/path.yaml" 3
+done
 done
 { echo; cat "$raw"; } >>"$results"
 
@@ -184,7 +200,7 @@ if [ "$splits" -eq 1 ]; then
     echo "| --- | --- | --- | --- |"
   } >>"$results"
   for size in $sizes; do
-    dir="$work/$size"
+    dir="$work/${scenes%% *}/$size"
     for split in "$cores 1" "1 $cores" "$((2 * cores)) 1" "$((4 * cores)) 1" "$((6 * cores)) 1" "$((2 * cores)) 2"; do
       set -- $split
       timed "$dir/split.log" "$flypath" render "$dir/path.yaml" -o "$dir/split" --size "$size" \

@@ -1,5 +1,5 @@
 // flypath render of a path whose scene is a .blend: Blender behind the render seam
-// (render/blender_backend.h), with the runner's promises: every frame, resume, and
+// (render/blender/blender_backend.h), with the runner's promises: every frame, resume, and
 // re-rendering only what a moved key changes. One Blender run per render, few frames.
 
 #include <algorithm>
@@ -14,7 +14,7 @@
 #include "commands/render_command.h"
 #include "core/atomic_file.h"
 #include "path/path_file.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 #include "render/png_check.h"
 #include "render_test_support.h"
 

@@ -1,4 +1,4 @@
-// Several frames per process (render/render_backend.h, render/povray_backend.h):
+// Several frames per process (render/render_backend.h, render/povray/povray_backend.h):
 // chunk formation, the driver scene, and what happens to a chunk's frames
 // when its povray fails or is killed in the middle.
 #include <signal.h>
@@ -22,7 +22,7 @@
 #include "pov/scene_writer.h"
 #include "render/chunk_size.h"
 #include "render/manifest.h"
-#include "render/povray_backend.h"
+#include "render/povray/povray_backend.h"
 #include "render/render_runner.h"
 #include "render/renderer.h"
 #include "render_test_support.h"

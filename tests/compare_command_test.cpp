@@ -5,7 +5,6 @@
 #include <fstream>
 #include <sstream>
 
-#include "commands/compare_render.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/frame_sequence.h"
@@ -15,6 +14,7 @@
 #include "image_commands/compare_command.h"
 #include "image_test_support.h"
 #include "pov/scene_writer.h"
+#include "render/mode_renderer.h"
 #include "report/motion_report.h"
 #include "rotation/quaternion.h"
 

@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 using namespace flypath;
 

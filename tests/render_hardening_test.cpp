@@ -1,5 +1,5 @@
 // The runner against hostile surroundings: scene folders of any name
-// (render/povray_library.h), POV-Ray's .pov-state files, a full disk.
+// (render/povray/povray_library.h), POV-Ray's .pov-state files, a full disk.
 
 #include <catch2/catch.hpp>
 
@@ -17,7 +17,7 @@
 #include "core/atomic_file.h"
 #include "fake_povray_support.h"
 #include "image/frame_sequence.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 #include "render/render_runner.h"
 #include "render/renderer.h"
 #include "render_test_support.h"

@@ -15,7 +15,7 @@
 
 #include "commands/render_command.h"
 #include "core/enum_names.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 #include "render/render_options.h"
 #include "rotation/orientation_track.h"
 

@@ -4,13 +4,13 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
-#include "commands/compare_render.h"
 #include "core/error.h"
 #include "image_commands/compare_command.h"
 #include "image_module/image_module.h"
 #include "path/suggest.h"
 #include "render/frame_spec.h"
-#include "render/povray.h"
+#include "render/mode_renderer.h"
+#include "render/povray/povray.h"
 
 namespace flypath::cli {
 

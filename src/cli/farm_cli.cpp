@@ -5,7 +5,7 @@
 
 #include "cli/cli.h"
 #include "commands/farm_command.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath::cli {
 

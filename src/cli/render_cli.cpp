@@ -3,7 +3,7 @@
 
 #include "cli/cli.h"
 #include "commands/render_command.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath::cli {
 

@@ -2,7 +2,7 @@
 
 #include "cli/cli.h"
 #include "core/version.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath::cli {
 

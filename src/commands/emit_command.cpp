@@ -14,9 +14,10 @@
 #include "path/sampling.h"
 #include "pov/scene_dependencies.h"
 #include "pov/scene_writer.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 #include "render/frame_spec.h"
 #include "render/output_layout.h"
+#include "render/povray/povray_jobs.h"
 
 namespace flypath {
 
@@ -133,7 +134,7 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         "set -u\n"
         "default_povray=" +
         shellQuote(povray) + "\n";
-    // +WT: the threads `render` gives a process, before its last wave (render_runner.cpp).
+    // +WT: the threads `render` gives a process, before its last wave (render/runner_launch.cpp).
     script += "default_threads=" + std::to_string(std::max(1, options.threadsPerProcess)) + "\n";
     std::string common;
     const std::vector<std::string> image =

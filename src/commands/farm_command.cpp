@@ -11,6 +11,7 @@
 #include "core/messages.h"
 #include "core/number_format.h"
 #include "render/frame_spec.h"
+#include "render/povray/povray_jobs.h"
 #include "render/render_options.h"
 
 namespace flypath {
@@ -68,7 +69,7 @@ std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir,
 }
 
 // -j as flypath render chooses it per core: POV-Ray idles while it polls, Blender keeps
-// its CPU busy (render/blender_backend.h).
+// its CPU busy (render/blender/blender_backend.h).
 int processesPerCpu(Renderer renderer) {
     return renderer == Renderer::Blender ? 1 : kDefaultProcessesPerCore;
 }

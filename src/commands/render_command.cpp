@@ -21,7 +21,7 @@
 #include "render/frame_spec.h"
 #include "render/output_folder.h"
 #include "render/output_layout.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath {
 

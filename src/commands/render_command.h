@@ -12,7 +12,7 @@
 #include "render/manifest.h"
 
 #include "core/enum_names.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 #include "render/render_runner.h"
 #include "render/renderer.h"
 #include "rotation/orientation_track.h"

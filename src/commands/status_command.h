@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "commands/render_command.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 
 namespace flypath {
 

@@ -26,6 +26,7 @@
 
 #include "image/sequence_types.h"
 #include "path/camera_path.h"
+#include "render/mode_renderer.h"
 #include "render/output_layout.h"
 
 namespace flypath {
@@ -41,35 +42,6 @@ struct CompareFiles {
     /// heatmaps/<mode>/frame_NNNN.png: each further mode against the first.
     static constexpr const char* heatmapsDir = "heatmaps";
 };
-
-/// One mode's render: every pose of `path` into `outDir` (the runner's layout,
-/// frames in outDir/frames), taking identical frames from `reuseFrom` (the
-/// earlier modes' folders) instead of rendering them again.
-struct ModeRenderRequest {
-    const CameraPath* path = nullptr;
-    OrientationMode mode = OrientationMode::Squad;
-    const std::vector<Pose>* poses = nullptr;
-    std::filesystem::path outDir;
-    std::vector<std::filesystem::path> reuseFrom;
-    /// The frames to render, by Pose::frame, sorted; empty: every pose.
-    std::vector<int> frames;
-    /// How the frame files are named: as `render` names a path's frames
-    /// (compareFrameNaming), which the side-by-side step reads.
-    FrameNaming naming;
-};
-
-struct ModeRenderOutcome {
-    int rendered = 0;
-    int skipped = 0;  ///< unchanged since the last run (reused ones included)
-    int reused = 0;   ///< taken from an earlier mode
-    int failed = 0;
-    bool interrupted = false;
-};
-
-/// What renders a mode; `flypath compare` passes the render runner
-/// (renderModeWithRunner), tests pass a stand-in.
-using ModeRenderer = std::function<ModeRenderOutcome(const ModeRenderRequest&, std::ostream& out,
-                                                     std::ostream& err)>;
 
 struct CompareOptions {
     std::filesystem::path pathFile;

@@ -15,7 +15,7 @@ namespace flypath {
 /// or at its end. Every byte outside printable ASCII is refused: POV-Ray turns
 /// each non-ASCII character of a file name into a space (`é.pov` is looked for
 /// as ` .pov`), and a control character (a newline) cannot be written in a
-/// string at all. The folder is not limited by this (render/povray.h).
+/// string at all. The folder is not limited by this (render/povray/povray.h).
 std::string sceneFileNameProblem(const std::string& fileName);
 
 /// `text` with every control character written as `\xNN`, for a message

@@ -30,7 +30,7 @@
 /// started at once and finishing together. Near the end, once fewer frames
 /// are unfinished than there are slots, chunks shrink to one frame, so the
 /// last wave is single frames (which get a thread per core,
-/// render_runner.cpp) rather than a long chunk that keeps one core busy alone.
+/// runner_launch.cpp) rather than a long chunk that keeps one core busy alone.
 
 #include "render/render_backend.h"
 

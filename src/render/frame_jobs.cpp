@@ -1,12 +1,9 @@
 #include "render/frame_jobs.h"
 
-#include <algorithm>
 #include <map>
 #include <system_error>
 
 #include "core/error.h"
-#include "pov/scene_writer.h"
-#include "render/output_layout.h"
 
 namespace flypath {
 
@@ -21,39 +18,6 @@ void checkRenderSetup(const RenderSetup& setup) {
     if (setup.width <= 0 || setup.height <= 0) {
         throw Error(ExitCode::BadInput, "image size must be positive");
     }
-}
-
-fs::path sceneFolder(const RenderSetup& setup) {
-    return fs::absolute(setup.sceneFile).lexically_normal().parent_path();
-}
-
-PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
-                                const FrameJob& job) {
-    const OutputLayout relative({},
-                                options.naming.value_or(FrameNaming{}));  // povray runs in OUTDIR
-    PovrayFrameCommand command;
-    command.sceneFile = relative.scene(job.frame);
-    command.outputFile = relative.image(job.frame);
-    command.includeDir = sceneFolder(setup);
-    command.width = setup.width;
-    command.height = setup.height;
-    command.time = job.time;
-    command.quality = options.quality;
-    command.threads = std::max(1, options.threadsPerProcess);
-    return command;
-}
-
-RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
-    if (path.scene.empty()) {
-        const std::string file = path.file.empty() ? "the path" : path.file.string();
-        throw Error(ExitCode::BadInput,
-                    file + " names no scene: add `scene: FILE.pov` to render it");
-    }
-    RenderSetup setup;
-    setup.sceneFile = path.scene;
-    setup.width = options.width.value_or(path.width);
-    setup.height = options.height.value_or(path.height);
-    return setup;
 }
 
 std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
@@ -76,18 +40,6 @@ std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
         selected.push_back(it->second);
     }
     return selected;
-}
-
-std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
-                                const RenderOptions& options) {
-    const RenderSetup setup = renderSetup(path, options);
-    const std::string include = setup.sceneFile.filename().string();
-    std::vector<FrameJob> jobs;
-    for (const Pose* pose : selectedPoses(poses, options)) {
-        jobs.push_back(
-            {pose->frame, pose->time, frameSceneText(*pose, include, setup.width, setup.height)});
-    }
-    return jobs;
 }
 
 }  // namespace flypath

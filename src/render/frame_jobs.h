@@ -1,13 +1,14 @@
 #pragma once
-/// Frame jobs and povray command lines: from sampled poses to what the
-/// runner renders, and the command it runs for each frame.
+/// What the runner renders, whatever the renderer: frame jobs, what every
+/// frame of a run shares, and the selection of poses. POV-Ray's jobs and
+/// command lines are render/povray/povray_jobs.h; Blender's,
+/// render/blender/blender_backend.h.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "path/camera_path.h"
-#include "render/povray.h"
 #include "render/render_options.h"
 
 namespace flypath {
@@ -33,24 +34,5 @@ void checkRenderSetup(const RenderSetup& setup);
 /// that is not one of the poses' is Error(BadInput).
 std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
                                        const RenderOptions& options);
-
-/// The jobs for sampled poses over `path`'s scene: frameSceneText per pose,
-/// filtered by `options.frames` (each must be one of the poses' frames, else
-/// Error(BadInput)), at the path's size unless `options` overrides it.
-std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
-                                const RenderOptions& options);
-
-/// The setup for `path`: its scene (Error(BadInput) when it names none) and
-/// size, overridden by `options`.
-RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options);
-
-/// The folder of the setup's scene, absolute: POV-Ray's include folder (+L).
-std::filesystem::path sceneFolder(const RenderSetup& setup);
-
-/// The povray command for one frame as the runner runs it, with OUTDIR as the
-/// working directory (used by `flypath emit` for render.sh): the scene and
-/// image named relative to OUTDIR (render/output_layout.h).
-PovrayFrameCommand frameCommand(const RenderSetup& setup, const RenderOptions& options,
-                                const FrameJob& job);
 
 }  // namespace flypath

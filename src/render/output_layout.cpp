@@ -195,7 +195,7 @@ bool skipTemporaryMark(const std::string& text, size_t& at) {
 /// Named as flypath names the temporaries in frames/: `frame_N.tmp-MARK.png`
 /// (povray's image), `frame_N.tmp-MARK.pov-state` (its render state),
 /// `frame_N.png.tmp-MARK` (a reused frame's link), and a chunk's images
-/// `chunk_F-L.tmp-MARK_K.png` (render/povray_backend.h). Anything else there,
+/// `chunk_F-L.tmp-MARK_K.png` (render/povray/povray_backend.h). Anything else there,
 /// a user's `notes.tmp-12.pov-state` say, is left alone.
 bool isFrameTemporaryName(const std::string& name) {
     size_t at = 0;

@@ -5,7 +5,7 @@
 ///   logs/frame_NNNN.log    povray's output for the frame; a failed first
 ///                          attempt's log is kept as frame_NNNN.attempt1.log
 ///   pov/chunk_FFFF-LLLL.pov  the driver scene of a chunk (frames FFFF to
-///                          LLLL in one povray process, render/povray_backend.h)
+///                          LLLL in one povray process, render/povray/povray_backend.h)
 ///   logs/chunk_FFFF-LLLL.log the chunk's log; each of its frames'
 ///                          logs/frame_NNNN.log is a hard link to it
 ///   manifest.json          per-frame content hashes and what the frames are
@@ -102,7 +102,7 @@ class OutputLayout {
     /// (+O); it writes frame k of the chunk as `...tmp-PID_<k>.png`.
     std::filesystem::path chunkImageTemporary(int first, int last) const;
     std::filesystem::path manifest() const { return root_ / "manifest.json"; }
-    /// Blender renders (render/blender_backend.h): blender/frame_NNNN.py, each frame's
+    /// Blender renders (render/blender/blender_backend.h): blender/frame_NNNN.py, each frame's
     /// pose; blender/chunk_FFFF-LLLL.txt, a run's frames; blender/render_frames.py, the
     /// driver script; blender/identity.txt, Blender's identity (blenderIdentity's cache).
     std::filesystem::path blenderDir() const { return root_ / "blender"; }

@@ -36,7 +36,7 @@
 ///      queued again.
 ///
 /// Cost model: processCosts() says what starting one process costs, so that
-/// the runner's chunk rule (render_runner.h, "Chunk size") can weigh it
+/// the runner's chunk rule (render/chunk_size.h) can weigh it
 /// against the frames' own time: POV-Ray 3.7 starts in about 0.06 CPU-s and
 /// shuts down in about 0.3 s of wall time; Blender 3.4 needs about 3.4 s
 /// before its first frame.

@@ -10,7 +10,7 @@
 
 #include "render/frame_check.h"
 #include "render/output_layout.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath {
 
@@ -39,7 +39,7 @@ struct RenderOptions {
     int jobs = 0;
     int threadsPerProcess = kDefaultThreadsPerProcess;  ///< povray +WT
     /// Frames one process renders in a run (`--chunk-frames`); 0: chosen by
-    /// the runner (render_runner.h, "Chunk size"); 1: one process per frame.
+    /// the runner (render/chunk_size.h); 1: one process per frame.
     int chunkFrames = 0;
     RenderQuality quality = RenderQuality::Preview;
     /// Overrides the path's width and height (`--size WxH`).

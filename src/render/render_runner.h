@@ -1,7 +1,7 @@
 #pragma once
 /// The parallel, resumable render runner: per-frame scenes in, checked PNG
 /// frames out. The renderer is behind render/render_backend.h (POV-Ray:
-/// render/povray_backend.h); the runner schedules chunks of frames onto
+/// render/povray/povray_backend.h); the runner schedules chunks of frames onto
 /// processes and keeps every promise per frame.
 ///
 /// The output folder's layout is render/output_layout.h's. povray runs with

@@ -3,7 +3,7 @@
 #include "core/error.h"
 #include "core/usable_cpus.h"
 #include "render/output_layout.h"
-#include "render/povray_backend.h"
+#include "render/povray/povray_backend.h"
 
 namespace flypath {
 

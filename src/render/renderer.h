@@ -1,8 +1,8 @@
 #pragma once
 /// The one place that picks the renderer of a path and makes its backend
 /// (render/render_backend.h): POV-Ray over the path's .pov scene
-/// (render/povray_backend.h) or Blender over its .blend
-/// (render/blender_backend.h). Every command that renders or hashes frames
+/// (render/povray/povray_backend.h) or Blender over its .blend
+/// (render/blender/blender_backend.h). Every command that renders or hashes frames
 /// (render, compare, status) goes through here.
 
 #include <filesystem>
@@ -13,7 +13,8 @@
 
 #include "core/enum_names.h"
 #include "path/camera_path.h"
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
+#include "render/povray/povray_jobs.h"
 #include "render/render_runner.h"
 
 namespace flypath {

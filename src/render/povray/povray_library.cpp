@@ -1,10 +1,10 @@
-#include "render/povray_library.h"
+#include "render/povray/povray_library.h"
 
 #include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 namespace flypath {
 

@@ -1,4 +1,4 @@
-#include "render/povray_backend.h"
+#include "render/povray/povray_backend.h"
 
 #include <cerrno>
 #include <cmath>
@@ -9,7 +9,8 @@
 #include "core/number_format.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
-#include "render/povray_library.h"
+#include "render/povray/povray_jobs.h"
+#include "render/povray/povray_library.h"
 
 namespace flypath {
 

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "render/povray.h"
+#include "render/povray/povray.h"
 #include "render/render_backend.h"
 #include "render/render_options.h"
 
@@ -50,7 +50,7 @@ class PovrayBackend : public RenderBackend {
     bool canExtendChunk(const std::vector<const FrameJob*>& run,
                         const FrameJob& next) const override;
     /// The INI file (and link) through which povray finds the scene's folder
-    /// (render/povray_library.h).
+    /// (render/povray/povray_library.h).
     std::unique_ptr<BackendRun> beginRun(const OutputLayout& layout) const override;
     ChunkLaunch launch(const ChunkRequest& chunk) const override;
     FailureDiagnosis diagnose(const std::string& log,

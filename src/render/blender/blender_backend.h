@@ -43,7 +43,7 @@ struct BlenderRenderOptions {
     int samples = 16;  ///< EEVEE's and Cycles' render samples (Workbench keeps the scene's)
 };
 
-/// Blender's identity in the frame hash, portable as POV-Ray's (render/povray.h): the
+/// Blender's identity in the frame hash, portable as POV-Ray's (render/povray/povray.h): the
 /// line `BLENDER --version` prints and the content hash of the executable BLENDER resolves
 /// to, so that the same Blender at another path or with another mtime renders nothing
 /// again. Measured here: --version takes 1.3-2.4 s of wall time and hashing Debian's

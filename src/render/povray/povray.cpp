@@ -1,4 +1,4 @@
-#include "render/povray.h"
+#include "render/povray/povray.h"
 
 #include <algorithm>
 #include <fstream>

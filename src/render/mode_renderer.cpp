@@ -1,4 +1,4 @@
-#include "commands/compare_render.h"
+#include "render/mode_renderer.h"
 
 namespace flypath {
 

@@ -1,4 +1,4 @@
-#include "render/blender_backend.h"
+#include "render/blender/blender_backend.h"
 
 #include <sys/stat.h>
 #include <algorithm>
