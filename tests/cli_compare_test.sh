@@ -16,7 +16,7 @@ case "$case_name" in
 threads-progress)
   # One povray at a time (-j 1) over 7 frames, so that frame 2's chunk (the
   # first 4) is not in the last wave, whose processes get a thread per core
-  # whatever --threads says (render_runner.cpp).
+  # whatever --threads says (src/render/runner_launch.cpp).
   [ "$(nproc)" -ge 2 ] || { echo "SKIPPED: --threads 2 needs 2 usable CPUs"; exit 77; }
   "$flypath" compare "$tiny" --modes squad,euler --frames 2-8 -j 1 --threads 2 --povray "$fake" \
     --progress none --no-mp4 -o "$out/none" >"$out/none.txt" 2>&1 \

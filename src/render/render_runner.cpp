@@ -1,5 +1,6 @@
 #include "render/render_runner.h"
 
+#include "core/check.h"
 #include "render/content_hash.h"
 #include "render/png_check.h"
 #include "render/runner_session_pvt.h"
@@ -24,8 +25,7 @@ ExitCode RenderReport::exitCode() const {
 RenderRunner::RenderRunner(RenderSetup setup, RenderOptions options,
                            std::shared_ptr<const RenderBackend> backend)
     : setup_(std::move(setup)), options_(std::move(options)), backend_(std::move(backend)) {
-    if (!backend_)
-        throw Error(ExitCode::InternalError, "RenderRunner: no render backend given");
+    FLYPATH_CHECK(backend_ != nullptr, "a RenderRunner needs a backend (render/renderer.h)");
     checkRenderSetup(setup_);
     if (!options_.frameCheck)
         options_.frameCheck = pngIsWhole;

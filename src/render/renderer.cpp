@@ -45,7 +45,7 @@ std::shared_ptr<const RenderBackend> makeBackend(const RendererChoice& choice,
                                                     choice.blender,
                                                     OutputLayout(outDir).blenderIdentityCache());
     }
-    throw Error(ExitCode::InternalError, "makeBackend: unknown renderer");
+    throw InternalError("makeBackend: a Renderer without a backend");
 }
 
 RenderSetup rendererSetup(Renderer renderer, const CameraPath& path, const RenderOptions& options) {

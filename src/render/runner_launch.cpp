@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <system_error>
 
+#include "core/check.h"
 #include "render/chunk_size.h"
 #include "render/runner_session_pvt.h"
 
@@ -19,13 +20,11 @@ double secondsSince(Clock::time_point start) {
 namespace {
 
 /// The backend's images, checked against the chunk before anything indexes
-/// them by the chunk's frames.
+/// them by the chunk's frames (render_backend.h: one per frame, in order).
 std::vector<fs::path> checkedImages(size_t frames, std::vector<fs::path> images) {
-    if (images.size() != frames) {
-        throw Error(ExitCode::InternalError,
-                    "render backend returned " + std::to_string(images.size()) +
-                        " image paths for a chunk of " + std::to_string(frames) + " frames");
-    }
+    FLYPATH_CHECK(images.size() == frames, "the backend named " + std::to_string(images.size()) +
+                                               " images for a chunk of " + std::to_string(frames) +
+                                               " frames");
     return images;
 }
 
@@ -137,9 +136,7 @@ void RenderRunner::Session::startChunk(TakenChunk taken) {
         if (taken.jobs.size() > 1)
             linkFrameLogs(taken, log);
         running_.push_back(std::move(running));
-    } catch (const Error& e) {
-        if (e.code() == ExitCode::InternalError)
-            throw;  // a bug, not the frame's failure
+    } catch (const Error& e) {  // not InternalError (a bug, not the frame's failure)
         failFirstRequeueRest(taken.jobs, 0, e.what());
     }
 }

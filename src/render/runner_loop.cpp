@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 
+#include "core/messages.h"
 #include "render/runner_session_pvt.h"
 
 namespace flypath {
@@ -39,9 +40,9 @@ RenderReport RenderRunner::Session::run() {
     plan();
     render();
     if (outOfSpace_) {
-        err_ << "flypath: " << layout_.root().string()
-             << " is out of space: no more frames were started; free some and run the same "
-                "command to resume\n";
+        say(err_) << layout_.root().string()
+                  << " is out of space: no more frames were started; free some and run the same "
+                     "command to resume\n";
     }
     return report();
 }

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/messages.h"
 #include "render/runner_session_pvt.h"
 
 namespace flypath {
@@ -41,11 +42,11 @@ void RenderRunner::Session::plan() {
     } catch (const UnknownManifestVersion&) {
         throw;  // refused before anything is rendered or overwritten
     } catch (const Error& e) {
-        err_ << "flypath: warning: " << e.what() << "; rendering every frame again\n";
+        warn(err_) << e.what() << "; rendering every frame again\n";
     }
     const std::string dropped = describeDroppedEntries(manifest, manifestFile(outDir_));
     if (!dropped.empty())
-        err_ << "flypath: warning: " << dropped << "\n";
+        warn(err_) << dropped << "\n";
     const std::vector<ReuseSource> reuse = reuseSources();
 
     report_.frames.resize(jobs_.size());

@@ -1,6 +1,6 @@
 // Timeouts, stopping processes, and the end of a run (runner_session_pvt.h).
-#include <cstdio>
-
+#include "core/messages.h"
+#include "core/number_format.h"
 #include "render/runner_session_pvt.h"
 
 namespace flypath {
@@ -9,14 +9,6 @@ using runner_detail::kStopGrace;
 using runner_detail::secondsSince;
 
 namespace {
-
-/// `--timeout`'s value as the user would write it ("%g").
-std::string timeoutText(double seconds) {
-    constexpr size_t kNumberTextBytes = 32;  // any %g of a double fits
-    char text[kNumberTextBytes];
-    std::snprintf(text, sizeof text, "%g", seconds);
-    return text;
-}
 
 std::vector<ChildProcess*> children(std::vector<runner_detail::RunningChunk>& chunks) {
     std::vector<ChildProcess*> all;
@@ -53,7 +45,7 @@ void RenderRunner::Session::stopTimedOut() {
         removeImages(chunk);
         failFirstRequeueRest(
             chunk.jobs, chunk.done,
-            "timed out after " + timeoutText(options_.frameTimeoutSeconds) + " s (--timeout)");
+            "timed out after " + shortNumber(options_.frameTimeoutSeconds, 6) + " s (--timeout)");
     }
 }
 
@@ -89,7 +81,7 @@ void RenderRunner::Session::commitPending(ManifestFlush when) {
         // The frames are in place; only their entries wait (tried again
         // each second; lost, they only cost a re-render).
         if (!manifestWarned_)
-            err_ << "flypath: warning: " << e.what() << "; finished frames are kept\n";
+            warn(err_) << e.what() << "; finished frames are kept\n";
         manifestWarned_ = true;
         if (framesOutOfSpace())
             stopForLackOfSpace();
