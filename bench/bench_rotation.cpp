@@ -14,6 +14,8 @@
 #include <random>
 
 #include "rotation/orientation_track.h"
+#include "rotation/rotation_spline.h"
+#include "rotation/squad_control_points.h"
 
 using namespace flypath;
 

@@ -5,6 +5,8 @@
 #include <random>
 
 #include "rotation/orientation_track.h"
+#include "rotation/rotation_spline.h"
+#include "rotation/squad_control_points.h"
 #include "test_support.h"
 
 using namespace flypath;

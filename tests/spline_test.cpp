@@ -7,6 +7,7 @@
 
 #include "path/path_file.h"
 #include "rotation/orientation_track.h"
+#include "rotation/rotation_spline.h"
 #include "test_support.h"
 
 using namespace flypath;

@@ -13,6 +13,7 @@
 #include "path/sampling.h"
 #include "path_test_support.h"
 #include "rotation/orientation_track.h"
+#include "rotation/squad_control_points.h"
 #include "test_support.h"
 
 using namespace flypath;

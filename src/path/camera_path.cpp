@@ -86,12 +86,4 @@ std::vector<EulerAngles> eulerKeyAngles(const CameraPath& path) {
     return angles;
 }
 
-std::string describeKey(const CameraPath& path, std::size_t index) {
-    std::string text = "key " + std::to_string(index);
-    if (index < path.keys.size() && path.keys[index].where.line > 0) {
-        text += " (line " + std::to_string(path.keys[index].where.line) + ")";
-    }
-    return text;
-}
-
 }  // namespace flypath

@@ -12,6 +12,7 @@
 #include "core/enum_names.h"
 #include "core/error.h"
 #include "rotation/euler.h"
+#include "rotation/kochanek_bartels.h"
 #include "rotation/orientation_track.h"
 #include "rotation/quaternion.h"
 
@@ -108,9 +109,6 @@ bool allKeysHaveLookAt(const CameraPath& path);
 /// converted with eulerFromQuat, unwrapped to the triple nearest the previous
 /// key's.
 std::vector<EulerAngles> eulerKeyAngles(const CameraPath& path);
-
-/// "key 3 (line 14)": how messages name a key (0-based index as in `check`).
-std::string describeKey(const CameraPath& path, std::size_t index);
 
 /// One camera pose at one frame: what a scene file needs.
 struct Pose {

@@ -10,6 +10,8 @@
 #include "path/path_file.h"
 #include "path/position_curve.h"
 #include "path/sampling.h"
+#include "rotation/rotation_spline.h"
+#include "rotation/squad_control_points.h"
 
 namespace flypath {
 namespace {
@@ -319,6 +321,14 @@ void checkConstantSpeed(const CameraPath& path, std::vector<Diagnostic>& out) {
 }
 
 }  // namespace
+
+std::string describeKey(const CameraPath& path, std::size_t index) {
+    std::string text = "key " + std::to_string(index);
+    if (index < path.keys.size() && path.keys[index].where.line > 0) {
+        text += " (line " + std::to_string(path.keys[index].where.line) + ")";
+    }
+    return text;
+}
 
 std::string describeTurnDirection(const Vec3& localAxis) {
     const double length = glm::length(localAxis);

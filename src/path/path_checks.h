@@ -11,6 +11,9 @@
 
 namespace flypath {
 
+/// "key 3 (line 14)": how messages name a key (0-based index as in `check`).
+std::string describeKey(const CameraPath& path, std::size_t index);
+
 /// Under `look-at`, an error for every key without look_at (at the key).
 /// Keys whose `keyHasForm` entry is false (no orientation at all: already an
 /// error of its own) are skipped.

@@ -11,6 +11,7 @@
 #include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
 #include "path/sampling.h"
+#include "rotation/rotation_spline.h"
 
 namespace flypath {
 
@@ -229,8 +230,10 @@ int columnPriority(OrientationMode mode, OrientationMode fileMode) {
 
 }  // namespace
 
-void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report,
-                     bool wide) {
+namespace {
+
+/// The lines above the table: file, keys, duration, frames, size, modes, scene, length.
+void printSummary(std::ostream& out, const CameraPath& path, const PathReport& report) {
     char fps[32];
     std::snprintf(fps, sizeof fps, "%g", path.fps);
     out << path.file.string() << ": " << path.keys.size() << " keys, "
@@ -245,44 +248,56 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
         << "\n";
     out << "path length: " << fixedNumber(report.length, 3) << "\n\n";
+}
 
-    std::vector<std::string> modeNames;
+/// The column heading of each mode, the file's own marked `*`.
+std::vector<std::string> modeHeadings(const CameraPath& path, const PathReport& report) {
+    std::vector<std::string> headings;
     for (OrientationMode mode : report.modes) {
         std::string name(toString(mode));
         if (mode == path.orientation)
             name += "*";
-        modeNames.push_back(name);
+        headings.push_back(name);
     }
-    if (wide) {
-        std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
-                             padLeft("duration s", 12) + padLeft("length", 10) +
-                             padLeft("turn deg", 10);
-        std::string speedHeader;
-        for (const std::string& name : modeNames)
-            speedHeader += padLeft(name, 13);
-        out << std::string(header.size(), ' ')
-            << "  peak angular speed, deg/s (* = the file's mode)\n";
-        out << header << speedHeader << "\n";
-        std::string row;
-        for (const SegmentReport& s : report.segments) {
-            row = padRight(std::to_string(s.fromKey), 9);
-            appendKeys(row, s.fromKey, 10);
-            appendCell(row, s.start, 3, 9);
-            appendCell(row, s.duration, 3, 12);
-            appendCell(row, s.length, 3, 10);
-            appendCell(row, s.rotationDegrees, 1, 10);
-            for (double peak : s.peakDegreesPerSecond)
-                appendCell(row, peak, 1, 13);
-            row += '\n';
-            out << row;
-        }
-        return;
-    }
+    return headings;
+}
 
-    // The default table fits kCheckTableColumns: mode columns as narrow as their
-    // names allow, added by priority while they fit, shown in the usual order.
-    const std::string header = padRight("keys", 9) + padLeft("start s", 9) + padLeft("dur s", 9) +
-                               padLeft("length", 10) + padLeft("turn deg", 9);
+/// `--wide`: every mode, in the original 13-column layout.
+void printWideTable(std::ostream& out, const PathReport& report,
+                    const std::vector<std::string>& headings) {
+    std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
+                         padLeft("duration s", 12) + padLeft("length", 10) +
+                         padLeft("turn deg", 10);
+    std::string speedHeader;
+    for (const std::string& name : headings)
+        speedHeader += padLeft(name, 13);
+    out << std::string(header.size(), ' ') << "  peak angular speed, deg/s (* = the file's mode)\n";
+    out << header << speedHeader << "\n";
+    std::string row;
+    for (const SegmentReport& s : report.segments) {
+        row = padRight(std::to_string(s.fromKey), 9);
+        appendKeys(row, s.fromKey, 10);
+        appendCell(row, s.start, 3, 9);
+        appendCell(row, s.duration, 3, 12);
+        appendCell(row, s.length, 3, 10);
+        appendCell(row, s.rotationDegrees, 1, 10);
+        for (double peak : s.peakDegreesPerSecond)
+            appendCell(row, peak, 1, 13);
+        row += '\n';
+        out << row;
+    }
+}
+
+/// A mode column of the default table: as narrow as its heading allows.
+std::size_t columnWidth(const std::string& heading) {
+    return std::max<std::size_t>(heading.size() + 2, 8);
+}
+
+/// Which mode columns the default table shows: added by priority while they fit
+/// kCheckTableColumns after `used` columns; the names of those left out.
+std::vector<bool> fitModeColumns(const CameraPath& path, const PathReport& report,
+                                 const std::vector<std::string>& headings, std::size_t used,
+                                 std::vector<std::string>& hidden) {
     std::vector<std::size_t> byPriority(report.modes.size());
     for (std::size_t i = 0; i < byPriority.size(); ++i)
         byPriority[i] = i;
@@ -291,21 +306,30 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
                columnPriority(report.modes[b], path.orientation);
     });
     std::vector<bool> shown(report.modes.size(), false);
-    std::size_t width = header.size();
-    std::vector<std::string> hidden;
     for (const std::size_t i : byPriority) {
-        const std::size_t column = std::max<std::size_t>(modeNames[i].size() + 2, 8);
-        if (width + column <= kCheckTableColumns) {
+        const std::size_t column = columnWidth(headings[i]);
+        if (used + column <= kCheckTableColumns) {
             shown[i] = true;
-            width += column;
+            used += column;
         } else {
             hidden.push_back(std::string(toString(report.modes[i])));
         }
     }
+    return shown;
+}
+
+/// The default table: the mode columns that fit kCheckTableColumns, in the usual order,
+/// and a line naming those left out.
+void printFittedTable(std::ostream& out, const CameraPath& path, const PathReport& report,
+                      const std::vector<std::string>& headings) {
+    const std::string header = padRight("keys", 9) + padLeft("start s", 9) + padLeft("dur s", 9) +
+                               padLeft("length", 10) + padLeft("turn deg", 9);
+    std::vector<std::string> hidden;
+    const std::vector<bool> shown = fitModeColumns(path, report, headings, header.size(), hidden);
     std::string speedHeader;
-    for (std::size_t i = 0; i < modeNames.size(); ++i) {
+    for (std::size_t i = 0; i < headings.size(); ++i) {
         if (shown[i])
-            speedHeader += padLeft(modeNames[i], std::max<std::size_t>(modeNames[i].size() + 2, 8));
+            speedHeader += padLeft(headings[i], columnWidth(headings[i]));
     }
     out << std::string(header.size(), ' ') << "  peak angular speed, deg/s (* = the file's mode)\n";
     out << header << speedHeader << "\n";
@@ -319,8 +343,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         appendCell(row, s.rotationDegrees, 1, 9);
         for (std::size_t i = 0; i < s.peakDegreesPerSecond.size(); ++i) {
             if (shown[i])
-                appendCell(row, s.peakDegreesPerSecond[i], 1,
-                           std::max<std::size_t>(modeNames[i].size() + 2, 8));
+                appendCell(row, s.peakDegreesPerSecond[i], 1, columnWidth(headings[i]));
         }
         row += '\n';
         out << row;
@@ -332,6 +355,19 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         out << "(not shown to fit " << kCheckTableColumns << " columns: " << names
             << "; --wide shows every mode)\n";
     }
+}
+
+}  // namespace
+
+void printPathReport(std::ostream& out, const CameraPath& path, const PathReport& report,
+                     bool wide) {
+    printSummary(out, path, report);
+    const std::vector<std::string> headings = modeHeadings(path, report);
+    if (wide) {
+        printWideTable(out, report, headings);
+        return;
+    }
+    printFittedTable(out, path, report, headings);
     for (const OrientationMode mode : report.unsolvable) {
         out << "(no " << toString(mode) << " column: it has no solution for these keys; `flypath "
             << "sample --orientation " << toString(mode) << "` says why)\n";

@@ -10,6 +10,7 @@
 #include "path/arc_length.h"
 #include "path/path_checks.h"
 #include "path/position_curve.h"
+#include "rotation/squad_control_points.h"
 
 namespace flypath {
 

@@ -183,4 +183,23 @@ bool expectMap(const Field& f, const std::string& what, const std::string& conte
     return false;
 }
 
+std::optional<std::vector<const Field*>> requireFields(const Fields& fields,
+                                                       const std::string& owner,
+                                                       const YAML::Mark& mark,
+                                                       const std::vector<RequiredField>& required,
+                                                       Reporter& r) {
+    std::vector<const Field*> found;
+    bool complete = true;
+    for (const RequiredField& field : required) {
+        found.push_back(fields.find(field.name));
+        if (!found.back()) {
+            r.error(mark, owner + " has no " + quote(field.name) + field.hint);
+            complete = false;
+        }
+    }
+    if (!complete)
+        return std::nullopt;
+    return found;
+}
+
 }  // namespace flypath

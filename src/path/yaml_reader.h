@@ -1,7 +1,7 @@
 #pragma once
 /// Generic readers for YAML input files: fields of a map, numbers, vectors,
 /// words and enum names, each problem collected as a diagnostic with a
-/// 1-based location. They know nothing of a path file's schema (path_file.cpp
+/// 1-based location. They know nothing of a path file's schema (path_parser.h
 /// holds that), so any other YAML input can reuse them.
 
 #include <yaml-cpp/mark.h>
@@ -71,6 +71,22 @@ class Fields {
     std::vector<Field> fields_;
     std::vector<std::string> suggested_;
 };
+
+/// A field a schema requires in a map, and how its message shows it: the hint follows the
+/// name (" [x, y, z]", " (for instance YXZ)", or nothing).
+struct RequiredField {
+    std::string name;
+    std::string hint;
+};
+
+/// The `required` fields of `fields`, in the order asked; when some are missing, an error
+/// at `mark` for each ("OWNER has no 'NAME'HINT", owner as "'euler'" or "key 3") and
+/// nullopt.
+std::optional<std::vector<const Field*>> requireFields(const Fields& fields,
+                                                       const std::string& owner,
+                                                       const YAML::Mark& mark,
+                                                       const std::vector<RequiredField>& required,
+                                                       Reporter& r);
 
 /// A finite number, or an error naming `what` at `mark`.
 std::optional<double> readNumber(const YamlNode& node, const YAML::Mark& mark,

@@ -1,0 +1,122 @@
+#pragma once
+/// Inside the path file loader only (path_file.cpp and the files of its schema): the
+/// parser that turns a YAML document into a CameraPath. The generic readers are
+/// yaml_reader.h; the schema is split by part of the file: the top-level fields
+/// (path_fields.cpp), the keys (path_keys.cpp), a key's orientation forms
+/// (orientation_forms.cpp) and `closed` (path_closed.cpp).
+
+#include <filesystem>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "path/camera_path.h"
+#include "path/yaml_reader.h"
+
+namespace flypath {
+
+/// What parsing one key of 'keys' shares with its parts and with the next key.
+struct KeyState {
+    /// The last key whose time was read, named in "not after" messages.
+    struct TimedKey {
+        double time = 0.0;
+        std::string name;     ///< "key 2"
+        std::string written;  ///< as the file gave it: "time 1.5" or "frame 36 (1.5 s)"
+        int line = 0;
+        YAML::Mark mark;  ///< of the time (or frame) value
+    };
+    std::optional<TimedKey> previous;
+    std::optional<double> firstTime;  ///< key 0's time, when it was read
+    bool timesValid = true;           ///< every key's time was read and in order
+    bool positionValid = false;       ///< this key's position was read
+};
+
+/// Turns a YAML document into a CameraPath, collecting every problem.
+class PathParser {
+  public:
+    PathParser(Reporter& reporter, const std::filesystem::path& fileName)
+        : r_(reporter), fileName_(fileName) {
+        path_.file = fileName;
+    }
+
+    /// The whole document: the top-level fields, then the keys, then `closed`.
+    void parse(const YamlNode& root);
+
+    CameraPath& path() { return path_; }
+    /// Per key: whether it has an orientation form (the look-at check skips those without).
+    const std::vector<bool>& keyHasForm() const { return keyHasForm_; }
+
+  private:
+    // The top-level fields (path_fields.cpp).
+    void parseFps(const Field& f);
+    void parseSize(const Field& f);
+    void parseScene(const Field& f);
+    std::optional<std::filesystem::path> sceneFile(const Field& f);
+    void parseInterpolation(const Field& f);
+
+    // The keys (path_keys.cpp).
+    void parseKeys(const Field& f);
+    void checkFrameCount(double firstTime, const KeyState::TimedKey& last);
+    void parseKey(const YamlNode& node, std::size_t index, const YAML::Mark& listMark,
+                  KeyState& state);
+    void parseKeyTime(const Fields& fields, const std::string& name, const YAML::Mark& mark,
+                      Keyframe& key, KeyState& state);
+    void parseTcbFields(const Fields& fields, Keyframe& key);
+    void checkTcbFieldsHaveAMode();
+    /// readVec3, and every component within PathLimits::maxCoordinate (so
+    /// that lengths, differences and interpolation stay finite).
+    std::optional<Vec3> readCoordinates(const Field& f, const std::string& what);
+
+    // A key's orientation, one function per form (orientation_forms.cpp).
+    /// Sets key.orientation (and the form's extra data) from the form `f` names.
+    /// `positionValid`: the key's position was read, so a look_at target can be checked
+    /// against it.
+    void parseOrientation(const Field& f, const Field* up, const std::string& name,
+                          bool positionValid, Keyframe& key);
+    void parseQuaternion(const Field& f, Keyframe& key);
+    void parseEuler(const Field& f, Keyframe& key);
+    void parseAxisAngle(const Field& f, Keyframe& key);
+    void parseLookAt(const Field& f, const Field* up, const std::string& name, bool positionValid,
+                     Keyframe& key);
+
+    // `closed` and `closing_time` (path_closed.cpp).
+    void parseClosed(const Field* closed, const Field* closingTime);
+    void appendClosingKey(const Field& closed, const Field* closingTime,
+                          const std::optional<double>& closing);
+    void checkLastKeyRepeatsFirst(const Field& closed);
+
+    Reporter& r_;
+    std::filesystem::path fileName_;
+    CameraPath path_;
+    std::vector<bool> keyHasForm_;
+    bool eulerOrderGiven_ = false;
+    struct FieldAt {
+        std::string name;
+        YAML::Mark mark;
+    };
+    std::optional<FieldAt> firstTcbField_;  ///< the first tension/continuity/bias written
+};
+
+/// An Euler order by its scipy name ("YXZ", "xyz"), or an error with a did-you-mean.
+std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string& what,
+                                               Reporter& r);
+
+/// How the loader's messages write numbers: up to 10 significant digits.
+inline std::string formatNumber(double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+}
+
+/// A whole number of any size: digits while they are exact, else 2.4e+10.
+inline std::string formatCount(double n) {
+    return n < 1e15 ? std::to_string(static_cast<long long>(n)) : formatNumber(n);
+}
+
+inline std::string formatVec(const Vec3& v) {
+    return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
+}
+
+}  // namespace flypath
