@@ -142,3 +142,97 @@ TEST_CASE("spline has no solution where scipy's iteration for its rates diverges
         even.times[i] = static_cast<double>(i);
     CHECK(splineSolvable(even, trackEnds(path)));
 }
+
+namespace {
+
+struct SolvabilityCase {
+    ReferenceCase reference;
+    bool solved = false;     ///< scipy returned finite samples and rates that do not explode
+    double rateRatio = 0.0;  ///< scipy's largest key rate over the fastest mean segment rate
+};
+
+/// tests/data/spline-scipy-solvability.csv (tests/data/make_spline_solvability_reference.py):
+/// 240 random key sets of issue 22's kind, 60 harsh ones, then the keys of the three files
+/// known to diverge.
+std::map<int, SolvabilityCase> readSolvabilityReference() {
+    std::map<int, SolvabilityCase> cases;
+    for (const auto& row :
+         flypath::test::readCsv(FLYPATH_TEST_DATA_DIR "/spline-scipy-solvability.csv")) {
+        REQUIRE(row.size() == 7);
+        SolvabilityCase& c = cases[std::stoi(row[0])];
+        const double t = std::stod(row[2]);
+        const Quat q(std::stod(row[3]), std::stod(row[4]), std::stod(row[5]), std::stod(row[6]));
+        if (row[1] == "key") {
+            c.reference.keys.times.push_back(t);
+            c.reference.keys.rotations.push_back(q);
+        } else if (row[1] == "sample") {
+            c.reference.sampleTimes.push_back(t);
+            c.reference.samples.push_back(q);
+        } else {
+            c.solved = row[1] == "solved";
+            c.rateRatio = t;
+        }
+    }
+    return cases;
+}
+
+}  // namespace
+
+TEST_CASE("spline refuses exactly where scipy's RotationSpline fails or its rates explode",
+          "[spline][scipy]") {
+    const auto cases = readSolvabilityReference();
+    REQUIRE(cases.size() == 303);
+    double worst = 0.0, worstIssueKind = 0.0;
+    std::size_t samples = 0, solved = 0, refused = 0, issueKindSolved = 0;
+    for (const auto& [id, c] : cases) {
+        INFO("case " << id << " (" << c.reference.keys.times.size() << " keys, scipy "
+                     << (c.solved ? "solves" : "fails") << ", rate ratio " << c.rateRatio << ")");
+        CHECK(splineSolvable(c.reference.keys) == c.solved);
+        if (!c.solved) {
+            ++refused;
+            continue;
+        }
+        ++solved;
+        issueKindSolved += id < 240 ? 1 : 0;
+        REQUIRE(!c.reference.samples.empty());
+        const auto track = makeSplineTrack(c.reference.keys);
+        for (std::size_t j = 0; j < c.reference.samples.size(); ++j) {
+            const double error = rotationDistanceDegrees(track->at(c.reference.sampleTimes[j]),
+                                                         c.reference.samples[j]);
+            worst = std::max(worst, error);
+            if (id < 240)
+                worstIssueKind = std::max(worstIssueKind, error);
+            ++samples;
+            CHECK_THAT(error, WithinAbs(0.0, 1e-9));
+        }
+    }
+    INFO("worst " << worst << " degrees (" << worstIssueKind << " on issue 22's kind) over "
+                  << samples << " samples of " << solved << " solved sets; " << refused
+                  << " refused");
+    // scipy solves every key set of issue 22's kind; the three files diverge.
+    CHECK(issueKindSolved == 240);
+    for (int id : {300, 301, 302})
+        CHECK_FALSE(cases.at(id).solved);
+    CHECK(refused >= 3);
+    CHECK(samples > 2000);
+}
+
+TEST_CASE("spline has no solution for the three files known to diverge", "[spline]") {
+    const auto cases = readSolvabilityReference();
+    int id = 300;
+    for (const char* file : {FLYPATH_TEST_DATA_DIR "/path/spline-diverges.yaml",
+                             FLYPATH_TEST_DATA_DIR "/path/spline-diverges-own.yaml",
+                             FLYPATH_SOURCE_DIR "/fuzz/regressions/path_loader/spline-diverges"}) {
+        INFO(file);
+        // The file's keys, whatever its own mode says of them (-own.yaml asks for spline).
+        const PathLoadResult loaded = loadPathFile(file);
+        const OrientationKeys keys = orientationKeys(loaded.path);
+        const OrientationKeys& reference = cases.at(id++).reference.keys;
+        REQUIRE(keys.times.size() == reference.times.size());
+        for (std::size_t i = 0; i < keys.times.size(); ++i) {
+            CHECK(keys.times[i] == reference.times[i]);
+            CHECK(rotationDistanceDegrees(keys.rotations[i], reference.rotations[i]) < 1e-9);
+        }
+        CHECK_FALSE(splineSolvable(keys, trackEnds(loaded.path)));
+    }
+}

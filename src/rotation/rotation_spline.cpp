@@ -99,36 +99,31 @@ struct RateRows {
 
 /// scipy's iteration for the rates (RotationSpline._solve_for_angular_rates, MAX_ITER and
 /// TOL): solve the linear part with the nonlinear term of the current rates on the right,
-/// until no rate moves by 1e-9 (relative, 1 + |rate|) or 10 steps have run. `rates` holds
-/// the initial guess on entry. The open and the closed spline differ only in
-/// `solveLinear`. Returns the relative change of the last step.
+/// until no rate moves by 1e-9 (relative, 1 + |rate|) or 10 steps have run. The 10 steps
+/// are part of scipy's definition of the curve: where the iteration has not settled by
+/// then, scipy returns its tenth iterate, and so does this. `rates` holds the initial guess
+/// on entry. The open and the closed spline differ only in `solveLinear`.
 template <class SolveLinear>
-double iterateRates(const RateRows& rows, std::vector<Vec3>& rates,
-                    const SolveLinear& solveLinear) {
+void iterateRates(const RateRows& rows, std::vector<Vec3>& rates, const SolveLinear& solveLinear) {
     constexpr int kMaxIterations = 10;
     constexpr double kTolerance = 1e-9;
     const std::size_t m = rates.size();
     std::vector<Vec3> b(m);
-    double lastChange = 0.0;
     for (int iteration = 0; iteration < kMaxIterations; ++iteration) {
         for (std::size_t j = 0; j < m; ++j)
             b[j] = rows.b0[j] - nonlinearTerm(rows.arrivingRotvec[j], rows.arrivingA[j] * rates[j]);
         const std::vector<Vec3> solution = solveLinear(b);
         bool converged = true;
-        lastChange = 0.0;
         for (std::size_t j = 0; j < m; ++j) {
             for (int e = 0; e < 3; ++e) {
                 const double step = std::abs(solution[j][e] - rates[j][e]);
-                const double scale = 1.0 + std::abs(solution[j][e]);
-                converged = converged && step < kTolerance * scale;
-                lastChange = std::max(lastChange, step / scale);
+                converged = converged && step < kTolerance * (1.0 + std::abs(solution[j][e]));
             }
         }
         rates = solution;
         if (converged)
             break;
     }
-    return lastChange;
 }
 
 /// What the solvers share: the segments' durations and rotation vectors, and scipy's
@@ -163,7 +158,7 @@ struct Segments {
 /// interior key j + 1) is L_j w_j + D_j w_{j+1} + U_j w_{j+2} = b_j; solved by block
 /// elimination (the blocks are diagonally dominant: D = 4 (1/dt_j + 1/dt_{j+1}) I). The end
 /// rates stay the first and last segments' mean rates.
-double solveOpenRates(const Segments& s, std::vector<Vec3>& rates, std::vector<Vec3>& rotvecsDot) {
+void solveOpenRates(const Segments& s, std::vector<Vec3>& rates, std::vector<Vec3>& rotvecsDot) {
     const std::size_t segments = s.dt.size();
     const std::size_t m = segments - 1;  // interior keys
     const Vec3 first = rates.front();
@@ -184,14 +179,12 @@ double solveOpenRates(const Segments& s, std::vector<Vec3>& rates, std::vector<V
     const BlockTridiagonal system(lower, diagonal, upper);
     // The rate at key j + 1, as scipy holds it during the iteration.
     std::vector<Vec3> interior(rates.begin(), rates.end() - 1);
-    const double lastChange =
-        iterateRates(rows, interior, [&](const std::vector<Vec3>& b) { return system.solve(b); });
+    iterateRates(rows, interior, [&](const std::vector<Vec3>& b) { return system.solve(b); });
     for (std::size_t k = 0; k < segments; ++k)
         rotvecsDot[k] = s.a[k] * (k < m ? interior[k] : last);
     rates.front() = first;
     for (std::size_t k = 1; k < segments; ++k)
         rates[k] = interior[k - 1];
-    return lastChange;
 }
 
 /// A closed spline: the interior equations at every key, the seam included (key
@@ -199,8 +192,8 @@ double solveOpenRates(const Segments& s, std::vector<Vec3>& rates, std::vector<V
 /// are block-tridiagonal in x_1 .. x_{m-1} with x_0 on the right (x_k = P_k - Q_k x_0),
 /// and row 0 then gives x_0. Same iteration as the open spline, from the mean rate of the
 /// segment arriving at each key.
-double solvePeriodicRates(const Segments& s, std::vector<Vec3>& rates,
-                          std::vector<Vec3>& rotvecsDot) {
+void solvePeriodicRates(const Segments& s, std::vector<Vec3>& rates,
+                        std::vector<Vec3>& rotvecsDot) {
     const std::size_t m = s.dt.size();  // unknowns: the rates at keys 0 .. m-1
     std::vector<Mat3> lower(m), upper(m);
     std::vector<double> diagonal(m);
@@ -242,12 +235,11 @@ double solvePeriodicRates(const Segments& s, std::vector<Vec3>& rates,
             solution[k] = particular[k - 1] - qBlock(k) * solution[0];
         return solution;
     };
-    const double lastChange = iterateRates(rows, omega, solveCyclic);
+    iterateRates(rows, omega, solveCyclic);
     for (std::size_t k = 0; k < m; ++k) {
         rates[k] = omega[k];
         rotvecsDot[k] = s.a[k] * omega[(k + 1) % m];
     }
-    return lastChange;
 }
 
 /// scipy's RotationSpline (scipy/spatial/transform/_rotation_spline.py, 1.10), rewritten:
@@ -270,12 +262,12 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
             rates[k] = rotvecs[k] / dt[k];
         }
         rotvecsDot = rates;
-        double lastChange = 0.0;  // of the rates in the iteration's last step, relative
+        for (std::size_t k = 0; k < segments; ++k)
+            fastestMeanRate_ = std::max(fastestMeanRate_, glm::length(rates[k]));
         if (periodic)
-            lastChange = solvePeriodicRates(Segments(dt, rotvecs), rates, rotvecsDot);
+            solvePeriodicRates(Segments(dt, rotvecs), rates, rotvecsDot);
         else if (segments >= 2)
-            lastChange = solveOpenRates(Segments(dt, rotvecs), rates, rotvecsDot);
-        settled_ = lastChange < kSettledChange;
+            solveOpenRates(Segments(dt, rotvecs), rates, rotvecsDot);
         for (std::size_t k = 0; k < segments; ++k) {
             const double d = dt[k];
             cubic_.push_back((-2.0 * rotvecs[k] + d * rates[k] + d * rotvecsDot[k]) / (d * d * d));
@@ -292,31 +284,28 @@ class SplineTrack final : public SegmentTrack<SplineTrack> {
         return keys_[k] * exp(pure(0.5 * r));
     }
 
-    /// False when the iteration for the angular rates diverged (see splineSolvable):
-    /// its last step still moved them (scipy's keys of p009: by a factor of 1e17 a
-    /// step, to 1e170 rad/s), or they overflowed.
-    bool settled() const {
-        if (!settled_)
-            return false;
+    /// False when the iteration for the angular rates ran away (see splineSolvable): a
+    /// coefficient is not finite, or a key's rate is more than kSplineExplodingRateFactor
+    /// times the fastest segment's mean rate. linear_ holds the rate at every key but the
+    /// last, whose rate is the last segment's mean rate (open) or the first key's (closed).
+    bool solved() const {
         for (const std::vector<Vec3>* coefficients : {&cubic_, &quadratic_, &linear_}) {
             for (const Vec3& c : *coefficients) {
                 if (!(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)))
                     return false;
             }
         }
-        return true;
+        double peak = 0.0;
+        for (const Vec3& rate : linear_)
+            peak = std::max(peak, glm::length(rate));
+        return peak <= kSplineExplodingRateFactor * fastestMeanRate_;
     }
 
   private:
-    /// The iteration stops after 10 steps, converged (a last step below 1e-9 relative) or
-    /// not, as scipy's does. When it diverges, each step multiplies the rates (a relative
-    /// step of about 1); a slowly converging one moves them by far less than this.
-    static constexpr double kSettledChange = 1e-3;
-
     std::vector<Quat> keys_;
     std::vector<double> durations_;
     std::vector<Vec3> cubic_, quadratic_, linear_;
-    bool settled_ = true;
+    double fastestMeanRate_ = 0.0;  ///< the largest |rotvec_k| / dt_k
 };
 
 }  // namespace
@@ -331,7 +320,7 @@ bool splineSolvable(const OrientationKeys& keys, TrackEnds ends) {
     validateKeys(keys.times, keys.rotations.size());
     return SplineTrack(keys.times, alignedKeys(keys.rotations),
                        ends == TrackEnds::Closed && keys.times.size() >= 3)
-        .settled();
+        .solved();
 }
 
 }  // namespace flypath
