@@ -22,6 +22,11 @@ std::vector<std::string> eulerSequenceNames() {
     return names;
 }
 
+/// "[x, y, z]" as messages quote a vector back.
+std::string shortVector(const Vec3& v) {
+    return vectorText(v, [](double c) { return shortNumber(c); });
+}
+
 }  // namespace
 
 std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string& what,
@@ -161,7 +166,7 @@ void PathParser::parseLookAt(const Field& f, const Field* up, const std::string&
     const Vec3 forward = *target - key.position;
     const double scale = std::max({1.0, glm::length(*target), glm::length(key.position)});
     if (glm::length(forward) <= 1e-9 * scale) {
-        r_.error(f.valueMark(), "'look_at' " + formatVec(*target) +
+        r_.error(f.valueMark(), "'look_at' " + shortVector(*target) +
                                     " is the camera position; the view direction is "
                                     "undefined. Aim at a point away from the camera");
         return;
@@ -169,14 +174,14 @@ void PathParser::parseLookAt(const Field& f, const Field* up, const std::string&
     const Vec3 sine = glm::cross(glm::normalize(forward), glm::normalize(*upVector));
     if (glm::length(sine) < 1e-6) {
         if (up) {
-            r_.error(up->valueMark(), "'up' " + formatVec(*upVector) +
+            r_.error(up->valueMark(), "'up' " + shortVector(*upVector) +
                                           " is parallel to the view direction " +
-                                          formatVec(forward) +
+                                          shortVector(forward) +
                                           " (from 'position' to 'look_at'); the roll "
                                           "is undefined. Give another 'up'");
         } else {
             r_.error(f.valueMark(), name + " looks straight along the default up +y " +
-                                        "(view direction " + formatVec(forward) +
+                                        "(view direction " + shortVector(forward) +
                                         "); the roll is undefined. Give an 'up'");
         }
         return;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "core/number_format.h"
 #include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
 #include "path/arc_length.h"
@@ -24,16 +24,14 @@ constexpr double kRollRateWarningDegreesPerSecond = 90.0;
 /// Segments a thread takes at a time in the checks that sample every segment.
 constexpr std::size_t kCheckChunkSegments = 256;
 
+/// A number in a message: fixedNumber without a "-0" (the sign of a zero means nothing
+/// there).
 std::string fixed(double v, int decimals = 1) {
-    std::ostringstream s;
-    s.setf(std::ios::fixed);
-    s.precision(decimals);
-    s << (std::fabs(v) < 0.5 * std::pow(10.0, -decimals) ? 0.0 : v);
-    return s.str();
+    return fixedNumber(v, decimals, NegativeZero::AsZero);
 }
 
 std::string axisText(const Vec3& v) {
-    return "[" + fixed(v.x, 3) + ", " + fixed(v.y, 3) + ", " + fixed(v.z, 3) + "]";
+    return vectorText(v, [](double c) { return fixed(c, 3); });
 }
 
 Diagnostic warningAt(const Keyframe& key, std::string message) {

@@ -52,7 +52,7 @@ void PathParser::parseClosed(const Field* closed, const Field* closingTime) {
         if (closing && *closing < PathLimits::minKeySpacing) {
             r_.error(closingTime->valueMark(), "'closing_time' " + closingTime->value.scalar() +
                                                    " is too short: keys must be at least " +
-                                                   formatNumber(PathLimits::minKeySpacing) +
+                                                   shortNumber(PathLimits::minKeySpacing) +
                                                    " s apart");
             return;
         }
@@ -78,15 +78,15 @@ void PathParser::appendClosingKey(const Field& closed, const Field* closingTime,
     const YAML::Mark blame = closingTime ? closingTime->valueMark() : closed.valueMark();
     if (!(std::abs(closing_key.time) <= PathLimits::maxTime)) {
         r_.error(blame, "the key 'closed: append' adds would be at " +
-                            formatNumber(closing_key.time) +
+                            shortNumber(closing_key.time) +
                             " s, beyond the largest time a path may use (+-" +
-                            formatNumber(PathLimits::maxTime) + " s)");
+                            shortNumber(PathLimits::maxTime) + " s)");
         return;
     }
     const double frames = frameCountFor(closing_key.time - first.time, path_.fps);
     if (frames > PathLimits::maxFrames) {
-        r_.error(blame, "the segment 'closed: append' adds makes the path " + formatCount(frames) +
-                            " frames long at " + formatNumber(path_.fps) +
+        r_.error(blame, "the segment 'closed: append' adds makes the path " + wholeNumber(frames) +
+                            " frames long at " + shortNumber(path_.fps) +
                             " fps; a path has at most " + std::to_string(PathLimits::maxFrames) +
                             " frames");
         return;
@@ -109,15 +109,15 @@ void PathParser::checkLastKeyRepeatsFirst(const Field& closed) {
         scale = std::max(scale, glm::length(k.position));
     const double moved = glm::length(last.position - first.position);
     if (moved > kClosedTolerance * scale)
-        add("position by " + formatNumber(moved));
+        add("position by " + shortNumber(moved));
     const double turned = degrees(angleBetween(first.orientation, last.orientation));
     if (turned > kClosedToleranceDegrees)
-        add("orientation by " + formatNumber(turned) + " degrees");
+        add("orientation by " + shortNumber(turned) + " degrees");
     if (std::fabs(last.fov - first.fov) > kClosedToleranceDegrees)
-        add("fov (" + formatNumber(first.fov) + " and " + formatNumber(last.fov) + ")");
+        add("fov (" + shortNumber(first.fov) + " and " + shortNumber(last.fov) + ")");
     if (first.lookAt && last.lookAt &&
         glm::length(*first.lookAt - *last.lookAt) > kClosedTolerance * scale) {
-        add("look_at target by " + formatNumber(glm::length(*first.lookAt - *last.lookAt)));
+        add("look_at target by " + shortNumber(glm::length(*first.lookAt - *last.lookAt)));
     }
     if (!differences.empty()) {
         r_.error(closed.valueMark(),

@@ -47,8 +47,8 @@ void PathParser::checkFrameCount(double firstTime, const KeyState::TimedKey& las
     const double frames = frameCountFor(last.time - firstTime, path_.fps);
     if (frames <= PathLimits::maxFrames)
         return;
-    r_.error(last.mark, last.name + ": " + last.written + " makes the path " + formatCount(frames) +
-                            " frames long at " + formatNumber(path_.fps) +
+    r_.error(last.mark, last.name + ": " + last.written + " makes the path " + wholeNumber(frames) +
+                            " frames long at " + shortNumber(path_.fps) +
                             " fps; a path has at most " + std::to_string(PathLimits::maxFrames) +
                             " frames (lower 'fps' or shorten the path)");
 }
@@ -64,7 +64,7 @@ std::optional<Vec3> PathParser::readCoordinates(const Field& f, const std::strin
             r_.error(markOf(f.value[static_cast<std::size_t>(i)], f.valueMark()),
                      what + ": " + f.value[static_cast<std::size_t>(i)].scalar() +
                          " is beyond the largest coordinate a path may use (+-" +
-                         formatNumber(PathLimits::maxCoordinate) + ")");
+                         shortNumber(PathLimits::maxCoordinate) + ")");
             return std::nullopt;
         }
     }
@@ -185,12 +185,12 @@ void PathParser::parseKeyTime(const Fields& fields, const std::string& name, con
                                         f.value.scalar() + "; use 'time' for seconds");
         } else if (n) {
             t = *n / path_.fps;
-            written = "frame " + f.value.scalar() + " (" + formatNumber(*t) + " s)";
+            written = "frame " + f.value.scalar() + " (" + shortNumber(*t) + " s)";
         }
     }
     if (t && std::abs(*t) > PathLimits::maxTime) {
         r_.error(f.valueMark(), name + ": " + written + " is beyond the largest key time (+-" +
-                                    formatNumber(PathLimits::maxTime) + " s)");
+                                    shortNumber(PathLimits::maxTime) + " s)");
         t.reset();
     }
     if (!t) {
@@ -208,11 +208,11 @@ void PathParser::parseKeyTime(const Fields& fields, const std::string& name, con
         state.timesValid = false;
     } else if (state.previous && *t - state.previous->time < PathLimits::minKeySpacing) {
         r_.error(f.valueMark(), name + ": " + written + " is only " +
-                                    formatNumber(*t - state.previous->time) + " s after " +
+                                    shortNumber(*t - state.previous->time) + " s after " +
                                     state.previous->name + "'s " + state.previous->written +
                                     " (line " + std::to_string(state.previous->line) +
                                     "); keys must be at least " +
-                                    formatNumber(PathLimits::minKeySpacing) + " s apart");
+                                    shortNumber(PathLimits::minKeySpacing) + " s apart");
         state.timesValid = false;
     }
     state.previous = KeyState::TimedKey{*t, name, written, f.valueMark().line + 1, f.valueMark()};

@@ -7,10 +7,10 @@
 
 #include <filesystem>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "core/number_format.h"
 #include "path/camera_path.h"
 #include "path/yaml_reader.h"
 
@@ -101,22 +101,5 @@ class PathParser {
 /// An Euler order by its scipy name ("YXZ", "xyz"), or an error with a did-you-mean.
 std::optional<EulerSequence> readEulerSequence(const Field& f, const std::string& what,
                                                Reporter& r);
-
-/// How the loader's messages write numbers: up to 10 significant digits.
-inline std::string formatNumber(double v) {
-    std::ostringstream s;
-    s.precision(10);
-    s << v;
-    return s.str();
-}
-
-/// A whole number of any size: digits while they are exact, else 2.4e+10.
-inline std::string formatCount(double n) {
-    return n < 1e15 ? std::to_string(static_cast<long long>(n)) : formatNumber(n);
-}
-
-inline std::string formatVec(const Vec3& v) {
-    return "[" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " + formatNumber(v.z) + "]";
-}
 
 }  // namespace flypath

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <mutex>
 #include <optional>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "path/arc_length.h"
 #include "path/path_checks.h"
 #include "path/position_curve.h"
@@ -34,11 +34,11 @@ void setFrameRate(CameraPath& path, double fps) {
         throw Error(ExitCode::BadInput, "--fps must be a positive number");
     const double frames = frameCountFor(path.keys.back().time - path.keys.front().time, fps);
     if (frames > PathLimits::maxFrames) {
-        std::ostringstream message;
-        message << "--fps " << fps << " makes the path "
-                << static_cast<long long>(std::min(frames, 1e18))
-                << " frames long; a path has at most " << PathLimits::maxFrames << " frames";
-        throw Error(ExitCode::BadInput, message.str());
+        throw Error(ExitCode::BadInput,
+                    "--fps " + shortNumber(fps, 6) + " makes the path " +
+                        std::to_string(static_cast<long long>(std::min(frames, 1e18))) +
+                        " frames long; a path has at most " +
+                        std::to_string(PathLimits::maxFrames) + " frames");
     }
     path.fps = fps;
 }
