@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Checks that no stage of src/ includes a later stage's headers (CONTRIBUTING.md,
 # "Layout"). The order of the data flow:
-#   core < rotation < path < pov = blender < render < image = report
+#   core < rotation < path < pov = blender < export < render < image = report
 #     < commands = image_commands = image_module < cli
 # (commands/ and image_commands/ are the subcommands in flypath_core and in
 # flypath_images; image_module/ is the table and loader between them.)
@@ -11,8 +11,8 @@
 set -euo pipefail
 src=${1:-"$(dirname "$0")/../src"}
 
-declare -A rank=([core]=0 [rotation]=1 [path]=2 [pov]=3 [blender]=3 [render]=4 [image]=5 [report]=5
-                 [commands]=6 [image_commands]=6 [image_module]=6 [cli]=7)
+declare -A rank=([core]=0 [rotation]=1 [path]=2 [pov]=3 [blender]=3 [export]=4 [render]=5 [image]=6
+                 [report]=6 [commands]=7 [image_commands]=7 [image_module]=7 [cli]=8)
 violations=0
 checked=0
 while IFS= read -r file; do

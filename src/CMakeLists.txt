@@ -4,7 +4,8 @@
 #   rotation/  quaternions, Euler conventions, SQUAD and other orientation tracks
 #   path/      path files (YAML), validation, sampling into per-frame poses
 #   pov/       POV-Ray scene emission
-#   blender/   Blender's frame, camera scripts for Blender, glTF and .chan export
+#   blender/   Blender's frame, running it, its render driver, reading its cameras
+#   export/    camera files for other tools: Blender's camera script, .chan, glTF
 #   render/    frame ranges, manifest, child processes, the parallel runner
 #   image/     OpenImageIO: sequences, contact sheets, GIF/MP4, comparison, plots
 #   report/    motion metrics and reports
@@ -61,7 +62,41 @@ target_link_libraries(flypath_images
 target_compile_options(flypath_core PRIVATE -fno-semantic-interposition)
 target_compile_options(flypath_images PRIVATE -fno-semantic-interposition)
 
-foreach(stage core rotation path pov blender render image report commands image_commands
+# flypath_embed_files(LIBRARY NAME HEADER NAMESPACE FUNCTION FILE [FUNCTION FILE ...]):
+# the files (relative to the calling folder) compiled into LIBRARY as
+# `std::string_view FUNCTION()`, declared in HEADER (src/embed_files.cmake). Text that
+# flypath writes for another language (the report page, Python for Blender, sh) is
+# kept as files of that language, so that each is checked as what it is
+# (tests/scripts.cmake), and embedded, so that an installed flypath needs no data folder.
+function(flypath_embed_files library name header namespace)
+    set(_output ${CMAKE_CURRENT_BINARY_DIR}/${name}.cpp)
+    set(_files "")
+    set(_depends "")
+    set(_args ${ARGN})
+    while(_args)
+        list(POP_FRONT _args _function _file)
+        set(_path ${CMAKE_CURRENT_SOURCE_DIR}/${_file})
+        if(_files)
+            string(APPEND _files "|")
+        endif()
+        string(APPEND _files "${_function}=${_path}")
+        list(APPEND _depends ${_path})
+    endwhile()
+    add_custom_command(
+        OUTPUT ${_output}
+        COMMAND ${CMAKE_COMMAND} -DOUTPUT=${_output} -DHEADER=${header} -DNAMESPACE=${namespace}
+                "-DFILES=${_files}" -P ${PROJECT_SOURCE_DIR}/src/embed_files.cmake
+        DEPENDS ${_depends} ${PROJECT_SOURCE_DIR}/src/embed_files.cmake
+        COMMENT "Embedding ${name} (${_depends})"
+        VERBATIM)
+    # The rule lives in the calling folder and the library in src/: a custom target
+    # there runs it before the library compiles the file.
+    add_custom_target(flypath_${name} DEPENDS ${_output})
+    add_dependencies(${library} flypath_${name})
+    target_sources(${library} PRIVATE ${_output})
+endfunction()
+
+foreach(stage core rotation path pov blender export render image report commands image_commands
               image_module)
     add_subdirectory(${stage})
 endforeach()

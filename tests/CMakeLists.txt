@@ -75,9 +75,15 @@ target_compile_definitions(flypath_tests PRIVATE
 # it as skipped, never as passed (tests/test_skip.h).
 # --warn NoTests: a case whose name the filter cannot match (a `;` cut by
 # discovery) fails instead of passing with no test run.
-catch_discover_tests(flypath_tests EXTRA_ARGS --warn NoTests PROPERTIES SKIP_RETURN_CODE 77)
+# The [blender] cases run after the fixture that builds markers.blend (tests/blender.cmake).
+catch_discover_tests(flypath_tests TEST_SPEC "~[blender]" EXTRA_ARGS --warn NoTests
+                     PROPERTIES SKIP_RETURN_CODE 77)
+catch_discover_tests(flypath_tests TEST_SPEC "[blender]" EXTRA_ARGS --warn NoTests
+                     PROPERTIES SKIP_RETURN_CODE 77 FIXTURES_REQUIRED markers_blend)
 
 # Command-line smoke tests (ctest cases running the flypath executable).
+include(blender.cmake)
+include(scripts.cmake)
 include(cli_path.cmake)
 include(cli_bad_inputs.cmake)
 include(cli_scenes.cmake)
@@ -90,6 +96,8 @@ include(layers.cmake)
 include(cli_harden.cmake)
 include(report_page.cmake)
 include(doc_links.cmake)
+flypath_require_markers_blend(cli_blender_render_interrupt cli_blender_threads
+    cli_blender_emit_threads farm_blender farm_slurm_blender)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

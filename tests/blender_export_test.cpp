@@ -11,10 +11,13 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "blender/camera_export.h"
+#include "blender/blender_scene.h"
 #include "blender/camera_frames.h"
 #include "blender_test_support.h"
 #include "commands/export_command.h"
+#include "export/blender_camera_script.h"
+#include "export/chan_file.h"
+#include "export/gltf_file.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "render_test_support.h"
@@ -86,12 +89,11 @@ TEST_CASE("the glTF is valid JSON whatever bytes the path file's name has", "[bl
     CameraPath path = loadPathFileOrThrow(kRoundTripPath);
     // A quote, a backslash, a control character and a byte that is not UTF-8.
     path.file = std::string("paths/a \"b\" \\c\td\xff.yaml");
-    blender::CameraExport camera;
+    CameraExport camera;
     camera.path = &path;
     camera.poses = sampleTrack(path, path.orientation);
     camera.orientationName = "squad";
-    const nlohmann::json doc =
-        nlohmann::json::parse(blender::gltfText(camera));  // throws on invalid JSON
+    const nlohmann::json doc = nlohmann::json::parse(gltfText(camera));  // throws on invalid JSON
     CHECK(doc["extras"]["flypath"]["path"] == "paths/a \"b\" \\c\td\xEF\xBF\xBD.yaml");
     CHECK(doc["extras"]["flypath"]["orientation"] == "squad");
 }

@@ -18,10 +18,13 @@
 
 #include <OpenImageIO/imagebuf.h>
 
-#include "blender/camera_export.h"
+#include "blender/blender_scene.h"
 #include "blender/camera_frames.h"
 #include "blender_test_support.h"
 #include "core/atomic_file.h"
+#include "export/blender_camera_script.h"
+#include "export/chan_file.h"
+#include "export/gltf_file.h"
 #include "image/frame_sequence.h"
 #include "pov/scene_writer.h"
 #include "render/render_runner.h"
@@ -253,7 +256,7 @@ TEST_CASE("POV-Ray and Blender put the markers on the same pixels and broken map
         {"a mirrored x axis", mirroredX},
         {"y and z not swapped", unswappedYZ},
         {"q_b with +(y + z)", quaternionSignSlip}};
-    blender::CameraExport camera;
+    CameraExport camera;
     camera.path = &path;
     camera.orientationName = "proof";
     camera.poses = poses;
@@ -264,7 +267,7 @@ TEST_CASE("POV-Ray and Blender put the markers on the same pixels and broken map
             camera.poses.push_back(wrong);
         }
     }
-    writeFileAtomically(dir / "camera.py", blender::blenderCameraScript(camera));
+    writeFileAtomically(dir / "camera.py", blenderCameraScript(camera));
     const fs::path blend = test::markersBlend();
     const ExitStatus status =
         test::runBlender({blend.string(), "--python", (dir / "camera.py").string(), "-o",

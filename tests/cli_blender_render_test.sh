@@ -11,9 +11,8 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 command -v blender >/dev/null || { echo "SKIPPED: blender is not installed"; exit 77; }
 rm -rf "$out"
 mkdir -p "$out"
-blender -b --factory-startup --python "$source_dir/scenes/markers_blend.py" -- \
-  "$source_dir/scenes/markers.pov" "$out/markers.blend" >"$out/build.log" 2>&1 \
-  || fail "markers_blend.py failed: $(tail -5 "$out/build.log")"
+bash "$source_dir/tests/markers_blend.sh" "$source_dir" "$out/markers.blend" \
+  || fail "no markers.blend (tests/markers_blend.sh)"
 cat >"$out/path.yaml" <<YAML
 fps: 20
 size: [64, 48]

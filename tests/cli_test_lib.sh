@@ -18,9 +18,8 @@ expect_last() {  # FILE TEXT
   [ "$(last_line "$1")" = "$2" ] || fail "last line of $1 is '$(last_line "$1")', expected '$2'"
 }
 scenes=$(cd "$(dirname "${BASH_SOURCE[0]}")/../scenes" && pwd)
-markers_blend() {
-  blender -b --factory-startup --python "$scenes/markers_blend.py" -- "$scenes/markers.pov" "$1" \
-    >"$1.log" 2>&1 || fail "markers_blend.py failed: $(tail -5 "$1.log")"
+markers_blend() {  # the fixture's copy (tests/markers_blend.sh)
+  bash "$scenes/../tests/markers_blend.sh" "$scenes/.." "$1" || fail "no markers.blend for $1"
 }
 rm -rf "$out"
 mkdir -p "$out"

@@ -3,9 +3,9 @@
 
 #include <catch2/catch.hpp>
 
-#include "commands/farm_settings.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/farm_settings.h"
 
 using namespace flypath;
 namespace fs = std::filesystem;

@@ -1,3 +1,10 @@
-# Blender's and glTF/Nuke's frames (camera_frames), and the files flypath hands
-# to Blender and other tools: a stage beside pov/.
-target_sources(flypath_core PRIVATE camera_frames.cpp camera_export.cpp camera_import.cpp blender_tool.cpp)
+# Blender: its frame (camera_frames), finding and running it (blender_tool), the render
+# driver that `flypath render` and emit's render.sh run in it, and `flypath import`'s
+# reader of a .blend's camera: a stage beside pov/. The Python it runs is in scripts/.
+target_sources(flypath_core PRIVATE
+    camera_frames.cpp blender_tool.cpp blender_scene.cpp render_driver.cpp camera_import.cpp
+    imported_path.cpp)
+flypath_embed_files(flypath_core blender_scripts blender/blender_scripts.h flypath::blender
+    flypathCameraPython scripts/flypath_camera.py
+    renderDriverPython scripts/render_driver.py
+    readCameraPython scripts/read_camera.py)

@@ -1,15 +1,12 @@
 #pragma once
-/// Reading an animated Blender camera into a flypath path (`flypath import`; docs/blender.md,
-/// "`flypath import`"). Blender itself reads the .blend: cameraReaderScript() runs inside
-/// `blender -b SCENE.blend --python` and writes a plain-text dump (one record per line)
-/// that parseCameraDump() reads; importedPath() turns it into a path file in POV-Ray's
-/// frame, with the keys at the camera's keyframes, and measures how far flypath's
-/// sampling of that file is from Blender's own per-frame poses.
+/// Reading an animated Blender camera (`flypath import`; docs/blender.md, "`flypath import`").
+/// Blender itself reads the .blend: cameraReaderScript() (scripts/read_camera.py) runs inside
+/// `blender -b SCENE.blend --python` and writes a plain-text dump (one record per line) that
+/// parseCameraDump() reads; imported_path.h turns it into a path file.
 
 #include <string>
 #include <vector>
 
-#include "path/camera_path.h"
 #include "rotation/quaternion.h"
 
 namespace flypath::blender {
@@ -47,30 +44,5 @@ struct CameraDump {
 
 /// Parses the script's dump; throws Error(InternalError) on a malformed line (a bug).
 CameraDump parseCameraDump(const std::string& text);
-
-/// How far a path's sampling is from Blender's per-frame poses (flypath frame i against
-/// Blender frame first + i).
-struct ImportDeviation {
-    int frames = 0;
-    double position = 0.0;  ///< scene units
-    double pathSize = 0.0;  ///< diagonal of the box around the positions
-    double angle = 0.0;     ///< degrees
-    double fov = 0.0;       ///< degrees
-};
-
-struct ImportedPath {
-    std::string yaml;
-    std::vector<std::string> warnings;  ///< what could not be carried, with the deviation
-    ImportDeviation deviation;
-    int keys = 0;
-    std::string orientation;  ///< the mode written
-};
-
-/// The path file for `dump`: keys at its keyframes (or, with everyFrame, at every frame
-/// from world poses, `slerp` and `linear`), `source` named in the header comment.
-ImportedPath importedPath(const CameraDump& dump, bool everyFrame, const std::string& source);
-
-/// The deviation of `poses` (sampled from the imported path) from the dump's frames.
-ImportDeviation deviationFromBlender(const CameraDump& dump, const std::vector<Pose>& poses);
 
 }  // namespace flypath::blender

@@ -2,5 +2,5 @@
 # and `compare` read and write images: they are in image_commands/.
 target_sources(flypath_core PRIVATE
     sample_command.cpp export_command.cpp import_command.cpp check_command.cpp render_command.cpp
-    emit_command.cpp shell_words.cpp farm_settings.cpp status_command.cpp
+    emit_command.cpp status_command.cpp
     farm_command.cpp)

@@ -5,11 +5,12 @@
 #include <set>
 #include <system_error>
 
-#include "blender/camera_export.h"
+#include "blender/render_driver.h"
 #include "commands/render_command.h"
-#include "commands/shell_words.h"
 #include "core/atomic_file.h"
 #include "core/exact_number.h"
+#include "core/quoting.h"
+#include "export/blender_camera_script.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "pov/scene_dependencies.h"
@@ -18,149 +19,11 @@
 #include "render/frame_spec.h"
 #include "render/output_layout.h"
 #include "render/povray/povray_jobs.h"
+#include "render/render_scripts.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-// The script's fixed part: options, the frame spec, skipping, the parallel
-// run through xargs (each frame a `--one` call of the script itself), the
-// temporary name renamed after povray exits 0, and the summary line.
-constexpr const char* kScriptBody = R"SH(
-# One frame: povray writes frames/NAME.tmp-sh-PID.png, renamed once it exits 0.
-render_one() {
-  name=$(name_of "$1")
-  clock_of "$1"
-  tmp="frames/$name.tmp-sh-$$.png"
-  # $common and $library hold plain words (no spaces, no quotes).
-  # shellcheck disable=SC2086
-  if "$povray" -D "+Ipov/$name.pov" "+O$tmp" $common "+K$clock" $library "+WT$threads" \
-       >"logs/$name.log" 2>&1 && [ -s "$tmp" ] && mv -f "$tmp" "frames/$name.png"; then
-    echo "$name rendered"
-    return 0
-  fi
-  rm -f "$tmp"
-  echo "$name failed (logs/$name.log)"
-  return 1
-}
-
-usage() {
-  echo "usage: ./render.sh [-j JOBS] [FRAMES]   FRAMES as flypath takes them: 0-99, 0-99x2, 5,9,20-30" >&2
-  exit 2
-}
-
-# The frame numbers of a spec, one per line; exits 2 on a bad item.
-expand() {
-  printf '%s\n' "$1" | tr ',' '\n' | while IFS= read -r item; do
-    case $item in ''|*[!0-9x-]*) echo "render.sh: '$item' is not a frame, A-B or A-BxS" >&2; exit 2 ;; esac
-    range=${item%%x*}
-    step=1
-    case $item in *x*) step=${item#*x} ;; esac
-    first=${range%%-*}
-    last=${range#*-}
-    for n in "$first" "$last" "$step"; do
-      case $n in ''|*[!0-9]*) echo "render.sh: '$item' is not a frame, A-B or A-BxS" >&2; exit 2 ;; esac
-    done
-    [ "$step" -ge 1 ] || { echo "render.sh: '$item' has a step below 1" >&2; exit 2; }
-    # expr, not $((...)): a leading 0 would make sh read the number as octal.
-    i=$(expr "$first" + 0)
-    step=$(expr "$step" + 0)
-    while [ "$i" -le "$last" ]; do echo "$i"; i=$(expr "$i" + "$step"); done
-  done
-}
-
-cd "$(dirname "$0")" || exit 1
-self="./$(basename "$0")"
-povray=${POVRAY:-$default_povray}
-threads=${THREADS:-$default_threads}
-if [ "${1:-}" = --one ]; then render_one "$2"; exit $?; fi
-
-jobs=$(( $(nproc 2>/dev/null || echo 1) * 8 ))
-while [ $# -gt 0 ]; do
-  case $1 in
-    -j) [ $# -ge 2 ] || usage; jobs=$2; shift 2 ;;
-    -h|--help) usage ;;
-    -*) usage ;;
-    *) break ;;
-  esac
-done
-[ $# -le 1 ] || usage
-case $jobs in ''|*[!0-9]*|0) echo "render.sh: -j wants a whole number >= 1" >&2; exit 2 ;; esac
-if [ $# -eq 1 ]; then
-  frames=$(expand "$1") || exit 2
-else
-  frames=$(for f in pov/frame_*.pov; do
-    [ -e "$f" ] || continue
-    f=${f#pov/frame_}
-    expr "${f%.pov}" - "$start_number"
-  done)
-fi
-mkdir -p frames logs || exit 1
-todo=""
-skipped=0
-for frame in $frames; do
-  name=$(name_of "$frame")
-  [ -f "pov/$name.pov" ] || { echo "render.sh: frame $frame was not emitted (no pov/$name.pov)" >&2; exit 2; }
-  if [ -s "frames/$name.png" ]; then skipped=$((skipped + 1)); else todo="$todo $frame"; fi
-done
-out="logs/render.sh.$$.out"
-export POVRAY="$povray" THREADS="$threads"
-# shellcheck disable=SC2086
-printf '%s\n' $todo | grep . | xargs -r -n 1 -P "$jobs" "$self" --one | tee "$out"
-rendered=$(grep -c ' rendered$' "$out")
-failed=$(grep -c ' failed (' "$out")
-rm -f "$out"
-echo "rendered $rendered, skipped $skipped, failed $failed"
-[ "$failed" -eq 0 ] || exit 3
-)SH";
-
-}  // namespace
-
-std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
-                         const std::vector<FrameJob>& jobs, const std::string& povray,
-                         const std::string& library) {
-    std::string script =
-        "#!/bin/sh\n"
-        "# Written by flypath emit: renders this folder's frames with POV-Ray 3.7, in parallel.\n"
-        "#   ./render.sh [-j JOBS] [FRAMES]\n"
-        "# FRAMES as flypath takes them (0-99, 0-99x2, 5,9,20-30; default: every emitted frame).\n"
-        "# Run it from anywhere: frames go to frames/, logs to logs/ beside it. Frames already in\n"
-        "# frames/ are skipped; a frame is written under a temporary name and renamed once povray\n"
-        "# exits 0. JOBS: povray processes at once (default 8 per CPU). POVRAY names the program,\n"
-        "# THREADS its render threads (default: emit's --threads). Exits 0, 2 (bad arguments)\n"
-        "# or 3 (some frames failed).\n"
-        "set -u\n"
-        "default_povray=" +
-        shellQuote(povray) + "\n";
-    // +WT: the threads `render` gives a process, before its last wave (render/runner_launch.cpp).
-    script += "default_threads=" + std::to_string(std::max(1, options.threadsPerProcess)) + "\n";
-    std::string common;
-    const std::vector<std::string> image =
-        jobs.empty() ? std::vector<std::string>{}
-                     : povrayImageOptions(frameCommand(setup, options, jobs.front()));
-    for (const std::string& option : image) {
-        if (option.rfind("+K", 0) != 0)
-            common += (common.empty() ? "" : " ") + option;
-    }
-    // Frame files are named as `flypath render` names them (OutputLayout).
-    const FrameNaming naming = options.naming.value_or(FrameNaming{});
-    script += "name_format='frame_%0" + std::to_string(naming.digits) + "d'\n";
-    // Frame N is file number N + start_number (`--start-number`); FRAMES count from 0.
-    script += "start_number=" + std::to_string(naming.startNumber) + "\n";
-    script +=
-        "# A frame's file name without its extension.\n"
-        "name_of() { printf \"$name_format\" \"$(expr \"$1\" + \"$start_number\")\"; }\n";
-    script += "common=" + shellQuote(common) + "\n";
-    script += "library=" + shellQuote(library) + "\n";
-    script += "# POV-Ray's clock for each frame.\nclock_of() {\n  case $1 in\n";
-    for (const FrameJob& job : jobs)
-        script += "    " + std::to_string(job.frame) +
-                  ") clock=" + exactNumber(job.time, "render.sh") + " ;;\n";
-    script += "    *) clock=0 ;;\n  esac\n}\n";
-    return script + kScriptBody;
-}
 
 namespace {
 
@@ -195,11 +58,11 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     const fs::path chunkFile = relative.blenderChunk(jobs.front().frame, jobs.back().frame);
     writeFileAtomically(outDir / chunkFile, chunk);
     writeFileAtomically(layout.blenderDriver(), blender::blenderRenderScript());
-    blender::CameraExport camera;
+    CameraExport camera;
     camera.path = &prepared.path;
     camera.poses = prepared.poses;
     camera.orientationName = std::string(toString(prepared.path.orientation));
-    writeFileAtomically(outDir / "camera.py", blender::blenderCameraScript(camera));
+    writeFileAtomically(outDir / "camera.py", blenderCameraScript(camera));
 
     // The command line `render` runs, with the program as given and paths relative to OUTDIR.
     BlenderChunkCommand command;
@@ -215,14 +78,7 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     for (const std::string& word : blenderChunkArguments(command))
         line += " " + shellQuote(word);
     const fs::path script = outDir / "render.sh";
-    writeFileAtomically(script,
-                        "#!/bin/sh\n"
-                        "# Generated by flypath emit: every frame in one Blender process.\n"
-                        "# Frames go to frames/ beside it; camera.py keys the same camera\n"
-                        "# for use in Blender itself.\n"
-                        "cd \"$(dirname \"$0\")\" || exit 1\n"
-                        "mkdir -p frames || exit 1\n" +
-                            line + "\n");
+    writeFileAtomically(script, blenderRenderShell(line));
     makeExecutable(script);
     out << "wrote " << jobs.size() << (jobs.size() == 1 ? " pose" : " poses") << " to "
         << layout.blenderDir().string() << ", " << (outDir / "camera.py").string() << " and "

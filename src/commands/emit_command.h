@@ -34,16 +34,6 @@ struct EmitCommandOptions {
 inline constexpr const char* kBundleSceneDir = "scene";
 inline constexpr const char* kBundleLibraryDir = "library";
 
-/// The text of render.sh for `jobs`: a POSIX sh script run from its folder
-/// that takes a frame spec, skips frames already in frames/, runs povray
-/// processes in parallel (xargs -P), writes each frame under a temporary name
-/// renamed once povray exits 0, ends with `rendered N, skipped M, failed K`
-/// and exits 3 when a frame failed. `library` is how povray finds the scene
-/// (`+Lscene +Llibrary` in a bundle, else an INI file), plain words only.
-std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
-                         const std::vector<FrameJob>& jobs, const std::string& povray,
-                         const std::string& library);
-
 /// Writes OUTDIR/pov/frame_NNNN.pov for each frame (removing other frames'
 /// scenes an earlier emit left), the scene's copy with `bundle`, and an
 /// executable OUTDIR/render.sh; prints what it wrote. For a path rendered with Blender:

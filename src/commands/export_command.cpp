@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
-#include "blender/camera_export.h"
-#include "blender/camera_frames.h"
+#include "blender/blender_scene.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "export/blender_camera_script.h"
+#include "export/chan_file.h"
+#include "export/gltf_file.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 
@@ -26,7 +28,7 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     CameraPath path = loadPathFileForMode(options.pathFile, options.orientation, &warnings);
     if (options.fps)
         setFrameRate(path, *options.fps);
-    blender::CameraExport camera;
+    CameraExport camera;
     camera.path = &path;
     camera.poses = sampleTrack(path, path.orientation);
     camera.orientationName = std::string(toString(path.orientation));
@@ -44,13 +46,13 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     std::string text;
     switch (options.format) {
         case ExportFormat::Blender:
-            text = blender::blenderCameraScript(camera);
+            text = blenderCameraScript(camera);
             break;
         case ExportFormat::Chan:
-            text = blender::chanText(camera);
+            text = chanText(camera);
             break;
         case ExportFormat::Gltf:
-            text = blender::gltfText(camera);
+            text = gltfText(camera);
             break;
     }
     printDiagnostics(err, warnings);
@@ -66,14 +68,14 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
                                std::to_string(options.frameOffset) + "-" +
                                std::to_string(lastFrame) + ")";
     out << "wrote " << options.output.string() << ": " << frames << '\n';
-    const double fovChange = blender::fovRange(camera.poses);
+    const double fovChange = fovRange(camera.poses);
     if (options.format == ExportFormat::Blender) {
         const blender::BlenderFrameRate rate = blender::blenderFrameRate(path.fps);
         out << "run: blender -b [SCENE.blend] --python " << options.output.string()
             << " [-- --save OUT.blend]  (fps " << rate.fps << ", fps_base " << rate.fpsBase
             << ")\n";
     } else if (options.format == ExportFormat::Chan) {
-        const blender::ChanSensor sensor = blender::chanSensor(path.width, path.height);
+        const ChanSensor sensor = chanSensor(path.width, path.height);
         err << "flypath: note: import with a " << sensor.widthMm << " x " << sensor.heightMm
             << " mm sensor (in the picture's proportions; Blender's importer defaults to 32 x 18), "
                "rotation order XYZ, 'Make Z up' on, and"

@@ -1,6 +1,6 @@
 #pragma once
 /// `flypath export PATH.yaml --format blender|chan|gltf -o FILE`: the sampled camera
-/// as a file other tools read (blender/camera_export.h; docs/blender.md, "`flypath export`").
+/// as a file other tools read (export/; docs/blender.md, "`flypath export`").
 
 #include <filesystem>
 #include <iosfwd>

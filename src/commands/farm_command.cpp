@@ -4,12 +4,12 @@
 #include <system_error>
 
 #include "commands/render_command.h"
-#include "commands/shell_words.h"
 #include "core/atomic_file.h"
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/messages.h"
 #include "core/number_format.h"
+#include "core/quoting.h"
 #include "render/frame_spec.h"
 #include "render/povray/povray_jobs.h"
 #include "render/render_options.h"

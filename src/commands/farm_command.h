@@ -8,7 +8,7 @@
 #include <optional>
 #include <string>
 
-#include "commands/farm_settings.h"
+#include "render/farm_settings.h"
 
 namespace flypath {
 

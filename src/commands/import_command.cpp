@@ -5,7 +5,7 @@
 #include <system_error>
 
 #include "blender/blender_tool.h"
-#include "blender/camera_import.h"
+#include "blender/imported_path.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 

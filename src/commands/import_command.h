@@ -1,6 +1,7 @@
 #pragma once
 /// `flypath import SCENE.blend [--camera NAME] [--every-frame] -o PATH.yaml`: an animated
-/// Blender camera as a path file (blender/camera_import.h; docs/blender.md, "`flypath import`").
+/// Blender camera as a path file (blender/camera_import.h, blender/imported_path.h;
+/// docs/blender.md, "`flypath import`").
 
 #include <filesystem>
 #include <iosfwd>

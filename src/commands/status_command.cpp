@@ -6,11 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "commands/farm_settings.h"
 #include "commands/render_command.h"
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/messages.h"
+#include "render/farm_settings.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"

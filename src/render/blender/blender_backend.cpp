@@ -6,7 +6,7 @@
 #include <system_error>
 
 #include "blender/blender_tool.h"
-#include "blender/camera_export.h"
+#include "blender/render_driver.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "pov/scene_dependencies.h"

@@ -4,7 +4,7 @@
 /// `.blend` scenes").
 ///
 /// Each frame's "scene file" is its pose, OUTDIR/blender/frame_NNNN.py
-/// (blender/camera_export.h's blenderFrameText), which the runner writes and hashes. A
+/// (blender/render_driver.h's blenderFrameText), which the runner writes and hashes. A
 /// chunk is any run of frames: one process `blender -b -t THREADS --factory-startup -Y
 /// SCENE.blend --python blender/render_frames.py -- blender/chunk_FFFF-LLLL.txt ENGINE
 /// SAMPLES W H` puts the camera `flypath_camera` at each pose in turn and writes each image

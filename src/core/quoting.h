@@ -1,6 +1,7 @@
 #pragma once
-/// Words for the shell scripts flypath writes (emit's render.sh, farm's
-/// sbatch and submit scripts).
+/// Names as data in the text flypath writes for other languages: one quoting function per
+/// language, so that a file or folder name (whatever its bytes) lands in a script as the
+/// value it is, never as code (docs/rendering.md, "Reliability").
 
 #include <string>
 

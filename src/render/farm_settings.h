@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "commands/render_command.h"
 #include "render/blender/blender_backend.h"
 #include "render/povray/povray.h"
+#include "render/renderer.h"
 #include "rotation/orientation_track.h"
 
 namespace flypath {

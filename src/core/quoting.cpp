@@ -1,4 +1,4 @@
-#include "commands/shell_words.h"
+#include "core/quoting.h"
 
 namespace flypath {
 

@@ -1,4 +1,4 @@
-#include "commands/farm_settings.h"
+#include "render/farm_settings.h"
 
 #include <system_error>
 

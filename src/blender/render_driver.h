@@ -1,0 +1,26 @@
+#pragma once
+/// The render driver: the Python that renders a run of frames in one Blender process, for
+/// `flypath render` (render/blender_backend.h) and emit's render.sh (docs/blender.md).
+
+#include <string>
+
+#include "path/camera_path.h"
+
+namespace flypath::blender {
+
+/// One frame's pose for the render driver (and the frame's hash): a Python line
+/// `POSE = (x, y, z, qw, qx, qy, qz, lens)` in Blender's frame, after a comment.
+std::string blenderFrameText(const Pose& pose);
+
+/// The render driver: `blender -b -Y SCENE.blend --python FILE -- CHUNK ENGINE SAMPLES W H`
+/// sets the engine (workbench, eevee, cycles: CPU, denoising off; SAMPLES for eevee and
+/// cycles), the size, 8-bit RGB PNG, puts `flypath_camera` (created if missing, its
+/// animation cleared) at each frame's pose, frame_set(frame) for the scene's own animation,
+/// and writes each image to the path CHUNK names, in order.
+std::string blenderRenderScript();
+
+/// A Python number literal that reads back as `value` exactly ("-0" written 0). Throws
+/// Error(InternalError) for NaN and infinities, naming `what`.
+std::string pythonNumber(double value, const char* what);
+
+}  // namespace flypath::blender

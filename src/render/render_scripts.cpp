@@ -1,0 +1,64 @@
+#include "render/render_scripts.h"
+
+#include <algorithm>
+
+#include "core/error.h"
+#include "core/exact_number.h"
+#include "core/quoting.h"
+#include "render/output_layout.h"
+#include "render/povray/povray.h"
+#include "render/povray/povray_jobs.h"
+
+namespace flypath {
+namespace {
+
+// The template with its `# @values` line replaced by `values`.
+std::string filled(std::string_view text, const std::string& values) {
+    const std::string_view marker = "\n# @values";
+    const std::size_t at = text.find(marker);
+    if (at == std::string_view::npos)
+        throw Error(ExitCode::InternalError, "an embedded script has no '# @values' line");
+    const std::size_t end = text.find('\n', at + 1);
+    return std::string(text.substr(0, at + 1)) + values +
+           std::string(end == std::string_view::npos ? "" : text.substr(end + 1));
+}
+
+}  // namespace
+
+std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
+                         const std::vector<FrameJob>& jobs, const std::string& povray,
+                         const std::string& library) {
+    std::string script = "default_povray=" + shellQuote(povray) + "\n";
+    // +WT: the threads `render` gives a process, before its last wave (render_runner.cpp).
+    script += "default_threads=" + std::to_string(std::max(1, options.threadsPerProcess)) + "\n";
+    std::string common;
+    const std::vector<std::string> image =
+        jobs.empty() ? std::vector<std::string>{}
+                     : povrayImageOptions(frameCommand(setup, options, jobs.front()));
+    for (const std::string& option : image) {
+        if (option.rfind("+K", 0) != 0)
+            common += (common.empty() ? "" : " ") + option;
+    }
+    // Frame files are named as `flypath render` names them (OutputLayout).
+    const FrameNaming naming = options.naming.value_or(FrameNaming{});
+    script += "name_format='frame_%0" + std::to_string(naming.digits) + "d'\n";
+    // Frame N is file number N + start_number (`--start-number`); FRAMES count from 0.
+    script += "start_number=" + std::to_string(naming.startNumber) + "\n";
+    script +=
+        "# A frame's file name without its extension.\n"
+        "name_of() { printf \"$name_format\" \"$(expr \"$1\" + \"$start_number\")\"; }\n";
+    script += "common=" + shellQuote(common) + "\n";
+    script += "library=" + shellQuote(library) + "\n";
+    script += "# POV-Ray's clock for each frame.\nclock_of() {\n  case $1 in\n";
+    for (const FrameJob& job : jobs)
+        script += "    " + std::to_string(job.frame) +
+                  ") clock=" + exactNumber(job.time, "render.sh") + " ;;\n";
+    script += "    *) clock=0 ;;\n  esac\n}\n";
+    return filled(povrayRenderShTemplate(), script);
+}
+
+std::string blenderRenderShell(const std::string& commandLine) {
+    return filled(blenderRenderShTemplate(), commandLine + "\n");
+}
+
+}  // namespace flypath
