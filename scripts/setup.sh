@@ -12,8 +12,8 @@ packages=(
   libglm-dev libyaml-cpp-dev libopenimageio-dev libcli11-dev libpng-dev nlohmann-json3-dev
   # tests and benchmarks
   catch2 libbenchmark-dev
-  # the scripts flypath writes, checked as sh (tests/scripts.cmake)
-  shellcheck
+  # the scripts flypath writes, checked as sh and YAML (tests/scripts.cmake)
+  shellcheck python3-yaml
   # the report page's browser tests (tests/report_page_test.py: python3 drives chromium)
   chromium python3
   # fuzzing (fuzz/run.sh: clang with libFuzzer and the sanitizer runtimes)

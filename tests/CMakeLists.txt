@@ -63,6 +63,7 @@ add_executable(flypath_tests
     scene_name_test.cpp
     render_hardening_test.cpp
     farm_settings_test.cpp
+    quoting_test.cpp
 )
 target_link_libraries(flypath_tests PRIVATE
     flypath::core flypath::images Catch2::Catch2 flypath_warnings nlohmann_json::nlohmann_json)
@@ -97,7 +98,7 @@ include(cli_harden.cmake)
 include(report_page.cmake)
 include(doc_links.cmake)
 flypath_require_markers_blend(cli_blender_render_interrupt cli_blender_threads
-    cli_blender_emit_threads farm_blender farm_slurm_blender)
+    cli_blender_emit_threads farm_blender farm_slurm_blender hostile_names.render-blender)
 
 # Golden-image tests (ctest label `golden`): their own executable, because
 # they render with povray. The hidden case "[.golden-render]" renders every golden

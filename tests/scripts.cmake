@@ -19,8 +19,34 @@ foreach(_file IN LISTS _shell)
 endforeach()
 add_test(NAME scripts.generated
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/generated_scripts_test.sh generated
-                 $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data
+                 $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
                  ${CMAKE_CURRENT_BINARY_DIR}/output/scripts)
 get_property(_scripts_tests DIRECTORY PROPERTY TESTS)
 list(FILTER _scripts_tests INCLUDE REGEX "^scripts\\.")
 set_tests_properties(${_scripts_tests} PROPERTIES SKIP_RETURN_CODE 77 LABELS scripts)
+
+# Names from a hostile alphabet through every generator (tests/hostile_names_test.py;
+# docs/rendering.md, "Reliability"): each output parses as its language and gives the name
+# back, or flypath refused the name (exit 2). Cases that need povray, ffmpeg or Blender skip
+# without them.
+find_program(FLYPATH_PYTHON3 python3)
+foreach(_case export emit emit-blender farm render render-blender import import-limits)
+    add_test(NAME hostile_names.${_case}
+             COMMAND ${FLYPATH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_names_test.py ${_case}
+                     $<TARGET_FILE:flypath> ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/hostile_names)
+    set_tests_properties(hostile_names.${_case} PROPERTIES SKIP_RETURN_CODE 77
+                         LABELS "scripts;hostile")
+endforeach()
+set_tests_properties(hostile_names.render-blender hostile_names.import
+                     hostile_names.import-limits PROPERTIES
+                     LABELS "scripts;hostile;blender")
+
+# Smaller refusals of the generators (tests/cli_generators_test.sh).
+foreach(_case gltf-fps wide-fov check-blend-scene blend-directory)
+    add_test(NAME cli.generators.${_case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_generators_test.sh ${_case}
+                     $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data
+                     ${CMAKE_CURRENT_BINARY_DIR}/output/cli_generators)
+    set_tests_properties(cli.generators.${_case} PROPERTIES SKIP_RETURN_CODE 77 LABELS cli)
+endforeach()

@@ -2,6 +2,7 @@
 /// Finding and running Blender (`import`, and Blender renders).
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,10 @@ std::string blenderVersionLine(const std::filesystem::path& blender,
 /// Runs `BLENDER -b --factory-startup -Y ARGS...` (no user preferences, no Python embedded in
 /// a .blend) to the end, stdout and stderr into `log`. Blender prints EGL errors on stderr when
 /// headless and then works: only the exit status counts.
+/// `interrupted`, when given, is asked every 100 ms: once it says yes, Blender is stopped
+/// (SIGTERM, then SIGKILL after 2 s) and Error(Interrupted) thrown.
 ExitStatus runBlender(const std::filesystem::path& blender, const std::vector<std::string>& args,
-                      const std::filesystem::path& log);
+                      const std::filesystem::path& log,
+                      const std::function<bool()>& interrupted = {});
 
 }  // namespace flypath::blender

@@ -1,6 +1,9 @@
 #include "blender/camera_frames.h"
 
 #include <cmath>
+#include <sstream>
+
+#include "core/error.h"
 
 namespace flypath::blender {
 namespace {
@@ -75,6 +78,24 @@ double lensFromFov(double fovDegrees, double sensorWidthMm) {
 }
 double fovFromLens(double lensMm, double sensorWidthMm) {
     return degrees(2.0 * std::atan(sensorWidthMm / (2.0 * lensMm)));
+}
+
+double maxBlenderFov() {
+    return fovFromLens(kMinBlenderLensMm);
+}
+
+void requireBlenderFov(const Pose& pose) {
+    if (pose.fov <= maxBlenderFov())
+        return;
+    std::ostringstream message;
+    message.precision(6);
+    message << "frame " << pose.frame << " has a field of view of " << pose.fov
+            << " degrees, which needs a lens of " << lensFromFov(pose.fov)
+            << " mm on flypath's 36 mm sensor, below Blender's " << kMinBlenderLensMm
+            << " mm minimum (at most " << maxBlenderFov()
+            << " degrees): Blender would clamp the lens and render a narrower view; "
+               "POV-Ray renders it";
+    throw Error(ExitCode::BadInput, message.str());
 }
 double verticalFov(double fovDegrees, int width, int height) {
     return degrees(2.0 * std::atan(std::tan(radians(fovDegrees) / 2.0) * height / width));

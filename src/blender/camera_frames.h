@@ -63,6 +63,15 @@ double fovFromLens(double lensMm, double sensorWidthMm = kSensorWidthMm);
 double verticalFov(double fovDegrees, int width, int height);
 double horizontalFov(double verticalFovDegrees, int width, int height);
 
+/// Blender's shortest lens (mm): a shorter one is clamped to it, silently.
+inline constexpr double kMinBlenderLensMm = 1.0;
+/// The widest horizontal field of view Blender can show on flypath's 36 mm sensor:
+/// fovFromLens(kMinBlenderLensMm), about 173.6 degrees.
+double maxBlenderFov();
+/// Throws Error(BadInput), naming the frame, when `pose`'s field of view is wider than
+/// maxBlenderFov(): Blender would clamp the lens and render a narrower picture than asked.
+void requireBlenderFov(const Pose& pose);
+
 /// One frame's camera in Blender's frame.
 struct BlenderPose {
     int frame = 0;  ///< flypath's frame number (Blender's is frame + offset)

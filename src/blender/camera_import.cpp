@@ -2,10 +2,27 @@
 
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "blender/blender_scripts.h"
 #include "core/error.h"
 
 namespace flypath::blender {
+namespace {
+
+// A record's text, a JSON string from `start` on (the script writes names that way, so
+// that no name can start a record of its own).
+std::string jsonText(const std::string& line, std::size_t start) {
+    try {
+        const nlohmann::json value = nlohmann::json::parse(line.substr(start));
+        if (value.is_string())
+            return value.get<std::string>();
+    } catch (const nlohmann::json::exception&) {
+    }
+    throw Error(ExitCode::InternalError, "malformed text in Blender's camera dump: " + line);
+}
+
+}  // namespace
 
 std::string cameraReaderScript() {
     return std::string(readCameraPython());
@@ -21,13 +38,13 @@ CameraDump parseCameraDump(const std::string& text) {
         if (record.empty())
             continue;
         if (record == "error") {
-            dump.error = line.substr(6);
+            dump.error = jsonText(line, 6);
             return dump;
         }
         if (record == "note") {
-            dump.notes.push_back(line.substr(5));
+            dump.notes.push_back(jsonText(line, 5));
         } else if (record == "name") {
-            dump.camera = line.substr(5);
+            dump.camera = jsonText(line, 5);
         } else if (record == "scene") {
             in >> dump.fps >> dump.width >> dump.height;
         } else if (record == "camera") {

@@ -11,7 +11,13 @@
 
 namespace flypath::blender {
 
-/// The Python script: `blender -b SCENE.blend --python FILE -- DUMP SCENE.blend [CAMERA]`.
+/// The frames import reads at most: every whole frame from the first key to the last is
+/// walked in Blender (measured: keys at frames 1 and 1e6 ran past 120 s), so a longer range
+/// is refused (exit 2) before it is walked.
+inline constexpr int kMaxImportFrames = 100000;
+
+/// The Python script:
+/// `blender -b SCENE.blend --python FILE -- DUMP SCENE.blend kMaxImportFrames [CAMERA]`.
 std::string cameraReaderScript();
 
 /// What the script found, in Blender's frame.

@@ -6,7 +6,8 @@
 
 #include "blender/camera_frames.h"
 #include "core/error.h"
-#include "core/exact_number.h"
+#include "core/number_format.h"
+#include "core/quoting.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
 #include "rotation/euler.h"
@@ -15,13 +16,11 @@ namespace flypath::blender {
 namespace {
 
 std::string number(double value) {
-    if (value == 0.0)
-        value = 0.0;
-    return exactNumber(value, "an imported path");
+    return exactNumber(value, "an imported path", NegativeZero::AsZero);
 }
 
 std::string vec(const Vec3& v) {
-    return "[" + number(v.x) + ", " + number(v.y) + ", " + number(v.z) + "]";
+    return vectorText(v, number);
 }
 
 std::string quaternion(const Quat& q) {
@@ -177,8 +176,12 @@ ImportDeviation deviationFromBlender(const CameraDump& dump, const std::vector<P
 ImportedPath importedPath(const CameraDump& dump, bool everyFrame, const std::string& source) {
     ImportedPath result;
     const ImportModes modes = importModes(dump, everyFrame);
-    std::string yaml = "# Imported by flypath import from " + source + ", camera '" + dump.camera +
-                       "' (rotation mode " + dump.rotationMode + ").\n";
+    // The names are the .blend's to choose: in the comment as data (commentName), so that
+    // no byte of them ends the comment and adds a field.
+    const std::string camera = commentName(dump.camera) == dump.camera ? "'" + dump.camera + "'"
+                                                                       : pythonString(dump.camera);
+    std::string yaml = "# Imported by flypath import from " + commentName(source) + ", camera " +
+                       camera + " (rotation mode " + commentName(dump.rotationMode) + ").\n";
     yaml +=
         "# flypath frame 0 is the first key's frame; `flypath export --frame-offset` with\n"
         "# that frame gives Blender's numbers back.\n";

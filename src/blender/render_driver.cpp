@@ -2,25 +2,20 @@
 
 #include "blender/blender_scripts.h"
 #include "blender/camera_frames.h"
-#include "core/exact_number.h"
+#include "core/number_format.h"
 
 namespace flypath::blender {
-
-std::string pythonNumber(double value, const char* what) {
-    if (value == 0.0)
-        value = 0.0;  // no "-0"
-    return exactNumber(value, what);
-}
 
 namespace {
 
 std::string number(double value) {
-    return pythonNumber(value, "an exported camera");
+    return exactNumber(value, "an exported camera", NegativeZero::AsZero);
 }
 
 }  // namespace
 
 std::string blenderFrameText(const Pose& pose) {
+    requireBlenderFov(pose);
     const BlenderPose b = toBlenderPose(pose);
     return "# flypath frame " + std::to_string(pose.frame) +
            ": location, rotation_quaternion, lens (mm), in Blender's frame\nPOSE = (" +

@@ -19,8 +19,4 @@ std::string blenderFrameText(const Pose& pose);
 /// and writes each image to the path CHUNK names, in order.
 std::string blenderRenderScript();
 
-/// A Python number literal that reads back as `value` exactly ("-0" written 0). Throws
-/// Error(InternalError) for NaN and infinities, naming `what`.
-std::string pythonNumber(double value, const char* what);
-
 }  // namespace flypath::blender

@@ -8,7 +8,7 @@
 #include "blender/render_driver.h"
 #include "commands/render_command.h"
 #include "core/atomic_file.h"
-#include "core/exact_number.h"
+#include "core/messages.h"
 #include "core/quoting.h"
 #include "export/blender_camera_script.h"
 #include "path/path_file.h"
@@ -131,7 +131,8 @@ int runEmit(const EmitCommandOptions& options, std::ostream& out, std::ostream& 
                     .lexically_normal();
             const fs::path inside = target.lexically_relative(bundleRoot);
             if (inside.empty() || *inside.begin() == "..") {
-                err << "flypath: warning: " << file.string()
+                warn(err)
+                    << file.string()
                     << " lies outside the scene's folder, too far up to copy into the bundle; "
                        "the bundle renders only where it is at the same place\n";
                 continue;

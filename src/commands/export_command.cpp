@@ -8,6 +8,7 @@
 #include "blender/blender_scene.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/messages.h"
 #include "export/blender_camera_script.h"
 #include "export/chan_file.h"
 #include "export/gltf_file.h"
@@ -57,10 +58,10 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
     }
     printDiagnostics(err, warnings);
     if (options.verbose) {
-        err << "flypath: export: " << camera.poses.size() << " frames of "
-            << options.pathFile.string() << " (orientation " << camera.orientationName << ", "
-            << path.fps << " fps, " << path.width << "x" << path.height << ") as "
-            << exportFormatNames().nameOf(options.format) << ", " << text.size() << " bytes\n";
+        say(err) << "export: " << camera.poses.size() << " frames of " << options.pathFile.string()
+                 << " (orientation " << camera.orientationName << ", " << path.fps << " fps, "
+                 << path.width << "x" << path.height << ") as "
+                 << exportFormatNames().nameOf(options.format) << ", " << text.size() << " bytes\n";
     }
     writeFileAtomically(options.output, text);
 
@@ -76,7 +77,8 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             << ")\n";
     } else if (options.format == ExportFormat::Chan) {
         const ChanSensor sensor = chanSensor(path.width, path.height);
-        err << "flypath: note: import with a " << sensor.widthMm << " x " << sensor.heightMm
+        note(err)
+            << "import with a " << sensor.widthMm << " x " << sensor.heightMm
             << " mm sensor (in the picture's proportions; Blender's importer defaults to 32 x 18), "
                "rotation order XYZ, 'Make Z up' on, and"
                " the scene at "
@@ -84,14 +86,14 @@ int runExport(const ExportOptions& options, std::ostream& out, std::ostream& err
             << "; the file's fov column is vertical\n";
     } else {
         if (fovChange > 0.0) {
-            err << "flypath: warning: the field of view animates (it changes by " << fovChange
-                << " degrees) and core glTF 2.0 cannot animate it: the file has frame 0's ("
-                << camera.poses.front().fov << " degrees)\n";
+            warn(err) << "the field of view animates (it changes by " << fovChange
+                      << " degrees) and core glTF 2.0 cannot animate it: the file has frame 0's ("
+                      << camera.poses.front().fov << " degrees)\n";
         }
-        err << "flypath: note: Blender's glTF importer converts times with the scene's whole "
-               "fps and ignores fps_base: set the scene to "
-            << path.fps << " fps (and " << path.width << "x" << path.height
-            << ") before importing, and set its frame range yourself\n";
+        note(err) << "Blender's glTF importer converts times with the scene's whole "
+                     "fps and ignores fps_base: set the scene to "
+                  << path.fps << " fps (and " << path.width << "x" << path.height
+                  << ") before importing, and set its frame range yourself\n";
     }
     return 0;
 }

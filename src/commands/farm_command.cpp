@@ -1,5 +1,6 @@
 #include "commands/farm_command.h"
 
+#include <algorithm>
 #include <ostream>
 #include <system_error>
 
@@ -23,8 +24,12 @@ namespace {
 /// A value that goes into an `#SBATCH` line as is: Slurm does not unquote
 /// those lines as sh would, so spaces and quotes are refused.
 void requireSbatchWord(const std::string& flag, const std::string& value) {
-    if (value.find_first_of(" \t\n'\"\\$`") != std::string::npos) {
-        throw Error(ExitCode::BadInput, flag + " '" + value + "' holds a space, quote or '$'");
+    const bool control = std::any_of(value.begin(), value.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f;
+    });
+    if (control || value.find_first_of(" '\"\\$`") != std::string::npos) {
+        throw Error(ExitCode::BadInput, flag + " " + commentName(value) +
+                                            " holds a space, quote, '$' or control character");
     }
 }
 
@@ -137,7 +142,10 @@ std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, 
 
 constexpr const char* kScriptStart =
     "set -eu\n"
-    "cd \"$(dirname \"$0\")/..\"  # OUTDIR: the sbatch files name their logs relative to it\n"
+    "# OUTDIR: the sbatch files name their logs relative to it. $(...) drops the trailing\n"
+    "# newlines a folder's name may end with: an x keeps them.\n"
+    "here=$(dirname -- \"$0\"; printf x)\n"
+    "cd \"${here%?x}/..\"\n"
     "# sbatch --parsable prints JOBID or JOBID;CLUSTER\n"
     "jobid() { id=$(sbatch --parsable \"$@\") || exit 1; echo \"${id%%;*}\"; }\n";
 

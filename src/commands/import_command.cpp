@@ -1,6 +1,10 @@
 #include "commands/import_command.h"
 
+#include <stdlib.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <ostream>
 #include <system_error>
 
@@ -8,6 +12,9 @@
 #include "blender/imported_path.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/messages.h"
+#include "core/quoting.h"
+#include "render/interrupt_signals.h"
 
 namespace flypath {
 
@@ -16,12 +23,18 @@ namespace fs = std::filesystem;
 namespace {
 
 // A private folder for the reader script and its dump, removed however the import ends.
+// Made by mkdtemp: created atomically, mode 0700, under a name nobody could have taken
+// first; removed as the import unwinds, on SIGINT and SIGTERM too (runImport catches them).
 class ScratchDir {
   public:
-    ScratchDir()
-        : dir_(fs::temp_directory_path() / ("flypath-import-" + std::to_string(getpid()))) {
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+    ScratchDir() {
+        std::string pattern = (fs::temp_directory_path() / "flypath-import-XXXXXX").string();
+        if (::mkdtemp(pattern.data()) == nullptr) {
+            throw Error(ExitCode::IoError, "cannot create a private folder for import in " +
+                                               fs::temp_directory_path().string() + ": " +
+                                               std::strerror(errno));
+        }
+        dir_ = pattern;
     }
     ~ScratchDir() {
         std::error_code ignored;
@@ -57,23 +70,40 @@ int runImport(const ImportOptions& options, std::ostream& out, std::ostream& err
     if (!fs::is_regular_file(options.scene, ec))
         throw Error(ExitCode::IoError,
                     "cannot read '" + options.scene.string() + "': no such file");
+    if (fs::absolute(options.scene).string().find('\\') != std::string::npos) {
+        // Blender reads a backslash in the path it is handed as a folder separator: it would
+        // open another file.
+        throw Error(ExitCode::BadInput, "the .blend's path " +
+                                            pythonString(fs::absolute(options.scene).string()) +
+                                            " holds a backslash, which Blender reads as a "
+                                            "folder separator");
+    }
     const fs::path blender = blender::findBlender(options.blender);
+    // Caught from here on: a SIGINT or SIGTERM stops Blender, and the scratch folder is
+    // removed as the import unwinds (exit 130).
+    InterruptSignals signals;
     const ScratchDir scratch;
     const fs::path script = scratch.path() / "read_camera.py";
     const fs::path dump = scratch.path() / "camera.txt";
     const fs::path log = scratch.path() / "blender.log";
     writeFileAtomically(script, blender::cameraReaderScript());
     const fs::path scene = fs::absolute(options.scene);
-    std::vector<std::string> args = {scene.string(), "--python",    script.string(),
-                                     "--",           dump.string(), scene.string()};
+    std::vector<std::string> args = {scene.string(),
+                                     "--python",
+                                     script.string(),
+                                     "--",
+                                     dump.string(),
+                                     scene.string(),
+                                     std::to_string(blender::kMaxImportFrames)};
     if (!options.camera.empty())
         args.push_back(options.camera);
     if (options.verbose) {
-        err << "flypath: import: running " << blender.string() << " -b on " << scene.string()
-            << " to read camera "
-            << (options.camera.empty() ? "(the scene's)" : "'" + options.camera + "'") << '\n';
+        say(err) << "import: running " << blender.string() << " -b on " << scene.string()
+                 << " to read camera "
+                 << (options.camera.empty() ? "(the scene's)" : "'" + options.camera + "'") << '\n';
     }
-    const ExitStatus status = blender::runBlender(blender, args, log);
+    const ExitStatus status =
+        blender::runBlender(blender, args, log, [&] { return signals.take() != 0; });
     const std::optional<std::string> text = tryReadWholeFile(dump);
     if (!status.ok() || !text) {
         throw Error(ExitCode::IoError, "Blender could not read '" + options.scene.string() + "' (" +
@@ -85,14 +115,15 @@ int runImport(const ImportOptions& options, std::ostream& out, std::ostream& err
         throw Error(ExitCode::BadInput, options.scene.string() + ": " + camera.error);
 
     if (options.verbose) {
-        err << "flypath: import: read " << camera.frames.size() << " frames of camera '"
-            << camera.camera << "'" << (options.everyFrame ? ", one key per frame" : "") << '\n';
+        say(err) << "import: read " << camera.frames.size() << " frames of camera '"
+                 << camera.camera << "'" << (options.everyFrame ? ", one key per frame" : "")
+                 << '\n';
     }
     const blender::ImportedPath path =
         blender::importedPath(camera, options.everyFrame, options.scene.filename().string());
     writeFileAtomically(options.output, path.yaml);
     for (const std::string& warning : path.warnings)
-        err << "flypath: warning: " << warning << '\n';
+        warn(err) << warning << '\n';
     out << "wrote " << options.output.string() << ": camera '" << camera.camera << "', "
         << path.keys << " keys, orientation " << path.orientation << ", Blender frames "
         << camera.frames.front().frame << "-" << camera.frames.back().frame << " at " << camera.fps

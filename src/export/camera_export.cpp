@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/exact_number.h"
+#include "core/number_format.h"
 
 namespace flypath {
 
@@ -13,9 +13,7 @@ double fovRange(const std::vector<Pose>& poses) {
 }
 
 std::string exportNumber(double value) {
-    if (value == 0.0)
-        value = 0.0;  // no "-0"
-    return exactNumber(value, "an exported camera");
+    return exactNumber(value, "an exported camera", NegativeZero::AsZero);
 }
 
 }  // namespace flypath

@@ -1,10 +1,13 @@
 #include "export/gltf_file.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "blender/camera_frames.h"
+#include "core/error.h"
 #include "core/json_text.h"
 
 namespace flypath {
@@ -51,6 +54,13 @@ std::string gltfText(const CameraExport& camera) {
     double firstTime = 0.0, lastTime = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double time = (camera.poses[i].frame + camera.frameOffset) / path.fps;
+        // glTF stores times as float32: refuse, rather than write infinity, a time beyond it.
+        if (!(std::abs(time) <= std::numeric_limits<float>::max())) {
+            throw Error(ExitCode::BadInput,
+                        "at " + exportNumber(path.fps) + " fps, frame " +
+                            std::to_string(camera.poses[i].frame + camera.frameOffset) +
+                            " is at a time beyond the float32 seconds glTF stores; raise --fps");
+        }
         appendFloat(bytes, time);
         if (i == 0)
             firstTime = time;

@@ -10,6 +10,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/number_format.h"
+#include "core/quoting.h"
 #include "image/frame_sequence.h"
 #include "image/video_writer.h"
 
@@ -172,19 +173,6 @@ bool delaysAverage(const GifInfo& info, double fps) {
                2.0;
 }
 
-namespace {
-
-/// A name as ffmpeg's concat demuxer reads it: in single quotes, a quote
-/// itself as '\''.
-std::string concatQuoted(const std::string& name) {
-    std::string quoted = "'";
-    for (const char c : name)
-        quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return quoted + "'";
-}
-
-}  // namespace
-
 FfmpegGifWriter::FfmpegGifWriter(fs::path file, int width, int height, double fps)
     : file_(std::move(file)),
       temporary_(temporarySibling(file_)),
@@ -220,7 +208,13 @@ void FfmpegGifWriter::removeTemporaries() {
 }
 
 void FfmpegGifWriter::append(const fs::path& frameFile) {
-    listOut_ << "file " << concatQuoted(fs::absolute(frameFile).string()) << "\n";
+    // Relative to the list's folder, where ffmpeg runs: OUTDIR's own name (which may hold a
+    // line break, which the list cannot carry) stays out of the list.
+    const fs::path absolute = fs::absolute(frameFile).lexically_normal();
+    const fs::path relative =
+        absolute.lexically_relative(fs::absolute(list_).lexically_normal().parent_path());
+    listOut_ << "file " << ffmpegConcatQuoted((relative.empty() ? absolute : relative).string())
+             << "\n";
     if (!listOut_)
         throw Error(ExitCode::IoError, "cannot write " + list_.string());
     ++frames_;
@@ -237,8 +231,14 @@ GifInfo FfmpegGifWriter::finish(const std::function<bool()>& interrupted) {
     };
     if (!listOut_)
         throw fail("cannot write " + list_.string());
-    const std::vector<std::string> input = {"-f", "concat", "-safe", "0", "-i", list_.string()};
-    std::vector<std::string> palette = {"-vf", "palettegen", "-f", "image2", palette_.string()};
+    // ffmpeg runs in the GIF's folder and is given file names alone: a folder's name is
+    // data to flypath but not to ffmpeg, which reads '#' and '?' in a path as a URL's and
+    // '%d' in an image2 name as a pattern.
+    const fs::path folder = fs::absolute(file_).parent_path();
+    const std::vector<std::string> input = {"-f", "concat", "-safe",
+                                            "0",  "-i",     list_.filename().string()};
+    std::vector<std::string> palette = {"-vf", "palettegen", "-f", "image2",
+                                        palette_.filename().string()};
     // Frame i at i / fps exactly (settb, setpts): the GIF muxer rounds each
     // time to hundredths, so the delays average the rate.
     const std::string rate = exactText(fps_);  // as ffmpeg reads it: 17 digits
@@ -247,7 +247,7 @@ GifInfo FfmpegGifWriter::finish(const std::function<bool()>& interrupted) {
     const auto shownAt = [this](int frame) { return std::lround(100.0 * frame / fps_); };
     const long finalDelay = std::max(2L, shownAt(frames_) - shownAt(frames_ - 1));
     std::vector<std::string> gif = {"-i",
-                                    palette_.string(),
+                                    palette_.filename().string(),
                                     "-final_delay",
                                     std::to_string(finalDelay),
                                     "-lavfi",
@@ -258,17 +258,20 @@ GifInfo FfmpegGifWriter::finish(const std::function<bool()>& interrupted) {
                                     "0",
                                     "-f",
                                     "gif",
-                                    temporary_.string()};
+                                    temporary_.filename().string()};
     for (std::vector<std::string>* pass : {&palette, &gif}) {
         std::vector<std::string> argv = {ffmpeg_.string(), "-hide_banner", "-loglevel",
                                          "error",          "-nostdin",     "-y"};
         argv.insert(argv.end(), input.begin(), input.end());
         argv.insert(argv.end(), pass->begin(), pass->end());
         std::string messages;
-        const ExitStatus status = runFfmpeg(argv, interrupted, messages, [this] {
-            removeTemporaries();
-            finished_ = true;
-        });
+        const ExitStatus status = runFfmpeg(
+            argv, interrupted, messages,
+            [this] {
+                removeTemporaries();
+                finished_ = true;
+            },
+            folder);
         if (!status.ok())
             throw fail("ffmpeg " + status.describe() + (messages.empty() ? "" : ":\n" + messages));
     }

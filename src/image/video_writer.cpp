@@ -46,9 +46,11 @@ std::string lastMessages(std::string text) {
 }  // namespace
 
 ExitStatus runFfmpeg(const std::vector<std::string>& argv, const std::function<bool()>& interrupted,
-                     std::string& messages, const std::function<void()>& cleanUp) {
+                     std::string& messages, const std::function<void()>& cleanUp,
+                     const fs::path& workingDir) {
     ChildProcess::Spec spec;
     spec.argv = argv;
+    spec.workingDir = workingDir;
     spec.captureStderr = true;
     ChildProcess child(spec);
     while (!waitForChildren({&child},

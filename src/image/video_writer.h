@@ -26,9 +26,10 @@ std::string ffmpegMissingMessage();
 /// Runs ffmpeg with `argv` to its end, its stderr captured into `messages`
 /// (the last 2000 characters). While it runs `interrupted` is asked every
 /// 100 ms; once it is true, ffmpeg is stopped, `cleanUp` runs and
-/// Error(Interrupted) is thrown.
+/// Error(Interrupted) is thrown. `workingDir`: where it runs (empty: here).
 ExitStatus runFfmpeg(const std::vector<std::string>& argv, const std::function<bool()>& interrupted,
-                     std::string& messages, const std::function<void()>& cleanUp);
+                     std::string& messages, const std::function<void()>& cleanUp,
+                     const std::filesystem::path& workingDir = {});
 
 /// True when `file` is a whole MP4 as flypath writes it: its top-level boxes
 /// cover the file exactly, and `ftyp`, `moov` (before `mdat`: +faststart)

@@ -144,8 +144,9 @@ std::optional<std::filesystem::path> PathParser::sceneFile(const Field& f) {
                                       "; a relative scene is relative to the path file); "
                                       "sample and check do not need it, rendering does");
     } else if (std::filesystem::is_directory(status)) {
+        const bool blend = scene.extension() == ".blend";
         r_.error(f.valueMark(), "scene " + quote(*text) + " is a directory (" + scene.string() +
-                                    "), not a .pov file");
+                                    "), not a " + (blend ? ".blend" : ".pov") + " file");
     } else if (const std::string problem = sceneFileNameProblem(scene.filename().string());
                !problem.empty()) {
         r_.error(f.valueMark(), "scene file " + quote(withVisibleControls(*text)) +

@@ -245,8 +245,10 @@ void printSummary(std::ostream& out, const CameraPath& path, const PathReport& r
     if (path.orientation == OrientationMode::Euler)
         out << ", euler_order " << path.eulerOrder.name();
     out << (path.closed ? ", closed" : "") << "\n";
-    out << "scene: " << (path.scene.empty() ? std::string("(none named)") : path.scene.string())
-        << "\n";
+    std::string scenes = path.scene.string();
+    if (!path.blenderScene.empty())
+        scenes += (scenes.empty() ? "" : ", ") + path.blenderScene.string();
+    out << "scene: " << (scenes.empty() ? std::string("(none named)") : scenes) << "\n";
     out << "path length: " << fixedNumber(report.length, 3) << "\n\n";
 }
 

@@ -1,11 +1,13 @@
 #include "render/farm_settings.h"
 
 #include <system_error>
+#include <utility>
 
 #include <yaml-cpp/yaml.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/quoting.h"
 
 namespace flypath {
 
@@ -20,6 +22,18 @@ fs::path farmSettingsFile(const fs::path& outDir) {
 }
 
 void writeFarmSettings(const fs::path& outDir, const FarmSettings& settings) {
+    // YAML holds Unicode text only: a name that is not UTF-8 would make a file that no YAML
+    // reader (nor flypath status on another machine) reads back as the same bytes.
+    for (const auto& [what, name] :
+         {std::pair<const char*, std::string>{"the path file", settings.pathFile.string()},
+          {"the povray program", settings.povray},
+          {"the blender program", settings.blender.program}}) {
+        if (!isUtf8(name)) {
+            throw Error(ExitCode::BadInput, std::string(what) + " " + pythonString(name) +
+                                                " is not UTF-8, which farm/render.yaml (YAML) "
+                                                "cannot hold");
+        }
+    }
     YAML::Emitter yaml;
     yaml << YAML::Comment("Written by flypath farm: what this OUTDIR renders (flypath status)");
     yaml << YAML::BeginMap;

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "core/exact_number.h"
+#include "core/number_format.h"
 #include "core/quoting.h"
 #include "render/output_layout.h"
 #include "render/povray/povray.h"

@@ -1,6 +1,9 @@
 #include "render/renderer.h"
 
+#include <algorithm>
+
 #include "core/error.h"
+#include "core/quoting.h"
 #include "core/usable_cpus.h"
 #include "render/output_layout.h"
 #include "render/povray/povray_backend.h"
@@ -8,6 +11,32 @@
 namespace flypath {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Blender is handed OUTDIR's files by absolute names: it reads a backslash in them as a
+// folder separator (frames would land outside OUTDIR, another .blend would open), and the
+// chunk list is lines of tab-separated names (docs/rendering.md, "Hostile names").
+void requireBlenderCanBeHanded(const fs::path& outDir, const fs::path& blend) {
+    const std::string dir = fs::absolute(outDir).string();
+    const bool control = std::any_of(dir.begin(), dir.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f;
+    });
+    if (control || dir.find('\\') != std::string::npos) {
+        throw Error(ExitCode::BadInput,
+                    "OUTDIR " + pythonString(dir) +
+                        " holds a backslash or a control character, which Blender cannot be "
+                        "handed: render into another folder");
+    }
+    const std::string scene = fs::absolute(blend).string();
+    if (scene.find('\\') != std::string::npos) {
+        throw Error(ExitCode::BadInput, "the .blend's path " + pythonString(scene) +
+                                            " holds a backslash, which Blender reads as a "
+                                            "folder separator");
+    }
+}
+
+}  // namespace
 
 const EnumNames<Renderer>& rendererNames() {
     static const EnumNames<Renderer> names{{Renderer::Povray, "povray"},
@@ -41,6 +70,7 @@ std::shared_ptr<const RenderBackend> makeBackend(const RendererChoice& choice,
             checkRenderSetup(setup);
             return std::make_shared<PovrayBackend>(setup, options);
         case Renderer::Blender:
+            requireBlenderCanBeHanded(outDir, setup.sceneFile);
             return std::make_shared<BlenderBackend>(setup.sceneFile, setup.width, setup.height,
                                                     choice.blender,
                                                     OutputLayout(outDir).blenderIdentityCache());

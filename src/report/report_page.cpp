@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
+#include "core/quoting.h"
 
 namespace flypath {
 
@@ -51,29 +52,6 @@ json mapJson(const ReportPage& page) {
         modes.push_back({{"name", m.name}, {"dx", std::move(dx)}, {"dz", std::move(dz)}});
     }
     return {{"x", std::move(x)}, {"z", std::move(z)}, {"modes", std::move(modes)}};
-}
-
-std::string htmlEscaped(std::string_view text) {
-    std::string out;
-    for (char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
 }
 
 std::string replaceAll(std::string text, std::string_view from, std::string_view to) {
@@ -144,8 +122,8 @@ std::string reportPageJson(const ReportPage& page) {
 void writeReportPage(const ReportPage& page, const fs::path& pageFile, const fs::path& assetsDir) {
     const std::string assetsUrl = relativeUrl(pageFile.parent_path(), assetsDir, true);
     std::string html(reportPageHtml());
-    html = replaceAll(std::move(html), "@TITLE@", htmlEscaped(page.title));
-    html = replaceAll(std::move(html), "@ASSETS@", htmlEscaped(assetsUrl));
+    html = replaceAll(std::move(html), "@TITLE@", htmlEscaped(std::string(page.title)));
+    html = replaceAll(std::move(html), "@ASSETS@", htmlEscaped(std::string(assetsUrl)));
     writeFileAtomically(assetsDir / ReportPageFiles::script, std::string(reportPageScript()));
     writeFileAtomically(assetsDir / ReportPageFiles::style, std::string(reportPageStyle()));
     writeFileAtomically(assetsDir / ReportPageFiles::data,

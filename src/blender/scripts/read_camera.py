@@ -1,4 +1,7 @@
 # flypath import: reads one animated camera (flypath's src/blender/scripts/read_camera.py).
+# Writes one record per line; numbers as Python's repr (exact), text (names, messages) as
+# JSON strings, so that no name can start a record of its own.
+import json
 import math
 import os
 import sys
@@ -7,7 +10,8 @@ import bpy
 
 args = sys.argv[sys.argv.index("--") + 1:]
 dump_file, blend_file = args[0], args[1]
-wanted = args[2] if len(args) > 2 else ""
+MAX_FRAMES = int(args[2])  # blender/camera_import.h's kMaxImportFrames
+wanted = args[3] if len(args) > 3 else ""
 lines = []
 
 
@@ -18,7 +22,7 @@ def finish():
 
 
 def fail(message):
-    lines.append("error " + message)
+    lines.append("error " + json.dumps(message))
     finish()
 
 
@@ -81,9 +85,11 @@ location_curves = [c for c in object_curves if c.data_path == "location"]
 rotation_curves = [c for c in object_curves if c.data_path == rotation_path]
 for c in object_curves + curves(camera):
     if c not in location_curves + rotation_curves + lens_curves:
-        lines.append("note %s[%d] is animated, which a path cannot carry" % (c.data_path, c.array_index))
+        lines.append("note " + json.dumps("%s[%d] is animated, which a path cannot carry"
+                                          % (c.data_path, c.array_index)))
 if camera.shift_x != 0 or camera.shift_y != 0:
-    lines.append("note the lens shift (%g, %g) cannot be carried" % (camera.shift_x, camera.shift_y))
+    lines.append("note " + json.dumps("the lens shift (%g, %g) cannot be carried"
+                                      % (camera.shift_x, camera.shift_y)))
 
 world_only = (obj.parent is not None or len(obj.constraints) > 0 or
               (obj.animation_data is not None and len(obj.animation_data.drivers) > 0) or
@@ -91,7 +97,7 @@ world_only = (obj.parent is not None or len(obj.constraints) > 0 or
               tuple(obj.delta_rotation_euler) != (0, 0, 0) or
               tuple(obj.delta_rotation_quaternion) != (1, 0, 0, 0))
 lines.append("camera %s %s" % (mode, "world" if world_only else "channels"))
-lines.append("name " + obj.name)
+lines.append("name " + json.dumps(obj.name))
 
 
 def kinds(group):
@@ -106,8 +112,22 @@ frames = sorted({p.co.x for c in location_curves + rotation_curves + lens_curves
                  for p in c.keyframe_points})
 if len(frames) < 2:
     frames = [float(scene.frame_start), float(scene.frame_end)]
+if not all(math.isfinite(f) for f in frames):
+    fail("camera '%s' has a key at a frame that is not a finite number" % obj.name)
 if frames[-1] <= frames[0]:
     fail("camera '%s' has no animation and the scene's frame range is one frame" % obj.name)
+# Every whole frame between the first key and the last is read below: refuse a range too
+# long to walk before walking it.
+if frames[-1] - frames[0] > MAX_FRAMES:
+    fail("camera '%s' is keyed from frame %s to %s, more than the %d frames import reads"
+         % (obj.name, num(frames[0]), num(frames[-1]), MAX_FRAMES))
+
+
+def finite(values, f):
+    if not all(math.isfinite(v) for v in values):
+        fail("camera '%s' has a value that is not a finite number at frame %s: %s"
+             % (obj.name, num(f), ", ".join(num(v) for v in values)))
+    return values
 
 
 def set_frame(f):
@@ -128,11 +148,13 @@ for f in frames:
             rotation = list(obj.matrix_basis.to_quaternion())
         else:
             rotation = [math.degrees(a) for a in obj.rotation_euler] + [0.0]
-    lines.append("key " + " ".join(num(v) for v in [f, *location, *rotation, horizontal_fov()]))
+    values = finite([f, *location, *rotation, horizontal_fov()], f)
+    lines.append("key " + " ".join(num(v) for v in values))
 
 for f in range(math.ceil(frames[0]), math.floor(frames[-1]) + 1):
     scene.frame_set(f)
     m = obj.matrix_world.normalized()
     values = [*m.translation] + [m[r][c] for c in range(3) for r in range(3)]
-    lines.append("frame %d " % f + " ".join(num(v) for v in values + [horizontal_fov()]))
+    values = finite(values + [horizontal_fov()], f)
+    lines.append("frame %d " % f + " ".join(num(v) for v in values))
 finish()

@@ -52,7 +52,9 @@ expand() {
   done
 }
 
-cd "$(dirname "$0")" || exit 1
+# $(...) drops the trailing newlines a folder's name may end with: an x keeps them.
+here=$(dirname -- "$0"; printf x)
+cd "${here%?x}" || exit 1
 self="./$(basename "$0")"
 povray=${POVRAY:-$default_povray}
 threads=${THREADS:-$default_threads}
