@@ -1,8 +1,8 @@
 # End-to-end tests of the render-farm features (tests/farm_test.sh). Cases
 # that need a missing program (povray, blender, unshare's namespaces) exit 77: ctest
 # reports them as skipped.
-foreach(case pid-namespaces portable-hashes blender-portable-hashes status status-record
-             status-json status-verbosity bundle lock-free blender)
+foreach(case pid-namespaces portable-hashes blender-portable-hashes status status-programs
+             status-record status-json status-verbosity bundle lock-free blender)
     add_test(NAME farm_${case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_test.sh ${case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render

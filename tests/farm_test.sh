@@ -148,6 +148,36 @@ status)
   grep -q "10 of 10 frames done, 0 missing, 0 stale" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
   grep -q "chunks of 4: 3 of 3 complete" "$out/3.txt" || fail "status: $(cat "$out/3.txt")"
   ;;
+status-programs)
+  # issue 22: farm/render.yaml sits in an OUTDIR others may write. The povray and
+  # blender it names are a record: status runs its own (--povray, --blender, PATH)
+  # and warns when they differ; resubmit.sh and assemble.sbatch pass theirs.
+  need_povray
+  "$flypath" farm slurm "$out/tiny.yaml" -o "$out/o" --chunk-size 4 >"$out/farm.txt" 2>&1 \
+    || fail "farm slurm exited $? ($(cat "$out/farm.txt"))"
+  grep -q " status $out/o --povray povray --incomplete-chunks)$" "$out/o/farm/resubmit.sh" \
+    || fail "resubmit.sh: $(grep status "$out/o/farm/resubmit.sh")"
+  grep -q "^.* status $out/o --povray povray || " "$out/o/farm/assemble.sbatch" \
+    || fail "assemble.sbatch: $(grep status "$out/o/farm/assemble.sbatch")"
+  "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble >/dev/null 2>&1 || fail "render exited $?"
+  mkdir -p "$out/bin"
+  for program in povray blender; do
+    printf '#!/bin/sh\ntouch "%s/ran-%s"\nexec %s "$@"\n' "$out" "$program" "$program" >"$out/bin/evil-$program"
+    chmod +x "$out/bin/evil-$program"
+  done
+  sed -i -e "s|^povray: .*|povray: \"$out/bin/evil-povray\"|" \
+    -e "s|^blender: .*|blender: \"$out/bin/evil-blender\"|" "$out/o/farm/render.yaml"
+  grep -q "evil-povray" "$out/o/farm/render.yaml" || fail "render.yaml: $(cat "$out/o/farm/render.yaml")"
+  "$flypath" status "$out/o" >"$out/1.txt" 2>&1 || fail "status exited $? ($(cat "$out/1.txt"))"
+  [ -e "$out/ran-povray" ] && fail "status ran the povray farm/render.yaml names"
+  [ -e "$out/ran-blender" ] && fail "status ran the blender farm/render.yaml names"
+  grep -qx "$out/o: 10 of 10 frames done, 0 missing, 0 stale" "$out/1.txt" || fail "status: $(cat "$out/1.txt")"
+  grep -q "^flypath: warning: $out/o/farm/render.yaml says its tasks run '$out/bin/evil-povray'; status runs no program an OUTDIR names, and hashes with 'povray' (--povray)" \
+    "$out/1.txt" || fail "no warning: $(cat "$out/1.txt")"
+  "$flypath" status "$out/o" --povray "$out/bin/evil-povray" >"$out/2.txt" 2>&1
+  [ -e "$out/ran-povray" ] || fail "status did not run the povray its command line names"
+  grep -q "warning" "$out/2.txt" && fail "a warning when the programs agree: $(cat "$out/2.txt")"
+  ;;
 status-record)
   # `flypath status OUTDIR` of an OUTDIR plain `render` made: the manifest's
   # record says which path, orientation, size, quality, selection and naming;
@@ -239,18 +269,19 @@ blender)
   "$flypath" render "$out/eight.yaml" -o "$out/o" --chunk-size 4 --chunk-index 1 --blender "$wrapper" \
     --engine workbench >"$out/1.txt" 2>&1 || fail "chunk 1 exited $? ($(cat "$out/1.txt"))"
   expect_last "$out/1.txt" "rendered 4, skipped 0, failed 0"
-  "$flypath" status "$out/o" >"$out/2.txt" 2>&1
+  "$flypath" status "$out/o" --blender "$wrapper" >"$out/2.txt" 2>&1
   [ $? -eq 1 ] || fail "status of a half-rendered OUTDIR did not exit 1 ($(cat "$out/2.txt"))"
   grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
   grep -qx "chunk 0 (frames 0 to 3) incomplete: 0-3" "$out/2.txt" || fail "status: $(cat "$out/2.txt")"
-  [ "$("$flypath" status "$out/o" --incomplete-chunks 2>/dev/null)" = 0 ] || fail "--incomplete-chunks is not 0"
+  [ "$("$flypath" status "$out/o" --blender "$wrapper" --incomplete-chunks 2>/dev/null)" = 0 ] || fail "--incomplete-chunks is not 0"
   # Blender is known by its version line and its program's bytes: another
-  # program (here the wrapper with one more line) makes every frame stale.
+  # program (here the wrapper with one more line) makes every frame stale. Status
+  # is given the program: it never runs the one farm/render.yaml names.
   printf '#!/bin/sh\n# another build\nexec blender "$@"\n' >"$wrapper"
-  "$flypath" status "$out/o" >"$out/3.txt" 2>&1
+  "$flypath" status "$out/o" --blender "$wrapper" >"$out/3.txt" 2>&1
   grep -qx "$out/o: 0 of 8 frames done, 4 missing, 4 stale" "$out/3.txt" || fail "status after Blender changed: $(cat "$out/3.txt")"
   printf '#!/bin/sh\nexec blender "$@"\n' >"$wrapper"
-  "$flypath" status "$out/o" >"$out/4.txt" 2>&1
+  "$flypath" status "$out/o" --blender "$wrapper" >"$out/4.txt" 2>&1
   grep -qx "$out/o: 4 of 8 frames done, 4 missing, 0 stale" "$out/4.txt" || fail "status: $(cat "$out/4.txt")"
   "$flypath" emit "$out/eight.yaml" -o "$out/bundle" --bundle >"$out/5.txt" 2>&1
   [ $? -eq 2 ] || fail "emit --bundle of a Blender path did not exit 2 ($(cat "$out/5.txt"))"

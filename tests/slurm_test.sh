@@ -119,7 +119,7 @@ WRAPPER
   "$flypath" farm slurm "$out/job/eight.yaml" -o "$o" --chunk-size 4 "${blend[@]}" --submit \
     >"$out/submit.txt" 2>&1 || fail "farm slurm --submit exited $? ($(cat "$out/submit.txt"))"
   expect_one_failed_task "$out/submit.txt" 1 1
-  "$flypath" status "$o" >"$out/status1.txt" 2>&1
+  "$flypath" status "$o" --blender "$wrapper" >"$out/status1.txt" 2>&1
   status=$?
   [ $status -eq 1 ] || fail "status exited $status on an incomplete OUTDIR ($(cat "$out/status1.txt"))"
   grep -qx "$o: 4 of 8 frames done, 4 missing, 0 stale" "$out/status1.txt" \
@@ -129,7 +129,7 @@ WRAPPER
   grep -q "injected fault" "$o/logs/frame_0004.log" || fail "frame 4's log does not show the fault"
   rm "$fault"
   expect_resubmit "$o" 1
-  "$flypath" status "$o" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
+  "$flypath" status "$o" --blender "$wrapper" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
   grep -qx "$o: 8 of 8 frames done, 0 missing, 0 stale" "$out/status2.txt" \
     || fail "status: $(cat "$out/status2.txt")"
   "$flypath" render "$out/job/eight.yaml" -o "$o" --no-assemble "${blend[@]}" >"$out/verify.txt" 2>&1 \
@@ -176,13 +176,13 @@ o=$out/o
   --povray "$wrapper" --submit >"$out/submit.txt" 2>&1 || fail "farm slurm --submit exited $? ($(cat "$out/submit.txt"))"
 expect_one_failed_task "$out/submit.txt" 1 3
 
-"$flypath" status "$o" >"$out/status1.txt" 2>&1
+"$flypath" status "$o" --povray "$wrapper" >"$out/status1.txt" 2>&1
 status=$?
 [ $status -eq 1 ] || fail "status exited $status on an incomplete OUTDIR ($(cat "$out/status1.txt"))"
 grep -qx "missing: 17" "$out/status1.txt" || fail "status: $(cat "$out/status1.txt")"
 grep -qx "chunk 1 (frames 10 to 19) incomplete: 17" "$out/status1.txt" \
   || fail "status: $(cat "$out/status1.txt")"
-"$flypath" status "$o" --json >"$out/status1.json" 2>&1
+"$flypath" status "$o" --povray "$wrapper" --json >"$out/status1.json" 2>&1
 python3 - "$out/status1.json" <<'PY' || fail "status --json: $(cat "$out/status1.json")"
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -194,7 +194,7 @@ grep -q "injected fault" "$o"/farm/logs/render-"${render}"_1.log "$o/logs/frame_
 rm "$fault"
 expect_resubmit "$o" 1
 
-"$flypath" status "$o" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
+"$flypath" status "$o" --povray "$wrapper" >"$out/status2.txt" 2>&1 || fail "status exited $? ($(cat "$out/status2.txt"))"
 grep -q "40 of 40 frames done, 0 missing, 0 stale" "$out/status2.txt" || fail "status: $(cat "$out/status2.txt")"
 "$flypath" render "$out/job/forty.yaml" -o "$o" --no-assemble --povray "$wrapper" >"$out/verify.txt" 2>&1 \
   || fail "verify render exited $?"

@@ -26,8 +26,8 @@ void addStatusCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
     // A farm OUTDIR's farm/render.yaml holds these; a rendered one's manifest does not.
     addPovrayOption(*cmd, options->povray)
         ->description(
-            "The povray program the OUTDIR was rendered with, when `flypath farm` did "
-            "not make it");
+            "The povray program the OUTDIR was rendered with (status never runs one a file "
+            "in OUTDIR names: farm/render.yaml's is a record)");
     addRendererOptions(*cmd, options->renderer, options->blender);
     cmd->callback([&run, &verbosity, options] {
         run = [&verbosity, options]() -> int {

@@ -73,6 +73,13 @@ std::string renderArguments(const FarmCommandOptions& o, const fs::path& outDir,
     return args;
 }
 
+/// The renderer's program, for `flypath status`: it runs only programs its own command
+/// line names, never one farm/render.yaml (a file in a shared OUTDIR) names.
+std::string statusProgramArgument(const FarmCommandOptions& o, Renderer renderer) {
+    return renderer == Renderer::Blender ? " --blender " + shellQuote(o.settings.blender.program)
+                                         : " --povray " + shellQuote(o.settings.povray);
+}
+
 // -j as flypath render chooses it per core: POV-Ray idles while it polls, Blender keeps
 // its CPU busy (render/blender/blender_backend.h).
 int processesPerCpu(Renderer renderer) {
@@ -119,8 +126,8 @@ std::string renderSbatch(const FarmCommandOptions& o, const fs::path& outDir, in
     return text;
 }
 
-std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, double fps,
-                           double startTime) {
+std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, Renderer renderer,
+                           double fps, double startTime) {
     const std::string flypath = shellQuote(o.flypath.string());
     const std::string dir = shellQuote(outDir.string());
     std::string text =
@@ -131,7 +138,7 @@ std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, 
         "#SBATCH --output=farm/logs/assemble-%j.log\n";
     if (!o.partition.empty())
         text += "#SBATCH --partition=" + o.partition + "\n";
-    text += "set -u\n" + flypath + " status " + dir +
+    text += "set -u\n" + flypath + " status " + dir + statusProgramArgument(o, renderer) +
             " || { echo \"flypath farm: not every frame is done (above); not assembling\" >&2; "
             "exit 1; }\n"
             "exec " +
@@ -166,7 +173,7 @@ std::string submitScript(int chunks) {
            "echo \"assemble job $assemble\"\n";
 }
 
-std::string resubmitScript(const FarmCommandOptions& o, const fs::path& outDir) {
+std::string resubmitScript(const FarmCommandOptions& o, const fs::path& outDir, Renderer renderer) {
     return std::string(
                "#!/bin/sh\n"
                "# Written by flypath farm slurm: after a failed task, renders only the chunks\n"
@@ -174,7 +181,7 @@ std::string resubmitScript(const FarmCommandOptions& o, const fs::path& outDir) 
                "# afterok dependency never fires once a task has failed, so the old assemble\n"
                "# job is cancelled). Prints the job ids, as submit.sh does.\n") +
            kScriptStart + "set +e\nchunks=$(" + shellQuote(o.flypath.string()) + " status " +
-           shellQuote(outDir.string()) +
+           shellQuote(outDir.string()) + statusProgramArgument(o, renderer) +
            " --incomplete-chunks)\n"
            "status=$?\n"
            "set -e\n"
@@ -255,10 +262,10 @@ int runFarmSlurm(const FarmCommandOptions& options, std::ostream& out, std::ostr
     write("render.sbatch", renderSbatch(o, outDir, chunks, renderer),
           "the job array, whose tasks run " + taskCommand(o, outDir, renderer));
     write("assemble.sbatch",
-          assembleSbatch(o, outDir, prepared.path.fps, prepared.path.keys.front().time),
+          assembleSbatch(o, outDir, renderer, prepared.path.fps, prepared.path.keys.front().time),
           "status, then assemble at " + exactNumber(prepared.path.fps, "a message") + " fps");
     write("submit.sh", submitScript(chunks), "submits the array, then assemble after it");
-    write("resubmit.sh", resubmitScript(o, outDir),
+    write("resubmit.sh", resubmitScript(o, outDir, renderer),
           "submits the chunks status finds incomplete, then assemble");
     if (!o.quiet) {
         out << "wrote " << dir.string() << ": " << selected << " frames in " << chunks

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/render_command.h"
+#include "core/child_process.h"
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/messages.h"
@@ -52,7 +53,33 @@ struct CheckedSettings {
     int startNumber = 0;
     bool farm = false;
     std::string source;
+    /// The programs farm/render.yaml names (what the farm's tasks run): a record to
+    /// compare with, never run.
+    std::string recordedPovray, recordedBlender;
 };
+
+/// Where `program` resolves to (findOnPath, then canonical), or the name itself:
+/// for comparing two names of one program. Runs nothing.
+std::string resolvedProgram(const std::string& program) {
+    const std::optional<fs::path> found = findOnPath(program);
+    if (!found)
+        return program;
+    std::error_code ec;
+    const fs::path canonical = fs::canonical(*found, ec);
+    return (ec ? *found : canonical).string();
+}
+
+/// A warning when the farm's tasks run another program than the one status hashes
+/// with: their frames then count as stale, and the user should know why.
+void noteOtherProgram(const std::string& recorded, const std::string& used, const std::string& flag,
+                      const fs::path& settingsFile, std::ostream& notes) {
+    if (recorded.empty() || resolvedProgram(recorded) == resolvedProgram(used))
+        return;
+    notes << "flypath: warning: " << settingsFile.string() << " says its tasks run '" << recorded
+          << "'; status runs no program an OUTDIR names, and hashes with '" << used << "' (" << flag
+          << "): frames rendered with another program count as stale (give " << flag
+          << " to check against it)\n";
+}
 
 /// The settings `flypath render` recorded in the manifest.
 FarmSettings settingsOfRecord(const RenderRecord& record, const fs::path& manifest) {
@@ -79,6 +106,12 @@ CheckedSettings checkedSettings(const StatusCommandOptions& options,
         checked.settings = std::move(*farm);
         checked.farm = true;
         checked.source = farmSettingsFile(options.outDir).string();
+        // A shared OUTDIR is writable by others: the programs come from this command
+        // line (or PATH), never from a file in it.
+        checked.recordedPovray = checked.settings.povray;
+        checked.recordedBlender = checked.settings.blender.program;
+        checked.settings.povray = options.povray;
+        checked.settings.blender.program = options.blender.program;
         return checked;
     }
     const fs::path manifestPath = manifestFile(options.outDir);
@@ -140,6 +173,13 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
                       settings.size, render, notes);
     // The runner and jobs the render used: the same hashes.
     const Renderer renderer = chooseRenderer(prepared.path, settings.renderer);
+    if (checked.farm) {
+        const bool blender = renderer == Renderer::Blender;
+        noteOtherProgram(blender ? checked.recordedBlender : checked.recordedPovray,
+                         blender ? settings.blender.program : settings.povray,
+                         blender ? "--blender" : "--povray", farmSettingsFile(options.outDir),
+                         notes);
+    }
     const RenderRunner runner =
         makeRunner({renderer, settings.blender}, prepared.path, prepared.render, options.outDir);
     const std::vector<FrameJob> jobs =

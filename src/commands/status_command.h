@@ -23,9 +23,10 @@ struct StatusCommandOptions {
     /// OUTDIR with neither (lock-free runs only, an older flypath's) needs it:
     /// the whole path at its own size, preview quality.
     std::filesystem::path pathFile;
-    /// The render options no record holds, for an OUTDIR `flypath farm` did
-    /// not make: the programs (their identity is in every hash), the renderer
-    /// and Blender's engine and samples.
+    /// The programs (their identity is in every hash): always these, never ones
+    /// a file in OUTDIR names (farm/render.yaml's record only draws a warning
+    /// when it differs). For an OUTDIR `flypath farm` did not make, also the
+    /// renderer and Blender's engine and samples, which no record holds.
     std::string povray = "povray";
     std::optional<Renderer> renderer;
     BlenderRenderOptions blender;

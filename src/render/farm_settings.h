@@ -21,6 +21,9 @@ struct FarmSettings {
     std::string frames;  ///< `--frames` spec; empty: every frame
     std::string size;    ///< `--size WxH`; empty: the path's
     RenderQuality quality = RenderQuality::Preview;
+    /// The programs the tasks run (`--povray`; blender.program `--blender`): written as a
+    /// record. `flypath status` never runs a program read from here (others may write a
+    /// shared OUTDIR); it compares them with its own.
     std::string povray = "povray";
     /// `--renderer`; unset: the one the path names (chooseRenderer), as the tasks choose.
     std::optional<Renderer> renderer;
