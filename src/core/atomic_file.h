@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "core/input_file.h"
+
 namespace flypath {
 
 /// Writes `text` to `file` through a temporary name in the same folder and a
@@ -20,13 +22,17 @@ void writeFileAtomically(const std::filesystem::path& file, const std::string& t
 /// device").
 void syncFile(const std::filesystem::path& file);
 
-/// The whole content of a file. Throws Error(IoError) naming the path when it
-/// cannot be read.
-std::string readWholeFile(const std::filesystem::path& file);
+/// The whole content of a regular file of at most `maxBytes` bytes, read as
+/// core/input_file.h reads (never blocking on a FIFO or device). Throws
+/// Error(IoError) "'FILE' REASON" (FileProblem::reason) when it cannot be read.
+std::string readWholeFile(const std::filesystem::path& file,
+                          std::uintmax_t maxBytes = kDefaultMaxFileBytes);
 
-/// The whole content of a file, or nothing when it cannot be opened (missing,
-/// no permission): for readers to whom an absent file is no error.
-std::optional<std::string> tryReadWholeFile(const std::filesystem::path& file);
+/// The same, or nothing when it cannot be read whole (missing, no permission, not a
+/// regular file, larger than `maxBytes`, a failed read): for readers to whom such a
+/// file is no file.
+std::optional<std::string> tryReadWholeFile(const std::filesystem::path& file,
+                                            std::uintmax_t maxBytes = kDefaultMaxFileBytes);
 
 /// The name `file` is written under before the rename that puts it in place:
 /// `FILE.tmp-PID-MACHINE` (writeFileAtomically), MACHINE being

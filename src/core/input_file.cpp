@@ -6,9 +6,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <vector>
 
 #include "core/error.h"
-#include "core/unique_fd.h"
 
 namespace flypath {
 namespace {
@@ -32,51 +32,135 @@ const char* kindOfFile(mode_t mode) {
         return "a socket";
     return "a special file";
 }
+
+void setProblem(FileProblem& problem, FileProblem::Kind kind, std::string reason) {
+    problem.kind = kind;
+    problem.reason = std::move(reason);
+}
+
+void setReadError(FileProblem& problem, int error) {
+    setProblem(problem, FileProblem::Kind::Unreadable,
+               std::string("cannot be read: ") + std::strerror(error));
+}
+
+void setTooLarge(FileProblem& problem, std::uintmax_t size, std::uintmax_t maxBytes) {
+    setProblem(
+        problem, FileProblem::Kind::TooLarge,
+        "is " + std::to_string(size) + " bytes, more than the limit of " + describeSize(maxBytes));
+}
+
+/// read() that goes on after EINTR; -1 with errno set on failure.
+ssize_t readSome(int fd, char* buffer, std::size_t size) {
+    while (true) {
+        const ssize_t n = ::read(fd, buffer, size);
+        if (n >= 0 || errno != EINTR)
+            return n;
+    }
+}
+
 }  // namespace
 
-std::string readInputFile(const std::filesystem::path& file, const std::string& what,
-                          std::uintmax_t maxBytes) {
-    const auto fail = [&](const std::string& reason) -> Error {
-        return Error(ExitCode::BadInput, what + " " + reason);
-    };
+UniqueFd openRegularFile(const std::filesystem::path& file, FileProblem& problem,
+                         std::uintmax_t* size) {
+    problem = {};
     // O_NONBLOCK: opening a FIFO with no writer would otherwise wait forever.
-    // It changes nothing for a regular file, the only kind read below.
-    const UniqueFd fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
-    if (fd.get() < 0) {
+    // It changes nothing for a regular file, the only kind read afterwards.
+    UniqueFd fd(::open(file.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK));
+    if (!fd.valid()) {
         if (errno == ENOENT || errno == ENOTDIR)
-            throw fail("does not exist");
-        throw fail(std::string("cannot be read: ") + std::strerror(errno));
+            setProblem(problem, FileProblem::Kind::Missing, "does not exist");
+        else
+            setReadError(problem, errno);
+        return fd;
     }
     struct stat status {};
-    if (::fstat(fd.get(), &status) != 0)
-        throw fail(std::string("cannot be read: ") + std::strerror(errno));
-    if (S_ISDIR(status.st_mode))
-        throw fail("is a directory");
-    if (!S_ISREG(status.st_mode))
-        throw fail(std::string("is not a regular file (") + kindOfFile(status.st_mode) + ")");
-    const auto tooLarge = [&](std::uintmax_t size) {
-        return fail("is " + std::to_string(size) + " bytes, more than the limit of " +
-                    describeSize(maxBytes));
-    };
-    if (static_cast<std::uintmax_t>(status.st_size) > maxBytes)
-        throw tooLarge(static_cast<std::uintmax_t>(status.st_size));
+    if (::fstat(fd.get(), &status) != 0) {
+        setReadError(problem, errno);
+        return UniqueFd();
+    }
+    if (S_ISDIR(status.st_mode)) {
+        setProblem(problem, FileProblem::Kind::Directory, "is a directory");
+        return UniqueFd();
+    }
+    if (!S_ISREG(status.st_mode)) {
+        setProblem(problem, FileProblem::Kind::Special,
+                   std::string("is not a regular file (") + kindOfFile(status.st_mode) + ")");
+        return UniqueFd();
+    }
+    if (size)
+        *size = static_cast<std::uintmax_t>(status.st_size);
+    return fd;
+}
 
+std::optional<std::string> readRegularFile(const std::filesystem::path& file,
+                                           std::uintmax_t maxBytes, FileProblem& problem) {
+    std::uintmax_t size = 0;
+    const UniqueFd fd = openRegularFile(file, problem, &size);
+    if (!fd.valid())
+        return std::nullopt;
+    if (size > maxBytes) {
+        setTooLarge(problem, size, maxBytes);
+        return std::nullopt;
+    }
     std::string text;
-    text.reserve(static_cast<std::size_t>(status.st_size));
+    text.reserve(static_cast<std::size_t>(size));
     char buffer[65536];
     while (true) {
-        const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n < 0)
-            throw fail(std::string("cannot be read: ") + std::strerror(errno));
+        const ssize_t n = readSome(fd.get(), buffer, sizeof buffer);
+        if (n < 0) {
+            setReadError(problem, errno);
+            return std::nullopt;
+        }
         if (n == 0)
             break;
         text.append(buffer, static_cast<std::size_t>(n));
-        if (text.size() > maxBytes)  // it grew while being read
-            throw tooLarge(text.size());
+        if (text.size() > maxBytes) {  // it grew while being read
+            setTooLarge(problem, text.size(), maxBytes);
+            return std::nullopt;
+        }
     }
     return text;
+}
+
+bool readRegularFileInPieces(const std::filesystem::path& file,
+                             const std::function<void(std::uintmax_t size)>& start,
+                             const std::function<void(std::string_view)>& consume,
+                             FileProblem& problem) {
+    std::uintmax_t size = 0;
+    const UniqueFd fd = openRegularFile(file, problem, &size);
+    if (!fd.valid())
+        return false;
+    if (start)
+        start(size);
+    std::vector<char> buffer(std::size_t{1} << 20);
+    std::uintmax_t total = 0;
+    while (true) {
+        const ssize_t n = readSome(fd.get(), buffer.data(), buffer.size());
+        if (n < 0) {
+            setReadError(problem, errno);
+            return false;
+        }
+        if (n == 0)
+            break;
+        total += static_cast<std::uintmax_t>(n);
+        if (total > size)
+            break;  // grew: reported below, before it is consumed
+        consume(std::string_view(buffer.data(), static_cast<std::size_t>(n)));
+    }
+    if (total != size) {
+        setProblem(problem, FileProblem::Kind::Unreadable, "changed size while being read");
+        return false;
+    }
+    return true;
+}
+
+std::string readInputFile(const std::filesystem::path& file, const std::string& what,
+                          std::uintmax_t maxBytes) {
+    FileProblem problem;
+    std::optional<std::string> text = readRegularFile(file, maxBytes, problem);
+    if (!text)
+        throw Error(ExitCode::BadInput, what + " " + problem.reason);
+    return std::move(*text);
 }
 
 }  // namespace flypath

@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace flypath {
 
@@ -166,10 +167,13 @@ namespace {
 /// (through OpenImageIO's reader) leaks.
 bool hasPngTrailer(const fs::path& file) {
     static const unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    std::ifstream in(file, std::ios::binary);
-    in.seekg(-12, std::ios::end);
+    FileProblem problem;  // a FIFO or device in frames/ is no frame, and is not waited on
+    std::uintmax_t size = 0;
+    const UniqueFd fd = openRegularFile(file, problem, &size);
     unsigned char tail[12] = {};
-    if (!in.read(reinterpret_cast<char*>(tail), sizeof tail))
+    if (!fd.valid() || size < sizeof tail ||
+        ::pread(fd.get(), tail, sizeof tail, static_cast<off_t>(size - sizeof tail)) !=
+            static_cast<ssize_t>(sizeof tail))
         return false;
     return std::equal(std::begin(tail), std::end(tail), std::begin(kIend));
 }

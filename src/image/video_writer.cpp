@@ -66,8 +66,10 @@ ExitStatus runFfmpeg(const std::vector<std::string>& argv, const std::function<b
 }
 
 bool mp4IsComplete(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
     std::error_code ec;
+    if (!fs::is_regular_file(file, ec))  // a FIFO in its place would block the open below
+        return false;
+    std::ifstream in(file, std::ios::binary);
     const auto size = fs::file_size(file, ec);
     if (!in || ec)
         return false;

@@ -4,7 +4,8 @@
 #include <string>
 #include <system_error>
 
-#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/input_file.h"
 
 namespace flypath {
 
@@ -64,25 +65,46 @@ std::vector<QuotedName> quotedNames(const std::string& text) {
     return names;
 }
 
-bool isRegularFile(const fs::path& p) {
+/// A file a quoted name may mean: a regular file; for an `#include`, also a FIFO or
+/// device, which POV-Ray would wait on or read for ever: kept, so that hashing it
+/// refuses it (core/input_file.h) before anything renders.
+bool isCandidate(const fs::path& p, bool included) {
     std::error_code ec;
-    return fs::is_regular_file(p, ec);
+    const fs::file_status status = fs::status(p, ec);
+    if (ec)
+        return false;
+    return fs::is_regular_file(status) ||
+           (included && fs::exists(status) && !fs::is_directory(status));
 }
 
-fs::path resolve(const std::string& name, const fs::path& sceneDir,
+fs::path resolve(const QuotedName& quoted, const fs::path& sceneDir,
                  const std::vector<fs::path>& libraryPaths) {
+    const std::string& name = quoted.name;
     if (name.empty() || name.size() > 4096)
         return {};
     const fs::path given(name);
     if (given.is_absolute())
-        return isRegularFile(given) ? given.lexically_normal() : fs::path();
-    if (isRegularFile(sceneDir / given))
+        return isCandidate(given, quoted.included) ? given.lexically_normal() : fs::path();
+    if (isCandidate(sceneDir / given, quoted.included))
         return (sceneDir / given).lexically_normal();
     for (const fs::path& dir : libraryPaths) {
-        if (isRegularFile(dir / given))
+        if (isCandidate(dir / given, quoted.included))
             return (dir / given).lexically_normal();
     }
     return {};
+}
+
+/// What `file` names, when it can be read: a FIFO, a device or a missing file
+/// names nothing (whoever hashes it reports it). A scene file larger than flypath
+/// reads whole is an error: its #includes would go unhashed.
+std::string sceneText(const fs::path& file) {
+    FileProblem problem;
+    std::optional<std::string> text = readRegularFile(file, kDefaultMaxFileBytes, problem);
+    if (!text && problem.kind == FileProblem::Kind::TooLarge) {
+        throw Error(ExitCode::IoError, "'" + file.string() + "' " + problem.reason +
+                                           " that flypath reads a scene file for its #includes");
+    }
+    return text.value_or("");
 }
 
 void collect(const fs::path& file, const fs::path& sceneDir,
@@ -95,8 +117,8 @@ void collect(const fs::path& file, const fs::path& sceneDir,
         return;
     // A file that cannot be read stays in the list (whoever hashes it reports
     // it) and names nothing further.
-    for (const QuotedName& q : quotedNames(tryReadWholeFile(file).value_or(""))) {
-        const fs::path found = resolve(q.name, sceneDir, libraryPaths);
+    for (const QuotedName& q : quotedNames(sceneText(file))) {
+        const fs::path found = resolve(q, sceneDir, libraryPaths);
         if (!found.empty())
             collect(found, sceneDir, libraryPaths, seen, out, q.included);
     }

@@ -1,8 +1,9 @@
 #include "render/content_hash.h"
 
 #include <cstdio>
-#include <fstream>
-#include <vector>
+
+#include "core/error.h"
+#include "core/input_file.h"
 
 namespace flypath {
 
@@ -25,17 +26,24 @@ std::string ContentHash::hex() const {
     return buffer;
 }
 
+void ContentHash::addFileField(const std::filesystem::path& file) {
+    FileProblem problem;
+    const bool read = readRegularFileInPieces(
+        file,
+        [this](std::uintmax_t size) {
+            addBytes(std::to_string(size));
+            addBytes(":");
+        },
+        [this](std::string_view piece) { addBytes(piece); }, problem);
+    if (!read)
+        throw Error(ExitCode::IoError, "'" + file.string() + "' " + problem.reason);
+}
+
 std::optional<std::string> fileContentHash(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        return std::nullopt;
     ContentHash hash;
-    std::vector<char> buffer(1 << 20);
-    while (in) {
-        in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-        hash.addBytes(std::string_view(buffer.data(), static_cast<std::size_t>(in.gcount())));
-    }
-    if (in.bad())
+    FileProblem problem;
+    if (!readRegularFileInPieces(
+            file, nullptr, [&hash](std::string_view piece) { hash.addBytes(piece); }, problem))
         return std::nullopt;
     return hash.hex();
 }

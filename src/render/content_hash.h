@@ -17,6 +17,10 @@ class ContentHash {
   public:
     void addBytes(std::string_view bytes);
     void addField(std::string_view field);
+    /// addField of `file`'s whole content, read in pieces (core/input_file.h: a
+    /// regular file, every read checked): a scene's 6 GB cache costs no memory.
+    /// Throws Error(IoError) "'FILE' REASON" when it cannot be read whole.
+    void addFileField(const std::filesystem::path& file);
     std::uint64_t value() const { return state_; }
     /// 16 lower-case hex digits.
     std::string hex() const;
@@ -26,7 +30,7 @@ class ContentHash {
 };
 
 /// ContentHash::addBytes of a whole file, read in pieces (a renderer's executable is
-/// 90 MB), as hex; nullopt when it cannot be read.
+/// 90 MB), as hex; nullopt when it cannot be read whole (core/input_file.h).
 std::optional<std::string> fileContentHash(const std::filesystem::path& file);
 
 }  // namespace flypath

@@ -68,7 +68,9 @@ std::optional<FarmSettings> readFarmSettings(const fs::path& outDir) {
         return std::nullopt;
     const std::string what = "'" + file.string() + "' is not a flypath farm settings file";
     try {
-        const YAML::Node root = YAML::Load(readWholeFile(file));
+        // A file in OUTDIR, which others may write: a few lines, never a FIFO waited on.
+        constexpr std::uintmax_t kMaxFarmSettingsBytes = 1024 * 1024;
+        const YAML::Node root = YAML::Load(readWholeFile(file, kMaxFarmSettingsBytes));
         if (!root.IsMap() || !root["flypath_farm"] || root["flypath_farm"].as<int>() != 1 ||
             !root["path"]) {
             throw Error(ExitCode::IoError, what);

@@ -4,16 +4,17 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
 
 void checkRenderSetup(const RenderSetup& setup) {
-    std::error_code ec;
-    if (!fs::is_regular_file(setup.sceneFile, ec)) {
+    FileProblem problem;  // a FIFO or device, which POV-Ray would wait on, is refused too
+    if (!openRegularFile(setup.sceneFile, problem).valid()) {
         throw Error(ExitCode::BadInput,
-                    "scene file '" + setup.sceneFile.string() + "' does not exist");
+                    "scene file '" + setup.sceneFile.string() + "' " + problem.reason);
     }
     if (setup.width <= 0 || setup.height <= 0) {
         throw Error(ExitCode::BadInput, "image size must be positive");

@@ -1,7 +1,8 @@
 #include "render/output_folder.h"
 
+#include <unistd.h>
+
 #include <algorithm>
-#include <fstream>
 #include <numeric>
 #include <ostream>
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "core/messages.h"
 
 namespace flypath {
@@ -29,8 +31,9 @@ int selectionStep(const std::vector<int>& frames) {
 std::optional<std::pair<int, int>> pngSize(const fs::path& file) {
     static const unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     unsigned char header[24] = {};
-    std::ifstream in(file, std::ios::binary);
-    if (!in.read(reinterpret_cast<char*>(header), sizeof header) ||
+    FileProblem problem;  // a FIFO or device in frames/ is no PNG, and is not waited on
+    const UniqueFd fd = openRegularFile(file, problem);
+    if (!fd.valid() || ::read(fd.get(), header, sizeof header) != sizeof header ||
         !std::equal(std::begin(kSignature), std::end(kSignature), header) ||
         std::string(reinterpret_cast<const char*>(header + 12), 4) != "IHDR") {
         return std::nullopt;

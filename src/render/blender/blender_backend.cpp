@@ -9,6 +9,7 @@
 #include "blender/render_driver.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
 #include "render/frame_jobs.h"
@@ -26,33 +27,57 @@ const EnumNames<BlenderEngine>& blenderEngineNames() {
 
 std::vector<fs::path> blendDependencies(const fs::path& blend) {
     std::vector<fs::path> files{blend};
-    const std::string bytes = readWholeFile(blend);
-    if (bytes.rfind("BLENDER", 0) != 0)
-        return files;  // compressed (zstd, gzip): nothing to scan
     std::set<fs::path> seen{blend};
     const fs::path folder = blend.parent_path();
     // A path is stored as a NUL-terminated string: look at every run of printable
-    // bytes starting with '/' and ending at a NUL.
-    for (std::size_t at = bytes.find('/'); at != std::string::npos; at = bytes.find('/', at + 1)) {
-        if (at > 0 && bytes[at - 1] >= 0x20 && bytes[at - 1] < 0x7f)
-            continue;  // inside a longer string: its start is looked at instead
-        std::size_t end = at;
-        while (end < bytes.size() && bytes[end] >= 0x20 && bytes[end] < 0x7f)
-            ++end;
-        if (end >= bytes.size() || bytes[end] != '\0' || end - at < 4)
-            continue;
-        const std::string text = bytes.substr(at, end - at);
-        const fs::path file = text.rfind("//", 0) == 0
-                                  ? (folder / text.substr(2)).lexically_normal()
-                                  : fs::path(text);
-        std::error_code ec;
-        if (fs::is_regular_file(file, ec) && seen.insert(file).second)
-            files.push_back(file);
-    }
+    // bytes starting with '/' and ending at a NUL. Scanned in pieces (a .blend may be
+    // gigabytes): `run` is the printable run so far, given up past kMaxPath bytes.
+    constexpr std::size_t kMaxPath = 4096;
+    std::string run;
+    bool runTooLong = false;
+    std::uintmax_t offset = 0;
+    bool compressed = false;
+    const auto endRun = [&](bool atNul) {
+        if (atNul && !runTooLong && run.size() >= 4 && run[0] == '/') {
+            const fs::path file = run.rfind("//", 0) == 0
+                                      ? (folder / run.substr(2)).lexically_normal()
+                                      : fs::path(run);
+            std::error_code ec;
+            if (fs::is_regular_file(file, ec) && seen.insert(file).second)
+                files.push_back(file);
+        }
+        run.clear();
+        runTooLong = false;
+    };
+    FileProblem problem;
+    const bool read = readRegularFileInPieces(
+        blend, nullptr,
+        [&](std::string_view piece) {
+            if (offset == 0 && piece.compare(0, 7, "BLENDER") != 0)
+                compressed = true;  // compressed (zstd, gzip): nothing to scan
+            offset += piece.size();
+            if (compressed)
+                return;
+            for (const char c : piece) {
+                if (c >= 0x20 && c < 0x7f) {
+                    if (run.size() < kMaxPath)
+                        run += c;
+                    else
+                        runTooLong = true;
+                } else if (!run.empty() || runTooLong) {
+                    endRun(c == '\0');
+                }
+            }
+        },
+        problem);
+    if (!read)
+        throw Error(ExitCode::IoError, "'" + blend.string() + "' " + problem.reason);
     return files;
 }
 
 namespace {
+
+constexpr std::uintmax_t kMaxIdentityCacheBytes = 64 * 1024;
 
 /// The cache's key: what identifies an executable cheaply on this machine.
 std::string executableKey(const fs::path& executable) {
@@ -72,7 +97,8 @@ std::string blenderIdentity(const fs::path& blender, const fs::path& cache) {
     const std::string key = executableKey(blender);
     // The cache holds the key's lines, then the identity's.
     if (!key.empty()) {
-        const std::string cached = tryReadWholeFile(cache).value_or("");
+        // A file in OUTDIR: a few lines, never a FIFO or device waited on.
+        const std::string cached = tryReadWholeFile(cache, kMaxIdentityCacheBytes).value_or("");
         if (cached.size() > key.size() && cached.compare(0, key.size(), key) == 0)
             return cached.substr(key.size());
     }
@@ -123,7 +149,7 @@ BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRen
     // point hash alike.
     for (const fs::path& file : blendDependencies(blend_)) {
         hash.addField(portableDependencyName(file, blend_, {}));
-        hash.addField(readWholeFile(file));
+        hash.addFileField(file);
     }
     invariantHash_ = hash.hex();
 }

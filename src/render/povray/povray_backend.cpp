@@ -1,11 +1,10 @@
 #include "render/povray/povray_backend.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 
 #include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/input_file.h"
 #include "core/number_format.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
@@ -59,11 +58,10 @@ PovrayBackend::PovrayBackend(RenderSetup setup, RenderOptions options)
     const std::vector<fs::path> library = povrayLibraryPaths();
     for (const fs::path& file : sceneDependencies(setup_.sceneFile, library)) {
         // Read when the hash is first asked for; a file that cannot be read
-        // is an error now, before anything renders.
-        if (!std::ifstream(file, std::ios::binary)) {
-            throw Error(ExitCode::IoError,
-                        "cannot read '" + file.string() + "': " + std::strerror(errno));
-        }
+        // (or is a FIFO, a device) is an error now, before anything renders.
+        FileProblem problem;
+        if (!openRegularFile(file, problem).valid())
+            throw Error(ExitCode::IoError, "'" + file.string() + "' " + problem.reason);
         dependencies_.push_back({file, portableDependencyName(file, setup_.sceneFile, library)});
     }
 }
@@ -76,7 +74,7 @@ std::string PovrayBackend::invariantHash() const {
         // By content and portable name: the same inputs at another mount point hash alike.
         for (const auto& [file, name] : dependencies_) {
             hash.addField(name);
-            hash.addField(readWholeFile(file));
+            hash.addFileField(file);
         }
         invariantHash_ = hash.hex();
     });
