@@ -95,6 +95,8 @@ include(cli_options.cmake)
 include(cli_compare.cmake)
 include(layers.cmake)
 include(cli_harden.cmake)
+include(cli_hostile_files.cmake)
+include(cli_signals.cmake)
 include(report_page.cmake)
 include(doc_links.cmake)
 flypath_require_markers_blend(cli_blender_render_interrupt cli_blender_threads

@@ -1,6 +1,7 @@
 // flypath: YAML camera keyframes to POV-Ray flythroughs.
 // main() only parses arguments and turns errors into one message and one exit code.
 
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -9,11 +10,15 @@
 #include "cli/parse_errors.h"
 #include "core/error.h"
 #include "core/exit_status.h"
+#include "core/interrupt_cleanup.h"
 #include "core/messages.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
     using flypath::ExitCode;
+    // Before anything else: SIGINT and SIGTERM end every command within seconds,
+    // leaving no temporaries (core/interrupt_cleanup.h).
+    flypath::installInterruptHandling();
     CLI::App app{
         "flypath: turns a YAML file of camera keyframes into a rendered POV-Ray "
         "flythrough, interpolating orientations with SQUAD.\n"
@@ -55,5 +60,9 @@ int main(int argc, char** argv) {
         return static_cast<int>(ExitCode::BadInput);
     }
 
-    return flypath::runReportingErrors(run, std::cerr);
+    const int code = flypath::runReportingErrors(run, std::cerr);
+    // A command that stopped on its own after SIGTERM exits as one the signal ended.
+    if (code == static_cast<int>(ExitCode::Interrupted) && flypath::receivedInterrupt() == SIGTERM)
+        return 128 + SIGTERM;
+    return code;
 }

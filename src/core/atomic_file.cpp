@@ -10,10 +10,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <system_error>
 
 #include "core/error.h"
+#include "core/interrupt_cleanup.h"
 #include "core/unique_fd.h"
 
 namespace flypath {
@@ -56,21 +56,16 @@ std::string machineId() {
 
 }  // namespace
 
-std::optional<std::string> tryReadWholeFile(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-        return std::nullopt;
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+std::optional<std::string> tryReadWholeFile(const fs::path& file, std::uintmax_t maxBytes) {
+    FileProblem problem;
+    return readRegularFile(file, maxBytes, problem);
 }
 
-std::string readWholeFile(const fs::path& file) {
-    std::optional<std::string> text = tryReadWholeFile(file);
-    if (!text) {
-        throw Error(ExitCode::IoError,
-                    "cannot read '" + file.string() + "': " + std::strerror(errno));
-    }
+std::string readWholeFile(const fs::path& file, std::uintmax_t maxBytes) {
+    FileProblem problem;
+    std::optional<std::string> text = readRegularFile(file, maxBytes, problem);
+    if (!text)
+        throw Error(ExitCode::IoError, "'" + file.string() + "' " + problem.reason);
     return std::move(*text);
 }
 
@@ -89,12 +84,14 @@ const std::string& processMachineId() {
 }
 
 fs::path temporaryFileFor(const fs::path& file) {
+    noteTemporaryFolder(file.has_parent_path() ? file.parent_path() : fs::path("."));
     fs::path temporary = file;
     temporary += temporarySuffix();
     return temporary;
 }
 
 fs::path temporaryFileKeepingExtension(const fs::path& file) {
+    noteTemporaryFolder(file.has_parent_path() ? file.parent_path() : fs::path("."));
     return file.parent_path() /
            (file.stem().string() + temporarySuffix() + file.extension().string());
 }

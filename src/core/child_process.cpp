@@ -21,6 +21,7 @@
 #include <utility>
 
 #include "core/error.h"
+#include "core/interrupt_cleanup.h"
 #include "core/unique_fd.h"
 
 namespace flypath {
@@ -322,6 +323,7 @@ ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
                                            setup.failedStep + ")");
     }
     pid_ = pid;
+    noteChildProcess(pid_, spec.ownProcessGroup);  // for a forced end (core/interrupt_cleanup.h)
     pidfd_.reset(openPidfd(pid_));
     inputFd_ = std::move(ours);
     stderrFd_ = std::move(errors);
@@ -420,6 +422,8 @@ bool ChildProcess::tryWait() {
     if (finished_ || pid_ <= 0)
         return true;
     finished_ = reap(pid_, WNOHANG, status_);
+    if (finished_)
+        forgetChildProcess(pid_);
     return finished_;
 }
 
@@ -427,6 +431,8 @@ void ChildProcess::wait() {
     if (finished_ || pid_ <= 0)
         return;
     finished_ = reap(pid_, 0, status_);
+    if (finished_)
+        forgetChildProcess(pid_);
 }
 
 void ChildProcess::signal(int sig) {

@@ -8,30 +8,21 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/interrupt_cleanup.h"
 
 namespace flypath {
 
 namespace {
 
-// The self-pipe's write end: all that the handler may touch (see the header).
-volatile std::sig_atomic_t gSignalPipe = -1;
-
-extern "C" void onInterrupt(int signal) {
-    const int savedErrno = errno;
-    const unsigned char byte = static_cast<unsigned char>(signal);
-    if (gSignalPipe >= 0) {
-        ssize_t ignored = ::write(gSignalPipe, &byte, 1);
-        (void)ignored;
-    }
-    errno = savedErrno;
-}
+/// Whether an instance is alive, so that a second one is refused.
+bool gActive = false;
 
 }  // namespace
 
 InterruptSignals::InterruptSignals() {
     // Two runs at once in one process would steal each other's signals: a
     // bug in flypath, not in its input.
-    if (gSignalPipe >= 0) {
+    if (gActive) {
         throw InternalError(
             "a second render started while one was running (InterruptSignals is "
             "already active)");
@@ -43,20 +34,29 @@ InterruptSignals::InterruptSignals() {
     }
     readFd_.reset(fds[0]);
     writeFd_.reset(fds[1]);
-    gSignalPipe = fds[1];
-    struct sigaction action {};
-    action.sa_handler = onInterrupt;
-    sigemptyset(&action.sa_mask);
-    action.sa_flags = SA_RESTART;
-    ::sigaction(SIGINT, &action, &previousInt_);
-    ::sigaction(SIGTERM, &action, &previousTerm_);
+    gActive = true;
+    setInterruptPipe(fds[1]);
+    // main installed the process's handler (core/interrupt_cleanup.h); a test calling
+    // the library gets the same handler for the run's duration.
+    installedHere_ = !interruptHandlingInstalled();
+    if (installedHere_) {
+        struct sigaction action {};
+        action.sa_handler = flypathOnInterrupt;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESTART;
+        ::sigaction(SIGINT, &action, &previousInt_);
+        ::sigaction(SIGTERM, &action, &previousTerm_);
+    }
 }
 
 InterruptSignals::~InterruptSignals() {
-    ::sigaction(SIGINT, &previousInt_, nullptr);
-    ::sigaction(SIGTERM, &previousTerm_, nullptr);
+    if (installedHere_) {
+        ::sigaction(SIGINT, &previousInt_, nullptr);
+        ::sigaction(SIGTERM, &previousTerm_, nullptr);
+    }
     // The handler lets go of the write end before the members close it.
-    gSignalPipe = -1;
+    setInterruptPipe(-1);
+    gActive = false;
 }
 
 int InterruptSignals::take() {

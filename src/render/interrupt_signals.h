@@ -1,10 +1,10 @@
 #pragma once
 /// SIGINT and SIGTERM as something a poll() loop can wait for.
 ///
-/// The one piece of global state in the renderer, because a signal handler
-/// can reach nothing else: the write end of a self-pipe. The handler writes
-/// the signal number into it (write() is async-signal-safe) and does nothing
-/// else; the runner polls the read end next to its children.
+/// The process's handler (core/interrupt_cleanup.h) writes the signal number into
+/// this self-pipe (write() is async-signal-safe); the runner polls the read end next
+/// to its children. While one is alive, the command stops on its own: the handler
+/// gives it kInterruptGraceSeconds before it ends the process itself.
 
 #include <csignal>
 
@@ -30,7 +30,8 @@ class InterruptSignals {
 
   private:
     UniqueFd readFd_;
-    UniqueFd writeFd_;  ///< gSignalPipe's descriptor, owned here
+    UniqueFd writeFd_;  ///< the pipe's write end, which the handler writes to
+    bool installedHere_ = false;
     struct sigaction previousInt_ {};
     struct sigaction previousTerm_ {};
 };

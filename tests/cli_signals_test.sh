@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# SIGTERM and SIGINT end every command within seconds, whatever it is doing, with
+# exit 143 or 130 and no temporaries left (issue 22; docs/rendering.md,
+# "Reliability"). CASE is COMMAND-io (its output goes into a pipe that is full
+# and never read: it blocks in write(), a system call SA_RESTART restarts) or
+# COMMAND-busy (a path of 20,000 keys keeps it computing). The signal alternates:
+# SIGTERM for -io, SIGINT for -busy. Not a timed test: the bound (30 s) only tells
+# an end from a hang; what the signal took is printed.
+# Usage: cli_signals_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
+. "$(dirname "$0")/cli_test_lib.sh"
+command=${case_name%-*}
+mode=${case_name##*-}
+cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
+export FAKE_POVRAY_IMAGE=$out/one.png FAKE_POVRAY_MARKER=$out/marker FAKE_POVRAY_MODE=hang
+o=$out/o
+path=$out/tiny.yaml
+if [ "$mode" = busy ]; then
+  python3 "$data/../../../bench/make_long_path.py" 20000 "$out/long.yaml" || fail "make_long_path.py"
+  sed -i 's/^fps: 24$/fps: 24\nscene: tiny.pov/' "$out/long.yaml"
+  path=$out/long.yaml
+fi
+fake=$data/fake_povray.sh
+
+case "$command" in
+render) args=(render "$path" -o "$o" --no-assemble --povray "$fake" --progress lines) ;;
+compare) args=(compare "$path" --modes slerp,squad -o "$o" --povray "$fake") ;;
+status | assemble)
+  "$flypath" render "$out/tiny.yaml" -o "$o" --no-assemble -q >/dev/null 2>&1 || need_povray
+  [ -f "$o/manifest.json" ] || fail "the render to start from failed"
+  if [ "$command" = status ]; then args=(status "$o" --path "$path"); else args=(assemble "$o"); fi
+  ;;
+check) args=(check "$path") ;;
+sample) args=(sample "$path") ;;
+emit) args=(emit "$path" -o "$o") ;;
+export) args=(export "$path" --format gltf -o "$out/x.gltf") ;;
+farm) args=(farm slurm "$path" -o "$o" --chunk-size 4 --povray "$fake") ;;
+import)
+  need_blender
+  markers_blend "$out/markers.blend"
+  args=(import "$out/markers.blend" -o "$out/imported.yaml")
+  ;;
+*) fail "unknown command '$command'" ;;
+esac
+[ "$command" = assemble ] && [ "$mode" = busy ] && args+=(--fps 24)
+
+if [ "$mode" = io ]; then
+  signal=TERM
+  mkfifo "$out/full"
+  exec 3<>"$out/full"                    # a reader that never reads: open() does not wait
+  head -c 65536 /dev/zero >"$out/full"   # the pipe's 64 KiB: the next write blocks
+  "$flypath" "${args[@]}" >"$out/full" 2>&1 &
+  pid=$!
+  # Wait until it blocks writing its output (or, having none to write, until it ends).
+  for _ in $(seq 600); do
+    grep -q pipe_write "/proc/$pid/wchan" 2>/dev/null && break
+    kill -0 "$pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  grep -q pipe_write "/proc/$pid/wchan" 2>/dev/null \
+    || fail "flypath ${args[*]} never blocked writing its output"
+else
+  signal=INT
+  "$flypath" "${args[@]}" >"$out/log.txt" 2>&1 &
+  pid=$!
+  sleep 1.5  # computing: sampling 20,000 keys takes longer than this
+  kill -0 "$pid" 2>/dev/null || fail "flypath ${args[*]} ended before the signal ($(tail -3 "$out/log.txt"))"
+fi
+sent=$(date +%s.%N)
+kill -"$signal" "$pid"
+for _ in $(seq 300); do
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.1
+done
+if kill -0 "$pid" 2>/dev/null; then
+  kill -KILL "$pid"
+  fail "flypath ${args[*]} still ran 30 s after SIG$signal"
+fi
+wait "$pid"
+status=$?
+took=$(echo "$(date +%s.%N) - $sent" | bc)
+expected=$((128 + $(kill -l "$signal")))
+[ "$status" -eq "$expected" ] || fail "flypath ${args[*]} exited $status after SIG$signal, expected $expected"
+left=$(find "$out" -name '*.tmp-*')
+[ -z "$left" ] || fail "temporaries left after SIG$signal: $left"
+sleep 0.3
+children=$(pgrep -f -- "$out/" | grep -vx "$$" || true)
+[ -z "$children" ] || fail "processes left after SIG$signal: $(ps -o pid,cmd -p "${children//$'\n'/,}")"
+echo "PASS: $case_name: exit $status ${took} s after SIG$signal"
