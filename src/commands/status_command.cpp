@@ -75,10 +75,10 @@ void noteOtherProgram(const std::string& recorded, const std::string& used, cons
                       const fs::path& settingsFile, std::ostream& notes) {
     if (recorded.empty() || resolvedProgram(recorded) == resolvedProgram(used))
         return;
-    notes << "flypath: warning: " << settingsFile.string() << " says its tasks run '" << recorded
-          << "'; status runs no program an OUTDIR names, and hashes with '" << used << "' (" << flag
-          << "): frames rendered with another program count as stale (give " << flag
-          << " to check against it)\n";
+    warn(notes) << settingsFile.string() << " says its tasks run '" << recorded
+                << "'; status runs no program an OUTDIR names, and hashes with '" << used << "' ("
+                << flag << "): frames rendered with another program count as stale (give " << flag
+                << " to check against it)\n";
 }
 
 /// The settings `flypath render` recorded in the manifest.

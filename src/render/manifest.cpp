@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <system_error>
@@ -26,6 +27,9 @@ namespace flypath {
 namespace fs = std::filesystem;
 
 namespace {
+/// About 12 million frames' entries: a manifest larger than that (or /dev/zero
+/// linked in its place) is refused rather than read until memory runs out.
+constexpr std::uintmax_t kMaxManifestBytes = std::uintmax_t{1} << 30;
 /// Bytes that are not UTF-8 become U+FFFD: the output is always valid JSON.
 constexpr auto kReplace = nlohmann::ordered_json::error_handler_t::replace;
 }  // namespace
@@ -56,14 +60,14 @@ bool isContentHash(const std::string& text) {
 }
 
 /// A short quotation of a JSON value for a message.
-std::string quoted(const Json& value) {
+std::string quoted(const nlohmann::json& value) {
     const std::string text =
         value.is_string() ? value.get<std::string>() : value.dump(-1, ' ', false, kReplace);
     return "'" + text.substr(0, 40) + "'";
 }
 
 /// The entry for one frame, or why it is not one.
-std::optional<ManifestEntry> readEntry(const Json& value, std::string& problem) {
+std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string& problem) {
     if (!value.is_object()) {
         problem = "not an object";
         return std::nullopt;
@@ -91,7 +95,7 @@ std::optional<ManifestEntry> readEntry(const Json& value, std::string& problem) 
 }
 
 /// The `render` record, or why it is not one.
-std::optional<RenderRecord> readRecord(const Json& value, std::string& problem) {
+std::optional<RenderRecord> readRecord(const nlohmann::json& value, std::string& problem) {
     problem.clear();
     if (!value.is_object()) {
         problem = "not an object";
@@ -170,20 +174,135 @@ std::string jsonText(const std::string& text) {
     return Json::parse(Json(text).dump(-1, ' ', false, kReplace)).get<std::string>();
 }
 
+namespace {
+
+/// Builds the manifest's JSON as nlohmann's DOM parser would, except the members of
+/// the root's "frames" object: each is handed to `onEntry` as soon as it is complete
+/// and never stored, so a manifest of a million frames parses in one pass, in file
+/// order, without the linear key lookups of an ordered object (issue 22: status took
+/// 27 s at 200,000 frames). The DOM is nlohmann::json (a std::map per object), so a
+/// hostile file with many keys elsewhere costs log n per key too.
+class ManifestSax : public nlohmann::json_sax<nlohmann::json> {
+  public:
+    using Dom = nlohmann::json;
+    using OnEntry = std::function<void(const std::string& key, const Dom& value)>;
+    explicit ManifestSax(OnEntry onEntry) : onEntry_(std::move(onEntry)) {}
+
+    Dom& root() { return root_; }
+    const std::string& error() const { return error_; }
+
+    bool null() override { return place(Dom(nullptr)); }
+    bool boolean(bool value) override { return place(Dom(value)); }
+    bool number_integer(number_integer_t value) override { return place(Dom(value)); }
+    bool number_unsigned(number_unsigned_t value) override { return place(Dom(value)); }
+    bool number_float(number_float_t value, const string_t&) override { return place(Dom(value)); }
+    bool string(string_t& value) override { return place(Dom(std::move(value))); }
+    bool binary(binary_t&) override { return place(Dom()); }  // never in JSON text
+    bool start_object(std::size_t) override { return open(Dom::object()); }
+    bool start_array(std::size_t) override { return open(Dom::array()); }
+    bool key(string_t& value) override {
+        key_ = std::move(value);
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t, const std::string&,
+                     const nlohmann::detail::exception& e) override {
+        error_ = e.what();
+        return false;
+    }
+
+  private:
+    struct Open {
+        Dom* value;
+        std::string key;  ///< the key it sits at in its parent object
+    };
+
+    /// Where the next value goes: the root, an array, an object at key_, or
+    /// (a member of "frames") entry_.
+    Dom* slot() {
+        if (stack_.empty())
+            return &root_;
+        Dom* parent = stack_.back().value;
+        if (parent == frames_) {
+            entryKey_ = key_;
+            entry_ = Dom();
+            return &entry_;
+        }
+        if (parent->is_array()) {
+            parent->push_back(Dom());
+            return &parent->back();
+        }
+        return &(*parent)[key_];
+    }
+    bool place(Dom value) {
+        const bool frameEntry = !stack_.empty() && stack_.back().value == frames_;
+        *slot() = std::move(value);
+        if (frameEntry)
+            onEntry_(entryKey_, entry_);
+        return true;
+    }
+    bool open(Dom value) {
+        const bool framesObject = stack_.size() == 1 && stack_.back().value->is_object() &&
+                                  key_ == "frames" && value.is_object();
+        Dom* at = slot();
+        *at = std::move(value);
+        stack_.push_back({at, key_});
+        if (framesObject)
+            frames_ = at;
+        return true;
+    }
+    bool close() {
+        const Open closed = stack_.back();
+        stack_.pop_back();
+        if (!stack_.empty() && stack_.back().value == frames_ && frames_ && closed.value == &entry_)
+            onEntry_(entryKey_, entry_);
+        if (closed.value == frames_)
+            frames_ = nullptr;  // a later "frames" key replaces it as a DOM parser would
+        return true;
+    }
+
+    OnEntry onEntry_;
+    Dom root_;
+    std::vector<Open> stack_;
+    std::string key_;
+    Dom* frames_ = nullptr;
+    Dom entry_;
+    std::string entryKey_;
+    std::string error_;
+};
+
+}  // namespace
+
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
     RenderManifest manifest;
-    Json root;
-    try {
-        root = Json::parse(text);
-    } catch (const Json::exception& e) {
+    // Entries in file order; for a frame named twice the later one wins, as in a DOM.
+    ManifestSax sax([&manifest](const std::string& key, const ManifestSax::Dom& value) {
+        const std::optional<int> frame = frameNumber(key);
+        if (!frame) {
+            manifest.dropped_.push_back("'" + jsonText(key).substr(0, 40) +
+                                        "' is not a frame number");
+            return;
+        }
+        std::string problem;
+        std::optional<ManifestEntry> entry = readEntry(value, problem);
+        if (!entry) {
+            manifest.frames_.erase(*frame);
+            manifest.dropped_.push_back("frame " + std::to_string(*frame) + ": " + problem);
+        } else {
+            manifest.frames_.insert_or_assign(manifest.frames_.end(), *frame, std::move(*entry));
+        }
+    });
+    if (!ManifestSax::Dom::sax_parse(text, &sax)) {
         throw Error(ExitCode::IoError,
-                    "'" + origin + "' is not a valid render manifest: " + e.what());
+                    "'" + origin + "' is not a valid render manifest: " + sax.error());
     }
+    const ManifestSax::Dom& root = sax.root();
     if (!root.is_object() || !root.contains("flypath_manifest") || !root.contains("frames") ||
         !root["frames"].is_object()) {
         throw Error(ExitCode::IoError, "'" + origin + "' is not a flypath render manifest");
     }
-    const Json& version = root["flypath_manifest"];
+    const ManifestSax::Dom& version = root["flypath_manifest"];
     if (!version.is_number_integer() || version.get<long long>() != kManifestVersion) {
         throw UnknownManifestVersion(
             "'" + origin + "' is a render manifest of version " +
@@ -193,26 +312,12 @@ RenderManifest RenderManifest::parse(const std::string& text, const std::string&
             " only: render into another folder, or delete the file to render every frame "
             "again");
     }
+    // The record's problems come first in dropped(), as they always have.
     if (const auto record = root.find("render"); record != root.end()) {
         std::string problem;
         manifest.record_ = readRecord(*record, problem);
         if (!manifest.record_)
-            manifest.dropped_.push_back("the render record: " + problem);
-    }
-    for (const auto& [key, value] : root["frames"].items()) {
-        const std::optional<int> frame = frameNumber(key);
-        if (!frame) {
-            manifest.dropped_.push_back("'" + jsonText(key).substr(0, 40) +
-                                        "' is not a frame number");
-            continue;
-        }
-        std::string problem;
-        const std::optional<ManifestEntry> entry = readEntry(value, problem);
-        if (!entry) {
-            manifest.dropped_.push_back("frame " + std::to_string(*frame) + ": " + problem);
-        } else {
-            manifest.frames_.emplace(*frame, *entry);
-        }
+            manifest.dropped_.insert(manifest.dropped_.begin(), "the render record: " + problem);
     }
     return manifest;
 }
@@ -235,21 +340,37 @@ RenderManifest RenderManifest::load(const fs::path& file) {
     std::error_code ec;
     if (!fs::exists(file, ec))
         return {};
-    return parse(readWholeFile(file), file.string());
+    return parse(readWholeFile(file, kMaxManifestBytes), file.string());
 }
 
 std::string RenderManifest::toJson() const {
     Json root = {{"flypath_manifest", kManifestVersion}, {"hash", "fnv1a-64"}};
     if (record_)
         root["render"] = recordJson(*record_);
-    Json frames = Json::object();
+    root["frames"] = Json::object();
+    std::string text = root.dump(2, ' ', false, kReplace);
+    if (frames_.empty())
+        return text + "\n";
+    // The frames written here exactly as dump(2) writes them (the file's bytes have
+    // not changed), in one pass: an ordered object looks each key up linearly, which
+    // made writing a manifest of n frames cost n^2 (issue 22).
+    constexpr const char* kEmptyFramesEnd = "{}\n}";
+    text.resize(text.size() - std::strlen(kEmptyFramesEnd));
+    text += "{";
+    const char* separator = "\n";
     for (const auto& [frame, entry] : frames_) {
+        text += separator;
+        separator = ",\n";
+        text += "    \"" + std::to_string(frame) + "\": {\n      \"hash\": ";
+        text += isContentHash(entry.hash)
+                    ? "\"" + entry.hash + "\""
+                    : Json(jsonText(entry.hash)).dump(-1, ' ', false, kReplace);
+        text += ",\n      \"cpu_seconds\": ";
         // Milliseconds are plenty, and keep the file short.
-        frames[std::to_string(frame)] = {{"hash", jsonText(entry.hash)},
-                                         {"cpu_seconds", std::round(entry.cpuSeconds * 1e3) / 1e3}};
+        text += Json(std::round(entry.cpuSeconds * 1e3) / 1e3).dump();
+        text += "\n    }";
     }
-    root["frames"] = std::move(frames);
-    return root.dump(2, ' ', false, kReplace) + "\n";
+    return text + "\n  }\n}\n";
 }
 
 void RenderManifest::noteDropped(std::string what) {

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Manifests at scale (issue 22): `flypath status` of an OUTDIR of N frames, and a
+# 6-frame re-render into it, wall time, CPU time and peak memory, for each N.
+#
+# Usage: bench/manifest_scale.sh [BUILD_DIR] [N...]
+#   BUILD_DIR defaults to build/release; N to 25000 100000 1000000.
+# The OUTDIR is synthetic: 6 frames rendered by tests/data/render/fake_povray.sh
+# (a stand-in that copies one PNG) give it a real render record, then its
+# manifest gets an entry per frame (hashes that status finds stale: it computes
+# and compares every one either way) and frames/ a hard link per frame to one
+# 8x6 PNG. Needs GNU time (/usr/bin/time) and python3.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+shift || true
+sizes=("$@")
+[[ ${#sizes[@]} -gt 0 ]] || sizes=(25000 100000 1000000)
+flypath="$build/bin/flypath"
+[[ -x $flypath ]] || { echo "build flypath first: $flypath" >&2; exit 2; }
+[[ -x /usr/bin/time ]] || { echo "needs GNU time (apt-get install time)" >&2; exit 2; }
+data=tests/data/render
+work="$build/bench/manifest_scale"
+rm -rf "$work"
+mkdir -p "$work"
+cp "$data/tiny.pov" "$data/tiny_parts.inc" "$work/"
+export FAKE_POVRAY_IMAGE=$work/one.png FAKE_POVRAY_MARKER=$work/marker
+python3 - "$work/one.png" <<'PY'
+import struct, sys, zlib
+w, h = 8, 6
+raw = b"".join(b"\0" + b"\x80\x40\x20" * w for _ in range(h))
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) \
+    + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
+open(sys.argv[1], "wb").write(png)
+PY
+
+measure() {  # LABEL COMMAND...: one line of figures
+    local label=$1
+    shift
+    /usr/bin/time -f "%e %U %S %M" -o "$work/time.txt" "$@" >"$work/out.txt" 2>&1 || true
+    read -r wall user sys rss <"$work/time.txt"
+    printf '%-34s wall %6.2f s  cpu %6.2f s  peak %5d MB  (%s)\n' "$label" "$wall" \
+        "$(echo "$user + $sys" | bc)" "$((rss / 1024))" "$(tail -n 1 "$work/out.txt")"
+}
+
+for n in "${sizes[@]}"; do
+    o=$work/o$n
+    cat >"$work/path$n.yaml" <<YAML
+fps: 24
+size: [8, 6]
+scene: tiny.pov
+keys:
+  - {frame: 0, position: [0, 1, -6], look_at: [0, 0, 0]}
+  - {frame: $((n - 1)), position: [6, 2, 1], look_at: [0, 0, 0]}
+YAML
+    "$flypath" render "$work/path$n.yaml" -o "$o" --frames 0-5 --no-assemble -q \
+        --povray "$data/fake_povray.sh" >/dev/null 2>&1
+    python3 - "$o" "$n" <<'PY'
+import json, os, sys
+o, n = sys.argv[1], int(sys.argv[2])
+m = json.load(open(os.path.join(o, "manifest.json")))
+for f in range(6, n):
+    m["frames"][str(f)] = {"hash": "%016x" % f, "cpu_seconds": 0.05}
+m["render"]["selection"] = "0-%d" % (n - 1)
+with open(os.path.join(o, "manifest.json"), "w") as out:
+    json.dump(m, out, indent=2)
+    out.write("\n")
+name = "frame_%%0%dd.png" % m["render"]["digits"]
+first = os.path.join(o, "frames", name % 0)
+for f in range(6, n):
+    os.link(first, os.path.join(o, "frames", name % f))
+PY
+    echo "$n frames ($(du -m "$o/manifest.json" | cut -f1) MB manifest):"
+    measure "  status" "$flypath" status "$o"
+    digits=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["render"]["digits"])' "$o/manifest.json")
+    for f in 0 1 2 3 4 5; do rm -f "$(printf "%s/frames/frame_%0${digits}d.png" "$o" "$f")"; done
+    measure "  render --frames 0-5 (6 again)" "$flypath" render "$work/path$n.yaml" -o "$o" \
+        --frames 0-5 --no-assemble --povray "$data/fake_povray.sh"
+    rm -rf "$o"
+done
