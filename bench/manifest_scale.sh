@@ -18,8 +18,8 @@ sizes=("$@")
 flypath="$build/bin/flypath"
 [[ -x $flypath ]] || { echo "build flypath first: $flypath" >&2; exit 2; }
 [[ -x /usr/bin/time ]] || { echo "needs GNU time (apt-get install time)" >&2; exit 2; }
-data=tests/data/render
-work="$build/bench/manifest_scale"
+data=$PWD/tests/data/render
+work="$PWD/$build/bench/manifest_scale"
 rm -rf "$work"
 mkdir -p "$work"
 cp "$data/tiny.pov" "$data/tiny_parts.inc" "$work/"
@@ -39,7 +39,7 @@ measure() {  # LABEL COMMAND...: one line of figures
     local label=$1
     shift
     /usr/bin/time -f "%e %U %S %M" -o "$work/time.txt" "$@" >"$work/out.txt" 2>&1 || true
-    read -r wall user sys rss <"$work/time.txt"
+    read -r wall user sys rss < <(tail -n 1 "$work/time.txt")
     printf '%-34s wall %6.2f s  cpu %6.2f s  peak %5d MB  (%s)\n' "$label" "$wall" \
         "$(echo "$user + $sys" | bc)" "$((rss / 1024))" "$(tail -n 1 "$work/out.txt")"
 }
@@ -67,12 +67,19 @@ with open(os.path.join(o, "manifest.json"), "w") as out:
     json.dump(m, out, indent=2)
     out.write("\n")
 name = "frame_%%0%dd.png" % m["render"]["digits"]
+import shutil
 first = os.path.join(o, "frames", name % 0)
+base = first
 for f in range(6, n):
-    os.link(first, os.path.join(o, "frames", name % f))
+    target = os.path.join(o, "frames", name % f)
+    if (f - 6) % 60000 == 0 and f > 6:  # ext4 allows 65,000 links to one file
+        shutil.copyfile(first, target)
+        base = target
+    else:
+        os.link(base, target)
 PY
     echo "$n frames ($(du -m "$o/manifest.json" | cut -f1) MB manifest):"
-    measure "  status" "$flypath" status "$o"
+    measure "  status" "$flypath" status "$o" --povray "$data/fake_povray.sh"
     digits=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["render"]["digits"])' "$o/manifest.json")
     for f in 0 1 2 3 4 5; do rm -f "$(printf "%s/frames/frame_%0${digits}d.png" "$o" "$f")"; done
     measure "  render --frames 0-5 (6 again)" "$flypath" render "$work/path$n.yaml" -o "$o" \
