@@ -3,7 +3,7 @@
 # exit 143 or 130 and no temporaries left (issue 22; docs/rendering.md,
 # "Reliability"). CASE is COMMAND-io (its output goes into a pipe that is full
 # and never read: it blocks in write(), a system call SA_RESTART restarts) or
-# COMMAND-busy (a path of 20,000 keys keeps it computing). The signal alternates:
+# COMMAND-busy (a path of 40,000 keys keeps it computing; signalled after 0.3 s of CPU). The signal alternates:
 # SIGTERM for -io, SIGINT for -busy. Not a timed test: the bound (30 s) only tells
 # an end from a hang; what the signal took is printed.
 # Usage: cli_signals_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
@@ -15,7 +15,7 @@ export FAKE_POVRAY_IMAGE=$out/one.png FAKE_POVRAY_MARKER=$out/marker FAKE_POVRAY
 o=$out/o
 path=$out/tiny.yaml
 if [ "$mode" = busy ]; then
-  python3 "$data/../../../bench/make_long_path.py" 20000 "$out/long.yaml" || fail "make_long_path.py"
+  python3 "$data/../../../bench/make_long_path.py" 40000 "$out/long.yaml" || fail "make_long_path.py"
   sed -i 's/^fps: 24$/fps: 24\nscene: tiny.pov/' "$out/long.yaml"
   path=$out/long.yaml
 fi
@@ -62,7 +62,12 @@ else
   signal=INT
   "$flypath" "${args[@]}" >"$out/log.txt" 2>&1 &
   pid=$!
-  sleep 1.5  # computing: sampling 20,000 keys takes longer than this
+  # Signal once it has computed for 0.3 s of CPU (utime + stime, in clock ticks).
+  for _ in $(seq 600); do
+    ticks=$(awk '{print $14 + $15}' "/proc/$pid/stat" 2>/dev/null) || break
+    [ "${ticks:-0}" -ge $(( $(getconf CLK_TCK) * 3 / 10 )) ] && break
+    sleep 0.05
+  done
   kill -0 "$pid" 2>/dev/null || fail "flypath ${args[*]} ended before the signal ($(tail -3 "$out/log.txt"))"
 fi
 sent=$(date +%s.%N)
