@@ -62,8 +62,10 @@ else
   signal=INT
   "$flypath" "${args[@]}" >"$out/log.txt" 2>&1 &
   pid=$!
-  # Signal once it has computed for 0.3 s of CPU (utime + stime, in clock ticks).
+  # Signal once it has computed for 0.3 s of CPU (utime + stime, in clock ticks);
+  # import, whose work is Blender's, once Blender runs.
   for _ in $(seq 600); do
+    if [ "$command" = import ]; then pgrep -P "$pid" >/dev/null && break; sleep 0.05; continue; fi
     ticks=$(awk '{print $14 + $15}' "/proc/$pid/stat" 2>/dev/null) || break
     [ "${ticks:-0}" -ge $(( $(getconf CLK_TCK) * 3 / 10 )) ] && break
     sleep 0.05
