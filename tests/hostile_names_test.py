@@ -449,7 +449,7 @@ def import_limits_case():
         fail("the scratch folder's mode is %o, not 700" % mode)
     child.send_signal(signal.SIGTERM)
     _out, err = child.communicate(timeout=30)
-    if child.returncode != 130:
+    if child.returncode != 143:  # 128 + SIGTERM (docs/rendering.md, Reliability)
         fail("import after SIGTERM exited %d: %s" % (child.returncode, err))
     if os.listdir(tmp):
         fail("import left %r in TMPDIR after SIGTERM" % os.listdir(tmp))
