@@ -22,3 +22,13 @@ add_test(NAME layers.core_rejects_openimageio
     COMMAND_EXPAND_LISTS)
 set_tests_properties(layers.core_rejects_openimageio PROPERTIES LABELS layers
     PASS_REGULAR_EXPRESSION "includes <OpenImageIO/imagebuf.h>: OpenImageIO belongs to flypath_images only")
+
+# Rooms of one purpose (issue 21): no .cpp over 600 lines, no function over
+# 100 (scripts/count_sizes.py says how it counts), and a check that can fail:
+# the same script on a generated 120-line function must exit 1.
+add_test(NAME layers.file_and_function_sizes
+    COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/count_sizes.py ${PROJECT_SOURCE_DIR}/src)
+add_test(NAME layers.file_and_function_sizes.detects
+    COMMAND sh -c "d=$(mktemp -d) && python3 -c \"print('int f() {'); [print('    g();') for i in range(120)]; print('}')\" > \"$d/long.cpp\" && python3 '${PROJECT_SOURCE_DIR}/scripts/count_sizes.py' \"$d\" | grep -q 'f: 122 lines (function over 100)'; status=$?; rm -rf \"$d\"; exit $status")
+set_tests_properties(layers.file_and_function_sizes layers.file_and_function_sizes.detects
+    PROPERTIES LABELS layers)
