@@ -145,7 +145,7 @@ for size in $sizes; do
     timed "$dir/a.log" "$flypath" render "$dir/path.yaml" -o "$dir/a" --size "$size" \
       --no-assemble --progress lines "${extra[@]}"
     a_wall=$wall a_cpu=$cpu
-    tail -n 1 "$dir/a.log" | grep -q "^rendered $frames, skipped 0, failed 0$" || {
+    grep -q "^rendered $frames, skipped 0, failed 0$" <<<"$(tail -n 1 "$dir/a.log")" || {
       echo "render_throughput: (a) did not render $frames frames (see $dir/a.log)" >&2; exit 1; }
     chunks=$(ls "$dir/a/logs" | grep -c '^chunk_' || true)
     # (b) and (c): POV-Ray's loop at one thread and at a thread per core.

@@ -35,15 +35,15 @@ kill -INT "$pid"
 wait "$pid"
 status=$?
 [ "$status" -eq 130 ] || fail "interrupted render exited $status, expected 130: $(cat "$out/1.txt")"
-ls "$out/r/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/r/frames")"
+grep -q '\.tmp-' <<<"$(ls "$out/r/frames")" && fail "temporaries left: $(ls "$out/r/frames")"
 kept=$(ls "$out/r/frames" | grep -c '^frame_[0-9]*\.png$')
 [ "$kept" -lt 41 ] || fail "every frame finished before the interrupt: nothing was tested"
-tail -n 1 "$out/1.txt" | grep -qx "rendered $kept, skipped 0, failed 0" \
+grep -qx "rendered $kept, skipped 0, failed 0" <<<"$(tail -n 1 "$out/1.txt")" \
   || fail "summary '$(tail -n 1 "$out/1.txt")' with $kept frames kept"
 grep -q "interrupted" "$out/1.txt" || fail "no word about the interruption"
 "$flypath" render "$out/path.yaml" -o "$out/r" --no-assemble >"$out/2.txt" 2>&1 \
   || fail "resume exited $?: $(cat "$out/2.txt")"
-tail -n 1 "$out/2.txt" | grep -qx "rendered $((41 - kept)), skipped $kept, failed 0" \
+grep -qx "rendered $((41 - kept)), skipped $kept, failed 0" <<<"$(tail -n 1 "$out/2.txt")" \
   || fail "resume summary '$(tail -n 1 "$out/2.txt")' after $kept kept frames"
 echo "interrupted after $kept of 41 frames; the resume rendered the other $((41 - kept))"
 

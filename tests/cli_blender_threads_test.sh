@@ -42,12 +42,12 @@ if [ "$case_name" = emit ]; then
     --blender "$out/blender-logging" >"$out/emit.txt" 2>&1 || fail "emit exited $?: $(cat "$out/emit.txt")"
   "$out/e/render.sh" >"$out/e.log" 2>&1 || fail "render.sh exited $?: $(tail -5 "$out/e.log")"
   [ "$(grep -c -- '--python' "$out/argv.txt")" -eq 1 ] || fail "not one Blender process: $(cat "$out/argv.txt")"
-  grep -- '--python' "$out/argv.txt" | grep -q '^-b -t 2 --factory-startup ' \
+  grep -- '--python' "$out/argv.txt" | contains '^-b -t 2 --factory-startup ' \
     || fail "render.sh did not run Blender with -t 2: $(cat "$out/argv.txt")"
   [ "$(ls "$out/e/frames")" = "$(printf 'frame_0001.png\nframe_0002.png')" ] \
     || fail "render.sh wrote frames '$(ls "$out/e/frames")', expected frame_0001.png and frame_0002.png"
   for f in 1 2; do
-    oiiotool --info "$out/e/frames/frame_000$f.png" | grep -q ' 32 x  *24' \
+    oiiotool --info "$out/e/frames/frame_000$f.png" | contains ' 32 x  *24' \
       || fail "frame $f is not a 32x24 image: $(oiiotool --info "$out/e/frames/frame_000$f.png" 2>&1)"
   done
   echo "emit's render.sh ran Blender with -t 2 and wrote frames 1 and 2"
@@ -55,7 +55,7 @@ if [ "$case_name" = emit ]; then
 fi
 "$flypath" render "$out/path.yaml" -o "$out/r" -j 2 --threads 1 --no-assemble \
   --blender "$out/blender-logging" >"$out/1.txt" 2>&1 || fail "render exited $?: $(cat "$out/1.txt")"
-tail -n 1 "$out/1.txt" | grep -qx "rendered 8, skipped 0, failed 0" \
+tail -n 1 "$out/1.txt" | contains -x "rendered 8, skipped 0, failed 0" \
   || fail "summary '$(tail -n 1 "$out/1.txt")'"
 # The render processes (not the --version the identity asks for), each one's -t value.
 threads=$(grep -- '--python' "$out/argv.txt" | sed -n 's/^-b -t \([0-9]*\) .*/\1/p' | sort -n | tr '\n' ' ')

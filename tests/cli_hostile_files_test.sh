@@ -11,11 +11,13 @@
 
 # run NAME ARGS...: flypath ARGS under the limits, output in $out/NAME.txt, exit
 # code in $rc.
+# ASan reserves terabytes of shadow memory up front: no address-space limit there.
+ldd "$flypath" 2>/dev/null | contains libasan && sanitized=1 || sanitized=0
 run() {
   local name=$1
   shift
   (
-    ldd "$flypath" 2>/dev/null | grep -q libasan || ulimit -v 3000000
+    [ $sanitized -eq 1 ] || ulimit -v 3000000
     exec timeout -k 5 60 "$flypath" "$@"
   ) >"$out/$name.txt" 2>&1 </dev/null
   rc=$?

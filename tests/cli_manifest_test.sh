@@ -16,14 +16,14 @@ damaged-entry)
   # The manifest is nlohmann-json's dump with an indent of 2: a frame's hash is
   # on the line after its key.
   sed -i '/^    "4": {$/{n;s/"hash": "[0-9a-f]*"/"hash": "not-a-hash"/}' "$out/r/manifest.json"
-  grep -A1 '^    "4": {$' "$out/r/manifest.json" | grep -q '"hash": "not-a-hash"' \
+  grep -A1 '^    "4": {$' "$out/r/manifest.json" | contains '"hash": "not-a-hash"' \
     || fail "could not damage entry 4"
   render 2.txt || fail "second render exited $? ($(cat "$out/2.txt"))"
   grep -q "manifest.json: left out 1 damaged entry (frame 4: hash 'not-a-hash' is not 16 hex digits); its frame renders again" "$out/2.txt" \
     || fail "no warning naming the entry: $(cat "$out/2.txt")"
   [ "$(tail -n 1 "$out/2.txt")" = "rendered 1, skipped 9, failed 0" ] \
     || fail "last line: $(tail -n 1 "$out/2.txt")"
-  grep -A1 '^    "4": {$' "$out/r/manifest.json" | grep -q '"hash": "[0-9a-f]\{16\}"' \
+  grep -A1 '^    "4": {$' "$out/r/manifest.json" | contains '"hash": "[0-9a-f]\{16\}"' \
     || fail "entry 4 not rewritten"
   ;;
 future-version)

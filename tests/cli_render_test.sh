@@ -48,7 +48,7 @@ interrupt)
   wait "$pid"
   status=$?
   [ "$status" -eq 130 ] || fail "interrupted render exited $status, expected 130"
-  ls "$out/i/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/i/frames")"
+  ls "$out/i/frames" | contains '\.tmp-' && fail "temporaries left: $(ls "$out/i/frames")"
   [ -f "$out/i/frames/frame_0000.png" ] || fail "the finished frame was not kept"
   [ "$(ls "$out/i/frames" | grep -c '\.png$')" -eq 1 ] || fail "partial frames: $(ls "$out/i/frames")"
   expect_last "$out/1.txt" "rendered 1, skipped 0, failed 0"
@@ -361,14 +361,14 @@ assemble-interrupt|render-assembly-interrupt)
   pid=$!
   for _ in $(seq 1 1000); do [ -e "$FAKE_FFMPEG_MARKER" ] && break; sleep 0.01; done
   [ -e "$FAKE_FFMPEG_MARKER" ] || fail "ffmpeg never ran: $(cat "$out/1.txt")"
-  ls -a "$out/r" | grep -q '\.tmp-' || fail "no temporary while ffmpeg ran: $(ls -a "$out/r")"
+  ls -a "$out/r" | contains '\.tmp-' || fail "no temporary while ffmpeg ran: $(ls -a "$out/r")"
   kill -INT "$pid"
   wait "$pid"
   status=$?
   [ "$status" -eq 130 ] || fail "exit $status, expected 130 ($(cat "$out/1.txt"))"
   grep -q "interrupted: assembly stopped, its temporaries removed" "$out/1.txt" \
     || fail "no message: $(cat "$out/1.txt")"
-  ls -a "$out/r" | grep -q '\.tmp-' && fail "temporaries left: $(ls -a "$out/r")"
+  ls -a "$out/r" | contains '\.tmp-' && fail "temporaries left: $(ls -a "$out/r")"
   cmp -s "$out/old.mp4" "$out/r/animation.mp4" || fail "the old MP4 was changed"
   if [ "$case_name" = render-assembly-interrupt ]; then
     expect_last "$out/1.txt" "rendered 0, skipped 10, failed 0"
@@ -415,7 +415,7 @@ full-disk)
     for f in a.gif a.mp4 s.png; do
       cmp -s "$out/old/$f" "$out/small/$f" || fail "$f was replaced on a full disk ($(cat "$out/$1"))"
     done
-    ls -a "$out/small" | grep -q '\.tmp-' && fail "temporaries left: $(ls -a "$out/small")"
+    ls -a "$out/small" | contains '\.tmp-' && fail "temporaries left: $(ls -a "$out/small")"
     return 0
   }
   command -v ffmpeg >/dev/null || { echo "SKIPPED: ffmpeg is not installed"; exit 77; }

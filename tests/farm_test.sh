@@ -52,7 +52,7 @@ pid-namespaces)
   expect_last "$out/a.txt" "rendered 5, skipped 0, failed 0"
   [ "$(ls "$out/o/frames" | grep -c '^frame_....\.png$')" -eq 10 ] \
     || fail "frames: $(ls "$out/o/frames" | tr '\n' ' ')"
-  ls "$out/o/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$out/o/frames")"
+  ls "$out/o/frames" | contains '\.tmp-' && fail "temporaries left: $(ls "$out/o/frames")"
   "$flypath" render "$out/tiny.yaml" -o "$out/o" --no-assemble --povray "$data/fake_povray.sh" \
     >"$out/c.txt" 2>&1 || fail "check run exited $?"
   expect_last "$out/c.txt" "rendered 0, skipped 10, failed 0"
@@ -332,7 +332,7 @@ WRAPPER
   expect_last "$out/3.txt" "rendered 2, skipped 0, failed 0"
   (cd / && POVRAY=$povray_only "$dest/render.sh") >"$out/4.txt" 2>&1 || fail "render.sh exited $?"
   expect_last "$out/4.txt" "rendered 2, skipped 2, failed 0"
-  ls "$dest/frames" | grep -q '\.tmp-' && fail "temporaries left: $(ls "$dest/frames")"
+  ls "$dest/frames" | contains '\.tmp-' && fail "temporaries left: $(ls "$dest/frames")"
   pixels() { ffmpeg -loglevel error -i "$1/frames/frame_%04d.png" -f framemd5 - | grep -v '^#software'; }
   pixels "$out/ref" >"$out/ref.md5" && pixels "$dest" >"$out/bundle.md5" || fail "ffmpeg could not read the frames"
   diff "$out/ref.md5" "$out/bundle.md5" >/dev/null || fail "the bundle's frames differ from flypath render's"
@@ -348,7 +348,7 @@ WRAPPER
   expect_last "$out/6.txt" "rendered 0, skipped 3, failed 1"
   grep -q "frame_0003 failed (logs/frame_0003.log)" "$out/6.txt" || fail "render.sh: $(cat "$out/6.txt")"
   [ -e "$dest/frames/frame_0003.png" ] && fail "a failed frame was put in place"
-  ls "$dest/frames" | grep -q '\.tmp-' && fail "a failed frame left its temporary"
+  ls "$dest/frames" | contains '\.tmp-' && fail "a failed frame left its temporary"
   # Without --bundle, render.sh reaches the scene's folder, whatever its name.
   mkdir -p "$src"
   cp "$out/tiny.yaml" "$out/tiny.pov" "$out/tiny_parts.inc" "$src/"

@@ -79,7 +79,7 @@ expect_one_failed_task() {  # SUBMIT_OUTPUT TASK COMPLETED
   scontrol -o show job "$render" >"$out/render-job.txt"  # one line per task
   local states
   states=$(grep -o 'ArrayTaskId=[0-9]* \|JobState=[A-Z]*' "$out/render-job.txt" | paste -sd ' ')
-  grep "ArrayTaskId=$2 " "$out/render-job.txt" | grep -q "JobState=FAILED" \
+  grep -q "JobState=FAILED" <<<"$(grep "ArrayTaskId=$2 " "$out/render-job.txt")" \
     || fail "task $2 did not fail: $states"
   [ "$(grep -c 'JobState=COMPLETED' "$out/render-job.txt")" -eq "$3" ] || fail "tasks: $states"
   wait_reason "$assemble" DependencyNeverSatisfied
@@ -94,7 +94,7 @@ expect_resubmit() {  # OUTDIR CHUNKS
   assemble2=$(job_of assemble "$out/resubmit.txt")
   [ -n "$render2" ] && [ -n "$assemble2" ] || fail "no job ids in: $(cat "$out/resubmit.txt")"
   wait_gone "$assemble2"
-  scontrol show job "$assemble2" | grep -q "JobState=COMPLETED" \
+  grep -q "JobState=COMPLETED" <<<"$(scontrol show job "$assemble2")" \
     || fail "the new assemble job: $(scontrol show job "$assemble2" | grep JobState) ($(cat "$1"/farm/logs/assemble-"$assemble2".log))"
   [ -z "$(squeue -h -j "$assemble" 2>/dev/null)" ] || fail "the old assemble job $assemble is still queued"
   [ -s "$1/animation.gif" ] || fail "no animation.gif"
