@@ -22,6 +22,8 @@ add_executable(flypath_tests
     path_limits_test.cpp
     input_file_test.cpp
     sampling_test.cpp
+    follow_test.cpp
+    shake_test.cpp
     pose_match_test.cpp
     scene_writer_test.cpp
     camera_frames_test.cpp

@@ -38,7 +38,7 @@ flypath_path_cli_test(cli.sample.warnings
 flypath_path_cli_test(cli.sample.bad-file
     "ARGS=sample|${_data}/bad.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
     # (no ';' in expected texts: CMake would split them)
-    "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode 'sqaud'|did you mean 'squad'? Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at|bad.yaml:10:5: error: unknown field 'postion' in key 1|did you mean 'position'?|bad.yaml:12:11: error: key 2: time 0.5 is not after key 1's time 1 (line 9)")
+    "STDERR_HAS=bad.yaml:4:16: error: unknown orientation mode 'sqaud'|did you mean 'squad'? Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at, follow|bad.yaml:10:5: error: unknown field 'postion' in key 1|did you mean 'position'?|bad.yaml:12:11: error: key 2: time 0.5 is not after key 1's time 1 (line 9)")
 flypath_path_cli_test(cli.sample.look-at-needs-targets
     "ARGS=sample|${_data}/example.yaml|--orientation|look-at" EXPECT_RC=2 STDOUT_EMPTY=ON
     "STDERR_HAS=example.yaml:15:5: error: --orientation look-at (given on the command line) needs a 'look_at' in every key")

@@ -219,9 +219,10 @@ TEST_CASE("enum values list the allowed ones", "[yaml]") {
         "  speed: fast",         // 4
         "  euler_order: Yxz",    // 5
     }));
-    REQUIRE_ERROR_AT(r, 2, 16,
-                     "unknown orientation mode 'sqaud'; did you mean 'squad'? "
-                     "Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at");
+    REQUIRE_ERROR_AT(
+        r, 2, 16,
+        "unknown orientation mode 'sqaud'; did you mean 'squad'? "
+        "Allowed: squad, squad-timed, spline, tcb, slerp, nlerp, euler, look-at, follow");
     REQUIRE_ERROR_AT(r, 3, 13, "unknown position mode 'bezier'");
     REQUIRE_ERROR_AT(r, 3, 13, "Allowed: catmull-rom, centripetal, linear");
     REQUIRE_ERROR_AT(r, 4, 10, "unknown speed mode 'fast'");

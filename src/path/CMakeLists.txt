@@ -5,6 +5,10 @@ target_sources(flypath_core PRIVATE
     path_keys.cpp
     orientation_forms.cpp
     path_closed.cpp
+    motion_fields.cpp
+    follow.cpp
+    shake.cpp
+    motion_check.cpp
     path_checks.cpp
     position_curve.cpp
     arc_length.cpp

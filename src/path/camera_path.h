@@ -11,6 +11,7 @@
 
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "path/motion_settings.h"
 #include "rotation/euler.h"
 #include "rotation/kochanek_bartels.h"
 #include "rotation/orientation_track.h"
@@ -51,6 +52,13 @@ struct Keyframe {
     double fov = 60.0;                        ///< horizontal degrees
     /// `tension`, `continuity`, `bias` (0 unless written); used under `tcb` modes only.
     TcbParameters tcb;
+    /// False for a key of a `follow` path written without an orientation field: its
+    /// `orientation` is then the follow pose at the key, filled in at load.
+    bool hasOrientation = true;
+    /// `roll: DEG` (look_at and follow keys): positive turns the camera's up towards its right.
+    double roll = 0.0;
+    /// `shake: K` in [0, 1]: how much of the path's shake this key has (faded between keys).
+    double shake = 1.0;
     SourceLocation where;  ///< the key's first field (just after its `-`)
 };
 
@@ -92,6 +100,8 @@ struct CameraPath {
     /// pose (as written, or appended by the loader for `append`), and every curve treats
     /// the two as one interior key.
     bool closed = false;
+    FollowSettings follow;  ///< `follow:` (used by the follow orientation mode)
+    ShakeSettings shake;    ///< `shake:` (none unless written)
 };
 
 /// TrackEnds::Closed for a closed path with 3 or more keys, else Open.

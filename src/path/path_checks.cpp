@@ -7,6 +7,7 @@
 #include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
 #include "path/arc_length.h"
+#include "path/follow.h"
 #include "path/path_file.h"
 #include "path/position_curve.h"
 #include "path/sampling.h"
@@ -391,7 +392,10 @@ std::vector<Diagnostic> checkPathForMode(const CameraPath& path, OrientationMode
         lookAtRequirementErrors(path, mode, std::vector<bool>(path.keys.size(), true));
     if (!out.empty() || path.keys.size() < 2)
         return out;
-    if (mode == OrientationMode::LookAt) {
+    checkFollow(path, mode, out);
+    if (hasErrors(out) || mode == OrientationMode::Follow) {
+        // follow ignores the keys' orientations: nothing of theirs to check.
+    } else if (mode == OrientationMode::LookAt) {
         checkLookAtBetweenKeys(path, out);
     } else if (mode == OrientationMode::Euler) {
         checkEulerKeys(path, out);

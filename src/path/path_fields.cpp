@@ -8,8 +8,8 @@
 namespace flypath {
 namespace {
 
-const std::vector<std::string> kTopLevelFields{"fps",  "size",   "scene",       "interpolation",
-                                               "keys", "closed", "closing_time"};
+const std::vector<std::string> kTopLevelFields{"fps",   "size", "scene",  "interpolation", "follow",
+                                               "shake", "keys", "closed", "closing_time"};
 /// `scene:` as a map: one scene per renderer.
 const std::vector<std::string> kSceneFields{"povray", "blender"};
 const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
@@ -36,6 +36,10 @@ void PathParser::parse(const YamlNode& root) {
         parseScene(*f);
     if (const Field* f = fields.find("interpolation"))
         parseInterpolation(*f);
+    if (const Field* f = fields.find("follow"))
+        parseFollow(*f);
+    if (const Field* f = fields.find("shake"))
+        parseShake(*f);
     if (const Field* f = fields.find("keys")) {
         parseKeys(*f);
     } else {

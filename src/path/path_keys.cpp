@@ -12,9 +12,9 @@
 namespace flypath {
 namespace {
 
-const std::vector<std::string> kKeyFields{"time", "frame",      "position",   "look_at",
-                                          "up",   "quaternion", "euler",      "axis_angle",
-                                          "fov",  "tension",    "continuity", "bias"};
+const std::vector<std::string> kKeyFields{"time",       "frame", "position",   "look_at", "up",
+                                          "quaternion", "euler", "axis_angle", "fov",     "tension",
+                                          "continuity", "bias",  "roll",       "shake"};
 /// The Kochanek-Bartels key fields, used under `orientation: tcb` or `position: tcb`.
 const std::vector<std::string> kTcbFields{"tension", "continuity", "bias"};
 const std::vector<std::string> kOrientationFields = orientationFormNames().names();
@@ -125,7 +125,9 @@ void PathParser::parseKey(const YamlNode& node, std::size_t index, const YAML::M
         return std::find(kOrientationFields.begin(), kOrientationFields.end(), m) !=
                kOrientationFields.end();
     });
-    if (forms.empty() && !misspeltForm) {
+    // A follow path's keys need no orientation (follow ignores any they have).
+    key.hasOrientation = !forms.empty();
+    if (forms.empty() && !misspeltForm && path_.orientation != OrientationMode::Follow) {
         r_.error(mark, name + " has no orientation; give exactly one of " +
                            joinNames(kOrientationFields));
     }
@@ -136,7 +138,7 @@ void PathParser::parseKey(const YamlNode& node, std::size_t index, const YAML::M
     }
     const Field* up = fields.find("up");
     const bool hasLookAt = fields.find("look_at") != nullptr;
-    if (up && !hasLookAt) {
+    if (up && !hasLookAt && path_.orientation != OrientationMode::Follow) {
         r_.error(up->keyMark(),
                  "'up' is only used with 'look_at' (it sets the roll of an aimed camera); " + name +
                      " has no 'look_at'");
@@ -146,6 +148,7 @@ void PathParser::parseKey(const YamlNode& node, std::size_t index, const YAML::M
     for (std::size_t j = forms.size(); j-- > 0;) {
         parseOrientation(*forms[j], up, name, state.positionValid, key);
     }
+    parseMotionKeyFields(fields, hasLookAt ? nullptr : up, key);
     path_.keys.push_back(key);
     keyHasForm_.push_back(!forms.empty());
 }

@@ -3,7 +3,7 @@
 /// parser that turns a YAML document into a CameraPath. The generic readers are
 /// yaml_reader.h; the schema is split by part of the file: the top-level fields
 /// (path_fields.cpp), the keys (path_keys.cpp), a key's orientation forms
-/// (orientation_forms.cpp) and `closed` (path_closed.cpp).
+/// (orientation_forms.cpp), camera motion (motion_fields.cpp) and `closed` (path_closed.cpp).
 
 #include <filesystem>
 #include <optional>
@@ -54,6 +54,17 @@ class PathParser {
     void parseScene(const Field& f);
     std::optional<std::filesystem::path> sceneFile(const Field& f);
     void parseInterpolation(const Field& f);
+
+    // Camera motion: `follow:`, `shake:` and the keys' `roll`, `shake` and a follow key's
+    // `up` (motion_fields.cpp).
+    void parseFollow(const Field& f);
+    void parseShake(const Field& f);
+    /// `up`: a follow key's own up (none when the key has look_at, which reads it).
+    void parseMotionKeyFields(const Fields& fields, const Field* up, Keyframe& key);
+    /// A number of `f` within [low, high] (each end excluded when its flag says so), or an
+    /// error at the value naming `what`.
+    std::optional<double> readBounded(const Field& f, const std::string& what, double low,
+                                      bool lowIncluded, double high, bool highIncluded);
 
     // The keys (path_keys.cpp).
     void parseKeys(const Field& f);

@@ -10,6 +10,7 @@
 #include "core/number_format.h"
 #include "core/parallel_tasks.h"
 #include "core/usable_cpus.h"
+#include "path/motion_check.h"
 #include "path/sampling.h"
 #include "rotation/rotation_spline.h"
 
@@ -118,7 +119,13 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
     const int samples = samplesPerSegment.value_or(
         path.speed == SpeedMode::Constant ? kConstantSpeedSamples : kKeyedSpeedSamples);
     PathReport report;
+    const bool oriented = std::all_of(path.keys.begin(), path.keys.end(),
+                                      [](const Keyframe& k) { return k.hasOrientation; });
+    if (path.orientation == OrientationMode::Follow)
+        report.modes.push_back(OrientationMode::Follow);
     for (OrientationMode mode : allOrientationModes()) {
+        if (!oriented)
+            break;
         if (mode == OrientationMode::LookAt && !allKeysHaveLookAt(path))
             continue;
         if (mode == OrientationMode::Spline &&
@@ -171,6 +178,7 @@ PathReport buildPathReport(const CameraPath& path, std::optional<int> samplesPer
             }
         });
     }
+    addMotionFigures(path, report);
     return report;
 }
 
@@ -269,7 +277,8 @@ void printWideTable(std::ostream& out, const PathReport& report,
                     const std::vector<std::string>& headings) {
     std::string header = padRight("segment", 9) + padRight("keys", 10) + padLeft("start s", 9) +
                          padLeft("duration s", 12) + padLeft("length", 10) +
-                         padLeft("turn deg", 10);
+                         padLeft("turn deg", 10) +
+                         (report.showsBank ? padLeft("bank deg", 10) : "");
     std::string speedHeader;
     for (const std::string& name : headings)
         speedHeader += padLeft(name, 13);
@@ -283,6 +292,8 @@ void printWideTable(std::ostream& out, const PathReport& report,
         appendCell(row, s.duration, 3, 12);
         appendCell(row, s.length, 3, 10);
         appendCell(row, s.rotationDegrees, 1, 10);
+        if (report.showsBank)
+            appendCell(row, s.peakBankDegrees, 1, 10);
         for (double peak : s.peakDegreesPerSecond)
             appendCell(row, peak, 1, 13);
         row += '\n';
@@ -325,7 +336,8 @@ std::vector<bool> fitModeColumns(const CameraPath& path, const PathReport& repor
 void printFittedTable(std::ostream& out, const CameraPath& path, const PathReport& report,
                       const std::vector<std::string>& headings) {
     const std::string header = padRight("keys", 9) + padLeft("start s", 9) + padLeft("dur s", 9) +
-                               padLeft("length", 10) + padLeft("turn deg", 9);
+                               padLeft("length", 10) + padLeft("turn deg", 9) +
+                               (report.showsBank ? padLeft("bank deg", 9) : "");
     std::vector<std::string> hidden;
     const std::vector<bool> shown = fitModeColumns(path, report, headings, header.size(), hidden);
     std::string speedHeader;
@@ -343,6 +355,8 @@ void printFittedTable(std::ostream& out, const CameraPath& path, const PathRepor
         appendCell(row, s.duration, 3, 9);
         appendCell(row, s.length, 3, 10);
         appendCell(row, s.rotationDegrees, 1, 9);
+        if (report.showsBank)
+            appendCell(row, s.peakBankDegrees, 1, 9);
         for (std::size_t i = 0; i < s.peakDegreesPerSecond.size(); ++i) {
             if (shown[i])
                 appendCell(row, s.peakDegreesPerSecond[i], 1, columnWidth(headings[i]));
@@ -367,6 +381,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
     const std::vector<std::string> headings = modeHeadings(path, report);
     if (wide) {
         printWideTable(out, report, headings);
+        printMotionNotes(out, path, report);
         return;
     }
     printFittedTable(out, path, report, headings);
@@ -374,6 +389,7 @@ void printPathReport(std::ostream& out, const CameraPath& path, const PathReport
         out << "(no " << toString(mode) << " column: it has no solution for these keys; `flypath "
             << "sample --orientation " << toString(mode) << "` says why)\n";
     }
+    printMotionNotes(out, path, report);
 }
 
 }  // namespace flypath

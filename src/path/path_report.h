@@ -18,11 +18,14 @@ struct SegmentReport {
     double rotationDegrees = 0.0;  ///< shortest-arc angle between the two keys
     /// Peak angular speed in degrees per second, one per PathReport::modes.
     std::vector<double> peakDegreesPerSecond;
+    /// Under `follow` with a bank: the bank of largest size in the segment, degrees.
+    double peakBankDegrees = 0.0;
 };
 
 struct PathReport {
     /// Every mode of allOrientationModes(), look-at only when every key has look_at,
-    /// spline only when it has a solution for the keys (splineSolvable).
+    /// spline only when it has a solution for the keys (splineSolvable), none of them
+    /// when a key has no orientation; follow when it is the file's mode.
     std::vector<OrientationMode> modes;
     /// The modes left out for want of a solution (spline), said under the table.
     std::vector<OrientationMode> unsolvable;
@@ -30,6 +33,8 @@ struct PathReport {
     double duration = 0.0;
     double length = 0.0;
     int frames = 0;
+    bool showsBank = false;              ///< a "bank deg" column (follow with a bank)
+    double shakeDegreesPerSecond = 0.0;  ///< the RMS angular speed `shake:` adds
 };
 
 /// Samples each segment at `samplesPerSegment` + 1 evenly spaced times under every

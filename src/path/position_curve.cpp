@@ -182,15 +182,18 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
     std::vector<double> fovs;
     std::vector<Vec3> targets;
     std::vector<Vec3> ups;
+    std::vector<double> rolls;
+    std::vector<double> shakes;
     hasTargets_ = allKeysHaveLookAt(path);
     for (const Keyframe& k : path.keys) {
         times_.push_back(k.time);
         positions.push_back(k.position);
         fovs.push_back(k.fov);
-        if (hasTargets_) {
+        ups.push_back(k.up);
+        rolls.push_back(k.roll);
+        shakes.push_back(k.shake);
+        if (hasTargets_)
             targets.push_back(*k.lookAt);
-            ups.push_back(k.up);
-        }
     }
     std::vector<double> knots = times_;
     TangentRule positionRule = TangentRule::CatmullRom;
@@ -222,10 +225,20 @@ PathCurves::PathCurves(const CameraPath& path) : mode_(path.position) {
     const bool closed = path.closed;
     position_ = makeCurve(knots, positions, positionRule, closed, tcbParameters(path));
     fov_ = makeCurve(knots, fovs, channelRule, closed);
-    if (hasTargets_) {
+    if (hasTargets_)
         target_ = makeCurve(knots, targets, channelRule, closed);
+    // A channel whose keys all hold the default stays a constant: most paths have
+    // neither roll nor a shake fade, and a curve is as large as the path.
+    const auto varies = [](const auto& values, const auto& byDefault) {
+        return std::any_of(values.begin(), values.end(),
+                           [&](const auto& v) { return v != byDefault; });
+    };
+    if (hasTargets_ || varies(ups, Vec3(0.0, 1.0, 0.0)))
         up_ = makeCurve(knots, ups, channelRule, closed);
-    }
+    if (varies(rolls, 0.0))
+        roll_ = makeCurve(knots, rolls, channelRule, closed);
+    if (varies(shakes, 1.0))
+        shakeFade_ = makeCurve(knots, shakes, channelRule, closed);
 }
 
 /// `segment` is a hint for the lookup of the rate: timeToParameter_ has the key
@@ -267,7 +280,15 @@ Vec3 PathCurves::target(double t) const {
 }
 
 Vec3 PathCurves::up(double t) const {
-    return up_.value(parameter(t, nullptr));
+    return up_.knots().empty() ? Vec3(0.0, 1.0, 0.0) : up_.value(parameter(t, nullptr));
+}
+
+double PathCurves::roll(double t) const {
+    return roll_.knots().empty() ? 0.0 : roll_.value(parameter(t, nullptr));
+}
+
+double PathCurves::shakeFade(double t) const {
+    return shakeFade_.knots().empty() ? 1.0 : shakeFade_.value(parameter(t, nullptr));
 }
 
 }  // namespace flypath

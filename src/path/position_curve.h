@@ -85,8 +85,11 @@ class PathCurves {
     /// Only when every key has look_at.
     bool hasTargets() const { return hasTargets_; }
     Vec3 target(double t) const;
-    /// Interpolated up vector (not normalized).
+    /// Interpolated up vector (not normalized): the keys' `up`, +y where a key gives none.
     Vec3 up(double t) const;
+    /// The keys' `roll` (degrees) and `shake` fade, interpolated as fov is.
+    double roll(double t) const;
+    double shakeFade(double t) const;
 
     const std::vector<double>& times() const { return times_; }
 
@@ -103,6 +106,8 @@ class PathCurves {
     bool hasTargets_ = false;
     HermiteCurve<Vec3> target_;
     HermiteCurve<Vec3> up_;
+    HermiteCurve<double> roll_;
+    HermiteCurve<double> shakeFade_;
 };
 
 }  // namespace flypath

@@ -8,8 +8,10 @@
 #include "core/error.h"
 #include "core/number_format.h"
 #include "path/arc_length.h"
+#include "path/follow.h"
 #include "path/path_checks.h"
 #include "path/position_curve.h"
+#include "path/shake.h"
 #include "rotation/squad_control_points.h"
 
 namespace flypath {
@@ -67,7 +69,7 @@ class LookAtTrack final : public OrientationTrack {
         const Vec3 forward = curves_.target(t) - curves_.position(t);
         const Vec3 up = curves_.up(t);
         if (const std::optional<Quat> q = aim(forward, up))
-            return *q;
+            return applyRoll(*q, curves_.roll(t));
         const std::size_t i = segmentAt(t);
         return slerp(keys_[i], keys_[i + 1], (t - times_[i]) / (times_[i + 1] - times_[i]));
     }
@@ -125,6 +127,10 @@ struct PathSampler::Impl {
     Impl(std::shared_ptr<const Geometry> g, OrientationMode m)
         : geometry(std::move(g)), path(geometry->path), mode(m), curves(geometry->curves) {
         const OrientationKeys keys = orientationKeys(path);
+        // A camera that never moves has no arc length to spread evenly: keyed.
+        constantSpeed = path.speed == SpeedMode::Constant && arcLength().totalLength() > 0.0;
+        t0 = keys.times.front();
+        t1 = keys.times.back();
         switch (mode) {
             case OrientationMode::Euler:
                 track = makeEulerTrack({path.eulerOrder, keys.times, eulerKeyAngles(path)});
@@ -135,14 +141,32 @@ struct PathSampler::Impl {
             case OrientationMode::Tcb:
                 track = makeTcbTrack(keys, tcbParameters(path), trackEnds(path));
                 break;
+            case OrientationMode::Follow:
+                track = std::make_unique<FollowTrack>(path, curves, reachedKeyTimes(),
+                                                      [this](double t) { return curveTime(t); });
+                break;
             default:
                 track = makeOrientationTrack(mode, keys, trackEnds(path));
                 break;
         }
-        // A camera that never moves has no arc length to spread evenly: keyed.
-        constantSpeed = path.speed == SpeedMode::Constant && arcLength().totalLength() > 0.0;
-        t0 = keys.times.front();
-        t1 = keys.times.back();
+        if (path.shake.active())
+            shake.emplace(path.shake);
+    }
+
+    /// When each key is reached: its own time unless `speed: constant` moved it.
+    std::vector<double> reachedKeyTimes() const {
+        std::vector<double> times;
+        for (const Keyframe& k : path.keys) {
+            times.push_back(constantSpeed ? t0 + (t1 - t0) * arcLength().lengthAt(k.time) /
+                                                     arcLength().totalLength()
+                                          : k.time);
+        }
+        return times;
+    }
+    /// Follow's track runs on path time (it knows the curve time itself), every other
+    /// track on the curve time.
+    double trackTime(double time) const {
+        return mode == OrientationMode::Follow ? std::clamp(time, t0, t1) : curveTime(time);
     }
 
     double curveTime(double time) const {
@@ -152,7 +176,7 @@ struct PathSampler::Impl {
         return arcLength().timeAtLength(arcLength().totalLength() * (time - t0) / (t1 - t0));
     }
 
-    Quat orientationAt(double time) const { return track->at(curveTime(time)); }
+    Quat orientationAt(double time) const { return track->at(trackTime(time)); }
     const ArcLengthTable& arcLength() const { return geometry->arcLength(); }
 
     std::shared_ptr<const Geometry> geometry;
@@ -160,6 +184,7 @@ struct PathSampler::Impl {
     OrientationMode mode;
     const PathCurves& curves;
     std::unique_ptr<OrientationTrack> track;
+    std::optional<CameraShake> shake;  ///< only when the path asks for one
     bool constantSpeed = false;
     double t0 = 0.0;
     double t1 = 0.0;
@@ -170,6 +195,12 @@ namespace {
 void requireSamplable(const CameraPath& path, OrientationMode mode) {
     if (path.keys.size() < 2) {
         throw Error(ExitCode::BadInput, "a path needs at least 2 keys to be sampled");
+    }
+    if (mode != OrientationMode::Follow) {
+        std::vector<Diagnostic> errors;
+        checkFollow(path, mode, errors);
+        if (!errors.empty())
+            throw InputError(std::move(errors));
     }
     if (mode == OrientationMode::LookAt) {
         std::vector<Diagnostic> errors =
@@ -217,8 +248,10 @@ Pose PathSampler::poseAt(double time) const {
     Pose p;
     p.time = time;
     p.position = impl_->curves.position(u);
-    p.orientation = impl_->track->at(u);
+    p.orientation = impl_->track->at(impl_->trackTime(time));
     p.fov = impl_->curves.fov(u);
+    if (impl_->shake)
+        impl_->shake->apply(p, impl_->curves.shakeFade(u));
     return p;
 }
 
@@ -230,8 +263,8 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     const double u = m.curveTime(time);
-    if (!m.constantSpeed)
-        return m.track->angularVelocity(u, side);
+    if (!m.constantSpeed || m.mode == OrientationMode::Follow)
+        return m.track->angularVelocity(m.trackTime(time), side);
     // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
     const double pace = m.arcLength().totalLength() / (m.t1 - m.t0);
     const double speed = glm::length(m.curves.velocity(u));
@@ -250,7 +283,7 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
 Vec3 PathSampler::angularAcceleration(double time, OrientationTrack::Side side) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
-    if (!m.constantSpeed)
+    if (!m.constantSpeed || m.mode == OrientationMode::Follow)
         return m.track->angularAcceleration(time, side);
     using Side = OrientationTrack::Side;
     const double h = 1e-4 * (m.t1 - m.t0);
@@ -262,14 +295,12 @@ Vec3 PathSampler::angularAcceleration(double time, OrientationTrack::Side side) 
 }
 
 std::vector<double> PathSampler::keyTimes() const {
-    const Impl& m = *impl_;
-    std::vector<double> times;
-    for (const Keyframe& k : m.path.keys) {
-        times.push_back(m.constantSpeed ? m.t0 + (m.t1 - m.t0) * m.arcLength().lengthAt(k.time) /
-                                                     m.arcLength().totalLength()
-                                        : k.time);
-    }
-    return times;
+    return impl_->reachedKeyTimes();
+}
+
+double PathSampler::bankDegrees(double time) const {
+    const auto* follow = dynamic_cast<const FollowTrack*>(impl_->track.get());
+    return follow ? follow->bankDegrees(time) : 0.0;
 }
 
 double PathSampler::pathLength() const {

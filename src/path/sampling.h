@@ -62,6 +62,9 @@ class PathSampler {
     /// The times at which each key is reached (its own time unless
     /// `speed: constant` moved it).
     std::vector<double> keyTimes() const;
+    /// Under `follow`, the bank at `time` in degrees (positive: the camera's up tilted
+    /// to its right); 0 under every other mode.
+    double bankDegrees(double time) const;
     /// Length of the position curve, in scene units.
     double pathLength() const;
     /// Length of the position curve between key i and key i + 1.

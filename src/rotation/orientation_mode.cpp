@@ -1,5 +1,7 @@
 #include "rotation/orientation_mode.h"
 
+#include <algorithm>
+
 namespace flypath {
 
 const EnumNames<OrientationMode>& orientationModeNames() {
@@ -7,7 +9,8 @@ const EnumNames<OrientationMode>& orientationModeNames() {
         {OrientationMode::Squad, "squad"},   {OrientationMode::SquadTimed, "squad-timed"},
         {OrientationMode::Spline, "spline"}, {OrientationMode::Tcb, "tcb"},
         {OrientationMode::Slerp, "slerp"},   {OrientationMode::Nlerp, "nlerp"},
-        {OrientationMode::Euler, "euler"},   {OrientationMode::LookAt, "look-at"}};
+        {OrientationMode::Euler, "euler"},   {OrientationMode::LookAt, "look-at"},
+        {OrientationMode::Follow, "follow"}};
     return names;
 }
 
@@ -16,7 +19,11 @@ std::string_view toString(OrientationMode mode) {
 }
 
 const std::vector<OrientationMode>& allOrientationModes() {
-    static const std::vector<OrientationMode> modes = orientationModeNames().values();
+    static const std::vector<OrientationMode> modes = [] {
+        std::vector<OrientationMode> all = orientationModeNames().values();
+        all.erase(std::remove(all.begin(), all.end(), OrientationMode::Follow), all.end());
+        return all;
+    }();
     return modes;
 }
 

@@ -9,15 +9,17 @@
 
 namespace flypath {
 
-/// LookAt is not a quaternion track: the path stage aims the camera at interpolated targets.
-enum class OrientationMode { Squad, SquadTimed, Spline, Tcb, Slerp, Nlerp, Euler, LookAt };
+/// LookAt and Follow are not quaternion tracks of keys: the path stage aims the camera at
+/// interpolated targets (LookAt) or along the direction of travel (Follow).
+enum class OrientationMode { Squad, SquadTimed, Spline, Tcb, Slerp, Nlerp, Euler, LookAt, Follow };
 
-/// "squad", "squad-timed", "spline", "tcb", "slerp", "nlerp", "euler", "look-at", in this
-/// order.
+/// "squad", "squad-timed", "spline", "tcb", "slerp", "nlerp", "euler", "look-at", "follow",
+/// in this order.
 const EnumNames<OrientationMode>& orientationModeNames();
 std::string_view toString(OrientationMode mode);
 bool parseOrientationMode(std::string_view name, OrientationMode& mode);
-/// Every mode, in the order of orientationModeNames().
+/// Every mode that interpolates the keys' orientations, in the order of
+/// orientationModeNames(): all but follow (which ignores them).
 const std::vector<OrientationMode>& allOrientationModes();
 
 }  // namespace flypath

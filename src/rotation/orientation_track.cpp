@@ -104,6 +104,7 @@ std::unique_ptr<OrientationTrack> makeOrientationTrack(OrientationMode mode,
             return makeTcbTrack(keys, {}, ends);
         case OrientationMode::Euler:
         case OrientationMode::LookAt:
+        case OrientationMode::Follow:
             break;
     }
     throw std::invalid_argument("makeOrientationTrack: mode '" + std::string(toString(mode)) +
