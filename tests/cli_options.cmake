@@ -3,7 +3,7 @@
 # names, nothing on stdout), and so is the number CLI11's CheckedTransformer
 # would otherwise take for a choice (its index in the table).
 set(_data "${CMAKE_CURRENT_SOURCE_DIR}/data/path")
-set(_orientations "{squad,squad-timed,spline,tcb,slerp,nlerp,euler,look-at}")
+set(_orientations "{squad,squad-timed,spline,tcb,slerp,nlerp,euler,look-at,follow}")
 
 # flypath_choice_test(COMMAND OPTION CHOICES BAD [ARGS...]): three tests,
 # cli.choice.COMMAND.OPTION.{help,bad,index}. ARGS come before the option (a
