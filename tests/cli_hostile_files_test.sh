@@ -100,6 +100,21 @@ scene-fifo | scene-zero | include-fifo | include-zero)
   expect_text render "$(basename "$file")' $(what_of "$kind")"
   [ -e "$o/frames" ] && [ -n "$(ls "$o/frames")" ] && fail "render wrote frames: $(ls "$o/frames")"
   ;;
+log-fifo | log-zero)
+  # A chunk's log in OUTDIR/logs, the file its povray process writes (frames 0-1
+  # on one process slot are one chunk): replaced by a file of the log, never
+  # waited on or written through.
+  need_povray
+  kind=${case_name#log-}
+  mkdir -p "$o/logs"
+  special "$kind" "$o/logs/chunk_0000-0001.log"
+  run render render "$out/tiny.yaml" -o "$o" --frames 0-1 --no-assemble -j 1
+  expect_rc render 0
+  expect_text render "rendered 2, skipped 0, failed 0"
+  log=$o/logs/chunk_0000-0001.log
+  [ -f "$log" ] && [ ! -L "$log" ] && grep -q "POV-Ray" "$log" ||
+    fail "the chunk's log is not POV-Ray's: $(ls -l "$o/logs")"
+  ;;
 blend-fifo | blend-zero)
   need_blender
   kind=${case_name#blend-}

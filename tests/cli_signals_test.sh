@@ -4,8 +4,11 @@
 # "Reliability"). CASE is COMMAND-io (its output goes into a pipe that is full
 # and never read: it blocks in write(), a system call SA_RESTART restarts) or
 # COMMAND-busy (a path of 40,000 keys keeps it computing; signalled after 0.3 s of CPU). The signal alternates:
-# SIGTERM for -io, SIGINT for -busy. Not a timed test: the bound (30 s) only tells
-# an end from a hang; what the signal took is printed.
+# SIGTERM for -io, SIGINT for -busy. COMMAND-forced is -busy with two SIGTERMs 0.2 s
+# apart: the second ends the process in its signal handler (core/interrupt_cleanup.h),
+# which must still leave nothing behind. import's private scratch folder goes to
+# $TMPDIR=OUTPUT_DIR/CASE/tmp, which must be empty at the end. Not a timed test: the
+# bound (30 s) only tells an end from a hang; what the signal took is printed.
 # Usage: cli_signals_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 . "$(dirname "$0")/cli_test_lib.sh"
 command=${case_name%-*}
@@ -14,7 +17,7 @@ cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
 export FAKE_POVRAY_IMAGE=$out/one.png FAKE_POVRAY_MARKER=$out/marker FAKE_POVRAY_MODE=hang
 o=$out/o
 path=$out/tiny.yaml
-if [ "$mode" = busy ]; then
+if [ "$mode" != io ]; then
   python3 "$data/../../../bench/make_long_path.py" 40000 "$out/long.yaml" || fail "make_long_path.py"
   sed -i 's/^fps: 24$/fps: 24\nscene: tiny.pov/' "$out/long.yaml"
   path=$out/long.yaml
@@ -37,11 +40,13 @@ farm) args=(farm slurm "$path" -o "$o" --chunk-size 4 --povray "$fake") ;;
 import)
   need_blender
   markers_blend "$out/markers.blend"
+  mkdir -p "$out/tmp"
+  export TMPDIR=$out/tmp
   args=(import "$out/markers.blend" -o "$out/imported.yaml")
   ;;
 *) fail "unknown command '$command'" ;;
 esac
-[ "$command" = assemble ] && [ "$mode" = busy ] && args+=(--fps 24)
+[ "$command" = assemble ] && [ "$mode" != io ] && args+=(--fps 24)
 
 if [ "$mode" = io ]; then
   signal=TERM
@@ -59,7 +64,7 @@ if [ "$mode" = io ]; then
   grep -q pipe_write "/proc/$pid/wchan" 2>/dev/null \
     || fail "flypath ${args[*]} never blocked writing its output"
 else
-  signal=INT
+  if [ "$mode" = forced ]; then signal=TERM; else signal=INT; fi
   "$flypath" "${args[@]}" >"$out/log.txt" 2>&1 &
   pid=$!
   # Signal once it has computed for 0.3 s of CPU (utime + stime, in clock ticks);
@@ -74,6 +79,7 @@ else
 fi
 sent=$(date +%s.%N)
 kill -"$signal" "$pid"
+if [ "$mode" = forced ]; then sleep 0.2; kill -"$signal" "$pid" 2>/dev/null; fi
 for _ in $(seq 300); do
   kill -0 "$pid" 2>/dev/null || break
   sleep 0.1
@@ -89,6 +95,9 @@ expected=$((128 + $(kill -l "$signal")))
 [ "$status" -eq "$expected" ] || fail "flypath ${args[*]} exited $status after SIG$signal, expected $expected"
 left=$(find "$out" -name '*.tmp-*')
 [ -z "$left" ] || fail "temporaries left after SIG$signal: $left"
+if [ "$command" = import ]; then
+  [ -z "$(ls -A "$out/tmp")" ] || fail "import left its scratch folder: $(ls -AR "$out/tmp")"
+fi
 sleep 0.3
 children=$(pgrep -f -- "$out/" | grep -vx "$$" || true)
 [ -z "$children" ] || fail "processes left after SIG$signal: $(ps -o pid,cmd -p "${children//$'\n'/,}")"

@@ -155,7 +155,7 @@ status-programs)
   need_povray
   "$flypath" farm slurm "$out/tiny.yaml" -o "$out/o" --chunk-size 4 >"$out/farm.txt" 2>&1 \
     || fail "farm slurm exited $? ($(cat "$out/farm.txt"))"
-  grep -q " status $out/o --povray povray --incomplete-chunks)$" "$out/o/farm/resubmit.sh" \
+  grep -q " status $out/o --povray povray --incomplete-chunks; }$" "$out/o/farm/resubmit.sh" \
     || fail "resubmit.sh: $(grep status "$out/o/farm/resubmit.sh")"
   grep -q "^.* status $out/o --povray povray || " "$out/o/farm/assemble.sbatch" \
     || fail "assemble.sbatch: $(grep status "$out/o/farm/assemble.sbatch")"

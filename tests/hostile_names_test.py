@@ -179,14 +179,25 @@ def export_case():
         no_pwned(folder)
 
 
-def emit_case():
-    need("povray")
+def named_cases(scene_of):
+    """(name, folder, path, outdir) for each name: the path file named after it in a folder
+    of its own, over the scene scene_of(folder) makes, and the OUTDIR "out NAME" there."""
     for i, name in enumerate(NAMES):
         folder = case_dir(i)
-        path = write_path(folder, name, pov_scene(folder))
-        outdir = os.path.join(folder, b"out " + name)
-        if not accepted("emit", *flypath("emit", path, "-o", outdir)[::2]):
-            continue
+        path = write_path(folder, name, scene_of(folder))
+        yield name, folder, path, os.path.join(folder, b"out " + name)
+
+
+def emitted(scene_of, what):
+    """named_cases' cases whose emit flypath accepted."""
+    for name, folder, path, outdir in named_cases(scene_of):
+        if accepted(what, *flypath("emit", path, "-o", outdir)[::2]):
+            yield name, folder, path, outdir
+
+
+def emit_case():
+    need("povray")
+    for _name, folder, path, outdir in emitted(pov_scene, "emit"):
         script = os.path.join(outdir, b"render.sh")
         check_shell(script)
         # Run from elsewhere: the script finds its own folder, whatever its name.
@@ -206,12 +217,7 @@ def emit_case():
 
 
 def emit_blender_case():
-    for i, name in enumerate(NAMES):
-        folder = case_dir(i)
-        path = write_path(folder, name, fake_blend(folder))
-        outdir = os.path.join(folder, b"out " + name)
-        if not accepted("emit (Blender)", *flypath("emit", path, "-o", outdir)[::2]):
-            continue
+    for name, folder, path, outdir in emitted(fake_blend, "emit (Blender)"):
         check_shell(os.path.join(outdir, b"render.sh"))
         check_python(os.path.join(outdir, b"camera.py"), name_of_path=path)
         blender = os.path.join(outdir, b"blender")
@@ -229,10 +235,7 @@ def emit_blender_case():
 
 def farm_case():
     for renderer, scene in (("povray", pov_scene), ("blender", fake_blend)):
-        for i, name in enumerate(NAMES):
-            folder = case_dir(i)
-            path = write_path(folder, name, scene(folder))
-            outdir = os.path.join(folder, b"out " + name)
+        for _name, folder, path, outdir in named_cases(scene):
             code, _out, err = flypath("farm", "slurm", path, "-o", outdir, "--chunk-size", "2",
                                       "-q", "--partition", "debug", "--time", "10:00")
             if not accepted("farm slurm (%s)" % renderer, code, err):
@@ -276,10 +279,7 @@ def render_case():
     list."""
     need("povray")
     need("ffmpeg")
-    for i, name in enumerate(NAMES):
-        folder = case_dir(i)
-        path = write_path(folder, name, pov_scene(folder))
-        outdir = os.path.join(folder, b"out " + name)
+    for _name, folder, path, outdir in named_cases(pov_scene):
         code, _out, err = flypath("render", path, "-o", outdir, "--progress", "lines")
         if not accepted("render", code, err):
             continue
@@ -300,11 +300,10 @@ def render_blender_case():
     blend = os.environ.get("FLYPATH_MARKERS_BLEND", "")
     if not os.path.isfile(blend):
         skip("no markers.blend (the ctest fixture markers_blend makes it)")
-    for i, name in enumerate(NAMES):
-        folder = case_dir(i)
+    def copied_blend(folder):
         shutil.copy(blend, os.path.join(folder, b"scene.blend"))
-        path = write_path(folder, name, b"scene.blend")
-        outdir = os.path.join(folder, b"out " + name)
+        return b"scene.blend"
+    for _name, folder, path, outdir in named_cases(copied_blend):
         code, _out, err = flypath("render", path, "-o", outdir, "--no-assemble", "--no-report",
                                   "--progress", "lines", "--frames", "0-1")
         if not accepted("render (Blender)", code, err):

@@ -19,7 +19,7 @@ std::string jsonText(const std::string& line, std::size_t start) {
             return value.get<std::string>();
     } catch (const nlohmann::json::exception&) {
     }
-    throw Error(ExitCode::InternalError, "malformed text in Blender's camera dump: " + line);
+    throw InternalError("malformed text in Blender's camera dump: " + line);
 }
 
 }  // namespace
@@ -67,12 +67,10 @@ CameraDump parseCameraDump(const std::string& text) {
             in >> f.fov;
             dump.frames.push_back(f);
         } else {
-            throw Error(ExitCode::InternalError,
-                        "unknown record in Blender's camera dump: " + line);
+            throw InternalError("unknown record in Blender's camera dump: " + line);
         }
         if (in.fail())
-            throw Error(ExitCode::InternalError,
-                        "malformed line in Blender's camera dump: " + line);
+            throw InternalError("malformed line in Blender's camera dump: " + line);
     }
     return dump;
 }

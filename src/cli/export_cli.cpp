@@ -1,6 +1,7 @@
 #include <iostream>
 #include <memory>
 
+#include "blender/blender_scene.h"
 #include "cli/cli.h"
 #include "commands/export_command.h"
 
@@ -31,7 +32,7 @@ void addExportCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
         ->check(positiveFiniteNumber());
     cmd->add_option("--frame-offset", flags->options.frameOffset,
                     "flypath frame i becomes frame i + K (default 0, so file names match)")
-        ->check(wholeNumberFrom(0, 1048574));
+        ->check(wholeNumberFrom(0, blender::kMaxBlenderFrame));
     cmd->callback([&run, &verbosity, flags, cmd] {
         if (cmd->count("--fps") > 0)
             flags->options.fps = flags->fps;

@@ -14,6 +14,7 @@
 #include "render/frame_spec.h"
 #include "render/povray/povray_jobs.h"
 #include "render/render_options.h"
+#include "render/render_scripts.h"
 
 namespace flypath {
 
@@ -147,61 +148,22 @@ std::string assembleSbatch(const FarmCommandOptions& o, const fs::path& outDir, 
     return text;
 }
 
-constexpr const char* kScriptStart =
-    "set -eu\n"
-    "# OUTDIR: the sbatch files name their logs relative to it. $(...) drops the trailing\n"
-    "# newlines a folder's name may end with: an x keeps them.\n"
-    "here=$(dirname -- \"$0\"; printf x)\n"
-    "cd \"${here%?x}/..\"\n"
-    "# sbatch --parsable prints JOBID or JOBID;CLUSTER\n"
-    "jobid() { id=$(sbatch --parsable \"$@\") || exit 1; echo \"${id%%;*}\"; }\n";
-
+/// submit.sh: render/scripts/farm_submit.sh.
 std::string submitScript(int chunks) {
-    return std::string(
-               "#!/bin/sh\n"
-               "# Written by flypath farm slurm: submits the render array (chunks 0-") +
-           std::to_string(chunks - 1) +
-           "), then assemble.sbatch, which runs only\n"
-           "# once every render task has succeeded (afterok). Prints the job ids, also kept in\n"
-           "# farm/render.jobid and farm/assemble.jobid.\n" +
-           kScriptStart +
-           "render=$(jobid farm/render.sbatch)\n"
-           "assemble=$(jobid --dependency=afterok:\"$render\" farm/assemble.sbatch)\n"
-           "echo \"$render\" > farm/render.jobid\n"
-           "echo \"$assemble\" > farm/assemble.jobid\n"
-           "echo \"render job $render\"\n"
-           "echo \"assemble job $assemble\"\n";
+    return filledScript(farmSubmitShTemplate(),
+                        "# The render array's chunks: 0-" + std::to_string(chunks - 1) + ".\n");
 }
 
+/// resubmit.sh: render/scripts/farm_resubmit.sh, with the status command that finds the
+/// incomplete chunks and the array's limit of running tasks.
 std::string resubmitScript(const FarmCommandOptions& o, const fs::path& outDir, Renderer renderer) {
-    return std::string(
-               "#!/bin/sh\n"
-               "# Written by flypath farm slurm: after a failed task, renders only the chunks\n"
-               "# `flypath status` finds incomplete, then a new assemble job after them (an\n"
-               "# afterok dependency never fires once a task has failed, so the old assemble\n"
-               "# job is cancelled). Prints the job ids, as submit.sh does.\n") +
-           kScriptStart + "set +e\nchunks=$(" + shellQuote(o.flypath.string()) + " status " +
-           shellQuote(outDir.string()) + statusProgramArgument(o, renderer) +
-           " --incomplete-chunks)\n"
-           "status=$?\n"
-           "set -e\n"
-           "[ \"$status\" -le 1 ] || { echo \"resubmit: flypath status failed ($status)\" >&2; "
-           "exit \"$status\"; }\n"
-           "if [ -s farm/assemble.jobid ]; then scancel \"$(cat farm/assemble.jobid)\" || true; "
-           "fi\n"
-           "if [ -n \"$chunks\" ]; then\n"
-           "  render=$(jobid --array=\"$chunks" +
-           (o.maxRunning ? "%" + std::to_string(*o.maxRunning) : std::string()) +
-           "\" farm/render.sbatch)\n"
-           "  echo \"$render\" > farm/render.jobid\n"
-           "  echo \"render job $render (chunks $chunks)\"\n"
-           "  assemble=$(jobid --dependency=afterok:\"$render\" farm/assemble.sbatch)\n"
-           "else\n"
-           "  echo \"every chunk is complete\"\n"
-           "  assemble=$(jobid farm/assemble.sbatch)\n"
-           "fi\n"
-           "echo \"$assemble\" > farm/assemble.jobid\n"
-           "echo \"assemble job $assemble\"\n";
+    return filledScript(
+        farmResubmitShTemplate(),
+        "incomplete_chunks() { " + shellQuote(o.flypath.string()) + " status " +
+            shellQuote(outDir.string()) + statusProgramArgument(o, renderer) +
+            " --incomplete-chunks; }\n"
+            "array_limit=" +
+            shellQuote(o.maxRunning ? "%" + std::to_string(*o.maxRunning) : std::string()) + "\n");
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "blender/imported_path.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/interrupt_cleanup.h"
 #include "core/messages.h"
 #include "core/quoting.h"
 #include "render/interrupt_signals.h"
@@ -34,11 +35,13 @@ class ScratchDir {
                                                fs::temp_directory_path().string() + ": " +
                                                std::strerror(errno));
         }
-        dir_ = pattern;
+        dir_ = fs::absolute(pattern);
+        noteScratchFolder(dir_);  // a forced end (a second signal) removes it too
     }
     ~ScratchDir() {
         std::error_code ignored;
         fs::remove_all(dir_, ignored);
+        forgetScratchFolder();
     }
     ScratchDir(const ScratchDir&) = delete;
     ScratchDir& operator=(const ScratchDir&) = delete;

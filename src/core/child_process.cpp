@@ -31,6 +31,27 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+/// `file` opened for writing from its start as a regular file: without following a
+/// symbolic link or waiting for a FIFO's reader (O_NOFOLLOW, O_NONBLOCK), and with
+/// whatever else holds the name (a FIFO, a device, a link) removed and replaced.
+/// Invalid, with errno set, when that fails.
+UniqueFd openOutputFile(const std::string& file) {
+    constexpr int kFlags = O_WRONLY | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK;
+    UniqueFd fd(::open(file.c_str(), kFlags | O_TRUNC, 0644));
+    struct stat st {};
+    if (fd.valid() && ::fstat(fd.get(), &st) == 0 && S_ISREG(st.st_mode)) {
+        ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
+        return fd;
+    }
+    fd.reset();
+    if (::unlink(file.c_str()) != 0 && errno != ENOENT)
+        return UniqueFd();
+    fd.reset(::open(file.c_str(), kFlags | O_EXCL, 0644));
+    if (fd.valid())
+        ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
+    return fd;
+}
+
 bool isExecutableFile(const fs::path& file) {
     struct stat info {};
     return ::stat(file.c_str(), &info) == 0 && S_ISREG(info.st_mode) &&
@@ -270,8 +291,10 @@ ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
     // object keeps are moved into it only once the child runs.
     const std::string outputFile =
         spec.outputFile.empty() ? std::string("/dev/null") : spec.outputFile.string();
-    const UniqueFd output(
-        ::open(outputFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+    const UniqueFd output =
+        spec.outputFile.empty()
+            ? UniqueFd(::open("/dev/null", O_WRONLY | O_CLOEXEC))
+            : openOutputFile(outputFile);
     if (!output.valid()) {
         throw Error(ExitCode::IoError, "cannot open '" + outputFile + "': " + std::strerror(errno));
     }

@@ -53,7 +53,9 @@ class ChildProcess {
     struct Spec {
         std::vector<std::string> argv;     ///< argv[0] is the program (path or PATH name)
         std::filesystem::path workingDir;  ///< empty: the parent's
-        /// stdout, and stderr unless captureStderr (truncated); empty: /dev/null
+        /// stdout, and stderr unless captureStderr, written anew as a regular file
+        /// (a FIFO, device or symbolic link of that name, which a shared OUTDIR may
+        /// hold, is replaced, never written through or waited on); empty: /dev/null
         std::filesystem::path outputFile;
         /// stdin is a stream the parent writes with writeInput() and ends with
         /// closeInput(); otherwise /dev/null.

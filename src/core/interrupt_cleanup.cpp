@@ -26,6 +26,9 @@ constexpr int kMaxChildren = 512;
 char gFolders[kMaxFolders][PATH_MAX];
 std::atomic<int> gFolderCount{0};
 std::mutex gFolderMutex;  // registration only, never the handler
+// A private folder of this process (import's), removed whole at a forced end; "" for none.
+char gScratch[PATH_MAX];
+std::atomic<bool> gScratchSet{false};
 std::atomic<pid_t> gChildren[kMaxChildren];
 std::atomic<bool> gChildGroup[kMaxChildren];
 
@@ -40,7 +43,9 @@ bool contains(const char* name, const char* needle) {
     return std::strstr(name, needle) != nullptr;  // async-signal-safe in glibc: no allocation
 }
 
-void removeOwnTemporaries(const char* folder) {
+/// Removes the entries of `folder` whose name holds `needle`, or all of them (one
+/// level: "." and ".." aside) when `needle` is null.
+void removeEntries(const char* folder, const char* needle) {
     const int fd = ::open(folder, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (fd < 0)
         return;
@@ -58,7 +63,9 @@ void removeOwnTemporaries(const char* folder) {
                 char name[1];
             };
             const Entry* entry = reinterpret_cast<const Entry*>(gDirents + at);
-            if (contains(entry->name, gNeedle))
+            const bool dots = std::strcmp(entry->name, ".") == 0 ||
+                              std::strcmp(entry->name, "..") == 0;
+            if (needle ? contains(entry->name, needle) : !dots)
                 ::unlinkat(fd, entry->name, 0);
             at += entry->reclen;
         }
@@ -75,7 +82,11 @@ void removeOwnTemporaries(const char* folder) {
     }
     const int folders = gFolderCount.load(std::memory_order_acquire);
     for (int i = 0; i < folders; ++i)
-        removeOwnTemporaries(gFolders[i]);
+        removeEntries(gFolders[i], gNeedle);
+    if (gScratchSet.load(std::memory_order_acquire)) {
+        removeEntries(gScratch, nullptr);
+        ::rmdir(gScratch);
+    }
     struct sigaction fallback {};
     fallback.sa_handler = SIG_DFL;
     sigemptyset(&fallback.sa_mask);
@@ -156,6 +167,19 @@ void noteTemporaryFolder(const std::filesystem::path& folder) {
         return;  // more folders than any command writes: the rest are not swept
     std::memcpy(gFolders[count], text.c_str(), text.size() + 1);
     gFolderCount.store(count + 1, std::memory_order_release);
+}
+
+void noteScratchFolder(const std::filesystem::path& folder) {
+    const std::string text = folder.string();
+    if (text.empty() || text.size() >= PATH_MAX || !folder.is_absolute())
+        return;
+    gScratchSet.store(false, std::memory_order_release);
+    std::memcpy(gScratch, text.c_str(), text.size() + 1);
+    gScratchSet.store(true, std::memory_order_release);
+}
+
+void forgetScratchFolder() {
+    gScratchSet.store(false, std::memory_order_release);
 }
 
 void noteChildProcess(pid_t pid, bool ownGroup) {

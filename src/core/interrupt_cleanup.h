@@ -12,7 +12,8 @@
 /// signal, it ends the process itself, in the handler (async-signal-safe calls
 /// only): SIGKILL to every child's process group still registered, every file of
 /// this process's temporaries' form (`.tmp-PID-`, core/atomic_file.h) removed from
-/// every folder one was named in, and death by the signal itself (the shell sees
+/// every folder one was named in, a private scratch folder removed whole
+/// (noteScratchFolder), and death by the signal itself (the shell sees
 /// 130 for SIGINT, 143 for SIGTERM).
 
 #include <sys/types.h>
@@ -45,6 +46,12 @@ extern "C" void flypathOnInterrupt(int signal);
 /// Remembers `folder` as one where this process names temporaries
 /// (temporaryFileFor): swept at a forced end. Cheap after the first call per folder.
 void noteTemporaryFolder(const std::filesystem::path& folder);
+
+/// A private folder of this process (absolute; one at a time: import's scratch folder,
+/// whose files are its own) that a forced end removes with its files, and forgotten
+/// once the folder is gone.
+void noteScratchFolder(const std::filesystem::path& folder);
+void forgetScratchFolder();
 
 /// A child (its process group when `ownGroup`) for a forced end to SIGKILL; and
 /// forgotten once reaped.

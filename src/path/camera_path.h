@@ -76,6 +76,11 @@ struct PathLimits {
     static constexpr double minKeySpacing = 1e-6;
     /// |x|, |y|, |z| of positions, look_at targets, up vectors and axes.
     static constexpr double maxCoordinate = 1e9;
+    /// Width or height of a frame, in pixels.
+    static constexpr int maxImageSide = 100'000;
+    /// Length at or below which a vector read from a file (a quaternion, an
+    /// up vector, a rotation axis) counts as zero.
+    static constexpr double minVectorLength = 1e-12;
 };
 
 struct CameraPath {

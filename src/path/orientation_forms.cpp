@@ -86,7 +86,7 @@ void PathParser::parseQuaternion(const Field& f, Keyframe& key) {
         return;
     const Quat raw((*q)[0], (*q)[1], (*q)[2], (*q)[3]);
     const double length = std::sqrt(raw.w * raw.w + raw.x * raw.x + raw.y * raw.y + raw.z * raw.z);
-    if (!(length > 1e-12) || !std::isfinite(length)) {
+    if (!(length > PathLimits::minVectorLength) || !std::isfinite(length)) {
         r_.error(f.valueMark(),
                  "'quaternion' has zero length; a rotation needs a "
                  "non-zero [w, x, y, z] (it is normalized on load)");
@@ -136,7 +136,7 @@ void PathParser::parseAxisAngle(const Field& f, Keyframe& key) {
         readNumber(degreesField.value, degreesField.valueMark(), "'degrees'", r_);
     if (!axis || !angle)
         return;
-    if (!(glm::length(*axis) > 1e-12)) {
+    if (!(glm::length(*axis) > PathLimits::minVectorLength)) {
         r_.error(axisField.valueMark(), "'axis' has zero length; give a direction");
         return;
     }
@@ -151,7 +151,7 @@ void PathParser::parseLookAt(const Field& f, const Field* up, const std::string&
     std::optional<Vec3> upVector = Vec3(0.0, 1.0, 0.0);
     if (up) {
         upVector = readCoordinates(*up, "'up'");
-        if (upVector && !(glm::length(*upVector) > 1e-12)) {
+        if (upVector && !(glm::length(*upVector) > PathLimits::minVectorLength)) {
             r_.error(up->valueMark(), "'up' has zero length; give a direction");
             upVector.reset();
         }

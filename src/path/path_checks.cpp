@@ -261,7 +261,7 @@ void checkLookAtBetweenKeys(const CameraPath& path, std::vector<Diagnostic>& out
                 break;
             }
             const Vec3 up = curves.up(t);
-            if (!(glm::length(up) > 1e-12))
+            if (!(glm::length(up) > PathLimits::minVectorLength))
                 continue;
             const double sine =
                 glm::length(glm::cross(glm::normalize(forward), glm::normalize(up)));

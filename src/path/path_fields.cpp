@@ -79,7 +79,7 @@ void PathParser::parseSize(const Field& f) {
     for (std::size_t i = 0; i < 2; ++i) {
         const YamlNode element = f.value[i];
         const double v = (*wh)[i];
-        if (v <= 0.0 || std::floor(v) != v || v > 100000.0) {
+        if (v <= 0.0 || std::floor(v) != v || v > PathLimits::maxImageSide) {
             r_.error(markOf(element, f.valueMark()),
                      std::string("the ") + names[i] +
                          " in 'size' must be a positive whole number of pixels, got " +

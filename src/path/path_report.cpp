@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -242,10 +241,8 @@ namespace {
 
 /// The lines above the table: file, keys, duration, frames, size, modes, scene, length.
 void printSummary(std::ostream& out, const CameraPath& path, const PathReport& report) {
-    char fps[32];
-    std::snprintf(fps, sizeof fps, "%g", path.fps);
     out << path.file.string() << ": " << path.keys.size() << " keys, "
-        << fixedNumber(report.duration, 3) << " s, " << report.frames << " frames at " << fps
+        << fixedNumber(report.duration, 3) << " s, " << report.frames << " frames at " << shortNumber(path.fps, 6)
         << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed);

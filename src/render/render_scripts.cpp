@@ -10,20 +10,16 @@
 #include "render/povray/povray_jobs.h"
 
 namespace flypath {
-namespace {
 
-// The template with its `# @values` line replaced by `values`.
-std::string filled(std::string_view text, const std::string& values) {
+std::string filledScript(std::string_view text, const std::string& values) {
     const std::string_view marker = "\n# @values";
     const std::size_t at = text.find(marker);
     if (at == std::string_view::npos)
-        throw Error(ExitCode::InternalError, "an embedded script has no '# @values' line");
+        throw InternalError("an embedded script has no '# @values' line");
     const std::size_t end = text.find('\n', at + 1);
     return std::string(text.substr(0, at + 1)) + values +
            std::string(end == std::string_view::npos ? "" : text.substr(end + 1));
 }
-
-}  // namespace
 
 std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
                          const std::vector<FrameJob>& jobs, const std::string& povray,
@@ -54,11 +50,11 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
         script += "    " + std::to_string(job.frame) +
                   ") clock=" + exactNumber(job.time, "render.sh") + " ;;\n";
     script += "    *) clock=0 ;;\n  esac\n}\n";
-    return filled(povrayRenderShTemplate(), script);
+    return filledScript(povrayRenderShTemplate(), script);
 }
 
 std::string blenderRenderShell(const std::string& commandLine) {
-    return filled(blenderRenderShTemplate(), commandLine + "\n");
+    return filledScript(blenderRenderShTemplate(), commandLine + "\n");
 }
 
 }  // namespace flypath

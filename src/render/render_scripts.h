@@ -2,7 +2,8 @@
 /// The render.sh that `flypath emit` writes: the same frames `flypath render` would make, by
 /// a POSIX sh script run elsewhere. The fixed text is scripts/povray_render.sh and
 /// scripts/blender_render.sh (embedded at build time); flypath writes its values at the
-/// line that begins `# @values`, each name quoted by core/quoting.h.
+/// line that begins `# @values`, each name quoted by core/quoting.h. farm slurm's
+/// submit.sh and resubmit.sh are templates of the same kind.
 
 #include <string>
 #include <string_view>
@@ -27,8 +28,16 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
 /// for sh) once, after making frames/.
 std::string blenderRenderShell(const std::string& commandLine);
 
+/// `script` (one of the templates below) with its line that begins `# @values` replaced
+/// by `values` (lines, each ending in a newline).
+std::string filledScript(std::string_view script, const std::string& values);
+
 /// scripts/povray_render.sh and scripts/blender_render.sh, as embedded.
 std::string_view povrayRenderShTemplate();
 std::string_view blenderRenderShTemplate();
+/// scripts/farm_submit.sh and scripts/farm_resubmit.sh, as embedded: farm slurm's
+/// submit.sh and resubmit.sh (commands/farm_command.cpp writes their values).
+std::string_view farmSubmitShTemplate();
+std::string_view farmResubmitShTemplate();
 
 }  // namespace flypath
