@@ -5,10 +5,17 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 
+#include "commands/export_command.h"
+#include "core/atomic_file.h"
 #include "path/follow.h"
 #include "path/sampling.h"
 #include "path_test_support.h"
+#include "render_test_support.h"
+#include "report/motion_plots.h"
+#include "report/path_motion.h"
 
 using namespace flypath;
 using flypath::test::dump;
@@ -249,4 +256,76 @@ TEST_CASE("roll on a quaternion, euler or axis_angle key is an error at the fiel
     REQUIRE_ERROR_AT(r, 2, 62, "'roll' is for look_at keys and orientation: follow");
     REQUIRE_ERROR_AT(r, 3, 77, "oriented by 'euler'");
     REQUIRE_ERROR_AT(r, 4, 79, "oriented by 'axis_angle'");
+}
+
+TEST_CASE("export keys every frame with follow's bank, roll and shake", "[follow][shake]") {
+    const std::filesystem::path dir = test::freshOutputDir("follow_export");
+    const std::filesystem::path file = dir / "turn.yaml";
+    std::ofstream(file) << yamlLines({
+        "fps: 24",
+        "interpolation: {orientation: follow, speed: constant}",
+        "follow: {look_ahead: 0.3, bank: 1.5, max_bank: 40}",
+        "shake: {rotation: 1, position: 0.03, frequency: 3, seed: 9}",
+        "keys:",
+        "  - {time: 0, position: [0, 1, 0]}",
+        "  - {time: 1, position: [4, 1, 1], roll: 10}",
+        "  - {time: 2, position: [6, 1, 5], shake: 0.5}",
+        "  - {time: 3, position: [6, 2, 10]}",
+    });
+    ExportOptions options;
+    options.pathFile = file;
+    options.output = dir / "turn.chan";
+    options.format = ExportFormat::Chan;
+    std::ostringstream out, err;
+    REQUIRE(runExport(options, out, err) == 0);
+    const CameraPath path = loadPathFileOrThrow(file);
+    const std::vector<Pose> poses = sampleTrack(path, OrientationMode::Follow);
+    std::istringstream chan(readWholeFile(options.output));
+    std::size_t rows = 0;
+    double worst = 0.0;
+    double largestBank = 0.0;
+    for (std::string line; std::getline(chan, line); ++rows) {
+        std::istringstream row(line);
+        int frame = 0;
+        Vec3 t, r;
+        row >> frame >> t.x >> t.y >> t.z >> r.x >> r.y >> r.z;
+        REQUIRE(static_cast<std::size_t>(frame) < poses.size());
+        const Pose& pose = poses[static_cast<std::size_t>(frame)];
+        // Nuke's Y-up frame: z negated; R = Rz Ry Rx, the camera looking -Z with +Y up.
+        const Quat rotation = quatFromAxisAngle(Vec3(0, 0, 1), radians(r.z)) *
+                              quatFromAxisAngle(Vec3(0, 1, 0), radians(r.y)) *
+                              quatFromAxisAngle(Vec3(1, 0, 0), radians(r.x));
+        const auto yUp = [](const Vec3& v) { return Vec3(v.x, v.y, -v.z); };
+        worst = std::max(
+            {worst, glm::length(t - yUp(pose.position)),
+             angleDegrees(rotate(rotation, Vec3(0, 1, 0)), yUp(upOf(pose.orientation))),
+             angleDegrees(rotate(rotation, Vec3(0, 0, -1)), yUp(forwardOf(pose.orientation)))});
+        largestBank =
+            std::max(largestBank,
+                     std::abs(PathSampler(path, OrientationMode::Follow).bankDegrees(pose.time)));
+    }
+    std::printf(
+        "export: %zu chan rows against follow's sampled poses, worst %.3g (units or "
+        "degrees); largest bank %.1f deg\n",
+        rows, worst, largestBank);
+    CHECK(rows == poses.size());
+    CHECK(worst < 1e-9);
+    CHECK(largestBank > 10.0);
+}
+
+TEST_CASE("the motion report carries follow's bank per frame and plots it", "[follow][report]") {
+    CameraPath path = circlePath(20.0, 14.0, true);
+    path.follow.bank = 1.0;
+    const MotionReport report = measurePathMotion(path, {OrientationMode::Follow});
+    REQUIRE(report.modes.size() == 1);
+    REQUIRE(report.modes[0].bank.size() == report.times.size());
+    const PathSampler sampler(path, OrientationMode::Follow);
+    for (std::size_t i = 0; i < report.times.size(); i += 17)
+        CHECK(report.modes[0].bank[i] == sampler.bankDegrees(report.times[i]));
+    const PlotSpec bank = motionPlot(report, MotionQuantity::Bank);
+    REQUIRE(bank.curves.size() == 1);
+    CHECK(bank.curves[0].y == report.modes[0].bank);
+    // Without a bank nothing is measured, and the plot has no curve.
+    path.follow.bank = 0.0;
+    CHECK(measurePathMotion(path, {OrientationMode::Follow}).modes[0].bank.empty());
 }

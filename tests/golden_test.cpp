@@ -131,6 +131,15 @@ const std::vector<PathFrame> kModePinned = {
 };
 const PathFrame kModeBaseline = {"tcb_corner", OrientationMode::Squad, 24};
 
+// Issue 23's camera motion, pinned: a banked follow turn (27 degrees of bank) and a
+// shaken frame (3.9 degrees and a few hundredths of a unit off the unshaken camera).
+// Each is also rendered without its motion (bank 0, no shake): the negative control that
+// shows the comparison would catch the motion missing.
+const std::vector<PathFrame> kMotionPinned = {
+    {"follow_turn", OrientationMode::Follow, 24},
+    {"shake", OrientationMode::Squad, 42},
+};
+
 // The frame whose repeat renders must match it exactly, and the frame the
 // wrong cameras turn away from.
 const PathFrame kRepeated = {"gimbal", OrientationMode::Squad, 24};
@@ -301,8 +310,27 @@ std::string mirroredName(int key) {
     return keyName("flythrough", key) + "_mirrored";
 }
 
+/// `f`'s path with neither bank nor shake.
+CameraPath withoutMotion(const PathFrame& f) {
+    CameraPath path = loadedPath(f.path);
+    path.follow.bank = 0.0;
+    path.shake = ShakeSettings{};
+    return path;
+}
+
+std::string stillName(const PathFrame& f) {
+    return frameName(f) + "_still";
+}
+
 ShotList goldenShots() {
     ShotList shots;
+    for (const PathFrame& f : kMotionPinned) {
+        shots.add(f);
+        const CameraPath still = withoutMotion(f);
+        shots.add(
+            stillName(f),
+            flypathJob(still, sampleTrack(still, f.mode).at(static_cast<std::size_t>(f.frame))));
+    }
     for (const PathFrame& f : kPinned)
         shots.add(f);
     for (const PathFrame& f : kUnpinned)
@@ -421,6 +449,20 @@ void checkSameImage(const fs::path& actual, const fs::path& expected, const std:
     CHECK(c.passes());
 }
 
+/// `f` against its reference in golden/ (or written there under FLYPATH_UPDATE_GOLDEN=1).
+void checkPinned(const GoldenBatch& batch, const PathFrame& f) {
+    const fs::path reference = kGoldenDir / (frameName(f) + ".png");
+    if (test::updateGoldenRequested()) {
+        test::writeReferencePng(batch.image(f), reference);
+        std::cout << "golden: updated " << reference.string() << "\n";
+        return;
+    }
+    INFO("reference " << reference.string()
+                      << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
+    REQUIRE(fs::is_regular_file(reference));
+    checkSameImage(batch.image(f), reference, frameName(f));
+}
+
 /// Not a blank or flat frame: some channel spans a good part of the range.
 bool showsDetail(const fs::path& image) {
     OIIO::ImageBuf buffer(image.string());
@@ -489,6 +531,8 @@ TEST_CASE("pinned frames match the references in golden/", "[golden]") {
     }
     for (const PathFrame& f : kModePinned)  // compared in their own case below
         pinned.insert(frameName(f) + ".png");
+    for (const PathFrame& f : kMotionPinned)
+        pinned.insert(frameName(f) + ".png");
     // Every reference is one that a test reads: a stale one is an error (update
     // mode removes it).
     std::vector<fs::path> stale;
@@ -513,17 +557,7 @@ TEST_CASE("spline and tcb frames match their references and differ from squad's"
     const GoldenBatch& batch = goldenBatch();
     for (const PathFrame& f : kModePinned) {
         const std::string name = frameName(f);
-        const fs::path reference = kGoldenDir / (name + ".png");
-        if (test::updateGoldenRequested()) {
-            test::writeReferencePng(batch.image(f), reference);
-            std::cout << "golden: updated " << reference.string() << "\n";
-        } else {
-            INFO("reference "
-                 << reference.string()
-                 << " (regenerate with FLYPATH_UPDATE_GOLDEN=1, see docs/golden-tests.md)");
-            REQUIRE(fs::is_regular_file(reference));
-            checkSameImage(batch.image(f), reference, name);
-        }
+        checkPinned(batch, f);
         // The cameras are 15.5 (spline) and 16.4 (tcb) degrees from squad's here; a
         // 3-degree turn already fails 10.7 % of the pixels.
         const double apart = angleDegrees(f, kModeBaseline.mode);
@@ -534,6 +568,29 @@ TEST_CASE("spline and tcb frames match their references and differ from squad's"
         CHECK(apart > 10.0);
         CHECK(against.verdict == test::Verdict::Fail);
         CHECK(against.failPercent > kModesDifferPercent);
+    }
+}
+
+TEST_CASE("a banked follow turn and a shaken frame match their references, and fail without",
+          "[golden]") {
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const GoldenBatch& batch = goldenBatch();
+    for (const PathFrame& f : kMotionPinned) {
+        const std::string name = frameName(f);
+        checkPinned(batch, f);
+        // This check can fail: the same frame without its bank or shake does.
+        const CameraPath still = withoutMotion(f);
+        const auto frame = static_cast<std::size_t>(f.frame);
+        const double apart =
+            degrees(angleBetween(sampleTrack(loadedPath(f.path), f.mode).at(frame).orientation,
+                                 sampleTrack(still, f.mode).at(frame).orientation));
+        const test::ImageComparison against =
+            test::compareImages(batch.image(stillName(f)), batch.image(f));
+        INFO(name << " is " << apart << " degrees from the camera without its motion; "
+                  << "without it " << against.describe());
+        CHECK(apart > 3.0);
+        CHECK(against.verdict == test::Verdict::Fail);
+        CHECK(against.failPercent > 10.0);
     }
 }
 

@@ -46,6 +46,7 @@ ReportPage commonPage(const CameraPath& path, const MotionReport& report,
         const OrientationMode mode = *orientationModeNames().parse(motion.name);
         ReportPageMode shown;
         shown.name = motion.name;
+        page.modeBanks.push_back(motion.bank);
         const std::vector<Pose> poses = sampleTrack(path, mode);
         for (const Pose& pose : poses)
             shown.forward.push_back(rotate(pose.orientation, Vec3(0.0, 0.0, 1.0)));

@@ -45,20 +45,27 @@ PlotSpec motionPlot(const MotionReport& report, MotionQuantity quantity) {
             spec.title = "Deviation from " + reference;
             spec.yLabel = "angle to " + reference + " (deg)";
             break;
+        case MotionQuantity::Bank:
+            spec.title = "Bank";
+            spec.yLabel = "bank, + to the camera's right (deg)";
+            break;
     }
     spec.markers = report.keyTimes;
     for (std::size_t m = 0; m < report.modes.size(); ++m) {
         const ModeMotion& mode = report.modes[m];
+        if (quantity == MotionQuantity::Bank && mode.bank.empty())
+            continue;
         PlotCurve curve;
         curve.name = mode.name;
         curve.colour = curveColour(static_cast<int>(m));
         curve.x = report.times;
         curve.y = quantity == MotionQuantity::AngularSpeed          ? mode.angularSpeed
                   : quantity == MotionQuantity::AngularAcceleration ? mode.angularAcceleration
+                  : quantity == MotionQuantity::Bank                ? mode.bank
                                                                     : mode.deviation;
         curve.dash = curveDash(m);
         curve.thickness = m == 0 ? 4 : 2;
-        for (std::size_t k = 0; k < m; ++k) {
+        for (std::size_t k = 0; k < m && k < spec.curves.size(); ++k) {
             if (coincide(curve.y, spec.curves[k].y)) {
                 curve.name += " (same as " + report.modes[k].name + ")";
                 break;
@@ -74,6 +81,10 @@ void writeMotionPlots(const MotionReport& report, const std::filesystem::path& d
     writePlot(motionPlot(report, MotionQuantity::AngularAcceleration),
               dir / ReportFiles::accelerationPlot);
     writePlot(motionPlot(report, MotionQuantity::Deviation), dir / ReportFiles::deviationPlot);
+    const bool banks = std::any_of(report.modes.begin(), report.modes.end(),
+                                   [](const ModeMotion& m) { return !m.bank.empty(); });
+    if (banks)
+        writePlot(motionPlot(report, MotionQuantity::Bank), dir / ReportFiles::bankPlot);
 }
 
 }  // namespace flypath

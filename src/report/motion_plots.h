@@ -9,7 +9,8 @@
 
 namespace flypath {
 
-enum class MotionQuantity { AngularSpeed, AngularAcceleration, Deviation };
+/// Bank: only the modes that bank (follow) have a curve.
+enum class MotionQuantity { AngularSpeed, AngularAcceleration, Deviation, Bank };
 
 /// The plot of one quantity: title, axis labels, a curve per mode (colour i
 /// and dash pattern i for mode i: the first solid and thick, later ones
@@ -23,7 +24,8 @@ PlotSpec motionPlot(const MotionReport& report, MotionQuantity quantity);
 constexpr double kCoincidentCurves = 1e-6;
 PlotSpec motionPlot(const MotionReport& report, MotionQuantity quantity);
 
-/// Writes angular_speed.png, angular_acceleration.png and deviation.png.
+/// Writes angular_speed.png, angular_acceleration.png, deviation.png and, when a mode
+/// banks, bank.png.
 void writeMotionPlots(const MotionReport& report, const std::filesystem::path& dir);
 
 }  // namespace flypath

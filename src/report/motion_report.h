@@ -48,6 +48,9 @@ struct ModeMotion {
     std::vector<double> deviation;            ///< deg, angle to the first mode's orientation
     double totalRotation = 0.0;               ///< deg travelled over the whole path
     std::vector<VelocityJump> velocityJumps;  ///< at interior keys, in key order
+    /// deg, per frame, + towards the camera's right: the bank of `follow` (empty for the
+    /// modes that do not bank).
+    std::vector<double> bank;
 };
 
 struct MotionReport {
@@ -96,6 +99,7 @@ struct ReportFiles {
     static constexpr const char* speedPlot = "angular_speed.png";
     static constexpr const char* accelerationPlot = "angular_acceleration.png";
     static constexpr const char* deviationPlot = "deviation.png";
+    static constexpr const char* bankPlot = "bank.png";  ///< only when a mode banks
     static constexpr const char* velocityJumpsCsv = "velocity_jumps.csv";
     static constexpr const char* pathMap = "path_map.png";  ///< report/path_map.h
 };
@@ -113,7 +117,7 @@ void writeVelocityJumpsCsv(const std::vector<ModeSummary>& summary,
 /// largest velocity jump at a key in the last column.
 std::string formatSummaryTable(const std::vector<ModeSummary>& summary);
 
-/// Writes motion.csv, summary.csv, summary.txt, velocity_jumps.csv and the three plots into
+/// Writes motion.csv, summary.csv, summary.txt, velocity_jumps.csv and the plots into
 /// `dir` (created if needed). Returns the summary.
 std::vector<ModeSummary> writeMotionReport(const MotionReport& report,
                                            const std::filesystem::path& dir);

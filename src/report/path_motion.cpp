@@ -84,8 +84,13 @@ MotionReport measurePathMotion(const CameraPath& path, const std::vector<Orienta
     for (const Keyframe& k : path.keys)
         keyTimes.push_back(k.time);
     MotionReport report = measureMotion(sources, frames, times, std::move(keyTimes));
-    for (std::size_t m = 0; m < samplers.size(); ++m)
+    for (std::size_t m = 0; m < samplers.size(); ++m) {
         report.modes[m].velocityJumps = velocityJumps(samplers[m]);
+        if (modes[m] == OrientationMode::Follow && path.follow.bank > 0.0) {
+            for (double t : report.times)
+                report.modes[m].bank.push_back(samplers[m].bankDegrees(t));
+        }
+    }
     return report;
 }
 

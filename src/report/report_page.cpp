@@ -76,11 +76,18 @@ std::string relativeUrl(const fs::path& from, const fs::path& to, bool folder) {
 
 std::string reportPageJson(const ReportPage& page) {
     json modes = json::array();
-    for (const ReportPageMode& m : page.modes) {
+    for (std::size_t i = 0; i < page.modes.size(); ++i) {
+        const ReportPageMode& m = page.modes[i];
         json mode = {{"name", m.name}, {"frames", m.framesUrl}};
         if (!m.heatmapUrl.empty()) {
             mode["heatmap"] = m.heatmapUrl;
             mode["heatmap_label"] = m.heatmapLabel;
+        }
+        if (i < page.modeBanks.size() && !page.modeBanks[i].empty()) {
+            json bank = json::array();
+            for (double b : page.modeBanks[i])
+                bank.push_back(static_cast<float>(b));
+            mode["bank"] = std::move(bank);
         }
         modes.push_back(std::move(mode));
     }

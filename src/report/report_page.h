@@ -69,6 +69,9 @@ struct ReportPage {
     std::vector<Vec3> keyPositions;
     std::vector<Vec3> positions;        ///< per frame: the camera (the same for every mode)
     std::vector<ReportPageMode> modes;  ///< modes[0] is the reference
+    /// Per entry of `modes` (or fewer): its bank per frame in degrees, + towards the
+    /// camera's right; empty for the modes that do not bank (all but follow).
+    std::vector<std::vector<double>> modeBanks;
     std::vector<ModeSummary> summary;
     std::string motionCsv;  ///< the text of motion.csv (writeMotionCsv)
     std::vector<ReportLink> links;

@@ -562,6 +562,17 @@
     } else {
       deviationFigure.remove();
     }
+    // The bank of the modes that bank (follow), per frame as the motion's times.
+    const banked = data.modes.filter((m) => m.bank && motion.has(m.name));
+    const bankFigure = document.getElementById("bank-plot");
+    if (banked.length > 0) {
+      linePlot(bankFigure, "Bank (+ to the camera's right)", "deg", banked.map((m) => ({
+        name: m.name, colourIndex: modeIndex(m.name), time: motion.get(m.name).time,
+        values: m.bank,
+      })));
+    } else {
+      bankFigure.remove();
+    }
     drawMap(document.getElementById("map"));
     buildSummary(document.getElementById("summary"));
     document.getElementById("path-name").textContent = data.path_file;
