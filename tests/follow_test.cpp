@@ -329,3 +329,21 @@ TEST_CASE("the motion report carries follow's bank per frame and plots it", "[fo
     path.follow.bank = 0.0;
     CHECK(measurePathMotion(path, {OrientationMode::Follow}).modes[0].bank.empty());
 }
+
+TEST_CASE("follow stays finite where speed: constant gives a waiting segment no time", "[follow]") {
+    CameraPath path =
+        followPath({keyAt(0.0, Vec3(0, 0, 0)), keyAt(1.0, Vec3(1, 0, 1)), keyAt(2.0, Vec3(1, 0, 1)),
+                    keyAt(3.0, Vec3(1, 0, 3)), keyAt(4.0, Vec3(1, 0, 3))});
+    path.position = PositionMode::Linear;
+    path.speed = SpeedMode::Constant;
+    path.follow.bank = 1.0;
+    const PathSampler sampler(path, OrientationMode::Follow);
+    for (int i = 0; i <= 400; ++i) {
+        const double t = 4.0 * i / 400.0;
+        const Quat q = sampler.poseAt(t).orientation;
+        const Vec3 w = sampler.angularVelocity(t);
+        INFO("t = " << t);
+        CHECK(std::isfinite(q.w + q.x + q.y + q.z));
+        CHECK(std::isfinite(w.x + w.y + w.z));
+    }
+}

@@ -27,6 +27,13 @@ double secantSpeedScale(const CameraPath& path) {
     return fastest;
 }
 
+/// `times` without the repeats: under `speed: constant` a segment where the camera waits
+/// takes no time, and the track's finite differences need segments of some length.
+std::vector<double> distinctTimes(std::vector<double> times) {
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+
 }  // namespace
 
 Quat applyRoll(const Quat& q, double rollDegrees) {
@@ -38,7 +45,7 @@ Quat applyRoll(const Quat& q, double rollDegrees) {
 
 FollowTrack::FollowTrack(const CameraPath& path, const PathCurves& curves,
                          std::vector<double> keyTimes, std::function<double(double)> curveTime)
-    : OrientationTrack(std::move(keyTimes)),
+    : OrientationTrack(distinctTimes(std::move(keyTimes))),
       curves_(curves),
       curveTime_(std::move(curveTime)),
       settings_(path.follow),
