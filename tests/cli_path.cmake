@@ -88,3 +88,13 @@ flypath_path_cli_test(cli.render.missing-scene
 flypath_path_cli_test(cli.check.misspelt-orientation
     "ARGS=check|${_data}/misspelt.yaml" EXPECT_RC=2 STDOUT_EMPTY=ON
     "STDERR_HAS=misspelt.yaml:6:5: error: unknown field 'lookat' in key 0|misspelt.yaml:9:20: error: unknown Euler order 'ypr'. Allowed: |misspelt.yaml: 2 errors")
+
+# Camera motion (issue 23): follow's bank column and shake's line in check's table, and
+# a follow file's keys without orientation refused under another mode, at each key.
+flypath_path_cli_test(cli.check.follow
+    "ARGS=check|${_data}/follow-bank.yaml" EXPECT_RC=0
+    "STDOUT_HAS=turn deg bank deg  follow*|0 -> 1       0.000    2.196    10.047     26.5    -17.1|shake: 0.5 deg and 0.02 units RMS around 3 Hz (seed 11), adding 9.6 deg/s RMS angular speed"
+    STDERR_EMPTY=ON)
+flypath_path_cli_test(cli.sample.follow-under-squad
+    "ARGS=sample|${_data}/follow-bank.yaml|--orientation|squad" EXPECT_RC=2 STDOUT_EMPTY=ON
+    "STDERR_HAS=follow-bank.yaml:8:5: error: --orientation squad (given on the command line) needs an orientation in every key|follow-bank.yaml:11:5: error:")
