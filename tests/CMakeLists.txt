@@ -24,6 +24,9 @@ add_executable(flypath_tests
     sampling_test.cpp
     follow_test.cpp
     shake_test.cpp
+    easing_test.cpp
+    eased_commands_test.cpp
+    speed_ramps_test.cpp
     pose_match_test.cpp
     scene_writer_test.cpp
     camera_frames_test.cpp

@@ -24,6 +24,8 @@ void addSampleCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
                          "Orientation mode instead of the file's");
     cmd->add_option("--fps", flags->fps, "Frames per second instead of the file's")
         ->check(positiveFiniteNumber());
+    addFramesOption(*cmd, flags->options.frames,
+                    "Print only these frames' rows (as the whole sample prints them)");
     addChoiceOption(*cmd, "--format", flags->options.format, sampleFormatNames(),
                     "Output format: csv (default) or json");
     cmd->callback([&run, &verbosity, flags, cmd] {

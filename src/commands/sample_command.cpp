@@ -11,6 +11,7 @@
 #include "core/number_format.h"
 #include "path/path_file.h"
 #include "path/sampling.h"
+#include "render/frame_spec.h"
 
 namespace flypath {
 namespace {
@@ -110,12 +111,34 @@ int runSample(const SampleOptions& options, std::ostream& out, std::ostream& err
             return static_cast<int>(e.code());
         }
     }
+    std::vector<int> selected;
+    if (!options.frames.empty()) {
+        try {
+            std::string cut;
+            selected = parseFrameSpec(options.frames, frameCount(path), &cut);
+            if (!cut.empty() && options.warnings)
+                note(err) << cut << '\n';
+        } catch (const Error& e) {
+            sayError(err) << e.what() << '\n';
+            return static_cast<int>(e.code());
+        }
+    }
     // The path is valid: rows are written as they are sampled, one pose in
     // memory at a time (a 100,000-key path has millions of frames).
     if (options.warnings)
         printDiagnostics(err, warnings);
     SampleWriter writer(out, options.format, path);
-    forEachSample(path, path.orientation, [&](const Pose& pose) { writer.row(pose); });
+    // A selection is still sampled from frame 0: a row's quaternion sign follows the
+    // frames before it, and the rows must be the whole sample's, byte for byte.
+    auto next = selected.begin();
+    forEachSample(path, path.orientation, [&](const Pose& pose) {
+        if (options.frames.empty()) {
+            writer.row(pose);
+        } else if (next != selected.end() && *next == pose.frame) {
+            writer.row(pose);
+            ++next;
+        }
+    });
     writer.end();
     if (options.describe) {
         say(err) << "sampled " << writer.rows() << " frames of " << path.file.string() << " at "

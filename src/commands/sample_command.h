@@ -22,6 +22,9 @@ struct SampleOptions {
     std::optional<OrientationMode> orientation;  ///< overrides the file's mode
     std::optional<double> fps;                   ///< overrides the file's fps
     SampleFormat format = SampleFormat::Csv;
+    /// `--frames`, in render's syntax (render/frame_spec.h): only these rows, each
+    /// exactly as the whole path's sample prints it. Empty: every frame.
+    std::string frames;
     bool warnings = true;   ///< print the path's warnings (off with `--quiet`)
     bool describe = false;  ///< `--verbose`: one line on stderr saying what was sampled
 };

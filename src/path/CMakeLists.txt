@@ -9,9 +9,12 @@ target_sources(flypath_core PRIVATE
     follow.cpp
     shake.cpp
     motion_check.cpp
+    path_timing_fields.cpp
     path_checks.cpp
     position_curve.cpp
     arc_length.cpp
+    easing.cpp
+    speed_ramps.cpp
     path_report.cpp
     pose_match.cpp
     sampling.cpp

@@ -22,6 +22,20 @@ namespace flypath {
 enum class PositionMode { CatmullRom, Centripetal, Linear, Tcb };
 enum class SpeedMode { Keyed, Constant };
 
+/// A key's `ease` (docs/interpolation.md, "Easing at keys"): how much the camera comes
+/// to rest arriving at the key (`in`) and leaving it (`out`), each in [0, 1].
+struct KeyEase {
+    double in = 0.0;
+    double out = 0.0;
+};
+
+/// `speed: constant`'s smoothstep ramps, in seconds (docs/interpolation.md, "Cruise
+/// speed"): from rest to the cruise speed, and from it back to rest.
+struct SpeedRamps {
+    double accelerate = 0.0;
+    double decelerate = 0.0;
+};
+
 /// "catmull-rom", "centripetal", "linear", "tcb", in this order (messages list them so).
 const EnumNames<PositionMode>& positionModeNames();
 /// "keyed", "constant".
@@ -59,6 +73,7 @@ struct Keyframe {
     double roll = 0.0;
     /// `shake: K` in [0, 1]: how much of the path's shake this key has (faded between keys).
     double shake = 1.0;
+    KeyEase ease;          ///< `ease` (0 unless written); only under `speed: keyed`
     SourceLocation where;  ///< the key's first field (just after its `-`)
 };
 
@@ -97,6 +112,9 @@ struct CameraPath {
     OrientationMode orientation = OrientationMode::Squad;
     PositionMode position = PositionMode::CatmullRom;
     SpeedMode speed = SpeedMode::Keyed;
+    /// `accelerate` and `decelerate` of `interpolation` (0 unless written); only under
+    /// `speed: constant`.
+    SpeedRamps ramps;
     /// Order for `orientation: euler`: as written, else the first Euler key's
     /// order, else YXZ.
     EulerSequence eulerOrder{{1, 0, 2}, true};

@@ -12,8 +12,8 @@ const std::vector<std::string> kTopLevelFields{"fps",   "size", "scene",  "inter
                                                "shake", "keys", "closed", "closing_time"};
 /// `scene:` as a map: one scene per renderer.
 const std::vector<std::string> kSceneFields{"povray", "blender"};
-const std::vector<std::string> kInterpolationFields{"orientation", "position", "speed",
-                                                    "euler_order"};
+const std::vector<std::string> kInterpolationFields{"orientation", "position",   "speed",
+                                                    "euler_order", "accelerate", "decelerate"};
 
 }  // namespace
 
@@ -47,6 +47,7 @@ void PathParser::parse(const YamlNode& root) {
     }
     checkTcbFieldsHaveAMode();
     parseClosed(fields.find("closed"), fields.find("closing_time"));
+    checkSpeedRampsFit();
     if (!eulerOrderGiven_) {
         for (const Keyframe& k : path_.keys) {
             if (k.eulerOrder) {
@@ -160,7 +161,8 @@ std::optional<std::filesystem::path> PathParser::sceneFile(const Field& f) {
 }
 
 void PathParser::parseInterpolation(const Field& f) {
-    if (!expectMap(f, "'interpolation'", "orientation, position, speed, euler_order", r_)) {
+    if (!expectMap(f, "'interpolation'",
+                   "orientation, position, speed, euler_order, accelerate, decelerate", r_)) {
         return;
     }
     const Fields fields(f.value, "in 'interpolation'", kInterpolationFields, r_);
@@ -185,6 +187,7 @@ void PathParser::parseInterpolation(const Field& f) {
             eulerOrderGiven_ = true;
         }
     }
+    parseSpeedRamps(fields);
 }
 
 }  // namespace flypath

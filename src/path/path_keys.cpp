@@ -14,7 +14,7 @@ namespace {
 
 const std::vector<std::string> kKeyFields{"time",       "frame", "position",   "look_at", "up",
                                           "quaternion", "euler", "axis_angle", "fov",     "tension",
-                                          "continuity", "bias",  "roll",       "shake"};
+                                          "continuity", "bias",  "roll",       "shake",   "ease"};
 /// The Kochanek-Bartels key fields, used under `orientation: tcb` or `position: tcb`.
 const std::vector<std::string> kTcbFields{"tension", "continuity", "bias"};
 const std::vector<std::string> kOrientationFields = orientationFormNames().names();
@@ -109,6 +109,7 @@ void PathParser::parseKey(const YamlNode& node, std::size_t index, const YAML::M
     }
 
     parseTcbFields(fields, key);
+    parseEase(fields, name, key);
 
     std::vector<const Field*> forms;
     for (const Field& g : fields.all()) {

@@ -91,6 +91,14 @@ class PathParser {
     void parseLookAt(const Field& f, const Field* up, const std::string& name, bool positionValid,
                      Keyframe& key);
 
+    // Easing and speed ramps (path_timing_fields.cpp).
+    /// A key's `ease: E` or `ease: {in: E, out: E}`.
+    void parseEase(const Fields& fields, const std::string& name, Keyframe& key);
+    /// `interpolation`'s `accelerate` and `decelerate`.
+    void parseSpeedRamps(const Fields& interpolation);
+    /// Once the keys are read: the ramps fit in the path's duration.
+    void checkSpeedRampsFit();
+
     // `closed` and `closing_time` (path_closed.cpp).
     void parseClosed(const Field* closed, const Field* closingTime);
     void appendClosingKey(const Field& closed, const Field* closingTime,
@@ -107,6 +115,7 @@ class PathParser {
         YAML::Mark mark;
     };
     std::optional<FieldAt> firstTcbField_;  ///< the first tension/continuity/bias written
+    std::optional<FieldAt> lastRampField_;  ///< `accelerate` or `decelerate`, the later one
 };
 
 /// An Euler order by its scipy name ("YXZ", "xyz"), or an error with a did-you-mean.

@@ -8,10 +8,12 @@
 #include "core/error.h"
 #include "core/number_format.h"
 #include "path/arc_length.h"
+#include "path/easing.h"
 #include "path/follow.h"
 #include "path/path_checks.h"
 #include "path/position_curve.h"
 #include "path/shake.h"
+#include "path/speed_ramps.h"
 #include "rotation/squad_control_points.h"
 
 namespace flypath {
@@ -125,12 +127,18 @@ struct PathSampler::Impl {
     };
 
     Impl(std::shared_ptr<const Geometry> g, OrientationMode m)
-        : geometry(std::move(g)), path(geometry->path), mode(m), curves(geometry->curves) {
+        : geometry(std::move(g)),
+          path(geometry->path),
+          mode(m),
+          curves(geometry->curves),
+          easing(path) {
         const OrientationKeys keys = orientationKeys(path);
         // A camera that never moves has no arc length to spread evenly: keyed.
         constantSpeed = path.speed == SpeedMode::Constant && arcLength().totalLength() > 0.0;
         t0 = keys.times.front();
         t1 = keys.times.back();
+        if (constantSpeed)
+            profile.emplace(t0, t1, arcLength().totalLength(), path.ramps);
         switch (mode) {
             case OrientationMode::Euler:
                 track = makeEulerTrack({path.eulerOrder, keys.times, eulerKeyAngles(path)});
@@ -157,8 +165,7 @@ struct PathSampler::Impl {
     std::vector<double> reachedKeyTimes() const {
         std::vector<double> times;
         for (const Keyframe& k : path.keys) {
-            times.push_back(constantSpeed ? t0 + (t1 - t0) * arcLength().lengthAt(k.time) /
-                                                     arcLength().totalLength()
+            times.push_back(constantSpeed ? profile->timeAtDistance(arcLength().lengthAt(k.time))
                                           : k.time);
         }
         return times;
@@ -169,11 +176,13 @@ struct PathSampler::Impl {
         return mode == OrientationMode::Follow ? std::clamp(time, t0, t1) : curveTime(time);
     }
 
+    /// Keyed: the eased time (easing.h); constant: the time at which the curve has
+    /// covered what the speed profile (speed_ramps.h) has by `time`.
     double curveTime(double time) const {
         time = std::clamp(time, t0, t1);
         if (!constantSpeed)
-            return time;
-        return arcLength().timeAtLength(arcLength().totalLength() * (time - t0) / (t1 - t0));
+            return easing.warp(time);
+        return arcLength().timeAtLength(profile->distanceAt(time));
     }
 
     Quat orientationAt(double time) const { return track->at(trackTime(time)); }
@@ -183,9 +192,11 @@ struct PathSampler::Impl {
     const CameraPath& path;
     OrientationMode mode;
     const PathCurves& curves;
+    KeyEasing easing;
     std::unique_ptr<OrientationTrack> track;
     std::optional<CameraShake> shake;  ///< only when the path asks for one
     bool constantSpeed = false;
+    std::optional<SpeedProfile> profile;  ///< set when constantSpeed
     double t0 = 0.0;
     double t1 = 0.0;
 };
@@ -263,10 +274,14 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
     const double u = m.curveTime(time);
-    if (!m.constantSpeed || m.mode == OrientationMode::Follow)
+    // Follow's track runs on path time and takes easing and ramps through curveTime.
+    if (m.mode == OrientationMode::Follow || (!m.constantSpeed && !m.easing.any()))
         return m.track->angularVelocity(m.trackTime(time), side);
-    // Chain rule: the curve time advances at du/dt = (L / T) / |dp/du|.
-    const double pace = m.arcLength().totalLength() / (m.t1 - m.t0);
+    if (!m.constantSpeed)
+        return m.track->angularVelocity(u, side) * m.easing.rate(time, side);
+    // Chain rule: the curve time advances at du/dt = v(t) / |dp/du|, v the profile's
+    // speed (L / T without ramps).
+    const double pace = m.profile->speedAt(time);
     const double speed = glm::length(m.curves.velocity(u));
     if (speed > 1e-9 * pace)
         return m.track->angularVelocity(u, side) * (pace / speed);
@@ -283,8 +298,15 @@ Vec3 PathSampler::angularVelocity(double time, OrientationTrack::Side side) cons
 Vec3 PathSampler::angularAcceleration(double time, OrientationTrack::Side side) const {
     const Impl& m = *impl_;
     time = std::clamp(time, m.t0, m.t1);
-    if (!m.constantSpeed || m.mode == OrientationMode::Follow)
+    if (m.mode == OrientationMode::Follow || (!m.constantSpeed && !m.easing.any()))
         return m.track->angularAcceleration(time, side);
+    if (!m.constantSpeed) {
+        // Chain rule on the warp u(t): alpha(u) u'^2 + omega(u) u''.
+        const double u = m.curveTime(time);
+        const double rate = m.easing.rate(time, side);
+        return m.track->angularAcceleration(u, side) * (rate * rate) +
+               m.track->angularVelocity(u, side) * m.easing.rateChange(time, side);
+    }
     using Side = OrientationTrack::Side;
     const double h = 1e-4 * (m.t1 - m.t0);
     const double a =
@@ -301,6 +323,20 @@ std::vector<double> PathSampler::keyTimes() const {
 double PathSampler::bankDegrees(double time) const {
     const auto* follow = dynamic_cast<const FollowTrack*>(impl_->track.get());
     return follow ? follow->bankDegrees(time) : 0.0;
+}
+
+Vec3 PathSampler::velocity(double time, OrientationTrack::Side side) const {
+    const Impl& m = *impl_;
+    time = std::clamp(time, m.t0, m.t1);
+    double u = m.curveTime(time);
+    // On a key, the curve's own segment choice is the one starting there.
+    if (side == OrientationTrack::Side::Before && u > m.t0)
+        u = std::nextafter(u, m.t0);
+    const Vec3 v = m.curves.velocity(u);
+    if (!m.constantSpeed)
+        return m.easing.any() ? v * m.easing.rate(time, side) : v;
+    const double speed = glm::length(v);
+    return speed > 0.0 ? v * (m.profile->speedAt(time) / speed) : Vec3(0.0);
 }
 
 double PathSampler::pathLength() const {
@@ -344,7 +380,7 @@ void forEachSample(const CameraPath& path, OrientationMode mode,
                    const std::function<void(const Pose&)>& each) {
     const PathSampler sampler(path, mode);
     const int n = sampler.frameCount();
-    Quat previous;
+    Quat previous = identityQuat();
     for (int i = 0; i < n; ++i) {
         Pose pose = sampler.pose(i);
         alignSign(pose.orientation, i == 0 ? nullptr : &previous);

@@ -56,8 +56,13 @@ class PathSampler {
     Vec3 angularAcceleration(double time,
                              OrientationTrack::Side side = OrientationTrack::Side::Central) const;
 
-    /// The keyed time whose curve value is shown at `time`: the identity for
-    /// `speed: keyed`, the arc-length reparameterization for `constant`.
+    /// Velocity of the camera's position (units/s) at `time`, including easing and any
+    /// speed reparameterization; `side` picks the one-sided limit at a key.
+    Vec3 velocity(double time, OrientationTrack::Side side = OrientationTrack::Side::Central) const;
+
+    /// The keyed time whose curve value is shown at `time`: the eased time for
+    /// `speed: keyed` (the identity without `ease`), the arc-length reparameterization
+    /// for `constant` (with its ramps).
     double curveTime(double time) const;
     /// The times at which each key is reached (its own time unless
     /// `speed: constant` moved it).
