@@ -91,7 +91,7 @@ const std::vector<PathFrame> kPinned = {
     {"wrap", OrientationMode::Squad, 24},        {"wrap", OrientationMode::Euler, 12},
     {"wrap", OrientationMode::Euler, 24},        {"corner", OrientationMode::Squad, 12},
     {"flythrough", OrientationMode::Squad, 0},   {"flythrough", OrientationMode::Squad, 110},
-    {"flythrough", OrientationMode::Squad, 240},
+    {"flythrough", OrientationMode::Squad, 240}, {"eased_stop", OrientationMode::Squad, 18},
 };
 
 // Rendered, not pinned: each is shown equal to a pinned frame or compared with
@@ -139,6 +139,16 @@ const std::vector<PathFrame> kMotionPinned = {
     {"follow_turn", OrientationMode::Follow, 24},
     {"shake", OrientationMode::Squad, 42},
 };
+// Issue 23's eased stop (tests/data/golden/eased_stop.yaml), pinned in kPinned; its negative
+// control is the same frame of the path with every `ease` removed.
+const PathFrame kEasedStop = {"eased_stop", OrientationMode::Squad, 18};
+
+/// `path` without its easing: what the eased frame must not look like.
+CameraPath withoutEasing(CameraPath path) {
+    for (Keyframe& k : path.keys)
+        k.ease = KeyEase{};
+    return path;
+}
 
 // The frame whose repeat renders must match it exactly, and the frame the
 // wrong cameras turn away from.
@@ -351,6 +361,9 @@ ShotList goldenShots() {
         const Keyframe& k = loadedPath("euler_xyz").keys.at(key);
         shots.add(keyName("euler_xyz", key) + "_povray_rotate", {0, k.time, povrayRotateScene(k)});
     }
+    const CameraPath uneased = withoutEasing(loadedPath(kEasedStop.path));
+    shots.add(frameName(kEasedStop) + "_uneased",
+              flypathJob(uneased, sampleTrack(uneased, kEasedStop.mode).at(kEasedStop.frame)));
     // The same scene text again, in another povray process.
     shots.add(frameName(kRepeated) + "_again",
               shots.jobs().at(shots.index().at(frameName(kRepeated))));
@@ -591,6 +604,32 @@ TEST_CASE("a banked follow turn and a shaken frame match their references, and f
         CHECK(apart > 3.0);
         CHECK(against.verdict == test::Verdict::Fail);
         CHECK(against.failPercent > 10.0);
+    }
+}
+
+TEST_CASE("an eased stop is pinned, and the same frame without the ease fails against it",
+          "[golden]") {
+    // The "this check can fail" control for easing: the pinned eased frame (compared in
+    // the case above) against the uneased camera at the same time.
+    FLYPATH_SKIP_WITHOUT_POVRAY();
+    const GoldenBatch& batch = goldenBatch();
+    const CameraPath& path = loadedPath(kEasedStop.path);
+    const auto frame = static_cast<std::size_t>(kEasedStop.frame);
+    const Pose eased = sampleTrack(path, kEasedStop.mode).at(frame);
+    const Pose uneased = sampleTrack(withoutEasing(path), kEasedStop.mode).at(frame);
+    const double apart = degrees(angleBetween(eased.orientation, uneased.orientation));
+    const test::ImageComparison against = test::compareImages(
+        batch.image(frameName(kEasedStop) + "_uneased"), batch.image(kEasedStop));
+    std::cout << "golden: eased stop frame " << kEasedStop.frame << ": eased and uneased cameras "
+              << apart << " degrees and " << glm::length(eased.position - uneased.position)
+              << " units apart; uneased against eased " << against.describe() << "\n";
+    INFO("uneased against eased " << against.describe());
+    CHECK(apart > 5.0);
+    CHECK(against.verdict == test::Verdict::Fail);
+    const fs::path reference = kGoldenDir / (frameName(kEasedStop) + ".png");
+    if (!test::updateGoldenRequested() && fs::is_regular_file(reference)) {
+        CHECK(test::compareImages(batch.image(frameName(kEasedStop) + "_uneased"), reference)
+                  .verdict == test::Verdict::Fail);
     }
 }
 
