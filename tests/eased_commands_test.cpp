@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -12,10 +14,13 @@
 #include "commands/render_command.h"
 #include "commands/sample_command.h"
 #include "core/atomic_file.h"
+#include "core/number_format.h"
 #include "export/chan_file.h"
 #include "path/path_file.h"
+#include "path/path_report.h"
 #include "path/sampling.h"
 #include "render_test_support.h"
+#include "report/path_motion.h"
 
 using namespace flypath;
 namespace fs = std::filesystem;
@@ -142,4 +147,34 @@ TEST_CASE("export and render take the eased poses", "[easing][blender]") {
         REQUIRE(prepared.poses[i].position == easedPoses[i].position);
         REQUIRE(prepared.poses[i].orientation == easedPoses[i].orientation);
     }
+}
+
+TEST_CASE("check's summary and the report's plots show the easing and the ramps", "[easing]") {
+    const fs::path dir = test::freshOutputDir("eased_check");
+    const CameraPath eased = loadPathFileOrThrow(writePath(dir, "eased.yaml", "", "    ease: 1\n"));
+    std::ostringstream table;
+    printPathReport(table, eased, buildPathReport(eased));
+    INFO(table.str());
+    CHECK(table.str().find("\neasing: key 1 (1); peak speed ") != std::string::npos);
+    CHECK(table.str().find(" units/s (") != std::string::npos);
+
+    const CameraPath ramped = loadPathFileOrThrow(
+        writePath(dir, "ramped.yaml", ", speed: constant, accelerate: 2, decelerate: 3", ""));
+    std::ostringstream rampTable;
+    const PathReport report = buildPathReport(ramped);
+    printPathReport(rampTable, ramped, report);
+    INFO(rampTable.str());
+    const std::string vc = fixedNumber(report.length / (10.0 - 2.5), 3);
+    CHECK(rampTable.str().find("\nspeed ramps: accelerate 2.000 s, decelerate 3.000 s; cruise "
+                               "speed " +
+                               vc + " units/s") != std::string::npos);
+
+    // The motion plots' angular speed comes to rest at the eased key (frame 72, 3 s).
+    const MotionReport motion = measurePathMotion(eased, {OrientationMode::Squad});
+    const std::vector<double>& speed = motion.modes.at(0).angularSpeed;
+    const double peak = *std::max_element(speed.begin(), speed.end());
+    std::printf("report plot: angular speed at the eased key %.3g deg/s, peak %.4g deg/s\n",
+                speed.at(72), peak);
+    CHECK(speed.at(72) < 1e-9 * peak);
+    CHECK(speed.at(71) < 0.1 * peak);
 }

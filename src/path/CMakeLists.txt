@@ -15,6 +15,7 @@ target_sources(flypath_core PRIVATE
     arc_length.cpp
     easing.cpp
     speed_ramps.cpp
+    timing_summary.cpp
     path_report.cpp
     pose_match.cpp
     sampling.cpp

@@ -3,7 +3,8 @@
 /// parser that turns a YAML document into a CameraPath. The generic readers are
 /// yaml_reader.h; the schema is split by part of the file: the top-level fields
 /// (path_fields.cpp), the keys (path_keys.cpp), a key's orientation forms
-/// (orientation_forms.cpp), camera motion (motion_fields.cpp) and `closed` (path_closed.cpp).
+/// (orientation_forms.cpp), camera motion (motion_fields.cpp), easing and speed ramps
+/// (path_timing_fields.cpp) and `closed` (path_closed.cpp).
 
 #include <filesystem>
 #include <optional>

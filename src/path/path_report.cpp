@@ -11,6 +11,7 @@
 #include "core/usable_cpus.h"
 #include "path/motion_check.h"
 #include "path/sampling.h"
+#include "path/timing_summary.h"
 #include "rotation/rotation_spline.h"
 
 namespace flypath {
@@ -254,7 +255,9 @@ void printSummary(std::ostream& out, const CameraPath& path, const PathReport& r
     if (!path.blenderScene.empty())
         scenes += (scenes.empty() ? "" : ", ") + path.blenderScene.string();
     out << "scene: " << (scenes.empty() ? std::string("(none named)") : scenes) << "\n";
-    out << "path length: " << fixedNumber(report.length, 3) << "\n\n";
+    out << "path length: " << fixedNumber(report.length, 3) << "\n";
+    printTimingSummary(out, path, report.length);
+    out << "\n";
 }
 
 /// The column heading of each mode, the file's own marked `*`.
