@@ -37,6 +37,7 @@ add_executable(flypath_tests
     blender_gallery_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
+    manifest_entries_test.cpp
     output_folder_test.cpp
     atomic_file_test.cpp
     child_process_test.cpp

@@ -7,10 +7,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/render_command.h"
+#include "core/check.h"
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/json_text.h"
 #include "core/messages.h"
+#include "core/parallel_tasks.h"
+#include "core/usable_cpus.h"
 #include "render/farm_settings.h"
 #include "render/frame_spec.h"
 #include "render/manifest.h"
@@ -144,6 +147,74 @@ CheckedSettings checkedSettings(const StatusCommandOptions& options,
     return checked;
 }
 
+/// The frames `prepared` selects, in its order.
+std::vector<int> selectedFrameNumbers(const PreparedFrames& prepared) {
+    if (!prepared.render.frames.empty())
+        return prepared.render.frames;
+    std::vector<int> frames;
+    frames.reserve(prepared.poses.size());
+    for (const Pose& pose : prepared.poses)
+        frames.push_back(pose.frame);
+    return frames;
+}
+
+/// What status finds for one frame.
+enum class FrameState : unsigned char { Done, Missing, Stale };
+
+/// Frames are checked a slice at a time: a million frames' scene texts at once took
+/// 800 MB (issue 22).
+constexpr std::size_t kFramesPerSlice = std::size_t{1} << 16;
+
+/// Each frame's state: its image read back (render's frame check), its hash
+/// compared with the manifest's. The frames of a slice are checked on every usable
+/// core, in tasks of kFramesPerTask; the result does not depend on how many.
+class FrameStates {
+  public:
+    FrameStates(Renderer renderer, const PreparedFrames& prepared, const RenderRunner& runner,
+                const RenderManifest& manifest, const fs::path& outDir)
+        : renderer_(renderer),
+          prepared_(prepared),
+          runner_(runner),
+          manifest_(manifest),
+          layout_(outDir, prepared.render.naming.value_or(FrameNaming{})) {}
+
+    std::vector<FrameState> of(const std::vector<int>& frames) const {
+        RenderOptions sliceOptions = prepared_.render;
+        sliceOptions.frames = frames;
+        const std::vector<FrameJob> jobs =
+            rendererFrameJobs(renderer_, prepared_.path, prepared_.poses, sliceOptions);
+        FLYPATH_CHECK(jobs.size() == frames.size(), "a frame job for each selected frame");
+        if (!jobs.empty())
+            runner_.contentHash(jobs.front());  // the renderer's identity, once, on this thread
+        std::vector<FrameState> states(jobs.size());
+        const std::size_t tasks = (jobs.size() + kFramesPerTask - 1) / kFramesPerTask;
+        runTasks(tasks, usableCpuCount(), [&](std::size_t task) {
+            const std::size_t end = std::min(jobs.size(), (task + 1) * kFramesPerTask);
+            for (std::size_t i = task * kFramesPerTask; i < end; ++i)
+                states[i] = stateOf(jobs[i]);
+        });
+        return states;
+    }
+
+  private:
+    static constexpr std::size_t kFramesPerTask = 1024;
+
+    FrameState stateOf(const FrameJob& job) const {
+        const RenderSetup& setup = runner_.setup();
+        if (!prepared_.render.frameCheck(layout_.image(job.frame), setup.width, setup.height))
+            return FrameState::Missing;
+        const ManifestEntry* entry = manifest_.find(job.frame);
+        return entry && entry->hash == runner_.contentHash(job) ? FrameState::Done
+                                                                : FrameState::Stale;
+    }
+
+    Renderer renderer_;
+    const PreparedFrames& prepared_;
+    const RenderRunner& runner_;
+    const RenderManifest& manifest_;
+    OutputLayout layout_;
+};
+
 }  // namespace
 
 OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err) {
@@ -182,29 +253,27 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     }
     const RenderRunner runner =
         makeRunner({renderer, settings.blender}, prepared.path, prepared.render, options.outDir);
-    const std::vector<FrameJob> jobs =
-        rendererFrameJobs(renderer, prepared.path, prepared.poses, prepared.render);
+    const std::vector<int> selection = selectedFrameNumbers(prepared);
     if (options.verbose) {
-        say(err) << "status: " << jobs.size() << " frames of " << settings.pathFile.string()
+        say(err) << "status: " << selection.size() << " frames of " << settings.pathFile.string()
                  << " (from " << checked.source << "), rendered with "
                  << rendererNames().nameOf(renderer) << " over "
                  << runner.setup().sceneFile.string() << " at " << runner.setup().width << "x"
                  << runner.setup().height << '\n';
     }
 
-    const OutputLayout layout(options.outDir, prepared.render.naming.value_or(FrameNaming{}));
-    const RenderSetup& setup = runner.setup();
-    for (const FrameJob& job : jobs) {
-        status.selection.push_back(job.frame);
-        if (!render.frameCheck(layout.image(job.frame), setup.width, setup.height)) {
-            status.missing.push_back(job.frame);
-            continue;
-        }
-        const ManifestEntry* entry = manifest.find(job.frame);
-        if (entry && entry->hash == runner.contentHash(job)) {
-            status.done.push_back(job.frame);
-        } else {
-            status.stale.push_back(job.frame);
+    const FrameStates states{renderer, prepared, runner, manifest, options.outDir};
+    status.selection = selection;
+    for (std::size_t start = 0; start < selection.size(); start += kFramesPerSlice) {
+        const std::size_t end = std::min(selection.size(), start + kFramesPerSlice);
+        const std::vector<int> slice(selection.begin() + static_cast<std::ptrdiff_t>(start),
+                                     selection.begin() + static_cast<std::ptrdiff_t>(end));
+        const std::vector<FrameState> sliceStates = states.of(slice);
+        for (std::size_t i = 0; i < slice.size(); ++i) {
+            std::vector<int>& list = sliceStates[i] == FrameState::Missing ? status.missing
+                                     : sliceStates[i] == FrameState::Done  ? status.done
+                                                                           : status.stale;
+            list.push_back(slice[i]);
         }
     }
     if (status.chunkSize > 0) {

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <string_view>
 #include <system_error>
 
 #include "core/error.h"
@@ -96,11 +97,17 @@ fs::path temporaryFileKeepingExtension(const fs::path& file) {
            (file.stem().string() + temporarySuffix() + file.extension().string());
 }
 
+std::string_view lastPartOf(const fs::path& file) {
+    const std::string& native = file.native();
+    const size_t slash = native.rfind('/');
+    return std::string_view(native).substr(slash == std::string::npos ? 0 : slash + 1);
+}
+
 bool isStaleTemporary(const fs::path& file) {
+    if (lastPartOf(file).find(kTemporaryMark) == std::string_view::npos)
+        return false;
     const std::string name = file.filename().string();
     const size_t mark = name.find(kTemporaryMark);
-    if (mark == std::string::npos)
-        return false;
     const char* const digits = name.c_str() + mark + std::strlen(kTemporaryMark);
     char* end = nullptr;
     const long pid = std::strtol(digits, &end, 10);
@@ -115,10 +122,10 @@ bool isStaleTemporary(const fs::path& file) {
 }
 
 bool isOwnTemporary(const fs::path& file) {
+    if (lastPartOf(file).find(kTemporaryMark) == std::string_view::npos)
+        return false;
     const std::string name = file.filename().string();
     const size_t mark = name.find(kTemporaryMark);
-    if (mark == std::string::npos)
-        return false;
     const char* digits = name.c_str() + mark + std::strlen(kTemporaryMark);
     char* end = nullptr;
     const long pid = std::strtol(digits, &end, 10);

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/input_file.h"
 
@@ -50,6 +51,11 @@ std::filesystem::path temporaryFileKeepingExtension(const std::filesystem::path&
 /// another node, another boot or another pid namespace (a container,
 /// `unshare -p`) gets another id, so nobody takes it for one of its own.
 const std::string& processMachineId();
+
+/// The last part of `file` as filename() has it (for a path that does not end in
+/// `/`), without building a path: frames/ of a million-frame OUTDIR is scanned for
+/// temporaries at every run (issue 22).
+std::string_view lastPartOf(const std::filesystem::path& file);
 
 /// True when `file` is named as a temporary (`.tmp-PID-MACHINE` anywhere in
 /// its name) that is provably stale: written on this machine id (same host,

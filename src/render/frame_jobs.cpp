@@ -29,10 +29,19 @@ std::vector<const Pose*> selectedPoses(const std::vector<Pose>& poses,
             selected.push_back(&pose);
         return selected;
     }
+    // Poses are numbered by their index (sampleTrack): a few frames of a long path
+    // are found there, without a map of every pose (a million for 6 frames, issue 22).
     std::map<int, const Pose*> byFrame;
-    for (const Pose& pose : poses)
-        byFrame[pose.frame] = &pose;
     for (const int frame : options.frames) {
+        if (frame >= 0 && static_cast<std::size_t>(frame) < poses.size() &&
+            poses[static_cast<std::size_t>(frame)].frame == frame) {
+            selected.push_back(&poses[static_cast<std::size_t>(frame)]);
+            continue;
+        }
+        if (byFrame.empty()) {
+            for (const Pose& pose : poses)
+                byFrame[pose.frame] = &pose;
+        }
         const auto it = byFrame.find(frame);
         if (it == byFrame.end()) {
             throw Error(ExitCode::BadInput,

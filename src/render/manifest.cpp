@@ -20,6 +20,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "render/manifest_entries_pvt.h"
 #include "render/output_layout.h"
 
 namespace flypath {
@@ -275,6 +276,28 @@ class ManifestSax : public nlohmann::json_sax<nlohmann::json> {
 }  // namespace
 
 RenderManifest RenderManifest::parse(const std::string& text, const std::string& origin) {
+    // As flypath writes it, the frames' entries are read in one pass and nlohmann
+    // parses only the head (with its frames left empty); otherwise it parses it all.
+    std::optional<manifest_entries::SplitText> split = manifest_entries::splitAsWritten(text);
+    if (split) {
+        try {
+            RenderManifest manifest = parseWithNlohmann(split->head, origin);
+            if (manifest.frames_.empty()) {
+                manifest.frames_ = std::move(split->frames);
+            } else {  // after the entries of a hostile head's own "frames"
+                for (auto& [frame, entry] : split->frames)
+                    manifest.frames_.insert_or_assign(frame, std::move(entry));
+            }
+            return manifest;
+        } catch (const Error&) {
+            // Read it all, for the message's position (or another version's refusal).
+        }
+    }
+    return parseWithNlohmann(text, origin);
+}
+
+RenderManifest RenderManifest::parseWithNlohmann(const std::string& text,
+                                                 const std::string& origin) {
     RenderManifest manifest;
     // Entries in file order; for a frame named twice the later one wins, as in a DOM.
     ManifestSax sax([&manifest](const std::string& key, const ManifestSax::Dom& value) {
@@ -357,20 +380,9 @@ std::string RenderManifest::toJson() const {
     constexpr const char* kEmptyFramesEnd = "{}\n}";
     text.resize(text.size() - std::strlen(kEmptyFramesEnd));
     text += "{";
-    const char* separator = "\n";
-    for (const auto& [frame, entry] : frames_) {
-        text += separator;
-        separator = ",\n";
-        text += "    \"" + std::to_string(frame) + "\": {\n      \"hash\": ";
-        text += isContentHash(entry.hash)
-                    ? "\"" + entry.hash + "\""
-                    : Json(jsonText(entry.hash)).dump(-1, ' ', false, kReplace);
-        text += ",\n      \"cpu_seconds\": ";
-        // Milliseconds are plenty, and keep the file short.
-        text += Json(std::round(entry.cpuSeconds * 1e3) / 1e3).dump();
-        text += "\n    }";
-    }
-    return text + "\n  }\n}\n";
+    manifest_entries::appendEntries(text, frames_);
+    text += "\n  }\n}\n";
+    return text;
 }
 
 void RenderManifest::noteDropped(std::string what) {

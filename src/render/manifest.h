@@ -102,6 +102,9 @@ class RenderManifest {
     const std::vector<std::string>& dropped() const { return dropped_; }
 
   private:
+    /// parse() for any text: nlohmann's parser over all of it.
+    static RenderManifest parseWithNlohmann(const std::string& text, const std::string& origin);
+
     std::map<int, ManifestEntry> frames_;
     std::optional<RenderRecord> record_;
     std::vector<std::string> dropped_;

@@ -99,10 +99,11 @@ fs::path otherFolder(const fs::path& outDir, const RenderRecord& old, const Rend
 
 /// A folder without a record (an older flypath's): the size of a frame of
 /// another size than `now`'s, if any.
-std::optional<std::pair<int, int>> otherSizedFrame(const std::vector<FrameFile>& frames,
+std::optional<std::pair<int, int>> otherSizedFrame(const std::vector<FrameName>& frames,
+                                                   const OutputLayout& layout,
                                                    const RenderRecord& now) {
-    for (const FrameFile& f : frames) {
-        const auto size = pngSize(f.file);
+    for (const FrameName& f : frames) {
+        const auto size = pngSize(layout.framesDir() / f.name);
         if (size && (size->first != now.width || size->second != now.height))
             return size;
     }
@@ -130,11 +131,12 @@ std::vector<int> unionOf(std::vector<int> a, const std::vector<int>& b) {
     return a;
 }
 
-std::vector<FrameFile> framesIn(const OutputLayout& layout) {
+/// The frame files there, by name (a path each took 600 MB at a million frames).
+std::vector<FrameName> framesIn(const OutputLayout& layout) {
     std::error_code ec;
     if (!fs::is_directory(layout.framesDir(), ec))
         return {};
-    return scanFrames(layout.framesDir());
+    return scanFrameNames(layout.framesDir());
 }
 
 }  // namespace
@@ -154,14 +156,14 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
     if (!dropped.empty())
         warn(err) << dropped << "\n";
 
-    std::vector<FrameFile> frames = framesIn(layout);
+    std::vector<FrameName> frames = framesIn(layout);
     const std::optional<RenderRecord>& old = manifest.record();
     // What the frames there are of: the record, or for a folder without one
     // (an older flypath's) this render's settings at the size its PNGs have.
     RenderRecord previous = claim.record;
     if (old) {
         previous = *old;
-    } else if (const auto size = otherSizedFrame(frames, record)) {
+    } else if (const auto size = otherSizedFrame(frames, layout, record)) {
         previous.width = size->first;
         previous.height = size->second;
     }
@@ -196,7 +198,7 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
     }
 
     std::vector<int> stale;
-    for (const FrameFile& f : frames) {
+    for (const FrameName& f : frames) {
         const long long frame = layout.naming().frameOf(f.number);
         if (frame < 0 || frame >= record.frameCount)
             stale.push_back(f.number);
@@ -207,11 +209,11 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
         const std::string count =
             std::to_string(stale.size()) + (stale.size() == 1 ? " frame file" : " frame files");
         if (force) {
-            for (const FrameFile& f : frames) {
+            for (const FrameName& f : frames) {
                 const long long frame = layout.naming().frameOf(f.number);
                 if (frame < 0 || frame >= record.frameCount) {
                     std::error_code ec;
-                    fs::remove(f.file, ec);
+                    fs::remove(layout.framesDir() / f.name, ec);
                 }
             }
             say(err) << "--force: removed " << count << " the path no longer has (" << ranges

@@ -6,10 +6,11 @@
 #include <cctype>
 #include <cstdio>
 #include <limits>
-#include <regex>
+#include <string_view>
 #include <system_error>
 
 #include "core/atomic_file.h"
+#include "core/directory_names.h"
 #include "core/error.h"
 
 namespace flypath {
@@ -61,32 +62,48 @@ int fileNumberOf(const std::string& digits, const fs::path& file) {
 
 }  // namespace
 
-std::vector<FrameFile> scanFrames(const fs::path& dir) {
+std::vector<FrameName> scanFrameNames(const fs::path& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
         throw Error(ExitCode::BadInput, "no frames directory: " + dir.string());
     }
-    static const std::regex pattern(R"(frame_([0-9]+)\.png)");
-    std::vector<FrameFile> frames;
-    for (const auto& entry : fs::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        std::smatch match;
-        if (!entry.is_regular_file() || !std::regex_match(name, match, pattern))
+    std::vector<FrameName> frames;
+    for (DirectoryName& entry : directoryNames(dir, ec)) {
+        // frame_DIGITS.png, matched by hand: std::regex cost 10,000 instructions a file.
+        const std::string_view name = entry.name;
+        constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
+        if (name.size() <= kPrefix.size() + kSuffix.size() ||
+            name.compare(0, kPrefix.size(), kPrefix) != 0 ||
+            name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
             continue;
-        frames.push_back({fileNumberOf(match[1].str(), entry.path()), entry.path()});
+        const std::string_view digits =
+            name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+        if (digits.find_first_not_of("0123456789") != std::string_view::npos ||
+            !isRegularFileEntry(dir, entry))
+            continue;
+        const int number = fileNumberOf(std::string(digits), dir / entry.name);
+        frames.push_back({number, std::move(entry.name)});
     }
     if (ec)
         throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
     std::sort(frames.begin(), frames.end(),
-              [](const FrameFile& a, const FrameFile& b) { return a.number < b.number; });
+              [](const FrameName& a, const FrameName& b) { return a.number < b.number; });
     // frame_7.png and frame_0007.png name the same frame: keep one, say which.
     for (std::size_t i = 1; i < frames.size(); ++i) {
         if (frames[i].number == frames[i - 1].number) {
-            throw Error(ExitCode::BadInput,
-                        "two files for frame " + std::to_string(frames[i].number) + ": " +
-                            frames[i - 1].file.string() + " and " + frames[i].file.string());
+            throw Error(ExitCode::BadInput, "two files for frame " +
+                                                std::to_string(frames[i].number) + ": " +
+                                                (dir / frames[i - 1].name).string() + " and " +
+                                                (dir / frames[i].name).string());
         }
     }
+    return frames;
+}
+
+std::vector<FrameFile> scanFrames(const fs::path& dir) {
+    std::vector<FrameFile> frames;
+    for (FrameName& frame : scanFrameNames(dir))
+        frames.push_back({frame.number, dir / frame.name});
     return frames;
 }
 
@@ -95,7 +112,15 @@ fs::path OutputLayout::scene(int frame) const {
 }
 
 fs::path OutputLayout::image(int frame) const {
-    return framesDir() / (naming_.stem(frame) + ".png");
+    // framesDir() / NAME, built from its text once (composing paths cost 6,600
+    // instructions, and status asks for each frame of a million, issue 22).
+    std::string text = root_.native();
+    if (!text.empty() && text.back() != '/')
+        text += '/';
+    text += "frames/";
+    text += naming_.stem(frame);
+    text += ".png";
+    return fs::path(std::move(text));
 }
 
 fs::path OutputLayout::imageTemporary(int frame) const {
@@ -162,14 +187,14 @@ void OutputLayout::create() const {
 
 namespace {
 
-bool skipDigits(const std::string& text, size_t& at) {
+bool skipDigits(std::string_view text, size_t& at) {
     const size_t start = at;
     while (at < text.size() && text[at] >= '0' && text[at] <= '9')
         ++at;
     return at > start;
 }
 
-bool consume(const std::string& text, size_t& at, const std::string& part) {
+bool consume(std::string_view text, size_t& at, std::string_view part) {
     if (text.compare(at, part.size(), part) != 0)
         return false;
     at += part.size();
@@ -178,7 +203,7 @@ bool consume(const std::string& text, size_t& at, const std::string& part) {
 
 /// The mark of a temporary after its name: `.tmp-PID`, then `-MACHINE`
 /// (core/atomic_file.h: 12 hex digits) when it has one.
-bool skipTemporaryMark(const std::string& text, size_t& at) {
+bool skipTemporaryMark(std::string_view text, size_t& at) {
     if (!consume(text, at, ".tmp-") || !skipDigits(text, at))
         return false;
     size_t hex = at;
@@ -197,14 +222,14 @@ bool skipTemporaryMark(const std::string& text, size_t& at) {
 /// `frame_N.png.tmp-MARK` (a reused frame's link), and a chunk's images
 /// `chunk_F-L.tmp-MARK_K.png` (render/povray/povray_backend.h). Anything else there,
 /// a user's `notes.tmp-12.pov-state` say, is left alone.
-bool isFrameTemporaryName(const std::string& name) {
+bool isFrameTemporaryName(std::string_view name) {
     size_t at = 0;
     if (consume(name, at, "chunk_")) {
         if (!skipDigits(name, at) || !consume(name, at, "-") || !skipDigits(name, at) ||
             !skipTemporaryMark(name, at) || !consume(name, at, "_"))
             return false;
         skipDigits(name, at);  // POV-Ray's frame index (none in its state file's name)
-        const std::string rest = name.substr(at);
+        const std::string_view rest = name.substr(at);
         return rest == ".png" || rest == ".pov-state";
     }
     if (!consume(name, at, "frame_") || !skipDigits(name, at))
@@ -215,8 +240,14 @@ bool isFrameTemporaryName(const std::string& name) {
     at = afterFrame;
     if (!skipTemporaryMark(name, at))
         return false;
-    const std::string rest = name.substr(at);
+    const std::string_view rest = name.substr(at);
     return rest == ".png" || rest == ".pov-state";
+}
+
+/// Whether a name has the mark every temporary's name has (temporaryFileFor): a path
+/// is made only for those, of the million names in a long render's frames/ or pov/.
+bool mayBeTemporary(std::string_view name) {
+    return name.find(".tmp-") != std::string_view::npos;
 }
 
 }  // namespace
@@ -225,20 +256,25 @@ void OutputLayout::removeStaleTemporaries() const {
     for (const fs::path& dir : {root_, povDir(), framesDir(), blenderDir()}) {
         const bool frames = dir == framesDir();
         std::error_code ec;
-        for (const auto& entry : fs::directory_iterator(dir, ec)) {
-            if (frames && !isFrameTemporaryName(entry.path().filename().string()))
+        for (const DirectoryName& entry : directoryNames(dir, ec)) {
+            if (!mayBeTemporary(entry.name) || (frames && !isFrameTemporaryName(entry.name)))
                 continue;
-            if (isStaleTemporary(entry.path()))
-                fs::remove(entry.path(), ec);
+            const fs::path file = dir / entry.name;
+            if (isStaleTemporary(file))
+                fs::remove(file, ec);
         }
     }
 }
 
 void OutputLayout::removeOwnTemporaries() const {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(framesDir(), ec)) {
-        if (isOwnTemporary(entry.path()))
-            fs::remove(entry.path(), ec);
+    const fs::path dir = framesDir();
+    for (const DirectoryName& entry : directoryNames(dir, ec)) {
+        if (!mayBeTemporary(entry.name))
+            continue;
+        const fs::path file = dir / entry.name;
+        if (isOwnTemporary(file))
+            fs::remove(file, ec);
     }
 }
 

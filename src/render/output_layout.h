@@ -51,6 +51,16 @@ struct FrameFile {
     std::filesystem::path file;  ///< e.g. OUTDIR/frames/frame_0007.png
 };
 
+/// A frame image file's number and name in its folder: what scanFrameNames lists
+/// (a path for each of a million frames took 600 MB, issue 22).
+struct FrameName {
+    int number = 0;
+    std::string name;  ///< e.g. frame_0007.png
+};
+
+/// scanFrames without the paths: the names in `dir`, sorted and checked alike.
+std::vector<FrameName> scanFrameNames(const std::filesystem::path& dir);
+
 /// Every `frame_<digits>.png` in `dir`, sorted by number; the digits may have
 /// any width (`frame_0000000007.png` is 7). Other files (temporaries, logs)
 /// are ignored. Throws Error(BadInput) when `dir` is not a directory, when two

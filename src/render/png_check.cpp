@@ -88,11 +88,9 @@ bool decode(PngReader& reader, MemoryStream& stream, int width, int height,
 bool pngIsWhole(const std::filesystem::path& file, int width, int height) {
     if (width <= 0 || height <= 0)
         return false;
-    std::error_code ec;
-    const auto size = std::filesystem::file_size(file, ec);
-    if (ec || size < 8 || size > kMaxBytes)
-        return false;
-    const std::optional<std::string> bytes = tryReadWholeFile(file);
+    // One open, fstat and read (the size cap is the read's own): status checks
+    // every frame of an OUTDIR, a million at the scale of issue 22.
+    const std::optional<std::string> bytes = tryReadWholeFile(file, kMaxBytes);
     if (!bytes || bytes->size() < 8 ||
         png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes->data()), 0, 8) != 0) {
         return false;

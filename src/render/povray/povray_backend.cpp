@@ -82,7 +82,14 @@ std::string PovrayBackend::invariantHash() const {
 }
 
 std::vector<std::string> PovrayBackend::imageOptions(const FrameJob& job) const {
-    return povrayImageOptions(frameCommand(setup_, options_, job));
+    // Only what povrayImageOptions reads: the whole frameCommand (its file names and
+    // the scene folder made absolute) cost 85 % of each frame's hash (issue 22).
+    PovrayFrameCommand command;
+    command.width = setup_.width;
+    command.height = setup_.height;
+    command.time = job.time;
+    command.quality = options_.quality;
+    return povrayImageOptions(command);
 }
 
 bool PovrayBackend::canExtendChunk(const std::vector<const FrameJob*>& run,
