@@ -389,6 +389,14 @@ void RenderManifest::noteDropped(std::string what) {
     dropped_.push_back(std::move(what));
 }
 
+void RenderManifest::mergeFrom(RenderManifest&& other) {
+    if (!frames_.empty() || !dropped_.empty() || record_) {
+        mergeFrom(static_cast<const RenderManifest&>(other));
+        return;
+    }
+    *this = std::move(other);  // the first file read: nothing to merge into
+}
+
 void RenderManifest::mergeFrom(const RenderManifest& other) {
     for (const auto& [frame, entry] : other.frames_)
         frames_[frame] = entry;

@@ -95,6 +95,8 @@ class RenderManifest {
     /// Takes every entry of `other` (replacing this one's for the same
     /// frames) and what it dropped.
     void mergeFrom(const RenderManifest& other);
+    /// The same, taking `other`'s entries without copying them when this one is empty.
+    void mergeFrom(RenderManifest&& other);
     /// Adds to dropped(): something left out while reading.
     void noteDropped(std::string what);
     const std::map<int, ManifestEntry>& frames() const { return frames_; }

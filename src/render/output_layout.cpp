@@ -45,15 +45,16 @@ FrameNaming FrameNaming::forFrames(int frameCount, int startNumber) {
 
 namespace {
 
-/// The number a file name's digits spell, leading zeros ignored.
-int fileNumberOf(const std::string& digits, const fs::path& file) {
+/// The number a file name's digits spell, leading zeros ignored; `dir`/`name` is
+/// the file, for the message.
+int fileNumberOf(const std::string& digits, const fs::path& dir, std::string_view name) {
     const std::size_t firstSignificant = std::min(digits.find_first_not_of('0'), digits.size());
     const std::string significant = digits.substr(firstSignificant);
     long long number = 0;
     if (significant.size() <= 10)  // 10 digits always fit in a long long
         number = significant.empty() ? 0 : std::stoll(significant);
     if (significant.size() > 10 || number > std::numeric_limits<int>::max()) {
-        throw Error(ExitCode::BadInput, file.string() + ": frame number " + significant +
+        throw Error(ExitCode::BadInput, (dir / name).string() + ": frame number " + significant +
                                             " is beyond the largest flypath writes (" +
                                             std::to_string(std::numeric_limits<int>::max()) + ")");
     }
@@ -81,7 +82,7 @@ std::vector<FrameName> scanFrameNames(const fs::path& dir) {
         if (digits.find_first_not_of("0123456789") != std::string_view::npos ||
             !isRegularFileEntry(dir, entry))
             continue;
-        const int number = fileNumberOf(std::string(digits), dir / entry.name);
+        const int number = fileNumberOf(std::string(digits), dir, name);
         frames.push_back({number, std::move(entry.name)});
     }
     if (ec)
