@@ -83,7 +83,7 @@ std::string PovrayBackend::invariantHash() const {
 
 std::vector<std::string> PovrayBackend::imageOptions(const FrameJob& job) const {
     // Only what povrayImageOptions reads: the whole frameCommand (its file names and
-    // the scene folder made absolute) cost 85 % of each frame's hash (issue 22).
+    // the scene folder made absolute) cost 60 % of each frame's hash (issue 22).
     PovrayFrameCommand command;
     command.width = setup_.width;
     command.height = setup_.height;
