@@ -58,6 +58,12 @@ port=${FLYPATH_SLURM_PORT:-6817}
 # Daemons an earlier start in DIR left running (a test killed on the spot)
 # hold the ports: stop them by their pid files before those are removed.
 [ -d "$dir" ] && stop_all
+# A daemon of another cluster (another DIR) on these ports would answer in this
+# one's place, with another munge key: sinfo then waits on it for minutes.
+if command -v ss >/dev/null; then
+  held=$(ss -Hltnp "( sport = :$port or sport = :$((port + 1)) )" 2>/dev/null || true)
+  [ -z "$held" ] || { echo "$0: ports $port-$((port + 1)) are in use (FLYPATH_SLURM_PORT picks others): $held" >&2; exit 1; }
+fi
 rm -rf "$dir"
 mkdir -p "$dir/munge" "$dir/ctld" "$dir/spool" "$dir/logs"
 dir=$(cd "$dir" && pwd)
@@ -119,7 +125,7 @@ export SLURM_CONF=$dir/slurm.conf
 slurmctld -i
 slurmd -N localhost
 for _ in $(seq 1 100); do
-  state=$(sinfo -h -n localhost -o %T 2>/dev/null || true)
+  state=$(timeout 5 sinfo -h -n localhost -o %T 2>/dev/null || true)
   case "$state" in idle*|mix*|alloc*) break ;; esac
   sleep 0.1
 done
