@@ -39,14 +39,12 @@ UniqueFd openOutputFile(const std::string& file) {
     constexpr int kFlags = O_WRONLY | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK;
     UniqueFd fd(::open(file.c_str(), kFlags | O_TRUNC, 0644));
     struct stat st {};
-    if (fd.valid() && ::fstat(fd.get(), &st) == 0 && S_ISREG(st.st_mode)) {
-        ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
-        return fd;
+    if (!fd.valid() || ::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode)) {
+        fd.reset();
+        if (::unlink(file.c_str()) != 0 && errno != ENOENT)
+            return UniqueFd();
+        fd.reset(::open(file.c_str(), kFlags | O_EXCL, 0644));  // a new regular file
     }
-    fd.reset();
-    if (::unlink(file.c_str()) != 0 && errno != ENOENT)
-        return UniqueFd();
-    fd.reset(::open(file.c_str(), kFlags | O_EXCL, 0644));
     if (fd.valid())
         ::fcntl(fd.get(), F_SETFL, ::fcntl(fd.get(), F_GETFL) & ~O_NONBLOCK);
     return fd;
@@ -291,10 +289,9 @@ ChildProcess::ChildProcess(const Spec& spec) : ownGroup_(spec.ownProcessGroup) {
     // object keeps are moved into it only once the child runs.
     const std::string outputFile =
         spec.outputFile.empty() ? std::string("/dev/null") : spec.outputFile.string();
-    const UniqueFd output =
-        spec.outputFile.empty()
-            ? UniqueFd(::open("/dev/null", O_WRONLY | O_CLOEXEC))
-            : openOutputFile(outputFile);
+    const UniqueFd output = spec.outputFile.empty()
+                                ? UniqueFd(::open(outputFile.c_str(), O_WRONLY | O_CLOEXEC))
+                                : openOutputFile(outputFile);
     if (!output.valid()) {
         throw Error(ExitCode::IoError, "cannot open '" + outputFile + "': " + std::strerror(errno));
     }

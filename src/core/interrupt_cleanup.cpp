@@ -63,8 +63,8 @@ void removeEntries(const char* folder, const char* needle) {
                 char name[1];
             };
             const Entry* entry = reinterpret_cast<const Entry*>(gDirents + at);
-            const bool dots = std::strcmp(entry->name, ".") == 0 ||
-                              std::strcmp(entry->name, "..") == 0;
+            const bool dots =
+                std::strcmp(entry->name, ".") == 0 || std::strcmp(entry->name, "..") == 0;
             if (needle ? contains(entry->name, needle) : !dots)
                 ::unlinkat(fd, entry->name, 0);
             at += entry->reclen;

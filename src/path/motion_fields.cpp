@@ -39,26 +39,26 @@ std::optional<double> PathParser::readBounded(const Field& f, const std::string&
     return std::nullopt;
 }
 
+void PathParser::readBoundedField(const Fields& fields, const char* name, const std::string& what,
+                                  double low, bool lowIncluded, double high, bool highIncluded,
+                                  double& target) {
+    if (const Field* g = fields.find(name)) {
+        if (auto v = readBounded(*g, what, low, lowIncluded, high, highIncluded))
+            target = *v;
+    }
+}
+
 /// follow: {look_ahead: S, bank: F, max_bank: DEG}.
 void PathParser::parseFollow(const Field& f) {
     if (!expectMap(f, "'follow'", "look_ahead: S, bank: F, max_bank: DEG", r_))
         return;
     const Fields fields(f.value, "in 'follow'", kFollowFields, r_);
-    constexpr double kInf = HUGE_VAL;
     FollowSettings& s = path_.follow;
-    if (const Field* g = fields.find("look_ahead")) {
-        if (auto v =
-                readBounded(*g, "'look_ahead' (seconds)", 0.0, true, PathLimits::maxTime, true))
-            s.lookAhead = *v;
-    }
-    if (const Field* g = fields.find("bank")) {
-        if (auto v = readBounded(*g, "'bank'", 0.0, true, kInf, false))
-            s.bank = *v;
-    }
-    if (const Field* g = fields.find("max_bank")) {
-        if (auto v = readBounded(*g, "'max_bank' (degrees)", 0.0, false, 90.0, false))
-            s.maxBankDegrees = *v;
-    }
+    readBoundedField(fields, "look_ahead", "'look_ahead' (seconds)", 0.0, true, PathLimits::maxTime,
+                     true, s.lookAhead);
+    readBoundedField(fields, "bank", "'bank'", 0.0, true, HUGE_VAL, false, s.bank);
+    readBoundedField(fields, "max_bank", "'max_bank' (degrees)", 0.0, false, 90.0, false,
+                     s.maxBankDegrees);
 }
 
 /// shake: {rotation: DEG, position: UNITS, frequency: HZ, seed: N}.
@@ -66,26 +66,19 @@ void PathParser::parseShake(const Field& f) {
     if (!expectMap(f, "'shake'", "rotation: DEG, position: UNITS, frequency: HZ, seed: N", r_))
         return;
     const Fields fields(f.value, "in 'shake'", kShakeFields, r_);
-    constexpr double kInf = HUGE_VAL;
     ShakeSettings& s = path_.shake;
-    if (const Field* g = fields.find("rotation")) {
-        if (auto v = readBounded(*g, "'rotation' (RMS degrees)", 0.0, true, 180.0, true))
-            s.rotationDegrees = *v;
-    }
-    if (const Field* g = fields.find("position")) {
-        if (auto v = readBounded(*g, "'position' (RMS units)", 0.0, true, PathLimits::maxCoordinate,
-                                 true))
-            s.position = *v;
-    }
+    readBoundedField(fields, "rotation", "'rotation' (RMS degrees)", 0.0, true, 180.0, true,
+                     s.rotationDegrees);
+    readBoundedField(fields, "position", "'position' (RMS units)", 0.0, true,
+                     PathLimits::maxCoordinate, true, s.position);
     if (const Field* g = fields.find("frequency")) {
-        if (auto v = readBounded(*g, "'frequency' (Hz)", 0.0, false, kInf, false)) {
+        if (auto v = readBounded(*g, "'frequency' (Hz)", 0.0, false, HUGE_VAL, false)) {
             s.frequency = *v;
             if (*v > 0.5 * path_.fps) {
                 r_.warning(g->valueMark(),
                            "'frequency' " + g->value.scalar() +
-                               " Hz is above half the frame "
-                               "rate (" +
-                               shortNumber(0.5 * path_.fps) + " Hz at " + shortNumber(path_.fps) +
+                               " Hz is above half the frame rate (" + shortNumber(0.5 * path_.fps) +
+                               " Hz at " + shortNumber(path_.fps) +
                                " fps): the frames sample the shake too sparsely to show it smooth");
             }
         }
@@ -105,7 +98,7 @@ void PathParser::parseMotionKeyFields(const Fields& fields, const Field* up, Key
     const bool follow = path_.orientation == OrientationMode::Follow;
     if (up && follow) {
         if (auto v = readCoordinates(*up, "'up'")) {
-            if (glm::length(*v) > 1e-12)
+            if (glm::length(*v) > PathLimits::minVectorLength)
                 key.up = *v;
             else
                 r_.error(up->valueMark(), "'up' has zero length; give a direction");
@@ -131,10 +124,7 @@ void PathParser::parseMotionKeyFields(const Fields& fields, const Field* up, Key
                 key.orientation = applyRoll(key.orientation, key.roll);
         }
     }
-    if (const Field* g = fields.find("shake")) {
-        if (auto v = readBounded(*g, "'shake' (a fade factor)", 0.0, true, 1.0, true))
-            key.shake = *v;
-    }
+    readBoundedField(fields, "shake", "'shake' (a fade factor)", 0.0, true, 1.0, true, key.shake);
 }
 
 }  // namespace flypath

@@ -66,6 +66,11 @@ class PathParser {
     /// error at the value naming `what`.
     std::optional<double> readBounded(const Field& f, const std::string& what, double low,
                                       bool lowIncluded, double high, bool highIncluded);
+    /// readBounded of the field `name` of `fields` into `target`, when the field is there
+    /// (else nothing: `target` keeps its default).
+    void readBoundedField(const Fields& fields, const char* name, const std::string& what,
+                          double low, bool lowIncluded, double high, bool highIncluded,
+                          double& target);
 
     // The keys (path_keys.cpp).
     void parseKeys(const Field& f);

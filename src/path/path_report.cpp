@@ -243,8 +243,8 @@ namespace {
 /// The lines above the table: file, keys, duration, frames, size, modes, scene, length.
 void printSummary(std::ostream& out, const CameraPath& path, const PathReport& report) {
     out << path.file.string() << ": " << path.keys.size() << " keys, "
-        << fixedNumber(report.duration, 3) << " s, " << report.frames << " frames at " << shortNumber(path.fps, 6)
-        << " fps, " << path.width << "x" << path.height << "\n";
+        << fixedNumber(report.duration, 3) << " s, " << report.frames << " frames at "
+        << shortNumber(path.fps, 6) << " fps, " << path.width << "x" << path.height << "\n";
     out << "interpolation: orientation " << toString(path.orientation) << ", position "
         << toString(path.position) << ", speed " << toString(path.speed);
     // euler_order only matters to the file's own mode when that is euler.
