@@ -10,8 +10,8 @@
 
 namespace flypath {
 
-int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options, std::ostream& out,
-                   std::ostream& err) {
+ClearanceCurve measureClearance(const CameraPath& path, const ClearanceCheckOptions& options,
+                                std::ostream& err) {
     if (!path.blenderScene.empty())
         throw Error(ExitCode::BadInput,
                     path.file.string() + ": --clearance through Blender (" +
@@ -24,15 +24,28 @@ int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options,
     // Caught from here on: a SIGINT or SIGTERM stops every povray and removes the probes.
     InterruptSignals signals;
     const std::vector<ClearancePoint> points = clearancePoints(path, options.steps);
-    const std::vector<ClearanceSample> samples = povrayClearance(
+    ClearanceCurve curve;
+    curve.limit = options.limit;
+    curve.steps = options.steps;
+    curve.samples = povrayClearance(
         path, points, {options.povray, options.verbose}, [&] { return signals.take() != 0; }, err);
-    const std::vector<ClearanceRun> runs = clearanceRuns(path, samples, options.limit);
-    printClearanceReport(out, path, samples, runs, options.limit, options.steps);
+    return curve;
+}
+
+int reportClearance(const CameraPath& path, const ClearanceCurve& curve,
+                    const ClearanceCheckOptions& options, std::ostream& out) {
+    const std::vector<ClearanceRun> runs = clearanceRuns(path, curve.samples, curve.limit);
+    printClearanceReport(out, path, curve.samples, runs, curve.limit, curve.steps);
     if (!options.csvFile.empty()) {
-        writeFileAtomically(options.csvFile, clearanceCsv(samples));
+        writeFileAtomically(options.csvFile, clearanceCsv(curve.samples));
         out << "wrote every point's clearance to " << options.csvFile.string() << "\n";
     }
     return static_cast<int>(runs.empty() ? ExitCode::Ok : ExitCode::Warnings);
+}
+
+int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options, std::ostream& out,
+                   std::ostream& err) {
+    return reportClearance(path, measureClearance(path, options, err), options, out);
 }
 
 }  // namespace flypath

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "path/camera_path.h"
+#include "path/clearance.h"
 
 namespace flypath {
 
@@ -19,10 +20,20 @@ struct ClearanceCheckOptions {
     bool verbose = false;
 };
 
-/// Probes `path` and prints the runs below the limit and a summary to `out`. Returns 0
-/// when every point is clear, 1 (Warnings) when some are not; throws Error for a scene it
-/// cannot probe (BadInput: no scene, a Blender scene, no `flypath_geometry`), a missing
-/// povray (ToolMissing), a failed povray or CSV (IoError) or a signal (Interrupted).
+/// Probes `path` through its scene's renderer: every point's distance. Throws Error for a
+/// scene it cannot probe (BadInput: no scene, a Blender scene, no `flypath_geometry`), a
+/// missing povray (ToolMissing), a failed povray (IoError) or a signal (Interrupted).
+ClearanceCurve measureClearance(const CameraPath& path, const ClearanceCheckOptions& options,
+                                std::ostream& err);
+
+/// Prints `curve`'s runs below its limit and the summary line to `out`, and writes the CSV
+/// when `options.csvFile` names one (Error(IoError) when it cannot). Returns 0 when every
+/// point is clear, 1 (Warnings) when some are not.
+int reportClearance(const CameraPath& path, const ClearanceCurve& curve,
+                    const ClearanceCheckOptions& options, std::ostream& out);
+
+/// `check --clearance`: measureClearance, then reportClearance. Returns 0 or 1 as
+/// reportClearance does; throws as measureClearance does, and Error(IoError) for the CSV.
 int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options, std::ostream& out,
                    std::ostream& err);
 

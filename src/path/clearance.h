@@ -30,6 +30,13 @@ struct ClearanceSample {
     bool inside = false;  ///< the point is inside a solid object
 };
 
+/// A clearance check's outcome, as its report, CSV, plot and the report page show it.
+struct ClearanceCurve {
+    double limit = 0.0;  ///< D, scene units
+    int steps = 0;       ///< points between consecutive frames
+    std::vector<ClearanceSample> samples;  ///< in point order
+};
+
 /// Points at frames 0 .. N-1 and `steps` between each two, under the path's own
 /// orientation mode (positions do not depend on it, the speed rule does).
 std::vector<ClearancePoint> clearancePoints(const CameraPath& path, int steps);
