@@ -102,6 +102,36 @@ YAML
       fail "a clear path is exit $?: $(cat "$out/out.txt" "$out/err.txt")"
     contains -F "no frame below 0.3" <"$out/out.txt" || fail "summary: $(cat "$out/out.txt")"
     ;;
+  plot)
+    # check --plot with --clearance: the map with the close stretch, the clearance curve
+    # below it, in one PNG (800 wide; the map 640 high, the curve 420).
+    need_povray
+    cat >"$out/wall.yaml" <<YAML
+fps: 4
+size: [32, 24]
+scene: $gallery
+interpolation: {position: linear, orientation: slerp}
+keys:
+  - {time: 0, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
+  - {time: 1, position: [5.8, 1.5, -4], look_at: [6, 1.5, -4]}
+  - {time: 2, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
+YAML
+    rm -f "$out/map.png"
+    "$flypath" check "$out/wall.yaml" --clearance 0.3 --plot "$out/map.png" >"$out/out.txt" 2>"$out/err.txt"
+    rc=$?
+    [ $rc = 1 ] || fail "exit $rc, not 1: $(cat "$out/err.txt")"
+    expect_last "$out/out.txt" "wrote the map of the path and its clearance curve to $out/map.png"
+    size=$(/usr/bin/env python3 -c 'import struct, sys
+head = open(sys.argv[1], "rb").read(24)
+assert head[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+print("%dx%d" % struct.unpack(">II", head[16:24]))' "$out/map.png") || fail "map.png is not a PNG"
+    [ "$size" = 800x1060 ] || fail "map.png is $size, not 800x1060 (map and curve)"
+    # Without --clearance, the map alone, as before.
+    "$flypath" check "$out/wall.yaml" --plot "$out/map-only.png" >"$out/out.txt" 2>&1
+    size=$(/usr/bin/env python3 -c 'import struct, sys
+print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:24]))' "$out/map-only.png")
+    [ "$size" = 800x640 ] || fail "map-only.png is $size, not 800x640"
+    ;;
   no-geometry)
     need_povray
     cp "$data/render/tiny.pov" "$data/render/tiny_parts.inc" "$out/"

@@ -45,8 +45,10 @@ int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
         printJudderTable(text, loaded.path, judder);
         printComfortReport(text, comfort);
     }
-    if (!options.plotFile.empty()) {
-        imageModule().writePathMap(loaded.path, {loaded.path.orientation}, options.plotFile);
+    // With a clearance check the map waits for its curve (below).
+    if (!options.plotFile.empty() && !options.clearance) {
+        imageModule().writePathMap(loaded.path, {loaded.path.orientation}, options.plotFile,
+                                   nullptr);
         text << "\nwrote the map of the path to " << options.plotFile.string() << "\n";
     }
     if (warnings > 0) {
@@ -64,7 +66,14 @@ int runCheck(const CheckOptions& options, std::ostream& out, std::ostream& err) 
     if (options.clearance) {
         try {
             out << "\n";
-            code = std::max(code, checkClearance(loaded.path, *options.clearance, out, err));
+            const ClearanceCurve curve = measureClearance(loaded.path, *options.clearance, err);
+            code = std::max(code, reportClearance(loaded.path, curve, *options.clearance, out));
+            if (!options.plotFile.empty()) {
+                imageModule().writePathMap(loaded.path, {loaded.path.orientation}, options.plotFile,
+                                           &curve);
+                out << "wrote the map of the path and its clearance curve to "
+                    << options.plotFile.string() << "\n";
+            }
         } catch (const Error& e) {
             sayError(err) << e.what() << '\n';
             return static_cast<int>(e.code());

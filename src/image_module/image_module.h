@@ -28,6 +28,7 @@
 
 #include "image_commands/assemble_command.h"
 #include "image_commands/compare_command.h"
+#include "path/clearance.h"
 #include "render/frame_check.h"
 #include "render/output_layout.h"
 
@@ -49,15 +50,17 @@ struct ImageModule {
     /// compare_command.h
     int (*runCompare)(const CompareOptions& options, const ModeRenderer& render, std::ostream& out,
                       std::ostream& err) = nullptr;
-    /// report/path_map.h: the top-down map (`flypath check --plot`)
+    /// report/path_map.h: the top-down map (`flypath check --plot`), with the clearance
+    /// curve below it when `clearance` is not null
     void (*writePathMap)(const CameraPath& path, const std::vector<OrientationMode>& modes,
-                         const std::filesystem::path& file) = nullptr;
+                         const std::filesystem::path& file,
+                         const ClearanceCurve* clearance) = nullptr;
     /// report_pages.h: `flypath render`'s report page
     std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
                                              const OutputLayout& layout) = nullptr;
 };
 
-inline constexpr int kImageModuleVersion = 3;
+inline constexpr int kImageModuleVersion = 4;
 
 /// The name of the library's one exported C function, which returns its
 /// ImageModule.

@@ -32,8 +32,8 @@ struct ClearanceSample {
 
 /// A clearance check's outcome, as its report, CSV, plot and the report page show it.
 struct ClearanceCurve {
-    double limit = 0.0;  ///< D, scene units
-    int steps = 0;       ///< points between consecutive frames
+    double limit = 0.0;                    ///< D, scene units
+    int steps = 0;                         ///< points between consecutive frames
     std::vector<ClearanceSample> samples;  ///< in point order
 };
 

@@ -5,13 +5,45 @@
 #include <string>
 #include <system_error>
 
+#include <OpenImageIO/imagebufalgo.h>
+
 #include "core/error.h"
+#include "core/number_format.h"
+#include "image/frame_sequence.h"
 #include "path/sampling.h"
+#include "report/clearance_plot.h"
 #include "rotation/quaternion.h"
 
 namespace flypath {
 
-PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>& modes) {
+namespace {
+
+/// The path's stretches closer than the limit, as map segments between consecutive
+/// probed points that are both below it.
+PlotSegments tooClose(const ClearanceCurve& clearance) {
+    PlotSegments close;
+    close.name = "closer than " + shortNumber(clearance.limit);
+    close.colour = curveColour(3);
+    close.thickness = 6;
+    const auto below = [&](const ClearanceSample& s) {
+        return s.inside || s.distance < clearance.limit;
+    };
+    const std::vector<ClearanceSample>& samples = clearance.samples;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        if (!below(samples[i]))
+            continue;
+        const Vec3& p = samples[i].point.position;
+        const Vec3& q =
+            i + 1 < samples.size() && below(samples[i + 1]) ? samples[i + 1].point.position : p;
+        close.segments.push_back({p.x, p.z, q.x, q.z});
+    }
+    return close;
+}
+
+}  // namespace
+
+PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>& modes,
+                     const ClearanceCurve* clearance) {
     PlotSpec spec;
     spec.title = "Camera path from above";
     spec.xLabel = "x (east)";
@@ -51,6 +83,8 @@ PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>&
         }
         spec.segmentSets.push_back(std::move(ticks));
     }
+    if (clearance != nullptr)
+        spec.segmentSets.push_back(tooClose(*clearance));
     // Keys at one place (a closed path's seam) share one mark: "0/8".
     for (std::size_t k = 0; k < path.keys.size(); ++k) {
         const Vec3& p = path.keys[k].position;
@@ -71,7 +105,7 @@ PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>&
 }
 
 void writePathMap(const CameraPath& path, const std::vector<OrientationMode>& modes,
-                  const std::filesystem::path& file) {
+                  const std::filesystem::path& file, const ClearanceCurve* clearance) {
     if (file.has_parent_path()) {
         std::error_code ec;
         std::filesystem::create_directories(file.parent_path(), ec);
@@ -80,7 +114,23 @@ void writePathMap(const CameraPath& path, const std::vector<OrientationMode>& mo
                         "cannot create " + file.parent_path().string() + ": " + ec.message());
         }
     }
-    writePlot(pathMapPlot(path, modes), file);
+    if (clearance == nullptr) {
+        writePlot(pathMapPlot(path, modes), file);
+        return;
+    }
+    const OIIO::ImageBuf map = renderPlot(pathMapPlot(path, modes, clearance));
+    PlotSpec curveSpec = clearancePlot(*clearance, PathSampler(path, path.orientation).keyTimes());
+    curveSpec.width = map.spec().width;
+    const OIIO::ImageBuf curve = renderPlot(curveSpec);
+    OIIO::ImageSpec both(map.spec().width, map.spec().height + curve.spec().height,
+                         map.spec().nchannels, OIIO::TypeDesc::UINT8);
+    OIIO::ImageBuf image(both);
+    if (!OIIO::ImageBufAlgo::paste(image, 0, 0, 0, 0, map) ||
+        !OIIO::ImageBufAlgo::paste(image, 0, map.spec().height, 0, 0, curve)) {
+        throw Error(ExitCode::IoError,
+                    "cannot compose the map of " + file.string() + ": " + image.geterror());
+    }
+    writeImageAtomically(image, file);
 }
 
 }  // namespace flypath

@@ -12,6 +12,7 @@
 
 #include "image/plot.h"
 #include "path/camera_path.h"
+#include "path/clearance.h"
 
 namespace flypath {
 
@@ -23,12 +24,16 @@ constexpr double kMapTickLength = 0.05;
 
 /// The map as a plot (equal aspect; curve 0 the positions, one segment set
 /// per mode in modes' order, one point per key labelled with its index; keys
-/// at one place share a point, "0/8").
-PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>& modes);
+/// at one place share a point, "0/8"). With a clearance check's `clearance`, a
+/// last segment set in red along the path where it comes closer than the limit
+/// (or runs inside an object).
+PlotSpec pathMapPlot(const CameraPath& path, const std::vector<OrientationMode>& modes,
+                     const ClearanceCurve* clearance = nullptr);
 
 /// Renders pathMapPlot and writes it (PNG by extension), atomically, creating
-/// its folder; Error(IoError) when it cannot.
+/// its folder; Error(IoError) when it cannot. With `clearance`, the clearance
+/// curve (report/clearance_plot.h) is drawn below the map in the same image.
 void writePathMap(const CameraPath& path, const std::vector<OrientationMode>& modes,
-                  const std::filesystem::path& file);
+                  const std::filesystem::path& file, const ClearanceCurve* clearance = nullptr);
 
 }  // namespace flypath
