@@ -4,10 +4,12 @@
 // POV-Ray.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "path/clearance.h"
 #include "path/path_file.h"
@@ -101,6 +103,33 @@ TEST_CASE("clearance runs name frames, the nearest point and the segment's keys"
     }
     CHECK(clearanceRuns(path, clear, 100.0).empty());
     CHECK(clearanceCsv(clear).find(",inf,0\n") != std::string::npos);
+}
+
+TEST_CASE("a run names the nearest object where the renderer knows it", "[clearance]") {
+    const CameraPath path = straightPath();
+    std::vector<ClearanceSample> samples;
+    for (const ClearancePoint& p : clearancePoints(path, 0)) {
+        ClearanceSample s;
+        s.point = p;
+        s.distance = std::abs(p.position.x - 6.0) + 0.1;
+        samples.push_back(s);
+    }
+    const auto report = [&](const std::string& name) {
+        samples[6].object = name;  // x = 6: the nearest point
+        std::ostringstream out;
+        printClearanceReport(out, path, samples, clearanceRuns(path, samples, 0.2), 0.2, 0);
+        return out.str();
+    };
+    // POV-Ray knows no name: the line is as before.
+    CHECK(report("").find("(1.500 s); between key 1") != std::string::npos);
+    CHECK(report("Wall 'east'").find("(1.500 s), nearest: Wall 'east'; between key 1") !=
+          std::string::npos);
+    // A name with a line break or bytes that are not ASCII is quoted and never breaks the line.
+    const std::string hostile = report("a\nb\"c\xff");
+    CHECK(hostile.find("nearest: \"a\\x0ab\\\"c\\udcff\"; between") != std::string::npos);
+    CHECK(std::count(hostile.begin(), hostile.end(), '\n') == 2);
+    // The CSV is a contract: its columns do not change.
+    CHECK(clearanceCsv(samples).rfind("frame,time,distance,inside\n", 0) == 0);
 }
 
 TEST_CASE("probe lines are read back, and nothing else is", "[clearance]") {

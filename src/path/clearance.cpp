@@ -5,6 +5,7 @@
 #include <ostream>
 
 #include "core/number_format.h"
+#include "core/quoting.h"
 #include "path/path_checks.h"
 #include "path/sampling.h"
 
@@ -96,6 +97,10 @@ void printClearanceReport(std::ostream& out, const CameraPath& path,
             out << "nearest surface " << fixedNumber(nearest.distance, 4) << " at frame "
                 << shortNumber(nearest.point.frame, 6) << " (" << fixedNumber(nearest.point.time, 3)
                 << " s)";
+        // A name is any bytes (a .blend holds quotes and newlines): as is when printable
+        // ASCII, else as a quoted literal, so that it never breaks the line.
+        if (!nearest.object.empty())
+            out << ", nearest: " << commentName(nearest.object);
         out << "; between " << describeKey(path, run.firstKey) << " and "
             << describeKey(path, run.lastKey) << " of " << path.file.string() << "\n";
     }

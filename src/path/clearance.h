@@ -28,6 +28,9 @@ struct ClearanceSample {
     /// The nearest surface found, in scene units; infinite when no probe ray met any.
     double distance = 0.0;
     bool inside = false;  ///< the point is inside a solid object
+    /// The object of the nearest surface, exactly as the scene names it (any bytes); empty
+    /// when the renderer cannot say (POV-Ray).
+    std::string object;
 };
 
 /// A clearance check's outcome, as its report, CSV, plot and the report page show it.
@@ -55,7 +58,8 @@ std::vector<ClearanceRun> clearanceRuns(const CameraPath& path,
                                         const std::vector<ClearanceSample>& samples, double limit);
 
 /// The report's lines: one per run (frames, times, the smallest distance or "inside an
-/// object", the keys to move with FILE:LINE), then a summary line.
+/// object", the nearest object's name where the renderer knows it, the keys to move with
+/// FILE:LINE), then a summary line.
 void printClearanceReport(std::ostream& out, const CameraPath& path,
                           const std::vector<ClearanceSample>& samples,
                           const std::vector<ClearanceRun>& runs, double limit, int steps);
