@@ -112,7 +112,7 @@ ClearanceCurve clearanceAlong(const CameraPath& path, double limit, Distance dis
     curve.limit = limit;
     for (const ClearancePoint& point : clearancePoints(path, 0)) {
         const double d = distance(point.time);
-        curve.samples.push_back({point, d < 0.0 ? 0.0 : d, d < 0.0});
+        curve.samples.push_back({point, d < 0.0 ? 0.0 : d, d < 0.0, ""});
     }
     return curve;
 }
