@@ -132,6 +132,39 @@ print("%dx%d" % struct.unpack(">II", head[16:24]))' "$out/map.png") || fail "map
 print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:24]))' "$out/map-only.png")
     [ "$size" = 800x640 ] || fail "map-only.png is $size, not 800x640"
     ;;
+  commands)
+    # render and compare --clearance: measured before the frames, reported, the CSV in
+    # the report folder, the curve under compare's map; never per --chunk-size task.
+    need_povray
+    cat >"$out/wall.yaml" <<YAML
+fps: 4
+size: [32, 24]
+scene: $gallery
+interpolation: {position: linear, orientation: slerp}
+keys:
+  - {time: 0, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
+  - {time: 1, position: [5.8, 1.5, -4], look_at: [6, 1.5, -4]}
+  - {time: 2, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
+YAML
+    "$flypath" compare "$out/wall.yaml" --modes squad,euler --no-render -o "$out/cmp" --clearance 0.3 >"$out/out.txt" 2>"$out/err.txt" ||
+      fail "compare --clearance is exit $?: $(cat "$out/err.txt")"
+    contains -F "clearance: 41 points (every frame and 4 between), nearest surface 0.2000; 1 run below 0.3" <"$out/out.txt" ||
+      fail "compare's clearance summary: $(cat "$out/out.txt")"
+    [ "$(head -1 "$out/cmp/report/clearance.csv")" = frame,time,distance,inside ] &&
+      [ "$(wc -l <"$out/cmp/report/clearance.csv")" = 42 ] || fail "compare's clearance.csv"
+    size=$(/usr/bin/env python3 -c 'import struct, sys
+print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:24]))' "$out/cmp/report/path_map.png")
+    [ "$size" = 800x1060 ] || fail "compare's path_map.png is $size, not the map and the curve"
+    contains -F '"clearance":{"distance":[' <"$out/cmp/report/report-data.js" ||
+      fail "the compare page has no clearance data"
+    "$flypath" render "$out/wall.yaml" -o "$out/r" --frames 0 --chunk-size 1 --chunk-index 0 --clearance 0.3 >"$out/out.txt" 2>"$out/err.txt"
+    rc=$?
+    [ $rc = 2 ] || fail "render --clearance --chunk-size is exit $rc, not 2"
+    contains -F "run it once (flypath check --clearance)" <"$out/err.txt" || fail "message: $(cat "$out/err.txt")"
+    [ ! -e "$out/r" ] || fail "the refused render made its OUTDIR"
+    "$flypath" render "$out/wall.yaml" -o "$out/r" --frames 0 --clearance-steps 2 >"$out/out.txt" 2>"$out/err.txt"
+    [ $? = 2 ] || fail "--clearance-steps without --clearance is not exit 2"
+    ;;
   no-geometry)
     need_povray
     cp "$data/render/tiny.pov" "$data/render/tiny_parts.inc" "$out/"

@@ -2,7 +2,7 @@
 # Debian's headless chromium over the DevTools protocol). Each case exits 77,
 # shown as skipped, without chromium, or without povray when it renders.
 find_program(FLYPATH_PYTHON3 python3)
-foreach(case compare render no-render)
+foreach(case compare render clearance no-render)
     if(FLYPATH_PYTHON3)
         add_test(NAME report.browser.${case}
                  COMMAND ${FLYPATH_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/report_page_test.py

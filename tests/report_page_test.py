@@ -80,6 +80,9 @@ PAGE_STATE = """(() => {
       cursor: +s.querySelector('.cursor').getAttribute('x1'),
       keys: [...s.querySelectorAll('.keys line')].map((l) => +l.dataset.time),
       curves: [...s.querySelectorAll('.curve')].map((c) => c.dataset.mode)})),
+    clearance: [...document.querySelectorAll('#clearance-plot .curve, #clearance-plot .dot')]
+      .map((c) => ({mode: c.dataset.mode,
+                    points: c.tagName === 'circle' ? 1 : c.getAttribute('points').split(' ').length})),
     mapCamera: !!document.querySelector('#map .camera'),
     mapArrows: [...document.querySelectorAll('#map .direction')].map((l) => l.dataset.mode),
     summaryRows: document.querySelectorAll('#summary tbody tr').length,
@@ -249,6 +252,52 @@ def case_render(browser, flypath, data, out):
           not os.path.exists(os.path.join(quiet, "report")), "--no-report writes no page")
 
 
+def case_clearance(browser, flypath, data, out):
+    """render --clearance: the curve on the page, one point per probe, the limit, the CSV."""
+    gallery = os.path.join(data, "..", "..", "scenes", "gallery.pov")
+    outdir = os.path.join(out, "clearance")
+    shutil.rmtree(outdir, ignore_errors=True)
+    os.makedirs(outdir)
+    # Straight through the east wall (x from 6 to 6.3) of the gallery: clear, close,
+    # inside, and out beyond it.
+    path_file = os.path.join(outdir, "through.yaml")
+    with open(path_file, "w", encoding="utf-8") as f:
+        f.write("fps: 4\nsize: [32, 24]\nscene: %s\n"
+                "interpolation: {position: linear, orientation: slerp}\nkeys:\n"
+                "  - {time: 0, position: [4, 1.5, -4], quaternion: [1, 0, 0, 0]}\n"
+                "  - {time: 2, position: [8, 1.5, -4], quaternion: [1, 0, 0, 0]}\n" % gallery)
+    result = subprocess.run([flypath, "render", path_file, "-o", os.path.join(outdir, "out"),
+                             "--frames", "0-2", "--no-assemble", "--progress", "none",
+                             "--clearance", "0.1", "--clearance-steps", "1"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    check(result.returncode == 0, "render --clearance renders (exit %d): %s" %
+          (result.returncode, result.stderr))
+    check("clearance below 0.1" in result.stdout and "inside an object" in result.stdout,
+          "the run through the wall is reported before the frames: %s" % result.stdout)
+    csv_file = os.path.join(outdir, "out", "report", "clearance.csv")
+    with open(csv_file, encoding="utf-8") as f:
+        rows = f.read().splitlines()
+    check(rows[0] == "frame,time,distance,inside" and len(rows) == 1 + 9 + 8,
+          "clearance.csv: the header and 17 points (9 frames, 1 between each): %d rows" %
+          len(rows))
+    page = os.path.join(outdir, "out", "index.html")
+    browser.open("file://%s#frame=1" % urllib.parse.quote(page), READY)
+    state = browser.evaluate(PAGE_STATE)
+    check(browser.errors() == [], "no console errors: %s" % browser.errors())
+    names = [c["mode"] for c in state["clearance"]]
+    check("clearance" in names and "limit 0.1" in names and "inside an object" in names,
+          "the clearance plot has the curve, the limit and the inside points: %s" % names)
+    drawn = sum(c["points"] for c in state["clearance"] if c["mode"] != "limit 0.1")
+    far = sum(1 for r in rows[1:] if r.split(",")[2] == "inf")
+    check(drawn == 17 - far + sum(1 for r in rows[1:] if r.endswith(",1")),
+          "every probed point is drawn once (and inside points again as dots), none where no "
+          "ray met a surface: %d drawn, %d out of reach" % (drawn, far))
+    check(any(l.endswith("/report/clearance.csv") for l in state["links"]),
+          "the page links clearance.csv: %s" % state["links"])
+    check(len(state["plots"]) == 2, "two plots: angular speed and clearance")
+    check_cursor(state, frame_times(flypath, path_file), 1)
+
+
 def case_no_render(browser, flypath, data, out):
     path_file = os.path.join(data, "compare_tiny.yaml")
     outdir = os.path.join(out, "no-render")
@@ -265,6 +314,7 @@ def case_no_render(browser, flypath, data, out):
 
 
 CASES = {"compare": (case_compare, True), "render": (case_render, True),
+         "clearance": (case_clearance, True),
          "no-render": (case_no_render, False)}
 
 

@@ -25,26 +25,10 @@ void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosi
     cmd->add_flag("--wide", options->wide,
                   "Show every orientation mode's column (by default the table fits 100 columns)");
     addLimitOptions(*cmd, options->limits);
-    cmd->add_option("--clearance", clearance->limit,
-                    "Also measure the camera's distance to the scene's surfaces (its declared "
-                    "flypath_geometry) at every frame and between frames, through POV-Ray; "
-                    "report every run closer than D scene units (exit 1)")
-        ->check(positiveFiniteNumber());
-    cmd->add_option("--clearance-steps", clearance->steps,
-                    "Points probed between consecutive frames (default 4)")
-        ->check(CLI::Range(0, 100));
-    cmd->add_option("--clearance-csv", clearance->csvFile,
-                    "Write every probed point's frame,time,distance,inside to this CSV")
-        ->check(nonEmptyText());
+    addClearanceOptions(*cmd, *clearance, "report every run closer than D scene units (exit 1)");
     addPovrayOption(*cmd, clearance->povray);
     cmd->callback([&run, &verbosity, options, clearance, cmd] {
-        if (cmd->count("--clearance") > 0) {
-            clearance->verbose = verbosity == Verbosity::Verbose;
-            options->clearance = *clearance;
-        } else if (cmd->count("--clearance-steps") > 0 || cmd->count("--clearance-csv") > 0) {
-            throw CLI::ValidationError("--clearance-steps and --clearance-csv",
-                                       "need --clearance D");
-        }
+        options->clearance = clearanceRequested(*cmd, *clearance, verbosity);
         run = [&verbosity, options] {
             options->table = verbosity != Verbosity::Quiet;
             options->wide = options->wide || verbosity == Verbosity::Verbose;

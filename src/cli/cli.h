@@ -114,6 +114,17 @@ CLI::Option* addStartNumberOption(CLI::App& cmd, int& startNumber);
 /// `--frames SPEC` (0-99, 0-99x2, 5,9,20-30), not empty; `what` starts the help text.
 CLI::Option* addFramesOption(CLI::App& cmd, std::string& spec, const std::string& what);
 
+/// `--clearance D`, `--clearance-steps K` and `--clearance-csv FILE` (check, render,
+/// compare): what a clearance check measures (commands/clearance_check.h). `measures`
+/// ends the --clearance help ("report every run closer than D ...").
+void addClearanceOptions(CLI::App& cmd, ClearanceCheckOptions& clearance, const std::string& what);
+/// The clearance check the command line asks for: `clearance` when --clearance was given
+/// (verbose as `verbosity` says), none otherwise; throws CLI::ValidationError for
+/// --clearance-steps or --clearance-csv without it.
+std::optional<ClearanceCheckOptions> clearanceRequested(const CLI::App& cmd,
+                                                        const ClearanceCheckOptions& clearance,
+                                                        Verbosity verbosity);
+
 /// `--max-angular-speed DEG/S`, `--max-angular-accel DEG/S^2`, `--max-speed U/S` and
 /// `--max-accel U/S^2` (check and retime): each sets its limit only when given.
 void addLimitOptions(CLI::App& cmd, ComfortLimits& limits);

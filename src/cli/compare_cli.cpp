@@ -67,9 +67,18 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
     auto blender = std::make_shared<BlenderRenderOptions>();
     addRendererOptions(*cmd, *renderer, *blender);
 
-    cmd->callback([&run, &verbosity, options, render, size, modes, progress, renderer, blender] {
+    auto clearance = std::make_shared<ClearanceCheckOptions>();
+    addClearanceOptions(*cmd, *clearance,
+                        "before rendering, report every run closer than D scene units (the "
+                        "modes render all the same) and draw the curve on the map and the page");
+
+    cmd->callback([&run, &verbosity, options, render, size, modes, progress, renderer, blender,
+                   clearance, cmd] {
         options->modes = splitCommaSeparated(*modes);
+        options->clearance = clearanceRequested(*cmd, *clearance, verbosity);
         run = [&verbosity, options, render, size, progress, renderer, blender]() -> int {
+            if (options->clearance)
+                options->clearance->povray = render->povray;
             options->quiet = verbosity == Verbosity::Quiet;
             if (!*progress && verbosity == Verbosity::Quiet)
                 *progress = ProgressStyle::Quiet;

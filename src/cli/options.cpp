@@ -194,6 +194,35 @@ void addLimitOptions(CLI::App& cmd, ComfortLimits& limits) {
     }
 }
 
+void addClearanceOptions(CLI::App& cmd, ClearanceCheckOptions& clearance, const std::string& what) {
+    cmd.add_option("--clearance", clearance.limit,
+                   "Also measure the camera's distance to the scene's surfaces (POV-Ray: its "
+                   "declared flypath_geometry) at every frame and between frames, through its "
+                   "renderer; " +
+                       what)
+        ->check(positiveFiniteNumber());
+    cmd.add_option("--clearance-steps", clearance.steps,
+                   "Points probed between consecutive frames (default 4)")
+        ->check(CLI::Range(0, 100));
+    cmd.add_option("--clearance-csv", clearance.csvFile,
+                   "Write every probed point's frame,time,distance,inside to this CSV")
+        ->check(nonEmptyText());
+}
+
+std::optional<ClearanceCheckOptions> clearanceRequested(const CLI::App& cmd,
+                                                        const ClearanceCheckOptions& clearance,
+                                                        Verbosity verbosity) {
+    if (cmd.count("--clearance") == 0) {
+        if (cmd.count("--clearance-steps") > 0 || cmd.count("--clearance-csv") > 0)
+            throw CLI::ValidationError("--clearance-steps and --clearance-csv",
+                                       "need --clearance D");
+        return std::nullopt;
+    }
+    ClearanceCheckOptions requested = clearance;
+    requested.verbose = verbosity == Verbosity::Verbose;
+    return requested;
+}
+
 CLI::Option* addTimeoutOption(CLI::App& cmd, double& seconds) {
     return cmd
         .add_option("--timeout", seconds,

@@ -59,11 +59,17 @@ void addRenderCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
 
     addRendererOptions(*cmd, options->renderer, options->blender);
 
+    auto clearance = std::make_shared<ClearanceCheckOptions>();
+    addClearanceOptions(*cmd, *clearance,
+                        "before rendering, report every run closer than D scene units (the "
+                        "render goes on) and draw the curve on the report page");
+
     auto noReport = std::make_shared<bool>(false);
     cmd->add_flag("--no-report", *noReport,
                   "Do not write the report page OUTDIR/index.html (frames, motion, map)");
 
-    cmd->callback([&run, &verbosity, options, noAssemble, noReport, startNumber] {
+    cmd->callback([&run, &verbosity, options, noAssemble, noReport, startNumber, clearance, cmd] {
+        options->clearance = clearanceRequested(*cmd, *clearance, verbosity);
         run = [&out = std::cout, &err = std::cerr, &verbosity, options, noAssemble, noReport,
                startNumber]() -> int {
             options->assemble = !*noAssemble;

@@ -1,6 +1,7 @@
 #include "commands/clearance_check.h"
 
 #include <ostream>
+#include <system_error>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -41,6 +42,19 @@ int reportClearance(const CameraPath& path, const ClearanceCurve& curve,
         out << "wrote every point's clearance to " << options.csvFile.string() << "\n";
     }
     return static_cast<int>(runs.empty() ? ExitCode::Ok : ExitCode::Warnings);
+}
+
+ClearanceCurve clearanceBeforeRender(const CameraPath& path, const ClearanceCheckOptions& options,
+                                     const std::filesystem::path& reportDir, std::ostream& out,
+                                     std::ostream& err) {
+    ClearanceCurve curve = measureClearance(path, options, err);
+    reportClearance(path, curve, options, out);
+    std::error_code ec;
+    std::filesystem::create_directories(reportDir, ec);
+    if (ec)
+        throw Error(ExitCode::IoError, "cannot create " + reportDir.string() + ": " + ec.message());
+    writeFileAtomically(reportDir / kClearanceCsvFile, clearanceCsv(curve.samples));
+    return curve;
 }
 
 int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options, std::ostream& out,

@@ -32,6 +32,19 @@ ClearanceCurve measureClearance(const CameraPath& path, const ClearanceCheckOpti
 int reportClearance(const CameraPath& path, const ClearanceCurve& curve,
                     const ClearanceCheckOptions& options, std::ostream& out);
 
+/// The CSV `render --clearance` and `compare --clearance` write into their report folder
+/// (clearanceCsv's columns), beside motion.csv.
+inline constexpr const char* kClearanceCsvFile = "clearance.csv";
+
+/// `render --clearance` and `compare --clearance`, before their frames: measureClearance,
+/// reportClearance on `out` (a point below the limit is reported, the render goes on),
+/// and the CSV written to `reportDir`/kClearanceCsvFile (created) as well as to
+/// options.csvFile when it names one. Throws as measureClearance does, and Error(IoError)
+/// for a CSV it cannot write.
+ClearanceCurve clearanceBeforeRender(const CameraPath& path, const ClearanceCheckOptions& options,
+                                     const std::filesystem::path& reportDir, std::ostream& out,
+                                     std::ostream& err);
+
 /// `check --clearance`: measureClearance, then reportClearance. Returns 0 or 1 as
 /// reportClearance does; throws as measureClearance does, and Error(IoError) for the CSV.
 int checkClearance(const CameraPath& path, const ClearanceCheckOptions& options, std::ostream& out,

@@ -11,6 +11,7 @@
 
 #include "blender/blender_tool.h"
 #include "core/atomic_file.h"
+#include "core/error.h"
 #include "core/messages.h"
 #include "core/usable_cpus.h"
 #include "image_commands/assemble_command.h"
@@ -62,8 +63,8 @@ bool pathFitsReportPage(const PreparedFrames& prepared) {
 // The report page (image_commands/report_pages.h), also when frames failed: it shows the
 // frames there are; said on `out` unless the run is quiet. A page that cannot be
 // written turns into the exit code.
-ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostream& out,
-                           std::ostream& err) {
+ExitCode reportAfterRender(const PreparedFrames& prepared, const ClearanceCurve* clearance,
+                           bool quiet, std::ostream& out, std::ostream& err) {
     if (!pathFitsReportPage(prepared)) {
         if (!quiet) {
             note(err) << "no report page: the path has " << frameCount(prepared.path)
@@ -74,7 +75,8 @@ ExitCode reportAfterRender(const PreparedFrames& prepared, bool quiet, std::ostr
     try {
         const fs::path page = imageModule().writeRenderPage(
             prepared.path, prepared.path.orientation,
-            OutputLayout(prepared.outDir, prepared.render.naming.value_or(FrameNaming{})));
+            OutputLayout(prepared.outDir, prepared.render.naming.value_or(FrameNaming{})),
+            clearance);
         if (!quiet)
             out << "wrote the report page " << page.string() << '\n';
         return ExitCode::Ok;
@@ -211,6 +213,11 @@ bool selectChunk(const RenderCommandOptions& options, PreparedFrames& prepared, 
 }  // namespace
 
 int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostream& err) {
+    if (options.clearance && options.chunkSize) {
+        throw Error(ExitCode::BadInput,
+                    "--clearance measures the whole path: run it once (flypath check "
+                    "--clearance), not in every --chunk-size task");
+    }
     RenderOptions render = options.render;
     render.progress = options.progress.value_or(::isatty(STDOUT_FILENO) ? ProgressStyle::Bar
                                                                         : ProgressStyle::Lines);
@@ -247,6 +254,14 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     // writes only its own fragment, so it neither checks nor records it.
     if (!prepared.render.lockFreeManifest)
         claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
+    std::optional<ClearanceCurve> clearance;
+    if (options.clearance) {
+        ClearanceCheckOptions measure = *options.clearance;
+        measure.povray = prepared.render.povray;
+        clearance = clearanceBeforeRender(prepared.path, measure, OutputLayout(outDir).reportDir(),
+                                          out, err);
+        out.flush();
+    }
 
     const RenderReport report = renderPath({renderer, options.blender}, prepared.path,
                                            prepared.poses, outDir, prepared.render, out, err);
@@ -272,8 +287,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
         code = assembleAfterRender(outDir, options, out, err);
     }
     if (options.report && !options.chunkSize && !report.interrupted) {
-        const ExitCode page =
-            reportAfterRender(prepared, options.progress == ProgressStyle::Quiet, out, err);
+        const ExitCode page = reportAfterRender(prepared, clearance ? &*clearance : nullptr,
+                                                options.progress == ProgressStyle::Quiet, out, err);
         code = code == ExitCode::Ok ? page : code;
     }
     err.flush();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/clearance_check.h"
 #include "image/sequence_types.h"  // kDefaultCrf (no OpenImageIO)
 #include "path/camera_path.h"
 #include "render/manifest.h"
@@ -37,6 +38,9 @@ struct RenderCommandOptions {
     RenderOptions render;              ///< jobs, threads, quality, force, fail-fast, timeout
     std::optional<Renderer> renderer;  ///< `--renderer`
     BlenderRenderOptions blender;      ///< `--blender`, `--engine`, `--samples`
+    /// `--clearance D`: measured before the frames (the render goes on), its curve on the
+    /// report page and in OUTDIR/report/clearance.csv; not with --chunk-size.
+    std::optional<ClearanceCheckOptions> clearance;
 };
 
 /// `--chunk-index`, or when it is not given, the SLURM_ARRAY_TASK_ID a Slurm

@@ -3,6 +3,7 @@
 #include <set>
 #include <string>
 
+#include "commands/clearance_check.h"
 #include "core/error.h"
 #include "core/messages.h"
 #include "image/comparison_sequence.h"
@@ -168,6 +169,10 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         run.path.lens.samples = *options.dofSamples;
     run.outDir = compareOutDir(options);
     const fs::path reportDir = run.outDir / CompareFiles::reportDir;
+    std::optional<ClearanceCurve> clearance;
+    if (options.clearance)
+        clearance = clearanceBeforeRender(run.path, *options.clearance, reportDir, info, err);
+    const ClearanceCurve* curve = clearance ? &*clearance : nullptr;
 
     // The report needs only the sampled poses: it comes first and stands even
     // when rendering fails.
@@ -178,13 +183,14 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         options.frames.empty() ? run.report.frames : parseFrameSpec(options.frames, frameCount);
     run.naming = compareFrameNaming(frameCount);
     const std::vector<ModeSummary> summary = writeMotionReport(run.report, reportDir);
-    writePathMap(run.path, run.modes, reportDir / ReportFiles::pathMap);
+    writePathMap(run.path, run.modes, reportDir / ReportFiles::pathMap, curve);
     info << "wrote the motion report to " << reportDir.string() << '\n';
     // The report page, then the summary table last.
     const auto finish = [&](bool rendered) {
-        info << "wrote the report page "
-             << writeComparePage(run.path, run.report, summary, run.outDir, rendered).string()
-             << '\n';
+        info
+            << "wrote the report page "
+            << writeComparePage(run.path, run.report, summary, run.outDir, rendered, curve).string()
+            << '\n';
         out << '\n' << formatSummaryTable(summary);
     };
     if (options.noRender) {

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "commands/clearance_check.h"
 #include "image/sequence_types.h"
 #include "path/camera_path.h"
 #include "render/mode_renderer.h"
@@ -57,6 +58,9 @@ struct CompareOptions {
     bool noMp4 = false;
     std::optional<int> dofSamples;  ///< `--dof-samples`: overrides the path's dof_samples
     int crf = kDefaultCrf;          ///< compare.mp4's H.264 quality (`--crf`, as assemble's)
+    /// `--clearance D`: measured once before the modes render (positions are the same in
+    /// every mode), reported, and drawn on the map and the report page.
+    std::optional<ClearanceCheckOptions> clearance;
     /// Side-by-side frames are wide: fewer thumbnails than `assemble`'s, each
     /// composed at kSheetPanelWidth per panel (image/comparison_sequence.h
     /// sets the width and columns).

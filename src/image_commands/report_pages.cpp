@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "commands/check_command.h"
+#include "commands/clearance_check.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "image/comparison_sequence.h"
@@ -60,6 +61,15 @@ ReportPage commonPage(const CameraPath& path, const MotionReport& report,
     return page;
 }
 
+/// The clearance curve and its CSV's link, when a clearance check ran.
+void addClearance(ReportPage& page, const ClearanceCurve* clearance, const fs::path& pageDir,
+                  const fs::path& csv) {
+    if (clearance == nullptr)
+        return;
+    page.clearance = *clearance;
+    page.links.push_back({csv.filename().string(), relativeUrl(pageDir, csv, false)});
+}
+
 /// A header link to `file` when it exists.
 void linkIfPresent(ReportPage& page, const fs::path& pageDir, const fs::path& file) {
     if (fs::exists(file))
@@ -70,7 +80,7 @@ void linkIfPresent(ReportPage& page, const fs::path& pageDir, const fs::path& fi
 
 fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
                           const std::vector<ModeSummary>& summary, const fs::path& outDir,
-                          bool rendered) {
+                          bool rendered, const ClearanceCurve* clearance) {
     const fs::path reportDir = outDir / CompareFiles::reportDir;
     // Each mode's folder, side_by_side/ and heatmaps/ are named alike.
     const FrameNaming naming = compareFrameNaming(static_cast<int>(report.frames.size()));
@@ -116,12 +126,14 @@ fs::path writeComparePage(const CameraPath& path, const MotionReport& report,
     for (const char* file : {ReportFiles::pathMap, ReportFiles::motionCsv, ReportFiles::summaryCsv,
                              CompareFiles::imageDifferenceCsv})
         linkIfPresent(page, reportDir, reportDir / file);
+    addClearance(page, clearance, reportDir, reportDir / kClearanceCsvFile);
     const fs::path pageFile = reportDir / ReportPageFiles::page;
     writeReportPage(page, pageFile, reportDir);
     return pageFile;
 }
 
-fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const OutputLayout& layout) {
+fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const OutputLayout& layout,
+                         const ClearanceCurve* clearance) {
     const fs::path& outDir = layout.root();
     const MotionReport report = measurePathMotion(path, {mode});
     std::error_code ec;
@@ -144,6 +156,7 @@ fs::path writeRenderPage(const CameraPath& path, OrientationMode mode, const Out
     for (const char* file : {AssembleFiles::mp4, AssembleFiles::gif, AssembleFiles::sheet})
         linkIfPresent(page, outDir, outDir / file);
     linkIfPresent(page, outDir, layout.reportDir() / ReportFiles::motionCsv);
+    addClearance(page, clearance, outDir, layout.reportDir() / kClearanceCsvFile);
     writeReportPage(page, layout.reportPage(), layout.reportDir());
     return layout.reportPage();
 }

@@ -57,7 +57,8 @@ struct ImageModule {
                          const ClearanceCurve* clearance) = nullptr;
     /// report_pages.h: `flypath render`'s report page
     std::filesystem::path (*writeRenderPage)(const CameraPath& path, OrientationMode mode,
-                                             const OutputLayout& layout) = nullptr;
+                                             const OutputLayout& layout,
+                                             const ClearanceCurve* clearance) = nullptr;
 };
 
 inline constexpr int kImageModuleVersion = 4;

@@ -1,5 +1,7 @@
 #include "report/report_page.h"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.h"
@@ -57,6 +59,23 @@ json mapJson(const ReportPage& page) {
         modes.push_back({{"name", m.name}, {"dx", std::move(dx)}, {"dz", std::move(dz)}});
     }
     return {{"x", std::move(x)}, {"z", std::move(z)}, {"modes", std::move(modes)}};
+}
+
+/// Per probed point its time, distance (null where no ray met a surface) and whether it
+/// is inside an object; the limit.
+json clearanceJson(const ClearanceCurve& curve) {
+    json time = json::array(), distance = json::array(), inside = json::array();
+    for (const ClearanceSample& s : curve.samples) {
+        time.push_back(s.point.time);
+        distance.push_back(std::isfinite(s.distance) ? json(static_cast<float>(s.distance))
+                                                     : json(nullptr));
+        inside.push_back(s.inside);
+    }
+    return {{"limit", curve.limit},
+            {"steps", curve.steps},
+            {"time", std::move(time)},
+            {"distance", std::move(distance)},
+            {"inside", std::move(inside)}};
 }
 
 std::string replaceAll(std::string text, std::string_view from, std::string_view to) {
@@ -126,6 +145,8 @@ std::string reportPageJson(const ReportPage& page) {
                  {"links", std::move(links)}};
     if (page.renderedFrames)
         data["rendered_frames"] = *page.renderedFrames;
+    if (page.clearance)
+        data["clearance"] = clearanceJson(*page.clearance);
     // A path file is not always UTF-8: a stray byte becomes U+FFFD rather than
     // an exception.
     return data.dump(-1, ' ', false, json::error_handler_t::replace);

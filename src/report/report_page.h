@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "path/clearance.h"
 #include "report/motion_report.h"
 #include "rotation/quaternion.h"
 
@@ -75,6 +76,8 @@ struct ReportPage {
     std::vector<ModeSummary> summary;
     std::string motionCsv;  ///< the text of motion.csv (writeMotionCsv)
     std::vector<ReportLink> links;
+    /// The clearance check render or compare ran (`--clearance`), drawn as a curve.
+    std::optional<ClearanceCurve> clearance;
 };
 
 /// The page's data as a JSON text (what report-data.js hands to the page).

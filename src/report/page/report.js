@@ -100,6 +100,33 @@
     return v.toFixed(digits);
   }
 
+  // A series' colour and dashes: its own, or its mode's.
+  const strokeOf = (s) => s.stroke || colour(s.colourIndex);
+  const dashOf = (s) => (s.dashArray !== undefined ? s.dashArray : dash(s.colourIndex));
+
+  // The clearance check's curve (render or compare --clearance): the distance to the
+  // nearest surface per probed point, the limit, and the points inside an object on the
+  // axis. Distances past ten times the limit are drawn at it, as check --plot draws them.
+  function clearancePlot(figure) {
+    const c = data.clearance;
+    const ceiling = 10 * c.limit;
+    const far = c.distance.some((d) => d !== null && d > ceiling);
+    const shown = c.distance.map((d, i) => (c.inside[i] ? 0 : d === null ? null
+                                                           : Math.min(d, ceiling)));
+    const ends = [c.time[0], c.time[c.time.length - 1]];
+    const series = [
+      { name: "clearance", stroke: "#2c3e50", dashArray: "", time: c.time, values: shown },
+      { name: "limit " + c.limit, stroke: "#000", dashArray: "6 4", time: ends,
+        values: [c.limit, c.limit] },
+    ];
+    if (c.inside.some((i) => i)) {
+      series.push({ name: "inside an object", stroke: "#d62728", dashArray: "", dots: true,
+                    time: c.time, values: c.inside.map((i) => (i ? 0 : null)) });
+    }
+    linePlot(figure, "Clearance (distance to the nearest surface" +
+             (far ? ", drawn at most " + ceiling : "") + ")", "scene units", series);
+  }
+
   // A line plot over time with one curve per series, the key times marked, and a
   // cursor at the current frame; clicking or dragging moves to the nearest frame.
   function linePlot(figure, title, unit, series) {
@@ -154,11 +181,31 @@
     svg.appendChild(keys);
 
     for (const s of series) {
-      const points = s.values.map((v, i) => `${x(s.time[i]).toFixed(2)},${y(v).toFixed(2)}`);
-      svg.appendChild(svgEl("polyline", {
-        class: "curve", points: points.join(" "), stroke: colour(s.colourIndex),
-        "stroke-dasharray": dash(s.colourIndex), "data-mode": s.name,
-      }));
+      // A value that is not a number (null: no surface in reach) breaks the line; `dots`
+      // marks each point instead.
+      let run = [];
+      const flush = () => {
+        if (run.length > 0) {
+          svg.appendChild(svgEl("polyline", {
+            class: "curve", points: run.join(" "), stroke: strokeOf(s),
+            "stroke-dasharray": dashOf(s), "data-mode": s.name,
+          }));
+        }
+        run = [];
+      };
+      s.values.forEach((v, i) => {
+        if (v === null || !Number.isFinite(v)) {
+          flush();
+        } else if (s.dots) {
+          svg.appendChild(svgEl("circle", {
+            class: "dot", cx: x(s.time[i]).toFixed(2), cy: y(v).toFixed(2), r: 3.5,
+            fill: strokeOf(s), "data-mode": s.name,
+          }));
+        } else {
+          run.push(`${x(s.time[i]).toFixed(2)},${y(v).toFixed(2)}`);
+        }
+      });
+      flush();
     }
     const cursor = svgEl("line", { class: "cursor", y1: top, y2: H - bottom });
     svg.appendChild(cursor);
@@ -198,8 +245,8 @@
       const swatch = svgEl("svg", { class: "swatch-line", width: 28, height: 10,
                                     viewBox: "0 0 28 10" });
       swatch.appendChild(svgEl("line", {
-        x1: 0, x2: 28, y1: 5, y2: 5, stroke: colour(s.colourIndex), "stroke-width": 2.5,
-        "stroke-dasharray": dash(s.colourIndex),
+        x1: 0, x2: 28, y1: 5, y2: 5, stroke: strokeOf(s), "stroke-width": 2.5,
+        "stroke-dasharray": dashOf(s),
       }));
       item.appendChild(swatch);
       item.appendChild(document.createTextNode(" " + s.name));
@@ -580,6 +627,12 @@
       })));
     } else {
       bankFigure.remove();
+    }
+    const clearanceFigure = document.getElementById("clearance-plot");
+    if (data.clearance && data.clearance.time.length > 0) {
+      clearancePlot(clearanceFigure);
+    } else {
+      clearanceFigure.remove();
     }
     drawMap(document.getElementById("map"));
     buildSummary(document.getElementById("summary"));
