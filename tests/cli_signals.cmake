@@ -12,11 +12,12 @@ foreach(command render compare assemble status check sample emit export import f
     endforeach()
 endforeach()
 # A second signal ends the process in its handler: import's scratch folder goes too.
-foreach(command import render)
-    add_test(NAME cli_signals_${command}-forced
-             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals_test.sh ${command}-forced
+# And check --clearance stopped while its probes run.
+foreach(case import-forced render-forced clearance-probe)
+    add_test(NAME cli_signals_${case}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_signals_test.sh ${case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render
                      ${CMAKE_CURRENT_BINARY_DIR}/output/cli_signals)
-    set_tests_properties(cli_signals_${command}-forced PROPERTIES SKIP_RETURN_CODE 77
+    set_tests_properties(cli_signals_${case} PROPERTIES SKIP_RETURN_CODE 77
                          LABELS "render;signals" TIMEOUT 120)
 endforeach()

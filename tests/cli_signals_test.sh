@@ -6,8 +6,9 @@
 # COMMAND-busy (a path of 40,000 keys keeps it computing; signalled after 0.3 s of CPU). The signal alternates:
 # SIGTERM for -io, SIGINT for -busy. COMMAND-forced is -busy with two SIGTERMs 0.2 s
 # apart: the second ends the process in its signal handler (core/interrupt_cleanup.h),
-# which must still leave nothing behind. import's private scratch folder goes to
-# $TMPDIR=OUTPUT_DIR/CASE/tmp, which must be empty at the end. Not a timed test: the
+# which must still leave nothing behind. clearance-probe is `check --clearance` stopped by
+# SIGTERM while its (fake, hanging) povray probes run. import's and the clearance probes'
+# private scratch folders go to $TMPDIR=OUTPUT_DIR/CASE/tmp, which must be empty at the end. Not a timed test: the
 # bound (30 s) only tells an end from a hang; what the signal took is printed.
 # Usage: cli_signals_test.sh CASE FLYPATH DATA_DIR OUTPUT_DIR
 . "$(dirname "$0")/cli_test_lib.sh"
@@ -17,7 +18,7 @@ cp "$data/tiny.yaml" "$data/tiny.pov" "$data/tiny_parts.inc" "$out/"
 export FAKE_POVRAY_IMAGE=$out/one.png FAKE_POVRAY_MARKER=$out/marker FAKE_POVRAY_MODE=hang
 o=$out/o
 path=$out/tiny.yaml
-if [ "$mode" != io ]; then
+if [ "$mode" = busy ] || [ "$mode" = forced ]; then
   python3 "$data/../../../bench/make_long_path.py" 40000 "$out/long.yaml" || fail "make_long_path.py"
   sed -i 's/^fps: 24$/fps: 24\nscene: tiny.pov/' "$out/long.yaml"
   path=$out/long.yaml
@@ -33,6 +34,13 @@ status | assemble)
   if [ "$command" = status ]; then args=(status "$o" --path "$path"); else args=(assemble "$o"); fi
   ;;
 check) args=(check "$path") ;;
+clearance)
+  # check --clearance while its probes run (fake povrays that hang): every one stopped,
+  # the private probe folder (in $TMPDIR) removed.
+  mkdir -p "$out/tmp"
+  export TMPDIR=$out/tmp
+  args=(check "$path" --clearance 0.3 --povray "$fake")
+  ;;
 sample) args=(sample "$path") ;;
 emit) args=(emit "$path" -o "$o") ;;
 export) args=(export "$path" --format gltf -o "$out/x.gltf") ;;
@@ -64,13 +72,17 @@ if [ "$mode" = io ]; then
   grep -q pipe_write "/proc/$pid/wchan" 2>/dev/null \
     || fail "flypath ${args[*]} never blocked writing its output"
 else
-  if [ "$mode" = forced ]; then signal=TERM; else signal=INT; fi
+  if [ "$mode" = busy ]; then signal=INT; else signal=TERM; fi
   "$flypath" "${args[@]}" >"$out/log.txt" 2>&1 &
   pid=$!
   # Signal once it has computed for 0.3 s of CPU (utime + stime, in clock ticks);
   # import, whose work is Blender's, once Blender runs.
   for _ in $(seq 600); do
-    if [ "$command" = import ]; then pgrep -P "$pid" >/dev/null && break; sleep 0.05; continue; fi
+    if [ "$command" = import ] || [ "$mode" = probe ]; then
+      pgrep -P "$pid" >/dev/null && break
+      sleep 0.05
+      continue
+    fi
     ticks=$(awk '{print $14 + $15}' "/proc/$pid/stat" 2>/dev/null) || break
     [ "${ticks:-0}" -ge $(( $(getconf CLK_TCK) * 3 / 10 )) ] && break
     sleep 0.05
@@ -95,8 +107,8 @@ expected=$((128 + $(kill -l "$signal")))
 [ "$status" -eq "$expected" ] || fail "flypath ${args[*]} exited $status after SIG$signal, expected $expected"
 left=$(find "$out" -name '*.tmp-*')
 [ -z "$left" ] || fail "temporaries left after SIG$signal: $left"
-if [ "$command" = import ]; then
-  [ -z "$(ls -A "$out/tmp")" ] || fail "import left its scratch folder: $(ls -AR "$out/tmp")"
+if [ "$command" = import ] || [ "$command" = clearance ]; then
+  [ -z "$(ls -A "$out/tmp")" ] || fail "$command left its scratch folder: $(ls -AR "$out/tmp")"
 fi
 sleep 0.3
 children=$(pgrep -f -- "$out/" | grep -vx "$$" || true)
