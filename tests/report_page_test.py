@@ -83,6 +83,7 @@ PAGE_STATE = """(() => {
     clearance: [...document.querySelectorAll('#clearance-plot .curve, #clearance-plot .dot')]
       .map((c) => ({mode: c.dataset.mode,
                     points: c.tagName === 'circle' ? 1 : c.getAttribute('points').split(' ').length})),
+    mapTooClose: document.querySelectorAll('#map .too-close line').length,
     mapCamera: !!document.querySelector('#map .camera'),
     mapArrows: [...document.querySelectorAll('#map .direction')].map((l) => l.dataset.mode),
     summaryRows: document.querySelectorAll('#summary tbody tr').length,
@@ -295,6 +296,10 @@ def case_clearance(browser, flypath, data, out):
     check(any(l.endswith("/report/clearance.csv") for l in state["links"]),
           "the page links clearance.csv: %s" % state["links"])
     check(len(state["plots"]) == 2, "two plots: angular speed and clearance")
+    below = sum(1 for r in rows[1:] if r.endswith(",1") or float(r.split(",")[2]) < 0.1)
+    check(state["mapTooClose"] == below and below > 0,
+          "the map marks each of the %d points closer than 0.1 in red (%d marks)" %
+          (below, state["mapTooClose"]))
     check_cursor(state, frame_times(flypath, path_file), 1)
 
 

@@ -61,12 +61,15 @@ json mapJson(const ReportPage& page) {
     return {{"x", std::move(x)}, {"z", std::move(z)}, {"modes", std::move(modes)}};
 }
 
-/// Per probed point its time, distance (null where no ray met a surface) and whether it
-/// is inside an object; the limit.
+/// Per probed point its time, x and z (for the map), distance (null where no ray met a
+/// surface) and whether it is inside an object; the limit.
 json clearanceJson(const ClearanceCurve& curve) {
     json time = json::array(), distance = json::array(), inside = json::array();
+    json x = json::array(), z = json::array();
     for (const ClearanceSample& s : curve.samples) {
         time.push_back(s.point.time);
+        x.push_back(static_cast<float>(s.point.position.x));
+        z.push_back(static_cast<float>(s.point.position.z));
         distance.push_back(std::isfinite(s.distance) ? json(static_cast<float>(s.distance))
                                                      : json(nullptr));
         inside.push_back(s.inside);
@@ -75,7 +78,9 @@ json clearanceJson(const ClearanceCurve& curve) {
             {"steps", curve.steps},
             {"time", std::move(time)},
             {"distance", std::move(distance)},
-            {"inside", std::move(inside)}};
+            {"inside", std::move(inside)},
+            {"x", std::move(x)},
+            {"z", std::move(z)}};
 }
 
 std::string replaceAll(std::string text, std::string_view from, std::string_view to) {

@@ -310,6 +310,19 @@
       }));
     }
     svg.appendChild(ticks);
+    // Where a clearance check found the path closer than its limit, in red along the track.
+    if (data.clearance) {
+      const c = data.clearance;
+      const below = (i) => c.inside[i] || (c.distance[i] !== null && c.distance[i] < c.limit);
+      const close = svgEl("g", { class: "too-close" });
+      for (let i = 0; i < c.time.length; ++i) {
+        if (!below(i)) continue;
+        const j = i + 1 < c.time.length && below(i + 1) ? i + 1 : i;
+        close.appendChild(svgEl("line", { x1: sx(c.x[i]), y1: sz(c.z[i]), x2: sx(c.x[j]),
+                                          y2: sz(c.z[j]) }));
+      }
+      svg.appendChild(close);
+    }
     const cameras = svgEl("g", { class: "cameras" });
     svg.appendChild(cameras);
     figure.appendChild(svg);
