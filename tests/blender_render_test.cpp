@@ -10,10 +10,13 @@
 
 #include <catch2/catch.hpp>
 
+#include "blender/camera_frames.h"
+#include "blender/render_driver.h"
 #include "blender_test_support.h"
 #include "commands/render_command.h"
 #include "core/atomic_file.h"
 #include "path/path_file.h"
+#include "path/sampling.h"
 #include "render/blender/blender_backend.h"
 #include "render/png_check.h"
 #include "render_test_support.h"
@@ -236,4 +239,115 @@ TEST_CASE("Blender gets --threads as -t before its other options", "[blender]") 
         CHECK(*(t + 1) == std::to_string(threads));
         CHECK(t < separator);  // Blender ignores its own options after `--`
     }
+}
+
+namespace {
+
+// A constant yaw at 24 fps with `shutterLines` (tests/motion_blur_test.cpp's streak path).
+CameraPath yawPath(const std::string& shutterLines) {
+    return loadPathFileOrThrow([&] {
+        const fs::path dir = test::freshOutputDir("blender_blur_path");
+        const fs::path file = dir / "yaw.yaml";
+        writeFileAtomically(file,
+                            "fps: 24\nsize: [64, 48]\nscene: scene.blend\n"
+                            "interpolation: {orientation: slerp, position: linear}\n" +
+                                shutterLines +
+                                "keys:\n"
+                                "  - {time: 0, position: [0, 0, 0], axis_angle: {axis: [0, 1, 0], "
+                                "degrees: -60}}\n"
+                                "  - {time: 1, position: [1, 0, 0], axis_angle: {axis: [0, 1, 0], "
+                                "degrees: 60}}\n");
+        return file;
+    }());
+}
+
+FrameJob blenderJob(const CameraPath& path, int frame) {
+    RenderOptions options;
+    options.frames = {frame};
+    return blenderFrameJobs(path, sampleTrack(path, path.orientation), options).front();
+}
+
+}  // namespace
+
+TEST_CASE("a blurred frame keys Blender's camera at its sub-frame times", "[blender-blur]") {
+    const CameraPath path = yawPath("shutter: 0.5\nmotion_samples: 4\n");
+    const std::vector<Pose> poses = sampleTrack(path, path.orientation);
+    const Pose& pose = poses[12];
+    REQUIRE(pose.subframes.size() == 4);
+    const blender::BlenderPose b = blender::toBlenderPose(pose, path.fps, path.shutter);
+    REQUIRE(b.blur);
+    CHECK(b.blur->shutter == 0.5);  // Blender's shutter is in frames, flypath's a fraction
+    REQUIRE(b.blur->keys.size() == 4);
+    for (size_t i = 0; i < 4; ++i) {
+        const blender::BlenderSubframe& key = b.blur->keys[i];
+        const blender::BlenderPose sharp = blender::toBlenderPose(pose.subframes[i]);
+        CHECK(key.offset == Approx(0.5 * ((static_cast<double>(i) + 0.5) / 4 - 0.5)).margin(1e-12));
+        CHECK(key.location == sharp.location);
+        CHECK(std::abs(dot(key.rotation, sharp.rotation)) == Approx(1.0).epsilon(1e-14));
+        CHECK(dot(key.rotation, i ? b.blur->keys[i - 1].rotation : b.rotation) > 0.0);
+        CHECK(key.lens == sharp.lens);
+    }
+    // Without the path's fps: the frame's camera alone (export's camera a frame).
+    CHECK_FALSE(blender::toBlenderPose(pose).blur);
+
+    // The pose file: the sharp POSE line, then the shutter and the keys.
+    const FrameJob job = blenderJob(path, 12);
+    CHECK(job.subframeTimes.size() == 4);
+    Pose sharp = pose;
+    sharp.subframes.clear();
+    CHECK(job.sceneText.rfind(blender::blenderFrameText(sharp), 0) == 0);
+    CHECK_THAT(job.sceneText, Catch::Contains("\nSHUTTER = 0.5\nSUBFRAMES = ((-0.1875, "));
+}
+
+TEST_CASE("shutter 0 gives Blender the pose files and hashes of a file without it",
+          "[blender-blur]") {
+    const FrameJob none = blenderJob(yawPath(""), 12);
+    const FrameJob zero = blenderJob(yawPath("shutter: 0\n"), 12);
+    CHECK(zero.sceneText == none.sceneText);
+    CHECK(zero.subframeTimes.empty());
+    CHECK(none.sceneText.find("SUBFRAMES") == std::string::npos);
+}
+
+TEST_CASE(
+    "a blurred Blender frame's hash covers its shutter and sub-frames, and Workbench "
+    "renders its sub-frames for the runner to average",
+    "[blender-blur]") {
+    const fs::path dir = test::freshOutputDir("blender_blur_backend");
+    std::ofstream(dir / "scene.blend", std::ios::binary) << "BLENDER-v304";
+    BlenderRenderOptions workbench;
+    workbench.program = fakeBlender(dir).string();
+    BlenderRenderOptions cycles = workbench;
+    cycles.engine = BlenderEngine::Cycles;
+    const BlenderBackend wb(dir / "scene.blend", 64, 48, workbench, dir / "identity.txt");
+    const BlenderBackend cy(dir / "scene.blend", 64, 48, cycles, dir / "identity.txt");
+    const FrameJob sharp = blenderJob(yawPath(""), 12);
+    const FrameJob half = blenderJob(yawPath("shutter: 0.5\nmotion_samples: 4\n"), 12);
+    const FrameJob whole = blenderJob(yawPath("shutter: 1\nmotion_samples: 4\n"), 12);
+    const FrameJob more = blenderJob(yawPath("shutter: 0.5\nmotion_samples: 8\n"), 12);
+    for (const BlenderBackend* backend : {&wb, &cy}) {
+        CHECK(backend->imageOptions(half) != backend->imageOptions(sharp));
+        CHECK(backend->imageOptions(half) != backend->imageOptions(whole));
+        CHECK(backend->imageOptions(half) != backend->imageOptions(more));
+    }
+    CHECK(half.sceneText != whole.sceneText);
+    CHECK(half.sceneText != more.sceneText);
+
+    ChunkRequest chunk;
+    chunk.outDir = dir / "out";
+    chunk.frames = {{12, half.time, "blender/frame_0012.py", half.subframeTimes},
+                    {13, half.time + 1 / 24.0, "blender/frame_0013.py", half.subframeTimes}};
+    OutputLayout(chunk.outDir).create();
+    fs::create_directories(OutputLayout(chunk.outDir).blenderDir());
+    const ChunkLaunch accumulated = wb.launch(chunk);
+    REQUIRE(accumulated.subframeImages.size() == 2);
+    const std::string list = readWholeFile(OutputLayout(chunk.outDir).blenderChunk(12, 13));
+    for (const std::vector<fs::path>& frame : accumulated.subframeImages) {
+        CHECK(frame.size() == 4);
+        for (const fs::path& sub : frame) {
+            CHECK(sub.parent_path() == OutputLayout(chunk.outDir).framesDir());
+            CHECK_THAT(list, Catch::Contains("\t" + sub.string()));
+        }
+    }
+    CHECK(accumulated.subframeImages[0][3] != accumulated.subframeImages[1][0]);
+    CHECK(cy.launch(chunk).subframeImages.empty());  // Cycles blurs in the engine
 }

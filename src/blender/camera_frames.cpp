@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/check.h"
 #include "core/error.h"
 
 namespace flypath::blender {
@@ -104,7 +105,7 @@ double horizontalFov(double verticalFovDegrees, int width, int height) {
     return degrees(2.0 * std::atan(std::tan(radians(verticalFovDegrees) / 2.0) * width / height));
 }
 
-BlenderPose toBlenderPose(const Pose& pose) {
+BlenderPose toBlenderPose(const Pose& pose, double fps, const ShutterSettings& shutter) {
     BlenderPose b;
     b.frame = pose.frame;
     b.location = toBlenderPoint(pose.position);
@@ -113,6 +114,26 @@ BlenderPose toBlenderPose(const Pose& pose) {
     if (pose.lens)
         b.dof = BlenderDof{pose.lens->focusDistance, b.lens * 1e-3 / pose.lens->aperture,
                            pose.lens->samples};
+    if (pose.subframes.empty() || fps <= 0.0)
+        return b;
+    FLYPATH_CHECK(shutter.active(), "toBlenderPose: a blurred frame without the path's shutter");
+    BlenderMotionBlur blur;
+    blur.shutter = shutter.open;
+    // Blender interpolates the four components apart: consecutive keys on one hemisphere,
+    // the first on the frame's own, so that the short way between keys is the one it takes.
+    Quat previous = b.rotation;
+    for (const Pose& sub : pose.subframes) {
+        BlenderSubframe key;
+        key.offset = (sub.time - pose.time) * fps;
+        key.location = toBlenderPoint(sub.position);
+        key.rotation = toBlenderQuat(sub.orientation);
+        if (dot(key.rotation, previous) < 0.0)
+            key.rotation = -key.rotation;
+        previous = key.rotation;
+        key.lens = lensFromFov(sub.fov);
+        blur.keys.push_back(key);
+    }
+    b.blur = std::move(blur);
     return b;
 }
 

@@ -16,8 +16,10 @@
 /// Y-up: a point maps by S (z negated) and a rotation as R_y = S R_p S.
 
 #include <optional>
+#include <vector>
 
 #include "path/camera_path.h"
+#include "path/shutter.h"
 #include "rotation/euler.h"
 #include "rotation/quaternion.h"
 
@@ -86,14 +88,34 @@ struct BlenderDof {
     int samples = 64;             ///< the least render samples (path/lens.h: dof_samples)
 };
 
+/// One key of a motion-blurred frame's camera (Pose::subframes): Blender keys the camera
+/// at frame + `offset` while the shutter is open.
+struct BlenderSubframe {
+    double offset = 0.0;  ///< Blender frames from the frame's own time: (t_i - t) fps
+    Vec3 location{0.0};
+    Quat rotation = identityQuat();  ///< on the same hemisphere as the key before it
+    double lens = 50.0;
+};
+
+/// Blender's own motion blur for a blurred frame: `render.motion_blur_shutter` (in
+/// frames, as flypath's `shutter` is a fraction of the frame interval) centred on the
+/// frame, and the camera's keys at the sub-frame times.
+struct BlenderMotionBlur {
+    double shutter = 0.0;  ///< frames the shutter is open (ShutterSettings::open)
+    std::vector<BlenderSubframe> keys;
+};
+
 struct BlenderPose {
     int frame = 0;  ///< flypath's frame number (Blender's is frame + offset)
     Vec3 location{0.0};
-    Quat rotation = identityQuat();  ///< rotation_quaternion [w, x, y, z]
-    double lens = 50.0;              ///< mm, with sensor_fit HORIZONTAL and kSensorWidthMm
-    std::optional<BlenderDof> dof;   ///< set when the pose has a lens
+    Quat rotation = identityQuat();         ///< rotation_quaternion [w, x, y, z]
+    double lens = 50.0;                     ///< mm, with sensor_fit HORIZONTAL and kSensorWidthMm
+    std::optional<BlenderDof> dof;          ///< set when the pose has a lens
+    std::optional<BlenderMotionBlur> blur;  ///< set when the pose has sub-frames
 };
-BlenderPose toBlenderPose(const Pose& pose);
+/// The frame's camera. With the path's `fps` (above 0) and `shutter`, a pose with sub-frames
+/// also gets `blur`; without them (a camera a frame: export, emit's camera.py) none.
+BlenderPose toBlenderPose(const Pose& pose, double fps = 0.0, const ShutterSettings& shutter = {});
 /// Back to POV-Ray's frame (time is left 0: Blender frames carry none).
 Pose fromBlenderPose(const BlenderPose& pose);
 

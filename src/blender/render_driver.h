@@ -5,13 +5,19 @@
 #include <string>
 
 #include "path/camera_path.h"
+#include "path/shutter.h"
 
 namespace flypath::blender {
 
 /// One frame's pose for the render driver (and the frame's hash): a Python line
 /// `POSE = (x, y, z, qw, qx, qy, qz, lens)` in Blender's frame, after a comment; a pose with
 /// a lens adds `focus_distance, aperture_fstop, samples` (camera_frames.h's BlenderDof).
-std::string blenderFrameText(const Pose& pose);
+/// A pose with sub-frames (the path's `shutter`) adds `SHUTTER = S` (frames) and
+/// `SUBFRAMES = ((offset, x, y, z, qw, qx, qy, qz, lens), ...)`, the camera's keys while the
+/// shutter is open (camera_frames.h's BlenderMotionBlur), for which `fps` and `shutter` are
+/// the path's.
+std::string blenderFrameText(const Pose& pose, double fps = 0.0,
+                             const ShutterSettings& shutter = {});
 
 /// The render driver: `blender -b -Y SCENE.blend --python FILE -- CHUNK ENGINE SAMPLES W H`
 /// sets the engine (workbench, eevee, cycles: CPU, denoising off; SAMPLES for eevee and

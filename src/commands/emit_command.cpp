@@ -48,7 +48,14 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     const OutputLayout layout(outDir, naming);
     const int width = prepared.render.width.value_or(prepared.path.width);
     const int height = prepared.render.height.value_or(prepared.path.height);
-    const std::vector<FrameJob> jobs = blenderFrameJobs(prepared.poses, prepared.render);
+    if (prepared.path.shutter.active() && options.blender.engine == BlenderEngine::Workbench) {
+        throw Error(ExitCode::BadInput,
+                    "emit: Workbench has no motion blur of its own, and emit's render.sh does not "
+                    "average Blender's sub-frames: emit with --engine cycles or eevee, or run "
+                    "`flypath render`, which averages Workbench's sub-frames itself");
+    }
+    const std::vector<FrameJob> jobs =
+        blenderFrameJobs(prepared.path, prepared.poses, prepared.render);
     std::string chunk;
     for (const FrameJob& job : jobs) {
         writeFileAtomically(layout.blenderPose(job.frame), job.sceneText);

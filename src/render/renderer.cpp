@@ -101,7 +101,7 @@ RenderRunner povrayRunner(const RenderSetup& setup, const RenderOptions& options
 std::vector<FrameJob> rendererFrameJobs(Renderer renderer, const CameraPath& path,
                                         const std::vector<Pose>& poses,
                                         const RenderOptions& options) {
-    return renderer == Renderer::Blender ? blenderFrameJobs(poses, options)
+    return renderer == Renderer::Blender ? blenderFrameJobs(path, poses, options)
                                          : frameJobs(path, poses, options);
 }
 

@@ -8,8 +8,10 @@
 #include "blender/blender_tool.h"
 #include "blender/render_driver.h"
 #include "core/atomic_file.h"
+#include "core/check.h"
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/number_format.h"
 #include "pov/scene_dependencies.h"
 #include "render/content_hash.h"
 #include "render/frame_jobs.h"
@@ -154,13 +156,20 @@ BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRen
     invariantHash_ = hash.hex();
 }
 
-std::vector<std::string> BlenderBackend::imageOptions(const FrameJob&) const {
+std::vector<std::string> BlenderBackend::imageOptions(const FrameJob& job) const {
     std::vector<std::string> options{
         "engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
         "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
     // Workbench keeps the scene's own antialiasing: --samples does not change its pixels.
     if (options_.engine != BlenderEngine::Workbench)
         options.push_back("samples=" + std::to_string(options_.samples));
+    // The pose file holds the shutter and the keys; the times as POV-Ray's frames hash them
+    // (absent for a sharp frame: its hash is unchanged).
+    if (!job.subframeTimes.empty()) {
+        options.push_back("motion-blur " + std::to_string(job.subframeTimes.size()));
+        for (const double t : job.subframeTimes)
+            options.push_back(exactNumber(t, "a frame's hash"));
+    }
     return options;
 }
 
@@ -169,14 +178,33 @@ ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
     writeFileAtomically(layout.blenderDriver(), blender::blenderRenderScript());
     ChunkLaunch launch;
     std::string list;
+    const int first = chunk.frames.front().frame;
+    const int last = chunk.frames.back().frame;
+    // Workbench has no motion blur: it writes a blurred frame's sub-frames, which the runner
+    // averages (render_backend.h), named as POV-Ray's chunk images are (output_layout.h).
+    const bool accumulate =
+        options_.engine == BlenderEngine::Workbench && !chunk.frames.front().subframeTimes.empty();
+    const fs::path base = layout.chunkImageTemporary(first, last);
+    size_t index = 0;
     for (const ChunkFrame& frame : chunk.frames) {
         const fs::path image = layout.imageTemporary(frame.frame);
         list += std::to_string(frame.frame) + "\t" + layout.blenderPose(frame.frame).string() +
-                "\t" + image.string() + "\n";
+                "\t" + image.string();
         launch.images.push_back(image);
+        if (accumulate) {
+            FLYPATH_CHECK(!frame.subframeTimes.empty(),
+                          "a sharp frame in a chunk of motion-blurred frames");
+            std::vector<fs::path> subframes;
+            for (size_t i = 0; i < frame.subframeTimes.size(); ++i, ++index) {
+                subframes.push_back(base.parent_path() /
+                                    (base.stem().string() + std::to_string(index) + ".png"));
+                list += "\t" + subframes.back().string();
+            }
+            launch.subframeImages.push_back(std::move(subframes));
+        }
+        list += "\n";
     }
-    const fs::path chunkFile =
-        layout.blenderChunk(chunk.frames.front().frame, chunk.frames.back().frame);
+    const fs::path chunkFile = layout.blenderChunk(first, last);
     writeFileAtomically(chunkFile, list);
     BlenderChunkCommand command;
     command.threads = chunk.threads;
@@ -216,19 +244,13 @@ FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path
     return diagnosis;
 }
 
-std::vector<FrameJob> blenderFrameJobs(const std::vector<Pose>& poses,
+std::vector<FrameJob> blenderFrameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                        const RenderOptions& options) {
     std::vector<FrameJob> jobs;
     for (const Pose* pose : selectedPoses(poses, options)) {
-        if (!pose->subframes.empty()) {
-            throw Error(ExitCode::BadInput,
-                        "motion blur ('shutter' above 0) renders with POV-Ray only so far: "
-                        "Blender would render frame " +
-                            std::to_string(pose->frame) +
-                            " sharp. Render the path's .pov scene, or set 'shutter: 0' (or "
-                            "remove it) to render with Blender");
-        }
-        jobs.push_back({pose->frame, pose->time, blender::blenderFrameText(*pose)});
+        jobs.push_back({pose->frame, pose->time,
+                        blender::blenderFrameText(*pose, path.fps, path.shutter),
+                        subframeTimesOf(*pose)});
     }
     return jobs;
 }

@@ -18,7 +18,12 @@
 /// cannot be scanned: only its own bytes count then. Re-saving a .blend changes its bytes
 /// (Blender stores the save time and UI state), so it re-renders every frame even when
 /// nothing visible changed. The per-frame options are the engine, the size and (EEVEE,
-/// Cycles) the samples.
+/// Cycles) the samples; a blurred frame's also `motion-blur N` and its sub-frame times.
+///
+/// Motion blur (docs/blender.md, "Motion blur"): Cycles and EEVEE blur in the engine, the
+/// camera keyed at the sub-frame times the pose file lists; Workbench, which cannot, renders
+/// a blurred frame's sub-frames (ChunkLaunch::subframeImages, named as POV-Ray's chunk
+/// images) and the runner averages them.
 ///
 /// Costs (processCosts): about 3.4 s of wall time and 1 CPU-s before the first frame,
 /// measured here, so the runner chunks by frames / processes from the start.
@@ -105,9 +110,10 @@ class BlenderBackend : public RenderBackend {
     std::string invariantHash_;
 };
 
-/// The jobs of a Blender render: each frame's pose text (blenderFrameText), filtered
-/// by `options.frames` as frameJobs does.
-std::vector<FrameJob> blenderFrameJobs(const std::vector<Pose>& poses,
+/// The jobs of a Blender render: each frame's pose text (blenderFrameText, with the
+/// path's shutter for a blurred frame) and sub-frame times, filtered by `options.frames`
+/// as frameJobs does.
+std::vector<FrameJob> blenderFrameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                        const RenderOptions& options);
 
 }  // namespace flypath
