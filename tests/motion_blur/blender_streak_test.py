@@ -5,8 +5,10 @@ motion blur (the camera keyed at the sub-frame times, docs/blender.md "Motion bl
 
   blender_streak_test.py FLYPATH OUTDIR [ENGINE]
 
-ENGINE: cycles (default), eevee, or workbench (sub-frames averaged by flypath). Exits 77
-without Blender, numpy or PIL. Prints expected and measured streaks per shutter."""
+ENGINE: cycles (default), eevee, or workbench (sub-frames averaged by flypath). With Cycles,
+emit's render.sh of the shutter-0.5 path also renders render's frame, pixel for pixel; emit
+with Workbench is refused (exit 2). Exits 77 without Blender, numpy or PIL. Prints expected and
+measured streaks per shutter."""
 
 import os
 import shutil
@@ -40,6 +42,34 @@ def render(flypath, folder, name, engine, shutter_lines):
     return os.path.join(out, "frames", "frame_%04d.png" % FRAME)
 
 
+def emit_renders_the_same(flypath, folder, name, engine, frame):
+    """emit's render.sh: the pixels of render's blurred frame (Cycles), or a refusal
+    (Workbench, whose sub-frames only `render` averages)."""
+    import numpy as np
+    from PIL import Image
+    out = os.path.join(folder, name + "_emit")
+    emit = subprocess.run([flypath, "emit", os.path.join(folder, name + ".yaml"), "-o", out,
+                           "--frames", str(FRAME), "--engine", engine, "--samples",
+                           str(SAMPLES[engine])], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.PIPE, text=True)
+    if engine == "workbench":
+        ok = emit.returncode == 2 and "Workbench has no motion blur" in emit.stderr
+        print("emit --engine workbench with a shutter: exit %d %s"
+              % (emit.returncode, "ok" if ok else "FAILED: " + emit.stderr))
+        return ok
+    if emit.returncode != 0:
+        print("emit failed: %s" % emit.stderr)
+        return False
+    subprocess.run([os.path.join(out, "render.sh")], check=True, stdout=subprocess.DEVNULL,
+                   stderr=subprocess.DEVNULL)
+    a = np.asarray(Image.open(frame), dtype=int)
+    b = np.asarray(Image.open(os.path.join(out, "frames", "frame_%04d.png" % FRAME)), dtype=int)
+    difference = int(abs(a - b).max()) if a.shape == b.shape else -1
+    print("emit's render.sh (Blender %s, shutter 0.5): largest difference from render's frame "
+          "%d %s" % (engine, difference, "ok" if difference == 0 else "FAILED"))
+    return difference == 0
+
+
 def main():
     flypath, outdir = sys.argv[1], sys.argv[2]
     engine = sys.argv[3] if len(sys.argv) > 3 else "cycles"
@@ -68,6 +98,9 @@ def main():
               "%d render samples): expected %.3f px, measured %.3f px, centre moved %.3f px %s"
               % (engine, shutter, MOTION_SAMPLES, SAMPLES[engine], expected, measured, shift,
                  "ok" if ok else "FAILED"))
+        if shutter == 0.5 and engine != "eevee":
+            failures += 0 if emit_renders_the_same(flypath, outdir, "shutter_0.5", engine,
+                                                   blurred) else 1
     return 1 if failures else 0
 
 
