@@ -48,19 +48,27 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     const OutputLayout layout(outDir, naming);
     const int width = prepared.render.width.value_or(prepared.path.width);
     const int height = prepared.render.height.value_or(prepared.path.height);
-    if (prepared.path.shutter.active() && options.blender.engine == BlenderEngine::Workbench) {
-        throw Error(ExitCode::BadInput,
-                    "emit: Workbench has no motion blur of its own, and emit's render.sh does not "
-                    "average Blender's sub-frames: emit with --engine cycles or eevee, or run "
-                    "`flypath render`, which averages Workbench's sub-frames itself");
-    }
     const std::vector<FrameJob> jobs =
         blenderFrameJobs(prepared.path, prepared.poses, prepared.render);
+    // Workbench has no motion blur: it writes a blurred frame's sub-frames, which render.sh
+    // averages as `render` does.
+    const bool accumulate = options.blender.engine == BlenderEngine::Workbench;
+    std::vector<std::pair<std::string, int>> averages;
     std::string chunk;
     for (const FrameJob& job : jobs) {
         writeFileAtomically(layout.blenderPose(job.frame), job.sceneText);
+        const fs::path image = relative.image(job.frame);
         chunk += std::to_string(job.frame) + "\t" + relative.blenderPose(job.frame).string() +
-                 "\t" + relative.image(job.frame).string() + "\n";
+                 "\t" + image.string();
+        if (accumulate && !job.subframeTimes.empty()) {
+            const std::string name = image.stem().string();
+            for (size_t i = 0; i < job.subframeTimes.size(); ++i)
+                chunk +=
+                    "\t" +
+                    (image.parent_path() / (name + ".sub-" + std::to_string(i) + ".png")).string();
+            averages.emplace_back(name, static_cast<int>(job.subframeTimes.size()));
+        }
+        chunk += "\n";
     }
     const fs::path chunkFile = relative.blenderChunk(jobs.front().frame, jobs.back().frame);
     writeFileAtomically(outDir / chunkFile, chunk);
@@ -85,7 +93,7 @@ int emitForBlender(const EmitCommandOptions& options, const PreparedFrames& prep
     for (const std::string& word : blenderChunkArguments(command))
         line += " " + shellQuote(word);
     const fs::path script = outDir / "render.sh";
-    writeFileAtomically(script, blenderRenderShell(line));
+    writeFileAtomically(script, blenderRenderShell(line, averages));
     makeExecutable(script);
     out << "wrote " << jobs.size() << (jobs.size() == 1 ? " pose" : " poses") << " to "
         << layout.blenderDir().string() << ", " << (outDir / "camera.py").string() << " and "

@@ -75,8 +75,14 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
     return filledScript(povrayRenderShTemplate(), script);
 }
 
-std::string blenderRenderShell(const std::string& commandLine) {
-    return filledScript(blenderRenderShTemplate(), commandLine + "\n");
+std::string blenderRenderShell(const std::string& commandLine,
+                               const std::vector<std::pair<std::string, int>>& averages) {
+    if (averages.empty())
+        return filledScript(blenderRenderShTemplate(), commandLine + "\n");
+    std::string values = commandLine + " || exit 1\nfailed=0\n";
+    for (const auto& [name, count] : averages)
+        values += "average " + shellQuote(name) + " " + std::to_string(count) + " || failed=1\n";
+    return filledScript(blenderRenderShTemplate(), values + "exit \"$failed\"\n");
 }
 
 }  // namespace flypath

@@ -7,6 +7,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "render/frame_jobs.h"
@@ -25,8 +26,12 @@ std::string renderScript(const RenderSetup& setup, const RenderOptions& options,
                          const std::string& library);
 
 /// render.sh for a Blender path: from its folder, runs `commandLine` (words already quoted
-/// for sh) once, after making frames/.
-std::string blenderRenderShell(const std::string& commandLine);
+/// for sh) once, after making frames/. `averages` (a motion-blurred Workbench frame's
+/// name without extension and sub-frame count): each frame's sub-frames,
+/// frames/NAME.sub-J.png, averaged in linear light by oiiotool into frames/NAME.png
+/// and removed; the script then exits 1 when Blender or an average failed.
+std::string blenderRenderShell(const std::string& commandLine,
+                               const std::vector<std::pair<std::string, int>>& averages = {});
 
 /// `script` (one of the templates below) with its line that begins `# @values` replaced
 /// by `values` (lines, each ending in a newline).

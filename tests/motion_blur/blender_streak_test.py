@@ -5,10 +5,10 @@ motion blur (the camera keyed at the sub-frame times, docs/blender.md "Motion bl
 
   blender_streak_test.py FLYPATH OUTDIR [ENGINE]
 
-ENGINE: cycles (default), eevee, or workbench (sub-frames averaged by flypath). With Cycles,
-emit's render.sh of the shutter-0.5 path also renders render's frame, pixel for pixel; emit
-with Workbench is refused (exit 2). Exits 77 without Blender, numpy or PIL. Prints expected and
-measured streaks per shutter."""
+ENGINE: cycles (default), eevee, or workbench (sub-frames averaged by flypath). Except with
+EEVEE, emit's render.sh of the shutter-0.5 path also renders render's frame (Cycles: pixel
+for pixel; Workbench, its sub-frames averaged by oiiotool: within one code value). Exits 77
+without Blender, numpy or PIL. Prints expected and measured streaks per shutter."""
 
 import os
 import shutil
@@ -43,31 +43,24 @@ def render(flypath, folder, name, engine, shutter_lines):
 
 
 def emit_renders_the_same(flypath, folder, name, engine, frame):
-    """emit's render.sh: the pixels of render's blurred frame (Cycles), or a refusal
-    (Workbench, whose sub-frames only `render` averages)."""
+    """emit's render.sh renders render's blurred frame: the same driver (Cycles), or the same
+    sub-frames averaged by oiiotool instead of the runner (Workbench: within one code value)."""
     import numpy as np
     from PIL import Image
     out = os.path.join(folder, name + "_emit")
-    emit = subprocess.run([flypath, "emit", os.path.join(folder, name + ".yaml"), "-o", out,
-                           "--frames", str(FRAME), "--engine", engine, "--samples",
-                           str(SAMPLES[engine])], stdout=subprocess.DEVNULL,
-                          stderr=subprocess.PIPE, text=True)
-    if engine == "workbench":
-        ok = emit.returncode == 2 and "Workbench has no motion blur" in emit.stderr
-        print("emit --engine workbench with a shutter: exit %d %s"
-              % (emit.returncode, "ok" if ok else "FAILED: " + emit.stderr))
-        return ok
-    if emit.returncode != 0:
-        print("emit failed: %s" % emit.stderr)
-        return False
+    subprocess.run([flypath, "emit", os.path.join(folder, name + ".yaml"), "-o", out, "--frames",
+                    str(FRAME), "--engine", engine, "--samples", str(SAMPLES[engine])],
+                   check=True, stdout=subprocess.DEVNULL)
     subprocess.run([os.path.join(out, "render.sh")], check=True, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
     a = np.asarray(Image.open(frame), dtype=int)
     b = np.asarray(Image.open(os.path.join(out, "frames", "frame_%04d.png" % FRAME)), dtype=int)
-    difference = int(abs(a - b).max()) if a.shape == b.shape else -1
+    difference = int(abs(a - b).max()) if a.shape == b.shape else 256
+    left = sorted(os.listdir(os.path.join(out, "frames")))  # no sub-frame left behind
+    ok = difference <= (1 if engine == "workbench" else 0) and left == ["frame_%04d.png" % FRAME]
     print("emit's render.sh (Blender %s, shutter 0.5): largest difference from render's frame "
-          "%d %s" % (engine, difference, "ok" if difference == 0 else "FAILED"))
-    return difference == 0
+          "%d, frames/ holds %s %s" % (engine, difference, left, "ok" if ok else "FAILED"))
+    return ok
 
 
 def main():

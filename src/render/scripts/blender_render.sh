@@ -6,4 +6,24 @@
 here=$(dirname -- "$0"; printf x)
 cd "${here%?x}" || exit 1
 mkdir -p frames || exit 1
-# @values (render/render_scripts.cpp writes the Blender command line here)
+# A motion-blurred Workbench frame NAME: its COUNT sub-frames averaged in linear light by
+# oiiotool (openimageio-tools) into frames/NAME.png; the sub-frames are removed whatever happens.
+average() {  # NAME COUNT
+  name=$1
+  count=$2
+  set --
+  i=0
+  while [ "$i" -lt "$count" ]; do
+    set -- "$@" "frames/$name.sub-$i.png" --colorconvert sRGB linear
+    [ "$i" -eq 0 ] || set -- "$@" --add
+    i=$((i + 1))
+  done
+  tmp="frames/$name.tmp-sh-$$.png"
+  oiiotool "$@" --divc "$count" --colorconvert linear sRGB -d uint8 -o "$tmp" &&
+    mv -f "$tmp" "frames/$name.png"
+  status=$?
+  rm -f "$tmp" "frames/$name".sub-*.png
+  return $status
+}
+# @values (render/render_scripts.cpp writes the Blender command line here, then a
+# motion-blurred Workbench frame's `average NAME COUNT`)
