@@ -22,6 +22,9 @@ packages=(
   povray povray-includes openimageio-tools fonts-dejavu-core ffmpeg
   # the lens test on POV-Ray's own chess2.pov (tests/lens/chess2_test.py, issue 24)
   povray-examples
+  # the blur-disc, streak and sharpness measurements (tests/lens/*.py, tests/motion_blur/*.py
+  # read the frames with PIL and measure them with numpy)
+  python3-numpy python3-pil
   # render farms (tests/slurm_test.sh starts a single-node cluster: scripts/slurm_cluster.sh)
   slurm-wlm munge
   # Blender scenes, export round trips and import (issue 13)
