@@ -38,6 +38,7 @@ add_executable(flypath_tests
     blender_import_test.cpp
     blender_render_test.cpp
     blender_gallery_test.cpp
+    blender_clearance_test.cpp
     frame_spec_test.cpp
     manifest_test.cpp
     manifest_entries_test.cpp

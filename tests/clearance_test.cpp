@@ -179,3 +179,18 @@ TEST_CASE("the probe scene includes the scene as a frame scene does", "[clearanc
     CHECK(moving.find("flypath_probe(frame_number, flypath_probe_points[frame_number - 0])") !=
           std::string::npos);
 }
+
+TEST_CASE("clearance points split into even consecutive runs, one per process", "[clearance]") {
+    const std::vector<ClearancePoint> points = clearancePoints(straightPath(), 0);  // 9
+    const std::vector<std::vector<ClearancePoint>> runs = splitClearancePoints(points, 2);
+    REQUIRE(runs.size() == 2);
+    CHECK(runs[0].size() == 4);
+    CHECK(runs[1].size() == 5);
+    CHECK(runs[1].front().index == 4);
+    CHECK(splitClearancePoints(points, 0).size() == 1);
+    CHECK(splitClearancePoints(points, 50).size() == 9);
+    const std::vector<ClearanceSample> samples = unmeasuredSamples(points);
+    REQUIRE(samples.size() == 9);
+    CHECK(samples[8].point.index == 8);
+    CHECK(samples[8].object.empty());
+}

@@ -176,16 +176,23 @@ print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:24]))' 
     ls "$out/tmp" | contains -E "^flypath-clearance-" && fail "a probe folder was left in TMPDIR"
     ;;
   unprobeable)
-    # No scene, a Blender scene, no povray: clear errors, no probe.
+    # No scene, a .blend Blender cannot read, no Blender, no povray: clear errors, no probe.
     printf 'fps: 4\nkeys:\n  - {time: 0, position: [0, 1, -5], quaternion: [1, 0, 0, 0]}\n  - {time: 1, position: [1, 1, -5], quaternion: [1, 0, 0, 0]}\n' >"$out/none.yaml"
     "$flypath" check "$out/none.yaml" --clearance 0.3 >/dev/null 2>"$out/err.txt"
     [ $? = 2 ] || fail "no scene is not exit 2"
     contains -F "needs the path's scene" <"$out/err.txt" || fail "message: $(cat "$out/err.txt")"
     printf 'BLENDER-v304' >"$out/s.blend"
     printf 'fps: 4\nscene: s.blend\nkeys:\n  - {time: 0, position: [0, 1, -5], quaternion: [1, 0, 0, 0]}\n  - {time: 1, position: [1, 1, -5], quaternion: [1, 0, 0, 0]}\n' >"$out/blend.yaml"
-    "$flypath" check "$out/blend.yaml" --clearance 0.3 >/dev/null 2>"$out/err.txt"
-    [ $? = 2 ] || fail "a Blender scene is not exit 2"
-    contains -F "through Blender" <"$out/err.txt" || fail "message: $(cat "$out/err.txt")"
+    # A .blend goes to Blender (tests/blender_clearance_test.cpp probes real ones): one it
+    # cannot read is bad input, a missing Blender exit 4.
+    if command -v blender >/dev/null; then
+      "$flypath" check "$out/blend.yaml" --clearance 0.3 >/dev/null 2>"$out/err.txt"
+      [ $? = 2 ] || fail "a .blend Blender cannot read is not exit 2: $(cat "$out/err.txt")"
+      contains -F "s.blend: Blender cannot read it as a .blend file" <"$out/err.txt" ||
+        fail "message: $(cat "$out/err.txt")"
+    fi
+    "$flypath" check "$out/blend.yaml" --clearance 0.3 --blender "$out/no-blender" >/dev/null 2>"$out/err.txt"
+    [ $? = 4 ] || fail "a missing Blender is not exit 4: $(cat "$out/err.txt")"
     cp "$data/render/tiny.pov" "$data/render/tiny_parts.inc" "$out/"
     printf 'fps: 4\nscene: tiny.pov\nkeys:\n  - {time: 0, position: [0, 1, -5], quaternion: [1, 0, 0, 0]}\n  - {time: 1, position: [1, 1, -5], quaternion: [1, 0, 0, 0]}\n' >"$out/tiny.yaml"
     "$flypath" check "$out/tiny.yaml" --clearance 0.3 --povray "$out/no-povray" >/dev/null 2>"$out/err.txt"

@@ -17,4 +17,7 @@ std::string_view renderDriverPython();
 /// scripts/read_camera.py: `import`'s camera reader, whole.
 std::string_view readCameraPython();
 
+/// scripts/clearance_probe.py: `check --clearance`'s probe, whole (blender/clearance_probe.h).
+std::string_view clearanceProbePython();
+
 }  // namespace flypath::blender

@@ -36,24 +36,21 @@ std::string blenderVersionLine(const std::filesystem::path& blender,
     return "Blender version unknown";
 }
 
+std::vector<std::string> blenderCommand(const std::filesystem::path& blender,
+                                        const std::vector<std::string>& args) {
+    std::vector<std::string> argv{blender.string(), "-b", "--factory-startup", "-Y"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    return argv;
+}
+
 ExitStatus runBlender(const std::filesystem::path& blender, const std::vector<std::string>& args,
                       const std::filesystem::path& log, const std::function<bool()>& interrupted) {
     ChildProcess::Spec spec;
-    spec.argv = {blender.string(), "-b", "--factory-startup", "-Y"};
-    spec.argv.insert(spec.argv.end(), args.begin(), args.end());
+    spec.argv = blenderCommand(blender, args);
     spec.outputFile = log;
     ChildProcess child(spec);
-    if (!interrupted) {
-        child.wait();
-        return child.status();
-    }
-    while (!waitForChildren({&child},
-                            std::chrono::steady_clock::now() + std::chrono::milliseconds(100))) {
-        if (interrupted()) {
-            child.stop(std::chrono::seconds(2));
-            throw Error(ExitCode::Interrupted, "interrupted while Blender ran");
-        }
-    }
+    if (!waitOrStopChildren({&child}, interrupted))
+        throw Error(ExitCode::Interrupted, "interrupted while Blender ran");
     return child.status();
 }
 

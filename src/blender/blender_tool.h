@@ -22,6 +22,11 @@ std::filesystem::path findBlender(const std::string& program);
 std::string blenderVersionLine(const std::filesystem::path& blender,
                                const std::filesystem::path& scratch);
 
+/// `BLENDER -b --factory-startup -Y ARGS...`: how flypath always starts Blender (no user
+/// preferences, no Python embedded in a .blend).
+std::vector<std::string> blenderCommand(const std::filesystem::path& blender,
+                                        const std::vector<std::string>& args);
+
 /// Runs `BLENDER -b --factory-startup -Y ARGS...` (no user preferences, no Python embedded in
 /// a .blend) to the end, stdout and stderr into `log`. Blender prints EGL errors on stderr when
 /// headless and then works: only the exit status counts.

@@ -27,6 +27,8 @@ void addCheckCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbosi
     addLimitOptions(*cmd, options->limits);
     addClearanceOptions(*cmd, *clearance, "report every run closer than D scene units (exit 1)");
     addPovrayOption(*cmd, clearance->povray);
+    addBlenderOption(*cmd, clearance->blender);
+    addRendererChoiceOption(*cmd, clearance->renderer);
     cmd->callback([&run, &verbosity, options, clearance, cmd] {
         options->clearance = clearanceRequested(*cmd, *clearance, verbosity);
         run = [&verbosity, options] {

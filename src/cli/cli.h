@@ -105,6 +105,10 @@ CLI::Option* addPovrayOption(CLI::App& cmd, std::string& program);
 CLI::Option* addDofSamplesOption(CLI::App& cmd, std::optional<int>& samples);
 /// `--keep-going`: render every frame even when the first ones fail alike in the scene.
 CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing);
+/// `--blender PROGRAM`: a name on PATH or a path.
+CLI::Option* addBlenderOption(CLI::App& cmd, std::string& program);
+/// `--renderer povray|blender`, for a path whose scene names both.
+CLI::Option* addRendererChoiceOption(CLI::App& cmd, std::optional<Renderer>& renderer);
 /// `--renderer`, `--blender`, `--engine` and `--samples`, as `render` takes them: which
 /// renderer draws the path, and Blender's program and settings.
 void addRendererOptions(CLI::App& cmd, std::optional<Renderer>& renderer,

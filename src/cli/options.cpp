@@ -196,9 +196,9 @@ void addLimitOptions(CLI::App& cmd, ComfortLimits& limits) {
 
 void addClearanceOptions(CLI::App& cmd, ClearanceCheckOptions& clearance, const std::string& what) {
     cmd.add_option("--clearance", clearance.limit,
-                   "Also measure the camera's distance to the scene's surfaces (POV-Ray: its "
-                   "declared flypath_geometry) at every frame and between frames, through its "
-                   "renderer; " +
+                   "Also measure the camera's distance to the scene's surfaces at every frame "
+                   "and between frames, through the scene's renderer: POV-Ray (its declared "
+                   "flypath_geometry) or Blender (scene.ray_cast, naming the nearest object); " +
                        what)
         ->check(positiveFiniteNumber());
     cmd.add_option("--clearance-steps", clearance.steps,
@@ -251,13 +251,21 @@ CLI::Option* addKeepGoingFlag(CLI::App& cmd, bool& keepGoing) {
                         "in the scene (by default the run stops after 3 and reports it once)");
 }
 
+CLI::Option* addBlenderOption(CLI::App& cmd, std::string& program) {
+    return cmd.add_option("--blender", program, "The Blender program, for a .blend scene")
+        ->capture_default_str();
+}
+
+CLI::Option* addRendererChoiceOption(CLI::App& cmd, std::optional<Renderer>& renderer) {
+    return addChoiceOption(cmd, "--renderer", renderer, rendererNames(),
+                           "povray or blender, for a path whose scene names both (default: the "
+                           "one it names, POV-Ray when both)");
+}
+
 void addRendererOptions(CLI::App& cmd, std::optional<Renderer>& renderer,
                         BlenderRenderOptions& blender) {
-    addChoiceOption(cmd, "--renderer", renderer, rendererNames(),
-                    "povray or blender, for a path whose scene names both (default: the one it "
-                    "names, POV-Ray when both)");
-    cmd.add_option("--blender", blender.program, "The Blender program, for a .blend scene")
-        ->capture_default_str();
+    addRendererChoiceOption(cmd, renderer);
+    addBlenderOption(cmd, blender.program);
     addChoiceOption(cmd, "--engine", blender.engine, blenderEngineNames(),
                     "Blender's render engine");
     cmd.add_option("--samples", blender.samples, "Render samples for eevee and cycles")

@@ -6,6 +6,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "path/clearance.h"
+#include "render/blender/blender_clearance.h"
 #include "render/interrupt_signals.h"
 #include "render/povray/povray_clearance.h"
 
@@ -13,23 +14,22 @@ namespace flypath {
 
 ClearanceCurve measureClearance(const CameraPath& path, const ClearanceCheckOptions& options,
                                 std::ostream& err) {
-    if (!path.blenderScene.empty())
-        throw Error(ExitCode::BadInput,
-                    path.file.string() + ": --clearance through Blender (" +
-                        path.blenderScene.string() +
-                        ") is not implemented yet: it measures against POV-Ray scenes");
-    if (path.scene.empty())
+    const Renderer renderer = chooseRenderer(path, options.renderer);
+    if (renderer == Renderer::Povray && path.scene.empty())
         throw Error(ExitCode::BadInput, path.file.string() +
                                             ": --clearance needs the path's scene (`scene:`), "
                                             "whose geometry it measures against");
-    // Caught from here on: a SIGINT or SIGTERM stops every povray and removes the probes.
+    // Caught from here on: a SIGINT or SIGTERM stops every renderer and removes the probes.
     InterruptSignals signals;
     const std::vector<ClearancePoint> points = clearancePoints(path, options.steps);
     ClearanceCurve curve;
     curve.limit = options.limit;
     curve.steps = options.steps;
-    curve.samples = povrayClearance(
-        path, points, {options.povray, options.verbose}, [&] { return signals.take() != 0; }, err);
+    const auto interrupted = [&] { return signals.take() != 0; };
+    curve.samples =
+        renderer == Renderer::Blender
+            ? blenderClearance(path, points, {options.blender, options.verbose}, interrupted, err)
+            : povrayClearance(path, points, {options.povray, options.verbose}, interrupted, err);
     return curve;
 }
 

@@ -9,6 +9,7 @@
 
 #include "path/camera_path.h"
 #include "path/clearance.h"
+#include "render/renderer.h"
 
 namespace flypath {
 
@@ -17,12 +18,16 @@ struct ClearanceCheckOptions {
     int steps = 4;                  ///< `--clearance-steps K`: points between consecutive frames
     std::filesystem::path csvFile;  ///< `--clearance-csv FILE`: every point's distance
     std::string povray = "povray";
+    std::string blender = "blender";
+    /// `--renderer`: for a path whose scene names both (default: chooseRenderer's choice).
+    std::optional<Renderer> renderer;
     bool verbose = false;
 };
 
-/// Probes `path` through its scene's renderer: every point's distance. Throws Error for a
-/// scene it cannot probe (BadInput: no scene, a Blender scene, no `flypath_geometry`), a
-/// missing povray (ToolMissing), a failed povray (IoError) or a signal (Interrupted).
+/// Probes `path` through its scene's renderer (POV-Ray or Blender, chooseRenderer):
+/// every point's distance. Throws Error for a scene it cannot probe (BadInput: no scene,
+/// no `flypath_geometry`, a .blend Blender cannot open), a missing povray or Blender
+/// (ToolMissing), a failed renderer (IoError) or a signal (Interrupted).
 ClearanceCurve measureClearance(const CameraPath& path, const ClearanceCheckOptions& options,
                                 std::ostream& err);
 

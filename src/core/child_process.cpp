@@ -504,4 +504,15 @@ void stopChildren(const std::vector<ChildProcess*>& children, std::chrono::milli
         child->wait();
 }
 
+bool waitOrStopChildren(const std::vector<ChildProcess*>& children,
+                        const std::function<bool()>& interrupted, std::chrono::milliseconds grace) {
+    while (!waitForChildren(children, Clock::now() + std::chrono::milliseconds(100))) {
+        if (interrupted && interrupted()) {
+            stopChildren(children, grace);
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace flypath

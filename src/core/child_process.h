@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -133,5 +134,12 @@ bool waitForChildren(const std::vector<ChildProcess*>& children,
 /// `grace` for all of them to exit, then SIGKILL to the rest; reaps them all.
 /// Stopping 16 children takes at most `grace` plus the kills, not 16 times it.
 void stopChildren(const std::vector<ChildProcess*>& children, std::chrono::milliseconds grace);
+
+/// Waits until every child has exited, asking `interrupted` (when given) every 100 ms;
+/// once it says yes, stops them all (stopChildren with `grace`) and returns false. True
+/// when all exited on their own.
+bool waitOrStopChildren(const std::vector<ChildProcess*>& children,
+                        const std::function<bool()>& interrupted,
+                        std::chrono::milliseconds grace = std::chrono::seconds(2));
 
 }  // namespace flypath

@@ -1,6 +1,7 @@
 target_sources(flypath_core PRIVATE
     camera_path.cpp
     clearance.cpp
+    clearance_fan.cpp
     path_file.cpp
     path_fields.cpp
     path_keys.cpp

@@ -34,6 +34,26 @@ std::vector<ClearancePoint> clearancePoints(const CameraPath& path, int steps) {
     return points;
 }
 
+std::vector<std::vector<ClearancePoint>> splitClearancePoints(
+    const std::vector<ClearancePoint>& points, std::size_t count) {
+    count = std::max<std::size_t>(1, std::min(count, points.size()));
+    std::vector<std::vector<ClearancePoint>> runs(count);
+    for (std::size_t c = 0; c < count; ++c) {
+        const std::size_t begin = points.size() * c / count;
+        const std::size_t end = points.size() * (c + 1) / count;
+        runs[c].assign(points.begin() + static_cast<std::ptrdiff_t>(begin),
+                       points.begin() + static_cast<std::ptrdiff_t>(end));
+    }
+    return runs;
+}
+
+std::vector<ClearanceSample> unmeasuredSamples(const std::vector<ClearancePoint>& points) {
+    std::vector<ClearanceSample> samples(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+        samples[i].point = points[i];
+    return samples;
+}
+
 namespace {
 
 /// The index of the key that starts the segment holding `time` (the last key reached at

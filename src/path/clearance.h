@@ -44,6 +44,14 @@ struct ClearanceCurve {
 /// orientation mode (positions do not depend on it, the speed rule does).
 std::vector<ClearancePoint> clearancePoints(const CameraPath& path, int steps);
 
+/// `points` as `count` consecutive runs, as even as can be (at least 1, at most one per
+/// point), one per renderer process.
+std::vector<std::vector<ClearancePoint>> splitClearancePoints(
+    const std::vector<ClearancePoint>& points, std::size_t count);
+
+/// A sample per point, its measurements still to be filled in.
+std::vector<ClearanceSample> unmeasuredSamples(const std::vector<ClearancePoint>& points);
+
 /// A run of consecutive points below the clearance (or inside an object).
 struct ClearanceRun {
     std::size_t first = 0, last = 0;        ///< points, inclusive

@@ -14,30 +14,6 @@
 
 namespace flypath {
 
-std::vector<Vec3> probeDirections(int count) {
-    const double golden = kPi * (3.0 - std::sqrt(5.0));
-    std::vector<Vec3> directions;
-    directions.reserve(static_cast<std::size_t>(count));
-    for (int i = 0; i < count; ++i) {
-        const double y = 1.0 - (2.0 * i + 1.0) / count;
-        const double r = std::sqrt(std::max(0.0, 1.0 - y * y));
-        const double phi = golden * i;
-        directions.emplace_back(r * std::cos(phi), y, r * std::sin(phi));
-    }
-    return directions;
-}
-
-double probeCoveringAngleDegrees(const std::vector<Vec3>& directions, int samples) {
-    double worst = 0.0;
-    for (const Vec3& d : probeDirections(samples)) {
-        double best = -1.0;
-        for (const Vec3& ray : directions)
-            best = std::max(best, glm::dot(d, ray));
-        worst = std::max(worst, std::acos(std::min(1.0, best)));
-    }
-    return degrees(worst);
-}
-
 namespace {
 
 std::string vector(const Vec3& v) {
@@ -52,11 +28,10 @@ std::string arrayOf(const std::string& name, const std::vector<Vec3>& values) {
     return text + "};\n";
 }
 
-/// The macro that probes one point: the nearest hit of the fan, then a pattern search
-/// over directions around it (four rays a step, the step halved when none comes closer,
-/// from the fan's spacing down to 1e-5 radians), which finds the nearest point of any
-/// convex surface near that ray: the foot of the perpendicular on a wall, the point
-/// towards the centre of a ball.
+/// The macro that probes one point: the nearest hit of the fan, then the pattern search
+/// of path/clearance_fan.h over directions around it (its constants declared before the
+/// macro), which finds the nearest point of any convex surface near that ray: the foot of
+/// the perpendicular on a wall, the point towards the centre of a ball.
 constexpr const char* kProbeMacro = R"(#macro flypath_probe(Index, P)
   #local Found = false;
   #local Best = 0;
@@ -73,11 +48,11 @@ constexpr const char* kProbeMacro = R"(#macro flypath_probe(Index, P)
     #end
   #end
   #if (Found)
-    #local Step = radians(15);
+    #local Step = radians(flypath_refine_first_step);
     #local Rounds = 0;
-    #while (Step > 1e-5 & Rounds < 64)
+    #while (Step > flypath_refine_least_step & Rounds < flypath_refine_rounds)
       #local Rounds = Rounds + 1;
-      #if (abs(Dir.y) < 0.9)
+      #if (abs(Dir.y) < flypath_refine_up_limit)
         #local U = vnormalize(vcross(Dir, y));
       #else
         #local U = vnormalize(vcross(Dir, x));
@@ -134,6 +109,13 @@ std::string clearanceProbeText(const std::vector<ClearancePoint>& points,
     for (const ClearancePoint& p : points)
         positions.push_back(p.position);
     text += arrayOf("flypath_probe_points", positions);
+    text += "#declare flypath_refine_first_step = " +
+            exactNumber(kRefineFirstStepDegrees, "a probe scene") + ";\n";
+    text += "#declare flypath_refine_least_step = " +
+            exactNumber(kRefineLeastStepRadians, "a probe scene") + ";\n";
+    text += "#declare flypath_refine_rounds = " + std::to_string(kRefineMaxRounds) + ";\n";
+    text += "#declare flypath_refine_up_limit = " + exactNumber(kRefineUpLimit, "a probe scene") +
+            ";\n";
     text += kProbeMacro;
     const std::string firstIndex = std::to_string(first.index);
     if (timing == ProbeTiming::Static) {

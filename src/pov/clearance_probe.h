@@ -9,19 +9,9 @@
 #include <vector>
 
 #include "path/clearance.h"
+#include "path/clearance_fan.h"
 
 namespace flypath {
-
-/// Rays per probe point: a Fibonacci sphere of this many directions.
-inline constexpr int kProbeDirections = 128;
-
-/// `count` unit directions evenly spread over the sphere (a Fibonacci lattice,
-/// deterministic): direction i at height 1 - (2i + 1) / count, turned i golden angles.
-std::vector<Vec3> probeDirections(int count);
-
-/// The largest angle from any direction on the sphere to the nearest of `directions`
-/// (degrees), estimated on a fine lattice of `samples` directions: the fan's blind spot.
-double probeCoveringAngleDegrees(const std::vector<Vec3>& directions, int samples = 200000);
 
 /// How the probe scene gets its time.
 enum class ProbeTiming {

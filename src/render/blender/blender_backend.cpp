@@ -221,7 +221,7 @@ ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
     return launch;
 }
 
-FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path&) const {
+FailureDiagnosis diagnoseBlenderLog(const std::string& log) {
     FailureDiagnosis diagnosis;
     std::size_t start = 0;
     while (start < log.size() && diagnosis.errorLines.size() < 5) {
@@ -242,6 +242,10 @@ FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path
             diagnosis.blamesScene = true;
     }
     return diagnosis;
+}
+
+FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path&) const {
+    return diagnoseBlenderLog(log);
 }
 
 std::vector<FrameJob> blenderFrameJobs(const CameraPath& path, const std::vector<Pose>& poses,

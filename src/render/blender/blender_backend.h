@@ -110,6 +110,10 @@ class BlenderBackend : public RenderBackend {
     std::string invariantHash_;
 };
 
+/// What a failed Blender's log says: its first error lines (a Python traceback, a read
+/// error; not the EGL noise of a headless run), and whether it could not read the .blend.
+FailureDiagnosis diagnoseBlenderLog(const std::string& log);
+
 /// The jobs of a Blender render: each frame's pose text (blenderFrameText, with the
 /// path's shutter for a blurred frame) and sub-frame times, filtered by `options.frames`
 /// as frameJobs does.

@@ -37,14 +37,10 @@ struct ProbeChunk {
 std::vector<ProbeChunk> splitPoints(const std::vector<ClearancePoint>& points, std::size_t chunks,
                                     ProbeTiming timing) {
     const std::size_t least = timing == ProbeTiming::Animated ? 2 : 1;
-    chunks = std::max<std::size_t>(1, std::min(chunks, points.size() / least));
-    std::vector<ProbeChunk> result(chunks);
-    for (std::size_t c = 0; c < chunks; ++c) {
-        const std::size_t begin = points.size() * c / chunks;
-        const std::size_t end = points.size() * (c + 1) / chunks;
-        result[c].points.assign(points.begin() + static_cast<std::ptrdiff_t>(begin),
-                                points.begin() + static_cast<std::ptrdiff_t>(end));
-    }
+    std::vector<ProbeChunk> result;
+    for (std::vector<ClearancePoint>& run :
+         splitClearancePoints(points, std::min(chunks, points.size() / least)))
+        result.push_back({std::move(run), {}, {}, nullptr});
     return result;
 }
 
@@ -153,16 +149,9 @@ std::vector<ClearanceSample> povrayClearance(const CameraPath& path,
         chunk.process = std::make_unique<ChildProcess>(spec);
         running.push_back(chunk.process.get());
     }
-    while (!waitForChildren(running,
-                            std::chrono::steady_clock::now() + std::chrono::milliseconds(100))) {
-        if (interrupted && interrupted()) {
-            stopChildren(running, std::chrono::seconds(2));
-            throw Error(ExitCode::Interrupted, "interrupted while povray probed the clearance");
-        }
-    }
-    std::vector<ClearanceSample> samples(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
-        samples[i].point = points[i];
+    if (!waitOrStopChildren(running, interrupted))
+        throw Error(ExitCode::Interrupted, "interrupted while povray probed the clearance");
+    std::vector<ClearanceSample> samples = unmeasuredSamples(points);
     for (const ProbeChunk& chunk : chunks)
         readResults(chunk, path, library, samples);
     return samples;
