@@ -77,8 +77,11 @@ void addCompareCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbo
         options->modes = splitCommaSeparated(*modes);
         options->clearance = clearanceRequested(*cmd, *clearance, verbosity);
         run = [&verbosity, options, render, size, progress, renderer, blender]() -> int {
-            if (options->clearance)
+            if (options->clearance) {
                 options->clearance->povray = render->povray;
+                options->clearance->renderer = *renderer;  // as the modes render
+                options->clearance->blender = blender->program;
+            }
             options->quiet = verbosity == Verbosity::Quiet;
             if (!*progress && verbosity == Verbosity::Quiet)
                 *progress = ProgressStyle::Quiet;

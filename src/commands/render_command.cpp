@@ -258,6 +258,8 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     if (options.clearance) {
         ClearanceCheckOptions measure = *options.clearance;
         measure.povray = prepared.render.povray;
+        measure.renderer = renderer;  // measured by the renderer that renders the frames
+        measure.blender = options.blender.program;
         clearance = clearanceBeforeRender(prepared.path, measure, OutputLayout(outDir).reportDir(),
                                           out, err);
         out.flush();
