@@ -44,7 +44,8 @@ for ((run = 1; run <= runs; run++)); do
   out=$(mktemp)
   /usr/bin/time -f "%e %U %S %M" -o "$out.time" \
     "$flypath" check "$path" --clearance 0.3 --clearance-steps "$steps" -q >"$out" 2>&1 || true
-  read -r wall user sys rss <"$out.time"
+  # GNU time writes "Command exited with non-zero status 1" first when check reports a run.
+  read -r wall user sys rss < <(tail -n 1 "$out.time")
   echo "run $run: wall $wall s, CPU $(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }') s, peak RSS $((rss / 1024)) MB: $(tail -n 1 "$out")"
   rm -f "$out" "$out.time"
 done
