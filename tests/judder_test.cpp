@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <sstream>
 #include <string>
 
 #include "path/judder.h"
@@ -78,4 +79,18 @@ TEST_CASE("judder: one warning per run of fast segments, at its first key", "[ju
     // 6 degrees a second is 0.1 widths/s: under the limit, no warning.
     const CameraPath slow = turningPath("[0, 1, 0]", 6.0, 1.0, 60.0, 24.0, 3);
     CHECK(judderWarnings(slow, measureJudder(PathSampler(slow, OrientationMode::Slerp))).empty());
+}
+
+TEST_CASE("judder: the table's crossing column stays a column when the camera barely turns",
+          "[judder]") {
+    // 1e-4 degrees in a second at a fov of 60: a frame width in 6e5 s, shown as "> 100000".
+    const CameraPath still = turningPath("[0, 1, 0]", 1e-4, 1.0, 60.0);
+    std::ostringstream table;
+    printJudderTable(table, still, measureJudder(PathSampler(still, OrientationMode::Slerp)));
+    CHECK_THAT(table.str(), Catch::Contains("0 -> 1        0.000      0.00    > 100000\n"));
+    // A camera that does not turn at all has no crossing time.
+    const CameraPath fixed = turningPath("[0, 1, 0]", 0.0, 1.0, 60.0);
+    std::ostringstream none;
+    printJudderTable(none, fixed, measureJudder(PathSampler(fixed, OrientationMode::Slerp)));
+    CHECK_THAT(none.str(), Catch::Contains("0 -> 1        0.000      0.00           -\n"));
 }

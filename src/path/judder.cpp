@@ -23,9 +23,18 @@ std::string describeKeys(const CameraPath& path, std::size_t first, std::size_t 
     return describeKey(path, first) + " to " + describeKey(path, last + 1);
 }
 
+/// Crossing times past this many seconds are one cell, "> 100000": a camera that barely
+/// turns (squad's tangents near a key that turns 0.01 degrees) would otherwise print a
+/// number wider than its column.
+constexpr double kLongestCrossingShown = 100000.0;
+
 /// The seconds a frame width takes at `widthsPerSecond`, as a table cell.
 std::string crossingText(double widthsPerSecond) {
-    return widthsPerSecond > 0.0 ? fixedNumber(1.0 / widthsPerSecond, 2) : std::string("-");
+    if (!(widthsPerSecond > 0.0))
+        return "-";
+    const double seconds = 1.0 / widthsPerSecond;
+    return seconds <= kLongestCrossingShown ? fixedNumber(seconds, 2)
+                                            : "> " + shortNumber(kLongestCrossingShown);
 }
 
 }  // namespace
