@@ -8,8 +8,11 @@
 # The OUTDIR is synthetic: 6 frames rendered by tests/data/render/fake_povray.sh
 # (a stand-in that copies one PNG) give it a real render record, then its
 # manifest gets an entry per frame (hashes that status finds stale: it computes
-# and compares every one either way) and frames/ a hard link per frame to one
-# 8x6 PNG. Needs GNU time (/usr/bin/time) and python3.
+# and compares every one either way; and the stamp a render records, size, mtime
+# and inode, so that status trusts the file as render/frame_verifier.h says) and
+# frames/ a hard link per frame to one 8x6 PNG. `status --full` decodes every frame
+# (what status cost before stamps, and what it costs once over a manifest of an
+# older flypath). Needs GNU time (/usr/bin/time) and python3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -58,29 +61,34 @@ YAML
     "$flypath" render "$work/path$n.yaml" -o "$o" --frames 0-5 --no-assemble -q \
         --povray "$data/fake_povray.sh" >/dev/null 2>&1
     python3 - "$o" "$n" <<'PY'
-import json, os, sys
+import json, os, shutil, sys
 o, n = sys.argv[1], int(sys.argv[2])
 m = json.load(open(os.path.join(o, "manifest.json")))
-for f in range(6, n):
-    m["frames"][str(f)] = {"hash": "%016x" % f, "cpu_seconds": 0.05}
-m["render"]["selection"] = "0-%d" % (n - 1)
-with open(os.path.join(o, "manifest.json"), "w") as out:
-    json.dump(m, out, indent=2)
-    out.write("\n")
 name = "frame_%%0%dd.png" % m["render"]["digits"]
-import shutil
 first = os.path.join(o, "frames", name % 0)
-base = first
+base, stamp = first, None
 for f in range(6, n):
     target = os.path.join(o, "frames", name % f)
     if (f - 6) % 60000 == 0 and f > 6:  # ext4 allows 65,000 links to one file
         shutil.copyfile(first, target)
-        base = target
+        base, stamp = target, None
     else:
         os.link(base, target)
+    if stamp is None:  # the links of one file share its stamp
+        st = os.stat(target)
+        stamp = "%d %d.%09d %d" % (st.st_size, st.st_mtime_ns // 10**9,
+                                   st.st_mtime_ns % 10**9, st.st_ino)
+    # As flypath records a frame it accepted: its file's stamp (core/file_stamp.h).
+    m["frames"][str(f)] = {"hash": "%016x" % f, "cpu_seconds": 0.05, "stat": stamp}
+m["render"]["selection"] = "0-%d" % (n - 1)
+with open(os.path.join(o, "manifest.json"), "w") as out:
+    json.dump(m, out, indent=2)
+    out.write("\n")
 PY
     echo "$n frames ($(du -m "$o/manifest.json" | cut -f1) MB manifest):"
     measure "  status" "$flypath" status "$o" --povray "$data/fake_povray.sh"
+    measure "  status --full (decodes every frame)" "$flypath" status "$o" --full \
+        --povray "$data/fake_povray.sh"
     digits=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["render"]["digits"])' "$o/manifest.json")
     for f in 0 1 2 3 4 5; do rm -f "$(printf "%s/frames/frame_%0${digits}d.png" "$o" "$f")"; done
     measure "  render --frames 0-5 (6 again)" "$flypath" render "$work/path$n.yaml" -o "$o" \

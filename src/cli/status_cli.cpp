@@ -20,6 +20,10 @@ void addStatusCommand(CLI::App& app, CommandRunner& run, const Verbosity& verbos
     cmd->add_option("--path", options->pathFile,
                     "The path file, instead of the one the OUTDIR's manifest records (needed "
                     "only when it records none: lock-free runs)");
+    cmd->add_flag("--full", options->full,
+                  "Decode every frame to check it is whole, also those whose file has the "
+                  "size, mtime and inode the manifest recorded when it was checked (which are "
+                  "otherwise trusted: docs/rendering.md)");
     cmd->add_flag("--incomplete-chunks", options->incompleteChunks,
                   "Print only the incomplete chunks' indices, comma-separated, as `sbatch "
                   "--array` takes them (resubmit.sh)");

@@ -252,8 +252,11 @@ int runRender(const RenderCommandOptions& options, std::ostream& out, std::ostre
     // The folder's record lives in manifest.json, written under the folder's
     // lock; a lock-free run (NFS without working locks, docs/farms.md)
     // writes only its own fragment, so it neither checks nor records it.
-    if (!prepared.render.lockFreeManifest)
-        claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err);
+    if (!prepared.render.lockFreeManifest) {
+        prepared.render.claimedManifest =
+            claimOutputFolder(outDir, renderRecord(prepared, options), prepared.render.force, err)
+                .manifest;
+    }
     std::optional<ClearanceCurve> clearance;
     if (options.clearance) {
         ClearanceCheckOptions measure = *options.clearance;

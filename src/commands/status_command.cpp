@@ -16,6 +16,7 @@
 #include "core/usable_cpus.h"
 #include "render/farm_settings.h"
 #include "render/frame_spec.h"
+#include "render/frame_verifier.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
 #include "render/png_check.h"
@@ -165,18 +166,21 @@ enum class FrameState : unsigned char { Done, Missing, Stale };
 /// 800 MB (issue 22).
 constexpr std::size_t kFramesPerSlice = std::size_t{1} << 16;
 
-/// Each frame's state: its image read back (render's frame check), its hash
-/// compared with the manifest's. The frames of a slice are checked on every usable
-/// core, in tasks of kFramesPerTask; the result does not depend on how many.
+/// Each frame's state: its image whole (its stamp the manifest's, or render's frame
+/// check: render/frame_verifier.h), its hash compared with the manifest's. The frames
+/// of a slice are checked on every usable core, in tasks of kFramesPerTask; the
+/// result does not depend on how many.
 class FrameStates {
   public:
     FrameStates(Renderer renderer, const PreparedFrames& prepared, const RenderRunner& runner,
-                const RenderManifest& manifest, const fs::path& outDir)
+                const RenderManifest& manifest, const fs::path& outDir, bool full)
         : renderer_(renderer),
           prepared_(prepared),
           runner_(runner),
           manifest_(manifest),
-          layout_(outDir, prepared.render.naming.value_or(FrameNaming{})) {}
+          verifier_(OutputLayout(outDir, prepared.render.naming.value_or(FrameNaming{})),
+                    prepared.render.frameCheck, runner.setup().width, runner.setup().height, full) {
+    }
 
     std::vector<FrameState> of(const std::vector<int>& frames) const {
         RenderOptions sliceOptions = prepared_.render;
@@ -200,10 +204,9 @@ class FrameStates {
     static constexpr std::size_t kFramesPerTask = 1024;
 
     FrameState stateOf(const FrameJob& job) const {
-        const RenderSetup& setup = runner_.setup();
-        if (!prepared_.render.frameCheck(layout_.image(job.frame), setup.width, setup.height))
-            return FrameState::Missing;
         const ManifestEntry* entry = manifest_.find(job.frame);
+        if (!verifier_.verify(job.frame, entry).whole)
+            return FrameState::Missing;
         return entry && entry->hash == runner_.contentHash(job) ? FrameState::Done
                                                                 : FrameState::Stale;
     }
@@ -212,7 +215,7 @@ class FrameStates {
     const PreparedFrames& prepared_;
     const RenderRunner& runner_;
     const RenderManifest& manifest_;
-    OutputLayout layout_;
+    FrameVerifier verifier_;
 };
 
 }  // namespace
@@ -262,7 +265,7 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
                  << runner.setup().height << '\n';
     }
 
-    const FrameStates states{renderer, prepared, runner, manifest, options.outDir};
+    const FrameStates states{renderer, prepared, runner, manifest, options.outDir, options.full};
     status.selection = selection;
     for (std::size_t start = 0; start < selection.size(); start += kFramesPerSlice) {
         const std::size_t end = std::min(selection.size(), start + kFramesPerSlice);

@@ -34,6 +34,10 @@ struct StatusCommandOptions {
     /// Print only the incomplete chunks' indices, comma-separated (for
     /// `sbatch --array`), an empty line when none.
     bool incompleteChunks = false;
+    /// `--full`: decode every frame (render's frame check), trusting no stamp the
+    /// manifest recorded (render/frame_verifier.h: a frame whose file has the size,
+    /// mtime and inode it had when it was checked is otherwise taken as whole).
+    bool full = false;
     bool quiet = false;    ///< `--quiet`: no warnings or notes, only the status
     bool verbose = false;  ///< `--verbose`: say on `err` what is checked against what
 };
@@ -42,7 +46,7 @@ struct StatusCommandOptions {
 struct OutputStatus {
     std::vector<int> selection;  ///< the frames the OUTDIR is to hold
     std::vector<int> done;       ///< the image reads back and its hash is today's
-    std::vector<int> missing;    ///< no image, or one that does not read back
+    std::vector<int> missing;    ///< no image, or one that does not read back (when decoded)
     std::vector<int> stale;      ///< an image whose manifest hash differs from today's
     int chunkSize = 0;           ///< 0: not made by `flypath farm`
     std::vector<int> incompleteChunks;

@@ -92,6 +92,9 @@ std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string&
         }
         entry.cpuSeconds = seconds;
     }
+    // A stamp that does not read only costs the frame a full check: the entry stays.
+    if (const auto stat = value.find("stat"); stat != value.end() && stat->is_string())
+        entry.stamp = parseFileStamp(stat->get<std::string>());
     return entry;
 }
 
@@ -466,6 +469,15 @@ RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const Mani
 
 fs::path manifestFragmentsDir(const fs::path& outDir) {
     return outDir / "manifest.d";
+}
+
+bool hasManifestFragments(const fs::path& outDir) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(manifestFragmentsDir(outDir), ec)) {
+        if (entry.path().extension() == ".json")
+            return true;
+    }
+    return false;
 }
 
 RenderManifest loadOutputManifest(const fs::path& outDir) {

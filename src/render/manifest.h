@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/file_stamp.h"
 #include "core/unique_fd.h"
 
 namespace flypath {
@@ -54,6 +55,14 @@ struct RenderRecord {
     std::string selection;
     int digits = 4;       ///< frame file names: `frame_` and this many digits (at least)
     int startNumber = 0;  ///< the number in the file name of frame 0 (`--start-number`)
+
+    bool operator==(const RenderRecord& o) const {
+        return pathFile == o.pathFile && pathHash == o.pathHash && orientation == o.orientation &&
+               fps == o.fps && startTime == o.startTime && width == o.width && height == o.height &&
+               quality == o.quality && frameCount == o.frameCount && selection == o.selection &&
+               digits == o.digits && startNumber == o.startNumber;
+    }
+    bool operator!=(const RenderRecord& o) const { return !(*this == o); }
 };
 
 /// What the manifest remembers about one finished frame.
@@ -62,6 +71,12 @@ struct ManifestEntry {
     /// The renderer process's CPU from the previous frame's close (or its start) to
     /// this frame's close (informational; the chunk rule's measured frame cost).
     double cpuSeconds = 0.0;
+    /// The frame file's stamp (size, mtime, inode) when it was accepted and checked
+    /// whole, written as `"stat": "SIZE SECONDS.NANOSECONDS INODE"`: a later run
+    /// trusts a file whose stamp is the same without decoding it (docs/rendering.md,
+    /// "Which frames are checked"). None in manifests of older flypaths, which read
+    /// (and drop) the field: such a frame is checked in full.
+    std::optional<FileStamp> stamp{};
 };
 
 class RenderManifest {
@@ -79,7 +94,8 @@ class RenderManifest {
     static RenderManifest load(const std::filesystem::path& file);
 
     /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", "render":
-    /// {...}, "frames": {"0": {"hash": "...", "cpu_seconds": 0.12}, ...}}`,
+    /// {...}, "frames": {"0": {"hash": "...", "cpu_seconds": 0.12, "stat": "..."},
+    /// ...}}` (`stat` only for an entry with a stamp),
     /// frames in order, `render` only when there is a record. Always valid
     /// JSON: bytes of a file name that are not UTF-8 are written as U+FFFD.
     std::string toJson() const;
@@ -159,6 +175,9 @@ RenderManifest commitManifestEntries(const std::filesystem::path& outDir,
 
 /// OUTDIR/manifest.d.
 std::filesystem::path manifestFragmentsDir(const std::filesystem::path& outDir);
+
+/// Whether manifest.d holds a fragment (a `.json` file).
+bool hasManifestFragments(const std::filesystem::path& outDir);
 
 /// What OUTDIR records: manifest.json and every fragment in manifest.d
 /// merged, applied oldest file first, so that for a frame several files hold

@@ -17,6 +17,7 @@ using Json = nlohmann::ordered_json;
 constexpr std::string_view kEntryOpen = "\n    \"";
 constexpr std::string_view kHashField = "\": {\n      \"hash\": ";
 constexpr std::string_view kCpuField = ",\n      \"cpu_seconds\": ";
+constexpr std::string_view kStatField = ",\n      \"stat\": \"";
 constexpr std::string_view kEntryClose = "\n    }";
 constexpr std::string_view kFramesEnd = "\n  }\n}\n";
 /// Below this many milliseconds (100,000 s) seconds are written by appendMillis;
@@ -127,6 +128,17 @@ class Cursor {
             return std::nullopt;
         return value;
     }
+    /// The rest of a `"stat": "` field: a stamp as appendFileStampText writes it, and
+    /// its closing quote.
+    std::optional<FileStamp> stamp() {
+        const std::size_t close = text_.find('"', at_);
+        if (close == std::string_view::npos)
+            return std::nullopt;
+        std::optional<FileStamp> stamp = parseFileStamp(text_.substr(at_, close - at_));
+        if (stamp)
+            at_ = close + 1;
+        return stamp;
+    }
     bool atEnd() const { return at_ == text_.size(); }
 
   private:
@@ -137,7 +149,7 @@ class Cursor {
 }  // namespace
 
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames) {
-    text.reserve(text.size() + frames.size() * 80);
+    text.reserve(text.size() + frames.size() * 128);
     bool first = true;
     char number[16];
     for (const auto& [frame, entry] : frames) {
@@ -159,6 +171,11 @@ void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames
         }
         text += kCpuField;
         appendSeconds(text, entry.cpuSeconds);
+        if (entry.stamp) {
+            text += kStatField;
+            appendFileStampText(text, *entry.stamp);
+            text += '"';
+        }
         text += kEntryClose;
     }
 }
@@ -181,11 +198,16 @@ std::optional<SplitText> splitAsWritten(const std::string& text) {
         if (!hash || !cursor.literal(kCpuField))
             return std::nullopt;
         const std::optional<double> seconds = cursor.seconds();
-        if (!seconds || !cursor.literal(kEntryClose))
+        if (!seconds)
+            return std::nullopt;
+        std::optional<FileStamp> stamp;
+        if (cursor.literal(kStatField) && !(stamp = cursor.stamp()))
+            return std::nullopt;
+        if (!cursor.literal(kEntryClose))
             return std::nullopt;
         // A frame named twice: the later entry wins, as in nlohmann's DOM.
         split.frames.insert_or_assign(split.frames.end(), *frame,
-                                      ManifestEntry{std::move(*hash), *seconds});
+                                      ManifestEntry{std::move(*hash), *seconds, stamp});
     } while (cursor.literal(","));
     if (!cursor.literal(kFramesEnd) || !cursor.atEnd())
         return std::nullopt;

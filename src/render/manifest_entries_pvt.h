@@ -18,7 +18,8 @@ namespace flypath::manifest_entries {
 /// `\n  "frames": {`: where toJson's frames object opens (the root's last key).
 inline constexpr std::string_view kFramesOpen = "\n  \"frames\": {";
 
-/// Appends `"N": {"hash": ..., "cpu_seconds": ...}` for each frame, in order,
+/// Appends `"N": {"hash": ..., "cpu_seconds": ...}` for each frame, in order (and
+/// `"stat": "SIZE SECONDS.NANOSECONDS INODE"` last for an entry with a stamp),
 /// separated and indented as Json::dump(2) separates and indents an object's members
 /// at depth 2 (the bytes the manifest has always had): the caller writes the braces.
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames);
@@ -33,9 +34,9 @@ struct SplitText {
 
 /// The entries of `text` read in one pass, when they are laid out exactly as
 /// appendEntries writes them (canonical frame numbers, 16-hex-digit hashes,
-/// cpu_seconds of at most 15 digits, no exponent) and the file ends with the
-/// frames object and the root; nullopt otherwise (then nlohmann parses it all).
-/// The head is only cut out here: whether it is JSON is the caller's to check.
+/// cpu_seconds of at most 15 digits, no exponent, a stamp as parseFileStamp reads it) and the file
+/// ends with the frames object and the root; nullopt otherwise (then nlohmann parses it all). The
+/// head is only cut out here: whether it is JSON is the caller's to check.
 std::optional<SplitText> splitAsWritten(const std::string& text);
 
 }  // namespace flypath::manifest_entries

@@ -225,14 +225,22 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
                       << "): assemble leaves them out; --force removes them\n";
         }
     }
+    bool erased = false;
     for (auto it = manifest.frames().begin(); it != manifest.frames().end();) {
         const int frame = it->first;
         ++it;
-        if (frame >= record.frameCount)
+        if (frame >= record.frameCount) {
             manifest.erase(frame);
+            erased = true;
+        }
     }
+    const bool changed = !old || *old != claim.record || erased || claim.cleared ||
+                         !problem.empty() || !manifest.dropped().empty();
     manifest.setRecord(claim.record);
-    writeFileAtomically(manifestFile(outDir), manifest.toJson());
+    if (changed)
+        writeFileAtomically(manifestFile(outDir), manifest.toJson());
+    if (!hasManifestFragments(outDir))
+        claim.manifest = std::make_shared<const RenderManifest>(std::move(manifest));
     return claim;
 }
 

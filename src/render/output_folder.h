@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -30,6 +31,10 @@ struct FolderClaim {
     RenderRecord record;                  ///< as written: the selection merged
     std::vector<FrameRange> staleFrames;  ///< frames in frames/ the path does not have
     bool cleared = false;                 ///< --force removed frames of other settings
+    /// The manifest as the claim left it, when it is all the folder records (no
+    /// lock-free fragments): the runner plans from it (RenderOptions::claimedManifest)
+    /// instead of reading the file again (issue 22: 126 MB at a million frames).
+    std::shared_ptr<const RenderManifest> manifest;
 };
 
 /// Claims `outDir` for a render described by `record`, whose `selection` is
@@ -37,10 +42,11 @@ struct FolderClaim {
 /// refuses (Error(BadInput), nothing changed) when the folder holds frames of
 /// another path, size, quality, orientation mode or naming, unless `force`, which removes them
 /// (frames, scenes, logs, their manifest entries and assemble's outputs);
-/// then writes the record with the selection merged. Frames in frames/ that
-/// the path does not have are reported on `err` (removed when `force`). A
-/// folder without a record (an older flypath's) is checked by its PNGs' sizes.
-/// Throws UnknownManifestVersion for another version's manifest.
+/// then writes the record with the selection merged (only when the record or the
+/// entries changed, or the file was damaged: at a million frames a write is 126 MB). Frames in
+/// frames/ that the path does not have are reported on `err` (removed when `force`). A folder
+/// without a record (an older flypath's) is checked by its PNGs' sizes. Throws
+/// UnknownManifestVersion for another version's manifest.
 FolderClaim claimOutputFolder(const std::filesystem::path& outDir, const RenderRecord& record,
                               bool force, std::ostream& err);
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "render/povray/povray.h"
 
 namespace flypath {
+
+class RenderManifest;
 
 /// How progress is shown. The command picks Bar on a terminal, else Lines.
 enum class ProgressStyle {
@@ -66,6 +69,10 @@ struct RenderOptions {
     /// (OUTDIR/manifest.d) instead of manifest.json under a flock: for
     /// shared filesystems whose locks are local to each node (render/manifest.h).
     bool lockFreeManifest = false;
+    /// The OUTDIR's manifest as `render` just read it under the folder's lock
+    /// (render/output_folder.h's FolderClaim::manifest): the runner plans from it
+    /// rather than read it again. Null: the runner reads it.
+    std::shared_ptr<const RenderManifest> claimedManifest;
     std::string povray = "povray";  ///< program name or path
     /// Tells a finished frame from a broken one (render/frame_check.h);
     /// empty: render/png_check.h's pngIsWhole.

@@ -33,6 +33,8 @@ void RenderRunner::Session::acceptClosedImages() {
 bool RenderRunner::Session::acceptFrame(RunningChunk& chunk) {
     const size_t k = chunk.done;
     FrameResult& result = report_.frames[chunk.jobs[k]];
+    // Stamped before the check: the stamp recorded is of the bytes checked, or none.
+    const std::optional<FileStamp> checked = fileStamp(chunk.images[k]);
     if (!readsBack(chunk.images[k]))
         return false;
     std::error_code ec;
@@ -50,7 +52,8 @@ bool RenderRunner::Session::acceptFrame(RunningChunk& chunk) {
              Blame::NotTheScene);
         return true;
     }
-    manifest_.add(result.frame, {hashOf(chunk.jobs[k]), frameCpu});
+    manifest_.add(result.frame,
+                  {hashOf(chunk.jobs[k]), frameCpu, acceptedStamp(checked, result.image)});
     measuredCpuTotal_ += frameCpu;
     ++measuredFrames_;
     result.outcome = FrameOutcome::Rendered;

@@ -36,17 +36,20 @@ int countOutcome(const std::vector<FrameResult>& frames, FrameOutcome outcome) {
 }  // namespace
 
 void RenderRunner::Session::plan() {
-    RenderManifest manifest;
-    try {
-        manifest = loadOutputManifest(outDir_);
-    } catch (const UnknownManifestVersion&) {
-        throw;  // refused before anything is rendered or overwritten
-    } catch (const Error& e) {
-        warn(err_) << e.what() << "; rendering every frame again\n";
+    RenderManifest loaded;
+    if (!options_.claimedManifest) {  // else `render` has read it (and warned) just now
+        try {
+            loaded = loadOutputManifest(outDir_);
+        } catch (const UnknownManifestVersion&) {
+            throw;  // refused before anything is rendered or overwritten
+        } catch (const Error& e) {
+            warn(err_) << e.what() << "; rendering every frame again\n";
+        }
+        const std::string dropped = describeDroppedEntries(loaded, manifestFile(outDir_));
+        if (!dropped.empty())
+            warn(err_) << dropped << "\n";
     }
-    const std::string dropped = describeDroppedEntries(manifest, manifestFile(outDir_));
-    if (!dropped.empty())
-        warn(err_) << dropped << "\n";
+    const RenderManifest& manifest = options_.claimedManifest ? *options_.claimedManifest : loaded;
     const std::vector<ReuseSource> reuse = reuseSources();
 
     report_.frames.resize(jobs_.size());
@@ -55,16 +58,17 @@ void RenderRunner::Session::plan() {
         report_.frames[i].image = layout_.image(jobs_[i].frame);
     }
     int unchanged = 0;
-    std::map<int, ManifestEntry> reusedEntries;
+    std::map<int, ManifestEntry> recordNow;
+    frameVerifier_.emplace(layout_, options_.frameCheck, setup_.width, setup_.height);
     for (size_t i = 0; i < jobs_.size(); ++i) {
         if (signals_.take() != 0)
             report_.interrupted = true;
         if (report_.interrupted)
             break;
-        planFrame(i, manifest, reuse, reusedEntries, unchanged);
+        planFrame(i, manifest, reuse, recordNow, unchanged);
     }
-    if (!reusedEntries.empty())
-        manifest_.commitNow(reusedEntries);
+    if (!recordNow.empty())
+        manifest_.commitNow(recordNow);
     beginProgress(unchanged);
     stopStarting_ = stopStarting_ || report_.interrupted;
     measuredFrameCpu_ = medianFrameCpu(manifest);
@@ -74,7 +78,9 @@ std::vector<RenderRunner::Session::ReuseSource> RenderRunner::Session::reuseSour
     std::vector<ReuseSource> reuse;
     for (const fs::path& dir : options_.reuseFrom) {
         try {
-            reuse.push_back({dir, RenderManifest::load(manifestFile(dir))});
+            reuse.push_back({dir, RenderManifest::load(manifestFile(dir)),
+                             FrameVerifier(OutputLayout(dir, layout_.naming()), options_.frameCheck,
+                                           setup_.width, setup_.height)});
         } catch (const Error&) {
             // An unreadable manifest there only means nothing to reuse from it.
         }
@@ -84,7 +90,7 @@ std::vector<RenderRunner::Session::ReuseSource> RenderRunner::Session::reuseSour
 
 void RenderRunner::Session::planFrame(size_t i, const RenderManifest& manifest,
                                       const std::vector<ReuseSource>& reuse,
-                                      std::map<int, ManifestEntry>& reusedEntries, int& unchanged) {
+                                      std::map<int, ManifestEntry>& recordNow, int& unchanged) {
     const FrameJob& job = jobs_[i];
     FrameResult& result = report_.frames[i];
     try {
@@ -101,12 +107,19 @@ void RenderRunner::Session::planFrame(size_t i, const RenderManifest& manifest,
     // A frame's hash is worked out when something is compared with it:
     // a first render starts its frames without waiting for povray's
     // identity (PovrayBackend::invariantHash).
+    // A frame in place is trusted by its stamp, or checked in full and stamped now (an
+    // older flypath's entry has none).
     const ManifestEntry* entry = manifest.find(job.frame);
-    if (!options_.force && entry && entry->hash == hashOf(i) && readsBack(result.image)) {
+    std::optional<VerifiedFrame> verified;
+    if (!options_.force && entry && entry->hash == hashOf(i))
+        verified = frameVerifier_->verify(job.frame, entry);
+    if (verified && verified->whole) {
         result.outcome = FrameOutcome::Skipped;
         ++unchanged;
+        if (verified->stamp && verified->stamp != entry->stamp)
+            recordNow[job.frame] = {entry->hash, entry->cpuSeconds, verified->stamp};
     } else if (reuseFrame(reuse, i)) {
-        reusedEntries[job.frame] = {result.hash, 0.0};
+        recordNow[job.frame] = {result.hash, 0.0, fileStamp(result.image)};
         result.outcome = FrameOutcome::Reused;
     } else {
         queue_.push_back({i, 1});
@@ -139,7 +152,7 @@ bool RenderRunner::Session::reuseFrame(const std::vector<ReuseSource>& sources, 
     for (const ReuseSource& source : sources) {
         const ManifestEntry* there = source.manifest.find(result.frame);
         const fs::path image = OutputLayout(source.outDir, layout_.naming()).image(result.frame);
-        if (!there || there->hash != hashOf(i) || !readsBack(image))
+        if (!there || there->hash != hashOf(i) || !source.frames.verify(result.frame, there).whole)
             continue;
         const fs::path temporary = temporaryFileFor(result.image);
         std::error_code ec;

@@ -27,6 +27,7 @@
 #include "core/usable_cpus.h"
 #include "render/closed_file_watch.h"
 #include "render/failure_policy.h"
+#include "render/frame_verifier.h"
 #include "render/interrupt_signals.h"
 #include "render/manifest.h"
 #include "render/output_layout.h"
@@ -109,10 +110,11 @@ enum class ExitedChunks {
     All,       ///< every one
 };
 
-/// Frame number -> hash of one manifest, for `reuseFrom`.
+/// Frame number -> hash of one manifest, for `reuseFrom`, and its frames' check.
 struct ReuseSource {
     std::filesystem::path outDir;
     RenderManifest manifest;
+    FrameVerifier frames;
 };
 
 }  // namespace runner_detail
@@ -142,8 +144,10 @@ class RenderRunner::Session {
     void plan();
     /// The outcome of one job before anything renders: its scene written,
     /// then skipped, reused or queued.
+    /// `recordNow` gets the entries to commit before anything renders: frames reused,
+    /// and skipped frames checked in full whose stamp is new (render/frame_verifier.h).
     void planFrame(size_t i, const RenderManifest& manifest, const std::vector<ReuseSource>& reuse,
-                   std::map<int, ManifestEntry>& reusedEntries, int& unchanged);
+                   std::map<int, ManifestEntry>& recordNow, int& unchanged);
     std::vector<ReuseSource> reuseSources() const;
     void beginProgress(int unchanged);
     /// Job `i`'s content hash, worked out on first use.
@@ -268,6 +272,8 @@ class RenderRunner::Session {
     std::vector<RunningChunk> running_;
     std::optional<ClosedFileWatch> closedFiles_;  ///< from render(): frames/ must exist
     BatchedManifestWriter manifest_{outDir_, options_.lockFreeManifest};
+    /// This run's frames in place: trusted by their stamp, or checked (made by plan()).
+    std::optional<FrameVerifier> frameVerifier_;
     bool manifestWarned_ = false;  ///< a manifest write failed (said once)
     bool outOfSpace_ = false;      ///< a frame failed for lack of space
 };
