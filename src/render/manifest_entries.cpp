@@ -149,7 +149,7 @@ class Cursor {
 }  // namespace
 
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames) {
-    text.reserve(text.size() + frames.size() * 128);
+    text.reserve(text.size() + frames.size() * 160);  // an entry with a stamp: about 135
     bool first = true;
     char number[16];
     for (const auto& [frame, entry] : frames) {

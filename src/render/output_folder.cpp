@@ -139,6 +139,20 @@ std::vector<FrameName> framesIn(const OutputLayout& layout) {
     return scanFrameNames(layout.framesDir());
 }
 
+/// Forgets the entries of frames past the path's last; true when there were any.
+bool eraseFramesPast(RenderManifest& manifest, int frameCount) {
+    bool erased = false;
+    for (auto it = manifest.frames().begin(); it != manifest.frames().end();) {
+        const int frame = it->first;
+        ++it;
+        if (frame >= frameCount) {
+            manifest.erase(frame);
+            erased = true;
+        }
+    }
+    return erased;
+}
+
 }  // namespace
 
 FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record, bool force,
@@ -225,15 +239,7 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
                       << "): assemble leaves them out; --force removes them\n";
         }
     }
-    bool erased = false;
-    for (auto it = manifest.frames().begin(); it != manifest.frames().end();) {
-        const int frame = it->first;
-        ++it;
-        if (frame >= record.frameCount) {
-            manifest.erase(frame);
-            erased = true;
-        }
-    }
+    const bool erased = eraseFramesPast(manifest, record.frameCount);
     const bool changed = !old || *old != claim.record || erased || claim.cleared ||
                          !problem.empty() || !manifest.dropped().empty();
     manifest.setRecord(claim.record);
