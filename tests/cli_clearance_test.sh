@@ -17,12 +17,10 @@ for r in rows:
 PY
 }
 
-case $case_name in
-  wall)
-    # Linear to 0.2 from the east wall's inner face (x = 6) at t = 1, and back: the wall
-    # is 6 - x away, everything else (floor 1.5 below, the ceiling, other walls) farther.
-    need_povray
-    cat >"$out/wall.yaml" <<YAML
+# write_wall_path FILE: linear to 0.2 from the gallery's east wall (its inner face x = 6)
+# at t = 1, and back, looking at the wall (the path the wall, plot and commands cases use).
+write_wall_path() {
+  cat >"$1" <<YAML
 fps: 4
 size: [32, 24]
 scene: $gallery
@@ -32,6 +30,14 @@ keys:
   - {time: 1, position: [5.8, 1.5, -4], look_at: [6, 1.5, -4]}
   - {time: 2, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
 YAML
+}
+
+case $case_name in
+  wall)
+    # Linear to 0.2 from the east wall's inner face (x = 6) at t = 1, and back: the wall
+    # is 6 - x away, everything else (floor 1.5 below, the ceiling, other walls) farther.
+    need_povray
+    write_wall_path "$out/wall.yaml"
     "$flypath" check "$out/wall.yaml" --clearance 0.3 --clearance-csv "$out/c.csv" >"$out/out.txt" 2>"$out/err.txt"
     rc=$?
     [ $rc = 1 ] || fail "a frame below the clearance is exit $rc, not 1: $(cat "$out/err.txt")"
@@ -106,16 +112,7 @@ YAML
     # check --plot with --clearance: the map with the close stretch, the clearance curve
     # below it, in one PNG (800 wide; the map 640 high, the curve 420).
     need_povray
-    cat >"$out/wall.yaml" <<YAML
-fps: 4
-size: [32, 24]
-scene: $gallery
-interpolation: {position: linear, orientation: slerp}
-keys:
-  - {time: 0, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
-  - {time: 1, position: [5.8, 1.5, -4], look_at: [6, 1.5, -4]}
-  - {time: 2, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
-YAML
+    write_wall_path "$out/wall.yaml"
     rm -f "$out/map.png"
     "$flypath" check "$out/wall.yaml" --clearance 0.3 --plot "$out/map.png" >"$out/out.txt" 2>"$out/err.txt"
     rc=$?
@@ -136,16 +133,7 @@ print("%dx%d" % struct.unpack(">II", open(sys.argv[1], "rb").read(24)[16:24]))' 
     # render and compare --clearance: measured before the frames, reported, the CSV in
     # the report folder, the curve under compare's map; never per --chunk-size task.
     need_povray
-    cat >"$out/wall.yaml" <<YAML
-fps: 4
-size: [32, 24]
-scene: $gallery
-interpolation: {position: linear, orientation: slerp}
-keys:
-  - {time: 0, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
-  - {time: 1, position: [5.8, 1.5, -4], look_at: [6, 1.5, -4]}
-  - {time: 2, position: [3, 1.5, -4], look_at: [6, 1.5, -4]}
-YAML
+    write_wall_path "$out/wall.yaml"
     "$flypath" compare "$out/wall.yaml" --modes squad,euler --no-render -o "$out/cmp" --clearance 0.3 >"$out/out.txt" 2>"$out/err.txt" ||
       fail "compare --clearance is exit $?: $(cat "$out/err.txt")"
     contains -F "clearance: 41 points (every frame and 4 between), nearest surface 0.2000; 1 run below 0.3" <"$out/out.txt" ||
