@@ -169,10 +169,6 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
         run.path.lens.samples = *options.dofSamples;
     run.outDir = compareOutDir(options);
     const fs::path reportDir = run.outDir / CompareFiles::reportDir;
-    std::optional<ClearanceCurve> clearance;
-    if (options.clearance)
-        clearance = clearanceBeforeRender(run.path, *options.clearance, reportDir, info, err);
-    const ClearanceCurve* curve = clearance ? &*clearance : nullptr;
 
     // The report needs only the sampled poses: it comes first and stands even
     // when rendering fails.
@@ -182,6 +178,11 @@ int runCompare(const CompareOptions& options, const ModeRenderer& render, std::o
     run.selected =
         options.frames.empty() ? run.report.frames : parseFrameSpec(options.frames, frameCount);
     run.naming = compareFrameNaming(frameCount);
+    // Measured once bad input is ruled out: the probes take seconds.
+    std::optional<ClearanceCurve> clearance;
+    if (options.clearance)
+        clearance = clearanceBeforeRender(run.path, *options.clearance, reportDir, info, err);
+    const ClearanceCurve* curve = clearance ? &*clearance : nullptr;
     const std::vector<ModeSummary> summary = writeMotionReport(run.report, reportDir);
     writePathMap(run.path, run.modes, reportDir / ReportFiles::pathMap, curve);
     info << "wrote the motion report to " << reportDir.string() << '\n';
