@@ -134,7 +134,10 @@ bool isOwnTemporary(const fs::path& file) {
 
 void writeFileAtomically(const fs::path& file, const std::string& text) {
     std::error_code ec;
-    if (fs::exists(file, ec) && tryReadWholeFile(file) == text)
+    // An unchanged file is left alone (its mtime too); a file of another size is not
+    // read to find out (a manifest of a million frames is 126 MB).
+    if (fs::is_regular_file(file, ec) && fs::file_size(file, ec) == text.size() && !ec &&
+        tryReadWholeFile(file) == text)
         return;
     if (file.has_parent_path()) {
         fs::create_directories(file.parent_path(), ec);

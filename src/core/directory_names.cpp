@@ -22,37 +22,45 @@ struct DirCloser {
 
 }  // namespace
 
-std::vector<DirectoryName> directoryNames(const fs::path& dir, std::error_code& ec) {
+void forEachDirectoryName(const fs::path& dir, std::error_code& ec,
+                          const std::function<void(std::string_view, unsigned char)>& visit) {
     ec.clear();
-    std::vector<DirectoryName> names;
     const DirCloser stream{::opendir(dir.c_str())};
     if (!stream.dir) {
         ec.assign(errno, std::generic_category());
-        return names;
+        return;
     }
     while (true) {
         errno = 0;
         const dirent* entry = ::readdir(stream.dir);
         if (!entry) {
-            if (errno != 0) {
+            if (errno != 0)
                 ec.assign(errno, std::generic_category());
-                names.clear();
-            }
-            return names;
+            return;
         }
         if (std::strcmp(entry->d_name, ".") == 0 || std::strcmp(entry->d_name, "..") == 0)
             continue;
-        names.push_back({entry->d_name, entry->d_type});
+        visit(entry->d_name, entry->d_type);
     }
 }
 
-bool isRegularFileEntry(const fs::path& dir, const DirectoryName& entry) {
-    if (entry.type == DT_REG)
+std::vector<DirectoryName> directoryNames(const fs::path& dir, std::error_code& ec) {
+    std::vector<DirectoryName> names;
+    forEachDirectoryName(dir, ec, [&names](std::string_view name, unsigned char type) {
+        names.push_back({std::string(name), type});
+    });
+    if (ec)
+        names.clear();
+    return names;
+}
+
+bool isRegularFileEntry(const fs::path& dir, std::string_view name, unsigned char type) {
+    if (type == DT_REG)
         return true;
-    if (entry.type != DT_LNK && entry.type != DT_UNKNOWN)
+    if (type != DT_LNK && type != DT_UNKNOWN)
         return false;
     std::error_code ec;
-    return fs::is_regular_file(dir / entry.name, ec);
+    return fs::is_regular_file(dir / name, ec);
 }
 
 }  // namespace flypath

@@ -103,7 +103,7 @@ std::optional<std::pair<int, int>> otherSizedFrame(const std::vector<FrameName>&
                                                    const OutputLayout& layout,
                                                    const RenderRecord& now) {
     for (const FrameName& f : frames) {
-        const auto size = pngSize(layout.framesDir() / f.name);
+        const auto size = pngSize(layout.framesDir() / f.name());
         if (size && (size->first != now.width || size->second != now.height))
             return size;
     }
@@ -227,7 +227,7 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
                 const long long frame = layout.naming().frameOf(f.number);
                 if (frame < 0 || frame >= record.frameCount) {
                     std::error_code ec;
-                    fs::remove(layout.framesDir() / f.name, ec);
+                    fs::remove(layout.framesDir() / f.name(), ec);
                 }
             }
             say(err) << "--force: removed " << count << " the path no longer has (" << ranges

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cstdio>
 #include <limits>
 #include <string_view>
@@ -47,14 +48,15 @@ namespace {
 
 /// The number a file name's digits spell, leading zeros ignored; `dir`/`name` is
 /// the file, for the message.
-int fileNumberOf(const std::string& digits, const fs::path& dir, std::string_view name) {
-    const std::size_t firstSignificant = std::min(digits.find_first_not_of('0'), digits.size());
-    const std::string significant = digits.substr(firstSignificant);
+int fileNumberOf(std::string_view digits, const fs::path& dir, std::string_view name) {
+    const std::string_view significant =
+        digits.substr(std::min(digits.find_first_not_of('0'), digits.size()));
     long long number = 0;
     if (significant.size() <= 10)  // 10 digits always fit in a long long
-        number = significant.empty() ? 0 : std::stoll(significant);
+        std::from_chars(significant.data(), significant.data() + significant.size(), number);
     if (significant.size() > 10 || number > std::numeric_limits<int>::max()) {
-        throw Error(ExitCode::BadInput, (dir / name).string() + ": frame number " + significant +
+        throw Error(ExitCode::BadInput, (dir / name).string() + ": frame number " +
+                                            std::string(significant) +
                                             " is beyond the largest flypath writes (" +
                                             std::to_string(std::numeric_limits<int>::max()) + ")");
     }
@@ -63,28 +65,37 @@ int fileNumberOf(const std::string& digits, const fs::path& dir, std::string_vie
 
 }  // namespace
 
+std::string FrameName::name() const {
+    char digits[16];
+    const char* end = std::to_chars(digits, digits + sizeof digits, number).ptr;
+    const std::size_t length = static_cast<std::size_t>(end - digits);
+    std::string text = "frame_";
+    if (static_cast<std::size_t>(width) > length)
+        text.append(static_cast<std::size_t>(width) - length, '0');
+    text.append(digits, length);
+    return text += ".png";
+}
+
 std::vector<FrameName> scanFrameNames(const fs::path& dir) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
         throw Error(ExitCode::BadInput, "no frames directory: " + dir.string());
     }
     std::vector<FrameName> frames;
-    for (DirectoryName& entry : directoryNames(dir, ec)) {
+    forEachDirectoryName(dir, ec, [&](std::string_view name, unsigned char type) {
         // frame_DIGITS.png, matched by hand: std::regex cost 10,000 instructions a file.
-        const std::string_view name = entry.name;
         constexpr std::string_view kPrefix = "frame_", kSuffix = ".png";
         if (name.size() <= kPrefix.size() + kSuffix.size() ||
             name.compare(0, kPrefix.size(), kPrefix) != 0 ||
             name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
-            continue;
+            return;
         const std::string_view digits =
             name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
         if (digits.find_first_not_of("0123456789") != std::string_view::npos ||
-            !isRegularFileEntry(dir, entry))
-            continue;
-        const int number = fileNumberOf(std::string(digits), dir, name);
-        frames.push_back({number, std::move(entry.name)});
-    }
+            !isRegularFileEntry(dir, name, type))
+            return;
+        frames.push_back({fileNumberOf(digits, dir, name), static_cast<int>(digits.size())});
+    });
     if (ec)
         throw Error(ExitCode::IoError, "cannot list " + dir.string() + ": " + ec.message());
     std::sort(frames.begin(), frames.end(),
@@ -94,8 +105,8 @@ std::vector<FrameName> scanFrameNames(const fs::path& dir) {
         if (frames[i].number == frames[i - 1].number) {
             throw Error(ExitCode::BadInput, "two files for frame " +
                                                 std::to_string(frames[i].number) + ": " +
-                                                (dir / frames[i - 1].name).string() + " and " +
-                                                (dir / frames[i].name).string());
+                                                (dir / frames[i - 1].name()).string() + " and " +
+                                                (dir / frames[i].name()).string());
         }
     }
     return frames;
@@ -103,8 +114,8 @@ std::vector<FrameName> scanFrameNames(const fs::path& dir) {
 
 std::vector<FrameFile> scanFrames(const fs::path& dir) {
     std::vector<FrameFile> frames;
-    for (FrameName& frame : scanFrameNames(dir))
-        frames.push_back({frame.number, dir / frame.name});
+    for (const FrameName& frame : scanFrameNames(dir))
+        frames.push_back({frame.number, dir / frame.name()});
     return frames;
 }
 
@@ -256,27 +267,33 @@ bool mayBeTemporary(std::string_view name) {
 void OutputLayout::removeStaleTemporaries() const {
     for (const fs::path& dir : {root_, povDir(), framesDir(), blenderDir()}) {
         const bool frames = dir == framesDir();
+        std::vector<fs::path> stale;  // removed after the listing, not during it
         std::error_code ec;
-        for (const DirectoryName& entry : directoryNames(dir, ec)) {
-            if (!mayBeTemporary(entry.name) || (frames && !isFrameTemporaryName(entry.name)))
-                continue;
-            const fs::path file = dir / entry.name;
+        forEachDirectoryName(dir, ec, [&](std::string_view name, unsigned char) {
+            if (!mayBeTemporary(name) || (frames && !isFrameTemporaryName(name)))
+                return;
+            fs::path file = dir / name;
             if (isStaleTemporary(file))
-                fs::remove(file, ec);
-        }
+                stale.push_back(std::move(file));
+        });
+        for (const fs::path& file : stale)
+            fs::remove(file, ec);
     }
 }
 
 void OutputLayout::removeOwnTemporaries() const {
+    std::vector<fs::path> own;  // removed after the listing, not during it
     std::error_code ec;
     const fs::path dir = framesDir();
-    for (const DirectoryName& entry : directoryNames(dir, ec)) {
-        if (!mayBeTemporary(entry.name))
-            continue;
-        const fs::path file = dir / entry.name;
+    forEachDirectoryName(dir, ec, [&](std::string_view name, unsigned char) {
+        if (!mayBeTemporary(name))
+            return;
+        fs::path file = dir / name;
         if (isOwnTemporary(file))
-            fs::remove(file, ec);
-    }
+            own.push_back(std::move(file));
+    });
+    for (const fs::path& file : own)
+        fs::remove(file, ec);
 }
 
 }  // namespace flypath

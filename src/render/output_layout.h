@@ -52,10 +52,13 @@ struct FrameFile {
 };
 
 /// A frame image file's number and name in its folder: what scanFrameNames lists
-/// (a path for each of a million frames took 600 MB, issue 22).
+/// (a path for each of a million frames took 600 MB, issue 22). The name is kept as
+/// the width of its digits: `frame_` + the number zero-padded to it + `.png`.
 struct FrameName {
     int number = 0;
-    std::string name;  ///< e.g. frame_0007.png
+    int width = 4;  ///< digits in the name, leading zeros included
+    /// e.g. frame_0007.png
+    std::string name() const;
 };
 
 /// scanFrames without the paths: the names in `dir`, sorted and checked alike.
