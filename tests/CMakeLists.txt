@@ -42,6 +42,7 @@ add_executable(flypath_tests
     frame_spec_test.cpp
     manifest_test.cpp
     manifest_entries_test.cpp
+    manifest_journal_test.cpp
     directory_names_test.cpp
     output_folder_test.cpp
     atomic_file_test.cpp

@@ -21,6 +21,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "render/manifest_entries_pvt.h"
+#include "render/manifest_journal_pvt.h"
 #include "render/output_layout.h"
 
 namespace flypath {
@@ -53,49 +54,6 @@ std::optional<int> frameNumber(const std::string& text) {
     if (ec != std::errc() || end != text.data() + text.size())
         return std::nullopt;
     return value;
-}
-
-/// ContentHash::hex(): 16 lowercase hex digits.
-bool isContentHash(const std::string& text) {
-    return text.size() == 16 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
-}
-
-/// A short quotation of a JSON value for a message.
-std::string quoted(const nlohmann::json& value) {
-    const std::string text =
-        value.is_string() ? value.get<std::string>() : value.dump(-1, ' ', false, kReplace);
-    return "'" + text.substr(0, 40) + "'";
-}
-
-/// The entry for one frame, or why it is not one.
-std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string& problem) {
-    if (!value.is_object()) {
-        problem = "not an object";
-        return std::nullopt;
-    }
-    const auto hash = value.find("hash");
-    if (hash == value.end() || !hash->is_string()) {
-        problem = "no hash";
-        return std::nullopt;
-    }
-    if (!isContentHash(hash->get<std::string>())) {
-        problem = "hash " + quoted(*hash) + " is not 16 hex digits";
-        return std::nullopt;
-    }
-    ManifestEntry entry;
-    entry.hash = hash->get<std::string>();
-    if (const auto cpu = value.find("cpu_seconds"); cpu != value.end()) {
-        const double seconds = cpu->is_number() ? cpu->get<double>() : -1.0;
-        if (!std::isfinite(seconds) || seconds < 0.0) {
-            problem = "cpu_seconds is not a number >= 0";
-            return std::nullopt;
-        }
-        entry.cpuSeconds = seconds;
-    }
-    // A stamp that does not read only costs the frame a full check: the entry stays.
-    if (const auto stat = value.find("stat"); stat != value.end() && stat->is_string())
-        entry.stamp = parseFileStamp(stat->get<std::string>());
-    return entry;
 }
 
 /// The `render` record, or why it is not one.
@@ -311,7 +269,7 @@ RenderManifest RenderManifest::parseWithNlohmann(const std::string& text,
             return;
         }
         std::string problem;
-        std::optional<ManifestEntry> entry = readEntry(value, problem);
+        std::optional<ManifestEntry> entry = manifest_entries::readEntry(value, problem);
         if (!entry) {
             manifest.frames_.erase(*frame);
             manifest.dropped_.push_back("frame " + std::to_string(*frame) + ": " + problem);
@@ -338,6 +296,8 @@ RenderManifest RenderManifest::parseWithNlohmann(const std::string& text,
             " only: render into another folder, or delete the file to render every frame "
             "again");
     }
+    if (const auto id = root.find("journal"); id != root.end() && id->is_string())
+        manifest.journalId_ = id->get<std::string>();
     // The record's problems come first in dropped(), as they always have.
     if (const auto record = root.find("render"); record != root.end()) {
         std::string problem;
@@ -371,6 +331,8 @@ RenderManifest RenderManifest::load(const fs::path& file) {
 
 std::string RenderManifest::toJson() const {
     Json root = {{"flypath_manifest", kManifestVersion}, {"hash", "fnv1a-64"}};
+    if (!journalId_.empty())
+        root["journal"] = jsonText(journalId_);
     if (record_)
         root["render"] = recordJson(*record_);
     root["frames"] = Json::object();
@@ -405,6 +367,8 @@ void RenderManifest::mergeFrom(const RenderManifest& other) {
         frames_[frame] = entry;
     if (other.record_)  // the newer file's record (a fragment's, when it has one)
         record_ = other.record_;
+    if (!other.journalId_.empty())
+        journalId_ = other.journalId_;
     dropped_.insert(dropped_.end(), other.dropped_.begin(), other.dropped_.end());
 }
 
@@ -434,7 +398,9 @@ OutputDirLock::OutputDirLock(const fs::path& outDir) {
 RenderManifest loadManifestForUpdate(const fs::path& outDir, std::string& problem) {
     problem.clear();
     try {
-        return RenderManifest::load(manifestFile(outDir));
+        RenderManifest manifest = RenderManifest::load(manifestFile(outDir));
+        manifest_journal::applyJournal(manifest, manifest_journal::journalFile(outDir));
+        return manifest;
     } catch (const UnknownManifestVersion&) {
         throw;  // never overwrite another version's manifest
     } catch (const Error& e) {
@@ -444,13 +410,42 @@ RenderManifest loadManifestForUpdate(const fs::path& outDir, std::string& proble
     }
 }
 
-RenderManifest commitManifestEntries(const fs::path& outDir,
-                                     const std::map<int, ManifestEntry>& entries) {
+void writeManifest(const fs::path& outDir, RenderManifest& manifest) {
+    manifest.setJournalId(manifest.frames().size() >= manifest_journal::kJournalMinFrames
+                              ? manifest_journal::freshJournalId()
+                              : std::string());
+    writeFileAtomically(manifestFile(outDir), manifest.toJson());
+    manifest_journal::removeJournal(outDir);
+}
+
+namespace {
+
+/// Under the lock: `entries` appended to the journal of manifest.json, when it has
+/// one and the journal stays within a sixteenth of it (reading a journal line costs
+/// about ten times an entry of manifest.json). False when the manifest must be
+/// written whole.
+bool appendToManifestJournal(const fs::path& outDir, const std::map<int, ManifestEntry>& entries) {
+    const fs::path file = manifestFile(outDir);
+    const std::optional<std::string> id = manifest_journal::journalIdOfFile(file);
+    std::error_code ec;
+    const std::uintmax_t size = id ? fs::file_size(file, ec) : 0;
+    if (!id || ec)
+        return false;
+    constexpr std::uintmax_t kMinJournalBytes = 1 << 20;
+    return manifest_journal::appendToJournal(outDir, *id, entries,
+                                             std::max(size / 16, kMinJournalBytes));
+}
+
+}  // namespace
+
+void commitManifestEntries(const fs::path& outDir, const std::map<int, ManifestEntry>& entries) {
     const OutputDirLock lock(outDir);
+    if (appendToManifestJournal(outDir, entries))
+        return;
     RenderManifest manifest;
     try {
-        // With the fragments of lock-free runs: the file written now is the
-        // newest, so it must hold their entries too.
+        // With its journal and the fragments of lock-free runs: the file written now
+        // is the newest, so it must hold their entries too.
         manifest = loadOutputManifest(outDir);
     } catch (const UnknownManifestVersion&) {
         throw;  // never overwrite another version's manifest
@@ -459,12 +454,11 @@ RenderManifest commitManifestEntries(const fs::path& outDir,
     }
     for (const auto& [frame, entry] : entries)
         manifest.set(frame, entry);
-    writeFileAtomically(manifestFile(outDir), manifest.toJson());
-    return manifest;
+    writeManifest(outDir, manifest);
 }
 
-RenderManifest commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {
-    return commitManifestEntries(outDir, {{frame, entry}});
+void commitManifestEntry(const fs::path& outDir, int frame, const ManifestEntry& entry) {
+    commitManifestEntries(outDir, {{frame, entry}});
 }
 
 fs::path manifestFragmentsDir(const fs::path& outDir) {
@@ -494,7 +488,9 @@ RenderManifest loadOutputManifest(const fs::path& outDir) {
     RenderManifest merged;
     for (const auto& [time, file] : files) {
         if (file == main) {
-            merged.mergeFrom(RenderManifest::load(file));  // its errors are the caller's
+            RenderManifest manifest = RenderManifest::load(file);  // its errors are the caller's
+            manifest_journal::applyJournal(manifest, manifest_journal::journalFile(outDir));
+            merged.mergeFrom(std::move(manifest));
             continue;
         }
         try {

@@ -6,7 +6,11 @@
 /// Several runs may share one OUTDIR (disjoint `--frames`, even at the same
 /// time): every change is committed under an exclusive flock on
 /// `OUTDIR/.lock` by re-reading the file, merging, and replacing it through a
-/// temporary name and a rename. Readers never see a half-written file.
+/// temporary name and a rename. Readers never see a half-written file. A
+/// manifest of 20,000 frames or more is not rewritten for every few frames: their
+/// entries are appended to `OUTDIR/manifest.journal` (render/manifest_journal_pvt.h),
+/// which every reader here applies, and which is merged into manifest.json when it
+/// grows past a sixteenth of it or manifest.json is written whole anyway.
 
 #include <chrono>
 #include <filesystem>
@@ -93,7 +97,7 @@ class RenderManifest {
     /// Loads `file`; a missing file is an empty manifest.
     static RenderManifest load(const std::filesystem::path& file);
 
-    /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", "render":
+    /// The JSON text: `{"flypath_manifest": 1, "hash": "fnv1a-64", ("journal": ID,) "render":
     /// {...}, "frames": {"0": {"hash": "...", "cpu_seconds": 0.12, "stat": "..."},
     /// ...}}` (`stat` only for an entry with a stamp),
     /// frames in order, `render` only when there is a record. Always valid
@@ -101,6 +105,10 @@ class RenderManifest {
     std::string toJson() const;
 
     const std::optional<RenderRecord>& record() const { return record_; }
+    /// The id the journal that extends this manifest names (the head's `journal`);
+    /// empty when none may (render/manifest_journal_pvt.h).
+    const std::string& journalId() const { return journalId_; }
+    void setJournalId(std::string id) { journalId_ = std::move(id); }
     void setRecord(std::optional<RenderRecord> record) { record_ = std::move(record); }
     /// Forgets every frame entry (the record stays).
     void clearFrames() { frames_.clear(); }
@@ -125,6 +133,7 @@ class RenderManifest {
 
     std::map<int, ManifestEntry> frames_;
     std::optional<RenderRecord> record_;
+    std::string journalId_;
     std::vector<std::string> dropped_;
 };
 
@@ -150,23 +159,29 @@ class OutputDirLock {
 /// `OUTDIR/manifest.json`.
 std::filesystem::path manifestFile(const std::filesystem::path& outDir);
 
-/// Under the lock: reads the manifest on disk (with any lock-free fragments:
-/// loadOutputManifest), sets `frame` to `entry`, and
-/// writes it back atomically. Other frames' entries, including those another
-/// run wrote meanwhile, are kept; a damaged file is replaced. Throws
+/// Under the lock: records `entry` for `frame`. A journaled manifest gets a line
+/// in its journal; otherwise the manifest on disk is read (with its journal and any
+/// lock-free fragments: loadOutputManifest), `frame` set, and the whole written back
+/// atomically (writeManifest). Other frames' entries, including those another run
+/// wrote meanwhile, are kept; a damaged file is replaced. Throws
 /// UnknownManifestVersion (writing nothing) for another version's manifest.
-/// Returns the merged manifest.
-RenderManifest commitManifestEntry(const std::filesystem::path& outDir, int frame,
-                                   const ManifestEntry& entry);
+void commitManifestEntry(const std::filesystem::path& outDir, int frame,
+                         const ManifestEntry& entry);
 
-/// Under the lock (held by the caller): the manifest on disk, empty when it is
-/// missing or damaged (a warning for `err` in `problem`), throwing
+/// Under the lock (held by the caller): the manifest on disk with its journal, empty
+/// when it is missing or damaged (a warning for `err` in `problem`), throwing
 /// UnknownManifestVersion for another version's.
 RenderManifest loadManifestForUpdate(const std::filesystem::path& outDir, std::string& problem);
 
-/// commitManifestEntry for several frames in one locked read-merge-write.
-RenderManifest commitManifestEntries(const std::filesystem::path& outDir,
-                                     const std::map<int, ManifestEntry>& entries);
+/// commitManifestEntry for several frames in one locked commit.
+void commitManifestEntries(const std::filesystem::path& outDir,
+                           const std::map<int, ManifestEntry>& entries);
+
+/// Under the lock (held by the caller): writes `manifest` whole as OUTDIR/manifest.json,
+/// atomically, and retires the journal (whose entries `manifest` must hold: it was
+/// read with loadManifestForUpdate or loadOutputManifest). Gives `manifest` a new
+/// journal id when it has 20,000 frames or more, none otherwise.
+void writeManifest(const std::filesystem::path& outDir, RenderManifest& manifest);
 
 // The lock-free mode, for shared filesystems whose locks are local to each
 // node (NFS mounted with `nolock` or `local_lock=flock`): every run writes
@@ -179,9 +194,9 @@ std::filesystem::path manifestFragmentsDir(const std::filesystem::path& outDir);
 /// Whether manifest.d holds a fragment (a `.json` file).
 bool hasManifestFragments(const std::filesystem::path& outDir);
 
-/// What OUTDIR records: manifest.json and every fragment in manifest.d
-/// merged, applied oldest file first, so that for a frame several files hold
-/// the most recently written one wins. A damaged fragment is skipped and
+/// What OUTDIR records: manifest.json (with its journal, which extends it) and
+/// every fragment in manifest.d merged, applied oldest file first, so that for a
+/// frame several files hold the most recently written one wins. A damaged fragment is skipped and
 /// named in dropped(); another version's manifest or fragment throws
 /// UnknownManifestVersion; a missing file is empty.
 RenderManifest loadOutputManifest(const std::filesystem::path& outDir);

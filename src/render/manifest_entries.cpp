@@ -146,7 +146,52 @@ class Cursor {
     std::size_t at_;
 };
 
+/// ContentHash::hex(): 16 lowercase hex digits.
+bool isContentHash(const std::string& text) {
+    return text.size() == 16 && text.find_first_not_of("0123456789abcdef") == std::string::npos;
+}
+
+/// A short quotation of a JSON value for a message.
+std::string quoted(const nlohmann::json& value) {
+    const std::string text =
+        value.is_string() ? value.get<std::string>()
+                          : value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    return "'" + text.substr(0, 40) + "'";
+}
+
 }  // namespace
+
+std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string& problem) {
+    if (!value.is_object()) {
+        problem = "not an object";
+        return std::nullopt;
+    }
+    const auto hash = value.find("hash");
+    if (hash == value.end() || !hash->is_string()) {
+        problem = "no hash";
+        return std::nullopt;
+    }
+    if (!isContentHash(hash->get<std::string>())) {
+        problem = "hash " + quoted(*hash) + " is not 16 hex digits";
+        return std::nullopt;
+    }
+    ManifestEntry entry;
+    entry.hash = hash->get<std::string>();
+    if (const auto cpu = value.find("cpu_seconds"); cpu != value.end()) {
+        const double seconds = cpu->is_number() ? cpu->get<double>() : -1.0;
+        if (!std::isfinite(seconds) || seconds < 0.0) {
+            problem = "cpu_seconds is not a number >= 0";
+            return std::nullopt;
+        }
+        entry.cpuSeconds = seconds;
+    }
+    // A stamp that does not read only costs the frame a full check: the entry stays.
+    if (const auto stat = value.find("stat"); stat != value.end() && stat->is_string())
+        entry.stamp = parseFileStamp(stat->get<std::string>());
+    return entry;
+}
+
+namespace {}  // namespace
 
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames) {
     text.reserve(text.size() + frames.size() * 160);  // an entry with a stamp: about 135
@@ -177,6 +222,24 @@ void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames
             text += '"';
         }
         text += kEntryClose;
+    }
+}
+
+void appendJournalLines(std::string& text, const std::map<int, ManifestEntry>& frames) {
+    char number[16];
+    for (const auto& [frame, entry] : frames) {
+        text += "{\"frame\": ";
+        text.append(number, std::to_chars(number, number + sizeof number, frame).ptr);
+        text += ", \"hash\": ";
+        text += Json(jsonText(entry.hash)).dump(-1, ' ', false, Json::error_handler_t::replace);
+        text += ", \"cpu_seconds\": ";
+        appendSeconds(text, entry.cpuSeconds);
+        if (entry.stamp) {
+            text += ", \"stat\": \"";
+            appendFileStampText(text, *entry.stamp);
+            text += '"';
+        }
+        text += "}\n";
     }
 }
 

@@ -11,6 +11,8 @@
 #include <string>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "render/manifest.h"
 
 namespace flypath::manifest_entries {
@@ -23,6 +25,15 @@ inline constexpr std::string_view kFramesOpen = "\n  \"frames\": {";
 /// separated and indented as Json::dump(2) separates and indents an object's members
 /// at depth 2 (the bytes the manifest has always had): the caller writes the braces.
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames);
+
+/// The entry for one frame from its JSON object (`hash`, optional `cpu_seconds` and
+/// `stat`), or nothing and `problem` says why ("no hash", ...).
+std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string& problem);
+
+/// Appends one line per frame, `{"frame": N, "hash": "...", "cpu_seconds": S, "stat":
+/// "..."}` and a newline (`stat` only for an entry with a stamp): the entries of
+/// OUTDIR/manifest.journal (render/manifest_journal_pvt.h).
+void appendJournalLines(std::string& text, const std::map<int, ManifestEntry>& frames);
 
 /// A manifest's text cut where its frames' entries begin.
 struct SplitText {

@@ -244,7 +244,7 @@ FolderClaim claimOutputFolder(const fs::path& outDir, const RenderRecord& record
                          !problem.empty() || !manifest.dropped().empty();
     manifest.setRecord(claim.record);
     if (changed)
-        writeFileAtomically(manifestFile(outDir), manifest.toJson());
+        writeManifest(outDir, manifest);
     if (!hasManifestFragments(outDir))
         claim.manifest = std::make_shared<const RenderManifest>(std::move(manifest));
     return claim;

@@ -78,7 +78,7 @@ std::vector<RenderRunner::Session::ReuseSource> RenderRunner::Session::reuseSour
     std::vector<ReuseSource> reuse;
     for (const fs::path& dir : options_.reuseFrom) {
         try {
-            reuse.push_back({dir, RenderManifest::load(manifestFile(dir)),
+            reuse.push_back({dir, loadOutputManifest(dir),
                              FrameVerifier(OutputLayout(dir, layout_.naming()), options_.frameCheck,
                                            setup_.width, setup_.height)});
         } catch (const Error&) {
