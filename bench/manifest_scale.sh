@@ -10,9 +10,13 @@
 # manifest gets an entry per frame (hashes that status finds stale: it computes
 # and compares every one either way; and the stamp a render records, size, mtime
 # and inode, so that status trusts the file as render/frame_verifier.h says) and
-# frames/ a hard link per frame to one 8x6 PNG. `status --full` decodes every frame
+# frames/ a hard link per frame to one 8x6 PNG; pov/ and logs/ get a file per frame
+# too (hard links), as a rendered OUTDIR has them. `status --full` decodes every frame
 # (what status cost before stamps, and what it costs once over a manifest of an
-# older flypath). Needs GNU time (/usr/bin/time) and python3.
+# older flypath). The re-render runs twice: the first writes the synthetic manifest
+# whole once (it carries no journal id yet, as a manifest an older flypath wrote), the
+# second appends its 6 entries to manifest.journal (render/manifest_journal_pvt.h), as
+# every later re-render does. Needs GNU time (/usr/bin/time) and python3.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
@@ -66,6 +70,19 @@ o, n = sys.argv[1], int(sys.argv[2])
 m = json.load(open(os.path.join(o, "manifest.json")))
 name = "frame_%%0%dd.png" % m["render"]["digits"]
 first = os.path.join(o, "frames", name % 0)
+# A scene and a log per frame, as a render leaves them (only their names matter here).
+for folder, suffix in (("pov", ".pov"), ("logs", ".log")):
+    one = os.path.join(o, folder, (name % 0)[:-4] + suffix)
+    if not os.path.exists(one):
+        open(one, "w").close()
+    link = one
+    for f in range(6, n):
+        target = os.path.join(o, folder, (name % f)[:-4] + suffix)
+        if (f - 6) % 60000 == 0 and f > 6:
+            shutil.copyfile(one, target)
+            link = target
+        else:
+            os.link(link, target)
 base, stamp = first, None
 for f in range(6, n):
     target = os.path.join(o, "frames", name % f)
@@ -90,8 +107,10 @@ PY
     measure "  status --full (decodes every frame)" "$flypath" status "$o" --full \
         --povray "$data/fake_povray.sh"
     digits=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["render"]["digits"])' "$o/manifest.json")
-    for f in 0 1 2 3 4 5; do rm -f "$(printf "%s/frames/frame_%0${digits}d.png" "$o" "$f")"; done
-    measure "  render --frames 0-5 (6 again)" "$flypath" render "$work/path$n.yaml" -o "$o" \
-        --frames 0-5 --no-assemble --povray "$data/fake_povray.sh"
+    for run in "first: writes the manifest whole" "later: 6 journal lines"; do
+        for f in 0 1 2 3 4 5; do rm -f "$(printf "%s/frames/frame_%0${digits}d.png" "$o" "$f")"; done
+        measure "  render --frames 0-5 ($run)" "$flypath" render "$work/path$n.yaml" -o "$o" \
+            --frames 0-5 --no-assemble --povray "$data/fake_povray.sh"
+    done
     [ -n "${KEEP_OUTDIR:-}" ] || rm -rf "$o"
 done

@@ -27,8 +27,9 @@ flypath_path_cli_test(cli.render.stray-comma
     EXPECT_RC=2 "STDERR_HAS=stray-comma.yaml:1:1: error: YAML syntax error")
 set_tests_properties(cli.check.dev-urandom cli.render.stray-comma PROPERTIES TIMEOUT 20)
 
-# A damaged or foreign manifest.json under `flypath render` (needs povray: 77 skips).
-foreach(_case damaged-entry future-version)
+# A damaged or foreign manifest.json under `flypath render`, and a large one's journal
+# (needs povray: 77 skips).
+foreach(_case damaged-entry future-version journal)
     add_test(NAME cli_manifest_${_case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_manifest_test.sh ${_case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render

@@ -39,6 +39,69 @@ future-version)
   cmp -s "$out/before.json" "$out/r/manifest.json" || fail "the manifest was changed"
   ls "$out/r/frames/"*.png >/dev/null 2>&1 && fail "frames were rendered"
   ;;
+journal)
+  # A manifest of 20,000 frames or more takes a re-render's few entries as lines of
+  # manifest.journal (render/manifest_journal_pvt.h): manifest.json is not rewritten,
+  # and render's planning and status read the journal. fake_povray.sh copies one PNG.
+  n=20001
+  export FAKE_POVRAY_IMAGE="$out/one.png" FAKE_POVRAY_MARKER="$out/marker"
+  cat >"$out/long.yaml" <<YAML
+fps: 24
+size: [8, 6]
+scene: tiny.pov
+keys:
+  - {frame: 0, position: [0, 1, -6], look_at: [0, 0, 0]}
+  - {frame: $((n - 1)), position: [6, 2, 1], look_at: [0, 0, 0]}
+YAML
+  long() {  # LOG: renders frames 0-2 of long.yaml into $out/j with the stand-in
+    "$flypath" render "$out/long.yaml" -o "$out/j" --frames 0-2 --no-assemble \
+      --povray "$data/fake_povray.sh" >"$out/$1" 2>&1
+  }
+  python3 - "$out" "$n" <<'PY' || fail "could not write the PNG"
+import struct, sys, zlib
+def chunk(kind, data):
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+raw = b"".join(b"\0" + b"\x80\x40\x20" * 8 for _ in range(6))
+open(sys.argv[1] + "/one.png", "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(
+    ">IIBBBBB", 8, 6, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
+PY
+  long 1.txt || fail "first render exited $? ($(cat "$out/1.txt"))"
+  # The other 19,998 entries, as a long render leaves them (hashes that read stale).
+  python3 - "$out/j/manifest.json" "$n" <<'PY' || fail "could not add entries"
+import json, sys
+m = json.load(open(sys.argv[1]))
+for f in range(3, int(sys.argv[2])):
+    m["frames"][str(f)] = {"hash": "%016x" % f, "cpu_seconds": 0.05}
+json.dump(m, open(sys.argv[1], "w"), indent=2)
+PY
+  rm "$out/j/frames/frame_0000"[0-2].png
+  long 2.txt || fail "second render exited $? ($(cat "$out/2.txt"))"
+  grep -q '^  "journal": "[0-9a-f]\{16\}",$' "$out/j/manifest.json" \
+    || fail "manifest.json written whole has no journal id: $(head -5 "$out/j/manifest.json")"
+  [ ! -e "$out/j/manifest.journal" ] || fail "a journal beside a manifest just written whole"
+  cp "$out/j/manifest.json" "$out/before.json"
+  # A scene edit changes the three frames' hashes: their new entries are the journal's
+  # only, so the renders and the status below are right only if they read it.
+  echo "// edited" >>"$out/tiny.pov"
+  long 3.txt || fail "third render exited $? ($(cat "$out/3.txt"))"
+  [ "$(tail -n 1 "$out/3.txt")" = "rendered 3, skipped 0, failed 0" ] \
+    || fail "third render: $(tail -n 1 "$out/3.txt")"
+  cmp -s "$out/before.json" "$out/j/manifest.json" || fail "manifest.json was rewritten"
+  id=$(sed -n 's/^  "journal": "\([0-9a-f]*\)",$/\1/p' "$out/j/manifest.json")
+  [ "$(head -n 1 "$out/j/manifest.journal")" = "{\"flypath_manifest_journal\": 1, \"extends\": \"$id\"}" ] \
+    || fail "journal header: $(head -n 1 "$out/j/manifest.journal")"
+  [ "$(grep -c '^{"frame": [0-2], "hash": "[0-9a-f]\{16\}", "cpu_seconds": [0-9.]*, "stat": "' "$out/j/manifest.journal")" = 3 ] \
+    || fail "journal entries: $(cat "$out/j/manifest.journal")"
+  # Planning reads the journal: the three frames are unchanged now (manifest.json
+  # alone holds their hashes from before the edit) ...
+  long 4.txt || fail "fourth render exited $? ($(cat "$out/4.txt"))"
+  [ "$(tail -n 1 "$out/4.txt")" = "rendered 0, skipped 3, failed 0" ] \
+    || fail "fourth render: $(tail -n 1 "$out/4.txt")"
+  # ... and so does status.
+  "$flypath" status "$out/j" --povray "$data/fake_povray.sh" >"$out/status.txt" 2>&1
+  grep -q "^$out/j: 3 of 3 frames done, 0 missing, 0 stale$" "$out/status.txt" \
+    || fail "status: $(cat "$out/status.txt")"
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

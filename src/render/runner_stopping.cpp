@@ -1,4 +1,6 @@
 // Timeouts, stopping processes, and the end of a run (runner_session_pvt.h).
+#include <algorithm>
+
 #include "core/messages.h"
 #include "core/number_format.h"
 #include "render/runner_session_pvt.h"
@@ -68,8 +70,21 @@ void RenderRunner::Session::keepFinishedAndStop() {
     waitForChildren(shuttingDown, Clock::now() + kStopGrace);
     if (!report_.interrupted)
         handleExited(ExitedChunks::All);
+    const bool stoppedSome = !running_.empty();
     stopAll();
-    layout_.removeOwnTemporaries();  // anything a renderer wrote under another name
+    // Each frame's temporaries are removed as it is accepted or fails; the sweep (a
+    // listing of frames/: a million names at a million frames, issue 22) is for
+    // anything a renderer wrote under another name when a run did not end whole.
+    // A temporary it could miss is removed by the next run (removeStaleTemporaries).
+    const bool whole = !stoppedSome && !report_.interrupted && !outOfSpace_ &&
+                       std::all_of(report_.frames.begin(), report_.frames.end(),
+                                   [](const FrameResult& r) {
+                                       return r.outcome == FrameOutcome::Rendered ||
+                                              r.outcome == FrameOutcome::Skipped ||
+                                              r.outcome == FrameOutcome::Reused;
+                                   });
+    if (!whole)
+        layout_.removeOwnTemporaries();
     commitPending(ManifestFlush::Now);
     progress_.end();
 }
