@@ -76,13 +76,12 @@ void RenderRunner::Session::keepFinishedAndStop() {
     // listing of frames/: a million names at a million frames, issue 22) is for
     // anything a renderer wrote under another name when a run did not end whole.
     // A temporary it could miss is removed by the next run (removeStaleTemporaries).
-    const bool whole = !stoppedSome && !report_.interrupted && !outOfSpace_ &&
-                       std::all_of(report_.frames.begin(), report_.frames.end(),
-                                   [](const FrameResult& r) {
-                                       return r.outcome == FrameOutcome::Rendered ||
-                                              r.outcome == FrameOutcome::Skipped ||
-                                              r.outcome == FrameOutcome::Reused;
-                                   });
+    const bool whole =
+        !stoppedSome && !report_.interrupted && !outOfSpace_ &&
+        std::all_of(report_.frames.begin(), report_.frames.end(), [](const FrameResult& r) {
+            return r.outcome == FrameOutcome::Rendered || r.outcome == FrameOutcome::Skipped ||
+                   r.outcome == FrameOutcome::Reused;
+        });
     if (!whole)
         layout_.removeOwnTemporaries();
     commitPending(ManifestFlush::Now);
