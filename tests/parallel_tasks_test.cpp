@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/parallel_tasks.h"
@@ -40,5 +41,19 @@ TEST_CASE("runTasks rethrows a task's exception after the others finish", "[core
                           "task 37 failed");
         // The other tasks still ran: a failure does not leave half the results unset.
         CHECK(std::count(runs.begin(), runs.end(), 1) == 100);
+    }
+}
+
+TEST_CASE("runTasks rethrows the lowest failing task's exception on any number of threads",
+          "[core]") {
+    // status names the first bad frame whatever the machine's cores (issue 22).
+    for (int threads : {1, 2, 4, 8}) {
+        INFO(threads << " threads");
+        CHECK_THROWS_WITH(runTasks(200, threads,
+                                   [](std::size_t i) {
+                                       if (i % 50 == 13)
+                                           throw std::runtime_error("task " + std::to_string(i));
+                                   }),
+                          "task 13");
     }
 }

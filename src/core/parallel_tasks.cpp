@@ -13,6 +13,7 @@ namespace flypath {
 void runTasks(std::size_t count, int threads, const std::function<void(std::size_t)>& task) {
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
+    std::size_t failedTask = count;  // the lowest task that threw: the same on any thread count
     std::mutex failureMutex;
     const auto work = [&] {
         for (std::size_t i = next++; i < count; i = next++) {
@@ -20,8 +21,10 @@ void runTasks(std::size_t count, int threads, const std::function<void(std::size
                 task(i);
             } catch (...) {
                 const std::lock_guard<std::mutex> lock(failureMutex);
-                if (!failure)
+                if (i < failedTask) {
                     failure = std::current_exception();
+                    failedTask = i;
+                }
             }
         }
     };
