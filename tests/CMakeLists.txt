@@ -76,6 +76,7 @@ add_executable(flypath_tests
     key_fit_test.cpp
     clearance_test.cpp
     status_command_test.cpp
+    frame_hash_test.cpp
     frame_stamps_test.cpp
     usable_cpus_test.cpp
     parallel_tasks_test.cpp

@@ -7,7 +7,6 @@
 #include <nlohmann/json.hpp>
 
 #include "commands/render_command.h"
-#include "core/check.h"
 #include "core/child_process.h"
 #include "core/error.h"
 #include "core/json_text.h"
@@ -148,54 +147,33 @@ CheckedSettings checkedSettings(const StatusCommandOptions& options,
     return checked;
 }
 
-/// The frames `prepared` selects, in its order.
-std::vector<int> selectedFrameNumbers(const PreparedFrames& prepared) {
-    if (!prepared.render.frames.empty())
-        return prepared.render.frames;
-    std::vector<int> frames;
-    frames.reserve(prepared.poses.size());
-    for (const Pose& pose : prepared.poses)
-        frames.push_back(pose.frame);
-    return frames;
-}
-
 /// What status finds for one frame.
 enum class FrameState : unsigned char { Done, Missing, Stale };
 
-/// Frames are checked a slice at a time: a million frames' scene texts at once took
-/// 800 MB (issue 22).
-constexpr std::size_t kFramesPerSlice = std::size_t{1} << 16;
-
 /// Each frame's state: its image whole (its stamp the manifest's, or render's frame
 /// check: render/frame_verifier.h), its hash compared with the manifest's. The frames
-/// of a slice are checked on every usable core, in tasks of kFramesPerTask; the
-/// result does not depend on how many.
+/// are checked on every usable core, in tasks of kFramesPerTask, and each task makes its
+/// frames' jobs one after another in one FrameJob: a million frames' jobs at once took
+/// 800 MB, and a fresh job a frame spent most of status's time in malloc and page faults
+/// (issue 22). The result does not depend on how many cores.
 class FrameStates {
   public:
-    FrameStates(Renderer renderer, const PreparedFrames& prepared, const RenderRunner& runner,
-                const RenderManifest& manifest, const fs::path& outDir, bool full)
-        : renderer_(renderer),
-          prepared_(prepared),
+    FrameStates(FrameJobMaker make, const RenderRunner& runner, const RenderManifest& manifest,
+                const OutputLayout& layout, FrameCheck check, bool full)
+        : make_(std::move(make)),
           runner_(runner),
           manifest_(manifest),
-          verifier_(OutputLayout(outDir, prepared.render.naming.value_or(FrameNaming{})),
-                    prepared.render.frameCheck, runner.setup().width, runner.setup().height, full) {
-    }
+          verifier_(layout, std::move(check), runner.setup().width, runner.setup().height, full) {}
 
-    std::vector<FrameState> of(const std::vector<int>& frames) const {
-        RenderOptions sliceOptions = prepared_.render;
-        sliceOptions.frames = frames;
-        const std::vector<FrameJob> jobs =
-            rendererFrameJobs(renderer_, prepared_.path, prepared_.poses, sliceOptions);
-        FLYPATH_CHECK(jobs.size() == frames.size(), "a frame job for each selected frame");
-        if (!jobs.empty())
-            runner_.contentHash(jobs.front());  // the renderer's identity, once, on this thread
-        std::vector<FrameState> states(jobs.size());
-        const std::size_t tasks = (jobs.size() + kFramesPerTask - 1) / kFramesPerTask;
+    std::vector<FrameState> of(const std::vector<const Pose*>& poses) const {
+        runner_.backend().invariantHash();  // the renderer's identity, once, on this thread
+        std::vector<FrameState> states(poses.size());
+        const std::size_t tasks = (poses.size() + kFramesPerTask - 1) / kFramesPerTask;
         runTasks(tasks, usableCpuCount(), [&](std::size_t task) {
-            const std::size_t end = std::min(jobs.size(), (task + 1) * kFramesPerTask);
+            FrameJob job;
+            const std::size_t end = std::min(poses.size(), (task + 1) * kFramesPerTask);
             for (std::size_t i = task * kFramesPerTask; i < end; ++i)
-                states[i] = stateOf(jobs[i]);
+                states[i] = stateOf(*poses[i], job);
         });
         return states;
     }
@@ -203,16 +181,17 @@ class FrameStates {
   private:
     static constexpr std::size_t kFramesPerTask = 1024;
 
-    FrameState stateOf(const FrameJob& job) const {
-        const ManifestEntry* entry = manifest_.find(job.frame);
-        if (!verifier_.verify(job.frame, entry).whole)
+    /// `pose`'s state; `job` is the task's, made over for this frame.
+    FrameState stateOf(const Pose& pose, FrameJob& job) const {
+        make_(pose, job);  // for a missing frame too: a pose the renderer refuses is an error
+        const ManifestEntry* entry = manifest_.find(pose.frame);
+        if (!verifier_.verify(pose.frame, entry).whole)
             return FrameState::Missing;
         return entry && entry->hash == runner_.contentHash(job) ? FrameState::Done
                                                                 : FrameState::Stale;
     }
 
-    Renderer renderer_;
-    const PreparedFrames& prepared_;
+    FrameJobMaker make_;
     const RenderRunner& runner_;
     const RenderManifest& manifest_;
     FrameVerifier verifier_;
@@ -256,28 +235,31 @@ OutputStatus outputStatus(const StatusCommandOptions& options, std::ostream& err
     }
     const RenderRunner runner =
         makeRunner({renderer, settings.blender}, prepared.path, prepared.render, options.outDir);
-    const std::vector<int> selection = selectedFrameNumbers(prepared);
+    const std::vector<const Pose*> poses = selectedPoses(prepared.poses, prepared.render);
     if (options.verbose) {
-        say(err) << "status: " << selection.size() << " frames of " << settings.pathFile.string()
+        say(err) << "status: " << poses.size() << " frames of " << settings.pathFile.string()
                  << " (from " << checked.source << "), rendered with "
                  << rendererNames().nameOf(renderer) << " over "
                  << runner.setup().sceneFile.string() << " at " << runner.setup().width << "x"
                  << runner.setup().height << '\n';
     }
 
-    const FrameStates states{renderer, prepared, runner, manifest, options.outDir, options.full};
-    status.selection = selection;
-    for (std::size_t start = 0; start < selection.size(); start += kFramesPerSlice) {
-        const std::size_t end = std::min(selection.size(), start + kFramesPerSlice);
-        const std::vector<int> slice(selection.begin() + static_cast<std::ptrdiff_t>(start),
-                                     selection.begin() + static_cast<std::ptrdiff_t>(end));
-        const std::vector<FrameState> sliceStates = states.of(slice);
-        for (std::size_t i = 0; i < slice.size(); ++i) {
-            std::vector<int>& list = sliceStates[i] == FrameState::Missing ? status.missing
-                                     : sliceStates[i] == FrameState::Done  ? status.done
-                                                                           : status.stale;
-            list.push_back(slice[i]);
-        }
+    const FrameStates states{
+        rendererJobMaker(renderer, prepared.path, prepared.render),
+        runner,
+        manifest,
+        OutputLayout(options.outDir, prepared.render.naming.value_or(FrameNaming{})),
+        prepared.render.frameCheck,
+        options.full};
+    const std::vector<FrameState> frameStates = states.of(poses);
+    status.selection.reserve(poses.size());
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        const int frame = poses[i]->frame;
+        status.selection.push_back(frame);
+        std::vector<int>& list = frameStates[i] == FrameState::Missing ? status.missing
+                                 : frameStates[i] == FrameState::Done  ? status.done
+                                                                       : status.stale;
+        list.push_back(frame);
     }
     if (status.chunkSize > 0) {
         const int chunks = chunkCount(status.selection.size(), status.chunkSize);

@@ -42,6 +42,11 @@ std::string sdlIncludeName(const std::string& fileName);
 std::string frameSceneText(const Pose& pose, const std::string& sceneInclude, int width,
                            int height);
 
+/// frameSceneText appended to `text` (reserving what the frame needs): `flypath status`
+/// writes a million frames' scenes, to hash them, into one reused buffer a thread.
+void appendFrameSceneText(std::string& text, const Pose& pose, const std::string& sceneInclude,
+                          int width, int height);
+
 /// Writes the frame's scene to `OUTDIR/pov/frame_NNNN.pov` (atomically; left
 /// untouched when unchanged) and returns its path.
 std::filesystem::path writeFrameScene(const std::filesystem::path& outDir, const Pose& pose,

@@ -1,7 +1,5 @@
 #include "render/content_hash.h"
 
-#include <cstdio>
-
 #include "core/error.h"
 #include "core/input_file.h"
 
@@ -21,9 +19,13 @@ void ContentHash::addField(std::string_view field) {
 }
 
 std::string ContentHash::hex() const {
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(state_));
-    return buffer;
+    // printf's %016llx, without printf: status writes a million of these.
+    constexpr const char* kDigits = "0123456789abcdef";
+    std::string text(16, '0');
+    std::uint64_t state = state_;
+    for (std::size_t i = text.size(); i-- > 0; state >>= 4)
+        text[i] = kDigits[state & 0xf];
+    return text;
 }
 
 void ContentHash::addFileField(const std::filesystem::path& file) {

@@ -1,21 +1,38 @@
 #include "render/frame_jobs.h"
 
+#include <algorithm>
 #include <map>
 #include <system_error>
 
 #include "core/error.h"
 #include "core/input_file.h"
+#include "core/parallel_tasks.h"
+#include "core/usable_cpus.h"
 
 namespace flypath {
 
 namespace fs = std::filesystem;
 
-std::vector<double> subframeTimesOf(const Pose& pose) {
-    std::vector<double> times;
-    times.reserve(pose.subframes.size());
+std::vector<FrameJob> makeFrameJobs(const std::vector<const Pose*>& poses,
+                                    const FrameJobMaker& make) {
+    std::vector<FrameJob> jobs(poses.size());
+    // On every usable core: a million frames' scene texts took 2.5 s on one (issue 22).
+    constexpr std::size_t kFramesPerTask = 1024;
+    const std::size_t tasks = (poses.size() + kFramesPerTask - 1) / kFramesPerTask;
+    runTasks(tasks, usableCpuCount(), [&](std::size_t task) {
+        const std::size_t end = std::min(poses.size(), (task + 1) * kFramesPerTask);
+        for (std::size_t i = task * kFramesPerTask; i < end; ++i)
+            make(*poses[i], jobs[i]);
+    });
+    return jobs;
+}
+
+void setJobTimes(FrameJob& job, const Pose& pose) {
+    job.frame = pose.frame;
+    job.time = pose.time;
+    job.subframeTimes.clear();
     for (const Pose& sub : pose.subframes)
-        times.push_back(sub.time);
-    return times;
+        job.subframeTimes.push_back(sub.time);
 }
 
 void checkRenderSetup(const RenderSetup& setup) {

@@ -5,6 +5,7 @@
 /// render/blender/blender_backend.h.
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,19 @@ struct RenderSetup {
     int height = 240;
 };
 
-/// The times of `pose.subframes`, in order (FrameJob::subframeTimes).
-std::vector<double> subframeTimesOf(const Pose& pose);
+/// Makes one pose's job over `job`, reusing its buffers (the capacity of its scene text and
+/// sub-frame times): a caller that takes a frame at a time into one job allocates nothing a
+/// frame (`flypath status` hashes a million). A renderer's is render/renderer.h's
+/// rendererJobMaker.
+using FrameJobMaker = std::function<void(const Pose& pose, FrameJob& job)>;
+
+/// `make` of each pose, in order, on every usable core (a task's jobs written by one thread).
+std::vector<FrameJob> makeFrameJobs(const std::vector<const Pose*>& poses,
+                                    const FrameJobMaker& make);
+
+/// `job`'s frame, time and sub-frame times (those of `pose.subframes`, in order) from `pose`:
+/// what a job takes from its pose whatever the renderer.
+void setJobTimes(FrameJob& job, const Pose& pose);
 
 /// Error(BadInput) unless the setup's scene is a file and its size positive.
 void checkRenderSetup(const RenderSetup& setup);

@@ -51,8 +51,10 @@
 /// before its first frame.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/child_process.h"
@@ -131,12 +133,21 @@ class RenderBackend {
     virtual std::string name() const = 0;
     /// Hashed into every frame: the renderer's identity and every input all
     /// frames share (the scene's files). Computed once per run.
-    virtual std::string invariantHash() const = 0;
-    /// Hashed per frame next to its scene text: the options that determine
-    /// its pixels (size, quality, clock, include path, a blurred frame's
-    /// sub-frame clocks). Never file names or
-    /// thread counts, nor the chunk a frame renders in.
-    virtual std::vector<std::string> imageOptions(const FrameJob& job) const = 0;
+    virtual const std::string& invariantHash() const = 0;
+    /// Hashed per frame next to its scene text, each handed to `add` in order: the
+    /// options that determine its pixels (size, quality, clock, include path, a
+    /// blurred frame's sub-frame clocks). Never file names or thread counts, nor the
+    /// chunk a frame renders in. A callback, not a list: `flypath status` hashes a
+    /// million frames, and a list of fresh strings a frame cost a tenth of its time.
+    virtual void forEachImageOption(const FrameJob& job,
+                                    const std::function<void(std::string_view)>& add) const = 0;
+    /// forEachImageOption's options as a list.
+    std::vector<std::string> imageOptions(const FrameJob& job) const {
+        std::vector<std::string> options;
+        forEachImageOption(job,
+                           [&options](std::string_view option) { options.emplace_back(option); });
+        return options;
+    }
     /// Called once per run, before the first launch: writes what the run's
     /// processes share into `layout`'s OUTDIR. Throws Error when it cannot
     /// (a full disk); every frame of the run then fails with that message.

@@ -35,8 +35,7 @@ std::string RenderRunner::contentHash(const FrameJob& job) const {
     ContentHash hash;
     hash.addField(backend_->invariantHash());
     hash.addField(job.sceneText);
-    for (const std::string& option : backend_->imageOptions(job))
-        hash.addField(option);
+    backend_->forEachImageOption(job, [&hash](std::string_view option) { hash.addField(option); });
     return hash.hex();
 }
 

@@ -105,6 +105,11 @@ std::vector<FrameJob> rendererFrameJobs(Renderer renderer, const CameraPath& pat
                                          : frameJobs(path, poses, options);
 }
 
+FrameJobMaker rendererJobMaker(Renderer renderer, const CameraPath& path,
+                               const RenderOptions& options) {
+    return renderer == Renderer::Blender ? blenderJobMaker(path) : povrayJobMaker(path, options);
+}
+
 RenderReport renderPath(const RendererChoice& choice, const CameraPath& path,
                         const std::vector<Pose>& poses, const fs::path& outDir,
                         const RenderOptions& options, std::ostream& out, std::ostream& err) {

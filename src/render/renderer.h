@@ -64,6 +64,11 @@ std::vector<FrameJob> rendererFrameJobs(Renderer renderer, const CameraPath& pat
                                         const std::vector<Pose>& poses,
                                         const RenderOptions& options);
 
+/// How `renderer` makes one pose's job of `path` (povrayJobMaker or blenderJobMaker): what
+/// rendererFrameJobs does for each pose, a frame at a time into a reused job.
+FrameJobMaker rendererJobMaker(Renderer renderer, const CameraPath& path,
+                               const RenderOptions& options);
+
 /// makeRunner + RenderRunner::run: renders `poses` of `path` into `outDir`
 /// with the renderer `choice` names.
 RenderReport renderPath(const RendererChoice& choice, const CameraPath& path,

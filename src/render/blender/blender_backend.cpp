@@ -154,23 +154,24 @@ BlenderBackend::BlenderBackend(fs::path blend, int width, int height, BlenderRen
         hash.addFileField(file);
     }
     invariantHash_ = hash.hex();
-}
-
-std::vector<std::string> BlenderBackend::imageOptions(const FrameJob& job) const {
-    std::vector<std::string> options{
-        "engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
-        "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
+    sharedOptions_ = {"engine=" + std::string(blenderEngineNames().nameOf(options_.engine)),
+                      "size=" + std::to_string(width_) + "x" + std::to_string(height_)};
     // Workbench keeps the scene's own antialiasing: --samples does not change its pixels.
     if (options_.engine != BlenderEngine::Workbench)
-        options.push_back("samples=" + std::to_string(options_.samples));
+        sharedOptions_.push_back("samples=" + std::to_string(options_.samples));
+}
+
+void BlenderBackend::forEachImageOption(const FrameJob& job,
+                                        const std::function<void(std::string_view)>& add) const {
+    for (const std::string& option : sharedOptions_)
+        add(option);
     // The pose file holds the shutter and the keys; the times as POV-Ray's frames hash them
     // (absent for a sharp frame: its hash is unchanged).
     if (!job.subframeTimes.empty()) {
-        options.push_back("motion-blur " + std::to_string(job.subframeTimes.size()));
+        add("motion-blur " + std::to_string(job.subframeTimes.size()));
         for (const double t : job.subframeTimes)
-            options.push_back(exactNumber(t, "a frame's hash"));
+            add(exactNumber(t, "a frame's hash"));
     }
-    return options;
 }
 
 ChunkLaunch BlenderBackend::launch(const ChunkRequest& chunk) const {
@@ -248,15 +249,16 @@ FailureDiagnosis BlenderBackend::diagnose(const std::string& log, const fs::path
     return diagnoseBlenderLog(log);
 }
 
+FrameJobMaker blenderJobMaker(const CameraPath& path) {
+    return [fps = path.fps, shutter = path.shutter](const Pose& pose, FrameJob& job) {
+        setJobTimes(job, pose);
+        job.sceneText = blender::blenderFrameText(pose, fps, shutter);
+    };
+}
+
 std::vector<FrameJob> blenderFrameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                        const RenderOptions& options) {
-    std::vector<FrameJob> jobs;
-    for (const Pose* pose : selectedPoses(poses, options)) {
-        jobs.push_back({pose->frame, pose->time,
-                        blender::blenderFrameText(*pose, path.fps, path.shutter),
-                        subframeTimesOf(*pose)});
-    }
-    return jobs;
+    return makeFrameJobs(selectedPoses(poses, options), blenderJobMaker(path));
 }
 
 }  // namespace flypath

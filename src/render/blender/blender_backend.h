@@ -89,8 +89,11 @@ class BlenderBackend : public RenderBackend {
                    const std::filesystem::path& identityCache);
 
     std::string name() const override { return "blender"; }
-    std::string invariantHash() const override { return invariantHash_; }
-    std::vector<std::string> imageOptions(const FrameJob& job) const override;
+    const std::string& invariantHash() const override { return invariantHash_; }
+    /// The engine, the size, the samples (not for Workbench), then a blurred frame's
+    /// sub-frame clocks.
+    void forEachImageOption(const FrameJob& job,
+                            const std::function<void(std::string_view)>& add) const override;
     std::filesystem::path sceneFile(const OutputLayout& layout, int frame) const override {
         return layout.blenderPose(frame);
     }
@@ -108,6 +111,7 @@ class BlenderBackend : public RenderBackend {
     BlenderRenderOptions options_;
     std::filesystem::path blender_;
     std::string invariantHash_;
+    std::vector<std::string> sharedOptions_;  ///< what every frame's options begin with
 };
 
 /// What a failed Blender's log says: its first error lines (a Python traceback, a read
@@ -119,5 +123,8 @@ FailureDiagnosis diagnoseBlenderLog(const std::string& log);
 /// as frameJobs does.
 std::vector<FrameJob> blenderFrameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                        const RenderOptions& options);
+
+/// blenderFrameJobs' job of one pose, as a FrameJobMaker (render/frame_jobs.h).
+FrameJobMaker blenderJobMaker(const CameraPath& path);
 
 }  // namespace flypath

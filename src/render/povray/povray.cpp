@@ -143,7 +143,7 @@ std::vector<fs::path> povrayLibraryPaths() {
     return paths;
 }
 
-std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+std::vector<std::string> povrayPictureOptions(const PovrayFrameCommand& c) {
     std::vector<std::string> options = {"+FN", "+W" + std::to_string(c.width),
                                         "+H" + std::to_string(c.height)};
     if (c.quality == RenderQuality::Final) {
@@ -152,7 +152,16 @@ std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
     } else {
         options.emplace_back("-A");
     }
-    options.push_back("+K" + exactText(c.time));
+    return options;
+}
+
+std::string povrayClockOption(double time) {
+    return "+K" + exactText(time);
+}
+
+std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& c) {
+    std::vector<std::string> options = povrayPictureOptions(c);
+    options.push_back(povrayClockOption(c.time));
     return options;
 }
 

@@ -93,6 +93,12 @@ struct PovrayFrameCommand {
 /// instead, so that the same inputs at another mount point hash alike.
 std::vector<std::string> povrayImageOptions(const PovrayFrameCommand& command);
 
+/// povrayImageOptions but the last, the clock: what every frame of a run shares.
+std::vector<std::string> povrayPictureOptions(const PovrayFrameCommand& command);
+
+/// The last of povrayImageOptions: `+K` and the frame's clock, exactly.
+std::string povrayClockOption(double time);
+
 /// The full argument list after the program name: `-D` (no display), `+I`,
 /// `+O`, then povrayImageOptions (`+FN` (PNG), `+W`/`+H`, antialiasing,
 /// `+K`), `+L` (or the libraryIni file in its place), `+WT`. Shell-outs stay

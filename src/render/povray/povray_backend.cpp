@@ -32,6 +32,17 @@ std::vector<std::string> errorLinesFromLog(const std::string& log, const fs::pat
     return lines;
 }
 
+/// What every frame's image options share (povrayPictureOptions), made once: the whole
+/// frameCommand a frame (its file names, the scene folder made absolute) cost 60 % of
+/// each frame's hash (issue 22).
+std::vector<std::string> pictureOptionsOf(const RenderSetup& setup, const RenderOptions& options) {
+    PovrayFrameCommand command;
+    command.width = setup.width;
+    command.height = setup.height;
+    command.quality = options.quality;
+    return povrayPictureOptions(command);
+}
+
 FrameJob jobOf(const ChunkFrame& frame) {
     return {frame.frame, frame.time, {}};
 }
@@ -55,7 +66,8 @@ PovrayBackend::PovrayBackend(RenderSetup setup, RenderOptions options)
     : setup_(std::move(setup)),
       options_(std::move(options)),
       executable_(requirePovray(options_.povray)),
-      identity_(executable_) {
+      identity_(executable_),
+      pictureOptions_(pictureOptionsOf(setup_, options_)) {
     const std::vector<fs::path> library = povrayLibraryPaths();
     for (const fs::path& file : sceneDependencies(setup_.sceneFile, library)) {
         // Read when the hash is first asked for; a file that cannot be read
@@ -67,7 +79,7 @@ PovrayBackend::PovrayBackend(RenderSetup setup, RenderOptions options)
     }
 }
 
-std::string PovrayBackend::invariantHash() const {
+const std::string& PovrayBackend::invariantHash() const {
     std::call_once(invariantOnce_, [this] {
         ContentHash hash;
         hash.addField("flypath-render-2");
@@ -82,21 +94,16 @@ std::string PovrayBackend::invariantHash() const {
     return invariantHash_;
 }
 
-std::vector<std::string> PovrayBackend::imageOptions(const FrameJob& job) const {
-    // Only what povrayImageOptions reads: the whole frameCommand (its file names and
-    // the scene folder made absolute) cost 60 % of each frame's hash (issue 22).
-    PovrayFrameCommand command;
-    command.width = setup_.width;
-    command.height = setup_.height;
-    command.time = job.time;
-    command.quality = options_.quality;
-    std::vector<std::string> options = povrayImageOptions(command);
+void PovrayBackend::forEachImageOption(const FrameJob& job,
+                                       const std::function<void(std::string_view)>& add) const {
+    for (const std::string& option : pictureOptions_)
+        add(option);
+    add(povrayClockOption(job.time));
     if (!job.subframeTimes.empty()) {  // absent for a sharp frame: its hash is unchanged
-        options.push_back("motion-blur " + std::to_string(job.subframeTimes.size()));
+        add("motion-blur " + std::to_string(job.subframeTimes.size()));
         for (const double t : job.subframeTimes)
-            options.push_back(exactText(t));
+            add(exactText(t));
     }
-    return options;
 }
 
 bool PovrayBackend::canExtendChunk(const std::vector<const FrameJob*>& run,

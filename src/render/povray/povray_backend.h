@@ -45,8 +45,10 @@ class PovrayBackend : public RenderBackend {
     /// Worked out once, on first use: povray's identity (waiting for its
     /// `--version`, which runs meanwhile: 0.2 s of wall time a first render
     /// spends starting frames instead) and the scene's files by content.
-    std::string invariantHash() const override;
-    std::vector<std::string> imageOptions(const FrameJob& job) const override;
+    const std::string& invariantHash() const override;
+    /// povrayImageOptions, then a blurred frame's sub-frame clocks.
+    void forEachImageOption(const FrameJob& job,
+                            const std::function<void(std::string_view)>& add) const override;
     bool canExtendChunk(const std::vector<const FrameJob*>& run,
                         const FrameJob& next) const override;
     /// The INI file (and link) through which povray finds the scene's folder
@@ -67,6 +69,7 @@ class PovrayBackend : public RenderBackend {
     std::filesystem::path executable_;
     PovrayIdentity identity_;
     std::vector<Dependency> dependencies_;
+    std::vector<std::string> pictureOptions_;  ///< povrayPictureOptions: every frame's
     mutable std::once_flag invariantOnce_;
     mutable std::string invariantHash_;
 };

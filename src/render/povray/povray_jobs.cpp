@@ -3,8 +3,6 @@
 #include <algorithm>
 
 #include "core/error.h"
-#include "core/parallel_tasks.h"
-#include "core/usable_cpus.h"
 #include "pov/scene_writer.h"
 #include "render/output_layout.h"
 
@@ -45,25 +43,20 @@ RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options) {
     return setup;
 }
 
+FrameJobMaker povrayJobMaker(const CameraPath& path, const RenderOptions& options) {
+    const RenderSetup setup = renderSetup(path, options);
+    return [include = setup.sceneFile.filename().string(), width = setup.width,
+            height = setup.height](const Pose& pose, FrameJob& job) {
+        setJobTimes(job, pose);
+        job.sceneText.clear();
+        appendFrameSceneText(job.sceneText, pose, include, width, height);
+    };
+}
+
 std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                 const RenderOptions& options) {
-    const RenderSetup setup = renderSetup(path, options);
-    const std::string include = setup.sceneFile.filename().string();
-    const std::vector<const Pose*> selected = selectedPoses(poses, options);
-    std::vector<FrameJob> jobs(selected.size());
-    // On every usable core: a million frames' scene texts took 2.5 s on one (issue 22).
-    constexpr std::size_t kFramesPerTask = 1024;
-    const std::size_t tasks = (selected.size() + kFramesPerTask - 1) / kFramesPerTask;
-    runTasks(tasks, usableCpuCount(), [&](std::size_t task) {
-        const std::size_t end = std::min(selected.size(), (task + 1) * kFramesPerTask);
-        for (std::size_t i = task * kFramesPerTask; i < end; ++i) {
-            const Pose& pose = *selected[i];
-            jobs[i] = {pose.frame, pose.time,
-                       frameSceneText(pose, include, setup.width, setup.height),
-                       subframeTimesOf(pose)};
-        }
-    });
-    return jobs;
+    const FrameJobMaker make = povrayJobMaker(path, options);
+    return makeFrameJobs(selectedPoses(poses, options), make);
 }
 
 }  // namespace flypath

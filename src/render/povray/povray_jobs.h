@@ -19,6 +19,10 @@ namespace flypath {
 std::vector<FrameJob> frameJobs(const CameraPath& path, const std::vector<Pose>& poses,
                                 const RenderOptions& options);
 
+/// frameJobs' job of one pose, as a FrameJobMaker (render/frame_jobs.h). Error(BadInput)
+/// when `path` names no scene (renderSetup).
+FrameJobMaker povrayJobMaker(const CameraPath& path, const RenderOptions& options);
+
 /// The setup for `path`: its scene (Error(BadInput) when it names none) and
 /// size, overridden by `options`.
 RenderSetup renderSetup(const CameraPath& path, const RenderOptions& options);
