@@ -10,6 +10,9 @@
 ///                          logs/frame_NNNN.log is a hard link to it
 ///   manifest.json          per-frame content hashes and what the frames are
 ///                          of (render/manifest.h)
+///   manifest.journal       entries committed since a large manifest.json was
+///                          last written whole (render/manifest_journal_pvt.h)
+///   manifest.d/            lock-free runs' fragments (render/manifest.h)
 ///   index.html, report/    the report page and its data (report/report_page.h)
 ///   .lock                  flock for manifest updates
 ///   animation.gif, animation.mp4, contact_sheet.png   `flypath assemble`'s outputs
