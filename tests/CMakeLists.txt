@@ -43,6 +43,7 @@ add_executable(flypath_tests
     manifest_test.cpp
     manifest_entries_test.cpp
     manifest_journal_test.cpp
+    huge_page_heap_test.cpp
     directory_names_test.cpp
     output_folder_test.cpp
     atomic_file_test.cpp

@@ -29,7 +29,7 @@ set_tests_properties(cli.check.dev-urandom cli.render.stray-comma PROPERTIES TIM
 
 # A damaged or foreign manifest.json under `flypath render`, and a large one's journal
 # (needs povray: 77 skips).
-foreach(_case damaged-entry future-version journal)
+foreach(_case damaged-entry future-version journal huge-pages)
     add_test(NAME cli_manifest_${_case}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_manifest_test.sh ${_case}
                      $<TARGET_FILE:flypath> ${CMAKE_CURRENT_SOURCE_DIR}/data/render

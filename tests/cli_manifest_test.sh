@@ -102,6 +102,44 @@ PY
   grep -q "^$out/j: 3 of 3 frames done, 0 missing, 0 stale$" "$out/status.txt" \
     || fail "status: $(cat "$out/status.txt")"
   ;;
+huge-pages)
+  # render, status and compare restart once on a huge-page heap (core/huge_page_heap.h):
+  # flypath itself runs with glibc.malloc.hugetlb=1 added to GLIBC_TUNABLES, and the
+  # programs it runs see GLIBC_TUNABLES as flypath was given it.
+  grep -q '\[madvise\]' /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null \
+    || skip "transparent huge pages are not in madvise mode here (nothing to advise)"
+  cat >"$out/envpov" <<'SH'
+#!/bin/sh
+# A povray that says what environment it and flypath (its parent) started with.
+# (glibc rewrites GLIBC_TUNABLES in a process's own copy, so flypath's restart is
+# read from the marker it set for the restarted process.)
+parent() { tr '\0' '\n' </proc/$PPID/environ | sed -n "s/^$1=//p"; }
+{ printf 'child: %s\n' "${GLIBC_TUNABLES-(unset)}"
+  printf 'marker: %s\n' "${FLYPATH_HUGE_PAGE_RESTART-(unset)}"
+  printf 'restarted with GLIBC_TUNABLES saved as: %s\n' "$(parent FLYPATH_HUGE_PAGE_RESTART)"
+  printf 'flypath: %s\n' "$(parent GLIBC_TUNABLES)"
+} >"$ENVPOV_LOG"
+exit 1
+SH
+  chmod +x "$out/envpov"
+  export ENVPOV_LOG="$out/env.txt"
+  for given in "(unset)" "glibc.malloc.arena_max=4"; do
+    rm -f "$ENVPOV_LOG"
+    if [ "$given" = "(unset)" ]; then
+      env -u GLIBC_TUNABLES "$flypath" render "$out/tiny.yaml" -o "$out/h" --frames 0 \
+        --no-assemble --povray "$out/envpov" >"$out/h.txt" 2>&1
+      expected=$(printf 'child: (unset)\nmarker: (unset)\nrestarted with GLIBC_TUNABLES saved as: -\nflypath: glibc.malloc.hugetlb=1')
+    else
+      GLIBC_TUNABLES=$given "$flypath" render "$out/tiny.yaml" -o "$out/h" --frames 0 \
+        --no-assemble --povray "$out/envpov" >"$out/h.txt" 2>&1
+      expected=$(printf 'child: %s\nmarker: (unset)\nrestarted with GLIBC_TUNABLES saved as: =%s' "$given" "$given")
+    fi
+    [ -f "$ENVPOV_LOG" ] || fail "the stand-in povray never ran: $(cat "$out/h.txt")"
+    got=$(cat "$ENVPOV_LOG")
+    [ "$given" = "(unset)" ] || got=$(head -n 3 "$ENVPOV_LOG")
+    [ "$got" = "$expected" ] || fail "GLIBC_TUNABLES $given: $got (expected $expected)"
+  done
+  ;;
 *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

@@ -10,12 +10,16 @@
 #include "cli/parse_errors.h"
 #include "core/error.h"
 #include "core/exit_status.h"
+#include "core/huge_page_heap.h"
 #include "core/interrupt_cleanup.h"
 #include "core/messages.h"
 #include "core/version.h"
 
 int main(int argc, char** argv) {
     using flypath::ExitCode;
+    // First of all: commands that read large manifests run on a huge-page heap
+    // (core/huge_page_heap.h), which glibc decides as a program starts.
+    flypath::restartWithHugePageHeap(argc, argv);
     // Before anything else: SIGINT and SIGTERM end every command within seconds,
     // leaving no temporaries (core/interrupt_cleanup.h).
     flypath::installInterruptHandling();
