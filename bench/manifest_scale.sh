@@ -32,16 +32,7 @@ rm -rf "$work"
 mkdir -p "$work"
 cp "$data/tiny.pov" "$data/tiny_parts.inc" "$work/"
 export FAKE_POVRAY_IMAGE=$work/one.png FAKE_POVRAY_MARKER=$work/marker
-python3 - "$work/one.png" <<'PY'
-import struct, sys, zlib
-w, h = 8, 6
-raw = b"".join(b"\0" + b"\x80\x40\x20" * w for _ in range(h))
-def chunk(kind, data):
-    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) \
-    + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
-open(sys.argv[1], "wb").write(png)
-PY
+cp "$data/flat_8x6.png" "$work/one.png"  # an 8x6 frame of one colour
 
 measure() {  # LABEL COMMAND...: one line of figures
     local label=$1

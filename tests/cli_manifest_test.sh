@@ -44,7 +44,7 @@ journal)
   # manifest.journal (render/manifest_journal_pvt.h): manifest.json is not rewritten,
   # and render's planning and status read the journal. fake_povray.sh copies one PNG.
   n=20001
-  export FAKE_POVRAY_IMAGE="$out/one.png" FAKE_POVRAY_MARKER="$out/marker"
+  export FAKE_POVRAY_IMAGE="$data/flat_8x6.png" FAKE_POVRAY_MARKER="$out/marker"
   cat >"$out/long.yaml" <<YAML
 fps: 24
 size: [8, 6]
@@ -57,14 +57,6 @@ YAML
     "$flypath" render "$out/long.yaml" -o "$out/j" --frames 0-2 --no-assemble \
       --povray "$data/fake_povray.sh" >"$out/$1" 2>&1
   }
-  python3 - "$out" "$n" <<'PY' || fail "could not write the PNG"
-import struct, sys, zlib
-def chunk(kind, data):
-    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
-raw = b"".join(b"\0" + b"\x80\x40\x20" * 8 for _ in range(6))
-open(sys.argv[1] + "/one.png", "wb").write(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(
-    ">IIBBBBB", 8, 6, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b""))
-PY
   long 1.txt || fail "first render exited $? ($(cat "$out/1.txt"))"
   # The other 19,998 entries, as a long render leaves them (hashes that read stale).
   python3 - "$out/j/manifest.json" "$n" <<'PY' || fail "could not add entries"
