@@ -1,6 +1,8 @@
 #include "commands/status_command.h"
 
 #include <algorithm>
+#include <iterator>
+#include <map>
 #include <ostream>
 #include <system_error>
 
@@ -150,6 +152,32 @@ CheckedSettings checkedSettings(const StatusCommandOptions& options,
 /// What status finds for one frame.
 enum class FrameState : unsigned char { Done, Missing, Stale };
 
+/// The manifest's entries of a task's frames, found by walking its map in frame order
+/// rather than searching it for each frame: a million searches of a million entries
+/// took 0.5 CPU-s (issue 22). Frames out of order are searched for.
+class EntryCursor {
+  public:
+    explicit EntryCursor(const std::map<int, ManifestEntry>& entries)
+        : entries_(entries), at_(entries.begin()) {}
+
+    /// `frame`'s entry, or null.
+    const ManifestEntry* find(int frame) {
+        constexpr int kSteps = 4;  // further ahead, a search is cheaper
+        int steps = 0;
+        if (at_ != entries_.begin() && std::prev(at_)->first >= frame)
+            steps = kSteps;  // behind the cursor
+        for (; steps < kSteps && at_ != entries_.end() && at_->first < frame; ++steps)
+            ++at_;
+        if (steps == kSteps)
+            at_ = entries_.lower_bound(frame);
+        return at_ != entries_.end() && at_->first == frame ? &at_->second : nullptr;
+    }
+
+  private:
+    const std::map<int, ManifestEntry>& entries_;
+    std::map<int, ManifestEntry>::const_iterator at_;  ///< the first entry past the last frame
+};
+
 /// Each frame's state: its image whole (its stamp the manifest's, or render's frame
 /// check: render/frame_verifier.h), its hash compared with the manifest's. The frames
 /// are checked on every usable core, in tasks of kFramesPerTask, and each task makes its
@@ -171,9 +199,10 @@ class FrameStates {
         const std::size_t tasks = (poses.size() + kFramesPerTask - 1) / kFramesPerTask;
         runTasks(tasks, usableCpuCount(), [&](std::size_t task) {
             FrameJob job;
+            EntryCursor entries(manifest_.frames());
             const std::size_t end = std::min(poses.size(), (task + 1) * kFramesPerTask);
             for (std::size_t i = task * kFramesPerTask; i < end; ++i)
-                states[i] = stateOf(*poses[i], job);
+                states[i] = stateOf(*poses[i], entries.find(poses[i]->frame), job);
         });
         return states;
     }
@@ -181,10 +210,10 @@ class FrameStates {
   private:
     static constexpr std::size_t kFramesPerTask = 1024;
 
-    /// `pose`'s state; `job` is the task's, made over for this frame.
-    FrameState stateOf(const Pose& pose, FrameJob& job) const {
+    /// `pose`'s state against its manifest `entry` (null: none); `job` is the task's,
+    /// made over for this frame.
+    FrameState stateOf(const Pose& pose, const ManifestEntry* entry, FrameJob& job) const {
         make_(pose, job);  // for a missing frame too: a pose the renderer refuses is an error
-        const ManifestEntry* entry = manifest_.find(pose.frame);
         if (!verifier_.verify(pose.frame, entry).whole)
             return FrameState::Missing;
         return entry && entry->hash == runner_.contentHash(job) ? FrameState::Done
