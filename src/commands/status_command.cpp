@@ -194,7 +194,8 @@ class FrameStates {
           verifier_(layout, std::move(check), runner.setup().width, runner.setup().height, full) {}
 
     std::vector<FrameState> of(const std::vector<const Pose*>& poses) const {
-        runner_.backend().invariantHash();  // the renderer's identity, once, on this thread
+        if (!poses.empty())
+            runner_.backend().invariantHash();  // the renderer's identity, once, on this thread
         std::vector<FrameState> states(poses.size());
         const std::size_t tasks = (poses.size() + kFramesPerTask - 1) / kFramesPerTask;
         runTasks(tasks, usableCpuCount(), [&](std::size_t task) {

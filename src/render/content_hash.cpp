@@ -1,5 +1,7 @@
 #include "render/content_hash.h"
 
+#include <charconv>
+
 #include "core/error.h"
 #include "core/input_file.h"
 
@@ -13,7 +15,9 @@ void ContentHash::addBytes(std::string_view bytes) {
 }
 
 void ContentHash::addField(std::string_view field) {
-    addBytes(std::to_string(field.size()));
+    char digits[24];  // the length's digits, as std::to_string writes them, in no string
+    const char* end = std::to_chars(digits, digits + sizeof digits, field.size()).ptr;
+    addBytes(std::string_view(digits, static_cast<std::size_t>(end - digits)));
     addBytes(":");
     addBytes(field);
 }
