@@ -138,7 +138,7 @@ class RenderBackend {
     /// options that determine its pixels (size, quality, clock, include path, a
     /// blurred frame's sub-frame clocks). Never file names or thread counts, nor the
     /// chunk a frame renders in. A callback, not a list: `flypath status` hashes a
-    /// million frames, and a list of fresh strings a frame cost a tenth of its time.
+    /// million frames, and a list of fresh strings was a quarter of a frame's hash.
     virtual void forEachImageOption(const FrameJob& job,
                                     const std::function<void(std::string_view)>& add) const = 0;
     /// forEachImageOption's options as a list.
