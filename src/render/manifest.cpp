@@ -421,9 +421,9 @@ void writeManifest(const fs::path& outDir, RenderManifest& manifest) {
 namespace {
 
 /// Under the lock: `entries` appended to the journal of manifest.json, when it has
-/// one and the journal stays within a sixteenth of it (reading a journal line costs
-/// about ten times an entry of manifest.json). False when the manifest must be
-/// written whole.
+/// one and the journal stays within a sixteenth of it (every reader parses the whole
+/// journal, line by line with nlohmann's parser: it is kept small). False when the
+/// manifest must be written whole.
 bool appendToManifestJournal(const fs::path& outDir, const std::map<int, ManifestEntry>& entries) {
     const fs::path file = manifestFile(outDir);
     const std::optional<std::string> id = manifest_journal::journalIdOfFile(file);
