@@ -4,8 +4,8 @@
 /// frames touches about 400 MB of fresh heap in small allocations; in 4 KiB pages
 /// that is 100,000 page faults, and on the virtual machines flypath was measured on a
 /// fault costs microseconds: a 6-frame re-render into a 1,000,000-frame OUTDIR took
-/// 3.4 s with 4 KiB pages and 1.8 s with huge pages, its status 9.8 and 6.8 CPU-s
-/// (bench/manifest_scale.sh, docs/benchmarks.md).
+/// 2.3-2.6 s with 4 KiB pages and 1.5-1.8 s with huge pages, its status 3.6 and
+/// 2.7-3.0 s (bench/manifest_scale.sh's OUTDIR, docs/benchmarks.md).
 ///
 /// glibc's malloc madvises its heap for huge pages only when its tunable
 /// `glibc.malloc.hugetlb=1` is set, and it reads tunables once, as a program starts.
