@@ -20,8 +20,9 @@
 
 namespace flypath {
 
-/// The commands worth the restart (about as long as flypath's own start-up, 15 ms):
-/// those that read an OUTDIR's manifest.
+/// The commands worth the restart (it costs about 4 ms: a `status` of a missing OUTDIR
+/// took 13 ms against 9 ms without it, 50 runs each): those that read an OUTDIR's
+/// manifest.
 bool readsManifests(std::string_view command);
 
 /// The GLIBC_TUNABLES a restart sets, given the current value (null: unset) and the

@@ -191,8 +191,6 @@ std::optional<ManifestEntry> readEntry(const nlohmann::json& value, std::string&
     return entry;
 }
 
-namespace {}  // namespace
-
 void appendEntries(std::string& text, const std::map<int, ManifestEntry>& frames) {
     text.reserve(text.size() + frames.size() * 160);  // an entry with a stamp: about 135
     bool first = true;
@@ -243,12 +241,25 @@ void appendJournalLines(std::string& text, const std::map<int, ManifestEntry>& f
     }
 }
 
-std::optional<SplitText> splitAsWritten(const std::string& text) {
+std::optional<std::string> headAsWritten(std::string_view text, std::size_t* entriesAt) {
     const std::size_t open = text.find(kFramesOpen);
     // One "frames" in the head: the one nlohmann would see.
-    if (open == std::string::npos || text.find("\"frames\"") != open + 3)
+    if (open == std::string_view::npos || text.find("\"frames\"") != open + 3)
         return std::nullopt;
-    const std::size_t entriesAt = open + kFramesOpen.size();
+    const std::size_t entries = open + kFramesOpen.size();
+    if (entriesAt)
+        *entriesAt = entries;
+    std::string head;
+    head.reserve(entries + 3);
+    head.append(text.substr(0, entries));
+    return head += "}\n}";
+}
+
+std::optional<SplitText> splitAsWritten(const std::string& text) {
+    std::size_t entriesAt = 0;
+    std::optional<std::string> head = headAsWritten(text, &entriesAt);
+    if (!head)
+        return std::nullopt;
     Cursor cursor(text, entriesAt);
     SplitText split;
     do {
@@ -274,9 +285,7 @@ std::optional<SplitText> splitAsWritten(const std::string& text) {
     } while (cursor.literal(","));
     if (!cursor.literal(kFramesEnd) || !cursor.atEnd())
         return std::nullopt;
-    split.head.reserve(entriesAt + 3);
-    split.head.append(text, 0, entriesAt);
-    split.head += "}\n}";
+    split.head = std::move(*head);
     return split;
 }
 

@@ -43,6 +43,12 @@ struct SplitText {
     std::map<int, ManifestEntry> frames;  ///< the entries, every one valid
 };
 
+/// The head of a manifest laid out as flypath writes it: everything before the frames'
+/// entries, closed as an empty frames object (SplitText::head), when its one "frames" key
+/// opens them as toJson writes it; nothing otherwise. `entriesAt`, when given, receives
+/// where the entries begin. The head is only cut out: whether it is JSON is the caller's.
+std::optional<std::string> headAsWritten(std::string_view text, std::size_t* entriesAt = nullptr);
+
 /// The entries of `text` read in one pass, when they are laid out exactly as
 /// appendEntries writes them (canonical frame numbers, 16-hex-digit hashes,
 /// cpu_seconds of at most 15 digits, no exponent, a stamp as parseFileStamp reads it) and the file

@@ -109,13 +109,11 @@ std::optional<std::string> journalIdOfFile(const fs::path& manifest) {
     const UniqueFd fd = openRegularFile(manifest, problem);
     if (!fd.valid())
         return std::nullopt;
-    const std::string start = readAt(fd.get(), kMaxHeadBytes, 0);
-    const std::size_t open = start.find(manifest_entries::kFramesOpen);
-    // One "frames" key in the head, as splitAsWritten requires.
-    if (open == std::string::npos || start.find("\"frames\"") != open + 3)
+    const std::optional<std::string> head =
+        manifest_entries::headAsWritten(readAt(fd.get(), kMaxHeadBytes, 0));
+    if (!head)
         return std::nullopt;
-    const std::string head = start.substr(0, open + manifest_entries::kFramesOpen.size()) + "}\n}";
-    const nlohmann::json root = nlohmann::json::parse(head, nullptr, false);
+    const nlohmann::json root = nlohmann::json::parse(*head, nullptr, false);
     if (!root.is_object())
         return std::nullopt;
     const auto version = root.find("flypath_manifest");
